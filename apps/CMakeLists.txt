@@ -1,0 +1,10 @@
+# Each apps/NAME.cc becomes the program NAME with '_' spelt '-' (mesh_info.cc -> mesh-info).
+file(GLOB LIBMATCH_APPS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+foreach(src ${LIBMATCH_APPS})
+  get_filename_component(name ${src} NAME_WE)
+  string(REPLACE "_" "-" prog ${name})
+  add_executable(${prog} ${src})
+  target_link_libraries(${prog} PRIVATE libmatch::libmatch)
+  target_compile_options(${prog} PRIVATE ${LIBMATCH_WARNINGS})
+  install(TARGETS ${prog} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endforeach()

@@ -1,0 +1,7 @@
+# A downstream project: finds the installed libmatch package and uses a public header.
+cmake_minimum_required(VERSION 3.16)
+project(libmatch_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(libmatch REQUIRED)
+add_executable(consumer main.cc)
+target_link_libraries(consumer PRIVATE libmatch::libmatch)

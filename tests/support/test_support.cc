@@ -1,0 +1,33 @@
+#include "test_support.h"
+
+#include <Eigen/Geometry>
+#include <cstdlib>
+#include <filesystem>
+
+namespace libmatch::testing {
+
+std::string SharedDataDir() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("LIBMATCH_DATA"); env && fs::is_directory(env)) return env;
+  const fs::path candidate = fs::path(LIBMATCH_SOURCE_DIR) / ".." / "shared" / "data";
+  if (fs::is_directory(candidate)) return fs::canonical(candidate).string();
+  return "";
+}
+
+std::string MakeTempDir(const std::string& tag) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(LIBMATCH_BINARY_DIR) / "test-tmp" / tag;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+Vertices RandomRigidMotion(const Vertices& V, std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  const Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
+  const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+  const Eigen::RowVector3d t(n(rng), n(rng), n(rng));
+  return ((V * R.transpose()).rowwise() + t).eval();
+}
+
+}  // namespace libmatch::testing

@@ -1,0 +1,29 @@
+// Helpers shared by the test programs.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+#include "libmatch/mesh/triangle_mesh.h"
+
+namespace libmatch::testing {
+
+// ../shared/data beside the checkout (or $LIBMATCH_DATA), or "" when absent.
+std::string SharedDataDir();
+
+// A fresh, empty temporary directory for one test (removed at process exit is not guaranteed).
+std::string MakeTempDir(const std::string& tag);
+
+// Positions of `mesh` moved by a random rotation + translation (for invariance tests).
+Vertices RandomRigidMotion(const Vertices& V, std::mt19937& rng);
+
+}  // namespace libmatch::testing
+
+// Skips the current test, saying so in the output, when the shared benchmark data is absent.
+#define LIBMATCH_REQUIRE_SHARED_DATA(dir_var)                                                \
+  const std::string dir_var = ::libmatch::testing::SharedDataDir();                          \
+  if (dir_var.empty()) {                                                                     \
+    GTEST_SKIP() << "../shared/data not found (set LIBMATCH_DATA to run this data test)";   \
+  }

@@ -1,0 +1,434 @@
+#include "libmatch/mesh/mesh_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "libmatch/util/atomic_file.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace {
+
+std::string Lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string Extension(const std::string& path) {
+  const size_t dot = path.find_last_of('.');
+  return dot == std::string::npos ? "" : Lower(path.substr(dot + 1));
+}
+
+// Line reader that strips '\r', tracks line numbers and formats errors as "path:line: what".
+class LineReader {
+ public:
+  LineReader(std::istream& in, const std::string& path) : in_(in), path_(path) {}
+  bool Next(std::string* line) {
+    if (!std::getline(in_, *line)) return false;
+    ++line_no_;
+    if (!line->empty() && line->back() == '\r') line->pop_back();
+    return true;
+  }
+  // Next line that is neither empty nor a '#' comment.
+  bool NextContent(std::string* line) {
+    while (Next(line)) {
+      const size_t start = line->find_first_not_of(" \t");
+      if (start == std::string::npos || (*line)[start] == '#') continue;
+      return true;
+    }
+    return false;
+  }
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw InputError(path_ + ":" + std::to_string(line_no_) + ": " + what);
+  }
+  int line() const { return line_no_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::istream& in_;
+  const std::string& path_;
+  int line_no_ = 0;
+};
+
+struct FaceBuilder {
+  std::vector<Eigen::Vector3i> faces;
+  bool triangulate;
+  // Adds polygon `poly`; returns an error message or "".
+  std::string Add(const std::vector<int>& poly) {
+    if (poly.size() < 3) return "face has " + std::to_string(poly.size()) + " corners (need 3)";
+    if (poly.size() > 3 && !triangulate)
+      return "face has " + std::to_string(poly.size()) +
+             " corners; only triangles are accepted (ask for triangulation explicitly to split polygons)";
+    for (size_t k = 1; k + 1 < poly.size(); ++k) faces.emplace_back(poly[0], poly[k], poly[k + 1]);
+    return "";
+  }
+};
+
+void CheckFinite(const Eigen::Vector3d& p, const LineReader& reader, int index) {
+  if (!p.allFinite()) reader.Fail("vertex " + std::to_string(index) + " has a NaN or infinite coordinate");
+}
+
+MeshData Assemble(const std::vector<Eigen::Vector3d>& v, const std::vector<Eigen::Vector3i>& f,
+                  const std::string& path) {
+  if (v.empty()) throw InputError(path + ": file contains no vertices");
+  if (f.empty()) throw InputError(path + ": file contains no faces");
+  MeshData m;
+  m.V.resize(static_cast<int>(v.size()), 3);
+  m.F.resize(static_cast<int>(f.size()), 3);
+  for (size_t i = 0; i < v.size(); ++i) m.V.row(i) = v[i].transpose();
+  for (size_t i = 0; i < f.size(); ++i) m.F.row(i) = f[i].transpose();
+  return m;
+}
+
+bool ParseDouble(const std::string& token, double* value) {
+  const char* s = token.c_str();
+  char* end = nullptr;
+  *value = std::strtod(s, &end);
+  return end != s && *end == '\0';
+}
+
+bool ParseInt(const std::string& token, long* value) {
+  const char* s = token.c_str();
+  char* end = nullptr;
+  *value = std::strtol(s, &end, 10);
+  return end != s && *end == '\0';
+}
+
+// ---------------------------------------------------------------- OFF
+MeshData ReadOff(std::istream& in, const std::string& path, const ReadOptions& options) {
+  LineReader reader(in, path);
+  std::string line;
+  if (!reader.NextContent(&line)) throw InputError(path + ": empty file");
+  std::istringstream header(line);
+  std::string magic;
+  header >> magic;
+  if (magic.size() < 3 || magic.substr(magic.size() - 3) != "OFF")
+    reader.Fail("expected 'OFF' header, found '" + magic + "'");
+  long nv = -1, nf = -1;
+  if (!(header >> nv >> nf)) {
+    if (!reader.NextContent(&line)) reader.Fail("missing vertex/face counts");
+    std::istringstream counts(line);
+    if (!(counts >> nv >> nf)) reader.Fail("cannot read vertex and face counts");
+  }
+  if (nv < 0 || nf < 0) reader.Fail("negative vertex or face count");
+  std::vector<Eigen::Vector3d> v;
+  v.reserve(nv);
+  for (long i = 0; i < nv; ++i) {
+    if (!reader.NextContent(&line))
+      reader.Fail("file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+    std::istringstream s(line);
+    std::string tok[3];
+    Eigen::Vector3d p;
+    if (!(s >> tok[0] >> tok[1] >> tok[2])) reader.Fail("vertex " + std::to_string(i) + ": need 3 coordinates");
+    for (int k = 0; k < 3; ++k)
+      if (!ParseDouble(tok[k], &p(k)))
+        reader.Fail("vertex " + std::to_string(i) + ": '" + tok[k] + "' is not a number");
+    CheckFinite(p, reader, static_cast<int>(i));
+    v.push_back(p);
+  }
+  FaceBuilder faces{{}, options.triangulate};
+  for (long i = 0; i < nf; ++i) {
+    if (!reader.NextContent(&line))
+      reader.Fail("file ends after " + std::to_string(i) + " of " + std::to_string(nf) + " faces");
+    std::istringstream s(line);
+    long n;
+    if (!(s >> n)) reader.Fail("face " + std::to_string(i) + ": cannot read corner count");
+    std::vector<int> poly;
+    for (long k = 0; k < n; ++k) {
+      long id;
+      if (!(s >> id)) reader.Fail("face " + std::to_string(i) + ": expected " + std::to_string(n) + " vertex ids");
+      if (id < 0 || id >= nv)
+        reader.Fail("face " + std::to_string(i) + ": vertex id " + std::to_string(id) +
+                    " out of range [0, " + std::to_string(nv) + ")");
+      poly.push_back(static_cast<int>(id));
+    }
+    const std::string error = faces.Add(poly);
+    if (!error.empty()) reader.Fail("face " + std::to_string(i) + ": " + error);
+  }
+  return Assemble(v, faces.faces, path);
+}
+
+// ---------------------------------------------------------------- OBJ
+MeshData ReadObj(std::istream& in, const std::string& path, const ReadOptions& options) {
+  LineReader reader(in, path);
+  std::string line;
+  std::vector<Eigen::Vector3d> v;
+  FaceBuilder faces{{}, options.triangulate};
+  std::vector<std::pair<std::vector<long>, int>> pending;  // raw ids, line number
+  while (reader.Next(&line)) {
+    std::istringstream s(line);
+    std::string tag;
+    if (!(s >> tag) || tag[0] == '#') continue;
+    if (tag == "v") {
+      std::string tok[3];
+      Eigen::Vector3d p;
+      if (!(s >> tok[0] >> tok[1] >> tok[2])) reader.Fail("vertex needs 3 coordinates");
+      for (int k = 0; k < 3; ++k)
+        if (!ParseDouble(tok[k], &p(k))) reader.Fail("'" + tok[k] + "' is not a number");
+      CheckFinite(p, reader, static_cast<int>(v.size()));
+      v.push_back(p);
+    } else if (tag == "f") {
+      std::vector<int> poly;
+      std::string corner;
+      while (s >> corner) {
+        long id;
+        const std::string first = corner.substr(0, corner.find('/'));
+        if (!ParseInt(first, &id) || id == 0) reader.Fail("bad face corner '" + corner + "'");
+        // OBJ ids are 1-based; negative ids count back from the last vertex read so far.
+        const long zero_based = id > 0 ? id - 1 : static_cast<long>(v.size()) + id;
+        if (zero_based < 0 || zero_based >= static_cast<long>(v.size()))
+          reader.Fail("face corner '" + corner + "' refers to vertex " + std::to_string(id) +
+                      " but only " + std::to_string(v.size()) + " vertices precede it");
+        poly.push_back(static_cast<int>(zero_based));
+      }
+      const std::string error = faces.Add(poly);
+      if (!error.empty()) reader.Fail(error);
+    }
+    // vt, vn, o, g, s, usemtl, mtllib, l: not needed for geometry.
+  }
+  if (reader.line() == 0) throw InputError(path + ": empty file");
+  return Assemble(v, faces.faces, path);
+}
+
+// ---------------------------------------------------------------- PLY
+enum class PlyFormat { kAscii, kBinaryLittle, kBinaryBig };
+
+struct PlyProperty {
+  std::string name, type, list_count_type;  // list_count_type empty for scalars
+};
+struct PlyElement {
+  std::string name;
+  long count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+int PlyTypeSize(const std::string& t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
+  if (t == "double" || t == "float64") return 8;
+  return 0;
+}
+
+class PlyBinary {
+ public:
+  PlyBinary(std::istream& in, bool big, const std::string& path) : in_(in), big_(big), path_(path) {}
+  double Read(const std::string& type, const std::string& where) {
+    const int size = PlyTypeSize(type);
+    unsigned char buf[8];
+    if (!in_.read(reinterpret_cast<char*>(buf), size))
+      throw InputError(path_ + ": truncated binary PLY (file ends in " + where + ")");
+    const uint16_t one = 1;
+    const bool host_little = *reinterpret_cast<const unsigned char*>(&one) == 1;
+    if (big_ == host_little) std::reverse(buf, buf + size);
+    if (type == "char" || type == "int8") return *reinterpret_cast<int8_t*>(buf);
+    if (type == "uchar" || type == "uint8") return *reinterpret_cast<uint8_t*>(buf);
+    if (type == "short" || type == "int16") { int16_t x; std::memcpy(&x, buf, 2); return x; }
+    if (type == "ushort" || type == "uint16") { uint16_t x; std::memcpy(&x, buf, 2); return x; }
+    if (type == "int" || type == "int32") { int32_t x; std::memcpy(&x, buf, 4); return x; }
+    if (type == "uint" || type == "uint32") { uint32_t x; std::memcpy(&x, buf, 4); return x; }
+    if (type == "float" || type == "float32") { float x; std::memcpy(&x, buf, 4); return x; }
+    double x;
+    std::memcpy(&x, buf, 8);
+    return x;
+  }
+
+ private:
+  std::istream& in_;
+  bool big_;
+  const std::string& path_;
+};
+
+MeshData ReadPly(std::istream& in, const std::string& path, const ReadOptions& options) {
+  LineReader reader(in, path);
+  std::string line;
+  if (!reader.Next(&line)) throw InputError(path + ": empty file");
+  if (line != "ply") reader.Fail("expected 'ply' magic line");
+  PlyFormat format = PlyFormat::kAscii;
+  bool have_format = false;
+  std::vector<PlyElement> elements;
+  while (true) {
+    if (!reader.Next(&line)) reader.Fail("header has no end_header line");
+    std::istringstream s(line);
+    std::string word;
+    s >> word;
+    if (word == "end_header") break;
+    if (word == "comment" || word == "obj_info" || word.empty()) continue;
+    if (word == "format") {
+      std::string f;
+      s >> f;
+      if (f == "ascii") format = PlyFormat::kAscii;
+      else if (f == "binary_little_endian") format = PlyFormat::kBinaryLittle;
+      else if (f == "binary_big_endian") format = PlyFormat::kBinaryBig;
+      else reader.Fail("unknown PLY format '" + f + "'");
+      have_format = true;
+    } else if (word == "element") {
+      PlyElement e;
+      if (!(s >> e.name >> e.count) || e.count < 0) reader.Fail("malformed element line");
+      elements.push_back(e);
+    } else if (word == "property") {
+      if (elements.empty()) reader.Fail("property before any element");
+      PlyProperty p;
+      s >> p.type;
+      if (p.type == "list") s >> p.list_count_type >> p.type;
+      s >> p.name;
+      if (PlyTypeSize(p.type) == 0 || (!p.list_count_type.empty() && PlyTypeSize(p.list_count_type) == 0))
+        reader.Fail("unknown property type in '" + line + "'");
+      elements.back().properties.push_back(p);
+    } else {
+      reader.Fail("unexpected header line '" + line + "'");
+    }
+  }
+  if (!have_format) reader.Fail("header has no format line");
+
+  std::vector<Eigen::Vector3d> v;
+  FaceBuilder faces{{}, options.triangulate};
+  PlyBinary binary(in, format == PlyFormat::kBinaryBig, path);
+  long num_vertices = 0;
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex") num_vertices = e.count;
+
+  for (const PlyElement& e : elements) {
+    int xyz[3] = {-1, -1, -1};
+    int face_list = -1;
+    for (size_t k = 0; k < e.properties.size(); ++k) {
+      const std::string& n = e.properties[k].name;
+      if (n == "x") xyz[0] = static_cast<int>(k);
+      if (n == "y") xyz[1] = static_cast<int>(k);
+      if (n == "z") xyz[2] = static_cast<int>(k);
+      if ((n == "vertex_indices" || n == "vertex_index") && !e.properties[k].list_count_type.empty())
+        face_list = static_cast<int>(k);
+    }
+    if (e.name == "vertex" && (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0))
+      throw InputError(path + ": PLY vertex element lacks x, y or z");
+    if (e.name == "face" && face_list < 0)
+      throw InputError(path + ": PLY face element lacks a vertex_indices list");
+    for (long i = 0; i < e.count; ++i) {
+      const std::string where = e.name + " " + std::to_string(i);
+      Eigen::Vector3d p = Eigen::Vector3d::Zero();
+      std::vector<int> poly;
+      std::istringstream ascii_line;
+      if (format == PlyFormat::kAscii) {
+        if (!reader.NextContent(&line))
+          reader.Fail("file ends in " + where + " of " + std::to_string(e.count));
+        ascii_line.str(line);
+      }
+      auto read_value = [&](const std::string& type) -> double {
+        if (format != PlyFormat::kAscii) return binary.Read(type, where);
+        std::string tok;
+        double value;
+        if (!(ascii_line >> tok)) reader.Fail(where + ": too few values");
+        if (!ParseDouble(tok, &value)) reader.Fail(where + ": '" + tok + "' is not a number");
+        return value;
+      };
+      for (size_t k = 0; k < e.properties.size(); ++k) {
+        const PlyProperty& prop = e.properties[k];
+        if (prop.list_count_type.empty()) {
+          const double value = read_value(prop.type);
+          for (int c = 0; c < 3; ++c)
+            if (static_cast<int>(k) == xyz[c]) p(c) = value;
+        } else {
+          const double n = read_value(prop.list_count_type);
+          if (n < 0 || n > 1e6) throw InputError(path + ": " + where + ": bad list length");
+          for (int c = 0; c < static_cast<int>(n); ++c) {
+            const double id = read_value(prop.type);
+            if (static_cast<int>(k) == face_list) {
+              if (id < 0 || id >= num_vertices)
+                throw InputError(path + ": " + where + ": vertex id " + std::to_string(static_cast<long>(id)) +
+                                 " out of range [0, " + std::to_string(num_vertices) + ")");
+              poly.push_back(static_cast<int>(id));
+            }
+          }
+        }
+      }
+      if (e.name == "vertex") {
+        if (!p.allFinite()) throw InputError(path + ": " + where + " has a NaN or infinite coordinate");
+        v.push_back(p);
+      } else if (e.name == "face") {
+        const std::string error = faces.Add(poly);
+        if (!error.empty()) throw InputError(path + ": " + where + ": " + error);
+      }
+    }
+  }
+  return Assemble(v, faces.faces, path);
+}
+
+// ---------------------------------------------------------------- writers
+void WriteOff(std::ostream& out, const Vertices& V, const Faces& F) {
+  out << "OFF\n" << V.rows() << " " << F.rows() << " 0\n";
+  char buf[96];
+  for (int i = 0; i < V.rows(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", V(i, 0), V(i, 1), V(i, 2));
+    out << buf;
+  }
+  for (int f = 0; f < F.rows(); ++f) out << "3 " << F(f, 0) << " " << F(f, 1) << " " << F(f, 2) << "\n";
+}
+
+void WriteObj(std::ostream& out, const Vertices& V, const Faces& F) {
+  char buf[100];
+  for (int i = 0; i < V.rows(); ++i) {
+    std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", V(i, 0), V(i, 1), V(i, 2));
+    out << buf;
+  }
+  for (int f = 0; f < F.rows(); ++f)
+    out << "f " << F(f, 0) + 1 << " " << F(f, 1) + 1 << " " << F(f, 2) + 1 << "\n";
+}
+
+void WritePly(std::ostream& out, const Vertices& V, const Faces& F, bool binary) {
+  out << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\n"
+      << "comment written by libmatch\n"
+      << "element vertex " << V.rows() << "\nproperty double x\nproperty double y\nproperty double z\n"
+      << "element face " << F.rows() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  if (binary) {
+    // Assumes a little-endian host (x86, ARM): written as stored.
+    for (int i = 0; i < V.rows(); ++i)
+      for (int k = 0; k < 3; ++k) out.write(reinterpret_cast<const char*>(&V(i, k)), 8);
+    for (int f = 0; f < F.rows(); ++f) {
+      const unsigned char n = 3;
+      out.write(reinterpret_cast<const char*>(&n), 1);
+      for (int k = 0; k < 3; ++k) {
+        const int32_t id = F(f, k);
+        out.write(reinterpret_cast<const char*>(&id), 4);
+      }
+    }
+    return;
+  }
+  char buf[96];
+  for (int i = 0; i < V.rows(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", V(i, 0), V(i, 1), V(i, 2));
+    out << buf;
+  }
+  for (int f = 0; f < F.rows(); ++f) out << "3 " << F(f, 0) << " " << F(f, 1) << " " << F(f, 2) << "\n";
+}
+
+}  // namespace
+
+MeshData ReadMesh(const std::string& path, const ReadOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  const std::string ext = Extension(path);
+  if (ext == "off") return ReadOff(in, path, options);
+  if (ext == "obj") return ReadObj(in, path, options);
+  if (ext == "ply") return ReadPly(in, path, options);
+  throw InputError(path + ": unknown mesh format '." + ext + "' (expected .off, .obj or .ply)");
+}
+
+void WriteMesh(const std::string& path, const Vertices& V, const Faces& F, bool binary_ply) {
+  const std::string ext = Extension(path);
+  if (ext != "off" && ext != "obj" && ext != "ply")
+    throw InputError(path + ": unknown mesh format '." + ext + "' (expected .off, .obj or .ply)");
+  WriteFileAtomically(
+      path,
+      [&](std::ostream& out) {
+        if (ext == "off") WriteOff(out, V, F);
+        else if (ext == "obj") WriteObj(out, V, F);
+        else WritePly(out, V, F, binary_ply);
+      },
+      /*binary=*/true);
+}
+
+}  // namespace libmatch

@@ -1,0 +1,95 @@
+// match --config FILE [--set key.path=value ...] [--output DIR] [--resume] [--quiet]
+// Runs the elastic correspondence of a mesh pair as the configuration describes.
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "libmatch/driver/config.h"
+#include "libmatch/driver/match_pipeline.h"
+#include "libmatch/util/error.h"
+
+namespace {
+
+void PrintUsage(std::FILE* out) {
+  std::fprintf(out,
+               "usage: match --config FILE [--set key.path=value ...] [--output DIR] [--resume] [--quiet]\n"
+               "\n"
+               "Computes a dense correspondence between two triangle meshes by elastic matching\n"
+               "(Ezuz et al. 2019): the source deforms as a thin shell onto the target while the map is\n"
+               "projected exactly; the bijective model adds the reverse deformation and reversibility.\n"
+               "\n"
+               "  --config FILE     YAML configuration (see below); paths in it are relative to it\n"
+               "  --set K=V         override one field, e.g. --set energy.eta=0.1 --set iterations.max=50\n"
+               "  --output DIR      output directory (overrides output.directory)\n"
+               "  --resume          continue from DIR/checkpoint.txt (same config) when it exists\n"
+               "  --quiet           no progress output\n"
+               "\n"
+               "Outputs in the output directory: map.txt (P: one 'face b0 b1 b2' row per source\n"
+               "vertex), map_reverse.txt (Q, bijective), initial_map*.txt, deformed_source.obj (Y),\n"
+               "deformed_target.obj (Ỹ), remeshed_target.obj (P X̃ on the source mesh), config.yaml\n"
+               "(resolved), log.csv/log.json (per iteration), summary.json, checkpoint.txt.\n"
+               "\n"
+               "Exit codes: 0 success, 2 bad input (files, config, options), 3 the optimisation failed.\n"
+               "\n%s",
+               libmatch::ConfigReference().c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace libmatch;
+  std::string config_path, output;
+  std::vector<std::string> overrides;
+  RunOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const char* name) -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "match: %s needs a value\n", name);
+        std::exit(kExitBadInput);
+      }
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      PrintUsage(stdout);
+      return kExitOk;
+    } else if (arg == "--config") {
+      config_path = value("--config");
+    } else if (arg == "--set") {
+      overrides.push_back(value("--set"));
+    } else if (arg == "--output") {
+      output = value("--output");
+    } else if (arg == "--resume") {
+      options.resume = true;
+    } else if (arg == "--quiet") {
+      options.progress = nullptr;
+    } else {
+      std::fprintf(stderr, "match: unknown argument '%s' (see match --help)\n", arg.c_str());
+      return kExitBadInput;
+    }
+  }
+  if (config_path.empty()) {
+    std::fprintf(stderr, "match: --config FILE is required (see match --help)\n");
+    return kExitBadInput;
+  }
+  try {
+    MatchConfig config = LoadMatchConfig(config_path, overrides);
+    if (!output.empty()) config.output_directory = output;
+    if (!config.progress) options.progress = nullptr;
+    const RunSummary summary = RunMatch(config, options);
+    std::printf("%s after %d iterations in %.1f s; E %.6e -> %.6e\nresults in %s/\n", summary.stop_reason.c_str(),
+                summary.iterations, summary.seconds, summary.initial.total, summary.final.total,
+                summary.output_directory.c_str());
+    return kExitOk;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "match: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const SolveError& e) {
+    std::fprintf(stderr, "match: optimisation failed: %s\n", e.what());
+    return kExitSolveFailed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "match: error: %s\n", e.what());
+    return kExitBadInput;
+  }
+}

@@ -1,0 +1,110 @@
+#include "libmatch/driver/checkpoint.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "libmatch/util/atomic_file.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace {
+
+void WriteVertices(std::ostream& out, const char* name, const Vertices& V) {
+  out << name << " " << V.rows() << "\n";
+  char buf[96];
+  for (int i = 0; i < V.rows(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", V(i, 0), V(i, 1), V(i, 2));
+    out << buf;
+  }
+}
+
+void WriteMap(std::ostream& out, const char* name, const SurfaceMap& map) {
+  out << name << " " << map.size() << "\n";
+  char buf[128];
+  for (const SurfacePoint& p : map.points()) {
+    std::snprintf(buf, sizeof buf, "%d %.17g %.17g %.17g\n", p.face, p.bary(0), p.bary(1), p.bary(2));
+    out << buf;
+  }
+}
+
+class Parser {
+ public:
+  explicit Parser(const std::string& path) : path_(path), in_(path) {
+    if (!in_) throw InputError(path + ": cannot open checkpoint");
+  }
+  template <typename T>
+  T Field(const std::string& name) {
+    std::string key;
+    T value;
+    if (!(in_ >> key >> value) || key != name) Fail("expected '" + name + "'");
+    return value;
+  }
+  Vertices ReadVertices(const std::string& name, int expected) {
+    const int n = Field<int>(name);
+    if (n != expected) Fail(name + " has " + std::to_string(n) + " rows, expected " + std::to_string(expected));
+    Vertices V(n, 3);
+    for (int i = 0; i < n; ++i)
+      if (!(in_ >> V(i, 0) >> V(i, 1) >> V(i, 2))) Fail("truncated " + name);
+    return V;
+  }
+  SurfaceMap ReadMap(const std::string& name, int expected) {
+    const int n = Field<int>(name);
+    if (n != expected) Fail(name + " has " + std::to_string(n) + " rows, expected " + std::to_string(expected));
+    std::vector<SurfacePoint> points(n);
+    for (auto& p : points)
+      if (!(in_ >> p.face >> p.bary(0) >> p.bary(1) >> p.bary(2))) Fail("truncated " + name);
+    return SurfaceMap(std::move(points));
+  }
+  [[noreturn]] void Fail(const std::string& what) { throw InputError(path_ + ": bad checkpoint: " + what); }
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+};
+
+}  // namespace
+
+uint64_t Fingerprint(const std::string& text) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+void SaveCheckpoint(const std::string& path, const MatchState& s, uint64_t config_fingerprint) {
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", s.last_energy);
+    out << "libmatch_checkpoint 1\n"
+        << "config_fingerprint " << config_fingerprint << "\n"
+        << "iteration " << s.iteration << "\n"
+        << "last_energy " << buf << "\n"
+        << "small_decrease_streak " << s.small_decrease_streak << "\n"
+        << "failed_step_streak " << s.failed_step_streak << "\n";
+    WriteVertices(out, "Y", s.Y);
+    WriteVertices(out, "Ytilde", s.Ytilde);
+    WriteMap(out, "P", s.P);
+    WriteMap(out, "Q", s.Q);
+  });
+}
+
+MatchState LoadCheckpoint(const std::string& path, uint64_t config_fingerprint, int source_vertices,
+                          int target_vertices) {
+  Parser p(path);
+  if (p.Field<int>("libmatch_checkpoint") != 1) p.Fail("unknown version");
+  if (p.Field<uint64_t>("config_fingerprint") != config_fingerprint)
+    p.Fail("it was written with a different configuration; remove it or run without --resume");
+  MatchState s;
+  s.iteration = p.Field<int>("iteration");
+  s.last_energy = p.Field<double>("last_energy");
+  s.small_decrease_streak = p.Field<int>("small_decrease_streak");
+  s.failed_step_streak = p.Field<int>("failed_step_streak");
+  s.Y = p.ReadVertices("Y", source_vertices);
+  // The injective model stores no Ỹ and Q (0 rows).
+  s.Ytilde = p.ReadVertices("Ytilde", target_vertices);
+  s.P = p.ReadMap("P", source_vertices);
+  s.Q = p.ReadMap("Q", target_vertices);
+  return s;
+}
+
+}  // namespace libmatch

@@ -1,0 +1,23 @@
+// Checkpoints of a matcher run: the MatchState plus a fingerprint of the resolved configuration,
+// in a text file with round-trip precision, written atomically.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "libmatch/driver/matcher.h"
+
+namespace libmatch {
+
+// A stable 64-bit hash (FNV-1a) of a text, e.g. the resolved config.
+uint64_t Fingerprint(const std::string& text);
+
+void SaveCheckpoint(const std::string& path, const MatchState& state, uint64_t config_fingerprint);
+
+// Reads a checkpoint; throws InputError when it is malformed, was written for another
+// configuration (fingerprint differs) or for meshes with other vertex counts. target_vertices
+// is the expected number of Ỹ and Q rows: 0 for the injective model.
+MatchState LoadCheckpoint(const std::string& path, uint64_t config_fingerprint, int source_vertices,
+                          int target_vertices);
+
+}  // namespace libmatch

@@ -1,0 +1,77 @@
+// The matcher's configuration: every field with a default, read from YAML (the only yaml-cpp user
+// in the library). Unknown keys and wrong types are errors naming the key, the file and the line.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "libmatch/driver/schedule.h"
+#include "libmatch/energy/deformation_step.h"
+#include "libmatch/energy/elastic_params.h"
+
+namespace libmatch {
+
+enum class MatchModel { kInjective, kBijective };
+
+struct InitialMapConfig {
+  // nearest:    closest points of the unit-area source on the unit-area target (after `align`);
+  // map_file:   P from `file` (and Q from `reverse_file`, or nearest-point when absent);
+  // vertex_map: P from a vertex-to-vertex `file` (`one_based` for MATLAB-style ids);
+  // spectral:   functional map + ZoomOut from landmarks (when built with the init module).
+  std::string method = "nearest";
+  std::string file, reverse_file;
+  bool one_based = false;
+  std::string align = "none";  // none | icp | landmarks (rigid alignment before nearest-point)
+  // Landmarks: a pairs file, or two .vts files whose line k correspond.
+  std::string landmarks, source_landmarks, target_landmarks;
+  std::vector<int> landmark_lines;  // 0-based lines of the .vts files to use (empty: all)
+};
+
+struct GroundTruthConfig {
+  // none | vts (FAUST_r dense, 1-based, line k ↔ line k) | landmarks (SHREC'07, 0-based, first
+  // `skip_landmarks` lines left out) | v2v (one 0-based target vertex per source vertex)
+  std::string type = "none";
+  std::string source, target;     // the two .vts files (or the v2v file in `source`)
+  std::string target_symmetric;   // optional FAUST .sym.vts of the target (flip detection)
+  int skip_landmarks = 0;
+};
+
+struct MatchConfig {
+  std::string config_path;  // the file this was read from ("" for defaults)
+  std::string source, target;  // mesh paths (resolved against the config file's directory)
+  MatchModel model = MatchModel::kBijective;
+  // Scale both meshes to unit area (paper §5.2). false: partial matching — no scaling, α is divided
+  // by s = source area and β, γ by s·s̃ (paper §6.2).
+  bool unit_area = true;
+  InitialMapConfig initial_map;
+  ElasticParams elastic;
+  Schedule beta = Schedule::Linear(1e3, 2e5, 200);
+  Schedule gamma = Schedule::Constant(2e4);  // reversibility weight (bijective model)
+  Schedule eta;                              // bending weight; default: constant elastic.eta
+  bool eta_scheduled = false;
+  int max_iterations = 300;
+  // Stop when the relative decrease of the total energy stays below this for `patience`
+  // consecutive outer iterations once every schedule has reached its final value.
+  double relative_tolerance = 1e-5;
+  int patience = 3;
+  int max_failed_steps = 5;  // consecutive rejected steps before the run is declared failed
+  StepSolverOptions solver;
+  int threads = 0;  // 0 = all cores; used by projection and solver evaluation
+  std::string output_directory;  // default: out/<config file stem>
+  int checkpoint_interval = 25;  // outer iterations between checkpoints (0 = never)
+  bool write_panel = true;
+  bool progress = true;
+  GroundTruthConfig ground_truth;
+};
+
+// Reads `path`, applies `overrides` ("key.path=value", YAML scalars or flow sequences), resolves
+// relative mesh and map paths against the directory of `path`, and checks every field.
+MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Every field (defaults filled in) as YAML, readable by LoadMatchConfig.
+std::string ConfigToYaml(const MatchConfig& config);
+
+// Documentation of every field, for `match --help` and the README.
+std::string ConfigReference();
+
+}  // namespace libmatch

@@ -1,0 +1,21 @@
+// The initial maps P (source → target) and Q (target → source) a run starts from, built as the
+// configuration says (initial_map.method): read from files, or computed.
+#pragma once
+
+#include "libmatch/driver/config.h"
+#include "libmatch/mesh/surface_map.h"
+#include "libmatch/mesh/triangle_mesh.h"
+
+namespace libmatch {
+
+struct InitialMapPair {
+  SurfaceMap P;  // #V rows on target faces
+  SurfaceMap Q;  // #Ṽ rows on source faces
+  std::string description;  // how they were made, for the log
+};
+
+// source, target: the meshes in working units (unit area unless partial matching).
+InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& source,
+                                const TriangleMesh& target);
+
+}  // namespace libmatch

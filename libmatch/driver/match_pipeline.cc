@@ -1,0 +1,238 @@
+#include "libmatch/driver/match_pipeline.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "libmatch/driver/checkpoint.h"
+#include "libmatch/driver/initial_maps.h"
+#include "libmatch/mesh/map_io.h"
+#include "libmatch/mesh/mesh_io.h"
+#include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/util/atomic_file.h"
+#include "libmatch/util/error.h"
+#include "libmatch/util/json_writer.h"
+
+namespace libmatch {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string Join(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
+
+// One line per iteration; on a terminal the line is rewritten in place.
+class Progress {
+ public:
+  Progress(std::FILE* out, int max_iterations)
+      : out_(out), tty_(out && isatty(fileno(out))), max_(max_iterations), start_(Clock::now()) {}
+  void Report(const IterationRecord& r, int done_before) {
+    if (!out_) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    const int done = r.iteration - done_before;
+    const double eta = done > 0 ? elapsed / done * (max_ - r.iteration) : 0.0;
+    std::fprintf(out_, "%siter %4d/%d  E %.6e  beta %.3g  P-changed %5d  Q-changed %5d  %5.2f s/it  ETA ≤ %.0f s%s%s",
+                 tty_ ? "\r" : "", r.iteration, max_, r.total, r.beta, r.p_changed, r.q_changed,
+                 done > 0 ? elapsed / done : 0.0, eta, r.rejected ? "  [step rejected]" : "",
+                 tty_ ? "\033[K" : "\n");
+    std::fflush(out_);
+  }
+  void Finish() {
+    if (out_ && tty_) std::fputs("\n", out_);
+  }
+
+ private:
+  std::FILE* out_;
+  bool tty_;
+  int max_;
+  Clock::time_point start_;
+};
+
+void AddEnergies(JsonWriter& j, const char* key, const StepEnergies& e) {
+  j.Key(key).BeginObject();
+  j.Field("membrane", e.membrane).Field("bending", e.bending).Field("mismatch", e.mismatch);
+  j.Field("reversibility", e.reversibility).Field("total", e.total).Field("admissible_edges", e.admissible_edges);
+  j.EndObject();
+}
+
+void AddRecord(JsonWriter& j, const IterationRecord& r) {
+  j.BeginObject();
+  j.Field("iteration", r.iteration).Field("beta", r.beta).Field("gamma", r.gamma).Field("eta", r.eta);
+  j.Field("total", r.total);
+  AddEnergies(j, "forward", r.forward);
+  AddEnergies(j, "backward", r.backward);
+  j.Field("seconds_p", r.seconds_p).Field("seconds_y", r.seconds_y);
+  j.Field("seconds_q", r.seconds_q).Field("seconds_ytilde", r.seconds_ytilde);
+  j.Field("p_changed", r.p_changed).Field("q_changed", r.q_changed);
+  j.Field("y_solver_iterations", r.y_solver_iterations).Field("ytilde_solver_iterations", r.ytilde_solver_iterations);
+  j.Field("rejected", r.rejected);
+  if (!r.message.empty()) j.Field("message", r.message);
+  j.EndObject();
+}
+
+void WriteLogs(const std::string& dir, const std::vector<IterationRecord>& log) {
+  WriteFileAtomically(Join(dir, OutputFiles::kLogCsv), [&](std::ostream& out) {
+    out << "iteration,beta,gamma,eta,total,membrane,bending,mismatch,reversibility,"
+           "membrane_rev,bending_rev,mismatch_rev,reversibility_rev,admissible_edges,admissible_edges_rev,"
+           "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_iterations,rejected\n";
+    char buf[1024];
+    for (const IterationRecord& r : log) {
+      std::snprintf(buf, sizeof buf,
+                    "%d,%.10g,%.10g,%.10g,%.12g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d,"
+                    "%.6f,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d\n",
+                    r.iteration, r.beta, r.gamma, r.eta, r.total, r.forward.membrane, r.forward.bending,
+                    r.forward.mismatch, r.forward.reversibility, r.backward.membrane, r.backward.bending,
+                    r.backward.mismatch, r.backward.reversibility, r.forward.admissible_edges,
+                    r.backward.admissible_edges, r.seconds_p, r.seconds_y, r.seconds_q, r.seconds_ytilde,
+                    r.p_changed, r.q_changed, r.y_solver_iterations, r.ytilde_solver_iterations, r.rejected ? 1 : 0);
+      out << buf;
+    }
+  });
+  JsonWriter j;
+  j.BeginArray();
+  for (const IterationRecord& r : log) AddRecord(j, r);
+  j.EndArray();
+  WriteFileAtomically(Join(dir, OutputFiles::kLogJson), [&](std::ostream& out) { out << j.str(); });
+}
+
+// Reads the iteration log back (for --resume, so the final log covers the whole run).
+std::vector<IterationRecord> ReadLogCsv(const std::string& path, int up_to_iteration) {
+  std::vector<IterationRecord> log;
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) return log;
+  while (std::getline(in, line)) {
+    IterationRecord r;
+    int rejected = 0;
+    if (std::sscanf(line.c_str(),
+                    "%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%d,%d,%lf,%lf,%lf,%lf,%d,%d,%d,%d,%d",
+                    &r.iteration, &r.beta, &r.gamma, &r.eta, &r.total, &r.forward.membrane, &r.forward.bending,
+                    &r.forward.mismatch, &r.forward.reversibility, &r.backward.membrane, &r.backward.bending,
+                    &r.backward.mismatch, &r.backward.reversibility, &r.forward.admissible_edges,
+                    &r.backward.admissible_edges, &r.seconds_p, &r.seconds_y, &r.seconds_q, &r.seconds_ytilde,
+                    &r.p_changed, &r.q_changed, &r.y_solver_iterations, &r.ytilde_solver_iterations,
+                    &rejected) != 24)
+      break;
+    r.rejected = rejected != 0;
+    if (r.iteration <= up_to_iteration) log.push_back(r);
+  }
+  return log;
+}
+
+struct Totals {
+  double p = 0, y = 0, q = 0, ytilde = 0;
+};
+
+}  // namespace
+
+RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
+  const auto start = Clock::now();
+  RunSummary summary;
+  summary.output_directory = config.output_directory;
+  const std::string& dir = config.output_directory;
+
+  // Inputs in input units, then working units.
+  const LoadedMesh source_in = LoadMesh(config.source);
+  const LoadedMesh target_in = LoadMesh(config.target);
+  const bool bijective = config.model == MatchModel::kBijective;
+  const Similarity to_unit_source = config.unit_area ? UnitAreaSimilarity(source_in.mesh) : Similarity();
+  const Similarity to_unit_target = config.unit_area ? UnitAreaSimilarity(target_in.mesh) : Similarity();
+  const TriangleMesh source = source_in.mesh.WithVertices(to_unit_source.Apply(source_in.mesh.V()));
+  const TriangleMesh target = target_in.mesh.WithVertices(to_unit_target.Apply(target_in.mesh.V()));
+  if (options.progress)
+    for (const auto& [name, mesh] : {std::pair{"source", &source_in}, std::pair{"target", &target_in}})
+      for (const std::string& w : mesh->warnings) std::fprintf(options.progress, "warning: %s mesh: %s\n", name, w.c_str());
+
+  fs::create_directories(dir);
+  const std::string resolved = ConfigToYaml(config);
+  const uint64_t fingerprint = Fingerprint(resolved);
+  WriteFileAtomically(Join(dir, OutputFiles::kConfig), [&](std::ostream& out) { out << resolved; });
+
+  const InitialMapPair initial = BuildInitialMaps(config, source, target);
+  WriteSurfaceMap(Join(dir, OutputFiles::kInitialMap), initial.P, target.num_vertices(), target.num_faces());
+  if (bijective)
+    WriteSurfaceMap(Join(dir, OutputFiles::kInitialMapReverse), initial.Q, source.num_vertices(), source.num_faces());
+
+  Matcher matcher(source, target, config);
+  matcher.Initialize(initial.P, initial.Q);
+  summary.initial = matcher.EvaluateCurrent();
+  std::vector<IterationRecord> log;
+  const std::string checkpoint = Join(dir, OutputFiles::kCheckpoint);
+  if (options.resume && fs::exists(checkpoint)) {
+    matcher.Restore(LoadCheckpoint(checkpoint, fingerprint, source.num_vertices(),
+                                   bijective ? target.num_vertices() : 0));
+    log = ReadLogCsv(Join(dir, OutputFiles::kLogCsv), matcher.state().iteration);
+    if (options.progress)
+      std::fprintf(options.progress, "resuming from %s at iteration %d\n", checkpoint.c_str(),
+                   matcher.state().iteration);
+  } else if (options.progress) {
+    std::fprintf(options.progress, "%s → %s (%s model, %d × %d vertices); initial map: %s; E0 = %.6e\n",
+                 config.source.c_str(), config.target.c_str(), bijective ? "bijective" : "injective",
+                 source.num_vertices(), target.num_vertices(), initial.description.c_str(), summary.initial.total);
+  }
+
+  Progress progress(options.progress, config.max_iterations);
+  const int first_iteration = matcher.state().iteration;
+  int run_here = 0;
+  while (!matcher.Done() && (options.stop_after < 0 || run_here < options.stop_after)) {
+    const IterationRecord rec = matcher.Iterate();
+    ++run_here;
+    log.push_back(rec);
+    progress.Report(rec, first_iteration);
+    const bool stopping = matcher.Done() || run_here == options.stop_after;
+    if (config.checkpoint_interval > 0 && (rec.iteration % config.checkpoint_interval == 0 || stopping)) {
+      SaveCheckpoint(checkpoint, matcher.state(), fingerprint);
+      WriteLogs(dir, log);
+    }
+  }
+  progress.Finish();
+  summary.iterations = matcher.state().iteration;
+  summary.finished = matcher.Done();
+  summary.stop_reason = summary.finished ? matcher.StopReason() : "stopped on request";
+  summary.final = log.empty() ? summary.initial : log.back();
+  WriteLogs(dir, log);
+  if (!summary.finished) return summary;
+
+  // Results, in the input units of the mesh each lives on.
+  const MatchState& s = matcher.state();
+  WriteSurfaceMap(Join(dir, OutputFiles::kMap), s.P, target.num_vertices(), target.num_faces());
+  WriteMesh(Join(dir, OutputFiles::kDeformedSource), to_unit_target.Inverse(s.Y), source.F());
+  WriteMesh(Join(dir, OutputFiles::kRemeshedTarget), s.P.Apply(target_in.mesh.V(), target.F()), source.F());
+  if (bijective) {
+    WriteSurfaceMap(Join(dir, OutputFiles::kMapReverse), s.Q, source.num_vertices(), source.num_faces());
+    WriteMesh(Join(dir, OutputFiles::kDeformedTarget), to_unit_source.Inverse(s.Ytilde), target.F());
+  }
+  summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+
+  Totals totals;
+  for (const IterationRecord& r : log) {
+    totals.p += r.seconds_p;
+    totals.y += r.seconds_y;
+    totals.q += r.seconds_q;
+    totals.ytilde += r.seconds_ytilde;
+  }
+  JsonWriter j;
+  j.BeginObject();
+  j.Field("source", config.source).Field("target", config.target);
+  j.Field("model", bijective ? "bijective" : "injective");
+  j.Field("source_vertices", source.num_vertices()).Field("target_vertices", target.num_vertices());
+  j.Field("initial_map", initial.description);
+  j.Field("iterations", summary.iterations).Field("stop_reason", summary.stop_reason);
+  j.Field("seconds_total", summary.seconds);
+  j.Key("seconds_by_step").BeginObject();
+  j.Field("p", totals.p).Field("y", totals.y).Field("q", totals.q).Field("ytilde", totals.ytilde);
+  j.EndObject();
+  j.Key("initial_energy");
+  AddRecord(j, summary.initial);
+  j.Key("final_energy");
+  AddRecord(j, summary.final);
+  j.EndObject();
+  WriteFileAtomically(Join(dir, OutputFiles::kSummary), [&](std::ostream& out) { out << j.str(); });
+  return summary;
+}
+
+}  // namespace libmatch

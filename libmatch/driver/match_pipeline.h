@@ -1,0 +1,50 @@
+// A whole `match` run: load and normalise the meshes, build the initial maps, run the matcher
+// with progress, logs and checkpoints, and write every output (atomically) in input units.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "libmatch/driver/config.h"
+#include "libmatch/driver/matcher.h"
+
+namespace libmatch {
+
+struct RunOptions {
+  bool resume = false;            // continue from <output>/checkpoint.txt when it exists
+  std::FILE* progress = stderr;   // progress lines (an updating line when a terminal); null: quiet
+  // Stop after this many outer iterations of this invocation (simulates a killed run in tests;
+  // -1 = no limit). The checkpoint is written before stopping.
+  int stop_after = -1;
+};
+
+struct RunSummary {
+  std::string output_directory;
+  int iterations = 0;
+  std::string stop_reason;
+  double seconds = 0;
+  IterationRecord initial;  // energies of the initial state
+  IterationRecord final;    // the last iteration
+  bool finished = false;    // false when stopped by stop_after
+};
+
+// Throws InputError for bad input (files, config) and SolveError when the optimisation fails.
+RunSummary RunMatch(const MatchConfig& config, const RunOptions& options = {});
+
+// Names of the files a run writes into its output directory.
+struct OutputFiles {
+  static constexpr const char* kMap = "map.txt";
+  static constexpr const char* kMapReverse = "map_reverse.txt";
+  static constexpr const char* kInitialMap = "initial_map.txt";
+  static constexpr const char* kInitialMapReverse = "initial_map_reverse.txt";
+  static constexpr const char* kDeformedSource = "deformed_source.obj";   // Y, target units
+  static constexpr const char* kDeformedTarget = "deformed_target.obj";   // Ỹ, source units
+  static constexpr const char* kRemeshedTarget = "remeshed_target.obj";   // P X̃ on the source mesh
+  static constexpr const char* kConfig = "config.yaml";                   // resolved config
+  static constexpr const char* kLogCsv = "log.csv";
+  static constexpr const char* kLogJson = "log.json";
+  static constexpr const char* kSummary = "summary.json";
+  static constexpr const char* kCheckpoint = "checkpoint.txt";
+};
+
+}  // namespace libmatch

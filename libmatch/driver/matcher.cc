@@ -1,0 +1,193 @@
+#include "libmatch/driver/matcher.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "libmatch/projection/projector.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target, const MatchConfig& config)
+    : source_(source), target_(target), config_(config) {
+  if (!config_.unit_area) {
+    // Partial matching (paper §6.2): no rescaling, so the weights absorb the areas instead.
+    alpha_scale_source_ = 1.0 / source_.total_area();
+    alpha_scale_target_ = 1.0 / target_.total_area();
+    weight_scale_ = 1.0 / (source_.total_area() * target_.total_area());
+  }
+  onto_target_ = std::make_unique<Projector>(target_.F(), target_.V());
+  if (bijective()) onto_source_ = std::make_unique<Projector>(source_.F(), source_.V());
+}
+
+Matcher::~Matcher() = default;
+
+void Matcher::Initialize(const SurfaceMap& P, const SurfaceMap& Q) {
+  P.Check(target_.num_faces());
+  state_ = MatchState();
+  state_.P = P;
+  state_.Y = P.Apply(target_.V(), target_.F());
+  if (bijective()) {
+    Q.Check(source_.num_faces());
+    state_.Q = Q;
+    state_.Ytilde = Q.Apply(source_.V(), source_.F());
+  }
+}
+
+void Matcher::Restore(const MatchState& state) {
+  if (state.Y.rows() != source_.num_vertices() || state.P.size() != source_.num_vertices() ||
+      (bijective() && (state.Ytilde.rows() != target_.num_vertices() || state.Q.size() != target_.num_vertices())))
+    throw InputError("checkpoint does not match the meshes of this run");
+  state_ = state;
+}
+
+DeformationStep Matcher::ForwardStep(double beta, double gamma, double eta) const {
+  DeformationStep step;
+  step.rest = &source_;
+  step.elastic = config_.elastic;
+  step.elastic.alpha *= alpha_scale_source_;
+  step.elastic.eta = eta;
+  step.beta = beta;
+  step.anchors = state_.P.Apply(target_.V(), target_.F());  // P X̃
+  if (bijective()) {
+    step.gamma = gamma;
+    step.reverse_map = &state_.Q;        // Q Y ≈ X̃
+    step.reverse_targets = target_.V();
+    step.reverse_mass = target_.vertex_mass();
+  }
+  return step;
+}
+
+DeformationStep Matcher::BackwardStep(double beta, double gamma, double eta) const {
+  DeformationStep step;
+  step.rest = &target_;
+  step.elastic = config_.elastic;
+  step.elastic.alpha *= alpha_scale_target_;
+  step.elastic.eta = eta;
+  step.beta = beta;
+  step.anchors = state_.Q.Apply(source_.V(), source_.F());  // Q X
+  step.gamma = gamma;
+  step.reverse_map = &state_.P;          // P Ỹ ≈ X
+  step.reverse_targets = source_.V();
+  step.reverse_mass = source_.vertex_mass();
+  return step;
+}
+
+bool Matcher::SolveInto(const DeformationStep& step, Vertices* Y, StepEnergies* energies,
+                        int* iterations, double* seconds, std::string* message) {
+  const auto start = std::chrono::steady_clock::now();
+  const StepReport report = SolveStep(step, config_.solver, Y);  // leaves *Y unchanged on failure
+  *seconds = Seconds(start);
+  *iterations = report.iterations;
+  *energies = report.success ? report.final : report.initial;
+  if (!report.success) *message = report.message;
+  return report.success && std::isfinite(report.final.total);
+}
+
+IterationRecord Matcher::Iterate() {
+  IterationRecord rec;
+  const int k = state_.iteration;
+  rec.iteration = k + 1;
+  rec.beta = config_.beta(k) * weight_scale_;
+  rec.gamma = bijective() ? config_.gamma(k) * weight_scale_ : 0.0;
+  rec.eta = config_.eta(k);
+  const int threads = config_.threads;
+  ProjectionStats stats;
+  bool all_steps_ok = true;
+
+  // P-step: exact projection of (√β y_i, √γ x_i) onto the target embedded with (√β X̃, √γ Ỹ).
+  auto t = std::chrono::steady_clock::now();
+  if (bijective()) onto_target_->SetSecondary(state_.Ytilde);
+  state_.P = onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr,
+                                   bijective() ? rec.beta : 1.0, rec.gamma, &state_.P, threads, &stats);
+  rec.seconds_p = Seconds(t);
+  rec.p_changed = stats.rows_changed_face;
+
+  // Y-step.
+  StepEnergies ignored;
+  all_steps_ok &= SolveInto(ForwardStep(rec.beta, rec.gamma, rec.eta), &state_.Y, &ignored,
+                            &rec.y_solver_iterations, &rec.seconds_y, &rec.message);
+
+  if (bijective()) {
+    // Q-step, then Ỹ-step: the mirror images.
+    t = std::chrono::steady_clock::now();
+    onto_source_->SetSecondary(state_.Y);
+    state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), rec.beta, rec.gamma, &state_.Q,
+                                     threads, &stats);
+    rec.seconds_q = Seconds(t);
+    rec.q_changed = stats.rows_changed_face;
+    all_steps_ok &= SolveInto(BackwardStep(rec.beta, rec.gamma, rec.eta), &state_.Ytilde, &ignored,
+                              &rec.ytilde_solver_iterations, &rec.seconds_ytilde, &rec.message);
+  }
+
+  // Energies of the final state of this iteration, all terms with the same P, Q, Y, Ỹ.
+  rec.forward = EvaluateStep(ForwardStep(rec.beta, rec.gamma, rec.eta), state_.Y);
+  rec.total = rec.forward.total;
+  if (bijective()) {
+    rec.backward = EvaluateStep(BackwardStep(rec.beta, rec.gamma, rec.eta), state_.Ytilde);
+    rec.total += rec.backward.total;
+  }
+
+  rec.rejected = !all_steps_ok || !std::isfinite(rec.total);
+  state_.failed_step_streak = rec.rejected ? state_.failed_step_streak + 1 : 0;
+  if (state_.failed_step_streak >= config_.max_failed_steps)
+    throw SolveError("deformation step failed " + std::to_string(state_.failed_step_streak) +
+                     " outer iterations in a row (last: " + rec.message + ")");
+
+  // Stopping rule: relative decrease below tolerance for `patience` iterations, counted only once
+  // the schedules have stopped moving the energy landscape.
+  const bool schedules_final =
+      config_.beta.Finished(k) && (!bijective() || config_.gamma.Finished(k)) && config_.eta.Finished(k);
+  if (k > 0 && schedules_final && !rec.rejected) {
+    const double decrease = (state_.last_energy - rec.total) / std::max(std::abs(state_.last_energy), 1e-300);
+    state_.small_decrease_streak = decrease < config_.relative_tolerance ? state_.small_decrease_streak + 1 : 0;
+  }
+  if (!rec.rejected) state_.last_energy = rec.total;
+  state_.iteration = k + 1;
+  return rec;
+}
+
+bool Matcher::Done() const {
+  return state_.iteration >= config_.max_iterations || state_.small_decrease_streak >= config_.patience;
+}
+
+std::string Matcher::StopReason() const {
+  if (state_.small_decrease_streak >= config_.patience)
+    return "converged: relative energy decrease below " + std::to_string(config_.relative_tolerance) +
+           " for " + std::to_string(config_.patience) + " iterations";
+  if (state_.iteration >= config_.max_iterations)
+    return "reached the iteration limit (" + std::to_string(config_.max_iterations) + ")";
+  return "running";
+}
+
+void Matcher::Run(const std::function<void(const IterationRecord&, const MatchState&)>& on_iteration) {
+  while (!Done()) {
+    const IterationRecord rec = Iterate();
+    if (on_iteration) on_iteration(rec, state_);
+  }
+}
+
+IterationRecord Matcher::EvaluateCurrent() const {
+  IterationRecord rec;
+  const int k = state_.iteration;
+  rec.iteration = k;
+  rec.beta = config_.beta(k) * weight_scale_;
+  rec.gamma = bijective() ? config_.gamma(k) * weight_scale_ : 0.0;
+  rec.eta = config_.eta(k);
+  rec.forward = EvaluateStep(ForwardStep(rec.beta, rec.gamma, rec.eta), state_.Y);
+  rec.total = rec.forward.total;
+  if (bijective()) {
+    rec.backward = EvaluateStep(BackwardStep(rec.beta, rec.gamma, rec.eta), state_.Ytilde);
+    rec.total += rec.backward.total;
+  }
+  return rec;
+}
+
+}  // namespace libmatch

@@ -1,0 +1,93 @@
+// The alternating optimisation of paper Algorithm 1 (DESIGN §5).
+//
+// Given the source X and target X̃ (already in working units — unit area unless partial matching)
+// and initial maps P (source → target) and Q (target → source):
+//   Y ← P X̃,  Ỹ ← Q X
+//   repeat (at most K times, until the energy stops decreasing):
+//     P ← argmin_P E   (projection of (√β Y, √γ X) onto (√β X̃, √γ Ỹ))
+//     Y ← argmin_Y E   (deformation step)
+//     Q ← argmin_Q E   (bijective model only)
+//     Ỹ ← argmin_Ỹ E   (bijective model only)
+// with β, γ, η following their schedules.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "libmatch/driver/config.h"
+#include "libmatch/energy/deformation_step.h"
+#include "libmatch/mesh/surface_map.h"
+#include "libmatch/mesh/triangle_mesh.h"
+
+namespace libmatch {
+
+class Projector;
+
+// Everything that determines the rest of a run: saving and restoring it resumes exactly.
+struct MatchState {
+  int iteration = 0;      // outer iterations completed
+  Vertices Y;             // #V×3 deformed source
+  Vertices Ytilde;        // #Ṽ×3 deformed target (bijective model; empty for injective)
+  SurfaceMap P;           // #V rows on target faces
+  SurfaceMap Q;           // #Ṽ rows on source faces (bijective model)
+  double last_energy = 0; // total energy after the last completed iteration (0 before the first)
+  int small_decrease_streak = 0;
+  int failed_step_streak = 0;
+};
+
+struct IterationRecord {
+  int iteration = 0;  // 1-based
+  double beta = 0, gamma = 0, eta = 0;
+  StepEnergies forward;   // Y-step terms: W_def(X,Y), β‖PX̃−Y‖², γ‖QY−X̃‖²
+  StepEnergies backward;  // Ỹ-step terms: W_def(X̃,Ỹ), β‖QX−Ỹ‖², γ‖PỸ−X‖² (bijective)
+  double total = 0;       // E_inj or E_bij after the iteration
+  double seconds_p = 0, seconds_y = 0, seconds_q = 0, seconds_ytilde = 0;
+  int p_changed = 0, q_changed = 0;  // rows whose face changed in the projection
+  int y_solver_iterations = 0, ytilde_solver_iterations = 0;
+  bool rejected = false;      // a deformation step failed; its previous value was kept
+  std::string message;        // the failure message when rejected
+};
+
+class Matcher {
+ public:
+  // source, target: meshes in working units; config: weights, schedules, solver, model.
+  Matcher(const TriangleMesh& source, const TriangleMesh& target, const MatchConfig& config);
+  ~Matcher();
+
+  // Y ← P X̃, Ỹ ← Q X (Q ignored for the injective model).
+  void Initialize(const SurfaceMap& P, const SurfaceMap& Q);
+  // Continue from a saved state (same meshes and config).
+  void Restore(const MatchState& state);
+
+  // One outer iteration; throws SolveError after config.max_failed_steps consecutive rejections.
+  IterationRecord Iterate();
+  // True when the stopping rule (relative decrease, patience, schedules finished) or K is met.
+  bool Done() const;
+  std::string StopReason() const;
+
+  // Runs until Done(); calls on_iteration after each iteration (progress, logs, checkpoints).
+  void Run(const std::function<void(const IterationRecord&, const MatchState&)>& on_iteration = {});
+
+  const MatchState& state() const { return state_; }
+  // Energies of the current state with the weights of iteration `iteration`, without solving.
+  IterationRecord EvaluateCurrent() const;
+
+ private:
+  bool bijective() const { return config_.model == MatchModel::kBijective; }
+  DeformationStep ForwardStep(double beta, double gamma, double eta) const;
+  DeformationStep BackwardStep(double beta, double gamma, double eta) const;
+  bool SolveInto(const DeformationStep& step, Vertices* Y, StepEnergies* energies, int* iterations,
+                 double* seconds, std::string* message);
+
+  const TriangleMesh& source_;
+  const TriangleMesh& target_;
+  MatchConfig config_;
+  double alpha_scale_source_ = 1, alpha_scale_target_ = 1, weight_scale_ = 1;  // partial matching
+  std::unique_ptr<Projector> onto_target_;  // faces of X̃, primary X̃, secondary Ỹ
+  std::unique_ptr<Projector> onto_source_;  // faces of X, primary X, secondary Y
+  MatchState state_;
+};
+
+}  // namespace libmatch

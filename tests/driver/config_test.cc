@@ -1,0 +1,134 @@
+#include "libmatch/driver/config.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+
+#include "libmatch/driver/schedule.h"
+#include "libmatch/util/error.h"
+#include "test_support.h"
+
+namespace libmatch {
+namespace {
+
+std::string Write(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Schedule, LinearRampThenConstant) {
+  const Schedule s = Schedule::Linear(1e3, 2e5, 200);
+  EXPECT_DOUBLE_EQ(s(0), 1e3);
+  EXPECT_DOUBLE_EQ(s(199), 2e5);
+  EXPECT_DOUBLE_EQ(s(250), 2e5);
+  EXPECT_NEAR(s(100), 1e3 + (2e5 - 1e3) * 100.0 / 199.0, 1e-9);
+  EXPECT_FALSE(s.Finished(198));
+  EXPECT_TRUE(s.Finished(199));
+  const Schedule g{Schedule::Kind::kGeometric, 1.0, 100.0, 3};
+  EXPECT_DOUBLE_EQ(g(1), 10.0);
+  EXPECT_DOUBLE_EQ(Schedule::Constant(7)(1000), 7.0);
+}
+
+TEST(Config, DefaultsAndRelativePaths) {
+  const std::string dir = testing::MakeTempDir("config_defaults");
+  const std::string path = Write(dir, "c.yaml", "source: meshes/a.off\ntarget: /abs/b.off\n");
+  const MatchConfig c = LoadMatchConfig(path);
+  EXPECT_EQ(c.source, dir + "/meshes/a.off");
+  EXPECT_EQ(c.target, "/abs/b.off");
+  EXPECT_EQ(c.model, MatchModel::kBijective);
+  EXPECT_EQ(c.max_iterations, 300);
+  EXPECT_DOUBLE_EQ(c.beta(0), 1e3);
+  EXPECT_DOUBLE_EQ(c.beta(199), 2e5);
+  EXPECT_DOUBLE_EQ(c.elastic.alpha, 20.0);
+  EXPECT_EQ(c.output_directory, "out/c");
+}
+
+TEST(Config, UnknownKeyNamesKeyFileAndLine) {
+  const std::string dir = testing::MakeTempDir("config_unknown");
+  const std::string path = Write(dir, "typo.yaml", "source: a.off\ntarget: b.off\nenergy:\n  alhpa: 3\n");
+  const std::string msg = ErrorOf([&] { LoadMatchConfig(path); });
+  EXPECT_NE(msg.find("typo.yaml:4"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unknown key 'energy.alhpa'"), std::string::npos) << msg;
+}
+
+TEST(Config, WrongTypeNamesKey) {
+  const std::string dir = testing::MakeTempDir("config_type");
+  const std::string path = Write(dir, "t.yaml", "source: a.off\ntarget: b.off\niterations:\n  max: lots\n");
+  const std::string msg = ErrorOf([&] { LoadMatchConfig(path); });
+  EXPECT_NE(msg.find("t.yaml:4"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("iterations.max"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("an integer"), std::string::npos) << msg;
+  const std::string bad_choice = Write(dir, "m.yaml", "source: a.off\ntarget: b.off\nmodel: surjective\n");
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(bad_choice); }).find("model must be one of injective, bijective"),
+            std::string::npos);
+  const std::string negative = Write(dir, "n.yaml", "source: a.off\ntarget: b.off\nenergy: {eta: -1}\n");
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(negative); }).find("energy.eta"), std::string::npos);
+  const std::string missing = Write(dir, "s.yaml", "target: b.off\n");
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(missing); }).find("'source'"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(dir + "/nothere.yaml"); }).find("cannot open"), std::string::npos);
+}
+
+TEST(Config, OverridesApplyAndAreChecked) {
+  const std::string dir = testing::MakeTempDir("config_set");
+  const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\nenergy: {eta: 0.5}\n");
+  const MatchConfig c = LoadMatchConfig(path, {"energy.eta=0.25", "iterations.max=7", "model=injective",
+                                               "schedule.beta={kind: constant, value: 5}"});
+  EXPECT_DOUBLE_EQ(c.elastic.eta, 0.25);
+  EXPECT_EQ(c.max_iterations, 7);
+  EXPECT_EQ(c.model, MatchModel::kInjective);
+  EXPECT_DOUBLE_EQ(c.beta(100), 5.0);
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"energy.etta=1"}); }).find("energy.etta"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"noequals"}); }).find("key.path=value"), std::string::npos);
+}
+
+TEST(Config, ResolvedYamlReadsBackIdentically) {
+  const std::string dir = testing::MakeTempDir("config_yaml");
+  const std::string path = Write(dir, "c.yaml",
+                                 "source: a.off\ntarget: b.off\nmodel: injective\n"
+                                 "schedule: {beta: {kind: geometric, start: 10, end: 1000, iterations: 5}}\n"
+                                 "initial_map: {landmark_lines: [0, 800]}\n");
+  const MatchConfig c = LoadMatchConfig(path);
+  const std::string yaml = ConfigToYaml(c);
+  const std::string again = Write(dir, "resolved.yaml", yaml);
+  const MatchConfig d = LoadMatchConfig(again);
+  EXPECT_EQ(ConfigToYaml(d), yaml);
+  EXPECT_EQ(d.initial_map.landmark_lines, (std::vector<int>{0, 800}));
+  EXPECT_DOUBLE_EQ(d.beta(2), 100.0);
+}
+
+// Every field the resolved config contains is documented in the reference text.
+TEST(Config, ReferenceDocumentsEveryField) {
+  const std::string dir = testing::MakeTempDir("config_doc");
+  const MatchConfig c = LoadMatchConfig(Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n"));
+  const YAML::Node root = YAML::Load(ConfigToYaml(c));
+  const std::string doc = ConfigReference();
+  std::function<void(const YAML::Node&, const std::string&)> visit = [&](const YAML::Node& n, const std::string& prefix) {
+    for (const auto& kv : n) {
+      const std::string key = prefix + kv.first.as<std::string>();
+      if (kv.second.IsMap() && prefix != "schedule.") {
+        visit(kv.second, key + ".");
+      } else {
+        const std::string leaf = kv.first.as<std::string>();
+        EXPECT_TRUE(doc.find(key) != std::string::npos || doc.find(leaf) != std::string::npos)
+            << key << " is not documented";
+      }
+    }
+  };
+  visit(root, "");
+}
+
+}  // namespace
+}  // namespace libmatch

@@ -1,0 +1,141 @@
+// Bending energy of one hinge (interior edge e = t ∩ t′), paper eq. 8 and 9, DESIGN §3.
+//
+// Hinge vertices (libmatch::Hinge): the edge v0→v1, opp0 completing face t = (v0, v1, opp0) and
+// opp1 completing t′ = (v1, v0, opp1). Normals n_t = (y1 − y0) × (o0 − y0),
+// n_t′ = (y0 − y1) × (o1 − y1): consistently oriented for a consistently oriented mesh.
+//   cosine (eq. 9):          term = weight · (cos θ̂ − cos θ)² l̂²/d̂,  cos θ = ⟨n_t, n_t′⟩/(|n_t||n_t′|)
+//   Discrete Shells (eq. 8): term = weight · (θ̂ − θ)² l̂²/d̂,
+//                            θ = atan2(⟨n_t × n_t′, ê⟩, ⟨n_t, n_t′⟩) the signed dihedral angle
+// with l̂ the rest edge length and d̂ = (â_t + â_t′)/3. One residual r, ½ r² = term.
+//
+// Admissible-edge mask (paper §5.2): the term counts only while both deformed triangles are
+// non-degenerate, i.e. |n| > kDegenerateAreaRatio · |n̂| for each (area ratio above 1e-10).
+// The test is made inside the residual at every evaluation, so an inadmissible hinge contributes
+// exactly 0 with a zero derivative; this refreshes the admissible set at every point a solver
+// visits (in particular after each inner iteration) and keeps the energy one well-defined
+// function of Y for both solver paths.
+#pragma once
+
+#include <ceres/autodiff_cost_function.h>
+
+#include <Eigen/Core>
+#include <cmath>
+
+#include "libmatch/energy/elastic_params.h"
+
+namespace libmatch {
+
+// A deformed triangle is degenerate (numerically zero area) below this fraction of its rest area.
+constexpr double kDegenerateAreaRatio = 1e-10;
+
+struct BendingRest {
+  // Rest positions of the hinge's vertices (edge x0→x1, opposite vertices o0, o1).
+  // Throws InputError if either rest triangle has zero area.
+  BendingRest(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, const Eigen::Vector3d& o0,
+              const Eigen::Vector3d& o1);
+  double cos_angle;         // cos θ̂
+  double angle;             // θ̂ (signed dihedral angle)
+  double length_sq_over_d;  // l̂²/d̂
+  double min_norm0_sq;      // (kDegenerateAreaRatio·|n̂_t|)²: admissibility thresholds
+  double min_norm1_sq;
+};
+
+namespace bending_internal {
+
+template <typename T>
+void Cross(const T* a, const T* b, T* out) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+template <typename T>
+T Dot(const T* a, const T* b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// Unnormalised normals of both faces and the edge vector; false if a face is degenerate.
+template <typename T>
+bool HingeNormals(const T* y0, const T* y1, const T* o0, const T* o1, double min0_sq,
+                  double min1_sq, T* n0, T* n1, T* edge) {
+  const T a[3] = {o0[0] - y0[0], o0[1] - y0[1], o0[2] - y0[2]};
+  const T b[3] = {o1[0] - y1[0], o1[1] - y1[1], o1[2] - y1[2]};
+  for (int k = 0; k < 3; ++k) edge[k] = y1[k] - y0[k];
+  const T back[3] = {-edge[0], -edge[1], -edge[2]};
+  Cross(edge, a, n0);
+  Cross(back, b, n1);
+  return Dot(n0, n0) > min0_sq && Dot(n1, n1) > min1_sq;
+}
+
+}  // namespace bending_internal
+
+// Cosine bending (eq. 9): residual blocks y0, y1, o0, o1 (3 each), 1 residual.
+class CosineBendingResidual {
+ public:
+  CosineBendingResidual(const BendingRest& rest, double weight)
+      : rest_(rest), scale_(std::sqrt(2.0 * weight * rest.length_sq_over_d)) {}
+
+  template <typename T>
+  bool operator()(const T* y0, const T* y1, const T* o0, const T* o1, T* residual) const {
+    using std::sqrt;
+    T n0[3], n1[3], edge[3];
+    if (!bending_internal::HingeNormals(y0, y1, o0, o1, rest_.min_norm0_sq, rest_.min_norm1_sq,
+                                        n0, n1, edge)) {
+      residual[0] = T(0.0);  // inadmissible hinge
+      return true;
+    }
+    using bending_internal::Dot;
+    const T cos_angle = Dot(n0, n1) / sqrt(Dot(n0, n0) * Dot(n1, n1));
+    residual[0] = scale_ * (rest_.cos_angle - cos_angle);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const BendingRest& rest, double weight) {
+    return new ceres::AutoDiffCostFunction<CosineBendingResidual, 1, 3, 3, 3, 3>(
+        new CosineBendingResidual(rest, weight));
+  }
+
+ private:
+  const BendingRest rest_;
+  const double scale_;
+};
+
+// Discrete Shells bending (eq. 8): same blocks; jumps by 2π·scale when θ passes ±π.
+class DiscreteShellsBendingResidual {
+ public:
+  DiscreteShellsBendingResidual(const BendingRest& rest, double weight)
+      : rest_(rest), scale_(std::sqrt(2.0 * weight * rest.length_sq_over_d)) {}
+
+  template <typename T>
+  bool operator()(const T* y0, const T* y1, const T* o0, const T* o1, T* residual) const {
+    using std::atan2;
+    using std::sqrt;
+    T n0[3], n1[3], edge[3];
+    if (!bending_internal::HingeNormals(y0, y1, o0, o1, rest_.min_norm0_sq, rest_.min_norm1_sq,
+                                        n0, n1, edge)) {
+      residual[0] = T(0.0);
+      return true;
+    }
+    using bending_internal::Dot;
+    T m[3];
+    bending_internal::Cross(n0, n1, m);
+    const T angle = atan2(Dot(m, edge) / sqrt(Dot(edge, edge)), Dot(n0, n1));
+    residual[0] = scale_ * (rest_.angle - angle);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const BendingRest& rest, double weight) {
+    return new ceres::AutoDiffCostFunction<DiscreteShellsBendingResidual, 1, 3, 3, 3, 3>(
+        new DiscreteShellsBendingResidual(rest, weight));
+  }
+
+ private:
+  const BendingRest rest_;
+  const double scale_;
+};
+
+// The residual of `model` for one hinge (4 blocks of 3, 1 residual).
+ceres::CostFunction* CreateBendingResidual(BendingModel model, const BendingRest& rest,
+                                           double weight);
+
+}  // namespace libmatch

@@ -1,0 +1,85 @@
+// One deformation step of the alternating scheme (DESIGN §3, paper §5.1) and its two solvers.
+//
+// The Y-step (P, Q, Ỹ fixed) minimises over Y (#V×3)
+//   W_def(X, Y) + β ‖P X̃ − Y‖²_X + γ ‖Q Y − X̃‖²_X̃
+// (γ = 0: the injective model (4); γ > 0: the Y-part of the bijective model (6)). The Ỹ-step is
+// the same object with the roles of the two meshes swapped.
+//
+// Solver paths (both minimise exactly the same function, see EvaluateStep):
+//  kLbfgs — reference, as in the paper: a ceres::FirstOrderFunction that evaluates every element
+//    with Jets (Jet<double,9> per triangle, Jet<double,12> per hinge) in parallel over a fixed
+//    partition of the elements and sums deterministically (same bits for any thread count),
+//    solved by ceres::GradientProblemSolver with L-BFGS and a Wolfe line search.
+//  kLevenbergMarquardt — fast: every term as residual blocks (membrane.h residual form, bending.h,
+//    mismatch.h, reversibility.h) of a ceres::Problem with one 3-vector block per vertex, solved by
+//    Levenberg–Marquardt with SPARSE_NORMAL_CHOLESKY (SuiteSparse). Warm-started from *Y.
+// The admissible-edge mask is evaluated inside the bending residual at every point (bending.h),
+// so it is refreshed after each inner iteration of both solvers.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "libmatch/energy/elastic_params.h"
+#include "libmatch/mesh/surface_map.h"
+#include "libmatch/mesh/triangle_mesh.h"
+
+namespace libmatch {
+
+struct DeformationStep {
+  const TriangleMesh* rest = nullptr;  // X: rest shape (connectivity + rest data)
+  ElasticParams elastic;
+  double beta = 0.0;
+  Vertices anchors;                    // #V×3: P X̃ (mass weights: rest->vertex_mass())
+  double gamma = 0.0;                  // 0 → injective model, reverse term absent
+  const SurfaceMap* reverse_map = nullptr;  // Q: one SurfacePoint per vertex of the other mesh,
+                                            //    faces of rest->F()
+  Vertices reverse_targets;            // #Ṽ×3: X̃ (what Q Y should equal)
+  Eigen::VectorXd reverse_mass;        // #Ṽ: lumped mass of the other mesh (M_X̃)
+
+  // Throws InputError naming the first inconsistency (null rest, bad parameters, wrong array
+  // sizes, a reverse row whose face is out of range or whose barycentrics are invalid, NaN).
+  // anchors may be empty when beta = 0; the reverse data may be absent when gamma = 0.
+  void Check() const;
+};
+
+struct StepEnergies {  // each term already multiplied by its weight; total = sum
+  double membrane = 0, bending = 0, mismatch = 0, reversibility = 0, total = 0;
+  int admissible_edges = 0;
+};
+
+// The step's energy at Y (#V×3). Throws InputError if step.Check() fails or Y has the wrong size.
+StepEnergies EvaluateStep(const DeformationStep& step, const Vertices& Y);
+
+enum class SolverPath { kLbfgs /* reference, paper */, kLevenbergMarquardt /* fast */ };
+
+struct StepSolverOptions {
+  SolverPath path = SolverPath::kLevenbergMarquardt;
+  // Iteration cap. L-BFGS: 50 (paper §5.1). LM uses lm_max_iterations instead: a warm-started
+  // LM step converges in a handful of iterations, and each costs a sparse factorisation.
+  int max_iterations = 50;
+  int lm_max_iterations = 10;
+  double gradient_tolerance = 1e-8;  // Ceres' (projected) max-norm gradient test, both paths
+  // Stop when |Δf|/f < function_tolerance. 1e-9: far below the energy changes that move a map
+  // (the outer loop's own stopping test is relative decrease ~1e-6), so it only cuts idle
+  // iterations near convergence.
+  double function_tolerance = 1e-9;
+  int threads = 0;                   // 0 = std::thread::hardware_concurrency()
+  int lbfgs_rank = 20;               // L-BFGS memory (Ceres' default)
+};
+
+struct StepReport {
+  bool success = false;  // false → *Y unchanged (never NaN)
+  std::string message;   // why it failed / Ceres' summary line
+  int iterations = 0;
+  StepEnergies initial, final;
+  double seconds = 0;
+};
+
+// Minimises the step's energy over *Y, starting from *Y. success = the solver produced a finite
+// result whose energy is not above the initial one (L-BFGS reaching its iteration cap or a line
+// search stalling at round-off counts as success; a Ceres FAILURE with no decrease does not).
+// Throws InputError if step.Check() fails or *Y has the wrong size / non-finite entries.
+StepReport SolveStep(const DeformationStep& step, const StepSolverOptions& options, Vertices* Y);
+
+}  // namespace libmatch

@@ -1,5 +1,6 @@
 #include "libmatch/energy/membrane.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "libmatch/util/error.h"

@@ -1,0 +1,228 @@
+#include "libmatch/projection/projector.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "libmatch/projection/face_tree.h"
+#include "libmatch/projection/joint_mesh.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace internal {
+
+FaceBoxes ComputeFaceBoxes(const Faces& F, const Vertices& X) {
+  FaceBoxes boxes(F.rows(), 6);
+  for (int f = 0; f < F.rows(); ++f) {
+    const auto a = X.row(F(f, 0)), b = X.row(F(f, 1)), c = X.row(F(f, 2));
+    boxes.row(f).head<3>() = a.cwiseMin(b).cwiseMin(c);
+    boxes.row(f).tail<3>() = a.cwiseMax(b).cwiseMax(c);
+  }
+  return boxes;
+}
+
+}  // namespace internal
+
+namespace {
+
+void CheckFaces(const Faces& F, int num_vertices) {
+  if (F.rows() == 0) throw InputError("projection: the mesh has no faces");
+  for (int f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (F(f, k) < 0 || F(f, k) >= num_vertices)
+        throw InputError("projection: face " + std::to_string(f) + " has vertex index " +
+                         std::to_string(F(f, k)) + " outside [0, " +
+                         std::to_string(num_vertices) + ")");
+}
+
+void CheckFinite(const Vertices& X, const std::string& what) {
+  for (int i = 0; i < X.rows(); ++i)
+    if (!X.row(i).allFinite())
+      throw InputError("projection: " + what + " row " + std::to_string(i) +
+                       " is not finite");
+}
+
+// What one call solves, after checking the arguments: which position sets take part and with
+// which weights. A single set (the other weight 0) is a plain closest point in R^3.
+struct Plan {
+  bool joint = false;   // R^6 (both sets) or R^3 (set `single` only)
+  int single = 0;       // 0: A with p, 1: B with q
+};
+
+Plan MakePlan(const Vertices& p, const Vertices* q, double beta, double gamma, bool has_secondary,
+              const Vertices* B, int num_vertices) {
+  if (!std::isfinite(beta) || !std::isfinite(gamma) || beta < 0 || gamma < 0)
+    throw InputError("projection: beta and gamma must be finite and >= 0 (got beta = " +
+                     std::to_string(beta) + ", gamma = " + std::to_string(gamma) + ")");
+  if (beta == 0 && gamma == 0) throw InputError("projection: beta and gamma are both 0");
+  CheckFinite(p, "point p");
+  if (gamma > 0) {
+    if (!has_secondary)
+      throw InputError("projection: gamma > 0 needs the secondary positions (SetSecondary / B)");
+    if (!q) throw InputError("projection: gamma > 0 needs the points q");
+    if (q->rows() != p.rows())
+      throw InputError("projection: p has " + std::to_string(p.rows()) + " rows but q has " +
+                       std::to_string(q->rows()));
+    CheckFinite(*q, "point q");
+    if (B && B->rows() != num_vertices)
+      throw InputError("projection: B has " + std::to_string(B->rows()) +
+                       " rows, the mesh has " + std::to_string(num_vertices) + " vertices");
+  }
+  Plan plan;
+  plan.joint = beta > 0 && gamma > 0;
+  plan.single = beta > 0 ? 0 : 1;
+  return plan;
+}
+
+void CheckPrevious(const SurfaceMap* previous, int rows, int num_faces) {
+  if (!previous) return;
+  if (previous->size() != rows)
+    throw InputError("projection: the previous map has " + std::to_string(previous->size()) +
+                     " rows, expected " + std::to_string(rows));
+  for (int i = 0; i < rows; ++i)
+    if ((*previous)[i].face < 0 || (*previous)[i].face >= num_faces)
+      throw InputError("projection: previous map row " + std::to_string(i) + " names face " +
+                       std::to_string((*previous)[i].face) + ", outside [0, " +
+                       std::to_string(num_faces) + ")");
+}
+
+// Runs body(begin, end, &candidates) over blocks of rows on `threads` threads. Rows are
+// independent and each is written by exactly one call, so the result does not depend on the
+// schedule; the counters are integers, so their sum does not either.
+template <typename Body>
+long RunBlocks(int rows, int threads, const Body& body) {
+  constexpr int kBlock = 64;
+  const int blocks = (rows + kBlock - 1) / kBlock;
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min(threads, blocks));
+  std::atomic<int> next{0};
+  std::vector<long> counts(threads, 0);
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto work = [&](int worker) {
+    try {
+      for (int b = next++; b < blocks; b = next++)
+        body(b * kBlock, std::min(rows, (b + 1) * kBlock), &counts[worker]);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next = blocks;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+  long total = 0;
+  for (long c : counts) total += c;
+  return total;
+}
+
+}  // namespace
+
+Projector::Projector(const Faces& F, const Vertices& A) : F_(F), A_(A) {
+  CheckFaces(F_, static_cast<int>(A_.rows()));
+  CheckFinite(A_, "primary position");
+  primary_ = std::make_unique<internal::FaceTree>(F_, A_);
+}
+
+Projector::~Projector() = default;
+Projector::Projector(Projector&&) noexcept = default;
+Projector& Projector::operator=(Projector&&) noexcept = default;
+
+void Projector::SetSecondary(const Vertices& B) {
+  if (B.rows() != A_.rows())
+    throw InputError("projection: the secondary positions have " + std::to_string(B.rows()) +
+                     " rows, the primary " + std::to_string(A_.rows()));
+  CheckFinite(B, "secondary position");
+  secondary_.reset();
+  B_ = B;
+  secondary_ = std::make_unique<internal::FaceTree>(F_, B_);
+}
+
+SurfaceMap Projector::Project(const Vertices& p, const Vertices* q, double beta, double gamma,
+                              const SurfaceMap* previous, int threads,
+                              ProjectionStats* stats) const {
+  const auto start = std::chrono::steady_clock::now();
+  const Plan plan = MakePlan(p, q, beta, gamma, has_secondary(), nullptr, num_vertices());
+  const int rows = static_cast<int>(p.rows());
+  CheckPrevious(previous, rows, num_faces());
+
+  std::vector<SurfacePoint> out(rows);
+  long tested = 0;
+  if (plan.joint) {
+    internal::JointSearch<6> search{internal::JointMesh<6>(F_, A_, beta, &B_, gamma),
+                                    {primary_.get(), secondary_.get()}, {&p, q},
+                                    beta >= gamma ? 0 : 1};
+    tested = RunBlocks(rows, threads, [&](int begin, int end, long* count) {
+      internal::SearchRows<6>(search, previous, begin, end, out.data(), count);
+    });
+  } else {
+    const bool use_b = plan.single == 1;
+    internal::JointSearch<3> search{
+        internal::JointMesh<3>(F_, use_b ? B_ : A_, 1.0, nullptr, 0.0),
+        {use_b ? secondary_.get() : primary_.get(), nullptr}, {use_b ? q : &p, nullptr}, 0};
+    tested = RunBlocks(rows, threads, [&](int begin, int end, long* count) {
+      internal::SearchRows<3>(search, previous, begin, end, out.data(), count);
+    });
+  }
+
+  if (stats) {
+    stats->rows = rows;
+    stats->rows_changed_face = 0;
+    for (int i = 0; i < rows; ++i)
+      if (!previous || (*previous)[i].face != out[i].face) ++stats->rows_changed_face;
+    stats->candidates_tested = tested;
+    stats->seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return SurfaceMap(std::move(out));
+}
+
+SurfaceMap ProjectOnce(const Vertices& points, const Vertices& V, const Faces& F, int threads) {
+  return Projector(F, V).Project(points, nullptr, 1.0, 0.0, nullptr, threads);
+}
+
+namespace {
+
+template <int D>
+SurfaceMap BruteForce(const internal::JointMesh<D>& mesh, const Vertices& p, const Vertices* q) {
+  std::vector<SurfacePoint> out(p.rows());
+  for (int i = 0; i < p.rows(); ++i) {
+    const auto row = mesh.Row(p, q, i);
+    double best_d2 = std::numeric_limits<double>::infinity();
+    int best_face = -1;
+    for (int f = 0; f < mesh.F->rows(); ++f) {
+      const SimplexClosestPoint<D> r = mesh.Closest(row, f);
+      if (internal::Better(r.squared_distance, f, best_d2, best_face)) {
+        best_d2 = r.squared_distance;
+        best_face = f;
+        out[i].face = f;
+        out[i].bary = r.bary;
+      }
+    }
+  }
+  return SurfaceMap(std::move(out));
+}
+
+}  // namespace
+
+SurfaceMap ProjectBruteForce(const Faces& F, const Vertices& A, const Vertices* B,
+                             const Vertices& p, const Vertices* q, double beta, double gamma) {
+  CheckFaces(F, static_cast<int>(A.rows()));
+  CheckFinite(A, "primary position");
+  if (B) CheckFinite(*B, "secondary position");
+  const Plan plan = MakePlan(p, q, beta, gamma, B != nullptr, B, static_cast<int>(A.rows()));
+  if (plan.joint) return BruteForce<6>(internal::JointMesh<6>(F, A, beta, B, gamma), p, q);
+  if (plan.single == 1) return BruteForce<3>(internal::JointMesh<3>(F, *B, 1.0, nullptr, 0.0), *q, nullptr);
+  return BruteForce<3>(internal::JointMesh<3>(F, A, 1.0, nullptr, 0.0), p, nullptr);
+}
+
+}  // namespace libmatch

@@ -1,0 +1,168 @@
+// The CGAL side of the projector: AABB trees over 3-D triangles and a branch-and-bound walk that
+// keeps the exact pruning rule of DESIGN §4.
+//
+// Why the walk is exact: let U be the joint squared distance of the best face found so far. Any
+// face t that could still win has w0·dist²(p0, t in set 0) + w1·dist²(p1, t in set 1) ≤ U, so
+// in particular w_lead·dist²(p_lead, box of any tree node holding t) ≤ U and the sum of both
+// sets' distances to t's own boxes is ≤ U. Nodes and faces failing these bounds are skipped;
+// everything else gets the exact point–triangle test. Starting from U = ∞ (cold) or from the row's
+// previous face (warm) only changes how soon U becomes small. This is the box query of radius
+// √(U/w_lead) of the design note with a radius that shrinks during the walk; we never use a
+// Sphere_3 query (CGAL's do_intersect(Sphere_3, Triangle_3) misses triangles inside the ball).
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "libmatch/projection/face_tree.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch::internal {
+namespace {
+
+using Kernel = CGAL::Simple_cartesian<double>;  // faster than EPICK for tree queries (DESIGN §4b)
+using Triangle = Kernel::Triangle_3;
+using TriangleIterator = std::vector<Triangle>::const_iterator;
+using Primitive = CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+
+// Rounding allowance of the bounds: a relative part for U and an absolute part of the size of the
+// rounding error of a squared distance between points of squared norm ~ `scale2`.
+constexpr double kRelativeSlack = 1e-12;
+constexpr double kAbsoluteSlack = 1e-14;
+
+inline double SquaredDistanceToBbox(const double* x, const CGAL::Bbox_3& box) {
+  const double lo[3] = {box.xmin(), box.ymin(), box.zmin()};
+  const double hi[3] = {box.xmax(), box.ymax(), box.zmax()};
+  return SquaredDistanceToBox(x, lo, hi);
+}
+
+// CGAL traversal traits for one row (the interface of AABB_tree::traversal_with_priority: the
+// child with the higher priority, i.e. the smaller lower bound, is visited first).
+template <int D>
+class RowWalk {
+ public:
+  using Priority = double;
+  using Point = typename JointMesh<D>::Point;
+
+  RowWalk(const JointSearch<D>& search, int row, TriangleIterator first_triangle)
+      : search_(search), first_triangle_(first_triangle) {
+    point_ = search.mesh.Row(*search.points[0], search.points[1], row);
+    double scale2 = 0.0;
+    for (int k = 0; k < (D == 6 ? 2 : 1); ++k) {
+      for (int c = 0; c < 3; ++c) raw_[k][c] = (*search.points[k])(row, c);
+      scale2 += search.mesh.weight[k] *
+                (search.points[k]->row(row).squaredNorm() + search.trees[k]->max_squared_norm());
+    }
+    absolute_slack_ = kAbsoluteSlack * scale2;
+  }
+
+  void Seed(int face) { Test(face); }
+
+  bool go_further() const { return true; }
+
+  template <typename Node>
+  bool do_intersect(const int&, const Node& node) const {
+    return NodeBound(node) <= Limit();
+  }
+  template <typename Node>
+  std::pair<bool, Priority> do_intersect_with_priority(const int&, const Node& node) const {
+    const double bound = NodeBound(node);
+    return {bound <= Limit(), -bound};
+  }
+  void intersection(const int&, const Primitive& primitive) {
+    const int face = static_cast<int>(primitive.id() - first_triangle_);
+    double bound = 0.0;
+    for (int k = 0; k < (D == 6 ? 2 : 1); ++k) {
+      const double* box = search_.trees[k]->boxes().row(face).data();
+      bound += search_.mesh.weight[k] * SquaredDistanceToBox(raw_[k], box, box + 3);
+    }
+    if (bound <= Limit()) Test(face);
+  }
+
+  int best_face() const { return best_face_; }
+  const Eigen::Vector3d& best_bary() const { return best_bary_; }
+  long tested() const { return tested_; }
+
+ private:
+  double Limit() const { return best_d2_ + kRelativeSlack * best_d2_ + absolute_slack_; }
+
+  template <typename Node>
+  double NodeBound(const Node& node) const {
+    const int k = search_.lead;
+    return search_.mesh.weight[k] * SquaredDistanceToBbox(raw_[k], node.bbox());
+  }
+
+  void Test(int face) {
+    ++tested_;
+    const SimplexClosestPoint<D> r = search_.mesh.Closest(point_, face);
+    if (Better(r.squared_distance, face, best_d2_, best_face_)) {
+      best_d2_ = r.squared_distance;
+      best_face_ = face;
+      best_bary_ = r.bary;
+    }
+  }
+
+  const JointSearch<D>& search_;
+  TriangleIterator first_triangle_;
+  Point point_;
+  double raw_[2][3] = {{0, 0, 0}, {0, 0, 0}};  // the unscaled 3-D row points of each set
+  double absolute_slack_ = 0.0;
+  double best_d2_ = std::numeric_limits<double>::infinity();
+  int best_face_ = -1;
+  Eigen::Vector3d best_bary_ = Eigen::Vector3d(1, 0, 0);
+  long tested_ = 0;
+};
+
+}  // namespace
+
+struct FaceTree::Impl {
+  std::vector<Triangle> triangles;  // one per face, in face order; the tree points into it
+  Tree tree;
+};
+
+FaceTree::FaceTree(const Faces& F, const Vertices& X) : impl_(std::make_unique<Impl>()) {
+  impl_->triangles.reserve(F.rows());
+  for (int f = 0; f < F.rows(); ++f) {
+    const auto corner = [&](int k) {
+      const int v = F(f, k);
+      return Kernel::Point_3(X(v, 0), X(v, 1), X(v, 2));
+    };
+    impl_->triangles.emplace_back(corner(0), corner(1), corner(2));
+  }
+  impl_->tree.insert(impl_->triangles.cbegin(), impl_->triangles.cend());
+  impl_->tree.build();
+  boxes_ = ComputeFaceBoxes(F, X);
+  max_squared_norm_ = X.rows() ? X.rowwise().squaredNorm().maxCoeff() : 0.0;
+}
+
+FaceTree::~FaceTree() = default;
+
+template <int D>
+void SearchRows(const JointSearch<D>& search, const SurfaceMap* previous, int begin, int end,
+                SurfacePoint* out, long* candidates_tested) {
+  const FaceTree::Impl& lead = search.trees[search.lead]->impl();
+  long tested = 0;
+  for (int i = begin; i < end; ++i) {
+    RowWalk<D> walk(search, i, lead.triangles.cbegin());
+    if (previous) walk.Seed((*previous)[i].face);
+    lead.tree.traversal_with_priority(0, walk);
+    if (walk.best_face() < 0)
+      throw SolveError("projection: row " + std::to_string(i) + " found no face");
+    out[i].face = walk.best_face();
+    out[i].bary = walk.best_bary();
+    tested += walk.tested();
+  }
+  *candidates_tested += tested;
+}
+
+template void SearchRows<3>(const JointSearch<3>&, const SurfaceMap*, int, int, SurfacePoint*,
+                            long*);
+template void SearchRows<6>(const JointSearch<6>&, const SurfaceMap*, int, int, SurfacePoint*,
+                            long*);
+
+}  // namespace libmatch::internal

@@ -1,0 +1,272 @@
+#include "libmatch/projection/projector.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "libmatch/mesh/generators.h"
+#include "libmatch/util/error.h"
+#include "test_support.h"
+
+namespace libmatch {
+namespace {
+
+Vertices Noisy(const Vertices& V, double sigma, std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, sigma);
+  Vertices out = V;
+  for (int i = 0; i < out.rows(); ++i)
+    for (int k = 0; k < 3; ++k) out(i, k) += n(rng);
+  return out;
+}
+
+// A smooth non-rigid deformation (a stand-in for the deformed target Ỹ).
+Vertices Bend(const Vertices& V) {
+  Vertices out(V.rows(), 3);
+  for (int i = 0; i < V.rows(); ++i) {
+    const double x = V(i, 0), y = V(i, 1), z = V(i, 2);
+    out.row(i) << 1.3 * x + 0.2 * std::sin(3 * y), 0.8 * y + 0.1 * z * z, z + 0.3 * x * y;
+  }
+  return out;
+}
+
+// Rows: random points on the mesh (random face, random barycentric) moved by noise of a size
+// that cycles through near, mid and far.
+Vertices PointsAround(const Vertices& V, const Faces& F, int rows, std::mt19937& rng,
+                      SurfaceMap* sampled = nullptr) {
+  std::uniform_int_distribution<int> face(0, static_cast<int>(F.rows()) - 1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Vertices P(rows, 3);
+  std::vector<SurfacePoint> points(rows);
+  const double sigmas[] = {1e-3, 0.05, 0.5, 3.0};
+  for (int i = 0; i < rows; ++i) {
+    SurfacePoint s;
+    s.face = face(rng);
+    s.bary << u(rng), u(rng), u(rng);
+    s.bary /= s.bary.sum();
+    points[i] = s;
+    const double sigma = sigmas[i % 4];
+    P.row(i) = s.Evaluate(V, F) + sigma * Eigen::RowVector3d(n(rng), n(rng), n(rng));
+  }
+  if (sampled) *sampled = SurfaceMap(std::move(points));
+  return P;
+}
+
+// The joint squared distance of map row i, evaluated independently of the library's routine.
+double JointDistance(const SurfacePoint& s, const Faces& F, const Vertices& A, const Vertices* B,
+                     const Vertices& p, const Vertices* q, double beta, double gamma, int i) {
+  double d2 = beta * (s.Evaluate(A, F) - p.row(i)).squaredNorm();
+  if (gamma > 0) d2 += gamma * (s.Evaluate(*B, F) - q->row(i)).squaredNorm();
+  return d2;
+}
+
+void ExpectSameAsOracle(const SurfaceMap& got, const SurfaceMap& oracle, const Faces& F,
+                        const Vertices& A, const Vertices* B, const Vertices& p,
+                        const Vertices* q, double beta, double gamma) {
+  ASSERT_EQ(got.size(), oracle.size());
+  got.Check(static_cast<int>(F.rows()), 1e-12);
+  int ties = 0;
+  for (int i = 0; i < got.size(); ++i) {
+    const double d_got = JointDistance(got[i], F, A, B, p, q, beta, gamma, i);
+    const double d_oracle = JointDistance(oracle[i], F, A, B, p, q, beta, gamma, i);
+    EXPECT_NEAR(d_got, d_oracle, 1e-12 * d_oracle + 1e-300) << "row " << i;
+    if (got[i].face != oracle[i].face) {
+      ++ties;
+      EXPECT_NEAR(d_got, d_oracle, 1e-14 * d_oracle) << "row " << i << ": face " << got[i].face
+                                                      << " vs oracle " << oracle[i].face;
+    }
+  }
+  EXPECT_LE(ties, got.size() / 100) << "too many rows on another face";
+}
+
+struct Weights {
+  double beta, gamma;
+};
+
+class JointProjection : public ::testing::TestWithParam<Weights> {};
+
+TEST_P(JointProjection, MatchesBruteForceColdWarmAndAnyThreadCount) {
+  const Weights w = GetParam();
+  std::mt19937 rng(static_cast<unsigned>(1000 * std::log10(w.beta + 1) + std::log10(w.gamma + 1)));
+  const TriangleMesh sphere = MakeIcosphere(3);
+  const Faces& F = sphere.F();
+  const Vertices A = Noisy(sphere.V(), 0.02, rng);
+  const Vertices B = Noisy(Bend(A), 0.02, rng);
+  const Vertices p = PointsAround(A, F, 300, rng);
+  const Vertices q = PointsAround(B, F, 300, rng);
+
+  Projector projector(F, A);
+  projector.SetSecondary(B);
+  const SurfaceMap oracle = ProjectBruteForce(F, A, &B, p, &q, w.beta, w.gamma);
+
+  ProjectionStats cold_stats;
+  const SurfaceMap cold = projector.Project(p, &q, w.beta, w.gamma, nullptr, 1, &cold_stats);
+  ExpectSameAsOracle(cold, oracle, F, A, &B, p, &q, w.beta, w.gamma);
+  EXPECT_EQ(cold_stats.rows, 300);
+  EXPECT_EQ(cold_stats.rows_changed_face, 300);
+  EXPECT_LT(cold_stats.candidates_tested, 300L * F.rows() / 4) << "pruning does not prune";
+
+  // Warm start from an unrelated map (random faces): the same answer.
+  SurfaceMap random_faces;
+  PointsAround(A, F, 300, rng, &random_faces);
+  for (int threads : {1, 2, 3}) {
+    ProjectionStats stats;
+    const SurfaceMap warm = projector.Project(p, &q, w.beta, w.gamma, &random_faces, threads, &stats);
+    ExpectSameAsOracle(warm, oracle, F, A, &B, p, &q, w.beta, w.gamma);
+    for (int i = 0; i < warm.size(); ++i) {
+      ASSERT_EQ(warm[i].face, cold[i].face) << "row " << i << ", " << threads << " threads";
+      ASSERT_EQ(warm[i].bary, cold[i].bary) << "row " << i << ", " << threads << " threads";
+    }
+  }
+  // Warm start from the answer itself: nothing changes and little work is done.
+  ProjectionStats again;
+  const SurfaceMap same = projector.Project(p, &q, w.beta, w.gamma, &cold, 2, &again);
+  EXPECT_EQ(again.rows_changed_face, 0);
+  EXPECT_LE(again.candidates_tested, cold_stats.candidates_tested + 300);
+  for (int i = 0; i < same.size(); ++i) EXPECT_EQ(same[i].face, cold[i].face);
+}
+
+INSTANTIATE_TEST_SUITE_P(Weights, JointProjection,
+                         ::testing::Values(Weights{1e3, 2e4}, Weights{2e5, 2e4},
+                                           Weights{1.0, 1.0}, Weights{1e6, 1e-2},
+                                           Weights{1e-2, 1e6}, Weights{1.0, 0.0},
+                                           Weights{0.0, 1.0}));
+
+TEST(Projector, RandomWeightsOnMeshesWithBoundaryAndHandles) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> log_weight(-3.0, 6.0);
+  const TriangleMesh meshes[] = {MakeTorus(24, 12), MakeGrid(20, 15, 2.0, 1.5)};
+  for (const TriangleMesh& mesh : meshes) {
+    const Faces& F = mesh.F();
+    const Vertices A = Noisy(mesh.V(), 0.01, rng);
+    const Vertices B = Noisy(Bend(mesh.V()), 0.01, rng);
+    Projector projector(F, A);
+    projector.SetSecondary(B);
+    for (int trial = 0; trial < 4; ++trial) {
+      const double beta = std::pow(10.0, log_weight(rng)), gamma = std::pow(10.0, log_weight(rng));
+      const Vertices p = PointsAround(A, F, 150, rng);
+      const Vertices q = PointsAround(B, F, 150, rng);
+      const SurfaceMap got = projector.Project(p, &q, beta, gamma, nullptr, 2);
+      ExpectSameAsOracle(got, ProjectBruteForce(F, A, &B, p, &q, beta, gamma), F, A, &B, p, &q,
+                         beta, gamma);
+    }
+  }
+}
+
+TEST(Projector, OwnVerticesProjectExactlyOntoThemselves) {
+  std::mt19937 rng(8);
+  const TriangleMesh sphere = MakeIcosphere(3);
+  const Vertices A = Noisy(sphere.V(), 0.05, rng);
+  const SurfaceMap map = ProjectOnce(A, A, sphere.F(), 2);
+  ASSERT_EQ(map.size(), A.rows());
+  for (int i = 0; i < A.rows(); ++i) {
+    EXPECT_EQ(map[i].Evaluate(A, sphere.F()), A.row(i)) << "vertex " << i;
+    EXPECT_EQ(map[i].bary.maxCoeff(), 1.0) << "vertex " << i;
+  }
+  // And in R^6: (A, B) against its own vertices.
+  const Vertices B = Bend(A);
+  Projector projector(sphere.F(), A);
+  projector.SetSecondary(B);
+  const SurfaceMap joint = projector.Project(A, &B, 1e3, 2e4, nullptr, 2);
+  for (int i = 0; i < A.rows(); ++i) {
+    EXPECT_EQ(joint[i].Evaluate(A, sphere.F()), A.row(i)) << "vertex " << i;
+    EXPECT_EQ(joint[i].Evaluate(B, sphere.F()), B.row(i)) << "vertex " << i;
+  }
+}
+
+TEST(Projector, NewSecondaryPositionsAreUsed) {
+  std::mt19937 rng(9);
+  const TriangleMesh sphere = MakeIcosphere(2);
+  const Faces& F = sphere.F();
+  const Vertices A = sphere.V();
+  const Vertices p = PointsAround(A, F, 100, rng);
+  const Vertices q = PointsAround(Bend(A), F, 100, rng);
+  Projector projector(F, A);
+  Vertices B = Noisy(A, 0.1, rng);
+  projector.SetSecondary(B);
+  const SurfaceMap first = projector.Project(p, &q, 1.0, 50.0, nullptr, 1);
+  B = Bend(A);
+  projector.SetSecondary(B);
+  const SurfaceMap second = projector.Project(p, &q, 1.0, 50.0, &first, 1);
+  ExpectSameAsOracle(second, ProjectBruteForce(F, A, &B, p, &q, 1.0, 50.0), F, A, &B, p, &q, 1.0,
+                     50.0);
+}
+
+TEST(Projector, ClearErrorsForBadInput) {
+  const TriangleMesh sphere = MakeIcosphere(1);
+  const Faces& F = sphere.F();
+  const Vertices& A = sphere.V();
+  Faces bad = F;
+  bad(3, 1) = static_cast<int>(A.rows());
+  EXPECT_THROW(Projector(bad, A), InputError);
+  EXPECT_THROW(Projector(Faces(0, 3), A), InputError);
+  Vertices nan = A;
+  nan(2, 0) = std::nan("");
+  EXPECT_THROW(Projector(F, nan), InputError);
+
+  Projector projector(F, A);
+  EXPECT_THROW(projector.SetSecondary(Vertices(A.topRows(5))), InputError);
+  const Vertices p = A.topRows(10);
+  EXPECT_THROW(projector.Project(p, &p, 1.0, 1.0, nullptr, 1), InputError);  // no secondary
+  projector.SetSecondary(A);
+  EXPECT_THROW(projector.Project(p, nullptr, 1.0, 1.0, nullptr, 1), InputError);  // no q
+  const Vertices q5 = A.topRows(5);
+  EXPECT_THROW(projector.Project(p, &q5, 1.0, 1.0, nullptr, 1), InputError);
+  EXPECT_THROW(projector.Project(p, &p, -1.0, 1.0, nullptr, 1), InputError);
+  EXPECT_THROW(projector.Project(p, &p, 0.0, 0.0, nullptr, 1), InputError);
+  EXPECT_THROW(projector.Project(p, &p, 1.0, INFINITY, nullptr, 1), InputError);
+  EXPECT_THROW(projector.Project(nan.topRows(10), nullptr, 1.0, 0.0, nullptr, 1), InputError);
+  const SurfaceMap short_map = SurfaceMap::FromVertexMap(Eigen::VectorXi::Zero(3), F);
+  EXPECT_THROW(projector.Project(p, nullptr, 1.0, 0.0, &short_map, 1), InputError);
+  SurfaceMap wrong_face = SurfaceMap::FromVertexMap(Eigen::VectorXi::Zero(10), F);
+  wrong_face[4].face = static_cast<int>(F.rows());
+  EXPECT_THROW(projector.Project(p, nullptr, 1.0, 0.0, &wrong_face, 1), InputError);
+  // Nothing to project is not an error.
+  EXPECT_EQ(projector.Project(Vertices(0, 3), nullptr, 1.0, 0.0, nullptr, 2).size(), 0);
+}
+
+// Minimal OFF reader for the data test (the library's mesh I/O lives elsewhere).
+bool ReadOff(const std::string& path, Vertices* V, Faces* F) {
+  std::ifstream in(path);
+  std::string magic;
+  int nv = 0, nf = 0, ne = 0;
+  if (!(in >> magic >> nv >> nf >> ne) || magic != "OFF") return false;
+  V->resize(nv, 3);
+  F->resize(nf, 3);
+  for (int i = 0; i < nv; ++i) in >> (*V)(i, 0) >> (*V)(i, 1) >> (*V)(i, 2);
+  for (int f = 0; f < nf; ++f) {
+    int k = 0;
+    in >> k >> (*F)(f, 0) >> (*F)(f, 1) >> (*F)(f, 2);
+    if (k != 3) return false;
+  }
+  return static_cast<bool>(in);
+}
+
+TEST(Projector, FaustPairMatchesBruteForceOnSampledRows) {
+  LIBMATCH_REQUIRE_SHARED_DATA(data);
+  Vertices X, Xt;
+  Faces F, Ft;
+  ASSERT_TRUE(ReadOff(data + "/faust_r/off/tr_reg_000.off", &X, &F));
+  ASSERT_TRUE(ReadOff(data + "/faust_r/off/tr_reg_010.off", &Xt, &Ft));
+  X = UnitAreaSimilarity(TriangleMesh(X, F)).Apply(X);
+  Xt = UnitAreaSimilarity(TriangleMesh(Xt, Ft)).Apply(Xt);
+  // Ỹ: the target moved towards the source (a crude stand-in), rows: every 17th source vertex.
+  const Vertices Yt = Bend(Xt);
+  const int rows = static_cast<int>((X.rows() + 16) / 17);
+  Vertices p(rows, 3), q(rows, 3);
+  for (int i = 0; i < rows; ++i) p.row(i) = q.row(i) = X.row(17 * i);
+  Projector projector(Ft, Xt);
+  projector.SetSecondary(Yt);
+  for (const Weights w : {Weights{1e3, 2e4}, Weights{2e5, 2e4}}) {
+    const SurfaceMap got = projector.Project(p, &q, w.beta, w.gamma, nullptr, 2);
+    ExpectSameAsOracle(got, ProjectBruteForce(Ft, Xt, &Yt, p, &q, w.beta, w.gamma), Ft, Xt, &Yt,
+                       p, &q, w.beta, w.gamma);
+  }
+}
+
+}  // namespace
+}  // namespace libmatch

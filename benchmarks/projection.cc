@@ -1,0 +1,196 @@
+// P-step benchmark (issue 4): rows = source vertices, projected in R^6 onto the target with
+// positions (X̃, Ỹ). FAUST_r tr_reg_000 → tr_reg_010 when ../shared/data is present, generated
+// tori of the same size otherwise; plus the growth to ~50K vertices (subdivided FAUST, or tori).
+//
+//   build/bin/bench_projection --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//
+// The situation the matcher meets: Y = (nearest-point map)·X̃ plus a small perturbation, Ỹ =
+// (nearest-point map back)·X plus a perturbation; "warm" passes the map of the previous iteration
+// (a P-step on a differently perturbed Y), "cold" passes none.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "libmatch/mesh/generators.h"
+#include "libmatch/projection/projector.h"
+
+namespace libmatch {
+namespace {
+
+const std::string kData = LIBMATCH_SOURCE_DIR "/../shared/data";
+
+bool ReadOff(const std::string& path, Vertices* V, Faces* F) {
+  std::ifstream in(path);
+  std::string magic;
+  int nv = 0, nf = 0, ne = 0;
+  if (!(in >> magic >> nv >> nf >> ne) || magic != "OFF") return false;
+  V->resize(nv, 3);
+  F->resize(nf, 3);
+  for (int i = 0; i < nv; ++i) in >> (*V)(i, 0) >> (*V)(i, 1) >> (*V)(i, 2);
+  for (int f = 0; f < nf; ++f) {
+    int k = 0;
+    in >> k >> (*F)(f, 0) >> (*F)(f, 1) >> (*F)(f, 2);
+    if (k != 3) return false;
+  }
+  return static_cast<bool>(in);
+}
+
+// One midpoint subdivision (each triangle → 4); positions on the flat triangles.
+void Subdivide(Vertices* V, Faces* F) {
+  std::map<std::pair<int, int>, int> midpoint;
+  std::vector<Eigen::RowVector3d> points;
+  for (int i = 0; i < V->rows(); ++i) points.push_back(V->row(i));
+  const auto mid = [&](int a, int b) {
+    const auto key = std::minmax(a, b);
+    auto [it, inserted] = midpoint.try_emplace(key, static_cast<int>(points.size()));
+    if (inserted) points.push_back(0.5 * (V->row(a) + V->row(b)));
+    return it->second;
+  };
+  Faces out(4 * F->rows(), 3);
+  for (int f = 0; f < F->rows(); ++f) {
+    const int a = (*F)(f, 0), b = (*F)(f, 1), c = (*F)(f, 2);
+    const int ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+    out.row(4 * f) << a, ab, ca;
+    out.row(4 * f + 1) << ab, b, bc;
+    out.row(4 * f + 2) << ca, bc, c;
+    out.row(4 * f + 3) << ab, bc, ca;
+  }
+  V->resize(points.size(), 3);
+  for (size_t i = 0; i < points.size(); ++i) V->row(i) = points[i];
+  *F = out;
+}
+
+Vertices Bumpy(const TriangleMesh& m, double amplitude, double frequency) {
+  Vertices V = m.V();
+  for (int i = 0; i < V.rows(); ++i)
+    V.row(i) *= 1.0 + amplitude * std::sin(frequency * V(i, 0)) * std::cos(frequency * V(i, 1));
+  return V;
+}
+
+struct Scene {
+  std::string name;
+  Vertices X, Xt, Y, Yt;  // source, target, deformed source, deformed target (normalised)
+  Faces F, Ft;
+  SurfaceMap previous;    // the P-step map of the "previous iteration"
+};
+
+Vertices Perturbed(const Vertices& V, double sigma, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0.0, sigma);
+  Vertices out = V;
+  for (int i = 0; i < out.rows(); ++i)
+    for (int k = 0; k < 3; ++k) out(i, k) += n(rng);
+  return out;
+}
+
+// size: 0 = the 5K pair, 1 = ~20K, 2 = ~50K or more.
+const Scene& GetScene(int size) {
+  static std::map<int, std::unique_ptr<Scene>> cache;
+  auto& slot = cache[size];
+  if (slot) return *slot;
+  slot = std::make_unique<Scene>();
+  Scene& s = *slot;
+  if (ReadOff(kData + "/faust_r/off/tr_reg_000.off", &s.X, &s.F) &&
+      ReadOff(kData + "/faust_r/off/tr_reg_010.off", &s.Xt, &s.Ft)) {
+    for (int k = 0; k < size; ++k) Subdivide(&s.X, &s.F), Subdivide(&s.Xt, &s.Ft);
+    s.name = "faust";
+  } else {
+    const int n[] = {50, 100, 160};  // n × 2n vertices: 5000, 20000, 51200
+    const TriangleMesh source = MakeTorus(n[size], 2 * n[size]);
+    const TriangleMesh target = MakeTorus(n[size] + 1, 2 * n[size] - 1);
+    s.X = Bumpy(source, 0.05, 4.0);
+    s.F = source.F();
+    s.Xt = Bumpy(target, 0.08, 3.0);
+    s.Ft = target.F();
+    s.name = "torus";
+  }
+  s.X = UnitAreaSimilarity(TriangleMesh(s.X, s.F)).Apply(s.X);
+  s.Xt = UnitAreaSimilarity(TriangleMesh(s.Xt, s.Ft)).Apply(s.Xt);
+  const double edge = std::sqrt(4.0 / std::sqrt(3.0) / s.Ft.rows());  // typical edge length
+  const SurfaceMap P0 = ProjectOnce(s.X, s.Xt, s.Ft);
+  const SurfaceMap Q0 = ProjectOnce(s.Xt, s.X, s.F);
+  const Vertices Y0 = P0.Apply(s.Xt, s.Ft);
+  s.Y = Perturbed(Y0, 0.3 * edge, 1);
+  s.Yt = Perturbed(Q0.Apply(s.X, s.F), 0.3 * edge, 2);
+  Projector projector(s.Ft, s.Xt);
+  projector.SetSecondary(s.Yt);
+  const Vertices Y_before = Perturbed(Y0, 0.3 * edge, 3);
+  s.previous = projector.Project(Y_before, &s.X, 1e4, 2e4, nullptr, 0);
+  return s;
+}
+
+// Args: size, threads, warm (0/1), log10(beta) × 10.
+void BM_PStep(benchmark::State& state) {
+  const Scene& s = GetScene(static_cast<int>(state.range(0)));
+  const int threads = static_cast<int>(state.range(1));
+  const bool warm = state.range(2) != 0;
+  const double beta = std::pow(10.0, state.range(3) / 10.0), gamma = 2e4;
+  Projector projector(s.Ft, s.Xt);
+  projector.SetSecondary(s.Yt);
+  ProjectionStats stats;
+  for (auto _ : state) {
+    SurfaceMap map = projector.Project(s.Y, &s.X, beta, gamma, warm ? &s.previous : nullptr,
+                                       threads, &stats);
+    benchmark::DoNotOptimize(map);
+  }
+  state.SetLabel(s.name + " " + std::to_string(s.Xt.rows()) + "v " + (warm ? "warm" : "cold"));
+  state.counters["rows"] = stats.rows;
+  state.counters["tests/row"] = double(stats.candidates_tested) / stats.rows;
+  state.counters["changed"] = stats.rows_changed_face;
+}
+
+// The oracle on the same problem; rows limited by range(1) (0 = all) to keep big sizes bearable.
+void BM_PStepBruteForce(benchmark::State& state) {
+  const Scene& s = GetScene(static_cast<int>(state.range(0)));
+  const int rows = state.range(1) ? static_cast<int>(state.range(1)) : int(s.Y.rows());
+  const double beta = std::pow(10.0, state.range(2) / 10.0), gamma = 2e4;
+  const Vertices Y = s.Y.topRows(rows), X = s.X.topRows(rows);
+  for (auto _ : state) {
+    SurfaceMap map = ProjectBruteForce(s.Ft, s.Xt, &s.Yt, Y, &X, beta, gamma);
+    benchmark::DoNotOptimize(map);
+  }
+  state.SetLabel(s.name + " " + std::to_string(s.Xt.rows()) + "v, " + std::to_string(rows) +
+                 " rows");
+}
+
+// The per-outer-iteration cost of a new Ỹ: rebuilding the secondary tree.
+void BM_SetSecondary(benchmark::State& state) {
+  const Scene& s = GetScene(static_cast<int>(state.range(0)));
+  Projector projector(s.Ft, s.Xt);
+  for (auto _ : state) projector.SetSecondary(s.Yt);
+  state.SetLabel(s.name + " " + std::to_string(s.Xt.rows()) + "v");
+}
+
+// β = 1e3, 1e4, 2e5 (log10 × 10 = 30, 40, 53), γ = 2e4.
+BENCHMARK(BM_PStep)
+    ->ArgNames({"size", "threads", "warm", "log10beta_x10"})
+    ->ArgsProduct({{0}, {1, 2}, {0, 1}, {30, 40, 53}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_PStep)
+    ->ArgNames({"size", "threads", "warm", "log10beta_x10"})
+    ->ArgsProduct({{1, 2}, {1, 2}, {0, 1}, {30, 53}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_PStepBruteForce)
+    ->ArgNames({"size", "rows", "log10beta_x10"})
+    ->Args({0, 0, 30})
+    ->Args({0, 0, 53})
+    ->Args({1, 250, 30})
+    ->Args({2, 100, 30})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_SetSecondary)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace libmatch
+
+BENCHMARK_MAIN();

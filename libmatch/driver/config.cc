@@ -21,14 +21,14 @@ class FieldReader {
   FieldReader(const YAML::Node& node, std::string prefix, const std::string& file,
               std::set<std::string>* used)
       : node_(node), prefix_(std::move(prefix)), file_(file), used_(used) {
-    if (node_ && !node_.IsMap())
+    if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap())
       Fail(node_, prefix_.empty() ? "the document" : "'" + prefix_ + "'", "must be a mapping");
   }
 
   template <typename T>
   void Get(const std::string& key, T* value) const {
     const YAML::Node n = Child(key);
-    if (!n) return;
+    if (!n.IsDefined()) return;
     if (!n.IsScalar()) Fail(n, Name(key), "must be a single value");
     try {
       *value = n.as<T>();
@@ -39,7 +39,7 @@ class FieldReader {
 
   void GetList(const std::string& key, std::vector<int>* value) const {
     const YAML::Node n = Child(key);
-    if (!n) return;
+    if (!n.IsDefined()) return;
     if (!n.IsSequence()) Fail(n, Name(key), "must be a list of integers");
     value->clear();
     for (const YAML::Node& item : n) {
@@ -54,7 +54,7 @@ class FieldReader {
   void GetChoice(const std::string& key, std::string* value, const std::vector<std::string>& choices) const {
     Get(key, value);
     const YAML::Node n = Child(key);
-    if (!n) return;
+    if (!n.IsDefined()) return;
     for (const std::string& c : choices)
       if (*value == c) return;
     std::string list;
@@ -65,14 +65,14 @@ class FieldReader {
   void GetPositive(const std::string& key, double* value, bool allow_zero = true) const {
     Get(key, value);
     const YAML::Node n = Child(key);
-    if (n && (!std::isfinite(*value) || *value < 0 || (!allow_zero && *value == 0)))
+    if (n.IsDefined() && (!std::isfinite(*value) || *value < 0 || (!allow_zero && *value == 0)))
       Fail(n, Name(key), allow_zero ? "must be a finite number ≥ 0" : "must be a finite number > 0");
   }
 
   FieldReader Sub(const std::string& key) const {
     return FieldReader(Child(key), Name(key), file_, used_);
   }
-  bool Has(const std::string& key) const { return static_cast<bool>(Child(key)); }
+  bool Has(const std::string& key) const { return Child(key).IsDefined(); }
   [[noreturn]] void Fail(const YAML::Node& n, const std::string& what, const std::string& why) const {
     throw InputError(file_ + ":" + std::to_string(n.Mark().line + 1) + ": " + what + " " + why);
   }
@@ -80,7 +80,7 @@ class FieldReader {
 
  private:
   YAML::Node Child(const std::string& key) const {
-    if (!node_) return YAML::Node();
+    if (!node_.IsDefined() || node_.IsNull()) return YAML::Node(YAML::NodeType::Undefined);
     used_->insert(Name(key));
     return node_[key];
   }

@@ -1,0 +1,18 @@
+# The bundled example: spot (public domain) → a non-isometrically deformed, independently remeshed
+# spot (data/example/README.md). Run from the repository root:
+#   build/bin/match --config configs/example.yaml
+source: ../data/example/spot.obj
+target: ../data/example/spot_deformed.obj
+model: bijective
+initial_map:
+  method: nearest
+energy:
+  alpha: 20
+  eta: 0.002
+schedule:
+  beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 60}
+  gamma: {kind: constant, value: 2.0e+4}
+iterations:
+  max: 80
+output:
+  directory: out/example

@@ -1,0 +1,174 @@
+// End-to-end behaviour of the matcher on small pairs with known ground truth: a coarse remeshing
+// of the bundled spot model, and its deformed (ExampleDeformation), independently remeshed copy.
+#include "libmatch/driver/matcher.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "libmatch/driver/match_pipeline.h"
+#include "libmatch/mesh/map_io.h"
+#include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/projection/projector.h"
+#include "libmatch/synthetic/deformed_pair.h"
+#include "test_support.h"
+
+namespace libmatch {
+namespace {
+
+struct UnitPair {
+  TriangleMesh source, target;
+  SurfaceMap gt, gt_reverse;
+};
+
+// ~700 × ~600 vertices at unit area; built once per test program.
+const UnitPair& Pair() {
+  static const UnitPair pair = [] {
+    const TriangleMesh spot = LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj").mesh;
+    const SyntheticPair p = MakeDeformedRemeshedPair(spot, ExampleDeformation, 0.1, 0.11);
+    // Ground truth survives a similarity of either mesh, so normalise both to unit area.
+    const Similarity s = UnitAreaSimilarity(p.source), t = UnitAreaSimilarity(p.target);
+    return UnitPair{p.source.WithVertices(s.Apply(p.source.V())), p.target.WithVertices(t.Apply(p.target.V())),
+                    p.ground_truth, p.ground_truth_reverse};
+  }();
+  return pair;
+}
+
+// Mean distance (unit-area units) between mapped points and their ground-truth points.
+double MeanError(const SurfaceMap& map, const SurfaceMap& gt, const TriangleMesh& target) {
+  const Vertices a = map.Apply(target.V(), target.F()), b = gt.Apply(target.V(), target.F());
+  return (a - b).rowwise().norm().mean();
+}
+
+// Ground truth displaced by a smooth field and projected back onto the target: a plausible,
+// smooth but wrong initial map (paper Fig. 8, "VF").
+SurfaceMap SmoothlyPerturbed(const SurfaceMap& gt, const TriangleMesh& target, double amplitude) {
+  Vertices p = gt.Apply(target.V(), target.F());
+  for (int i = 0; i < p.rows(); ++i) {
+    const Eigen::RowVector3d x = p.row(i);
+    p.row(i) += amplitude * Eigen::RowVector3d(std::sin(3 * x(1)), std::cos(3 * x(2)), std::sin(3 * x(0)));
+  }
+  return ProjectOnce(p, target.V(), target.F());
+}
+
+// The same map snapped to the nearest corner of its face (paper Fig. 8, "NN").
+SurfaceMap SnappedToVertices(const SurfaceMap& map, const TriangleMesh& target) {
+  return SurfaceMap::FromVertexMap(map.ToVertexMap(target), target.F());
+}
+
+MatchConfig TestConfig(MatchModel model) {
+  MatchConfig c;
+  c.model = model;
+  c.elastic.alpha = 20;
+  c.elastic.eta = 0.002;
+  c.beta = Schedule::Linear(1e3, 2e5, 20);
+  c.gamma = Schedule::Constant(2e4);
+  c.eta = Schedule::Constant(c.elastic.eta);
+  c.max_iterations = 25;
+  c.threads = 2;
+  c.solver.threads = 2;
+  return c;
+}
+
+struct Outcome {
+  double initial_error, final_error;
+};
+
+Outcome RunFrom(MatchModel model, const SurfaceMap& P0, const SurfaceMap& Q0) {
+  const UnitPair& pair = Pair();
+  Matcher matcher(pair.source, pair.target, TestConfig(model));
+  matcher.Initialize(P0, Q0);
+  matcher.Run();
+  return {MeanError(P0, pair.gt, pair.target), MeanError(matcher.state().P, pair.gt, pair.target)};
+}
+
+TEST(Matcher, InjectiveImprovesSmoothlyPerturbedMap) {
+  const UnitPair& pair = Pair();
+  const SurfaceMap P0 = SmoothlyPerturbed(pair.gt, pair.target, 0.04);
+  const Outcome o = RunFrom(MatchModel::kInjective, P0, {});
+  std::printf("injective, smooth perturbation: mean error %.4f -> %.4f\n", o.initial_error, o.final_error);
+  EXPECT_LT(o.final_error, 0.75 * o.initial_error);  // measured 0.65
+}
+
+TEST(Matcher, BijectiveImprovesSmoothlyPerturbedMaps) {
+  const UnitPair& pair = Pair();
+  const SurfaceMap P0 = SmoothlyPerturbed(pair.gt, pair.target, 0.04);
+  const SurfaceMap Q0 = SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.04);
+  const Outcome o = RunFrom(MatchModel::kBijective, P0, Q0);
+  std::printf("bijective, smooth perturbation: mean error %.4f -> %.4f\n", o.initial_error, o.final_error);
+  EXPECT_LT(o.final_error, 0.75 * o.initial_error);  // measured 0.65
+}
+
+TEST(Matcher, BijectiveRecoversFromVertexSnappedMaps) {
+  const UnitPair& pair = Pair();
+  const SurfaceMap P0 = SnappedToVertices(SmoothlyPerturbed(pair.gt, pair.target, 0.02), pair.target);
+  const SurfaceMap Q0 = SnappedToVertices(SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.02), pair.source);
+  const Outcome o = RunFrom(MatchModel::kBijective, P0, Q0);
+  std::printf("bijective, snapped to vertices: mean error %.4f -> %.4f\n", o.initial_error, o.final_error);
+  EXPECT_LT(o.final_error, 0.7 * o.initial_error);  // measured 0.55
+}
+
+TEST(Matcher, ReversibilityResidualsShrink) {
+  const UnitPair& pair = Pair();
+  const SurfaceMap P0 = SmoothlyPerturbed(pair.gt, pair.target, 0.04);
+  const SurfaceMap Q0 = SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.04);
+  auto residuals = [&](const SurfaceMap& P, const SurfaceMap& Q) {
+    // ‖Q P X̃ − X̃‖ and ‖P Q X − X‖ in the lumped norms.
+    const Vertices QPX = Q.Apply(P.Apply(pair.target.V(), pair.target.F()), pair.source.F());
+    const Vertices PQX = P.Apply(Q.Apply(pair.source.V(), pair.source.F()), pair.target.F());
+    const double a = std::sqrt((pair.target.vertex_mass().array() * (QPX - pair.target.V()).rowwise().squaredNorm().array()).sum());
+    const double b = std::sqrt((pair.source.vertex_mass().array() * (PQX - pair.source.V()).rowwise().squaredNorm().array()).sum());
+    return std::make_pair(a, b);
+  };
+  Matcher matcher(pair.source, pair.target, TestConfig(MatchModel::kBijective));
+  matcher.Initialize(P0, Q0);
+  const auto before = residuals(P0, Q0);
+  matcher.Run();
+  const auto after = residuals(matcher.state().P, matcher.state().Q);
+  std::printf("reversibility: ||QPX~-X~|| %.4f -> %.4f, ||PQX-X|| %.4f -> %.4f\n", before.first, after.first,
+              before.second, after.second);
+  EXPECT_LT(after.first, 0.2 * before.first);  // measured 0.06
+  EXPECT_LT(after.second, 0.2 * before.second);  // measured 0.06
+}
+
+TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {
+  const std::string dir = testing::MakeTempDir("resume");
+  const UnitPair& pair = Pair();
+  // Files for the pipeline: the meshes as they are (unit area already) and a config.
+  WriteMesh(dir + "/s.off", pair.source.V(), pair.source.F());
+  WriteMesh(dir + "/t.off", pair.target.V(), pair.target.F());
+  MatchConfig c = TestConfig(MatchModel::kBijective);
+  c.source = dir + "/s.off";
+  c.target = dir + "/t.off";
+  c.max_iterations = 8;
+  c.checkpoint_interval = 3;
+  c.output_directory = dir + "/straight";
+  RunOptions quiet;
+  quiet.progress = nullptr;
+  RunMatch(c, quiet);
+
+  c.output_directory = dir + "/resumed";
+  RunOptions killed = quiet;
+  killed.stop_after = 5;
+  const RunSummary partial = RunMatch(c, killed);
+  EXPECT_FALSE(partial.finished);
+  EXPECT_EQ(partial.iterations, 5);
+  RunOptions resume = quiet;
+  resume.resume = true;
+  const RunSummary rest = RunMatch(c, resume);
+  EXPECT_TRUE(rest.finished);
+  EXPECT_EQ(rest.iterations, 8);
+
+  const SurfaceMap a = ReadSurfaceMap(dir + "/straight/map.txt", pair.source.num_vertices(),
+                                      pair.target.num_vertices(), pair.target.num_faces());
+  const SurfaceMap b = ReadSurfaceMap(dir + "/resumed/map.txt", pair.source.num_vertices(),
+                                      pair.target.num_vertices(), pair.target.num_faces());
+  for (int i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].face, b[i].face) << "row " << i;
+    ASSERT_EQ(a[i].bary, b[i].bary) << "row " << i;
+  }
+}
+
+}  // namespace
+}  // namespace libmatch

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 
@@ -128,6 +129,30 @@ TEST(Config, ReferenceDocumentsEveryField) {
     }
   };
   visit(root, "");
+}
+
+}  // namespace
+}  // namespace libmatch
+
+namespace libmatch {
+namespace {
+
+// Every shipped config parses; where the shared data is present, the files it names exist.
+TEST(Config, ShippedConfigsParse) {
+  namespace fs = std::filesystem;
+  const bool have_data = !testing::SharedDataDir().empty();
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(std::string(LIBMATCH_SOURCE_DIR) + "/configs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++count;
+    const MatchConfig c = LoadMatchConfig(entry.path().string());
+    const bool bundled = c.source.find("shared/data") == std::string::npos;
+    if (bundled || have_data) {
+      EXPECT_TRUE(fs::exists(c.source)) << entry.path() << ": " << c.source;
+      EXPECT_TRUE(fs::exists(c.target)) << entry.path() << ": " << c.target;
+    }
+  }
+  EXPECT_GE(count, 6);
 }
 
 }  // namespace

@@ -1,0 +1,29 @@
+# Strongly non-isometric pair (paper Fig. 14 parameters): bijective, alpha 20, eta 0.002, gamma 2e4.
+# Here: SHREC'07 teddy 161 -> 162.
+source: ../../shared/data/shrec07/meshes/161.off
+target: ../../shared/data/shrec07/meshes/162.off
+model: bijective
+initial_map:
+  method: spectral
+  # SHREC'07 protocol: the first landmarks constrain the initial map, the rest measure the error
+  source_landmarks: ../../shared/data/shrec07/landmarks/161.vts
+  target_landmarks: ../../shared/data/shrec07/landmarks/162.vts
+  landmark_lines: [0, 1, 2, 3, 4, 5, 6, 7, 8]
+energy:
+  alpha: 20
+  eta: 0.002
+  mu: 1
+  lambda: 1
+  bending: cosine
+schedule:
+  beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 200}
+  gamma: {kind: constant, value: 2.0e+4}
+iterations:
+  max: 300
+solver:
+  path: lm
+ground_truth:
+  type: landmarks
+  source: ../../shared/data/shrec07/landmarks/161.vts
+  target: ../../shared/data/shrec07/landmarks/162.vts
+  skip_landmarks: 9

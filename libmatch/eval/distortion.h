@@ -1,0 +1,40 @@
+// Per-triangle distortion of a map (paper §6.1). Source triangle t has rest vertices X (the
+// source mesh) and mapped vertices Y = P·X̃ (its vertices' images on the target). With the 2×2
+// first fundamental forms ĝ (rest) and g (mapped) in any frame of the triangle, G = ĝ⁻¹g has
+// eigenvalues σ₁², σ₂², the squared singular values of the affine map between the two triangles.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "libmatch/mesh/surface_map.h"
+#include "libmatch/mesh/triangle_mesh.h"
+
+namespace libmatch {
+
+// Conformal (MIPS, Hormann–Greiner 2000) distortion σ₁/σ₂ + σ₂/σ₁ − 2 = tr G / √det G − 2 per face
+// (#F). X, Y: #V×3 rest and mapped positions; F: #F×3. 0 exactly for a similarity; +∞ when the
+// mapped triangle is degenerate (area below `degenerate_ratio` × rest area) or the rest one is.
+Eigen::VectorXd ConformalDistortion(const Vertices& X, const Vertices& Y, const Faces& F,
+                                    double degenerate_ratio = 1e-12);
+
+// Area distortion |log(a_t / â_t)| per face (#F), both meshes at unit total area: â_t is the rest
+// area divided by source_total_area, a_t the mapped area divided by target_total_area.
+// +∞ for a degenerate mapped triangle.
+Eigen::VectorXd AreaDistortion(const Vertices& X, const Vertices& Y, const Faces& F,
+                               double source_total_area, double target_total_area,
+                               double degenerate_ratio = 1e-12);
+
+struct OrientationCheck {
+  Eigen::VectorXi flipped;  // #F source faces: 1 when the mapped triangle is inverted
+  int num_flipped = 0;
+  int num_degenerate = 0;   // mapped triangles too small to have an orientation
+};
+
+// A mapped triangle (P's images of the three corners of source face t) is flipped when its normal
+// points against the target surface there: the sum of the unit normals of the target faces that
+// contain its three mapped corners. Degenerate mapped triangles (area below degenerate_ratio ×
+// the rest area) count as degenerate, not flipped.
+OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh& target,
+                                  const SurfaceMap& P, double degenerate_ratio = 1e-12);
+
+}  // namespace libmatch

@@ -1,0 +1,150 @@
+#include "libmatch/eval/geodesic_error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <tuple>
+
+#include "libmatch/eval/exact_geodesics.h"
+#include "libmatch/eval/heat_geodesics.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace {
+
+// Points equal up to representation (the same vertex seen from different faces) share a key.
+using PointKey = std::tuple<int, int, double, double, double>;
+PointKey KeyOf(const SurfacePoint& p, const Faces& F) {
+  const int vertex = VertexOfSurfacePoint(p, F);
+  if (vertex >= 0) return {vertex, -1, 0.0, 0.0, 0.0};
+  return {-1, p.face, p.bary(0), p.bary(1), p.bary(2)};
+}
+
+// Pair indices grouped by their distinct `to` point, in order of first appearance.
+std::vector<std::vector<int>> GroupByTarget(const std::vector<SurfacePoint>& to, const Faces& F) {
+  std::map<PointKey, int> group_of;
+  std::vector<std::vector<int>> groups;
+  for (int k = 0; k < static_cast<int>(to.size()); ++k) {
+    const auto [it, inserted] = group_of.emplace(KeyOf(to[k], F), static_cast<int>(groups.size()));
+    if (inserted) groups.emplace_back();
+    groups[it->second].push_back(k);
+  }
+  return groups;
+}
+
+template <typename Solver>
+void SolveGroup(Solver& solver, const std::vector<int>& group, const std::vector<SurfacePoint>& from,
+                const std::vector<SurfacePoint>& to, Eigen::VectorXd& out) {
+  std::vector<SurfacePoint> queries;
+  queries.reserve(group.size());
+  for (int k : group) queries.push_back(from[k]);
+  const Eigen::VectorXd d = solver.Distances(to[group.front()], queries);
+  for (size_t j = 0; j < group.size(); ++j) out(group[j]) = d(j);
+}
+
+}  // namespace
+
+const char* GeodesicMethodName(GeodesicMethod method) {
+  switch (method) {
+    case GeodesicMethod::kExact: return "exact";
+    case GeodesicMethod::kHeat: return "heat";
+    case GeodesicMethod::kAuto: return "auto";
+  }
+  return "?";
+}
+
+GeodesicMethod ParseGeodesicMethod(const std::string& name) {
+  if (name == "exact") return GeodesicMethod::kExact;
+  if (name == "heat") return GeodesicMethod::kHeat;
+  if (name == "auto") return GeodesicMethod::kAuto;
+  throw InputError("unknown geodesic method '" + name + "' (expected exact, heat or auto)");
+}
+
+Eigen::VectorXd PairedGeodesicDistances(const TriangleMesh& mesh, const std::vector<SurfacePoint>& from,
+                                        const std::vector<SurfacePoint>& to, GeodesicMethod method) {
+  if (from.size() != to.size())
+    throw InputError("paired geodesic distances: " + std::to_string(from.size()) + " start points but " +
+                     std::to_string(to.size()) + " end points");
+  SurfaceMap(from).Check(mesh.num_faces(), 1e-6);
+  SurfaceMap(to).Check(mesh.num_faces(), 1e-6);
+  Eigen::VectorXd out(from.size());
+  const auto groups = GroupByTarget(to, mesh.F());
+  if (method == GeodesicMethod::kExact) {
+    ExactGeodesics exact(mesh);
+    for (const auto& group : groups) SolveGroup(exact, group, from, to, out);
+  } else if (method == GeodesicMethod::kHeat) {
+    HeatGeodesics heat(mesh);
+    for (const auto& group : groups) SolveGroup(heat, group, from, to, out);
+  } else {
+    throw InputError("paired geodesic distances: choose exact or heat, not auto");
+  }
+  return out;
+}
+
+GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const SurfaceMap& P,
+                                         const GroundTruth& gt, const GeodesicErrorOptions& options) {
+  gt.Check(P.size(), target.num_faces());
+  P.Check(target.num_faces(), 1e-6);
+  if (!(target.total_area() > 0.0)) throw InputError("geodesic error: target has zero area");
+  const double normaliser = 1.0 / std::sqrt(target.total_area());
+
+  GeodesicErrorResult result;
+  result.source_vertices = gt.source_vertices;
+  std::vector<SurfacePoint> mapped(gt.size());
+  for (int k = 0; k < gt.size(); ++k) mapped[k] = P[gt.source_vertices(k)];
+
+  // All distances of one evaluation share one solver: the ground truth and its mirror image are
+  // solved as one list, so a point appearing in both is solved once.
+  std::vector<SurfacePoint> from = mapped, to = gt.target_points;
+  if (gt.has_symmetric()) {
+    from.insert(from.end(), mapped.begin(), mapped.end());
+    to.insert(to.end(), gt.symmetric_target_points.begin(), gt.symmetric_target_points.end());
+  }
+  const auto groups = GroupByTarget(to, target.F());
+  GeodesicMethod method = options.method;
+  if (method == GeodesicMethod::kAuto)
+    method = static_cast<int>(groups.size()) <= options.max_exact_sources ? GeodesicMethod::kExact
+                                                                          : GeodesicMethod::kHeat;
+  result.method_used = method;
+
+  Eigen::VectorXd distances(from.size());
+  if (method == GeodesicMethod::kExact) {
+    ExactGeodesics exact(target);
+    for (const auto& group : groups) SolveGroup(exact, group, from, to, distances);
+  } else {
+    HeatGeodesics heat(target);
+    for (const auto& group : groups) SolveGroup(heat, group, from, to, distances);
+    const int samples = std::min<int>(options.deviation_samples, static_cast<int>(groups.size()));
+    if (samples > 0) {
+      ExactGeodesics exact(target);
+      Eigen::VectorXd exact_distances(from.size());
+      HeatDeviation& dev = result.heat_deviation;
+      double sum = 0.0;
+      for (int s = 0; s < samples; ++s) {
+        const auto& group = groups[static_cast<size_t>(s) * groups.size() / samples];
+        SolveGroup(exact, group, from, to, exact_distances);
+        for (int k : group) {
+          const double diff = std::abs(distances(k) - exact_distances(k)) * normaliser;
+          sum += diff;
+          dev.max_abs = std::max(dev.max_abs, diff);
+          ++dev.sampled_pairs;
+        }
+        ++dev.sampled_sources;
+      }
+      dev.mean_abs = dev.sampled_pairs > 0 ? sum / dev.sampled_pairs : 0.0;
+    }
+  }
+  // The heat method can return tiny negative values next to the source.
+  distances = distances.cwiseMax(0.0) * normaliser;
+
+  result.errors = distances.head(gt.size());
+  if (gt.has_symmetric()) {
+    result.symmetric_errors = distances.tail(gt.size());
+    result.mean_symmetric = gt.size() > 0 ? result.symmetric_errors.mean() : 0.0;
+  }
+  result.stats = SummarizeErrors(result.errors, options.curve_max, options.curve_samples);
+  return result;
+}
+
+}  // namespace libmatch

@@ -1,0 +1,63 @@
+// Geodesic error of a map against ground truth (paper §6.1): for each ground-truth pair
+// (source vertex i, true target point g_i), the geodesic distance on the target between the mapped
+// point P_i and g_i, divided by √(target area) so that meshes of any scale compare.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "libmatch/eval/error_statistics.h"
+#include "libmatch/eval/ground_truth.h"
+#include "libmatch/mesh/surface_map.h"
+#include "libmatch/mesh/triangle_mesh.h"
+
+namespace libmatch {
+
+enum class GeodesicMethod {
+  kExact,  // CGAL Surface_mesh_shortest_path: exact, ≈1.4 s per distinct ground-truth point (10K V)
+  kHeat,   // CGAL heat method: a few ms per distinct ground-truth point, approximate
+  kAuto,   // exact up to GeodesicErrorOptions::max_exact_sources distinct points, heat beyond
+};
+
+const char* GeodesicMethodName(GeodesicMethod method);
+// "exact" | "heat" | "auto"; throws InputError otherwise.
+GeodesicMethod ParseGeodesicMethod(const std::string& name);
+
+struct GeodesicErrorOptions {
+  GeodesicMethod method = GeodesicMethod::kAuto;
+  int max_exact_sources = 64;
+  // When the heat method is used, this many distinct ground-truth points (evenly spread over the
+  // list) are also solved exactly and the difference is reported. 0 disables the check.
+  int deviation_samples = 8;
+  double curve_max = 0.25;  // cumulative curve on [0, curve_max] (normalised geodesic units)
+  int curve_samples = 101;
+};
+
+// Geodesic distances d(from_k, to_k) on `mesh` for k = 0 … #pairs−1; one geodesic solve per
+// distinct `to` point. method must be kExact or kHeat.
+Eigen::VectorXd PairedGeodesicDistances(const TriangleMesh& mesh, const std::vector<SurfacePoint>& from,
+                                        const std::vector<SurfacePoint>& to, GeodesicMethod method);
+
+struct HeatDeviation {
+  int sampled_sources = 0;  // distinct ground-truth points solved both ways
+  int sampled_pairs = 0;
+  double mean_abs = 0.0;    // mean |heat − exact| over the sampled pairs, normalised by √area
+  double max_abs = 0.0;     // largest |heat − exact|, normalised
+};
+
+struct GeodesicErrorResult {
+  Eigen::VectorXi source_vertices;   // #pairs, as in the ground truth
+  Eigen::VectorXd errors;            // #pairs, normalised geodesic error per pair
+  Eigen::VectorXd symmetric_errors;  // #pairs against the mirrored ground truth, or empty
+  ErrorStatistics stats;             // of `errors`
+  double mean_symmetric = 0.0;       // mean of symmetric_errors (when given)
+  GeodesicMethod method_used = GeodesicMethod::kExact;
+  HeatDeviation heat_deviation;      // filled when method_used == kHeat
+};
+
+// P: one target SurfacePoint per source vertex (#V rows). Throws InputError on mismatched inputs.
+GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const SurfaceMap& P,
+                                         const GroundTruth& gt, const GeodesicErrorOptions& options = {});
+
+}  // namespace libmatch

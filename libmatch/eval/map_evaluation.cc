@@ -1,0 +1,178 @@
+#include "libmatch/eval/map_evaluation.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "libmatch/eval/atomic_write.h"
+#include "libmatch/eval/curvature.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace {
+
+std::string Number(double x) {
+  if (!std::isfinite(x)) return "null";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  return buffer;
+}
+
+std::string CsvNumber(double x) {
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", x);
+  return buffer;
+}
+
+std::string StatsJson(const ErrorStatistics& s, const std::string& indent) {
+  std::ostringstream out;
+  out << "{\n"
+      << indent << "  \"count\": " << s.count << ",\n"
+      << indent << "  \"infinite\": " << s.num_infinite << ",\n"
+      << indent << "  \"mean\": " << Number(s.mean) << ",\n"
+      << indent << "  \"median\": " << Number(s.median) << ",\n"
+      << indent << "  \"p90\": " << Number(s.p90) << ",\n"
+      << indent << "  \"max\": " << Number(s.max) << ",\n"
+      << indent << "  \"auc\": " << Number(s.auc) << ",\n"
+      << indent << "  \"curve_max\": " << Number(s.curve.thresholds.size() ? s.curve.thresholds.maxCoeff() : 0.0);
+  return out.str();
+}
+
+std::string CurveCsv(const CumulativeCurve& c) {
+  std::string out = "threshold,fraction\n";
+  for (int k = 0; k < c.thresholds.size(); ++k)
+    out += CsvNumber(c.thresholds(k)) + "," + CsvNumber(c.fraction(k)) + "\n";
+  return out;
+}
+
+}  // namespace
+
+MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap& P,
+                          const GroundTruth* gt, const SurfaceMap* Q, const EvaluationOptions& options) {
+  if (P.size() != source.num_vertices())
+    throw InputError("evaluate map: the map has " + std::to_string(P.size()) +
+                     " rows but the source has " + std::to_string(source.num_vertices()) + " vertices");
+  P.Check(target.num_faces(), 1e-6);
+  MapEvaluation e;
+  e.source_vertices = source.num_vertices();
+  e.source_faces = source.num_faces();
+  e.target_vertices = target.num_vertices();
+  e.target_faces = target.num_faces();
+
+  if (gt) e.geodesic = ComputeGeodesicError(target, P, *gt, options.geodesic);
+
+  const Vertices Y = P.Apply(target.V(), target.F());
+  e.conformal_per_face = ConformalDistortion(source.V(), Y, source.F(), options.degenerate_ratio);
+  e.area_per_face = AreaDistortion(source.V(), Y, source.F(), source.total_area(), target.total_area(),
+                                   options.degenerate_ratio);
+  e.conformal = SummarizeErrors(e.conformal_per_face, options.conformal_curve_max, options.curve_samples);
+  e.area = SummarizeErrors(e.area_per_face, options.area_curve_max, options.curve_samples);
+
+  e.mean_curvature_source = MeanCurvature(source) * std::sqrt(source.total_area());
+  e.mean_curvature_error = MeanCurvatureError(source, target, P);
+
+  const OrientationCheck orientation = CheckOrientation(source, target, P, options.degenerate_ratio);
+  e.flipped_triangles = orientation.num_flipped;
+  e.degenerate_triangles = orientation.num_degenerate;
+
+  if (Q) e.reversibility = ComputeReversibility(source, target, P, *Q);
+  return e;
+}
+
+std::string EvaluationSummaryJson(const MapEvaluation& e) {
+  std::ostringstream out;
+  out << "{\n";
+  out << "  \"source\": {\"vertices\": " << e.source_vertices << ", \"faces\": " << e.source_faces << "},\n";
+  out << "  \"target\": {\"vertices\": " << e.target_vertices << ", \"faces\": " << e.target_faces << "},\n";
+  if (e.geodesic) {
+    const GeodesicErrorResult& g = *e.geodesic;
+    out << "  \"geodesic_error\": " << StatsJson(g.stats, "  ") << ",\n";
+    out << "    \"normalisation\": \"geodesic distance / sqrt(target area)\",\n";
+    out << "    \"method\": \"" << GeodesicMethodName(g.method_used) << "\",\n";
+    out << "    \"mean_symmetric\": " << (g.symmetric_errors.size() ? Number(g.mean_symmetric) : "null");
+    if (g.method_used == GeodesicMethod::kHeat)
+      out << ",\n    \"heat_deviation\": {\"sampled_sources\": " << g.heat_deviation.sampled_sources
+          << ", \"sampled_pairs\": " << g.heat_deviation.sampled_pairs
+          << ", \"mean_abs\": " << Number(g.heat_deviation.mean_abs)
+          << ", \"max_abs\": " << Number(g.heat_deviation.max_abs) << "}";
+    out << "\n  },\n";
+  }
+  out << "  \"conformal_distortion\": " << StatsJson(e.conformal, "  ") << "\n  },\n";
+  out << "  \"area_distortion\": " << StatsJson(e.area, "  ") << "\n  },\n";
+  out << "  \"mean_curvature_error\": " << Number(e.mean_curvature_error) << ",\n";
+  out << "  \"flipped_triangles\": " << e.flipped_triangles << ",\n";
+  out << "  \"degenerate_triangles\": " << e.degenerate_triangles;
+  if (e.reversibility)
+    out << ",\n  \"reversibility\": {\"target_round_trip\": " << Number(e.reversibility->target_round_trip)
+        << ", \"source_round_trip\": " << Number(e.reversibility->source_round_trip) << "}";
+  out << "\n}\n";
+  return out.str();
+}
+
+void WriteEvaluation(const MapEvaluation& e, const std::string& dir) {
+  namespace fs = std::filesystem;
+  const fs::path d(dir);
+  WriteFileAtomically((d / "summary.json").string(), EvaluationSummaryJson(e));
+  if (e.geodesic) {
+    const GeodesicErrorResult& g = *e.geodesic;
+    WriteFileAtomically((d / "geodesic_error_curve.csv").string(), CurveCsv(g.stats.curve));
+    const bool sym = g.symmetric_errors.size() > 0;
+    std::string rows = sym ? "source_vertex,error,symmetric_error\n" : "source_vertex,error\n";
+    for (int k = 0; k < g.errors.size(); ++k) {
+      rows += std::to_string(g.source_vertices(k)) + "," + CsvNumber(g.errors(k));
+      if (sym) rows += "," + CsvNumber(g.symmetric_errors(k));
+      rows += "\n";
+    }
+    WriteFileAtomically((d / "geodesic_errors.csv").string(), rows);
+  }
+  WriteFileAtomically((d / "conformal_distortion_curve.csv").string(), CurveCsv(e.conformal.curve));
+  WriteFileAtomically((d / "area_distortion_curve.csv").string(), CurveCsv(e.area.curve));
+  std::string faces = "face,conformal,area\n";
+  for (int f = 0; f < e.conformal_per_face.size(); ++f)
+    faces += std::to_string(f) + "," + CsvNumber(e.conformal_per_face(f)) + "," + CsvNumber(e.area_per_face(f)) + "\n";
+  WriteFileAtomically((d / "face_distortion.csv").string(), faces);
+}
+
+std::string FormatEvaluation(const MapEvaluation& e) {
+  std::ostringstream out;
+  char line[256];
+  if (e.geodesic) {
+    const GeodesicErrorResult& g = *e.geodesic;
+    std::snprintf(line, sizeof line,
+                  "geodesic error (%s, %d pairs): mean %.4f  median %.4f  p90 %.4f  auc %.4f\n",
+                  GeodesicMethodName(g.method_used), g.stats.count, g.stats.mean, g.stats.median,
+                  g.stats.p90, g.stats.auc);
+    out << line;
+    if (g.symmetric_errors.size()) {
+      std::snprintf(line, sizeof line, "  against the symmetric ground truth: mean %.4f\n", g.mean_symmetric);
+      out << line;
+    }
+    if (g.method_used == GeodesicMethod::kHeat) {
+      std::snprintf(line, sizeof line,
+                    "  heat vs exact on %d sources (%d pairs): mean |diff| %.2e  max %.2e (normalised)\n",
+                    g.heat_deviation.sampled_sources, g.heat_deviation.sampled_pairs,
+                    g.heat_deviation.mean_abs, g.heat_deviation.max_abs);
+      out << line;
+    }
+  }
+  std::snprintf(line, sizeof line, "conformal distortion: mean %.4f  median %.4f  (%d degenerate)\n",
+                e.conformal.mean, e.conformal.median, e.conformal.num_infinite);
+  out << line;
+  std::snprintf(line, sizeof line, "area distortion:      mean %.4f  median %.4f\n", e.area.mean, e.area.median);
+  out << line;
+  std::snprintf(line, sizeof line, "mean curvature error: %.4f\n", e.mean_curvature_error);
+  out << line;
+  std::snprintf(line, sizeof line, "flipped triangles:    %d of %d  (%d degenerate)\n", e.flipped_triangles,
+                e.source_faces, e.degenerate_triangles);
+  out << line;
+  if (e.reversibility) {
+    std::snprintf(line, sizeof line, "reversibility:        |QPX~ - X~| %.4g  |PQX - X| %.4g\n",
+                  e.reversibility->target_round_trip, e.reversibility->source_round_trip);
+    out << line;
+  }
+  return out.str();
+}
+
+}  // namespace libmatch

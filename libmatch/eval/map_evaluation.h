@@ -1,0 +1,76 @@
+// All measures of one map source → target in one call (paper §6.1, DESIGN §6), and their files.
+//
+//   MapEvaluation e = EvaluateMap(source, target, P, &gt, &Q, options);   // gt, Q may be nullptr
+//   WriteEvaluation(e, "out/eval");   // summary.json + *_curve.csv + per-item CSVs
+//
+// Distortions are measured on the mapped source triangles Y = P·X̃ (each source vertex sent to
+// its image on the target), with both meshes at unit area.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "libmatch/eval/distortion.h"
+#include "libmatch/eval/error_statistics.h"
+#include "libmatch/eval/geodesic_error.h"
+#include "libmatch/eval/ground_truth.h"
+#include "libmatch/eval/reversibility.h"
+#include "libmatch/mesh/surface_map.h"
+#include "libmatch/mesh/triangle_mesh.h"
+
+namespace libmatch {
+
+struct EvaluationOptions {
+  GeodesicErrorOptions geodesic;     // method, exact/heat switch, geodesic curve on [0, 0.25]
+  double conformal_curve_max = 1.0;  // cumulative curves of the distortions on [0, max]
+  double area_curve_max = 1.0;
+  int curve_samples = 101;
+  double degenerate_ratio = 1e-12;   // mapped/rest area below which a triangle is degenerate
+};
+
+struct MapEvaluation {
+  int source_vertices = 0, source_faces = 0, target_vertices = 0, target_faces = 0;
+
+  std::optional<GeodesicErrorResult> geodesic;  // present when ground truth was given
+
+  Eigen::VectorXd conformal_per_face;  // #F (source faces); +∞ for degenerate mapped triangles
+  Eigen::VectorXd area_per_face;       // #F
+  ErrorStatistics conformal;
+  ErrorStatistics area;
+
+  Eigen::VectorXd mean_curvature_source;  // #V, unit-area units (H·√area)
+  double mean_curvature_error = 0.0;      // ‖PH̃ − H‖_X at unit area
+
+  int flipped_triangles = 0;
+  int degenerate_triangles = 0;
+
+  std::optional<Reversibility> reversibility;  // present when Q was given
+};
+
+// P: #V rows on the target. gt: optional ground truth (source vertex → target point). Q: optional
+// reverse map target → source (#Ṽ rows), for the reversibility measures. Throws InputError on
+// inconsistent inputs; never returns NaN in a field (+∞ only where documented).
+MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap& P,
+                          const GroundTruth* gt, const SurfaceMap* Q,
+                          const EvaluationOptions& options = {});
+
+// The summary as JSON text (keys: geodesic_error {mean, median, p90, max, auc, count,
+// mean_symmetric, method, heat_deviation}, conformal_distortion {mean, median, p90, max, auc,
+// infinite}, area_distortion {…}, mean_curvature_error, flipped_triangles, degenerate_triangles,
+// reversibility {target_round_trip, source_round_trip}, sizes). +∞ is written as null.
+std::string EvaluationSummaryJson(const MapEvaluation& evaluation);
+
+// Writes into `dir` (created if missing), each file atomically (temporary name, then rename):
+//   summary.json                      EvaluationSummaryJson
+//   geodesic_error_curve.csv          threshold,fraction          (with ground truth)
+//   geodesic_errors.csv               source_vertex,error[,symmetric_error]
+//   conformal_distortion_curve.csv    threshold,fraction
+//   area_distortion_curve.csv         threshold,fraction
+//   face_distortion.csv               face,conformal,area         (inf for degenerate)
+void WriteEvaluation(const MapEvaluation& evaluation, const std::string& dir);
+
+// A short human-readable multi-line summary (for programs' standard output).
+std::string FormatEvaluation(const MapEvaluation& evaluation);
+
+}  // namespace libmatch

@@ -1,5 +1,6 @@
 #include "libmatch/eval/curvature.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <string>
 

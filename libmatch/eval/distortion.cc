@@ -1,5 +1,7 @@
 #include "libmatch/eval/distortion.h"
 
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
 #include <string>

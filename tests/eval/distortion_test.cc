@@ -1,0 +1,112 @@
+#include "libmatch/eval/distortion.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <cmath>
+
+#include "libmatch/mesh/generators.h"
+#include "libmatch/util/error.h"
+#include "test_support.h"
+
+namespace libmatch {
+namespace {
+
+// Applies the in-plane linear map A (2×2) to the x, y coordinates of a planar mesh.
+Vertices ApplyPlanar(const Vertices& X, const Eigen::Matrix2d& A) {
+  Vertices Y = X;
+  for (int i = 0; i < X.rows(); ++i) Y.row(i).head<2>() = (A * X.row(i).head<2>().transpose()).transpose();
+  return Y;
+}
+
+// The map that sends grid vertex (i, j) to (nx − i, j): a mirror image x ↦ w − x.
+Eigen::VectorXi MirrorVertexMap(int nx, int ny) {
+  Eigen::VectorXi m((nx + 1) * (ny + 1));
+  const TriangleMesh grid = MakeGrid(nx, ny);
+  for (int v = 0; v < m.size(); ++v) {
+    const Eigen::RowVector3d p = grid.V().row(v);
+    int best = 0;
+    double best_d = 1e300;
+    for (int u = 0; u < m.size(); ++u) {
+      const double d = (grid.V().row(u) - Eigen::RowVector3d(1.0 - p(0), p(1), p(2))).squaredNorm();
+      if (d < best_d) best = u, best_d = d;
+    }
+    m(v) = best;
+  }
+  return m;
+}
+
+TEST(Distortion, IdentityHasNoDistortion) {
+  const TriangleMesh sphere = MakeIcosphere(2);
+  const Eigen::VectorXd c = ConformalDistortion(sphere.V(), sphere.V(), sphere.F());
+  const Eigen::VectorXd a = AreaDistortion(sphere.V(), sphere.V(), sphere.F(), sphere.total_area(), sphere.total_area());
+  EXPECT_LT(c.cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(a.cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(Distortion, AffineMapMatchesSingularValueClosedForm) {
+  const TriangleMesh grid = MakeGrid(6, 5, 1.0, 0.8);
+  Eigen::Matrix2d A;
+  A << 1.5, 0.4, -0.2, 0.8;
+  const Vertices Y = ApplyPlanar(grid.V(), A);
+  const Eigen::Vector2d sigma = Eigen::JacobiSVD<Eigen::Matrix2d>(A).singularValues();
+  const double conformal = sigma(0) / sigma(1) + sigma(1) / sigma(0) - 2.0;
+  const Eigen::VectorXd c = ConformalDistortion(grid.V(), Y, grid.F());
+  for (int f = 0; f < c.size(); ++f) EXPECT_NEAR(c(f), conformal, 1e-12) << "face " << f;
+  // With equal normalising areas the area ratio is |det A| on every triangle; with the true
+  // areas of both meshes (a uniform affine map) it is 0.
+  const double area = grid.total_area();
+  const Eigen::VectorXd a_raw = AreaDistortion(grid.V(), Y, grid.F(), area, area);
+  for (int f = 0; f < a_raw.size(); ++f) EXPECT_NEAR(a_raw(f), std::abs(std::log(std::abs(A.determinant()))), 1e-12);
+  const Eigen::VectorXd a_unit = AreaDistortion(grid.V(), Y, grid.F(), area, area * std::abs(A.determinant()));
+  EXPECT_LT(a_unit.cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(Distortion, UniformScalingAndRigidMotionAreConformal) {
+  const TriangleMesh sphere = MakeIcosphere(2);
+  std::mt19937 rng(7);
+  const Vertices Y = testing::RandomRigidMotion(Vertices(3.7 * sphere.V()), rng);
+  EXPECT_LT(ConformalDistortion(sphere.V(), Y, sphere.F()).maxCoeff(), 1e-10);
+  // Area distortion at unit area: the scaled copy has 3.7² times the area, so 0 again.
+  const TriangleMesh scaled = sphere.WithVertices(Y);
+  EXPECT_LT(AreaDistortion(sphere.V(), Y, sphere.F(), sphere.total_area(), scaled.total_area()).maxCoeff(), 1e-10);
+}
+
+TEST(Distortion, DegenerateMappedTriangleIsInfinite) {
+  const TriangleMesh grid = MakeGrid(2, 2);
+  Vertices Y = grid.V();
+  Y.col(1).setZero();  // everything collapsed onto the x axis
+  EXPECT_TRUE(std::isinf(ConformalDistortion(grid.V(), Y, grid.F())(0)));
+  EXPECT_TRUE(std::isinf(AreaDistortion(grid.V(), Y, grid.F(), 1.0, 1.0)(0)));
+}
+
+TEST(Distortion, ShapeMismatchIsAnInputError) {
+  const TriangleMesh grid = MakeGrid(2, 2);
+  EXPECT_THROW(ConformalDistortion(grid.V(), Vertices(grid.V().topRows(3)), grid.F()), InputError);
+}
+
+TEST(Orientation, IdentityHasNoFlipsAndMirrorFlipsEverything) {
+  const TriangleMesh grid = MakeGrid(5, 4);
+  const SurfaceMap identity = SurfaceMap::FromVertexMap(
+      Eigen::VectorXi::LinSpaced(grid.num_vertices(), 0, grid.num_vertices() - 1), grid.F());
+  const OrientationCheck none = CheckOrientation(grid, grid, identity);
+  EXPECT_EQ(none.num_flipped, 0);
+  EXPECT_EQ(none.num_degenerate, 0);
+  const SurfaceMap mirror = SurfaceMap::FromVertexMap(MirrorVertexMap(5, 4), grid.F());
+  const OrientationCheck all = CheckOrientation(grid, grid, mirror);
+  EXPECT_EQ(all.num_flipped, grid.num_faces());
+}
+
+TEST(Orientation, CollapsedTrianglesAreDegenerateNotFlipped) {
+  const TriangleMesh grid = MakeGrid(2, 2);
+  // Every source vertex to target vertex 0.
+  const SurfaceMap collapse = SurfaceMap::FromVertexMap(Eigen::VectorXi::Zero(grid.num_vertices()), grid.F());
+  const OrientationCheck check = CheckOrientation(grid, grid, collapse);
+  EXPECT_EQ(check.num_flipped, 0);
+  EXPECT_EQ(check.num_degenerate, grid.num_faces());
+}
+
+}  // namespace
+}  // namespace libmatch

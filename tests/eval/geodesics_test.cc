@@ -1,0 +1,133 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "libmatch/eval/exact_geodesics.h"
+#include "libmatch/eval/geodesic_error.h"
+#include "libmatch/eval/heat_geodesics.h"
+#include "libmatch/mesh/generators.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace {
+
+SurfacePoint RandomPoint(int num_faces, std::mt19937& rng) {
+  std::uniform_int_distribution<int> face(0, num_faces - 1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  SurfacePoint p;
+  p.face = face(rng);
+  double a = u(rng), b = u(rng);
+  if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
+  p.bary = Eigen::Vector3d(1.0 - a - b, a, b);
+  return p;
+}
+
+double GreatCircle(const Eigen::RowVector3d& a, const Eigen::RowVector3d& b, double r) {
+  return r * std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+}
+
+TEST(ExactGeodesics, FlatGridGivesEuclideanDistance) {
+  const TriangleMesh grid = MakeGrid(8, 6, 2.0, 1.5);
+  std::mt19937 rng(3);
+  ExactGeodesics geodesics(grid);
+  for (int trial = 0; trial < 3; ++trial) {
+    const SurfacePoint source = RandomPoint(grid.num_faces(), rng);
+    std::vector<SurfacePoint> targets;
+    for (int k = 0; k < 20; ++k) targets.push_back(RandomPoint(grid.num_faces(), rng));
+    const Eigen::VectorXd d = geodesics.Distances(source, targets);
+    const Eigen::RowVector3d s = source.Evaluate(grid.V(), grid.F());
+    for (int k = 0; k < 20; ++k)
+      EXPECT_NEAR(d(k), (targets[k].Evaluate(grid.V(), grid.F()) - s).norm(), 1e-9);
+  }
+}
+
+TEST(ExactGeodesics, SphereWithinOnePercentOfGreatCircle) {
+  const double r = 1.5;
+  const TriangleMesh sphere = MakeIcosphere(3, r);  // 642 vertices
+  ExactGeodesics geodesics(sphere);
+  std::mt19937 rng(11);
+  double worst = 0.0;
+  for (int trial = 0; trial < 2; ++trial) {
+    const SurfacePoint source = RandomPoint(sphere.num_faces(), rng);
+    const Eigen::VectorXd d = geodesics.VertexDistances(source);
+    const Eigen::RowVector3d s = source.Evaluate(sphere.V(), sphere.F());
+    for (int v = 0; v < sphere.num_vertices(); ++v) {
+      const double analytic = GreatCircle(s, sphere.V().row(v), r);
+      if (analytic < 0.3 * r) continue;  // relative error is meaningless next to the source
+      worst = std::max(worst, std::abs(d(v) - analytic) / analytic);
+    }
+  }
+  std::printf("exact geodesics on icosphere(3): max relative deviation from great circle %.4f\n", worst);
+  EXPECT_LT(worst, 0.01);
+}
+
+TEST(HeatGeodesics, SphereWithinMeasuredToleranceOfExactAndAnalytic) {
+  const double r = 1.0;
+  const TriangleMesh sphere = MakeIcosphere(3, r);
+  HeatGeodesics heat(sphere);
+  ExactGeodesics exact(sphere);
+  double worst_analytic = 0.0, worst_exact = 0.0;
+  for (const int source : {0, 17, 300}) {
+    const Eigen::VectorXd h = heat.VertexDistances(source);
+    const Eigen::VectorXd e = exact.Distances(
+        SurfaceMap::FromVertexMap(Eigen::VectorXi::Constant(1, source), sphere.F())[0],
+        SurfaceMap::FromVertexMap(Eigen::VectorXi::LinSpaced(sphere.num_vertices(), 0, sphere.num_vertices() - 1),
+                                  sphere.F()).points());
+    EXPECT_NEAR(h(source), 0.0, 1e-9);
+    for (int v = 0; v < sphere.num_vertices(); ++v) {
+      const double analytic = GreatCircle(sphere.V().row(source), sphere.V().row(v), r);
+      worst_analytic = std::max(worst_analytic, std::abs(h(v) - analytic));
+      worst_exact = std::max(worst_exact, std::abs(h(v) - e(v)));
+    }
+  }
+  std::printf("heat method on icosphere(3), radius 1: max |heat - great circle| %.4f, max |heat - exact| %.4f\n",
+              worst_analytic, worst_exact);
+  // Measured: ≈0.05 on this mesh (edge length ≈0.15); 0.1 leaves room without hiding a failure
+  // (the sphere's half circumference is π).
+  EXPECT_LT(worst_analytic, 0.1);
+  EXPECT_LT(worst_exact, 0.1);
+}
+
+TEST(HeatGeodesics, FaceInteriorSourceUsesTheCornerRule) {
+  const TriangleMesh grid = MakeGrid(10, 10);
+  HeatGeodesics heat(grid);
+  std::mt19937 rng(5);
+  const SurfacePoint source = RandomPoint(grid.num_faces(), rng);
+  std::vector<SurfacePoint> targets;
+  for (int k = 0; k < 30; ++k) targets.push_back(RandomPoint(grid.num_faces(), rng));
+  targets.push_back(source);
+  const Eigen::VectorXd d = heat.Distances(source, targets);
+  const Eigen::RowVector3d s = source.Evaluate(grid.V(), grid.F());
+  double worst = 0.0;
+  for (int k = 0; k < 30; ++k)
+    worst = std::max(worst, std::abs(d(k) - (targets[k].Evaluate(grid.V(), grid.F()) - s).norm()));
+  std::printf("heat method, face-interior source on a 10x10 unit grid: max |heat - euclidean| %.4f\n", worst);
+  EXPECT_LT(worst, 0.1);  // one edge length (0.1 … 0.14) bounds the corner rule's overestimate
+  EXPECT_DOUBLE_EQ(d(30), 0.0);
+}
+
+TEST(PairedGeodesicDistances, ExactAndHeatAgreeOnAGridAndRefuseBadInput) {
+  const TriangleMesh grid = MakeGrid(6, 6);
+  std::mt19937 rng(9);
+  std::vector<SurfacePoint> from, to;
+  for (int k = 0; k < 12; ++k) {
+    from.push_back(RandomPoint(grid.num_faces(), rng));
+    to.push_back(SurfaceMap::FromVertexMap(Eigen::VectorXi::Constant(1, k % 5), grid.F())[0]);
+  }
+  const Eigen::VectorXd exact = PairedGeodesicDistances(grid, from, to, GeodesicMethod::kExact);
+  const Eigen::VectorXd heat = PairedGeodesicDistances(grid, from, to, GeodesicMethod::kHeat);
+  for (int k = 0; k < 12; ++k) {
+    EXPECT_NEAR(exact(k), (from[k].Evaluate(grid.V(), grid.F()) - to[k].Evaluate(grid.V(), grid.F())).norm(), 1e-9);
+    // Heat is weakest at the boundary (all sources here are boundary vertices): measured ≤ 0.065
+    // on this grid of edge length 1/6.
+    EXPECT_NEAR(heat(k), exact(k), 0.1);
+  }
+  to[3].face = grid.num_faces();
+  EXPECT_THROW(PairedGeodesicDistances(grid, from, to, GeodesicMethod::kExact), InputError);
+  EXPECT_THROW(ParseGeodesicMethod("dijkstra"), InputError);
+}
+
+}  // namespace
+}  // namespace libmatch

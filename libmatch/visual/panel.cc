@@ -1,0 +1,66 @@
+#include "libmatch/visual/panel.h"
+
+#include <algorithm>
+
+#include "libmatch/eval/curvature.h"
+#include "libmatch/util/error.h"
+#include "libmatch/visual/normal_transfer.h"
+#include "libmatch/visual/texture.h"
+#include "libmatch/visual/texture_transfer.h"
+
+namespace libmatch {
+
+Image ComposeSideBySide(const std::vector<Image>& images, int gap, std::array<std::uint8_t, 3> background) {
+  if (images.empty()) throw InputError("panel: no images to compose");
+  int width = gap * (static_cast<int>(images.size()) - 1), height = 0;
+  for (const Image& im : images) width += im.width, height = std::max(height, im.height);
+  Image panel(width, height, background[0], background[1], background[2]);
+  int x0 = 0;
+  for (const Image& im : images) {
+    const int y0 = (height - im.height) / 2;
+    for (int y = 0; y < im.height; ++y)
+      std::copy(im.at(0, y), im.at(0, y) + 3 * im.width, panel.at(x0, y0 + y));
+    x0 += im.width + gap;
+  }
+  return panel;
+}
+
+Image RenderMapPanel(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap* initial,
+                     const SurfaceMap& result, const PanelOptions& options) {
+  std::vector<const SurfaceMap*> maps;
+  if (initial) maps.push_back(initial);
+  maps.push_back(&result);
+  for (const SurfaceMap* P : maps)
+    if (P->size() != source.num_vertices())
+      throw InputError("panel: a map has " + std::to_string(P->size()) + " rows but the source has " +
+                       std::to_string(source.num_vertices()) + " vertices");
+  std::vector<Image> panes;
+  if (options.style == PanelStyle::kTexture) {
+    const Image texture = MakeCheckerTexture(options.texture_size, options.texture_cells);
+    const Eigen::MatrixX2d uv = PlanarProjectionUV(target.V(), options.projection);
+    SurfaceColors colors;
+    colors.texture = &texture;
+    colors.uv = uv;
+    panes.push_back(RenderMesh(target.V(), target.F(), colors, options.view));
+    for (const SurfaceMap* P : maps) {
+      colors.uv = TransferUV(*P, uv, target.F());
+      panes.push_back(RenderMesh(source.V(), source.F(), colors, options.view));
+    }
+  } else {
+    SurfaceColors colors;
+    colors.vertex_colors = NormalColors(VertexNormals(target.V(), target.F()));
+    panes.push_back(RenderMesh(target.V(), target.F(), colors, options.view));
+    for (const SurfaceMap* P : maps) {
+      colors.vertex_colors = TransferNormalColors(*P, target);
+      panes.push_back(RenderMesh(source.V(), source.F(), colors, options.view));
+    }
+  }
+  return ComposeSideBySide(panes, 8, options.view.background);
+}
+
+void WritePanel(const std::string& png_path, const TriangleMesh& source, const TriangleMesh& target,
+                const SurfaceMap* initial, const SurfaceMap& result, const PanelOptions& options) {
+  WritePng(png_path, RenderMapPanel(source, target, initial, result, options));
+}
+
+}  // namespace libmatch

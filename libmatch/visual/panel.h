@@ -1,0 +1,42 @@
+// Side-by-side pictures of a map, like the paper's Fig. 1 and 12: "target | initial map | result".
+// The target is drawn with its own planar-projection texture (or its normal colours), the source
+// with the same texture (colours) carried through each map, all from the same view direction and
+// each framed on its own bounding box.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "libmatch/mesh/surface_map.h"
+#include "libmatch/mesh/triangle_mesh.h"
+#include "libmatch/visual/image.h"
+#include "libmatch/visual/planar_uv.h"
+#include "libmatch/visual/raster.h"
+
+namespace libmatch {
+
+// Images placed left to right with `gap` background pixels between them (heights may differ;
+// shorter ones are centred vertically).
+Image ComposeSideBySide(const std::vector<Image>& images, int gap = 8,
+                        std::array<std::uint8_t, 3> background = {255, 255, 255});
+
+enum class PanelStyle { kTexture, kNormals };
+
+struct PanelOptions {
+  RenderView view;                 // size of each pane, view direction, background
+  PanelStyle style = PanelStyle::kTexture;
+  PlanarProjection projection;     // target UVs for kTexture
+  int texture_size = 1024;
+  int texture_cells = 16;
+};
+
+// Panes: target, then the source through `initial` (skipped when nullptr), then through `result`.
+// Maps: #V rows (source vertices) on the target.
+Image RenderMapPanel(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap* initial,
+                     const SurfaceMap& result, const PanelOptions& options = {});
+
+// RenderMapPanel written as PNG (atomically). This is what `match` calls at the end of a run.
+void WritePanel(const std::string& png_path, const TriangleMesh& source, const TriangleMesh& target,
+                const SurfaceMap* initial, const SurfaceMap& result, const PanelOptions& options = {});
+
+}  // namespace libmatch

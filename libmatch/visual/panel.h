@@ -27,7 +27,7 @@ struct PanelOptions {
   PanelStyle style = PanelStyle::kTexture;
   PlanarProjection projection;     // target UVs for kTexture
   int texture_size = 1024;
-  int texture_cells = 16;
+  int texture_cells = 24;
 };
 
 // Panes: target, then the source through `initial` (skipped when nullptr), then through `result`.

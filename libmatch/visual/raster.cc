@@ -37,19 +37,21 @@ Image RenderMesh(const Vertices& V, const Faces& F, const SurfaceColors& colors,
   right.normalize();
   const Eigen::Vector3d up = eye.cross(right);
 
-  const Eigen::Vector3d lo = V.rows() ? Eigen::Vector3d(V.colwise().minCoeff().transpose()) : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d hi = V.rows() ? Eigen::Vector3d(V.colwise().maxCoeff().transpose()) : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d centre = 0.5 * (lo + hi);
-  const double radius = std::max(0.5 * (hi - lo).norm(), 1e-300);
-  const double scale = (1.0 - 2.0 * view.margin) * 0.5 * std::min(W, H) / radius;
-
-  // Screen position (x right, y down, pixels) and depth (larger = nearer) of every vertex.
-  Eigen::MatrixX3d S(V.rows(), 3);
+  // Orthographic projection onto (right, up); the projected bounding box is centred and scaled to
+  // fill the image minus the margin.
+  Eigen::MatrixX3d S(V.rows(), 3);  // screen x (right), y (down), depth (larger = nearer)
   for (int i = 0; i < V.rows(); ++i) {
-    const Eigen::Vector3d p = V.row(i).transpose() - centre;
-    S(i, 0) = 0.5 * W + scale * p.dot(right);
-    S(i, 1) = 0.5 * H - scale * p.dot(up);
+    const Eigen::Vector3d p = V.row(i).transpose();
+    S(i, 0) = p.dot(right);
+    S(i, 1) = -p.dot(up);
     S(i, 2) = p.dot(eye);
+  }
+  if (V.rows() > 0) {
+    const Eigen::RowVector3d lo = S.colwise().minCoeff(), hi = S.colwise().maxCoeff();
+    const double extent_x = std::max(hi(0) - lo(0), 1e-300), extent_y = std::max(hi(1) - lo(1), 1e-300);
+    const double scale = (1.0 - 2.0 * view.margin) * std::min(W / extent_x, H / extent_y);
+    S.col(0) = ((S.col(0).array() - 0.5 * (lo(0) + hi(0))) * scale + 0.5 * W).matrix();
+    S.col(1) = ((S.col(1).array() - 0.5 * (lo(1) + hi(1))) * scale + 0.5 * H).matrix();
   }
 
   // Visibility pass: nearest face and its barycentrics per pixel.
@@ -96,7 +98,7 @@ Image RenderMesh(const Vertices& V, const Faces& F, const SurfaceColors& colors,
         Eigen::Vector3d n = Eigen::Vector3d::Zero();
         for (int j = 0; j < 3; ++j) n += w(j) * N.row(F(f, j)).transpose();
         const double lambert = n.norm() > 0.0 ? std::abs(n.normalized().dot(light)) : 1.0;
-        const double intensity = 0.3 + 0.7 * lambert;
+        const double intensity = 0.4 + 0.6 * lambert;
         double base[3] = {0.8, 0.8, 0.8};
         if (use_colors) {
           for (int c = 0; c < 3; ++c)

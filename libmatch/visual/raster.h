@@ -31,8 +31,8 @@ struct SurfaceColors {
   const Image* texture = nullptr;
 };
 
-// Draws V (#V×3), F (#F×3) framed so that its bounding sphere (about the bounding-box centre)
-// fills the image minus the margin. Throws InputError on mismatched sizes or non-finite input.
+// Draws V (#V×3), F (#F×3) framed so that its projected bounding box is centred and fills the
+// image minus the margin. Throws InputError on mismatched sizes or non-finite input.
 Image RenderMesh(const Vertices& V, const Faces& F, const SurfaceColors& colors, const RenderView& view = {});
 
 }  // namespace libmatch

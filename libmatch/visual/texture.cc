@@ -20,7 +20,7 @@ Image MakeCheckerTexture(int size, int cells) {
       const double r = std::clamp(1.0 - 2.0 * u, 0.0, 1.0), b = std::clamp(2.0 * u - 1.0, 0.0, 1.0);
       const double g = 1.0 - r - b;
       const bool dark = ((x / cell) + (y / cell)) % 2 == 1;
-      const double light = (dark ? 0.45 : 0.85) * (0.6 + 0.4 * v);
+      const double light = (dark ? 0.55 : 1.0) * (0.7 + 0.3 * v);
       const bool on_line = x % cell < line || y % cell < line;
       std::uint8_t* p = image.at(x, y);
       if (on_line) {

@@ -8,7 +8,7 @@
 namespace libmatch {
 
 // size×size pixels, cells×cells checker squares (UV [0,1]² covers the image once).
-Image MakeCheckerTexture(int size = 1024, int cells = 16);
+Image MakeCheckerTexture(int size = 1024, int cells = 24);
 
 // Bilinear lookup at (u, v), repeating outside [0,1) (v = 0 is the image's bottom row). RGB in [0,1].
 void SampleTexture(const Image& texture, double u, double v, double rgb[3]);

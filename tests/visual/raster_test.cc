@@ -30,9 +30,9 @@ TEST(RenderMesh, SphereCoversTheCentreAndLeavesTheCornersEmpty) {
   ASSERT_EQ(im.height, 120);
   EXPECT_FALSE(IsBackground(im, 80, 60));
   for (const auto& [x, y] : {std::pair{0, 0}, {159, 0}, {0, 119}, {159, 119}}) EXPECT_TRUE(IsBackground(im, x, y));
-  // Framing fits the bounding box's circumsphere (radius 2√3) into (1 − 2·margin)·60 px, so the
-  // sphere's silhouette is a disc of radius 0.9·60/√3 px around the centre.
-  const double r = 0.9 * 60.0 / std::sqrt(3.0);
+  // Framing fits the projected bounding box (height ≈ 2r) into (1 − 2·margin)·120 px, so the
+  // sphere's silhouette is a disc of radius ≈ 0.9·60 px around the centre.
+  const double r = 0.9 * 60.0;
   EXPECT_FALSE(IsBackground(im, 80 + static_cast<int>(0.9 * r), 60));
   EXPECT_TRUE(IsBackground(im, 80 + static_cast<int>(1.1 * r), 60));
   std::set<int> shades;

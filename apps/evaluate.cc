@@ -1,0 +1,167 @@
+// evaluate: the paper's error measures of a map (§6.1) — geodesic error against ground truth,
+// conformal and area distortion, mean curvature error, flipped triangles, reversibility — written
+// to DIR/summary.json and CSV curves; optionally pictures (texture/normal transfer, a PNG panel).
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "libmatch/eval/map_evaluation.h"
+#include "libmatch/mesh/map_io.h"
+#include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/util/error.h"
+#include "libmatch/visual/normal_transfer.h"
+#include "libmatch/visual/panel.h"
+#include "libmatch/visual/texture.h"
+#include "libmatch/visual/texture_transfer.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: evaluate --source S --target T --map P --output DIR\n"
+    "                [--gt-vts A.vts B.vts [--gt-sym B.sym.vts] | --gt-landmarks A.vts B.vts\n"
+    "                 [--skip-landmarks K] | --gt-v2v FILE] [--reverse-map Q]\n"
+    "                 [--geodesic auto|exact|heat] [--one-based] [--pictures]\n"
+    "  --map P           source -> target map: a libmatch surface map file, or a vertex map\n"
+    "                    (one target vertex per line, 0-based; --one-based for 1-based files)\n"
+    "  --gt-vts A B      FAUST_r ground truth: line k of A.vts <-> line k of B.vts (1-based ids);\n"
+    "                    B.sym.vts beside B.vts is used as the mirrored ground truth if present\n"
+    "  --gt-sym FILE     mirrored ground truth for the target (FAUST .sym.vts), explicitly\n"
+    "  --gt-landmarks A B  SHREC'07 landmarks 'vid x y z' (0-based), line k <-> line k;\n"
+    "  --skip-landmarks K  the first K landmark lines are left out (they fed the initializer)\n"
+    "  --gt-v2v FILE     dense ground truth: one 0-based target vertex per source vertex\n"
+    "  --reverse-map Q   target -> source map (same formats) for the reversibility measures\n"
+    "  --geodesic M      exact (CGAL shortest paths), heat (CGAL heat method, its deviation from\n"
+    "                    exact is measured on a sample and printed) or auto (default: exact up to\n"
+    "                    64 distinct ground-truth points)\n"
+    "  --pictures        also write DIR/texture.obj+.mtl+_texture.png, DIR/normals.ply and\n"
+    "                    DIR/panel.png (target | source through the map)\n"
+    "Exit code: 0 ok, 2 bad input.\n";
+
+bool IsSurfaceMapFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw libmatch::InputError("cannot open map file " + path);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty()) return line.find("libmatch surface map") != std::string::npos;
+  return false;
+}
+
+libmatch::SurfaceMap ReadAnyMap(const std::string& path, const libmatch::TriangleMesh& from,
+                                const libmatch::TriangleMesh& to, bool one_based) {
+  using namespace libmatch;
+  if (IsSurfaceMapFile(path)) return ReadSurfaceMap(path, from.num_vertices(), to.num_vertices(), to.num_faces());
+  return SurfaceMap::FromVertexMap(ReadVertexMap(path, from.num_vertices(), to.num_vertices(), one_based), to.F());
+}
+
+Eigen::VectorXi ToVector(const std::vector<int>& ids) {
+  return Eigen::Map<const Eigen::VectorXi>(ids.data(), static_cast<Eigen::Index>(ids.size()));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace libmatch;
+  std::string source_path, target_path, map_path, output, reverse_path, v2v_path, sym_path;
+  std::string gt_a, gt_b, gt_kind;
+  std::string geodesic = "auto";
+  int skip_landmarks = 0;
+  bool one_based = false, pictures = false;
+  try {
+    auto value = [&](int& i) -> std::string {
+      if (i + 1 >= argc) throw InputError(std::string("option ") + argv[i] + " needs a value");
+      return argv[++i];
+    };
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      if (arg == "--help" || arg == "-h") {
+        std::fputs(kUsage, stdout);
+        return kExitOk;
+      } else if (arg == "--source") source_path = value(i);
+      else if (arg == "--target") target_path = value(i);
+      else if (arg == "--map") map_path = value(i);
+      else if (arg == "--output") output = value(i);
+      else if (arg == "--reverse-map") reverse_path = value(i);
+      else if (arg == "--gt-v2v") v2v_path = value(i), gt_kind = "v2v";
+      else if (arg == "--gt-vts" || arg == "--gt-landmarks") {
+        gt_a = value(i);
+        gt_b = value(i);
+        gt_kind = arg == "--gt-vts" ? "vts" : "landmarks";
+      } else if (arg == "--gt-sym") sym_path = value(i);
+      else if (arg == "--skip-landmarks") skip_landmarks = std::stoi(value(i));
+      else if (arg == "--geodesic") geodesic = value(i);
+      else if (arg == "--one-based") one_based = true;
+      else if (arg == "--pictures") pictures = true;
+      else throw InputError("unknown option " + arg);
+    }
+    if (source_path.empty() || target_path.empty() || map_path.empty() || output.empty())
+      throw InputError("--source, --target, --map and --output are required");
+    if (skip_landmarks < 0) throw InputError("--skip-landmarks must be ≥ 0");
+
+    const TriangleMesh source = LoadMesh(source_path).mesh;
+    const TriangleMesh target = LoadMesh(target_path).mesh;
+    const SurfaceMap P = ReadAnyMap(map_path, source, target, one_based);
+
+    std::optional<GroundTruth> gt;
+    if (gt_kind == "v2v") {
+      gt = GroundTruthFromVertexMap(ReadVertexMap(v2v_path, source.num_vertices(), target.num_vertices()), target.F());
+    } else if (gt_kind == "vts") {
+      const Eigen::VectorXi a = ToVector(ReadFaustVts(gt_a, source.num_vertices()));
+      const Eigen::VectorXi b = ToVector(ReadFaustVts(gt_b, target.num_vertices()));
+      if (sym_path.empty() && gt_b.size() > 4 && gt_b.compare(gt_b.size() - 4, 4, ".vts") == 0) {
+        const std::string candidate = gt_b.substr(0, gt_b.size() - 4) + ".sym.vts";
+        if (std::filesystem::exists(candidate) && candidate != gt_b) sym_path = candidate;
+      }
+      if (a.size() != b.size())
+        throw InputError(gt_a + " has " + std::to_string(a.size()) + " lines but " + gt_b + " has " +
+                         std::to_string(b.size()));
+      if (!sym_path.empty()) {
+        const Eigen::VectorXi s = ToVector(ReadFaustVts(sym_path, target.num_vertices()));
+        gt = GroundTruthFromVertexPairs(a, b, target.F(), &s);
+        std::printf("symmetric ground truth: %s\n", sym_path.c_str());
+      } else {
+        gt = GroundTruthFromVertexPairs(a, b, target.F());
+      }
+    } else if (gt_kind == "landmarks") {
+      const std::vector<int> a = ReadShrecLandmarks(gt_a, source.num_vertices());
+      const std::vector<int> b = ReadShrecLandmarks(gt_b, target.num_vertices());
+      if (a.size() != b.size())
+        throw InputError(gt_a + " has " + std::to_string(a.size()) + " landmarks but " + gt_b + " has " +
+                         std::to_string(b.size()));
+      if (skip_landmarks >= static_cast<int>(a.size()))
+        throw InputError("--skip-landmarks " + std::to_string(skip_landmarks) + " leaves none of the " +
+                         std::to_string(a.size()) + " landmarks to evaluate");
+      const std::vector<int> a_kept(a.begin() + skip_landmarks, a.end()), b_kept(b.begin() + skip_landmarks, b.end());
+      gt = GroundTruthFromVertexPairs(ToVector(a_kept), ToVector(b_kept), target.F());
+    }
+    if (!sym_path.empty() && gt_kind != "vts") throw InputError("--gt-sym goes with --gt-vts");
+
+    std::optional<SurfaceMap> Q;
+    if (!reverse_path.empty()) Q = ReadAnyMap(reverse_path, target, source, one_based);
+
+    EvaluationOptions options;
+    options.geodesic.method = ParseGeodesicMethod(geodesic);
+    const MapEvaluation e = EvaluateMap(source, target, P, gt ? &*gt : nullptr, Q ? &*Q : nullptr, options);
+    WriteEvaluation(e, output);
+    std::fputs(FormatEvaluation(e).c_str(), stdout);
+
+    if (pictures) {
+      const std::filesystem::path dir(output);
+      const Eigen::MatrixX2d uv = PlanarProjectionUV(target.V());
+      WriteTexturedObj((dir / "texture.obj").string(), source.V(), source.F(), TransferUV(P, uv, target.F()),
+                       MakeCheckerTexture());
+      WriteColoredPly((dir / "normals.ply").string(), source.V(), source.F(), TransferNormalColors(P, target));
+      WritePanel((dir / "panel.png").string(), source, target, nullptr, P);
+    }
+    std::printf("wrote %s/summary.json\n", output.c_str());
+    return kExitOk;
+  } catch (const InputError& error) {
+    std::fprintf(stderr, "evaluate: %s\n", error.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument&) {
+    std::fprintf(stderr, "evaluate: a numeric option has a non-numeric value\n%s", kUsage);
+    return kExitBadInput;
+  }
+}

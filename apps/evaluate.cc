@@ -1,11 +1,13 @@
 // evaluate: the paper's error measures of a map (§6.1) — geodesic error against ground truth,
 // conformal and area distortion, mean curvature error, flipped triangles, reversibility — written
 // to DIR/summary.json and CSV curves; optionally pictures (texture/normal transfer, a PNG panel).
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "libmatch/eval/map_evaluation.h"
@@ -23,7 +25,7 @@ const char* kUsage =
     "usage: evaluate --source S --target T --map P --output DIR\n"
     "                [--gt-vts A.vts B.vts [--gt-sym B.sym.vts] | --gt-landmarks A.vts B.vts\n"
     "                 [--skip-landmarks K] | --gt-v2v FILE] [--reverse-map Q]\n"
-    "                 [--geodesic auto|exact|heat] [--one-based] [--pictures]\n"
+    "                 [--geodesic auto|exact|heat] [--threads N] [--one-based] [--pictures]\n"
     "  --map P           source -> target map: a libmatch surface map file, or a vertex map\n"
     "                    (one target vertex per line, 0-based; --one-based for 1-based files)\n"
     "  --gt-vts A B      FAUST_r ground truth: line k of A.vts <-> line k of B.vts (1-based ids);\n"
@@ -36,6 +38,7 @@ const char* kUsage =
     "  --geodesic M      exact (CGAL shortest paths), heat (CGAL heat method, its deviation from\n"
     "                    exact is measured on a sample and printed) or auto (default: exact up to\n"
     "                    64 distinct ground-truth points)\n"
+    "  --threads N       workers for the geodesic solves (default: all cores)\n"
     "  --pictures        also write DIR/texture.obj+.mtl+_texture.png, DIR/normals.ply and\n"
     "                    DIR/panel.png (target | source through the map)\n"
     "Exit code: 0 ok, 2 bad input.\n";
@@ -68,6 +71,7 @@ int main(int argc, char** argv) {
   std::string gt_a, gt_b, gt_kind;
   std::string geodesic = "auto";
   int skip_landmarks = 0;
+  int threads = std::max(1u, std::thread::hardware_concurrency());
   bool one_based = false, pictures = false;
   try {
     auto value = [&](int& i) -> std::string {
@@ -92,6 +96,7 @@ int main(int argc, char** argv) {
       } else if (arg == "--gt-sym") sym_path = value(i);
       else if (arg == "--skip-landmarks") skip_landmarks = std::stoi(value(i));
       else if (arg == "--geodesic") geodesic = value(i);
+      else if (arg == "--threads") threads = std::stoi(value(i));
       else if (arg == "--one-based") one_based = true;
       else if (arg == "--pictures") pictures = true;
       else throw InputError("unknown option " + arg);
@@ -143,6 +148,8 @@ int main(int argc, char** argv) {
 
     EvaluationOptions options;
     options.geodesic.method = ParseGeodesicMethod(geodesic);
+    if (threads < 1) throw InputError("--threads must be ≥ 1");
+    options.geodesic.threads = threads;
     const MapEvaluation e = EvaluateMap(source, target, P, gt ? &*gt : nullptr, Q ? &*Q : nullptr, options);
     WriteEvaluation(e, output);
     std::fputs(FormatEvaluation(e).c_str(), stdout);

@@ -1,6 +1,10 @@
 #include "libmatch/eval/geodesic_error.h"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -43,6 +47,36 @@ void SolveGroup(Solver& solver, const std::vector<int>& group, const std::vector
   for (size_t j = 0; j < group.size(); ++j) out(group[j]) = d(j);
 }
 
+// Solves every group with `threads` workers, each owning its own solver (CGAL's solvers keep
+// per-source state, so one instance cannot be shared). Groups write disjoint entries of `out`.
+template <typename Solver>
+void SolveAllGroups(const TriangleMesh& mesh, const std::vector<std::vector<int>>& groups,
+                    const std::vector<SurfacePoint>& from, const std::vector<SurfacePoint>& to, int threads,
+                    Eigen::VectorXd& out) {
+  threads = std::max(1, std::min<int>(threads, static_cast<int>(groups.size())));
+  std::atomic<size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto work = [&] {
+    try {
+      Solver solver(mesh);
+      for (size_t g = next++; g < groups.size(); g = next++) SolveGroup(solver, groups[g], from, to, out);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next = groups.size();
+    }
+  };
+  if (threads == 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
+    for (std::thread& t : pool) t.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
 }  // namespace
 
 const char* GeodesicMethodName(GeodesicMethod method) {
@@ -62,7 +96,7 @@ GeodesicMethod ParseGeodesicMethod(const std::string& name) {
 }
 
 Eigen::VectorXd PairedGeodesicDistances(const TriangleMesh& mesh, const std::vector<SurfacePoint>& from,
-                                        const std::vector<SurfacePoint>& to, GeodesicMethod method) {
+                                        const std::vector<SurfacePoint>& to, GeodesicMethod method, int threads) {
   if (from.size() != to.size())
     throw InputError("paired geodesic distances: " + std::to_string(from.size()) + " start points but " +
                      std::to_string(to.size()) + " end points");
@@ -71,11 +105,9 @@ Eigen::VectorXd PairedGeodesicDistances(const TriangleMesh& mesh, const std::vec
   Eigen::VectorXd out(from.size());
   const auto groups = GroupByTarget(to, mesh.F());
   if (method == GeodesicMethod::kExact) {
-    ExactGeodesics exact(mesh);
-    for (const auto& group : groups) SolveGroup(exact, group, from, to, out);
+    SolveAllGroups<ExactGeodesics>(mesh, groups, from, to, threads, out);
   } else if (method == GeodesicMethod::kHeat) {
-    HeatGeodesics heat(mesh);
-    for (const auto& group : groups) SolveGroup(heat, group, from, to, out);
+    SolveAllGroups<HeatGeodesics>(mesh, groups, from, to, threads, out);
   } else {
     throw InputError("paired geodesic distances: choose exact or heat, not auto");
   }
@@ -110,29 +142,44 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
 
   Eigen::VectorXd distances(from.size());
   if (method == GeodesicMethod::kExact) {
-    ExactGeodesics exact(target);
-    for (const auto& group : groups) SolveGroup(exact, group, from, to, distances);
+    SolveAllGroups<ExactGeodesics>(target, groups, from, to, options.threads, distances);
   } else {
-    HeatGeodesics heat(target);
-    for (const auto& group : groups) SolveGroup(heat, group, from, to, distances);
+    SolveAllGroups<HeatGeodesics>(target, groups, from, to, options.threads, distances);
     const int samples = std::min<int>(options.deviation_samples, static_cast<int>(groups.size()));
     if (samples > 0) {
+      HeatGeodesics heat(target);
       ExactGeodesics exact(target);
-      Eigen::VectorXd exact_distances(from.size());
+      const std::vector<SurfacePoint> vertices =
+          SurfaceMap::FromVertexMap(Eigen::VectorXi::LinSpaced(target.num_vertices(), 0, target.num_vertices() - 1),
+                                    target.F())
+              .points();
+      // Queries: the group's own pairs first, then every vertex.
       HeatDeviation& dev = result.heat_deviation;
-      double sum = 0.0;
+      double sum = 0.0, field_sum = 0.0;
+      long field_count = 0;
       for (int s = 0; s < samples; ++s) {
         const auto& group = groups[static_cast<size_t>(s) * groups.size() / samples];
-        SolveGroup(exact, group, from, to, exact_distances);
-        for (int k : group) {
-          const double diff = std::abs(distances(k) - exact_distances(k)) * normaliser;
-          sum += diff;
-          dev.max_abs = std::max(dev.max_abs, diff);
-          ++dev.sampled_pairs;
+        std::vector<SurfacePoint> queries;
+        for (int k : group) queries.push_back(from[k]);
+        queries.insert(queries.end(), vertices.begin(), vertices.end());
+        const Eigen::VectorXd e = exact.Distances(to[group.front()], queries);
+        const Eigen::VectorXd h = heat.Distances(to[group.front()], queries);
+        for (int q = 0; q < static_cast<int>(queries.size()); ++q) {
+          const double diff = std::abs(h(q) - e(q)) * normaliser;
+          if (q < static_cast<int>(group.size())) {
+            sum += diff;
+            dev.max_abs = std::max(dev.max_abs, diff);
+            ++dev.sampled_pairs;
+          } else {
+            field_sum += diff;
+            dev.field_max_abs = std::max(dev.field_max_abs, diff);
+            ++field_count;
+          }
         }
         ++dev.sampled_sources;
       }
       dev.mean_abs = dev.sampled_pairs > 0 ? sum / dev.sampled_pairs : 0.0;
+      dev.field_mean_abs = field_count > 0 ? field_sum / field_count : 0.0;
     }
   }
   // The heat method can return tiny negative values next to the source.

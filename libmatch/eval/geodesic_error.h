@@ -32,18 +32,25 @@ struct GeodesicErrorOptions {
   int deviation_samples = 8;
   double curve_max = 0.25;  // cumulative curve on [0, curve_max] (normalised geodesic units)
   int curve_samples = 101;
+  // Worker threads for the geodesic solves (each holds its own copy of the solver).
+  int threads = 1;
 };
 
 // Geodesic distances d(from_k, to_k) on `mesh` for k = 0 … #pairs−1; one geodesic solve per
-// distinct `to` point. method must be kExact or kHeat.
+// distinct `to` point, spread over `threads` workers. method must be kExact or kHeat.
 Eigen::VectorXd PairedGeodesicDistances(const TriangleMesh& mesh, const std::vector<SurfacePoint>& from,
-                                        const std::vector<SurfacePoint>& to, GeodesicMethod method);
+                                        const std::vector<SurfacePoint>& to, GeodesicMethod method,
+                                        int threads = 1);
 
 struct HeatDeviation {
   int sampled_sources = 0;  // distinct ground-truth points solved both ways
   int sampled_pairs = 0;
   double mean_abs = 0.0;    // mean |heat − exact| over the sampled pairs, normalised by √area
   double max_abs = 0.0;     // largest |heat − exact|, normalised
+  // The same over every vertex of the mesh for the sampled sources (the whole distance field, not
+  // only the evaluated pairs).
+  double field_mean_abs = 0.0;
+  double field_max_abs = 0.0;
 };
 
 struct GeodesicErrorResult {

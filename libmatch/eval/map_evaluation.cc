@@ -96,7 +96,9 @@ std::string EvaluationSummaryJson(const MapEvaluation& e) {
       out << ",\n    \"heat_deviation\": {\"sampled_sources\": " << g.heat_deviation.sampled_sources
           << ", \"sampled_pairs\": " << g.heat_deviation.sampled_pairs
           << ", \"mean_abs\": " << Number(g.heat_deviation.mean_abs)
-          << ", \"max_abs\": " << Number(g.heat_deviation.max_abs) << "}";
+          << ", \"max_abs\": " << Number(g.heat_deviation.max_abs)
+          << ", \"field_mean_abs\": " << Number(g.heat_deviation.field_mean_abs)
+          << ", \"field_max_abs\": " << Number(g.heat_deviation.field_max_abs) << "}";
     out << "\n  },\n";
   }
   out << "  \"conformal_distortion\": " << StatsJson(e.conformal, "  ") << "\n  },\n";
@@ -151,9 +153,10 @@ std::string FormatEvaluation(const MapEvaluation& e) {
     }
     if (g.method_used == GeodesicMethod::kHeat) {
       std::snprintf(line, sizeof line,
-                    "  heat vs exact on %d sources (%d pairs): mean |diff| %.2e  max %.2e (normalised)\n",
-                    g.heat_deviation.sampled_sources, g.heat_deviation.sampled_pairs,
-                    g.heat_deviation.mean_abs, g.heat_deviation.max_abs);
+                    "  heat vs exact on %d sources: evaluated pairs (%d) mean |diff| %.2e max %.2e; "
+                    "all vertices mean %.2e max %.2e (normalised)\n",
+                    g.heat_deviation.sampled_sources, g.heat_deviation.sampled_pairs, g.heat_deviation.mean_abs,
+                    g.heat_deviation.max_abs, g.heat_deviation.field_mean_abs, g.heat_deviation.field_max_abs);
       out << line;
     }
   }

@@ -124,6 +124,9 @@ TEST(PairedGeodesicDistances, ExactAndHeatAgreeOnAGridAndRefuseBadInput) {
     // on this grid of edge length 1/6.
     EXPECT_NEAR(heat(k), exact(k), 0.1);
   }
+  // Two workers give the same numbers as one.
+  EXPECT_EQ(PairedGeodesicDistances(grid, from, to, GeodesicMethod::kExact, 2), exact);
+  EXPECT_EQ(PairedGeodesicDistances(grid, from, to, GeodesicMethod::kHeat, 2), heat);
   to[3].face = grid.num_faces();
   EXPECT_THROW(PairedGeodesicDistances(grid, from, to, GeodesicMethod::kExact), InputError);
   EXPECT_THROW(ParseGeodesicMethod("dijkstra"), InputError);

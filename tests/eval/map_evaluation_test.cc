@@ -55,7 +55,13 @@ TEST(EvaluateMap, IdentityMapOfASphereIsPerfect) {
     EXPECT_LT(e.reversibility->target_round_trip, 1e-14);
     EXPECT_LT(e.reversibility->source_round_trip, 1e-14);
     if (method == GeodesicMethod::kHeat) {
-      EXPECT_EQ(e.geodesic->heat_deviation.sampled_sources, 2);
+      const HeatDeviation& dev = e.geodesic->heat_deviation;
+      EXPECT_EQ(dev.sampled_sources, 2);
+      EXPECT_EQ(dev.sampled_pairs, 2);
+      EXPECT_LT(dev.max_abs, 1e-9);  // the pairs sit on their sources
+      // The field over all vertices is approximate: measured ≈0.01 mean, ≈0.03 max here.
+      EXPECT_GT(dev.field_mean_abs, 0.0);
+      EXPECT_LT(dev.field_max_abs, 0.1);
     }
   }
 }

@@ -1,0 +1,112 @@
+// render: headless pictures of a mesh or of a map, straight to PNG (no display needed).
+//   render --mesh M --output OUT.png [--color grey|normals|texture]
+//   render --source S --target T --map P [--initial-map P0] --output OUT.png [--style texture|normals]
+// Common: [--width W] [--height H] [--azimuth DEG] [--elevation DEG]
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "libmatch/eval/curvature.h"
+#include "libmatch/mesh/map_io.h"
+#include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/util/error.h"
+#include "libmatch/visual/normal_transfer.h"
+#include "libmatch/visual/panel.h"
+#include "libmatch/visual/texture.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: render --mesh M --output OUT.png [--color grey|normals|texture]\n"
+    "       render --source S --target T --map P [--initial-map P0] --output OUT.png\n"
+    "              [--style texture|normals]\n"
+    "  common: [--width W] [--height H] (per pane, default 512) [--azimuth DEG] [--elevation DEG]\n"
+    "  The second form draws the panel 'target | initial map | result': the target with its\n"
+    "  planar-projection texture (or normal colours) and the source coloured through each map.\n"
+    "  Maps: a libmatch surface map file or a 0-based vertex map (one target vertex per line).\n"
+    "Exit code: 0 ok, 2 bad input.\n";
+
+libmatch::SurfaceMap ReadAnyMap(const std::string& path, const libmatch::TriangleMesh& from,
+                                const libmatch::TriangleMesh& to) {
+  using namespace libmatch;
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open map file " + path);
+  std::string line;
+  while (std::getline(in, line) && line.empty()) {
+  }
+  if (line.find("libmatch surface map") != std::string::npos)
+    return ReadSurfaceMap(path, from.num_vertices(), to.num_vertices(), to.num_faces());
+  return SurfaceMap::FromVertexMap(ReadVertexMap(path, from.num_vertices(), to.num_vertices()), to.F());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace libmatch;
+  std::string mesh_path, source_path, target_path, map_path, initial_path, output;
+  std::string color = "grey", style = "texture";
+  RenderView view;
+  try {
+    auto value = [&](int& i) -> std::string {
+      if (i + 1 >= argc) throw InputError(std::string("option ") + argv[i] + " needs a value");
+      return argv[++i];
+    };
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      if (arg == "--help" || arg == "-h") {
+        std::fputs(kUsage, stdout);
+        return kExitOk;
+      } else if (arg == "--mesh") mesh_path = value(i);
+      else if (arg == "--source") source_path = value(i);
+      else if (arg == "--target") target_path = value(i);
+      else if (arg == "--map") map_path = value(i);
+      else if (arg == "--initial-map") initial_path = value(i);
+      else if (arg == "--output") output = value(i);
+      else if (arg == "--color") color = value(i);
+      else if (arg == "--style") style = value(i);
+      else if (arg == "--width") view.width = std::stoi(value(i));
+      else if (arg == "--height") view.height = std::stoi(value(i));
+      else if (arg == "--azimuth") view.azimuth_deg = std::stod(value(i));
+      else if (arg == "--elevation") view.elevation_deg = std::stod(value(i));
+      else throw InputError("unknown option " + arg);
+    }
+    if (output.empty()) throw InputError("--output is required");
+    if (!mesh_path.empty()) {
+      const TriangleMesh mesh = LoadMesh(mesh_path).mesh;
+      SurfaceColors colors;
+      Image texture;
+      if (color == "normals") {
+        colors.vertex_colors = NormalColors(VertexNormals(mesh.V(), mesh.F()));
+      } else if (color == "texture") {
+        texture = MakeCheckerTexture();
+        colors.texture = &texture;
+        colors.uv = PlanarProjectionUV(mesh.V());
+      } else if (color != "grey") {
+        throw InputError("--color must be grey, normals or texture, not " + color);
+      }
+      WritePng(output, RenderMesh(mesh.V(), mesh.F(), colors, view));
+    } else {
+      if (source_path.empty() || target_path.empty() || map_path.empty())
+        throw InputError("give --mesh, or --source, --target and --map");
+      const TriangleMesh source = LoadMesh(source_path).mesh;
+      const TriangleMesh target = LoadMesh(target_path).mesh;
+      const SurfaceMap result = ReadAnyMap(map_path, source, target);
+      std::optional<SurfaceMap> initial;
+      if (!initial_path.empty()) initial = ReadAnyMap(initial_path, source, target);
+      PanelOptions options;
+      options.view = view;
+      if (style == "normals") options.style = PanelStyle::kNormals;
+      else if (style != "texture") throw InputError("--style must be texture or normals, not " + style);
+      WritePanel(output, source, target, initial ? &*initial : nullptr, result, options);
+    }
+    std::printf("wrote %s\n", output.c_str());
+    return kExitOk;
+  } catch (const InputError& error) {
+    std::fprintf(stderr, "render: %s\n", error.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument&) {
+    std::fprintf(stderr, "render: a numeric option has a non-numeric value\n%s", kUsage);
+    return kExitBadInput;
+  }
+}

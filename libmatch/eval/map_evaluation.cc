@@ -137,6 +137,29 @@ void WriteEvaluation(const MapEvaluation& e, const std::string& dir) {
   WriteFileAtomically((d / "face_distortion.csv").string(), faces);
 }
 
+void WriteEvaluations(const std::vector<std::pair<std::string, MapEvaluation>>& labelled, const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::string table =
+      "label,geodesic_mean,geodesic_median,geodesic_p90,geodesic_auc,geodesic_mean_symmetric,"
+      "conformal_mean,conformal_median,area_mean,area_median,mean_curvature_error,flipped_triangles,"
+      "target_round_trip,source_round_trip\n";
+  auto cell = [](bool present, double x) { return present ? "," + CsvNumber(x) : std::string(","); };
+  for (const auto& [label, e] : labelled) {
+    if (label.empty() || label.find_first_of("/, \t\n") != std::string::npos)
+      throw InputError("evaluation label '" + label + "' must be non-empty without '/', ',' or spaces");
+    WriteEvaluation(e, (fs::path(dir) / label).string());
+    const bool g = e.geodesic.has_value(), r = e.reversibility.has_value();
+    table += label + cell(g, g ? e.geodesic->stats.mean : 0) + cell(g, g ? e.geodesic->stats.median : 0) +
+             cell(g, g ? e.geodesic->stats.p90 : 0) + cell(g, g ? e.geodesic->stats.auc : 0) +
+             cell(g && e.geodesic->symmetric_errors.size() > 0, g ? e.geodesic->mean_symmetric : 0) +
+             cell(true, e.conformal.mean) + cell(true, e.conformal.median) + cell(true, e.area.mean) +
+             cell(true, e.area.median) + cell(true, e.mean_curvature_error) + "," +
+             std::to_string(e.flipped_triangles) + cell(r, r ? e.reversibility->target_round_trip : 0) +
+             cell(r, r ? e.reversibility->source_round_trip : 0) + "\n";
+  }
+  WriteFileAtomically((fs::path(dir) / "comparison.csv").string(), table);
+}
+
 std::string FormatEvaluation(const MapEvaluation& e) {
   std::ostringstream out;
   char line[256];

@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "libmatch/eval/distortion.h"
 #include "libmatch/eval/error_statistics.h"
@@ -69,6 +71,13 @@ std::string EvaluationSummaryJson(const MapEvaluation& evaluation);
 //   area_distortion_curve.csv         threshold,fraction
 //   face_distortion.csv               face,conformal,area         (inf for degenerate)
 void WriteEvaluation(const MapEvaluation& evaluation, const std::string& dir);
+
+// Several maps of one pair side by side (e.g. {"initial", …}, {"result", …}): each evaluation goes
+// to dir/<label>/ (WriteEvaluation) and dir/comparison.csv gets one row per label with the
+// headline numbers (label, geodesic mean/median/p90/auc, mean_symmetric, conformal mean/median,
+// area mean/median, mean_curvature_error, flipped_triangles, the two round trips; empty when not
+// measured). Labels must be non-empty and contain no '/', ',' or whitespace.
+void WriteEvaluations(const std::vector<std::pair<std::string, MapEvaluation>>& labelled, const std::string& dir);
 
 // A short human-readable multi-line summary (for programs' standard output).
 std::string FormatEvaluation(const MapEvaluation& evaluation);

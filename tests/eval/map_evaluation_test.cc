@@ -167,5 +167,24 @@ TEST(WriteEvaluation, WritesSummaryAndCurvesWithoutTemporaries) {
   EXPECT_EQ(files, 6);
 }
 
+TEST(WriteEvaluations, OneDirectoryPerLabelAndAComparisonTable) {
+  const TriangleMesh grid = MakeGrid(4, 3);
+  const Eigen::VectorXi ids = IdentityIds(grid.num_vertices());
+  const SurfaceMap identity = SurfaceMap::FromVertexMap(ids, grid.F());
+  const SurfaceMap mirror = SurfaceMap::FromVertexMap(GridMirror(grid, 1.0), grid.F());
+  const GroundTruth gt = GroundTruthFromVertexMap(ids, grid.F());
+  const std::string dir = testing::MakeTempDir("write_evaluations");
+  WriteEvaluations({{"initial", EvaluateMap(grid, grid, mirror, &gt, nullptr)},
+                    {"result", EvaluateMap(grid, grid, identity, &gt, nullptr)}},
+                   dir);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/initial/summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/result/geodesic_error_curve.csv"));
+  const std::string table = ReadText(dir + "/comparison.csv");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3);
+  EXPECT_NE(table.find("\nresult,0,0,0,1,"), std::string::npos) << table;
+  EXPECT_NE(table.find(",24,,\n"), std::string::npos) << "mirror flips all 24 triangles, no reversibility: " << table;
+  EXPECT_THROW(WriteEvaluations({{"a/b", EvaluateMap(grid, grid, identity, nullptr, nullptr)}}, dir), InputError);
+}
+
 }  // namespace
 }  // namespace libmatch

@@ -42,7 +42,7 @@ const char* kUsage =
     "  --threads N       workers for the geodesic solves (default: all cores)\n"
     "  --pictures        also write DIR/texture.obj+.mtl+_texture.png, DIR/normals.ply and\n"
     "                    DIR/panel.png (target | source through the map)\n"
-    "Exit code: 0 ok, 2 bad input.\n";
+    "Exit code: 0 ok, 2 bad input, 3 a geodesic solver failed.\n";
 
 bool IsSurfaceMapFile(const std::string& path) {
   std::ifstream in(path);
@@ -168,6 +168,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& error) {
     std::fprintf(stderr, "evaluate: %s\n", error.what());
     return kExitBadInput;
+  } catch (const SolveError& error) {
+    std::fprintf(stderr, "evaluate: %s\n", error.what());
+    return kExitSolveFailed;
   } catch (const std::invalid_argument&) {
     std::fprintf(stderr, "evaluate: a numeric option has a non-numeric value\n%s", kUsage);
     return kExitBadInput;

@@ -182,6 +182,11 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
       dev.field_mean_abs = field_count > 0 ? field_sum / field_count : 0.0;
     }
   }
+  for (int k = 0; k < distances.size(); ++k)
+    if (std::isnan(distances(k)))
+      throw SolveError(std::string("geodesic error: the ") + GeodesicMethodName(method) +
+                       " solver returned NaN for ground-truth pair " + std::to_string(k % gt.size()) +
+                       " (degenerate target mesh?)");
   // The heat method can return tiny negative values next to the source.
   distances = distances.cwiseMax(0.0) * normaliser;
 

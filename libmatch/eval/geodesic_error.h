@@ -63,7 +63,8 @@ struct GeodesicErrorResult {
   HeatDeviation heat_deviation;      // filled when method_used == kHeat
 };
 
-// P: one target SurfacePoint per source vertex (#V rows). Throws InputError on mismatched inputs.
+// P: one target SurfacePoint per source vertex (#V rows). Throws InputError on mismatched inputs,
+// SolveError if a geodesic solver returns NaN (never passed on).
 GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const SurfaceMap& P,
                                          const GroundTruth& gt, const GeodesicErrorOptions& options = {});
 

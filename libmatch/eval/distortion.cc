@@ -2,10 +2,14 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <limits>
 #include <string>
 
+#include "libmatch/eval/curvature.h"
+#include "libmatch/eval/ground_truth.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -89,6 +93,17 @@ OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh
   P.Check(target.num_faces(), 1e-6);
   const Vertices Y = P.Apply(target.V(), target.F());
   const Faces& F = source.F();
+  const Faces& TF = target.F();
+  const Eigen::MatrixX3d vertex_normals = VertexNormals(target.V(), TF);
+  std::vector<std::vector<int>> faces_of_vertex(target.num_vertices());
+  for (int f = 0; f < TF.rows(); ++f)
+    for (int k = 0; k < 3; ++k) faces_of_vertex[TF(f, k)].push_back(f);
+  // The target faces a mapped point lies on: all faces around it when it sits on a vertex.
+  auto faces_of_point = [&](const SurfacePoint& p) {
+    const int v = VertexOfSurfacePoint(p, TF, 1e-9);
+    return v >= 0 ? faces_of_vertex[v] : std::vector<int>{p.face};
+  };
+
   OrientationCheck check;
   check.flipped = Eigen::VectorXi::Zero(F.rows());
   for (int f = 0; f < F.rows(); ++f) {
@@ -99,8 +114,26 @@ OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh
       ++check.num_degenerate;
       continue;
     }
+    // Reference normal: a target face holding all three mapped corners if there is one (exact for
+    // a map that sends the triangle into one face), else the target's smooth vertex-normal field
+    // summed over the three mapped corners.
     Eigen::Vector3d surface_normal = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) surface_normal += target.face_normals().row(P[F(f, k)].face).transpose();
+    std::vector<int> common = faces_of_point(P[F(f, 0)]);
+    for (int k = 1; k < 3 && !common.empty(); ++k) {
+      const std::vector<int> other = faces_of_point(P[F(f, k)]);
+      std::vector<int> kept;
+      for (int c : common)
+        if (std::find(other.begin(), other.end(), c) != other.end()) kept.push_back(c);
+      common.swap(kept);
+    }
+    if (!common.empty()) {
+      surface_normal = target.face_normals().row(common.front()).transpose();
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        const SurfacePoint& p = P[F(f, k)];
+        for (int j = 0; j < 3; ++j) surface_normal += p.bary(j) * vertex_normals.row(TF(p.face, j)).transpose();
+      }
+    }
     if (normal.dot(surface_normal) < 0.0) {
       check.flipped(f) = 1;
       ++check.num_flipped;

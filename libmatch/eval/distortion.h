@@ -31,9 +31,10 @@ struct OrientationCheck {
 };
 
 // A mapped triangle (P's images of the three corners of source face t) is flipped when its normal
-// points against the target surface there: the sum of the unit normals of the target faces that
-// contain its three mapped corners. Degenerate mapped triangles (area below degenerate_ratio ×
-// the rest area) count as degenerate, not flipped.
+// points against the target surface there: the normal of a target face containing all three
+// mapped corners if one exists, otherwise the sum over the three corners of the target's
+// (area-weighted, linearly interpolated) vertex normals. Degenerate mapped triangles (area below
+// degenerate_ratio × the rest area) count as degenerate, not flipped.
 OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh& target,
                                   const SurfaceMap& P, double degenerate_ratio = 1e-12);
 

@@ -99,6 +99,22 @@ TEST(Orientation, IdentityHasNoFlipsAndMirrorFlipsEverything) {
   EXPECT_EQ(all.num_flipped, grid.num_faces());
 }
 
+TEST(Orientation, IdentityOnAThinShapeHasNoFlips) {
+  // A sphere squashed to a thin disc: along the rim the vertex normals of neighbouring faces point
+  // every which way, but each identity-mapped triangle lies in its own target face.
+  const TriangleMesh sphere = MakeIcosphere(3);
+  Vertices V = sphere.V();
+  V.col(2) *= 0.01;
+  const TriangleMesh disc(V, sphere.F());
+  const SurfaceMap identity = SurfaceMap::FromVertexMap(
+      Eigen::VectorXi::LinSpaced(disc.num_vertices(), 0, disc.num_vertices() - 1), disc.F());
+  EXPECT_EQ(CheckOrientation(disc, disc, identity).num_flipped, 0);
+  // Reversing the source's faces reverses every mapped triangle.
+  Faces reversed = disc.F();
+  reversed.col(1).swap(reversed.col(2));
+  EXPECT_EQ(CheckOrientation(TriangleMesh(V, reversed), disc, identity).num_flipped, disc.num_faces());
+}
+
 TEST(Orientation, CollapsedTrianglesAreDegenerateNotFlipped) {
   const TriangleMesh grid = MakeGrid(2, 2);
   // Every source vertex to target vertex 0.

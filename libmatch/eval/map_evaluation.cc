@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "libmatch/eval/atomic_write.h"
+#include "libmatch/eval/output_file.h"
 #include "libmatch/eval/curvature.h"
 #include "libmatch/util/error.h"
 
@@ -116,10 +116,10 @@ std::string EvaluationSummaryJson(const MapEvaluation& e) {
 void WriteEvaluation(const MapEvaluation& e, const std::string& dir) {
   namespace fs = std::filesystem;
   const fs::path d(dir);
-  WriteFileAtomically((d / "summary.json").string(), EvaluationSummaryJson(e));
+  WriteOutputFile((d / "summary.json").string(), EvaluationSummaryJson(e));
   if (e.geodesic) {
     const GeodesicErrorResult& g = *e.geodesic;
-    WriteFileAtomically((d / "geodesic_error_curve.csv").string(), CurveCsv(g.stats.curve));
+    WriteOutputFile((d / "geodesic_error_curve.csv").string(), CurveCsv(g.stats.curve));
     const bool sym = g.symmetric_errors.size() > 0;
     std::string rows = sym ? "source_vertex,error,symmetric_error\n" : "source_vertex,error\n";
     for (int k = 0; k < g.errors.size(); ++k) {
@@ -127,14 +127,14 @@ void WriteEvaluation(const MapEvaluation& e, const std::string& dir) {
       if (sym) rows += "," + CsvNumber(g.symmetric_errors(k));
       rows += "\n";
     }
-    WriteFileAtomically((d / "geodesic_errors.csv").string(), rows);
+    WriteOutputFile((d / "geodesic_errors.csv").string(), rows);
   }
-  WriteFileAtomically((d / "conformal_distortion_curve.csv").string(), CurveCsv(e.conformal.curve));
-  WriteFileAtomically((d / "area_distortion_curve.csv").string(), CurveCsv(e.area.curve));
+  WriteOutputFile((d / "conformal_distortion_curve.csv").string(), CurveCsv(e.conformal.curve));
+  WriteOutputFile((d / "area_distortion_curve.csv").string(), CurveCsv(e.area.curve));
   std::string faces = "face,conformal,area\n";
   for (int f = 0; f < e.conformal_per_face.size(); ++f)
     faces += std::to_string(f) + "," + CsvNumber(e.conformal_per_face(f)) + "," + CsvNumber(e.area_per_face(f)) + "\n";
-  WriteFileAtomically((d / "face_distortion.csv").string(), faces);
+  WriteOutputFile((d / "face_distortion.csv").string(), faces);
 }
 
 void WriteEvaluations(const std::vector<std::pair<std::string, MapEvaluation>>& labelled, const std::string& dir) {
@@ -157,7 +157,7 @@ void WriteEvaluations(const std::vector<std::pair<std::string, MapEvaluation>>& 
              std::to_string(e.flipped_triangles) + cell(r, r ? e.reversibility->target_round_trip : 0) +
              cell(r, r ? e.reversibility->source_round_trip : 0) + "\n";
   }
-  WriteFileAtomically((fs::path(dir) / "comparison.csv").string(), table);
+  WriteOutputFile((fs::path(dir) / "comparison.csv").string(), table);
 }
 
 std::string FormatEvaluation(const MapEvaluation& e) {

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "libmatch/eval/atomic_write.h"
+#include "libmatch/eval/output_file.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -29,7 +29,7 @@ void WritePng(const std::string& path, const Image& image) {
   if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, image.rgb.data(),
                               3 * image.width))
     throw InputError("cannot encode " + path + " as PNG");
-  WriteFileAtomically(path, bytes);
+  WriteOutputFile(path, bytes);
 }
 
 Image ReadPng(const std::string& path) {

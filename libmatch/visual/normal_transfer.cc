@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "libmatch/eval/atomic_write.h"
+#include "libmatch/eval/output_file.h"
 #include "libmatch/eval/curvature.h"
 #include "libmatch/util/error.h"
 
@@ -43,7 +43,7 @@ void WriteColoredPly(const std::string& path, const Vertices& V, const Faces& F,
     std::snprintf(line, sizeof line, "3 %d %d %d\n", F(f, 0), F(f, 1), F(f, 2));
     text += line;
   }
-  WriteFileAtomically(path, text);
+  WriteOutputFile(path, text);
 }
 
 }  // namespace libmatch

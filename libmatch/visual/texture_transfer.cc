@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "libmatch/eval/atomic_write.h"
+#include "libmatch/eval/output_file.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -30,7 +30,7 @@ void WriteTexturedObj(const std::string& obj_path, const Vertices& V, const Face
   const fs::path mtl = obj.parent_path() / (stem + ".mtl");
   const std::string png_name = stem + "_texture.png";
   WritePng((obj.parent_path() / png_name).string(), texture);
-  WriteFileAtomically(mtl.string(), "# libmatch texture transfer\nnewmtl transferred\nKa 1 1 1\nKd 1 1 1\n"
+  WriteOutputFile(mtl.string(), "# libmatch texture transfer\nnewmtl transferred\nKa 1 1 1\nKd 1 1 1\n"
                                     "Ks 0 0 0\nillum 1\nmap_Kd " + png_name + "\n");
   std::string text = "# libmatch texture transfer\nmtllib " + stem + ".mtl\n";
   char line[128];
@@ -48,7 +48,7 @@ void WriteTexturedObj(const std::string& obj_path, const Vertices& V, const Face
                   F(f, 1) + 1, F(f, 2) + 1, F(f, 2) + 1);
     text += line;
   }
-  WriteFileAtomically(obj_path, text);
+  WriteOutputFile(obj_path, text);
 }
 
 }  // namespace libmatch

@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "libmatch/eval/ground_truth_files.h"
 #include "libmatch/eval/map_evaluation.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
@@ -25,7 +26,7 @@ namespace {
 const char* kUsage =
     "usage: evaluate --source S --target T --map P --output DIR\n"
     "                [--gt-vts A.vts B.vts [--gt-sym B.sym.vts] | --gt-landmarks A.vts B.vts\n"
-    "                 [--skip-landmarks K] | --gt-v2v FILE] [--reverse-map Q]\n"
+    "                 [--skip-landmarks K] | --gt-v2v FILE | --gt-map FILE] [--reverse-map Q]\n"
     "                 [--geodesic auto|exact|heat] [--threads N] [--one-based] [--pictures]\n"
     "  --map P           source -> target map: a libmatch surface map file, or a vertex map\n"
     "                    (one target vertex per line, 0-based; --one-based for 1-based files)\n"
@@ -35,6 +36,7 @@ const char* kUsage =
     "  --gt-landmarks A B  SHREC'07 landmarks 'vid x y z' (0-based), line k <-> line k;\n"
     "  --skip-landmarks K  the first K landmark lines are left out (they fed the initializer)\n"
     "  --gt-v2v FILE     dense ground truth: one 0-based target vertex per source vertex\n"
+    "  --gt-map FILE     dense ground truth as a libmatch surface map (e.g. make-example's)\n"
     "  --reverse-map Q   target -> source map (same formats) for the reversibility measures\n"
     "  --geodesic M      exact (CGAL shortest paths), heat (CGAL heat method, its deviation from\n"
     "                    exact is measured on a sample and printed) or auto (default: exact up to\n"
@@ -58,10 +60,6 @@ libmatch::SurfaceMap ReadAnyMap(const std::string& path, const libmatch::Triangl
   using namespace libmatch;
   if (IsSurfaceMapFile(path)) return ReadSurfaceMap(path, from.num_vertices(), to.num_vertices(), to.num_faces());
   return SurfaceMap::FromVertexMap(ReadVertexMap(path, from.num_vertices(), to.num_vertices(), one_based), to.F());
-}
-
-Eigen::VectorXi ToVector(const std::vector<int>& ids) {
-  return Eigen::Map<const Eigen::VectorXi>(ids.data(), static_cast<Eigen::Index>(ids.size()));
 }
 
 }  // namespace
@@ -90,6 +88,7 @@ int main(int argc, char** argv) {
       else if (arg == "--output") output = value(i);
       else if (arg == "--reverse-map") reverse_path = value(i);
       else if (arg == "--gt-v2v") v2v_path = value(i), gt_kind = "v2v";
+      else if (arg == "--gt-map") v2v_path = value(i), gt_kind = "map";
       else if (arg == "--gt-vts" || arg == "--gt-landmarks") {
         gt_a = value(i);
         gt_b = value(i);
@@ -110,39 +109,16 @@ int main(int argc, char** argv) {
     const TriangleMesh target = LoadMesh(target_path).mesh;
     const SurfaceMap P = ReadAnyMap(map_path, source, target, one_based);
 
-    std::optional<GroundTruth> gt;
-    if (gt_kind == "v2v") {
-      gt = GroundTruthFromVertexMap(ReadVertexMap(v2v_path, source.num_vertices(), target.num_vertices()), target.F());
-    } else if (gt_kind == "vts") {
-      const Eigen::VectorXi a = ToVector(ReadFaustVts(gt_a, source.num_vertices()));
-      const Eigen::VectorXi b = ToVector(ReadFaustVts(gt_b, target.num_vertices()));
-      if (sym_path.empty() && gt_b.size() > 4 && gt_b.compare(gt_b.size() - 4, 4, ".vts") == 0) {
-        const std::string candidate = gt_b.substr(0, gt_b.size() - 4) + ".sym.vts";
-        if (std::filesystem::exists(candidate) && candidate != gt_b) sym_path = candidate;
-      }
-      if (a.size() != b.size())
-        throw InputError(gt_a + " has " + std::to_string(a.size()) + " lines but " + gt_b + " has " +
-                         std::to_string(b.size()));
-      if (!sym_path.empty()) {
-        const Eigen::VectorXi s = ToVector(ReadFaustVts(sym_path, target.num_vertices()));
-        gt = GroundTruthFromVertexPairs(a, b, target.F(), &s);
-        std::printf("symmetric ground truth: %s\n", sym_path.c_str());
-      } else {
-        gt = GroundTruthFromVertexPairs(a, b, target.F());
-      }
-    } else if (gt_kind == "landmarks") {
-      const std::vector<int> a = ReadShrecLandmarks(gt_a, source.num_vertices());
-      const std::vector<int> b = ReadShrecLandmarks(gt_b, target.num_vertices());
-      if (a.size() != b.size())
-        throw InputError(gt_a + " has " + std::to_string(a.size()) + " landmarks but " + gt_b + " has " +
-                         std::to_string(b.size()));
-      if (skip_landmarks >= static_cast<int>(a.size()))
-        throw InputError("--skip-landmarks " + std::to_string(skip_landmarks) + " leaves none of the " +
-                         std::to_string(a.size()) + " landmarks to evaluate");
-      const std::vector<int> a_kept(a.begin() + skip_landmarks, a.end()), b_kept(b.begin() + skip_landmarks, b.end());
-      gt = GroundTruthFromVertexPairs(ToVector(a_kept), ToVector(b_kept), target.F());
-    }
     if (!sym_path.empty() && gt_kind != "vts") throw InputError("--gt-sym goes with --gt-vts");
+    GroundTruthFiles files;
+    files.type = gt_kind.empty() ? "none" : gt_kind;
+    files.source = gt_kind == "v2v" || gt_kind == "map" ? v2v_path : gt_a;
+    files.target = gt_b;
+    files.target_symmetric = sym_path;
+    files.skip_landmarks = skip_landmarks;
+    const std::optional<GroundTruth> gt = LoadGroundTruth(files, source, target);
+    if (gt && gt->has_symmetric()) std::printf("ground truth: %d pairs, with the mirrored ground truth\n", gt->size());
+    else if (gt) std::printf("ground truth: %d pairs\n", gt->size());
 
     std::optional<SurfaceMap> Q;
     if (!reverse_path.empty()) Q = ReadAnyMap(reverse_path, target, source, one_based);

@@ -20,6 +20,9 @@ class ExactGeodesics {
   // Copies the mesh (V #V×3, F #F×3) into CGAL's structure. Throws InputError if CGAL refuses a
   // face (non-manifold or inconsistently oriented).
   explicit ExactGeodesics(const TriangleMesh& mesh);
+  // The same from plain arrays: V #V×3, F #F×3 (any subset of a manifold mesh's faces that CGAL
+  // accepts, e.g. a patch cut out around a point).
+  ExactGeodesics(const Vertices& V, const Faces& F);
   ~ExactGeodesics();
   ExactGeodesics(const ExactGeodesics&) = delete;
   ExactGeodesics& operator=(const ExactGeodesics&) = delete;

@@ -28,9 +28,7 @@ struct ExactGeodesics::Impl {
   std::vector<std::array<int, 3>> corner_of;
   std::unique_ptr<ShortestPath> paths;
 
-  Impl(const TriangleMesh& m) {
-    const Vertices& V = m.V();
-    const Faces& F = m.F();
+  Impl(const Vertices& V, const Faces& F) {
     for (int i = 0; i < V.rows(); ++i) mesh.add_vertex(Kernel::Point_3(V(i, 0), V(i, 1), V(i, 2)));
     corner_of.resize(F.rows());
     for (int f = 0; f < F.rows(); ++f) {
@@ -71,7 +69,8 @@ struct ExactGeodesics::Impl {
   }
 };
 
-ExactGeodesics::ExactGeodesics(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>(mesh)) {}
+ExactGeodesics::ExactGeodesics(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>(mesh.V(), mesh.F())) {}
+ExactGeodesics::ExactGeodesics(const Vertices& V, const Faces& F) : impl_(std::make_unique<Impl>(V, F)) {}
 ExactGeodesics::~ExactGeodesics() = default;
 
 Eigen::VectorXd ExactGeodesics::Distances(const SurfacePoint& source,

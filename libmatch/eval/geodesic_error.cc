@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <tuple>
@@ -77,6 +78,91 @@ void SolveAllGroups(const TriangleMesh& mesh, const std::vector<std::vector<int>
   if (failure) std::rethrow_exception(failure);
 }
 
+// Runs fn(i) for i in [0, count) on `threads` workers; the first exception is rethrown.
+template <typename Fn>
+void ParallelFor(size_t count, int threads, Fn&& fn) {
+  threads = std::max(1, std::min<int>(threads, static_cast<int>(count)));
+  std::atomic<size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto work = [&] {
+    try {
+      for (size_t i = next++; i < count; i = next++) fn(i);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next = count;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+// Exact distances for the pairs of one group whose current (heat) distance is ≤ max_radius,
+// computed on the patch of faces that meet the Euclidean ball B(g, R) around the group's point g,
+// R = min(max_radius, 1.5 × largest such distance). A geodesic of length ≤ R stays in B(g, R)
+// (Euclidean ≤ geodesic), hence in the patch, so a patch distance ≤ R is the exact distance.
+// Returns the number of pairs replaced.
+int RefineGroupLocally(const TriangleMesh& mesh, const Eigen::VectorXd& longest_edge, const std::vector<int>& group,
+                       const std::vector<SurfacePoint>& from, const std::vector<SurfacePoint>& to,
+                       double max_radius, Eigen::VectorXd& distances) {
+  std::vector<int> candidates;
+  double largest = 0.0;
+  for (int k : group)
+    if (distances(k) <= max_radius) candidates.push_back(k), largest = std::max(largest, distances(k));
+  if (candidates.empty()) return 0;
+  const double radius = std::min(max_radius, 1.5 * largest + 1e-12);
+  const Vertices& V = mesh.V();
+  const Faces& F = mesh.F();
+  const Eigen::RowVector3d centre = to[group.front()].Evaluate(V, F);
+  // A face whose corners are all farther than R + its longest edge cannot meet the ball.
+  std::vector<int> patch_of_face(F.rows(), -1), patch_of_vertex(V.rows(), -1);
+  std::vector<int> faces, vertices;
+  for (int f = 0; f < F.rows(); ++f) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < 3; ++j) nearest = std::min(nearest, (V.row(F(f, j)) - centre).norm());
+    if (nearest > radius + longest_edge(f)) continue;
+    patch_of_face[f] = static_cast<int>(faces.size());
+    faces.push_back(f);
+    for (int j = 0; j < 3; ++j)
+      if (patch_of_vertex[F(f, j)] < 0) {
+        patch_of_vertex[F(f, j)] = static_cast<int>(vertices.size());
+        vertices.push_back(F(f, j));
+      }
+  }
+  Vertices patch_V(vertices.size(), 3);
+  for (size_t i = 0; i < vertices.size(); ++i) patch_V.row(i) = V.row(vertices[i]);
+  Faces patch_F(faces.size(), 3);
+  for (size_t i = 0; i < faces.size(); ++i)
+    for (int j = 0; j < 3; ++j) patch_F(i, j) = patch_of_vertex[F(faces[i], j)];
+  auto on_patch = [&](const SurfacePoint& p) {
+    SurfacePoint q = p;
+    q.face = patch_of_face[p.face];
+    return q;
+  };
+  const SurfacePoint source = on_patch(to[group.front()]);
+  if (source.face < 0) return 0;
+  std::vector<int> inside;
+  std::vector<SurfacePoint> queries;
+  for (int k : candidates)
+    if (patch_of_face[from[k].face] >= 0) inside.push_back(k), queries.push_back(on_patch(from[k]));
+  if (queries.empty()) return 0;
+  Eigen::VectorXd d;
+  try {
+    ExactGeodesics patch(patch_V, patch_F);
+    d = patch.Distances(source, queries);
+  } catch (const InputError&) {
+    return 0;  // CGAL refused the patch (e.g. two fans touching at a vertex): keep the heat values
+  }
+  int replaced = 0;
+  for (size_t j = 0; j < inside.size(); ++j)
+    if (d(j) <= radius) distances(inside[j]) = d(j), ++replaced;
+  return replaced;
+}
+
 }  // namespace
 
 const char* GeodesicMethodName(GeodesicMethod method) {
@@ -145,6 +231,20 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
     SolveAllGroups<ExactGeodesics>(target, groups, from, to, options.threads, distances);
   } else {
     SolveAllGroups<HeatGeodesics>(target, groups, from, to, options.threads, distances);
+    if (options.local_exact_radius > 0.0) {
+      Eigen::VectorXd longest_edge(target.num_faces());
+      const Vertices& V = target.V();
+      const Faces& F = target.F();
+      for (int f = 0; f < F.rows(); ++f)
+        longest_edge(f) = std::max({(V.row(F(f, 0)) - V.row(F(f, 1))).norm(), (V.row(F(f, 1)) - V.row(F(f, 2))).norm(),
+                                    (V.row(F(f, 2)) - V.row(F(f, 0))).norm()});
+      std::atomic<int> replaced{0};
+      const double radius = options.local_exact_radius / normaliser;
+      ParallelFor(groups.size(), options.threads, [&](size_t g) {
+        replaced += RefineGroupLocally(target, longest_edge, groups[g], from, to, radius, distances);
+      });
+      result.locally_exact_pairs = replaced;
+    }
     const int samples = std::min<int>(options.deviation_samples, static_cast<int>(groups.size()));
     if (samples > 0) {
       HeatGeodesics heat(target);
@@ -153,28 +253,28 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
           SurfaceMap::FromVertexMap(Eigen::VectorXi::LinSpaced(target.num_vertices(), 0, target.num_vertices() - 1),
                                     target.F())
               .points();
-      // Queries: the group's own pairs first, then every vertex.
       HeatDeviation& dev = result.heat_deviation;
       double sum = 0.0, field_sum = 0.0;
       long field_count = 0;
       for (int s = 0; s < samples; ++s) {
         const auto& group = groups[static_cast<size_t>(s) * groups.size() / samples];
+        // The group's own pairs (reported values) against exact, then the raw heat field.
         std::vector<SurfacePoint> queries;
         for (int k : group) queries.push_back(from[k]);
-        queries.insert(queries.end(), vertices.begin(), vertices.end());
-        const Eigen::VectorXd e = exact.Distances(to[group.front()], queries);
-        const Eigen::VectorXd h = heat.Distances(to[group.front()], queries);
-        for (int q = 0; q < static_cast<int>(queries.size()); ++q) {
-          const double diff = std::abs(h(q) - e(q)) * normaliser;
-          if (q < static_cast<int>(group.size())) {
-            sum += diff;
-            dev.max_abs = std::max(dev.max_abs, diff);
-            ++dev.sampled_pairs;
-          } else {
-            field_sum += diff;
-            dev.field_max_abs = std::max(dev.field_max_abs, diff);
-            ++field_count;
-          }
+        const Eigen::VectorXd e_pairs = exact.Distances(to[group.front()], queries);
+        for (size_t j = 0; j < group.size(); ++j) {
+          const double diff = std::abs(distances(group[j]) - e_pairs(j)) * normaliser;
+          sum += diff;
+          dev.max_abs = std::max(dev.max_abs, diff);
+          ++dev.sampled_pairs;
+        }
+        const Eigen::VectorXd e = exact.Distances(to[group.front()], vertices);
+        const Eigen::VectorXd h = heat.Distances(to[group.front()], vertices);
+        for (int v = 0; v < e.size(); ++v) {
+          const double diff = std::abs(h(v) - e(v)) * normaliser;
+          field_sum += diff;
+          dev.field_max_abs = std::max(dev.field_max_abs, diff);
+          ++field_count;
         }
         ++dev.sampled_sources;
       }

@@ -34,6 +34,12 @@ struct GeodesicErrorOptions {
   int curve_samples = 101;
   // Worker threads for the geodesic solves (each holds its own copy of the solver).
   int threads = 1;
+  // Heat method only: pairs whose distance is at most this (normalised units) are recomputed
+  // exactly on the patch of target faces that can hold their geodesic (faces within that
+  // Euclidean distance of the ground-truth point). The patch result is exact when it is ≤ the
+  // patch radius (a shorter geodesic cannot leave the ball), so these pairs carry no heat error;
+  // the others keep the heat value. 0 disables. Covers the small errors the curve is made of.
+  double local_exact_radius = 0.1;
 };
 
 // Geodesic distances d(from_k, to_k) on `mesh` for k = 0 … #pairs−1; one geodesic solve per
@@ -45,10 +51,12 @@ Eigen::VectorXd PairedGeodesicDistances(const TriangleMesh& mesh, const std::vec
 struct HeatDeviation {
   int sampled_sources = 0;  // distinct ground-truth points solved both ways
   int sampled_pairs = 0;
-  double mean_abs = 0.0;    // mean |heat − exact| over the sampled pairs, normalised by √area
-  double max_abs = 0.0;     // largest |heat − exact|, normalised
-  // The same over every vertex of the mesh for the sampled sources (the whole distance field, not
-  // only the evaluated pairs).
+  // Reported (heat, after the local exact refinement) vs exact, over the sampled pairs,
+  // normalised by √area.
+  double mean_abs = 0.0;
+  double max_abs = 0.0;
+  // Raw heat vs exact over every vertex of the mesh for the sampled sources (the whole distance
+  // field, without refinement).
   double field_mean_abs = 0.0;
   double field_max_abs = 0.0;
 };
@@ -61,6 +69,7 @@ struct GeodesicErrorResult {
   double mean_symmetric = 0.0;       // mean of symmetric_errors (when given)
   GeodesicMethod method_used = GeodesicMethod::kExact;
   HeatDeviation heat_deviation;      // filled when method_used == kHeat
+  int locally_exact_pairs = 0;       // heat: pairs recomputed exactly on a patch (see options)
 };
 
 // P: one target SurfacePoint per source vertex (#V rows). Throws InputError on mismatched inputs,

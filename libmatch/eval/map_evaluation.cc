@@ -93,7 +93,8 @@ std::string EvaluationSummaryJson(const MapEvaluation& e) {
     out << "    \"method\": \"" << GeodesicMethodName(g.method_used) << "\",\n";
     out << "    \"mean_symmetric\": " << (g.symmetric_errors.size() ? Number(g.mean_symmetric) : "null");
     if (g.method_used == GeodesicMethod::kHeat)
-      out << ",\n    \"heat_deviation\": {\"sampled_sources\": " << g.heat_deviation.sampled_sources
+      out << ",\n    \"locally_exact_pairs\": " << g.locally_exact_pairs
+          << ",\n    \"heat_deviation\": {\"sampled_sources\": " << g.heat_deviation.sampled_sources
           << ", \"sampled_pairs\": " << g.heat_deviation.sampled_pairs
           << ", \"mean_abs\": " << Number(g.heat_deviation.mean_abs)
           << ", \"max_abs\": " << Number(g.heat_deviation.max_abs)
@@ -162,7 +163,7 @@ void WriteEvaluations(const std::vector<std::pair<std::string, MapEvaluation>>& 
 
 std::string FormatEvaluation(const MapEvaluation& e) {
   std::ostringstream out;
-  char line[256];
+  char line[512];
   if (e.geodesic) {
     const GeodesicErrorResult& g = *e.geodesic;
     std::snprintf(line, sizeof line,
@@ -176,8 +177,10 @@ std::string FormatEvaluation(const MapEvaluation& e) {
     }
     if (g.method_used == GeodesicMethod::kHeat) {
       std::snprintf(line, sizeof line,
-                    "  heat vs exact on %d sources: evaluated pairs (%d) mean |diff| %.2e max %.2e; "
-                    "all vertices mean %.2e max %.2e (normalised)\n",
+                    "  %d of %d distances recomputed exactly on local patches; check against exact on %d "
+                    "sources: reported pairs (%d) mean |diff| %.2e max %.2e, raw heat field mean %.2e max %.2e "
+                    "(normalised)\n",
+                    g.locally_exact_pairs, static_cast<int>(g.errors.size() + g.symmetric_errors.size()),
                     g.heat_deviation.sampled_sources, g.heat_deviation.sampled_pairs, g.heat_deviation.mean_abs,
                     g.heat_deviation.max_abs, g.heat_deviation.field_mean_abs, g.heat_deviation.field_max_abs);
       out << line;

@@ -132,5 +132,35 @@ TEST(PairedGeodesicDistances, ExactAndHeatAgreeOnAGridAndRefuseBadInput) {
   EXPECT_THROW(ParseGeodesicMethod("dijkstra"), InputError);
 }
 
+TEST(GeodesicError, HeatWithLocalExactPatchesMatchesExactForSmallErrors) {
+  // Map every vertex of a sphere to a neighbour: errors ≈ one edge (≈0.04 normalised), inside the
+  // patch radius, so the reported heat-path errors must equal the exact ones.
+  const TriangleMesh sphere = MakeIcosphere(3);
+  Eigen::VectorXi neighbour(sphere.num_vertices());
+  for (int e = 0; e < sphere.num_edges(); ++e) neighbour(sphere.edges()(e, 0)) = sphere.edges()(e, 1);
+  for (int e = 0; e < sphere.num_edges(); ++e) neighbour(sphere.edges()(e, 1)) = sphere.edges()(e, 0);
+  const SurfaceMap P = SurfaceMap::FromVertexMap(neighbour, sphere.F());
+  // Every 8th vertex keeps the exact reference fast.
+  const Eigen::VectorXi ids = Eigen::VectorXi::LinSpaced(sphere.num_vertices() / 8, 0, sphere.num_vertices() - 8);
+  const GroundTruth gt = GroundTruthFromVertexPairs(ids, ids, sphere.F());
+  GeodesicErrorOptions exact_options;
+  exact_options.method = GeodesicMethod::kExact;
+  GeodesicErrorOptions heat_options;
+  heat_options.method = GeodesicMethod::kHeat;
+  heat_options.deviation_samples = 0;
+  heat_options.threads = 2;
+  const GeodesicErrorResult exact = ComputeGeodesicError(sphere, P, gt, exact_options);
+  const GeodesicErrorResult refined = ComputeGeodesicError(sphere, P, gt, heat_options);
+  heat_options.local_exact_radius = 0.0;
+  const GeodesicErrorResult raw = ComputeGeodesicError(sphere, P, gt, heat_options);
+  EXPECT_EQ(refined.locally_exact_pairs, gt.size());
+  EXPECT_EQ(raw.locally_exact_pairs, 0);
+  EXPECT_LT((refined.errors - exact.errors).cwiseAbs().maxCoeff(), 1e-9);
+  const double raw_deviation = (raw.errors - exact.errors).cwiseAbs().maxCoeff();
+  std::printf("neighbour map on icosphere(3): raw heat max deviation %.2e, with local exact patches %.2e\n",
+              raw_deviation, (refined.errors - exact.errors).cwiseAbs().maxCoeff());
+  EXPECT_GT(raw_deviation, 1e-4);
+}
+
 }  // namespace
 }  // namespace libmatch

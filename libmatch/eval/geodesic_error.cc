@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <map>
-#include <memory>
+#include <mutex>
+#include <thread>
 #include <tuple>
 
 #include "libmatch/eval/exact_geodesics.h"

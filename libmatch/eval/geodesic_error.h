@@ -15,8 +15,9 @@
 namespace libmatch {
 
 enum class GeodesicMethod {
-  kExact,  // CGAL Surface_mesh_shortest_path: exact, ≈1.4 s per distinct ground-truth point (10K V)
-  kHeat,   // CGAL heat method: a few ms per distinct ground-truth point, approximate
+  kExact,  // CGAL Surface_mesh_shortest_path: exact, ≈1.8 s per distinct ground-truth point (10K V)
+  kHeat,   // CGAL heat method, a few ms per distinct point, + exact local patches for short
+           // distances (GeodesicErrorOptions::local_exact_radius); long distances approximate
   kAuto,   // exact up to GeodesicErrorOptions::max_exact_sources distinct points, heat beyond
 };
 

@@ -253,10 +253,11 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   output.Get("progress", &c.progress);
 
   const FieldReader gt = r.Sub("ground_truth");
-  gt.GetChoice("type", &c.ground_truth.type, {"none", "vts", "landmarks", "v2v"});
+  gt.GetChoice("type", &c.ground_truth.type, {"none", "vts", "landmarks", "v2v", "map"});
   gt.Get("source", &c.ground_truth.source);
   gt.Get("target", &c.ground_truth.target);
   gt.Get("target_symmetric", &c.ground_truth.target_symmetric);
+  gt.Get("find_symmetric", &c.ground_truth.find_symmetric);
   gt.Get("skip_landmarks", &c.ground_truth.skip_landmarks);
 
   ReportUnknownKeys(root, "", used, path);
@@ -350,6 +351,7 @@ std::string ConfigToYaml(const MatchConfig& c) {
   out << YAML::Key << "source" << YAML::Value << c.ground_truth.source;
   out << YAML::Key << "target" << YAML::Value << c.ground_truth.target;
   out << YAML::Key << "target_symmetric" << YAML::Value << c.ground_truth.target_symmetric;
+  out << YAML::Key << "find_symmetric" << YAML::Value << c.ground_truth.find_symmetric;
   out << YAML::Key << "skip_landmarks" << YAML::Value << c.ground_truth.skip_landmarks;
   out << YAML::EndMap;
   out << YAML::EndMap;
@@ -394,11 +396,16 @@ paths are relative to the config file; unknown keys are errors):
   threads                   worker threads, 0 = all cores (default 0)
   output.directory          where results go (default out/<config name>; --output overrides)
   output.checkpoint_interval  outer iterations between checkpoints, 0 = never (default 25)
-  output.panel              write the picture panel target | initial | result (default true)
+  output.panel              write the pictures (default true): panel.png (target | initial | result),
+                            the source textured through the map (source_textured.obj + .mtl + PNG)
+                            and the target's normals carried to the source (source_normals.ply)
   output.progress           print per-iteration progress (default true)
-  ground_truth.type         none (default) | vts | landmarks | v2v
-  ground_truth.source, ground_truth.target  the ground-truth files (v2v: source only)
+  ground_truth.type         none (default) | vts (FAUST_r, 1-based, line k <-> line k) |
+                            landmarks (SHREC'07 "vid x y z", 0-based) | v2v (one 0-based target
+                            vertex per source vertex) | map (a libmatch surface map file)
+  ground_truth.source, ground_truth.target  the ground-truth files (v2v, map: source only)
   ground_truth.target_symmetric  FAUST .sym.vts of the target, to detect left/right flips
+  ground_truth.find_symmetric    vts: use TARGET.sym.vts beside TARGET.vts when present (default true)
   ground_truth.skip_landmarks    landmarks lines left out of the error (they fed the initializer)
 )";
 }

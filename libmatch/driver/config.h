@@ -8,6 +8,7 @@
 #include "libmatch/driver/schedule.h"
 #include "libmatch/energy/deformation_step.h"
 #include "libmatch/energy/elastic_params.h"
+#include "libmatch/eval/ground_truth_files.h"
 
 namespace libmatch {
 
@@ -27,14 +28,6 @@ struct InitialMapConfig {
   std::vector<int> landmark_lines;  // 0-based lines of the .vts files to use (empty: all)
 };
 
-struct GroundTruthConfig {
-  // none | vts (FAUST_r dense, 1-based, line k ↔ line k) | landmarks (SHREC'07, 0-based, first
-  // `skip_landmarks` lines left out) | v2v (one 0-based target vertex per source vertex)
-  std::string type = "none";
-  std::string source, target;     // the two .vts files (or the v2v file in `source`)
-  std::string target_symmetric;   // optional FAUST .sym.vts of the target (flip detection)
-  int skip_landmarks = 0;
-};
 
 struct MatchConfig {
   std::string config_path;  // the file this was read from ("" for defaults)
@@ -61,7 +54,7 @@ struct MatchConfig {
   int checkpoint_interval = 25;  // outer iterations between checkpoints (0 = never)
   bool write_panel = true;
   bool progress = true;
-  GroundTruthConfig ground_truth;
+  GroundTruthFiles ground_truth;  // evaluated at the end of a run (eval/ground_truth_files.h)
 };
 
 // Reads `path`, applies `overrides` ("key.path=value", YAML scalars or flow sequences), resolves

@@ -10,12 +10,19 @@
 
 #include "libmatch/driver/checkpoint.h"
 #include "libmatch/driver/initial_maps.h"
+#include "libmatch/eval/ground_truth_files.h"
+#include "libmatch/eval/map_evaluation.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/util/atomic_file.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/json_writer.h"
+#include "libmatch/visual/normal_transfer.h"
+#include "libmatch/visual/panel.h"
+#include "libmatch/visual/planar_uv.h"
+#include "libmatch/visual/texture.h"
+#include "libmatch/visual/texture_transfer.h"
 
 namespace libmatch {
 namespace {
@@ -206,6 +213,30 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
     WriteSurfaceMap(Join(dir, OutputFiles::kMapReverse), s.Q, source.num_vertices(), source.num_faces());
     WriteMesh(Join(dir, OutputFiles::kDeformedTarget), to_unit_source.Inverse(s.Ytilde), target.F());
   }
+  const double seconds_matching = std::chrono::duration<double>(Clock::now() - start).count();
+
+  // Error measures of the initial and the final map (paper §6.1), when ground truth is named.
+  const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, source, target);
+  EvaluationOptions eval_options;
+  eval_options.geodesic.threads = config.threads > 0 ? config.threads : 0;
+  const MapEvaluation initial_eval =
+      EvaluateMap(source, target, initial.P, gt ? &*gt : nullptr, bijective ? &initial.Q : nullptr, eval_options);
+  const MapEvaluation final_eval =
+      EvaluateMap(source, target, s.P, gt ? &*gt : nullptr, bijective ? &s.Q : nullptr, eval_options);
+  WriteEvaluations({{"initial", initial_eval}, {"result", final_eval}}, Join(dir, "evaluation"));
+  if (options.progress) std::fprintf(options.progress, "result: %s\n", FormatEvaluation(final_eval).c_str());
+
+  // Pictures: the panel target | initial | result, the texture and the normals carried through P.
+  if (config.write_panel) {
+    WritePanel(Join(dir, OutputFiles::kPanel), source_in.mesh, target_in.mesh, &initial.P, s.P);
+    const Eigen::MatrixX2d target_uv = PlanarProjectionUV(target_in.mesh.V());
+    WriteTexturedObj(Join(dir, OutputFiles::kTexturedTarget), target_in.mesh.V(), target.F(), target_uv,
+                     MakeCheckerTexture());
+    WriteTexturedObj(Join(dir, OutputFiles::kTexturedSource), source_in.mesh.V(), source.F(),
+                     TransferUV(s.P, target_uv, target.F()), MakeCheckerTexture());
+    WriteColoredPly(Join(dir, OutputFiles::kNormalsSource), source_in.mesh.V(), source.F(),
+                    TransferNormalColors(s.P, target_in.mesh));
+  }
   summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
   Totals totals;
@@ -222,7 +253,7 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   j.Field("source_vertices", source.num_vertices()).Field("target_vertices", target.num_vertices());
   j.Field("initial_map", initial.description);
   j.Field("iterations", summary.iterations).Field("stop_reason", summary.stop_reason);
-  j.Field("seconds_total", summary.seconds);
+  j.Field("seconds_total", summary.seconds).Field("seconds_matching", seconds_matching);
   j.Key("seconds_by_step").BeginObject();
   j.Field("p", totals.p).Field("y", totals.y).Field("q", totals.q).Field("ytilde", totals.ytilde);
   j.EndObject();
@@ -230,6 +261,7 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   AddRecord(j, summary.initial);
   j.Key("final_energy");
   AddRecord(j, summary.final);
+  j.Field("evaluation_directory", Join(dir, "evaluation"));
   j.EndObject();
   WriteFileAtomically(Join(dir, OutputFiles::kSummary), [&](std::ostream& out) { out << j.str(); });
   return summary;

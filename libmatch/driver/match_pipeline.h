@@ -45,6 +45,11 @@ struct OutputFiles {
   static constexpr const char* kLogJson = "log.json";
   static constexpr const char* kSummary = "summary.json";
   static constexpr const char* kCheckpoint = "checkpoint.txt";
+  static constexpr const char* kPanel = "panel.png";                       // target | initial | result
+  static constexpr const char* kTexturedTarget = "target_textured.obj";    // + .mtl + _texture.png
+  static constexpr const char* kTexturedSource = "source_textured.obj";    // UVs carried through P
+  static constexpr const char* kNormalsSource = "source_normals.ply";      // target normals via P
+  // evaluation/{initial,result}/summary.json + CSV curves, evaluation/comparison.csv
 };
 
 }  // namespace libmatch

@@ -146,6 +146,22 @@ void BM_PStep(benchmark::State& state) {
   state.counters["changed"] = stats.rows_changed_face;
 }
 
+// The injective model's projection (gamma = 0): plain closest points of Y in R^3.
+void BM_PStepInjective(benchmark::State& state) {
+  const Scene& s = GetScene(static_cast<int>(state.range(0)));
+  const int threads = static_cast<int>(state.range(1));
+  const bool warm = state.range(2) != 0;
+  Projector projector(s.Ft, s.Xt);
+  ProjectionStats stats;
+  for (auto _ : state) {
+    SurfaceMap map =
+        projector.Project(s.Y, nullptr, 1e3, 0.0, warm ? &s.previous : nullptr, threads, &stats);
+    benchmark::DoNotOptimize(map);
+  }
+  state.SetLabel(s.name + " " + std::to_string(s.Xt.rows()) + "v " + (warm ? "warm" : "cold"));
+  state.counters["tests/row"] = double(stats.candidates_tested) / stats.rows;
+}
+
 // The oracle on the same problem; rows limited by range(1) (0 = all) to keep big sizes bearable.
 void BM_PStepBruteForce(benchmark::State& state) {
   const Scene& s = GetScene(static_cast<int>(state.range(0)));
@@ -177,6 +193,17 @@ BENCHMARK(BM_PStep)
 BENCHMARK(BM_PStep)
     ->ArgNames({"size", "threads", "warm", "log10beta_x10"})
     ->ArgsProduct({{1, 2}, {1, 2}, {0, 1}, {30, 53}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+// Lopsided weights: gamma = 2e4 with beta = 10 (gamma ≫ beta) or 1e6 (beta ≫ gamma).
+BENCHMARK(BM_PStep)
+    ->ArgNames({"size", "threads", "warm", "log10beta_x10"})
+    ->ArgsProduct({{0}, {2}, {0, 1}, {10, 60}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_PStepInjective)
+    ->ArgNames({"size", "threads", "warm"})
+    ->ArgsProduct({{0, 2}, {1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_PStepBruteForce)

@@ -2,11 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "libmatch/mesh/generators.h"
 #include "libmatch/util/error.h"
@@ -134,7 +138,63 @@ INSTANTIATE_TEST_SUITE_P(Weights, JointProjection,
                          ::testing::Values(Weights{1e3, 2e4}, Weights{2e5, 2e4},
                                            Weights{1.0, 1.0}, Weights{1e6, 1e-2},
                                            Weights{1e-2, 1e6}, Weights{1.0, 0.0},
-                                           Weights{0.0, 1.0}));
+                                           Weights{0.0, 1.0}),
+                         [](const ::testing::TestParamInfo<Weights>& info) {
+                           const auto name = [](double w) {
+                             char text[32];
+                             std::snprintf(text, sizeof text, "%g", w);
+                             std::string s(text);
+                             for (char& c : s)
+                               if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return s;
+                           };
+                           return "beta" + name(info.param.beta) + "_gamma" +
+                                  name(info.param.gamma);
+                         });
+
+TEST(Projector, DegenerateFacesInTheMesh) {
+  std::mt19937 rng(11);
+  const TriangleMesh sphere = MakeIcosphere(2);
+  const Faces& F = sphere.F();
+  Vertices A = Noisy(sphere.V(), 0.01, rng);
+  // Collapse a few edges geometrically (zero-area faces) and flatten a fan into needles.
+  for (int f = 0; f < F.rows(); f += 37) A.row(F(f, 1)) = A.row(F(f, 0));
+  for (int f = 5; f < F.rows(); f += 41)
+    A.row(F(f, 2)) = A.row(F(f, 0)) + 1e-9 * (A.row(F(f, 1)) - A.row(F(f, 0)));
+  const Vertices B = Bend(A);
+  const Vertices p = PointsAround(A, F, 200, rng);
+  const Vertices q = PointsAround(B, F, 200, rng);
+  Projector projector(F, A);
+  projector.SetSecondary(B);
+  for (const Weights w : {Weights{1.0, 0.0}, Weights{1e3, 2e4}, Weights{2e5, 2e4}}) {
+    const SurfaceMap got = projector.Project(p, &q, w.beta, w.gamma, nullptr, 2);
+    ExpectSameAsOracle(got, ProjectBruteForce(F, A, &B, p, &q, w.beta, w.gamma), F, A, &B, p, &q,
+                       w.beta, w.gamma);
+  }
+}
+
+TEST(Projector, ConcurrentCallsOnOneProjectorAgree) {
+  std::mt19937 rng(12);
+  const TriangleMesh sphere = MakeIcosphere(3);
+  const Faces& F = sphere.F();
+  const Vertices A = Noisy(sphere.V(), 0.02, rng);
+  const Vertices B = Bend(A);
+  const Vertices p = PointsAround(A, F, 500, rng);
+  const Vertices q = PointsAround(B, F, 500, rng);
+  Projector projector(F, A);
+  projector.SetSecondary(B);
+  const SurfaceMap reference = projector.Project(p, &q, 1e3, 2e4, nullptr, 1);
+  std::vector<SurfaceMap> results(3);
+  std::vector<std::thread> callers;
+  for (int c = 0; c < 3; ++c)
+    callers.emplace_back([&, c] { results[c] = projector.Project(p, &q, 1e3, 2e4, nullptr, 2); });
+  for (std::thread& t : callers) t.join();
+  for (const SurfaceMap& r : results)
+    for (int i = 0; i < reference.size(); ++i) {
+      ASSERT_EQ(r[i].face, reference[i].face);
+      ASSERT_EQ(r[i].bary, reference[i].bary);
+    }
+}
 
 TEST(Projector, RandomWeightsOnMeshesWithBoundaryAndHandles) {
   std::mt19937 rng(7);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -221,7 +222,8 @@ SurfaceMap ProjectBruteForce(const Faces& F, const Vertices& A, const Vertices* 
   if (B) CheckFinite(*B, "secondary position");
   const Plan plan = MakePlan(p, q, beta, gamma, B != nullptr, B, static_cast<int>(A.rows()));
   if (plan.joint) return BruteForce<6>(internal::JointMesh<6>(F, A, beta, B, gamma), p, q);
-  if (plan.single == 1) return BruteForce<3>(internal::JointMesh<3>(F, *B, 1.0, nullptr, 0.0), *q, nullptr);
+  if (plan.single == 1)
+    return BruteForce<3>(internal::JointMesh<3>(F, *B, 1.0, nullptr, 0.0), *q, nullptr);
   return BruteForce<3>(internal::JointMesh<3>(F, A, 1.0, nullptr, 0.0), p, nullptr);
 }
 

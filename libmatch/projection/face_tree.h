@@ -42,15 +42,16 @@ struct JointSearch {
   int lead = 0;
 };
 
-// Rows [begin, end): the exact minimiser of each row, written to out[i]; previous (may be null)
-// seeds each row's bound with its old face. Adds the exact evaluations to *candidates_tested.
+// Rows order[begin], …, order[end − 1]: the exact minimiser of each row i, written to out[i];
+// previous (may be null) seeds each row's bound with its old face. Adds the exact evaluations to
+// *candidates_tested.
 template <int D>
-void SearchRows(const JointSearch<D>& search, const SurfaceMap* previous, int begin, int end,
-                SurfacePoint* out, long* candidates_tested);
+void SearchRows(const JointSearch<D>& search, const SurfaceMap* previous, const int* order,
+                int begin, int end, SurfacePoint* out, long* candidates_tested);
 
-extern template void SearchRows<3>(const JointSearch<3>&, const SurfaceMap*, int, int,
+extern template void SearchRows<3>(const JointSearch<3>&, const SurfaceMap*, const int*, int, int,
                                    SurfacePoint*, long*);
-extern template void SearchRows<6>(const JointSearch<6>&, const SurfaceMap*, int, int,
+extern template void SearchRows<6>(const JointSearch<6>&, const SurfaceMap*, const int*, int, int,
                                    SurfacePoint*, long*);
 
 }  // namespace libmatch::internal

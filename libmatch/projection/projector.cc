@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -93,6 +94,40 @@ void CheckPrevious(const SurfaceMap* previous, int rows, int num_faces) {
                        std::to_string(num_faces) + ")");
 }
 
+// Row indices sorted along a Morton (Z-order) curve of the points X (#rows×3), ties by index:
+// consecutive rows then walk nearby parts of the tree, which keeps it in cache. Only the order of
+// work changes, never a result.
+std::vector<int> SpatialOrder(const Vertices& X) {
+  const int rows = static_cast<int>(X.rows());
+  std::vector<int> order(rows);
+  for (int i = 0; i < rows; ++i) order[i] = i;
+  if (rows < 2) return order;
+  const Eigen::RowVector3d lo = X.colwise().minCoeff(), hi = X.colwise().maxCoeff();
+  const Eigen::RowVector3d extent = (hi - lo).cwiseMax(1e-300);
+  const auto spread = [](uint64_t v) {  // 21 bits → every third bit of 63
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  std::vector<uint64_t> code(rows);
+  for (int i = 0; i < rows; ++i) {
+    uint64_t c = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double t = std::clamp((X(i, k) - lo(k)) / extent(k), 0.0, 1.0);
+      c |= spread(static_cast<uint64_t>(t * 2097151.0)) << k;
+    }
+    code[i] = c;
+  }
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return code[a] != code[b] ? code[a] < code[b] : a < b;
+  });
+  return order;
+}
+
 // Runs body(begin, end, &candidates) over blocks of rows on `threads` threads. Rows are
 // independent and each is written by exactly one call, so the result does not depend on the
 // schedule; the counters are integers, so their sum does not either.
@@ -158,12 +193,14 @@ SurfaceMap Projector::Project(const Vertices& p, const Vertices* q, double beta,
 
   std::vector<SurfacePoint> out(rows);
   long tested = 0;
+  const bool lead_is_b = plan.joint ? gamma > beta : plan.single == 1;
+  const std::vector<int> order = SpatialOrder(lead_is_b ? *q : p);
   if (plan.joint) {
     internal::JointSearch<6> search{internal::JointMesh<6>(F_, A_, beta, &B_, gamma),
                                     {primary_.get(), secondary_.get()}, {&p, q},
-                                    beta >= gamma ? 0 : 1};
+                                    lead_is_b ? 1 : 0};
     tested = RunBlocks(rows, threads, [&](int begin, int end, long* count) {
-      internal::SearchRows<6>(search, previous, begin, end, out.data(), count);
+      internal::SearchRows<6>(search, previous, order.data(), begin, end, out.data(), count);
     });
   } else {
     const bool use_b = plan.single == 1;
@@ -171,7 +208,7 @@ SurfaceMap Projector::Project(const Vertices& p, const Vertices* q, double beta,
         internal::JointMesh<3>(F_, use_b ? B_ : A_, 1.0, nullptr, 0.0),
         {use_b ? secondary_.get() : primary_.get(), nullptr}, {use_b ? q : &p, nullptr}, 0};
     tested = RunBlocks(rows, threads, [&](int begin, int end, long* count) {
-      internal::SearchRows<3>(search, previous, begin, end, out.data(), count);
+      internal::SearchRows<3>(search, previous, order.data(), begin, end, out.data(), count);
     });
   }
 

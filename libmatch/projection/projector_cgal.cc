@@ -143,11 +143,12 @@ FaceTree::FaceTree(const Faces& F, const Vertices& X) : impl_(std::make_unique<I
 FaceTree::~FaceTree() = default;
 
 template <int D>
-void SearchRows(const JointSearch<D>& search, const SurfaceMap* previous, int begin, int end,
-                SurfacePoint* out, long* candidates_tested) {
+void SearchRows(const JointSearch<D>& search, const SurfaceMap* previous, const int* order,
+                int begin, int end, SurfacePoint* out, long* candidates_tested) {
   const FaceTree::Impl& lead = search.trees[search.lead]->impl();
   long tested = 0;
-  for (int i = begin; i < end; ++i) {
+  for (int r = begin; r < end; ++r) {
+    const int i = order[r];
     RowWalk<D> walk(search, i, lead.triangles.cbegin());
     if (previous) walk.Seed((*previous)[i].face);
     lead.tree.traversal_with_priority(0, walk);
@@ -160,9 +161,9 @@ void SearchRows(const JointSearch<D>& search, const SurfaceMap* previous, int be
   *candidates_tested += tested;
 }
 
-template void SearchRows<3>(const JointSearch<3>&, const SurfaceMap*, int, int, SurfacePoint*,
-                            long*);
-template void SearchRows<6>(const JointSearch<6>&, const SurfaceMap*, int, int, SurfacePoint*,
-                            long*);
+template void SearchRows<3>(const JointSearch<3>&, const SurfaceMap*, const int*, int, int,
+                            SurfacePoint*, long*);
+template void SearchRows<6>(const JointSearch<6>&, const SurfaceMap*, const int*, int, int,
+                            SurfacePoint*, long*);
 
 }  // namespace libmatch::internal

@@ -126,21 +126,25 @@ const Scene& GetScene(int size) {
   return s;
 }
 
-// Args: size, threads, warm (0/1), log10(beta) × 10.
+// Args: size, threads, warm (0 = cold, 1 = previous iteration's map, 2 = "settled": the answer
+// itself, as in late iterations where few rows move), log10(beta) × 10.
 void BM_PStep(benchmark::State& state) {
   const Scene& s = GetScene(static_cast<int>(state.range(0)));
   const int threads = static_cast<int>(state.range(1));
-  const bool warm = state.range(2) != 0;
+  const int warm = static_cast<int>(state.range(2));
   const double beta = std::pow(10.0, state.range(3) / 10.0), gamma = 2e4;
   Projector projector(s.Ft, s.Xt);
   projector.SetSecondary(s.Yt);
+  const SurfaceMap settled =
+      warm == 2 ? projector.Project(s.Y, &s.X, beta, gamma, nullptr, 0) : SurfaceMap();
+  const SurfaceMap* previous = warm == 0 ? nullptr : warm == 1 ? &s.previous : &settled;
   ProjectionStats stats;
   for (auto _ : state) {
-    SurfaceMap map = projector.Project(s.Y, &s.X, beta, gamma, warm ? &s.previous : nullptr,
-                                       threads, &stats);
+    SurfaceMap map = projector.Project(s.Y, &s.X, beta, gamma, previous, threads, &stats);
     benchmark::DoNotOptimize(map);
   }
-  state.SetLabel(s.name + " " + std::to_string(s.Xt.rows()) + "v " + (warm ? "warm" : "cold"));
+  const char* kind[] = {"cold", "warm", "settled"};
+  state.SetLabel(s.name + " " + std::to_string(s.Xt.rows()) + "v " + kind[warm]);
   state.counters["rows"] = stats.rows;
   state.counters["tests/row"] = double(stats.candidates_tested) / stats.rows;
   state.counters["changed"] = stats.rows_changed_face;
@@ -187,7 +191,7 @@ void BM_SetSecondary(benchmark::State& state) {
 // β = 1e3, 1e4, 2e5 (log10 × 10 = 30, 40, 53), γ = 2e4.
 BENCHMARK(BM_PStep)
     ->ArgNames({"size", "threads", "warm", "log10beta_x10"})
-    ->ArgsProduct({{0}, {1, 2}, {0, 1}, {30, 40, 53}})
+    ->ArgsProduct({{0}, {1, 2}, {0, 1, 2}, {30, 40, 53}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_PStep)

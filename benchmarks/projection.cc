@@ -1,5 +1,5 @@
 // P-step benchmark (issue 4): rows = source vertices, projected in R^6 onto the target with
-// positions (X̃, Ỹ). FAUST_r tr_reg_000 → tr_reg_010 when ../shared/data is present, generated
+// positions (X̃, Ỹ). FAUST_r tr_reg_000 → tr_reg_010 when the data folder is present, generated
 // tori of the same size otherwise; plus the growth to ~50K vertices (subdivided FAUST, or tori).
 //
 //   build/bin/bench_projection --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -24,7 +25,9 @@
 namespace libmatch {
 namespace {
 
-const std::string kData = LIBMATCH_SOURCE_DIR "/../shared/data";
+// $LIBMATCH_DATA if set (as for the tests), else ../shared/data beside the checkout.
+const std::string kData =
+    std::getenv("LIBMATCH_DATA") ? std::getenv("LIBMATCH_DATA") : LIBMATCH_SOURCE_DIR "/../shared/data";
 
 bool ReadOff(const std::string& path, Vertices* V, Faces* F) {
   std::ifstream in(path);

@@ -1,5 +1,5 @@
 // P-step benchmark (issue 4): rows = source vertices, projected in R^6 onto the target with
-// positions (X̃, Ỹ). FAUST_r tr_reg_000 → tr_reg_010 when ../shared/data is present, generated
+// positions (X̃, Ỹ). FAUST_r tr_reg_000 → tr_reg_010 when the data folder is present, generated
 // tori of the same size otherwise; plus the growth to ~50K vertices (subdivided FAUST, or tori).
 //
 //   build/bin/bench_projection --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -24,7 +25,9 @@
 namespace libmatch {
 namespace {
 
-const std::string kData = LIBMATCH_SOURCE_DIR "/../shared/data";
+// $LIBMATCH_DATA if set (as for the tests), else ../shared/data beside the checkout.
+const std::string kData =
+    std::getenv("LIBMATCH_DATA") ? std::getenv("LIBMATCH_DATA") : LIBMATCH_SOURCE_DIR "/../shared/data";
 
 bool ReadOff(const std::string& path, Vertices* V, Faces* F) {
   std::ifstream in(path);
@@ -126,24 +129,44 @@ const Scene& GetScene(int size) {
   return s;
 }
 
-// Args: size, threads, warm (0/1), log10(beta) × 10.
+// Args: size, threads, warm (0 = cold, 1 = previous iteration's map, 2 = "settled": the answer
+// itself, as in late iterations where few rows move), log10(beta) × 10.
 void BM_PStep(benchmark::State& state) {
   const Scene& s = GetScene(static_cast<int>(state.range(0)));
   const int threads = static_cast<int>(state.range(1));
-  const bool warm = state.range(2) != 0;
+  const int warm = static_cast<int>(state.range(2));
   const double beta = std::pow(10.0, state.range(3) / 10.0), gamma = 2e4;
   Projector projector(s.Ft, s.Xt);
   projector.SetSecondary(s.Yt);
+  const SurfaceMap settled =
+      warm == 2 ? projector.Project(s.Y, &s.X, beta, gamma, nullptr, 0) : SurfaceMap();
+  const SurfaceMap* previous = warm == 0 ? nullptr : warm == 1 ? &s.previous : &settled;
   ProjectionStats stats;
   for (auto _ : state) {
-    SurfaceMap map = projector.Project(s.Y, &s.X, beta, gamma, warm ? &s.previous : nullptr,
-                                       threads, &stats);
+    SurfaceMap map = projector.Project(s.Y, &s.X, beta, gamma, previous, threads, &stats);
     benchmark::DoNotOptimize(map);
   }
-  state.SetLabel(s.name + " " + std::to_string(s.Xt.rows()) + "v " + (warm ? "warm" : "cold"));
+  const char* kind[] = {"cold", "warm", "settled"};
+  state.SetLabel(s.name + " " + std::to_string(s.Xt.rows()) + "v " + kind[warm]);
   state.counters["rows"] = stats.rows;
   state.counters["tests/row"] = double(stats.candidates_tested) / stats.rows;
   state.counters["changed"] = stats.rows_changed_face;
+}
+
+// The injective model's projection (gamma = 0): plain closest points of Y in R^3.
+void BM_PStepInjective(benchmark::State& state) {
+  const Scene& s = GetScene(static_cast<int>(state.range(0)));
+  const int threads = static_cast<int>(state.range(1));
+  const bool warm = state.range(2) != 0;
+  Projector projector(s.Ft, s.Xt);
+  ProjectionStats stats;
+  for (auto _ : state) {
+    SurfaceMap map =
+        projector.Project(s.Y, nullptr, 1e3, 0.0, warm ? &s.previous : nullptr, threads, &stats);
+    benchmark::DoNotOptimize(map);
+  }
+  state.SetLabel(s.name + " " + std::to_string(s.Xt.rows()) + "v " + (warm ? "warm" : "cold"));
+  state.counters["tests/row"] = double(stats.candidates_tested) / stats.rows;
 }
 
 // The oracle on the same problem; rows limited by range(1) (0 = all) to keep big sizes bearable.
@@ -171,12 +194,23 @@ void BM_SetSecondary(benchmark::State& state) {
 // β = 1e3, 1e4, 2e5 (log10 × 10 = 30, 40, 53), γ = 2e4.
 BENCHMARK(BM_PStep)
     ->ArgNames({"size", "threads", "warm", "log10beta_x10"})
-    ->ArgsProduct({{0}, {1, 2}, {0, 1}, {30, 40, 53}})
+    ->ArgsProduct({{0}, {1, 2}, {0, 1, 2}, {30, 40, 53}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_PStep)
     ->ArgNames({"size", "threads", "warm", "log10beta_x10"})
     ->ArgsProduct({{1, 2}, {1, 2}, {0, 1}, {30, 53}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+// Lopsided weights: gamma = 2e4 with beta = 10 (gamma ≫ beta) or 1e6 (beta ≫ gamma).
+BENCHMARK(BM_PStep)
+    ->ArgNames({"size", "threads", "warm", "log10beta_x10"})
+    ->ArgsProduct({{0}, {2}, {0, 1}, {10, 60}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_PStepInjective)
+    ->ArgNames({"size", "threads", "warm"})
+    ->ArgsProduct({{0, 2}, {1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_PStepBruteForce)

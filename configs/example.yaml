@@ -16,3 +16,6 @@ iterations:
   max: 80
 output:
   directory: out/example
+ground_truth:
+  type: map
+  source: ../data/example/ground_truth.txt

@@ -1,0 +1,278 @@
+#include "libmatch/energy/deformation_step.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+
+#include "libmatch/energy/deformation_energy.h"
+#include "libmatch/energy/step_gradient_function.h"
+#include "libmatch/energy/step_terms.h"
+#include "libmatch/mesh/generators.h"
+#include "libmatch/util/error.h"
+#include "test_support.h"
+
+namespace libmatch {
+namespace {
+
+Vertices Jitter(const Vertices& V, double amount, std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, amount);
+  Vertices out = V;
+  for (int i = 0; i < out.rows(); ++i)
+    for (int k = 0; k < 3; ++k) out(i, k) += n(rng);
+  return out;
+}
+
+// A small bijective Y-step with every term active, far from its minimum.
+struct Fixture {
+  explicit Fixture(unsigned seed, BendingModel model = BendingModel::kCosine) : rng(seed) {
+    const TriangleMesh sphere = MakeIcosphere(1);
+    rest = TriangleMesh(Jitter(sphere.V(), 0.05, rng), sphere.F());
+    step.rest = &rest;
+    step.elastic.bending = model;
+    step.elastic.eta = 0.5;  // large enough that bending matters in the checks
+    step.beta = 3.0;
+    step.anchors = Jitter(rest.V(), 0.1, rng);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<SurfacePoint> rows;
+    for (int j = 0; j < 30; ++j) {
+      SurfacePoint p;
+      p.face = static_cast<int>(u(rng) * rest.num_faces()) % rest.num_faces();
+      const double a = u(rng), b = u(rng) * (1 - a);
+      p.bary = Eigen::Vector3d(a, b, 1 - a - b);
+      rows.push_back(p);
+    }
+    reverse = SurfaceMap(rows);
+    step.gamma = 2.0;
+    step.reverse_map = &reverse;
+    step.reverse_targets = Jitter(reverse.Apply(rest.V(), rest.F()), 0.1, rng);
+    step.reverse_mass = Eigen::VectorXd::Constant(30, 0.1) + 0.05 * Eigen::VectorXd::Random(30);
+    Y = Jitter(rest.V(), 0.15, rng);
+  }
+  std::mt19937 rng;
+  TriangleMesh rest;
+  SurfaceMap reverse;
+  DeformationStep step;
+  Vertices Y;
+};
+
+TEST(DeformationStep, FirstOrderGradientMatchesCentralDifferences) {
+  for (BendingModel model : {BendingModel::kCosine, BendingModel::kDiscreteShells}) {
+    Fixture f(21, model);
+    const StepGradientFunction function(f.step, 2);
+    const int n = function.NumParameters();
+    std::vector<double> gradient(n);
+    double cost;
+    ASSERT_TRUE(function.Evaluate(f.Y.data(), &cost, gradient.data()));
+    EXPECT_NEAR(cost, EvaluateStep(f.step, f.Y).total, 1e-12 * cost);
+    double max_g = 0, max_error = 0;
+    Vertices y = f.Y;
+    for (int i = 0; i < n; ++i) {
+      const double h = 1e-6, saved = y.data()[i];
+      double plus, minus;
+      y.data()[i] = saved + h;
+      function.Evaluate(y.data(), &plus, nullptr);
+      y.data()[i] = saved - h;
+      function.Evaluate(y.data(), &minus, nullptr);
+      y.data()[i] = saved;
+      max_error = std::max(max_error, std::abs((plus - minus) / (2 * h) - gradient[i]));
+      max_g = std::max(max_g, std::abs(gradient[i]));
+    }
+    EXPECT_LT(max_error, 1e-6 * max_g) << "max |g| " << max_g;
+  }
+}
+
+TEST(DeformationStep, LeastSquaresFormAgreesWithScalarForm) {
+  for (BendingModel model : {BendingModel::kCosine, BendingModel::kDiscreteShells}) {
+    Fixture f(22, model);
+    const internal::StepTerms terms(f.step);
+    Vertices y = f.Y;
+    ceres::Problem problem;
+    internal::AddResidualBlocks(terms, y.data(), &problem);
+    double cost;
+    std::vector<double> lm_gradient;
+    ceres::Problem::EvaluateOptions options;
+    for (int i = 0; i < y.rows(); ++i) options.parameter_blocks.push_back(y.data() + 3 * i);
+    ASSERT_TRUE(problem.Evaluate(options, &cost, nullptr, &lm_gradient, nullptr));
+    const StepEnergies e = EvaluateStep(f.step, f.Y);
+    EXPECT_NEAR(cost, e.total, 1e-12 * e.total);
+    const StepGradientFunction function(f.step, 1);
+    std::vector<double> gradient(function.NumParameters());
+    double first_order_cost;
+    ASSERT_TRUE(function.Evaluate(f.Y.data(), &first_order_cost, gradient.data()));
+    double max_g = 0, max_diff = 0;
+    for (size_t i = 0; i < gradient.size(); ++i) {
+      max_g = std::max(max_g, std::abs(gradient[i]));
+      max_diff = std::max(max_diff, std::abs(gradient[i] - lm_gradient[i]));
+    }
+    EXPECT_LT(max_diff, 1e-11 * max_g);
+  }
+}
+
+TEST(DeformationStep, EvaluationIsBitIdenticalForAnyThreadCount) {
+  // Big enough for several chunks of every kind.
+  std::mt19937 rng(23);
+  const TriangleMesh sphere = MakeIcosphere(4);
+  DeformationStep step;
+  step.rest = &sphere;
+  step.beta = 10;
+  step.anchors = Jitter(sphere.V(), 0.01, rng);
+  const Vertices Y = Jitter(sphere.V(), 0.02, rng);
+  std::vector<double> reference;
+  double reference_cost = 0;
+  for (int threads : {1, 2, 3, 7}) {
+    const StepGradientFunction function(step, threads);
+    std::vector<double> gradient(function.NumParameters());
+    double cost;
+    ASSERT_TRUE(function.Evaluate(Y.data(), &cost, gradient.data()));
+    if (reference.empty()) {
+      reference = gradient;
+      reference_cost = cost;
+      continue;
+    }
+    EXPECT_EQ(cost, reference_cost) << threads << " threads";
+    EXPECT_EQ(gradient, reference) << threads << " threads";
+  }
+}
+
+TEST(DeformationStep, BothSolverPathsReachTheSameMinimum) {
+  Fixture f(24);
+  StepSolverOptions lm;
+  lm.path = SolverPath::kLevenbergMarquardt;
+  lm.lm_max_iterations = 200;
+  lm.function_tolerance = 1e-15;
+  lm.gradient_tolerance = 1e-14;
+  StepSolverOptions lbfgs = lm;
+  lbfgs.path = SolverPath::kLbfgs;
+  lbfgs.max_iterations = 20000;
+  Vertices y_lm = f.Y, y_lbfgs = f.Y;
+  const StepReport a = SolveStep(f.step, lm, &y_lm);
+  const StepReport b = SolveStep(f.step, lbfgs, &y_lbfgs);
+  ASSERT_TRUE(a.success) << a.message;
+  ASSERT_TRUE(b.success) << b.message;
+  std::printf("LM: %d it, %.15g  L-BFGS: %d it, %.15g  (from %.6g)\n", a.iterations, a.final.total,
+              b.iterations, b.final.total, a.initial.total);
+  EXPECT_LT(a.final.total, 0.5 * a.initial.total);
+  EXPECT_NEAR(a.final.total, b.final.total, 1e-6 * a.final.total)
+      << "LM " << a.message << "\nL-BFGS " << b.message;
+  // The same minimiser, not only the same value.
+  EXPECT_LT((y_lm - y_lbfgs).cwiseAbs().maxCoeff(), 1e-3);
+  // The report's energies are the step's energies at the returned Y.
+  const StepEnergies check = EvaluateStep(f.step, y_lm);
+  EXPECT_DOUBLE_EQ(check.total, a.final.total);
+  EXPECT_NEAR(check.total,
+              check.membrane + check.bending + check.mismatch + check.reversibility, 1e-12 * check.total);
+  EXPECT_GT(a.iterations, 0);
+  EXPECT_GT(b.iterations, a.iterations);
+}
+
+TEST(DeformationStep, CollapsedStartStaysFinite) {
+  // Every vertex flattened onto a plane, some coincident: degenerate triangles everywhere.
+  Fixture f(25);
+  Vertices flat = f.rest.V();
+  flat.col(2).setZero();
+  for (int i = 0; i < flat.rows(); i += 5) flat.row(i) = flat.row(0);
+  for (SolverPath path : {SolverPath::kLevenbergMarquardt, SolverPath::kLbfgs}) {
+    Vertices y = flat;
+    StepSolverOptions options;
+    options.path = path;
+    const StepReport r = SolveStep(f.step, options, &y);
+    EXPECT_TRUE(std::isfinite(r.initial.total));
+    EXPECT_TRUE(y.allFinite());
+    EXPECT_TRUE(r.success) << r.message;
+    EXPECT_LT(r.final.total, r.initial.total);
+    EXPECT_LT(r.initial.admissible_edges, static_cast<int>(f.rest.hinges().size()));
+  }
+}
+
+TEST(DeformationStep, BadInputIsReportedByName) {
+  Fixture f(26);
+  auto message_of = [&](const DeformationStep& step, const Vertices& y) -> std::string {
+    try {
+      EvaluateStep(step, y);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  DeformationStep s = f.step;
+  s.rest = nullptr;
+  EXPECT_NE(message_of(s, f.Y).find("rest"), std::string::npos);
+  s = f.step;
+  s.anchors.conservativeResize(5, 3);
+  EXPECT_NE(message_of(s, f.Y).find("anchors"), std::string::npos);
+  s = f.step;
+  s.reverse_mass.resize(3);
+  EXPECT_NE(message_of(s, f.Y).find("reverse_mass"), std::string::npos);
+  SurfaceMap bad = f.reverse;
+  bad[2].face = 10000;
+  s = f.step;
+  s.reverse_map = &bad;
+  EXPECT_NE(message_of(s, f.Y).find("reverse_map"), std::string::npos);
+  s = f.step;
+  s.elastic.epsilon = 2.0;
+  EXPECT_NE(message_of(s, f.Y).find("epsilon"), std::string::npos);
+  Vertices nan_y = f.Y;
+  nan_y(3, 1) = std::nan("");
+  EXPECT_NE(message_of(f.step, nan_y).find("row 3"), std::string::npos);
+  EXPECT_THROW(SolveStep(f.step, StepSolverOptions(), &nan_y), InputError);
+  EXPECT_TRUE(std::isnan(nan_y(3, 1)));  // untouched
+  // Injective model: no reverse data needed.
+  s = f.step;
+  s.gamma = 0;
+  s.reverse_map = nullptr;
+  EXPECT_EQ(message_of(s, f.Y), "");
+}
+
+TEST(DeformationEnergy, ZeroAtRestAndRigidlyInvariant) {
+  std::mt19937 rng(27);
+  const TriangleMesh torus = MakeTorus(16, 10);
+  const ElasticParams params;
+  const DeformationEnergies at_rest = DeformationEnergy(torus, torus.V(), params);
+  EXPECT_NEAR(at_rest.membrane, 0.0, 1e-12);
+  EXPECT_NEAR(at_rest.bending, 0.0, 1e-24);
+  EXPECT_EQ(at_rest.admissible_edges, static_cast<int>(torus.hinges().size()));
+  const Vertices Y = Jitter(torus.V(), 0.05, rng);
+  const DeformationEnergies a = DeformationEnergy(torus, Y, params);
+  const DeformationEnergies b = DeformationEnergy(torus, testing::RandomRigidMotion(Y, rng), params);
+  EXPECT_GT(a.membrane, 1e-3);
+  EXPECT_GT(a.bending, 1e-3);
+  EXPECT_NEAR(a.membrane, b.membrane, 1e-10 * a.membrane);
+  EXPECT_NEAR(a.bending, b.bending, 1e-10 * a.bending);
+  EXPECT_NEAR(a.total, params.alpha * a.membrane + params.eta * a.bending, 1e-12 * a.total);
+  // The step with β = γ = 0 is W_def.
+  DeformationStep step;
+  step.rest = &torus;
+  const StepEnergies e = EvaluateStep(step, Y);
+  EXPECT_NEAR(e.total, a.total, 1e-12 * a.total);
+  EXPECT_EQ(e.mismatch, 0.0);
+  EXPECT_EQ(e.reversibility, 0.0);
+}
+
+TEST(DeformationEnergy, AdmissibleMaskDropsHingesOfCollapsedTriangles) {
+  const TriangleMesh grid = MakeGrid(4, 4);
+  Vertices Y = grid.V();
+  // Collapse face 0 onto a line: every hinge touching it becomes inadmissible.
+  const int a = grid.F()(0, 0), b = grid.F()(0, 1), c = grid.F()(0, 2);
+  Y.row(c) = 0.5 * (Y.row(a) + Y.row(b));
+  const std::vector<char> mask = AdmissibleHinges(grid, Y);
+  int expected = 0;
+  for (size_t h = 0; h < grid.hinges().size(); ++h) {
+    const Hinge& hinge = grid.hinges()[h];
+    // Moving vertex c also changes other faces around c; compute their areas directly.
+    auto area = [&](int f) {
+      const Eigen::Vector3d p = Y.row(grid.F()(f, 0)), q = Y.row(grid.F()(f, 1)), r = Y.row(grid.F()(f, 2));
+      return (q - p).cross(r - p).norm();
+    };
+    const bool admissible = area(hinge.face0) > 1e-10 * 2 * grid.face_areas()(hinge.face0) &&
+                            area(hinge.face1) > 1e-10 * 2 * grid.face_areas()(hinge.face1);
+    expected += admissible;
+    EXPECT_EQ(mask[h], admissible ? 1 : 0) << "hinge " << h;
+  }
+  EXPECT_LT(expected, static_cast<int>(grid.hinges().size()));
+  EXPECT_EQ(DeformationEnergy(grid, Y, ElasticParams()).admissible_edges, expected);
+}
+
+}  // namespace
+}  // namespace libmatch

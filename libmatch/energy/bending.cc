@@ -24,10 +24,10 @@ BendingRest::BendingRest(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1,
 }
 
 ceres::CostFunction* CreateBendingResidual(BendingModel model, const BendingRest& rest,
-                                           double weight) {
+                                           double weight, const char* admissible) {
   if (model == BendingModel::kDiscreteShells)
-    return DiscreteShellsBendingResidual::Create(rest, weight);
-  return CosineBendingResidual::Create(rest, weight);
+    return DiscreteShellsBendingResidual::Create(rest, weight, admissible);
+  return CosineBendingResidual::Create(rest, weight, admissible);
 }
 
 }  // namespace libmatch

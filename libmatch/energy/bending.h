@@ -10,10 +10,14 @@
 //
 // Admissible-edge mask (paper §5.2): the term counts only while both deformed triangles are
 // non-degenerate, i.e. |n| > kDegenerateAreaRatio · |n̂| for each (area ratio above 1e-10).
-// The test is made inside the residual at every evaluation, so an inadmissible hinge contributes
-// exactly 0 with a zero derivative; this refreshes the admissible set at every point a solver
-// visits (in particular after each inner iteration) and keeps the energy one well-defined
-// function of Y for both solver paths.
+// Two ways to apply it:
+//  - with an `admissible` flag (a char the caller owns and refreshes, e.g. after each solver
+//    iteration as the paper does; DeformationStep's solvers do this): flag 0 → residual 0 with a
+//    zero derivative; flag 1 → the term, and the evaluation fails (returns false, so Ceres rejects
+//    the trial point) if a triangle is degenerate there. The energy stays continuous while the
+//    mask is fixed, which the line searches and trust-region tests rely on.
+//  - without a flag (nullptr, the default): the geometric test is made at every evaluation and a
+//    degenerate hinge contributes 0. Simple, but the energy jumps where a triangle collapses.
 #pragma once
 
 #include <ceres/autodiff_cost_function.h>
@@ -72,17 +76,21 @@ bool HingeNormals(const T* y0, const T* y1, const T* o0, const T* o1, double min
 // Cosine bending (eq. 9): residual blocks y0, y1, o0, o1 (3 each), 1 residual.
 class CosineBendingResidual {
  public:
-  CosineBendingResidual(const BendingRest& rest, double weight)
-      : rest_(rest), scale_(std::sqrt(2.0 * weight * rest.length_sq_over_d)) {}
+  CosineBendingResidual(const BendingRest& rest, double weight, const char* admissible = nullptr)
+      : rest_(rest), scale_(std::sqrt(2.0 * weight * rest.length_sq_over_d)), admissible_(admissible) {}
 
   template <typename T>
   bool operator()(const T* y0, const T* y1, const T* o0, const T* o1, T* residual) const {
     using std::sqrt;
+    if (admissible_ != nullptr && !*admissible_) {
+      residual[0] = T(0.0);  // masked out
+      return true;
+    }
     T n0[3], n1[3], edge[3];
     if (!bending_internal::HingeNormals(y0, y1, o0, o1, rest_.min_norm0_sq, rest_.min_norm1_sq,
                                         n0, n1, edge)) {
-      residual[0] = T(0.0);  // inadmissible hinge
-      return true;
+      residual[0] = T(0.0);  // degenerate here
+      return admissible_ == nullptr;
     }
     using bending_internal::Dot;
     const T cos_angle = Dot(n0, n1) / sqrt(Dot(n0, n0) * Dot(n1, n1));
@@ -90,31 +98,37 @@ class CosineBendingResidual {
     return true;
   }
 
-  static ceres::CostFunction* Create(const BendingRest& rest, double weight) {
+  static ceres::CostFunction* Create(const BendingRest& rest, double weight,
+                                     const char* admissible = nullptr) {
     return new ceres::AutoDiffCostFunction<CosineBendingResidual, 1, 3, 3, 3, 3>(
-        new CosineBendingResidual(rest, weight));
+        new CosineBendingResidual(rest, weight, admissible));
   }
 
  private:
   const BendingRest rest_;
   const double scale_;
+  const char* const admissible_;
 };
 
 // Discrete Shells bending (eq. 8): same blocks; jumps by 2π·scale when θ passes ±π.
 class DiscreteShellsBendingResidual {
  public:
-  DiscreteShellsBendingResidual(const BendingRest& rest, double weight)
-      : rest_(rest), scale_(std::sqrt(2.0 * weight * rest.length_sq_over_d)) {}
+  DiscreteShellsBendingResidual(const BendingRest& rest, double weight, const char* admissible = nullptr)
+      : rest_(rest), scale_(std::sqrt(2.0 * weight * rest.length_sq_over_d)), admissible_(admissible) {}
 
   template <typename T>
   bool operator()(const T* y0, const T* y1, const T* o0, const T* o1, T* residual) const {
     using std::atan2;
     using std::sqrt;
+    if (admissible_ != nullptr && !*admissible_) {
+      residual[0] = T(0.0);  // masked out
+      return true;
+    }
     T n0[3], n1[3], edge[3];
     if (!bending_internal::HingeNormals(y0, y1, o0, o1, rest_.min_norm0_sq, rest_.min_norm1_sq,
                                         n0, n1, edge)) {
-      residual[0] = T(0.0);
-      return true;
+      residual[0] = T(0.0);  // degenerate here
+      return admissible_ == nullptr;
     }
     using bending_internal::Dot;
     T m[3];
@@ -124,18 +138,20 @@ class DiscreteShellsBendingResidual {
     return true;
   }
 
-  static ceres::CostFunction* Create(const BendingRest& rest, double weight) {
+  static ceres::CostFunction* Create(const BendingRest& rest, double weight,
+                                     const char* admissible = nullptr) {
     return new ceres::AutoDiffCostFunction<DiscreteShellsBendingResidual, 1, 3, 3, 3, 3>(
-        new DiscreteShellsBendingResidual(rest, weight));
+        new DiscreteShellsBendingResidual(rest, weight, admissible));
   }
 
  private:
   const BendingRest rest_;
   const double scale_;
+  const char* const admissible_;
 };
 
 // The residual of `model` for one hinge (4 blocks of 3, 1 residual).
 ceres::CostFunction* CreateBendingResidual(BendingModel model, const BendingRest& rest,
-                                           double weight);
+                                           double weight, const char* admissible = nullptr);
 
 }  // namespace libmatch

@@ -5,6 +5,7 @@
 #include <ceres/problem.h>
 #include <ceres/solver.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -85,57 +86,127 @@ StepReport SolveStep(const DeformationStep& step, const StepSolverOptions& optio
   report.initial = internal::EvaluateTerms(terms, Y->data());
   Vertices work = *Y;
   const int threads = ResolveThreads(options.threads);
-  bool user_failure = false;
+  bool failed = false;
+  std::string last_message;
+  int rounds = 0;
+
+  // The admissible-edge mask is held fixed during each inner iteration (so the energy the solver
+  // sees is continuous) and refreshed after each one (paper §5.2): an iteration callback computes
+  // the mask at the new iterate and, if it differs, ends the Ceres solve; the solve then resumes
+  // from there with the new mask and the remaining iteration budget.
+  std::vector<char> mask = internal::AdmissibleMask(terms, work.data());
+  std::vector<char> next_mask;
+  class MaskWatcher : public ceres::IterationCallback {
+   public:
+    MaskWatcher(const internal::StepTerms& terms, const double* y, const std::vector<char>& mask,
+                std::vector<char>* next)
+        : terms_(terms), y_(y), mask_(mask), next_(next) {}
+    ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+      if (summary.iteration == 0 || !summary.step_is_successful) return ceres::SOLVER_CONTINUE;
+      *next_ = internal::AdmissibleMask(terms_, y_);
+      return *next_ == mask_ ? ceres::SOLVER_CONTINUE : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
+
+   private:
+    const internal::StepTerms& terms_;
+    const double* y_;
+    const std::vector<char>& mask_;
+    std::vector<char>* next_;
+  };
 
   if (options.path == SolverPath::kLbfgs) {
-    ceres::GradientProblem problem(new StepGradientFunction(step, threads));
-    ceres::GradientProblemSolver::Options solver_options;
-    solver_options.line_search_direction_type = ceres::LBFGS;
-    solver_options.line_search_type = ceres::WOLFE;
-    solver_options.max_lbfgs_rank = options.lbfgs_rank;
-    solver_options.max_num_iterations = options.max_iterations;
-    solver_options.gradient_tolerance = options.gradient_tolerance;
-    solver_options.function_tolerance = options.function_tolerance;
-    solver_options.logging_type = ceres::SILENT;
-    ceres::GradientProblemSolver::Summary summary;
-    ceres::Solve(solver_options, problem, work.data(), &summary);
-    report.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-    report.message = summary.BriefReport();
-    user_failure = summary.termination_type == ceres::USER_FAILURE;
+    auto* function = new StepGradientFunction(step, threads);
+    function->RefreshAdmissible(work.data());
+    ceres::GradientProblem problem(function);
+    int budget = options.max_iterations;
+    while (budget > 0) {
+      mask = function->admissible();
+      MaskWatcher watcher(terms, work.data(), mask, &next_mask);
+      ceres::GradientProblemSolver::Options solver_options;
+      solver_options.line_search_direction_type = ceres::LBFGS;
+      solver_options.line_search_type = ceres::WOLFE;
+      solver_options.max_lbfgs_rank = options.lbfgs_rank;
+      solver_options.max_num_iterations = budget;
+      solver_options.gradient_tolerance = options.gradient_tolerance;
+      solver_options.function_tolerance = options.function_tolerance;
+      solver_options.logging_type = ceres::SILENT;
+      solver_options.update_state_every_iteration = true;
+      solver_options.callbacks.push_back(&watcher);
+      ceres::GradientProblemSolver::Summary summary;
+      ceres::Solve(solver_options, problem, work.data(), &summary);
+      const int done = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+      report.iterations += done;
+      budget -= std::max(done, 1);
+      ++rounds;
+      last_message = summary.BriefReport();
+      // A line-search FAILURE (e.g. no further decrease at round-off) keeps the best iterate;
+      // the energy test below decides whether it is usable.
+      if (summary.termination_type == ceres::USER_FAILURE) failed = true;
+      if (summary.termination_type != ceres::USER_SUCCESS) break;  // not a mask change
+      function->RefreshAdmissible(work.data());
+    }
   } else {
     ceres::Problem::Options problem_options;
     problem_options.enable_fast_removal = false;
+    problem_options.disable_all_safety_checks = true;  // blocks are built here, consistently
     ceres::Problem problem(problem_options);
-    internal::AddResidualBlocks(terms, work.data(), &problem);
-    ceres::Solver::Options solver_options;
-    solver_options.minimizer_type = ceres::TRUST_REGION;
-    solver_options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-    solver_options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
-    solver_options.max_num_iterations = options.lm_max_iterations;
-    solver_options.gradient_tolerance = options.gradient_tolerance;
-    solver_options.function_tolerance = options.function_tolerance;
-    solver_options.num_threads = threads;
-    solver_options.logging_type = ceres::SILENT;
-    ceres::Solver::Summary summary;
-    if (problem.NumResidualBlocks() > 0) {
+    internal::AddResidualBlocks(terms, work.data(), &mask, &problem);
+    if (problem.NumResidualBlocks() == 0) {
+      last_message = "no residual blocks (alpha = eta = beta = gamma = 0)";
+    }
+    int budget = problem.NumResidualBlocks() > 0 ? options.lm_max_iterations : 0;
+    while (budget > 0) {
+      MaskWatcher watcher(terms, work.data(), mask, &next_mask);
+      ceres::Solver::Options solver_options;
+      solver_options.minimizer_type = ceres::TRUST_REGION;
+      solver_options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+      if (options.linear_solver == StepSolverOptions::LinearSolver::kConjugateGradients) {
+        solver_options.linear_solver_type = ceres::CGNR;
+        solver_options.preconditioner_type = ceres::JACOBI;
+        solver_options.min_linear_solver_iterations = 0;
+        solver_options.max_linear_solver_iterations = std::max(1, options.max_linear_iterations);
+      } else {
+        solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+        solver_options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+      }
+      solver_options.max_num_iterations = budget;
+      solver_options.gradient_tolerance = options.gradient_tolerance;
+      solver_options.function_tolerance = options.function_tolerance;
+      solver_options.num_threads = threads;
+      solver_options.logging_type = ceres::SILENT;
+      solver_options.update_state_every_iteration = true;
+      solver_options.callbacks.push_back(&watcher);
+      ceres::Solver::Summary summary;
       ceres::Solve(solver_options, &problem, &summary);
-      report.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-      report.message = summary.BriefReport();
-      user_failure = summary.termination_type == ceres::USER_FAILURE ||
-                     (summary.termination_type == ceres::FAILURE && summary.iterations.empty());
-    } else {
-      report.message = "no residual blocks (alpha = eta = beta = gamma = 0)";
+      const int done = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+      report.iterations += done;
+      budget -= std::max(done, 1);
+      ++rounds;
+      last_message = summary.BriefReport();
+      if (summary.termination_type == ceres::USER_FAILURE ||
+          (summary.termination_type == ceres::FAILURE && !summary.IsSolutionUsable()))
+        failed = true;
+      if (summary.termination_type != ceres::USER_SUCCESS) break;
+      // The residual blocks hold pointers into `mask`: overwrite its contents, never its buffer.
+      std::copy(next_mask.begin(), next_mask.end(), mask.begin());
     }
   }
+  report.message = last_message + (rounds > 1 ? " (" + std::to_string(rounds) +
+                                                     " rounds: admissible set refreshed)"
+                                              : std::string());
+  const bool user_failure = failed;
 
   bool finite = work.allFinite();
   if (finite) {
     report.final = internal::EvaluateTerms(terms, work.data());
     finite = std::isfinite(report.final.total);
   }
+  // Each round decreases its own (fixed-mask) energy; across rounds hinges that become admissible
+  // add their terms, so the total may end above the initial value only when the mask changed.
   const double slack = 1e-12 * std::abs(report.initial.total);
-  report.success = finite && !user_failure && report.final.total <= report.initial.total + slack;
+  const bool decreased = report.final.total <= report.initial.total + slack || rounds > 1 ||
+                         report.final.admissible_edges != report.initial.admissible_edges;
+  report.success = finite && !user_failure && decreased;
   if (report.success) {
     *Y = work;
   } else {

@@ -66,6 +66,13 @@ struct StepSolverOptions {
   double function_tolerance = 1e-9;
   int threads = 0;                   // 0 = std::thread::hardware_concurrency()
   int lbfgs_rank = 20;               // L-BFGS memory (Ceres' default)
+  // LM's linear solver: exact sparse Cholesky of JᵀJ (SPARSE_NORMAL_CHOLESKY, SuiteSparse), or
+  // inexact steps by Jacobi-preconditioned conjugate gradients on the normal equations (CGNR),
+  // capped at max_linear_iterations — cheaper per iteration, less decrease per iteration
+  // (BENCHMARKS.md, "energy").
+  enum class LinearSolver { kSparseCholesky, kConjugateGradients };
+  LinearSolver linear_solver = LinearSolver::kSparseCholesky;
+  int max_linear_iterations = 10;
 };
 
 struct StepReport {

@@ -49,6 +49,7 @@ StepGradientFunction::StepGradientFunction(const DeformationStep& step, int thre
     for (int k = 0; k < 3; ++k)
       add(t.reverse[e].vertices[k], reverse_offset_ + static_cast<int>(3 * e), t.reverse[e].bary[k]);
 
+  admissible_ = internal::AdmissibleMask(t, step.rest->V().data());
   chunk_energy_.assign(NumChunks(t.triangles.size(), kTriangleChunk) +
                            NumChunks(t.hinges.size(), kHingeChunk) +
                            NumChunks(t.reverse.size(), kReverseChunk) +
@@ -58,12 +59,20 @@ StepGradientFunction::StepGradientFunction(const DeformationStep& step, int thre
 
 StepGradientFunction::~StepGradientFunction() = default;
 
+bool StepGradientFunction::RefreshAdmissible(const double* y) {
+  std::vector<char> mask = internal::AdmissibleMask(*terms_, y);
+  const bool changed = mask != admissible_;
+  admissible_.swap(mask);
+  return changed;
+}
+
 bool StepGradientFunction::Evaluate(const double* y, double* cost, double* gradient) const {
   const internal::StepTerms& t = *terms_;
   const ElasticParams& p = t.elastic;
   const bool want_gradient = gradient != nullptr;
   const int triangle_chunks = NumChunks(t.triangles.size(), kTriangleChunk);
-  const int hinge_chunks = NumChunks(t.hinges.size(), kHingeChunk);
+  // (with η = 0 the hinge slots keep their initial zeros)
+  const int hinge_chunks = p.eta > 0.0 ? NumChunks(t.hinges.size(), kHingeChunk) : 0;
   const int reverse_chunks = NumChunks(t.reverse.size(), kReverseChunk);
   const int vertex_chunks = NumChunks(num_vertices_, kVertexChunk);
 
@@ -93,6 +102,7 @@ bool StepGradientFunction::Evaluate(const double* y, double* cost, double* gradi
     chunk_energy_[c] = sum;
   };
 
+  std::vector<char> chunk_failed(hinge_chunks, 0);
   auto hinge_chunk = [&](int c) {
     using Jet = ceres::Jet<double, 12>;
     const size_t end = std::min(t.hinges.size(), size_t(c + 1) * kHingeChunk);
@@ -105,20 +115,21 @@ bool StepGradientFunction::Evaluate(const double* y, double* cost, double* gradi
         for (int k = 0; k < 4; ++k)
           for (int d = 0; d < 3; ++d) yj[k][d] = Jet(y[3 * v[k] + d], 3 * k + d);
         Jet r;
-        if (shells)
-          DiscreteShellsBendingResidual(t.bending[e], p.eta)(yj[0], yj[1], yj[2], yj[3], &r);
-        else
-          CosineBendingResidual(t.bending[e], p.eta)(yj[0], yj[1], yj[2], yj[3], &r);
+        const char* flag = &admissible_[e];
+        const bool ok =
+            shells ? DiscreteShellsBendingResidual(t.bending[e], p.eta, flag)(yj[0], yj[1], yj[2], yj[3], &r)
+                   : CosineBendingResidual(t.bending[e], p.eta, flag)(yj[0], yj[1], yj[2], yj[3], &r);
+        if (!ok) chunk_failed[c] = 1;
         sum += 0.5 * r.a * r.a;
         double* out = &slots_[hinge_offset_ + 12 * e];
         for (int i = 0; i < 12; ++i) out[i] = r.a * r.v[i];
       } else {
         double r;
         const double *a = y + 3 * v[0], *b = y + 3 * v[1], *o0 = y + 3 * v[2], *o1 = y + 3 * v[3];
-        if (shells)
-          DiscreteShellsBendingResidual(t.bending[e], p.eta)(a, b, o0, o1, &r);
-        else
-          CosineBendingResidual(t.bending[e], p.eta)(a, b, o0, o1, &r);
+        const char* flag = &admissible_[e];
+        const bool ok = shells ? DiscreteShellsBendingResidual(t.bending[e], p.eta, flag)(a, b, o0, o1, &r)
+                               : CosineBendingResidual(t.bending[e], p.eta, flag)(a, b, o0, o1, &r);
+        if (!ok) chunk_failed[c] = 1;
         sum += 0.5 * r * r;
       }
     }
@@ -176,6 +187,8 @@ bool StepGradientFunction::Evaluate(const double* y, double* cost, double* gradi
     chunk_energy_[vertex_base + c] = sum;
   });
 
+  for (char failed : chunk_failed)
+    if (failed) return false;
   double total = 0.0;
   for (double e : chunk_energy_) total += e;
   if (!std::isfinite(total)) return false;

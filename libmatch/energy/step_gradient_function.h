@@ -24,12 +24,19 @@ struct StepTerms;
 class StepGradientFunction final : public ceres::FirstOrderFunction {
  public:
   // Keeps a copy of everything it needs from `step` (call step.Check() first); threads ≤ 0 means
-  // std::thread::hardware_concurrency().
+  // std::thread::hardware_concurrency(). The admissible mask starts as "all hinges admissible
+  // whose triangles are non-degenerate at the rest positions"; call RefreshAdmissible(y0).
   StepGradientFunction(const DeformationStep& step, int threads);
   ~StepGradientFunction() override;
 
-  // false (and no NaN handed on) when the energy or gradient is not finite.
+  // false (and no NaN handed on) when the energy or gradient is not finite, or a hinge marked
+  // admissible has a degenerate triangle at y.
   bool Evaluate(const double* y, double* cost, double* gradient) const override;
+
+  // The admissible-edge mask the bending terms use (paper §5.2): initially the one at the `y0`
+  // given here; the solver refreshes it between iterations. Returns true if it changed.
+  bool RefreshAdmissible(const double* y);
+  const std::vector<char>& admissible() const { return admissible_; }
   int NumParameters() const override { return 3 * num_vertices_; }
 
  private:
@@ -42,6 +49,7 @@ class StepGradientFunction final : public ceres::FirstOrderFunction {
   std::vector<int> incidence_start_;
   std::vector<int> incidence_offset_;
   std::vector<double> incidence_coefficient_;
+  std::vector<char> admissible_;
   mutable std::vector<double> slots_;
   mutable std::vector<double> chunk_energy_;
 };

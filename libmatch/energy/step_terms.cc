@@ -105,7 +105,20 @@ StepEnergies EvaluateTerms(const StepTerms& terms, const double* y) {
   return out;
 }
 
-void AddResidualBlocks(const StepTerms& terms, double* y, ceres::Problem* problem) {
+std::vector<char> AdmissibleMask(const StepTerms& terms, const double* y) {
+  std::vector<char> mask(terms.hinges.size());
+  for (size_t h = 0; h < terms.hinges.size(); ++h) {
+    const auto& v = terms.hinges[h];
+    double n0[3], n1[3], e[3];
+    mask[h] = bending_internal::HingeNormals(y + 3 * v[0], y + 3 * v[1], y + 3 * v[2], y + 3 * v[3],
+                                             terms.bending[h].min_norm0_sq,
+                                             terms.bending[h].min_norm1_sq, n0, n1, e);
+  }
+  return mask;
+}
+
+void AddResidualBlocks(const StepTerms& terms, double* y, const std::vector<char>* mask,
+                       ceres::Problem* problem) {
   const ElasticParams& p = terms.elastic;
   if (p.alpha > 0.0)
     for (size_t t = 0; t < terms.triangles.size(); ++t) {
@@ -116,7 +129,9 @@ void AddResidualBlocks(const StepTerms& terms, double* y, ceres::Problem* proble
   if (p.eta > 0.0)
     for (size_t h = 0; h < terms.hinges.size(); ++h) {
       const auto& v = terms.hinges[h];
-      problem->AddResidualBlock(CreateBendingResidual(p.bending, terms.bending[h], p.eta), nullptr,
+      problem->AddResidualBlock(
+          CreateBendingResidual(p.bending, terms.bending[h], p.eta, mask ? &(*mask)[h] : nullptr),
+          nullptr,
                                 y + 3 * v[0], y + 3 * v[1], y + 3 * v[2], y + 3 * v[3]);
     }
   for (size_t i = 0; i < terms.mismatch_weight.size(); ++i)

@@ -41,8 +41,13 @@ struct StepTerms {
 // Term values at y (#V×3 row-major), each times its weight; sequential, double precision.
 StepEnergies EvaluateTerms(const StepTerms& terms, const double* y);
 
-// Adds every term as residual blocks on the per-vertex blocks y + 3 i (i < num_vertices).
-void AddResidualBlocks(const StepTerms& terms, double* y, ceres::Problem* problem);
+// The admissible-edge mask at y: 1 per hinge whose two deformed triangles are non-degenerate.
+std::vector<char> AdmissibleMask(const StepTerms& terms, const double* y);
+
+// Adds every term as residual blocks on the per-vertex blocks y + 3 i (i < num_vertices). The
+// bending residuals read their admissible flag from (*mask)[h], which must outlive the problem.
+void AddResidualBlocks(const StepTerms& terms, double* y, const std::vector<char>* mask,
+                       ceres::Problem* problem);
 
 // Runs task(i) for i in [0, num_tasks) on `threads` threads (≤ 0: hardware concurrency).
 void ParallelFor(int num_tasks, int threads, const std::function<void(int)>& task);

@@ -60,7 +60,8 @@ struct Fixture {
 TEST(DeformationStep, FirstOrderGradientMatchesCentralDifferences) {
   for (BendingModel model : {BendingModel::kCosine, BendingModel::kDiscreteShells}) {
     Fixture f(21, model);
-    const StepGradientFunction function(f.step, 2);
+    StepGradientFunction function(f.step, 2);
+    function.RefreshAdmissible(f.Y.data());
     const int n = function.NumParameters();
     std::vector<double> gradient(n);
     double cost;
@@ -89,7 +90,8 @@ TEST(DeformationStep, LeastSquaresFormAgreesWithScalarForm) {
     const internal::StepTerms terms(f.step);
     Vertices y = f.Y;
     ceres::Problem problem;
-    internal::AddResidualBlocks(terms, y.data(), &problem);
+    const std::vector<char> mask = internal::AdmissibleMask(terms, y.data());
+    internal::AddResidualBlocks(terms, y.data(), &mask, &problem);
     double cost;
     std::vector<double> lm_gradient;
     ceres::Problem::EvaluateOptions options;
@@ -97,7 +99,8 @@ TEST(DeformationStep, LeastSquaresFormAgreesWithScalarForm) {
     ASSERT_TRUE(problem.Evaluate(options, &cost, nullptr, &lm_gradient, nullptr));
     const StepEnergies e = EvaluateStep(f.step, f.Y);
     EXPECT_NEAR(cost, e.total, 1e-12 * e.total);
-    const StepGradientFunction function(f.step, 1);
+    StepGradientFunction function(f.step, 1);
+    function.RefreshAdmissible(f.Y.data());
     std::vector<double> gradient(function.NumParameters());
     double first_order_cost;
     ASSERT_TRUE(function.Evaluate(f.Y.data(), &first_order_cost, gradient.data()));
@@ -122,7 +125,8 @@ TEST(DeformationStep, EvaluationIsBitIdenticalForAnyThreadCount) {
   std::vector<double> reference;
   double reference_cost = 0;
   for (int threads : {1, 2, 3, 7}) {
-    const StepGradientFunction function(step, threads);
+    StepGradientFunction function(step, threads);
+    function.RefreshAdmissible(Y.data());
     std::vector<double> gradient(function.NumParameters());
     double cost;
     ASSERT_TRUE(function.Evaluate(Y.data(), &cost, gradient.data()));

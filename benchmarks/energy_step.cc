@@ -4,11 +4,12 @@
 //   build/bin/bench_energy_step [SOURCE.off TARGET.off] [--runs N]
 //
 // Default pair: ../shared/data/faust_r/off/tr_reg_000.off → tr_reg_010.off. Both meshes are
-// scaled to unit area (DESIGN §2). Initial map: each vertex goes to the nearest target vertex
-// (brute force) — a deterministic stand-in for the nearest-point projection, with the same kind
-// of collapsed triangles. Y0 = anchors = P X̃. Parameters of the first outer iteration of
-// faust_intra (α = 20, η = 0.01, β = 1e3) and, for the bijective row, γ = 2e4 with Q the nearest
-// source vertex of every target vertex.
+// scaled to unit area (DESIGN §2). Stand-in for the nearest-point projection (no projector in
+// this module): P sends each vertex to the nearest target vertex (brute force), anchors = P X̃,
+// and the step starts from Y0 = X (the two FAUST meshes are roughly aligned). (Y0 = P X̃ itself
+// collapses 46% of the triangles, 17% to a point — a degenerate start, not a typical step.)
+// Parameters of the first outer iteration of faust_intra (α = 20, η = 0.01, β = 1e3) and, for
+// the bijective row, γ = 2e4 with Q the nearest source vertex of every target vertex.
 //
 // Protocol: L-BFGS with 50 iterations (the paper's inner solve) gives E_ref; LM runs with
 // k = 1, 2, … iterations until its energy is ≤ E_ref; the table reports the median wall time of
@@ -90,7 +91,8 @@ int main(int argc, char** argv) {
   const Eigen::VectorXi q = NearestVertices(Xt.V(), X.V());
   const SurfaceMap P = SurfaceMap::FromVertexMap(p, Xt.F());
   const SurfaceMap Q = SurfaceMap::FromVertexMap(q, X.F());
-  const Vertices Y0 = P.Apply(Xt.V(), Xt.F());
+  const Vertices anchors = P.Apply(Xt.V(), Xt.F());
+  const Vertices Y0 = X.V();
 
   std::printf("source %s (%d vertices, %d faces), target %s (%d vertices)\n", source.c_str(),
               X.num_vertices(), X.num_faces(), target.c_str(), Xt.num_vertices());
@@ -101,7 +103,7 @@ int main(int argc, char** argv) {
     step.elastic.alpha = 20;
     step.elastic.eta = 0.01;
     step.beta = 1e3;
-    step.anchors = Y0;
+    step.anchors = anchors;
     if (bijective) {
       step.gamma = 2e4;
       step.reverse_map = &Q;
@@ -120,24 +122,53 @@ int main(int argc, char** argv) {
     std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, "L-BFGS (50 it.)", ref.iterations,
                 ref.seconds, ref.energy, ref.success);
 
-    StepSolverOptions lm;
-    lm.path = SolverPath::kLevenbergMarquardt;
-    Run reach{0, 0, 0, false};
-    for (int k = 1; k <= 50; ++k) {
-      lm.lm_max_iterations = k;
+    struct Variant {
+      const char* name;
+      StepSolverOptions::LinearSolver solver;
+    };
+    double best_speedup = 0;
+    for (const Variant& v : {Variant{"LM Cholesky", StepSolverOptions::LinearSolver::kSparseCholesky},
+                             Variant{"LM CGNR(10)", StepSolverOptions::LinearSolver::kConjugateGradients}}) {
+      StepSolverOptions lm;
+      lm.path = SolverPath::kLevenbergMarquardt;
+      lm.linear_solver = v.solver;
       lm.function_tolerance = 0;
-      reach = Solve(step, Y0, lm, 1);
-      if (reach.energy <= ref.energy) break;
+      Run reach{0, 0, 0, false};
+      int k = 1;
+      for (; k <= 50; ++k) {
+        lm.lm_max_iterations = k;
+        reach = Solve(step, Y0, lm, 1);
+        if (reach.energy <= ref.energy) break;
+      }
+      reach = Solve(step, Y0, lm, runs);
+      const std::string label = std::string(v.name) + " to L-BFGS E";
+      std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, label.c_str(), reach.iterations,
+                  reach.seconds, reach.energy, reach.success);
+      best_speedup = std::max(best_speedup, ref.seconds / reach.seconds);
+      for (int iterations : {3, 10}) {
+        lm.lm_max_iterations = iterations;
+        const Run fixed = Solve(step, Y0, lm, runs);
+        const std::string name = std::string(v.name) + ", " + std::to_string(iterations) + " it.";
+        std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, name.c_str(), fixed.iterations,
+                    fixed.seconds, fixed.energy, fixed.success);
+      }
     }
-    lm.lm_max_iterations = reach.iterations;
-    reach = Solve(step, Y0, lm, runs);
-    std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, "LM to L-BFGS energy", reach.iterations,
-                reach.seconds, reach.energy, reach.success);
-    lm = StepSolverOptions();
-    const Run standard = Solve(step, Y0, lm, runs);
-    std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, "LM (defaults)", standard.iterations,
-                standard.seconds, standard.energy, standard.success);
-    std::printf("%-10s speed-up LM vs 50 L-BFGS at equal energy: %.1fx\n", model, ref.seconds / reach.seconds);
+    std::printf("%-10s speed-up of the faster LM variant vs 50 L-BFGS iterations, equal energy: %.1fx\n",
+                model, best_speedup);
+    // The other direction: how long L-BFGS needs for the energy of 3 LM (Cholesky) iterations.
+    StepSolverOptions lm3;
+    lm3.lm_max_iterations = 3;
+    lm3.function_tolerance = 0;
+    const Run target = Solve(step, Y0, lm3, runs);
+    Run slow{0, 0, 0, false};
+    for (int cap = 100; cap <= 3200; cap *= 2) {
+      lbfgs.max_iterations = cap;
+      slow = Solve(step, Y0, lbfgs, 1);
+      if (slow.energy <= target.energy) break;
+    }
+    std::printf("%-10s %-26s %6d %10.3f %16.10g %8d  (target %.10g from LM Cholesky 3 it., %.3f s: %.1fx)\n",
+                model, "L-BFGS to LM 3-it. E", slow.iterations, slow.seconds, slow.energy,
+                slow.energy <= target.energy, target.energy, target.seconds, slow.seconds / target.seconds);
   }
   return 0;
 }

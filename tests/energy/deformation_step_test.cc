@@ -171,6 +171,23 @@ TEST(DeformationStep, BothSolverPathsReachTheSameMinimum) {
   EXPECT_GT(b.iterations, a.iterations);
 }
 
+TEST(DeformationStep, ConjugateGradientStepsReachTheCholeskyMinimum) {
+  Fixture f(28);
+  StepSolverOptions cholesky;
+  cholesky.lm_max_iterations = 200;
+  cholesky.function_tolerance = 1e-15;
+  cholesky.gradient_tolerance = 1e-14;
+  StepSolverOptions cg = cholesky;
+  cg.linear_solver = StepSolverOptions::LinearSolver::kConjugateGradients;
+  cg.max_linear_iterations = 200;
+  cg.lm_max_iterations = 500;
+  Vertices a = f.Y, b = f.Y;
+  const StepReport ra = SolveStep(f.step, cholesky, &a);
+  const StepReport rb = SolveStep(f.step, cg, &b);
+  ASSERT_TRUE(ra.success && rb.success) << ra.message << "\n" << rb.message;
+  EXPECT_NEAR(rb.final.total, ra.final.total, 1e-6 * ra.final.total) << rb.message;
+}
+
 TEST(DeformationStep, CollapsedStartStaysFinite) {
   // Every vertex flattened onto a plane, some coincident: degenerate triangles everywhere.
   Fixture f(25);
@@ -187,6 +204,8 @@ TEST(DeformationStep, CollapsedStartStaysFinite) {
     EXPECT_TRUE(r.success) << r.message;
     EXPECT_LT(r.final.total, r.initial.total);
     EXPECT_LT(r.initial.admissible_edges, static_cast<int>(f.rest.hinges().size()));
+    // Collapsed triangles open up and their hinges re-enter the bending term (mask refreshed).
+    EXPECT_GT(r.final.admissible_edges, r.initial.admissible_edges) << r.message;
   }
 }
 

@@ -169,6 +169,34 @@ int main(int argc, char** argv) {
     std::printf("%-10s %-26s %6d %10.3f %16.10g %8d  (target %.10g from LM Cholesky 3 it., %.3f s: %.1fx)\n",
                 model, "L-BFGS to LM 3-it. E", slow.iterations, slow.seconds, slow.energy,
                 slow.energy <= target.energy, target.energy, target.seconds, slow.seconds / target.seconds);
+
+    // Warm start, as in later outer iterations: from the (nearly) converged Y of this step, the
+    // next step with β raised by 5% (the default schedule adds ≈ 1e3 per iteration at β ≈ 2e4).
+    {
+      StepSolverOptions converge;
+      converge.lm_max_iterations = 30;
+      Vertices warm = Y0;
+      SolveStep(step, converge, &warm);
+      DeformationStep next = step;
+      next.beta *= 1.05;
+      const double e0 = EvaluateStep(next, warm).total;
+      std::printf("%-10s %-26s %6d %10s %16.10g %8s\n", model, "warm: initial (beta+5%)", 0, "-", e0, "-");
+      StepSolverOptions w_lbfgs;
+      w_lbfgs.path = SolverPath::kLbfgs;
+      const Run wl = Solve(next, warm, w_lbfgs, runs);
+      std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, "warm: L-BFGS (defaults)", wl.iterations, wl.seconds, wl.energy, wl.success);
+      for (int iterations : {1, 3}) {
+        StepSolverOptions w_lm;
+        w_lm.lm_max_iterations = iterations;
+        const Run r = Solve(next, warm, w_lm, runs);
+        const std::string name = "warm: LM Cholesky " + std::to_string(iterations) + " it.";
+        std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, name.c_str(), r.iterations, r.seconds, r.energy, r.success);
+        w_lm.linear_solver = StepSolverOptions::LinearSolver::kConjugateGradients;
+        const Run c = Solve(next, warm, w_lm, runs);
+        const std::string cname = "warm: LM CGNR(10) " + std::to_string(iterations) + " it.";
+        std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, cname.c_str(), c.iterations, c.seconds, c.energy, c.success);
+      }
+    }
   }
   return 0;
 }

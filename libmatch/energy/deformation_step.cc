@@ -89,6 +89,7 @@ StepReport SolveStep(const DeformationStep& step, const StepSolverOptions& optio
   bool failed = false;
   std::string last_message;
   int rounds = 0;
+  double last_radius = options.initial_trust_region_radius;
 
   // The admissible-edge mask is held fixed during each inner iteration (so the energy the solver
   // sees is continuous) and refreshed after each one (paper §5.2): an iteration callback computes
@@ -155,6 +156,9 @@ StepReport SolveStep(const DeformationStep& step, const StepSolverOptions& optio
       last_message = "no residual blocks (alpha = eta = beta = gamma = 0)";
     }
     int budget = problem.NumResidualBlocks() > 0 ? options.lm_max_iterations : 0;
+    double radius = options.initial_trust_region_radius;
+    if (!(radius > 0.0) || !std::isfinite(radius))
+      throw InputError("StepSolverOptions.initial_trust_region_radius must be finite and > 0");
     while (budget > 0) {
       MaskWatcher watcher(terms, work.data(), mask, &next_mask);
       ceres::Solver::Options solver_options;
@@ -170,6 +174,7 @@ StepReport SolveStep(const DeformationStep& step, const StepSolverOptions& optio
         solver_options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
       }
       solver_options.max_num_iterations = budget;
+      solver_options.initial_trust_region_radius = std::clamp(radius, 1e-6, 1e12);
       solver_options.gradient_tolerance = options.gradient_tolerance;
       solver_options.function_tolerance = options.function_tolerance;
       solver_options.num_threads = threads;
@@ -183,6 +188,7 @@ StepReport SolveStep(const DeformationStep& step, const StepSolverOptions& optio
       budget -= std::max(done, 1);
       ++rounds;
       last_message = summary.BriefReport();
+      if (!summary.iterations.empty()) radius = last_radius = summary.iterations.back().trust_region_radius;
       if (summary.termination_type == ceres::USER_FAILURE ||
           (summary.termination_type == ceres::FAILURE && !summary.IsSolutionUsable()))
         failed = true;
@@ -191,6 +197,7 @@ StepReport SolveStep(const DeformationStep& step, const StepSolverOptions& optio
       std::copy(next_mask.begin(), next_mask.end(), mask.begin());
     }
   }
+  if (options.path == SolverPath::kLevenbergMarquardt) report.trust_region_radius = last_radius;
   report.message = last_message + (rounds > 1 ? " (" + std::to_string(rounds) +
                                                      " rounds: admissible set refreshed)"
                                               : std::string());

@@ -55,10 +55,17 @@ enum class SolverPath { kLbfgs /* reference, paper */, kLevenbergMarquardt /* fa
 
 struct StepSolverOptions {
   SolverPath path = SolverPath::kLevenbergMarquardt;
-  // Iteration cap. L-BFGS: 50 (paper §5.1). LM uses lm_max_iterations instead: a warm-started
-  // LM step converges in a handful of iterations, and each costs a sparse factorisation.
+  // Iteration cap. L-BFGS: 50 (paper §5.1). LM uses lm_max_iterations instead: each LM iteration
+  // costs a sparse factorisation (≈ 0.15–0.25 s at 5K vertices here), and warm-started from the
+  // previous outer iteration one LM iteration already goes below 50 L-BFGS iterations; 3 gets
+  // most of what 10 would (BENCHMARKS.md, "energy").
   int max_iterations = 50;
-  int lm_max_iterations = 10;
+  int lm_max_iterations = 3;
+  // LM's initial trust-region radius (Ceres' default 1e4). Rejected trial steps count as
+  // iterations, so a fresh, too large radius can spend a small budget on rejections; pass the
+  // previous call's StepReport::trust_region_radius to resume where it ended (clamped to
+  // [1e-6, 1e12]).
+  double initial_trust_region_radius = 1e4;
   double gradient_tolerance = 1e-8;  // Ceres' (projected) max-norm gradient test, both paths
   // Stop when |Δf|/f < function_tolerance. 1e-9: far below the energy changes that move a map
   // (the outer loop's own stopping test is relative decrease ~1e-6), so it only cuts idle
@@ -81,6 +88,7 @@ struct StepReport {
   int iterations = 0;
   StepEnergies initial, final;
   double seconds = 0;
+  double trust_region_radius = 0;  // LM: the radius at the end (feed into the next call)
 };
 
 // Minimises the step's energy over *Y, starting from *Y. success = the solver produced a finite

@@ -100,7 +100,7 @@ TEST(PaperFigure6, CollapsedShellIsRestoredUpToRigidMotion) {
 
 // Fig. 7: the flat source [0,2]×[0,1] matched to the flat unit square with the injective model
 // (α = 10), alternating the exact projection onto the square (clamp x, y to [0,1], z = 0) with
-// Y-steps, from the source plus z-noise of at most 1%. 40 outer iterations, 20×10 grid.
+// Y-steps, from the source plus z-noise of at most 1%. 60 outer iterations, 20×10 grid.
 struct Figure7Result {
   double z_extent, membrane, area_ratio;
 };
@@ -117,7 +117,8 @@ Figure7Result RunFigure7(double eta, double beta) {
   step.elastic.eta = eta;
   step.beta = beta;
   StepSolverOptions options;
-  for (int outer = 0; outer < 40; ++outer) {
+  options.lm_max_iterations = 10;  // each step near its minimum: the figure shows optima
+  for (int outer = 0; outer < 60; ++outer) {
     Vertices anchors = Y;
     for (int i = 0; i < anchors.rows(); ++i) {
       anchors(i, 0) = std::clamp(anchors(i, 0), 0.0, 1.0);
@@ -127,6 +128,7 @@ Figure7Result RunFigure7(double eta, double beta) {
     step.anchors = anchors;
     const StepReport report = SolveStep(step, options, &Y);
     EXPECT_TRUE(report.success) << report.message;
+    options.initial_trust_region_radius = report.trust_region_radius;  // as a driver would
   }
   const DeformationEnergies e = DeformationEnergy(rest, Y, step.elastic);
   return {Y.col(2).maxCoeff() - Y.col(2).minCoeff(), e.membrane,
@@ -134,7 +136,7 @@ Figure7Result RunFigure7(double eta, double beta) {
 }
 
 TEST(PaperFigure7, SmallBendingWeightGivesABentIsometry) {
-  // Measured: z extent 0.25, W_mem 1.4e-5, area ratio 0.9996. Thresholds: a z extent 10× the
+  // Measured: z extent 0.269, W_mem 1.3e-5, area ratio 0.9996. Thresholds: a z extent 10× the
   // initial noise, W_mem 1000× below the uniform compression's (≈ 0.95, next test), area kept.
   const Figure7Result r = RunFigure7(1e-4, 1.0);
   std::printf("eta 1e-4, beta 1: z extent %.4g, W_mem %.4g, area ratio %.4f\n", r.z_extent,
@@ -148,9 +150,9 @@ TEST(PaperFigure7, LargeBendingWeightGivesAFlatUniformCompression) {
   // β = 1e4 instead of the paper's 100: in these units, at α = 10 the uniform compression costs
   // α·W_mem ≈ 9.5 while a flat state overhanging the square costs ≈ 3.2 at β = 100 (measured:
   // x extent 1.53, area ratio 0.82), so β = 100 does not reach the compressed regime here.
-  // Measured at β = 1e4: z extent 0.011, area ratio 0.523, W_mem 1.4 (analytic value of the
-  // exact ½-compression: 0.954). Thresholds: z extent below 1/20 of the bent case's, area ratio
-  // ½ within 0.1.
+  // Measured at β = 1e4: z extent 0.0069 (the start's noise spans 0.02), area ratio 0.523,
+  // W_mem 1.2 (analytic value of the exact ½-compression: 0.954). Thresholds: z extent below
+  // 1/20 of the bent case's, area ratio ½ within 0.1, W_mem of the compression's order.
   const Figure7Result r = RunFigure7(10.0, 1e4);
   std::printf("eta 10, beta 1e4: z extent %.4g, W_mem %.4g, area ratio %.4f\n", r.z_extent,
               r.membrane, r.area_ratio);

@@ -82,7 +82,7 @@ TEST(Bending, RigidMotionInvariance) {
     const double scale = 4 * rest.length_sq_over_d;
     EXPECT_NEAR(Term<CosineBendingResidual>(rest, y), Term<CosineBendingResidual>(rest, z), 1e-12 * scale);
     EXPECT_NEAR(Term<DiscreteShellsBendingResidual>(rest, y),
-                Term<DiscreteShellsBendingResidual>(rest, z), 1e-11 * scale * 10);
+                Term<DiscreteShellsBendingResidual>(rest, z), 1e-10 * scale);
   }
 }
 

@@ -237,9 +237,14 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   c.solver.path = solver_path == "lm" ? SolverPath::kLevenbergMarquardt : SolverPath::kLbfgs;
   solver.Get("lbfgs_max_iterations", &c.solver.max_iterations);
   solver.Get("lm_max_iterations", &c.solver.lm_max_iterations);
+  std::string linear = c.solver.linear_solver == StepSolverOptions::LinearSolver::kSparseCholesky ? "cholesky" : "cg";
+  solver.GetChoice("linear_solver", &linear, {"cholesky", "cg"});
+  c.solver.linear_solver = linear == "cholesky" ? StepSolverOptions::LinearSolver::kSparseCholesky
+                                                : StepSolverOptions::LinearSolver::kConjugateGradients;
+  solver.Get("max_linear_iterations", &c.solver.max_linear_iterations);
   solver.GetPositive("gradient_tolerance", &c.solver.gradient_tolerance);
   solver.GetPositive("function_tolerance", &c.solver.function_tolerance);
-  if (c.solver.max_iterations < 1 || c.solver.lm_max_iterations < 1)
+  if (c.solver.max_iterations < 1 || c.solver.lm_max_iterations < 1 || c.solver.max_linear_iterations < 1)
     throw InputError(path + ": solver iteration limits must be ≥ 1");
 
   r.Get("threads", &c.threads);
@@ -336,6 +341,9 @@ std::string ConfigToYaml(const MatchConfig& c) {
   out << YAML::Key << "path" << YAML::Value << (c.solver.path == SolverPath::kLbfgs ? "lbfgs" : "lm");
   out << YAML::Key << "lbfgs_max_iterations" << YAML::Value << c.solver.max_iterations;
   out << YAML::Key << "lm_max_iterations" << YAML::Value << c.solver.lm_max_iterations;
+  out << YAML::Key << "linear_solver" << YAML::Value
+      << (c.solver.linear_solver == StepSolverOptions::LinearSolver::kSparseCholesky ? "cholesky" : "cg");
+  out << YAML::Key << "max_linear_iterations" << YAML::Value << c.solver.max_linear_iterations;
   out << YAML::Key << "gradient_tolerance" << YAML::Value << c.solver.gradient_tolerance;
   out << YAML::Key << "function_tolerance" << YAML::Value << c.solver.function_tolerance;
   out << YAML::EndMap;
@@ -391,7 +399,10 @@ paths are relative to the config file; unknown keys are errors):
   iterations.max_failed_steps  consecutive rejected steps before the run fails (default 5)
   solver.path               lm (default; Levenberg-Marquardt) | lbfgs (the paper's quasi-Newton)
   solver.lbfgs_max_iterations  inner L-BFGS iterations per step (default 50)
-  solver.lm_max_iterations  inner LM iterations per step (default 10)
+  solver.lm_max_iterations  inner LM iterations per step (default 3)
+  solver.linear_solver      LM's linear solver: cholesky (default; sparse Cholesky of JᵀJ,
+                            SuiteSparse) | cg (conjugate gradients on the normal equations)
+  solver.max_linear_iterations  cg iterations per LM iteration (default 10)
   solver.gradient_tolerance (default 1e-8), solver.function_tolerance (default 1e-9)
   threads                   worker threads, 0 = all cores (default 0)
   output.directory          where results go (default out/<config name>; --output overrides)

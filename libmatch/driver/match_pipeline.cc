@@ -262,6 +262,10 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   j.Key("final_energy");
   AddRecord(j, summary.final);
   j.Field("evaluation_directory", Join(dir, "evaluation"));
+  j.Key("evaluation").BeginObject();
+  j.Key("initial").Raw(EvaluationSummaryJson(initial_eval));
+  j.Key("result").Raw(EvaluationSummaryJson(final_eval));
+  j.EndObject();
   j.EndObject();
   WriteFileAtomically(Join(dir, OutputFiles::kSummary), [&](std::ostream& out) { out << j.str(); });
   return summary;

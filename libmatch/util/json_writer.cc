@@ -77,6 +77,13 @@ JsonWriter& JsonWriter::Value(long v) {
   return *this;
 }
 
+JsonWriter& JsonWriter::Raw(const std::string& json) {
+  Separate();
+  size_t end = json.find_last_not_of(" \n");
+  out_ += json.substr(0, end == std::string::npos ? 0 : end + 1);
+  return *this;
+}
+
 JsonWriter& JsonWriter::Value(bool v) {
   Separate();
   out_ += v ? "true" : "false";

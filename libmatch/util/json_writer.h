@@ -20,6 +20,8 @@ class JsonWriter {
   JsonWriter& Value(bool v);
   JsonWriter& Value(const std::string& v);
   JsonWriter& Value(const char* v) { return Value(std::string(v)); }
+  // A value that is already JSON text (e.g. another writer's output), inserted as is.
+  JsonWriter& Raw(const std::string& json);
   template <typename T>
   JsonWriter& Field(const std::string& key, const T& v) { return Key(key).Value(v); }
   const std::string& str() const { return out_; }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 
 #include "libmatch/driver/schedule.h"
 #include "libmatch/util/error.h"
@@ -153,6 +154,22 @@ TEST(Config, ShippedConfigsParse) {
     }
   }
   EXPECT_GE(count, 6);
+}
+
+}  // namespace
+}  // namespace libmatch
+
+namespace libmatch {
+namespace {
+
+// The README's configuration reference is the program's own (so the README stays true).
+TEST(Config, ReadmeCarriesTheReference) {
+  std::ifstream in(std::string(LIBMATCH_SOURCE_DIR) + "/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string reference = ConfigReference();
+  while (!reference.empty() && reference.back() == '\n') reference.pop_back();
+  EXPECT_NE(readme.find(reference), std::string::npos)
+      << "README.md's configuration reference differs from ConfigReference(); paste `match --help`'s";
 }
 
 }  // namespace

@@ -14,6 +14,12 @@ schedule:
   gamma: {kind: constant, value: 2.0e+4}
 iterations:
   max: 80
+solver:
+  # Inexact (conjugate-gradient) LM steps: 5x faster than sparse Cholesky here, and as accurate
+  # (BENCHMARKS.md, "matcher").
+  path: lm
+  linear_solver: cg
+  lm_max_iterations: 3
 output:
   directory: out/example
 ground_truth:

@@ -1,0 +1,130 @@
+#include "libmatch/init/functional_map.h"
+
+#include <Eigen/Cholesky>
+
+#include <string>
+
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace {
+
+// Multiplication operators O_i = Φᵀ M diag(d_i) Φ (k×k, symmetric) of every descriptor column,
+// stored flattened column-major as columns of a k²×d matrix (entry (p, m) at row p + k·m).
+Eigen::MatrixXd FlattenedMultiplicationOperators(const Eigen::MatrixXd& Phi,
+                                                 const Eigen::VectorXd& mass,
+                                                 const Eigen::MatrixXd& D) {
+  const Eigen::Index k = Phi.cols();
+  Eigen::MatrixXd out(k * k, D.cols());
+  Eigen::MatrixXd weighted(Phi.rows(), k);
+  Eigen::MatrixXd O(k, k);
+  for (Eigen::Index i = 0; i < D.cols(); ++i) {
+    weighted = (Phi.array().colwise() * (mass.array() * D.col(i).array())).matrix();
+    O.noalias() = Phi.transpose() * weighted;
+    out.col(i) = Eigen::Map<const Eigen::VectorXd>(O.data(), k * k);
+  }
+  return out;
+}
+
+}  // namespace
+
+FunctionalMapInputs PrepareFunctionalMapInputs(const LaplaceSpectrum& spectrum,
+                                               const Eigen::MatrixXd& D, int k) {
+  if (k < 1 || k > spectrum.size())
+    throw InputError("functional map: basis size " + std::to_string(k) + " exceeds the spectrum (" +
+                     std::to_string(spectrum.size()) + " eigenpairs)");
+  if (D.rows() != spectrum.eigenvectors.rows())
+    throw InputError("functional map: descriptors have " + std::to_string(D.rows()) +
+                     " rows, the mesh " + std::to_string(spectrum.eigenvectors.rows()) + " vertices");
+  FunctionalMapInputs in;
+  in.spectrum = &spectrum;
+  in.k = k;
+  const Eigen::MatrixXd Phi = spectrum.eigenvectors.leftCols(k);
+  const Eigen::MatrixXd MD = spectrum.mass.asDiagonal() * D;
+  in.coefficients = Phi.transpose() * MD;
+  in.operators = FlattenedMultiplicationOperators(Phi, spectrum.mass, D);
+  return in;
+}
+
+Eigen::MatrixXd FitFunctionalMap(const LaplaceSpectrum& A, const LaplaceSpectrum& B,
+                                 const Eigen::MatrixXd& D_A, const Eigen::MatrixXd& D_B, int k_A,
+                                 int k_B, const FunctionalMapOptions& options) {
+  if (D_A.cols() != D_B.cols())
+    throw InputError("functional map: the meshes have different numbers of descriptors");
+  return FitFunctionalMap(PrepareFunctionalMapInputs(A, D_A, k_A),
+                          PrepareFunctionalMapInputs(B, D_B, k_B), options);
+}
+
+Eigen::MatrixXd FitFunctionalMap(const FunctionalMapInputs& in_A, const FunctionalMapInputs& in_B,
+                                 const FunctionalMapOptions& options) {
+  if (in_A.spectrum == nullptr || in_B.spectrum == nullptr)
+    throw InputError("functional map: inputs not prepared");
+  if (in_A.coefficients.cols() != in_B.coefficients.cols())
+    throw InputError("functional map: the meshes have different numbers of descriptors");
+  const LaplaceSpectrum& A = *in_A.spectrum;
+  const LaplaceSpectrum& B = *in_B.spectrum;
+  const int k_A = in_A.k, k_B = in_B.k;
+  const Eigen::MatrixXd& a = in_A.coefficients;  // k_A×d
+  const Eigen::MatrixXd& b = in_B.coefficients;  // k_B×d
+  // Unknown vec(C), C(p, q) at index p + k_B·q. H is the Hessian of the quadratic energy, rhs
+  // minus its gradient at C = 0.
+  const int n = k_A * k_B;
+  auto idx = [k_B](int p, int q) { return p + k_B * q; };
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  Eigen::MatrixXd rhs_matrix = options.descriptor_weight * b * a.transpose();  // k_B×k_A
+
+  // Descriptor preservation: ∂/∂C ½‖Ca − b‖² = (Ca − b)aᵀ → H[(p,q),(p,l)] += (aaᵀ)(l,q).
+  const Eigen::MatrixXd aat = a * a.transpose();
+  // Commutativity: ∂/∂C ½‖CX − YC‖² = C X² − 2·(Y C X) + Y² C for symmetric X, Y.
+  const Eigen::MatrixXd& OA = in_A.operators;
+  const Eigen::MatrixXd& OB = in_B.operators;
+  Eigen::MatrixXd sum_X2 = Eigen::MatrixXd::Zero(k_A, k_A);
+  Eigen::MatrixXd sum_Y2 = Eigen::MatrixXd::Zero(k_B, k_B);
+  for (Eigen::Index i = 0; i < a.cols(); ++i) {
+    const Eigen::Map<const Eigen::MatrixXd> X(OA.col(i).data(), k_A, k_A);
+    const Eigen::Map<const Eigen::MatrixXd> Y(OB.col(i).data(), k_B, k_B);
+    sum_X2.noalias() += X * X;
+    sum_Y2.noalias() += Y * Y;
+  }
+  // cross((p,m),(q,l)) = Σ_i Y_i(p,m) X_i(q,l).
+  const Eigen::MatrixXd cross = OB * OA.transpose();
+  const double wd = options.descriptor_weight, wc = options.commutativity_weight;
+  for (int q = 0; q < k_A; ++q)
+    for (int l = 0; l < k_A; ++l) {
+      const double diag_block = wd * aat(l, q) + wc * sum_X2(l, q);
+      for (int p = 0; p < k_B; ++p) H(idx(p, q), idx(p, l)) += diag_block;
+    }
+  for (int q = 0; q < k_A; ++q)
+    for (int p = 0; p < k_B; ++p)
+      for (int m = 0; m < k_B; ++m) H(idx(p, q), idx(m, q)) += wc * sum_Y2(p, m);
+  for (int l = 0; l < k_A; ++l)
+    for (int m = 0; m < k_B; ++m)
+      for (int q = 0; q < k_A; ++q)
+        for (int p = 0; p < k_B; ++p)
+          H(idx(p, q), idx(m, l)) -= 2.0 * wc * cross(p + k_B * m, q + k_A * l);
+
+  // Laplacian commutativity: diagonal, normalised so the weight does not depend on the scale of
+  // the eigenvalues.
+  Eigen::MatrixXd ev_sqdiff(k_B, k_A);
+  for (int q = 0; q < k_A; ++q)
+    for (int p = 0; p < k_B; ++p) {
+      const double d = A.eigenvalues(q) - B.eigenvalues(p);
+      ev_sqdiff(p, q) = d * d;
+    }
+  const double ev_norm = ev_sqdiff.norm();
+  if (ev_norm > 0.0) ev_sqdiff /= ev_norm;
+  for (int q = 0; q < k_A; ++q)
+    for (int p = 0; p < k_B; ++p) H(idx(p, q), idx(p, q)) += options.laplacian_weight * ev_sqdiff(p, q);
+
+  // A tiny ridge keeps the system definite when descriptors leave directions undetermined.
+  H.diagonal().array() += 1e-12 * std::max(1.0, H.diagonal().maxCoeff());
+  const Eigen::VectorXd rhs = Eigen::Map<const Eigen::VectorXd>(rhs_matrix.data(), n);
+  const Eigen::LLT<Eigen::MatrixXd> llt(H);
+  if (llt.info() != Eigen::Success)
+    throw SolveError("functional map: normal equations are not positive definite");
+  const Eigen::VectorXd c = llt.solve(rhs);
+  if (!c.allFinite()) throw SolveError("functional map: non-finite solution");
+  return Eigen::Map<const Eigen::MatrixXd>(c.data(), k_B, k_A);
+}
+
+}  // namespace libmatch

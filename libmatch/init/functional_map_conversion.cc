@@ -1,0 +1,119 @@
+#include "libmatch/init/functional_map_conversion.h"
+
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "libmatch/init/nearest_rows.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace {
+
+void CheckShapes(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
+                 const Eigen::MatrixXd& Phi_B) {
+  if (C_AB.rows() != Phi_B.cols() || C_AB.cols() != Phi_A.cols())
+    throw InputError("functional map conversion: C is " + std::to_string(C_AB.rows()) + "x" +
+                     std::to_string(C_AB.cols()) + " but the bases have " +
+                     std::to_string(Phi_B.cols()) + " and " + std::to_string(Phi_A.cols()) +
+                     " columns");
+}
+
+}  // namespace
+
+Eigen::VectorXi VertexMapFromFunctionalMap(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
+                                           const Eigen::MatrixXd& Phi_B) {
+  CheckShapes(C_AB, Phi_A, Phi_B);
+  return NearestRowIndices(Phi_A * C_AB.transpose(), Phi_B);
+}
+
+Eigen::Vector3d ClosestPointOnTriangleBarycentric(const Eigen::RowVectorXd& q,
+                                                  const Eigen::RowVectorXd& a,
+                                                  const Eigen::RowVectorXd& b,
+                                                  const Eigen::RowVectorXd& c) {
+  // Minimise |a + s·e1 + t·e2 − q|² over the simplex s, t ≥ 0, s + t ≤ 1: a convex QP whose
+  // minimiser is the free minimiser if feasible, else the best of the three edge minimisers.
+  const Eigen::RowVectorXd e1 = b - a, e2 = c - a, r = q - a;
+  const double g11 = e1.squaredNorm(), g12 = e1.dot(e2), g22 = e2.squaredNorm();
+  const double h1 = e1.dot(r), h2 = e2.dot(r);
+  const double det = g11 * g22 - g12 * g12;
+  if (det > 1e-14 * g11 * g22 && det > 0.0) {
+    const double s = (g22 * h1 - g12 * h2) / det, t = (g11 * h2 - g12 * h1) / det;
+    if (s >= 0.0 && t >= 0.0 && s + t <= 1.0) return Eigen::Vector3d(1.0 - s - t, s, t);
+  }
+  // Edges: segment p0 + u·(p1 − p0), u ∈ [0, 1].
+  const Eigen::RowVectorXd* corners[3] = {&a, &b, &c};
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d best_w(1.0, 0.0, 0.0);
+  for (int k = 0; k < 3; ++k) {
+    const int i = k, j = (k + 1) % 3;
+    const Eigen::RowVectorXd d = *corners[j] - *corners[i];
+    const double len2 = d.squaredNorm();
+    const double u = len2 > 0.0 ? std::clamp((q - *corners[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
+    const double dist2 = (*corners[i] + u * d - q).squaredNorm();
+    if (dist2 < best) {
+      best = dist2;
+      best_w.setZero();
+      best_w(i) = 1.0 - u;
+      best_w(j) = u;
+    }
+  }
+  return best_w;
+}
+
+SurfaceMap SurfaceMapFromFunctionalMap(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
+                                       const Eigen::MatrixXd& Phi_B, const Faces& F_A) {
+  return RefineVertexMapToSurfacePoints(C_AB, Phi_A, Phi_B, F_A,
+                                        VertexMapFromFunctionalMap(C_AB, Phi_A, Phi_B));
+}
+
+SurfaceMap RefineVertexMapToSurfacePoints(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
+                                          const Eigen::MatrixXd& Phi_B, const Faces& F_A,
+                                          const Eigen::VectorXi& T_BA) {
+  CheckShapes(C_AB, Phi_A, Phi_B);
+  if (T_BA.size() != Phi_B.rows())
+    throw InputError("surface point refinement: vertex map has " + std::to_string(T_BA.size()) +
+                     " rows for " + std::to_string(Phi_B.rows()) + " vertices");
+  const Eigen::MatrixXd embedded_A = Phi_A * C_AB.transpose();
+  std::vector<std::vector<int>> faces_of(Phi_A.rows());
+  for (int f = 0; f < F_A.rows(); ++f)
+    for (int k = 0; k < 3; ++k) faces_of[F_A(f, k)].push_back(f);
+  std::vector<SurfacePoint> points(Phi_B.rows());
+  for (Eigen::Index y = 0; y < Phi_B.rows(); ++y) {
+    const int x = T_BA(y);
+    if (x < 0 || x >= Phi_A.rows() || faces_of[x].empty())
+      throw InputError("surface point refinement: vertex " + std::to_string(x) +
+                       " is not a vertex of any face");
+    const Eigen::RowVectorXd q = Phi_B.row(y);
+    double best = std::numeric_limits<double>::infinity();
+    for (int f : faces_of[x]) {
+      const Eigen::Vector3d w = ClosestPointOnTriangleBarycentric(
+          q, embedded_A.row(F_A(f, 0)), embedded_A.row(F_A(f, 1)), embedded_A.row(F_A(f, 2)));
+      const Eigen::RowVectorXd p = w(0) * embedded_A.row(F_A(f, 0)) +
+                                   w(1) * embedded_A.row(F_A(f, 1)) +
+                                   w(2) * embedded_A.row(F_A(f, 2));
+      const double dist2 = (p - q).squaredNorm();
+      if (dist2 < best) {
+        best = dist2;
+        points[y].face = f;
+        points[y].bary = w;
+      }
+    }
+  }
+  return SurfaceMap(std::move(points));
+}
+
+Eigen::MatrixXd FunctionalMapFromVertexMap(const Eigen::VectorXi& T_BA, const LaplaceSpectrum& A,
+                                           const LaplaceSpectrum& B, int k_A, int k_B) {
+  if (T_BA.size() != B.eigenvectors.rows())
+    throw InputError("functional map from vertex map: map has " + std::to_string(T_BA.size()) +
+                     " rows, mesh has " + std::to_string(B.eigenvectors.rows()) + " vertices");
+  if (k_A > A.size() || k_B > B.size())
+    throw InputError("functional map from vertex map: requested size exceeds the spectra");
+  Eigen::MatrixXd pulled(T_BA.size(), k_A);
+  for (Eigen::Index y = 0; y < T_BA.size(); ++y) pulled.row(y) = A.eigenvectors.row(T_BA(y)).head(k_A);
+  return B.eigenvectors.leftCols(k_B).transpose() * B.mass.asDiagonal() * pulled;
+}
+
+}  // namespace libmatch

@@ -1,0 +1,42 @@
+// Conversions between a functional map C_AB (k_B×k_A, see functional_map.h) and point-to-point
+// maps B → A. A point y of B goes to the point x of A whose embedding Φ_A(x)·C_ABᵀ is nearest to
+// Φ_B(y): the adjoint conversion, which for an orthogonal C is the same as matching Φ_B(y)·C_AB
+// against Φ_A(x).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "libmatch/init/laplace_spectrum.h"
+#include "libmatch/mesh/surface_map.h"
+
+namespace libmatch {
+
+// Phi_A #V_A×k_A, Phi_B #V_B×k_B (leading eigenvectors), C_AB k_B×k_A.
+// Returns #V_B vertex ids of A.
+Eigen::VectorXi VertexMapFromFunctionalMap(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
+                                           const Eigen::MatrixXd& Phi_B);
+
+// As above, then each vertex y of B is refined from its nearest vertex of A to the nearest point of
+// the embedded triangles around that vertex (F_A #F_A×3): one SurfacePoint on A per vertex of B.
+SurfaceMap SurfaceMapFromFunctionalMap(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
+                                       const Eigen::MatrixXd& Phi_B, const Faces& F_A);
+
+// Face refinement only: vertex y of B goes to the nearest point of the embedded triangles of A
+// (embedding Φ_A·C_ABᵀ) incident to vertex T_BA(y) (#V_B ids of A, e.g. from ZoomOut).
+SurfaceMap RefineVertexMapToSurfacePoints(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
+                                          const Eigen::MatrixXd& Phi_B, const Faces& F_A,
+                                          const Eigen::VectorXi& T_BA);
+
+// The functional map k_B×k_A induced by a vertex map T_BA (#V_B ids of A): C = Φ_BᵀM_B Φ_A[T_BA],
+// the pull-back of A's first k_A basis functions expressed in B's first k_B.
+Eigen::MatrixXd FunctionalMapFromVertexMap(const Eigen::VectorXi& T_BA, const LaplaceSpectrum& A,
+                                           const LaplaceSpectrum& B, int k_A, int k_B);
+
+// Closest point to q on the triangle (a, b, c) in any dimension (row vectors of one length):
+// barycentric weights (wa, wb, wc), non-negative and summing to 1.
+Eigen::Vector3d ClosestPointOnTriangleBarycentric(const Eigen::RowVectorXd& q,
+                                                  const Eigen::RowVectorXd& a,
+                                                  const Eigen::RowVectorXd& b,
+                                                  const Eigen::RowVectorXd& c);
+
+}  // namespace libmatch

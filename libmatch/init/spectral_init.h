@@ -1,0 +1,58 @@
+// Spectral initial maps from landmarks: a functional map fitted to wave-kernel descriptors and
+// landmark-centred wave kernel maps, refined by ZoomOut, converted to surface points — in both
+// directions. Works for any genus; landmarks fix orientation and break intrinsic symmetries.
+#pragma once
+
+#include <vector>
+
+#include "libmatch/init/functional_map.h"
+#include "libmatch/init/landmarks.h"
+#include "libmatch/init/laplace_spectrum.h"
+#include "libmatch/mesh/surface_map.h"
+#include "libmatch/mesh/triangle_mesh.h"
+
+namespace libmatch {
+
+struct SpectralInitOptions {
+  int num_eigs_fmap = 35;      // size of the fitted functional map
+  bool zoomout = true;         // false: convert the fitted map directly (no refinement)
+  int zoomout_start = 20;      // ZoomOut starts from the leading block of the fitted map
+  int zoomout_end = 100;       // and grows the basis to this size
+  int zoomout_step = 1;
+  int num_wks_energies = 100;  // energies of the WKS and of each landmark's wave kernel map
+  int descriptor_stride = 5;   // keep every n-th energy as a descriptor (fewer, less redundant)
+  FunctionalMapOptions fmap;
+  // Final conversion to points inside triangles (true) or to target vertices (false).
+  bool refine_to_surface_points = true;
+  LaplaceSpectrumOptions spectrum;
+};
+
+// Maps in both directions between two meshes.
+struct InitialMaps {
+  SurfaceMap forward;   // P: one point on the target per source vertex
+  SurfaceMap backward;  // Q: one point on the source per target vertex
+};
+
+// Both meshes are scaled to unit area internally (the maps do not depend on it). Landmarks are
+// checked (CheckLandmarks); at least one pair is required. Throws InputError on bad input,
+// SolveError if an eigen-solve fails.
+InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
+                                const LandmarkPairs& landmarks,
+                                const SpectralInitOptions& options = {});
+
+// The parts of SpectralInitialMaps, for callers that keep the spectra (e.g. to try several
+// landmark sets). A mesh prepared for spectral matching: spectrum of its unit-area copy with
+// enough eigenpairs for the options, its faces and vertex one-rings.
+struct SpectralShape {
+  LaplaceSpectrum spectrum;
+  Faces F;
+  std::vector<std::vector<int>> neighbours;
+};
+SpectralShape PrepareSpectralShape(const TriangleMesh& mesh, const SpectralInitOptions& options = {});
+
+// The map from shape B to shape A: one SurfacePoint on A per vertex of B. landmarks_AB pairs
+// (vertex of A, vertex of B).
+SurfaceMap SpectralMapBA(const SpectralShape& A, const SpectralShape& B,
+                         const LandmarkPairs& landmarks_AB, const SpectralInitOptions& options = {});
+
+}  // namespace libmatch

@@ -1,0 +1,33 @@
+// ZoomOut (Melzi et al. 2019): refine a functional map by spectral upsampling — alternate the
+// point-to-point conversion and the functional map it induces while the basis grows from k₀ to k₁.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "libmatch/init/laplace_spectrum.h"
+
+namespace libmatch {
+
+struct ZoomOutOptions {
+  int k_end = 100;  // final basis size on both meshes (≤ each spectrum's size)
+  int step = 1;     // basis growth per iteration
+  // true: every iteration's conversion is an exact k-d tree search. false (needs the neighbours of
+  // A): the first is exact, later ones descend the mesh graph of A from the previous iteration's
+  // answer (NearestRowsByGraphDescent) — the embedding changes little per step, so this finds
+  // the same vertex almost always at a fraction of the cost.
+  bool exact_nearest = false;
+};
+
+struct ZoomOutResult {
+  Eigen::MatrixXd C_AB;      // k_end×k_end refined functional map A → B
+  Eigen::VectorXi map_BA;    // #V_B vertex ids of A from the last iteration
+};
+
+// C0_AB  k×k square initial map (k ≤ k_end). A and B hold at least k_end eigenpairs.
+// neighbours_A: one-ring of every vertex of A (VertexNeighbours), needed unless exact_nearest.
+ZoomOutResult ZoomOut(const Eigen::MatrixXd& C0_AB, const LaplaceSpectrum& A,
+                      const LaplaceSpectrum& B, const ZoomOutOptions& options = {},
+                      const std::vector<std::vector<int>>* neighbours_A = nullptr);
+
+}  // namespace libmatch

@@ -1,0 +1,168 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "init_test_meshes.h"
+#include "test_support.h"
+#include "libmatch/init/functional_map.h"
+#include "libmatch/init/functional_map_conversion.h"
+#include "libmatch/init/laplace_spectrum.h"
+#include "libmatch/init/nearest_rows.h"
+#include "libmatch/init/spectral_descriptors.h"
+#include "libmatch/init/zoomout.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace {
+
+TriangleMesh Ellipsoid(int subdiv) {
+  const TriangleMesh sphere = MakeIcosphere(subdiv);
+  Vertices V = sphere.V();
+  V.col(0) *= 1.5;
+  V.col(2) *= 0.7;
+  return TriangleMesh(V, sphere.F());
+}
+
+// The mesh with vertex i renamed perm(i); faces follow.
+TriangleMesh Renumbered(const TriangleMesh& mesh, const Eigen::VectorXi& perm) {
+  Vertices V(mesh.num_vertices(), 3);
+  for (int i = 0; i < mesh.num_vertices(); ++i) V.row(perm(i)) = mesh.V().row(i);
+  Faces F = mesh.F();
+  for (int f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) F(f, k) = perm(mesh.F()(f, k));
+  return TriangleMesh(V, F);
+}
+
+Eigen::VectorXi RandomPermutation(int n, unsigned seed) {
+  Eigen::VectorXi perm = Eigen::VectorXi::LinSpaced(n, 0, n - 1);
+  std::mt19937 rng(seed);
+  std::shuffle(perm.data(), perm.data() + n, rng);
+  return perm;
+}
+
+TEST(SpectralDescriptors, WaveKernelSignatureAndMapAreInvariantUnderRenumberingAndMotion) {
+  const TriangleMesh mesh = Ellipsoid(3);
+  const Eigen::VectorXi perm = RandomPermutation(mesh.num_vertices(), 1);
+  std::mt19937 rng(2);
+  const TriangleMesh moved = Renumbered(mesh.WithVertices(testing::RandomRigidMotion(mesh.V(), rng)), perm);
+  const LaplaceSpectrum a = ComputeLaplaceSpectrum(mesh, 30), b = ComputeLaplaceSpectrum(moved, 30);
+  WaveKernelOptions wk;
+  wk.num_energies = 12;
+  const Eigen::MatrixXd wa = WaveKernelSignature(a, wk), wb = WaveKernelSignature(b, wk);
+  const Eigen::MatrixXd ma = WaveKernelMap(a, {5}, wk), mb = WaveKernelMap(b, {perm(5)}, wk);
+  ASSERT_EQ(wa.cols(), 12);
+  double max_diff = 0.0, max_map_diff = 0.0;
+  for (int i = 0; i < mesh.num_vertices(); ++i) {
+    max_diff = std::max(max_diff, (wa.row(i) - wb.row(perm(i))).cwiseAbs().maxCoeff());
+    max_map_diff = std::max(max_map_diff, (ma.row(i) - mb.row(perm(i))).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(max_diff, 1e-6 * wa.cwiseAbs().maxCoeff());
+  EXPECT_LT(max_map_diff, 1e-6 * ma.cwiseAbs().maxCoeff());
+  EXPECT_GT(wa.minCoeff(), 0.0);
+}
+
+TEST(FunctionalMap, IdenticalShapesWithLandmarkDescriptorsGiveTheIdentity) {
+  const TriangleMesh mesh = Ellipsoid(2);
+  const LaplaceSpectrum s = ComputeLaplaceSpectrum(mesh, 20);
+  const WaveKernelOptions wk{20, 7.0};
+  Eigen::MatrixXd D(mesh.num_vertices(), 80);
+  D.leftCols(20) = WaveKernelSignature(s, wk);
+  D.rightCols(60) = WaveKernelMap(s, {3, 50, 101}, wk);
+  NormalizeDescriptors(s.mass, &D);
+  const Eigen::MatrixXd C = FitFunctionalMap(s, s, D, D, 15, 15);
+  EXPECT_LT((C - Eigen::MatrixXd::Identity(15, 15)).cwiseAbs().maxCoeff(), 1e-6);
+  // The WKS alone is blind to the ellipsoid's symmetries: eigenfunctions that are odd under one
+  // have no WKS coefficient, so the fit cannot tell +1 from −1 there and the diagonal is not I.
+  const Eigen::MatrixXd wks_only = D.leftCols(20);
+  const Eigen::MatrixXd C_wks = FitFunctionalMap(s, s, wks_only, wks_only, 15, 15);
+  EXPECT_GT((C_wks - Eigen::MatrixXd::Identity(15, 15)).cwiseAbs().maxCoeff(), 0.5);
+}
+
+TEST(FunctionalMap, NonSquareSizesAndErrors) {
+  const TriangleMesh mesh = Ellipsoid(2);
+  const LaplaceSpectrum s = ComputeLaplaceSpectrum(mesh, 20);
+  const Eigen::MatrixXd D = WaveKernelSignature(s, WaveKernelOptions{10, 7.0});
+  const Eigen::MatrixXd C = FitFunctionalMap(s, s, D, D, 12, 8);
+  EXPECT_EQ(C.rows(), 8);
+  EXPECT_EQ(C.cols(), 12);
+  EXPECT_THROW(FitFunctionalMap(s, s, D, D, 21, 8), InputError);
+  EXPECT_THROW(FitFunctionalMap(s, s, D, D.leftCols(5), 10, 10), InputError);
+}
+
+TEST(FunctionalMapConversion, ClosestPointOnTriangleMatchesDenseSampling) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::RowVectorXd a(5), b(5), c(5), q(5);
+    for (int d = 0; d < 5; ++d) a(d) = n(rng), b(d) = n(rng), c(d) = n(rng), q(d) = 1.5 * n(rng);
+    const Eigen::Vector3d w = ClosestPointOnTriangleBarycentric(q, a, b, c);
+    EXPECT_GE(w.minCoeff(), 0.0);
+    EXPECT_NEAR(w.sum(), 1.0, 1e-12);
+    const double found = (w(0) * a + w(1) * b + w(2) * c - q).norm();
+    double sampled = 1e300;
+    const int N = 200;
+    for (int i = 0; i <= N; ++i)
+      for (int j = 0; i + j <= N; ++j) {
+        const double s = double(i) / N, t = double(j) / N;
+        sampled = std::min(sampled, ((1 - s - t) * a + s * b + t * c - q).norm());
+      }
+    EXPECT_LE(found, sampled + 1e-12);
+    EXPECT_GE(found, sampled - 0.05);  // sampling resolution
+  }
+}
+
+TEST(NearestRows, KdTreeAgreesWithBruteForceAndGraphDescentFindsTheMinimumOnAGrid) {
+  std::mt19937 rng(4);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::MatrixXd P(500, 12), Q(300, 12);
+  for (int i = 0; i < P.size(); ++i) P.data()[i] = n(rng);
+  for (int i = 0; i < Q.size(); ++i) Q.data()[i] = n(rng);
+  const Eigen::VectorXi found = NearestRowIndices(P, Q);
+  for (int i = 0; i < Q.rows(); ++i) {
+    int best = 0;
+    (P.rowwise() - Q.row(i)).rowwise().squaredNorm().minCoeff(&best);
+    EXPECT_EQ(found(i), best);
+  }
+  // On a planar grid the squared distance to a point has a single local minimum over the
+  // vertex graph (plus ties), so descent from anywhere ends at the nearest vertex.
+  const TriangleMesh grid = MakeGrid(20, 20);
+  const Eigen::MatrixXd G = grid.V();
+  Eigen::MatrixXd queries(100, 3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 100; ++i) queries.row(i) << u(rng), u(rng), 0.0;
+  const Eigen::VectorXi start = Eigen::VectorXi::Zero(100);
+  const Eigen::VectorXi descended =
+      NearestRowsByGraphDescent(G, queries, VertexNeighbours(grid.F(), grid.num_vertices()), start);
+  const Eigen::VectorXi exact = NearestRowIndices(G, queries);
+  for (int i = 0; i < 100; ++i)
+    EXPECT_NEAR((G.row(descended(i)) - queries.row(i)).norm(), (G.row(exact(i)) - queries.row(i)).norm(), 1e-12);
+}
+
+TEST(ZoomOut, RecoversAVertexRenumberingExactly) {
+  const TriangleMesh mesh = Ellipsoid(3);
+  const Eigen::VectorXi perm = RandomPermutation(mesh.num_vertices(), 5);
+  const TriangleMesh renumbered = Renumbered(mesh, perm);
+  const LaplaceSpectrum A = ComputeLaplaceSpectrum(mesh, 40), B = ComputeLaplaceSpectrum(renumbered, 40);
+  // Start from the true 10×10 map perturbed, and zoom out to 40 with graph descent.
+  Eigen::VectorXi inverse(perm.size());
+  for (int i = 0; i < perm.size(); ++i) inverse(perm(i)) = i;  // vertex of B → vertex of A
+  Eigen::MatrixXd C0 = FunctionalMapFromVertexMap(inverse, A, B, 10, 10);
+  std::mt19937 rng(6);
+  std::normal_distribution<double> n(0.0, 0.05);
+  for (int i = 0; i < C0.size(); ++i) C0.data()[i] += n(rng);
+  const auto neighbours = VertexNeighbours(mesh.F(), mesh.num_vertices());
+  ZoomOutOptions zo;
+  zo.k_end = 40;
+  const ZoomOutResult result = ZoomOut(C0, A, B, zo, &neighbours);
+  ASSERT_EQ(result.C_AB.rows(), 40);
+  int wrong = 0;
+  for (int y = 0; y < renumbered.num_vertices(); ++y) wrong += result.map_BA(y) != inverse(y);
+  EXPECT_EQ(wrong, 0);
+  zo.exact_nearest = false;
+  EXPECT_THROW(ZoomOut(C0, A, B, zo, nullptr), InputError);
+  zo.k_end = 41;
+  EXPECT_THROW(ZoomOut(C0, A, B, zo, &neighbours), InputError);
+}
+
+}  // namespace
+}  // namespace libmatch

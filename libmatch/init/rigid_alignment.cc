@@ -141,6 +141,16 @@ RigidTransform AlignIcp(const TriangleMesh& source, const TriangleMesh& target,
   Eigen::RowVector3d cs, ct;
   const Eigen::Matrix3d Es = frame(source, &cs), Et = frame(target, &ct);
   const NearestRows tree(Eigen::MatrixXd(target.V()));
+  // The eight starts run on an even subsample of the source (every stride-th vertex).
+  const int stride = std::max(1, (source.num_vertices() + options.max_start_points - 1) /
+                                     std::max(1, options.max_start_points));
+  const int m = (source.num_vertices() + stride - 1) / stride;
+  Vertices sample(m, 3);
+  Eigen::VectorXd sample_mass(m);
+  for (int i = 0; i < m; ++i) {
+    sample.row(i) = source.V().row(i * stride);
+    sample_mass(i) = source.vertex_mass()(i * stride);
+  }
   IcpReport local;
   local.best_proper_rms = local.best_improper_rms = std::numeric_limits<double>::infinity();
   RigidTransform best_proper, best_improper;
@@ -149,7 +159,7 @@ RigidTransform AlignIcp(const TriangleMesh& source, const TriangleMesh& target,
     RigidTransform start;
     start.R = Et * s.asDiagonal() * Es.transpose();
     start.t = ct - cs * start.R.transpose();
-    const RigidTransform fit = Icp(source.V(), source.vertex_mass(), tree, nullptr, start, options,
+    const RigidTransform fit = Icp(sample, sample_mass, tree, nullptr, start, options,
                                    options.max_iterations, &local.iterations);
     if (fit.reflection) {
       if (fit.rms_error < local.best_improper_rms) local.best_improper_rms = fit.rms_error, best_improper = fit;

@@ -141,7 +141,9 @@ TEST(NearestInit, ClosestSurfacePointsMatchBruteForce) {
 
 TEST(NearestInit, SelfMapOfARigidlyMovedRemeshedCopyIsAccurate) {
   const BlobPair pair = MakeBlobPair(false);
-  const NearestInitResult result = NearestInitialMaps(pair.source, pair.target, {});
+  NearestInitOptions icp_only;
+  icp_only.icp.surface_iterations = 15;
+  const NearestInitResult result = NearestInitialMaps(pair.source, pair.target, {}, icp_only);
   // Ground truth: the source point moved by the known motion, then onto the target surface.
   const Vertices truth = (pair.source.V() * pair.R.transpose()).rowwise() + pair.t;
   double err = 0.0;
@@ -160,6 +162,7 @@ TEST(NearestInit, SelfMapOfARigidlyMovedRemeshedCopyIsAccurate) {
   }
   NearestInitOptions o;
   o.alignment = RigidAlignmentMethod::kLandmarksThenIcp;
+  o.icp.surface_iterations = 15;  // the default 5 stops at ~0.02 rad; converge further here
   const NearestInitResult with_landmarks = NearestInitialMaps(pair.source, pair.target, lm, o);
   // Unit-area normalisation changes translations, not rotations: both must find pair.R.
   const double angle_icp = AngleBetween(result.alignment.R, pair.R);

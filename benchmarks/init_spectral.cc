@@ -1,46 +1,30 @@
-// Spectral initial maps on FAUST_r pairs: accuracy and time, printed as a table.
-//   bench_init_spectral [DATA_DIR] [PAIR ...]     PAIR = 000-010 (default: the three pairs)
-// Landmarks: 7 ground-truth pairs (lines 1, 801, ..., 4801 of the .vts files). Error: Euclidean
-// distance between the mapped point and the ground-truth vertex over √(target area), mean over the
-// 5000 ground-truth pairs (a stand-in for the geodesic error: Euclidean ≤ geodesic).
+// Initial maps on the benchmark data: accuracy and time of each initializer, printed as Markdown.
+//   bench_init_spectral [--data DIR] [--repeat N] [--faust-only | --shrec-only] [PAIR ...]
+// PAIR = 000-010 (FAUST_r ids); default: the ten intra pairs of test_pairs.txt restricted to the
+// meshes present, the nine inter pairs 000-010 … 080-090, and all pairs within each SHREC'07 class.
+// FAUST_r landmarks: 7 ground-truth pairs (lines 1, 801, …, 4801 of the .vts files); error: mean
+// over the 5000 ground-truth pairs. SHREC'07: odd landmark lines constrain, even lines measure.
+// Error = Euclidean distance from the mapped point to the true vertex / √(target area): a lower
+// bound of the geodesic error used by the paper (geodesics were not available to this module).
+// "mirrored" = the same error against the left/right-swapped ground truth (FAUST_r .sym.vts).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
-#include <sstream>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "libmatch/init/nearest_init.h"
 #include "libmatch/init/spectral_init.h"
-#include "libmatch/mesh/triangle_mesh.h"
+#include "libmatch/mesh/map_io.h"
+#include "libmatch/mesh/mesh_validation.h"
 
 using namespace libmatch;
 
 namespace {
-
-TriangleMesh ReadOff(const std::string& path) {
-  std::ifstream in(path);
-  std::string magic;
-  int nv = 0, nf = 0, ne = 0;
-  in >> magic >> nv >> nf >> ne;
-  if (!in || magic != "OFF") throw std::runtime_error("cannot read OFF " + path);
-  Vertices V(nv, 3);
-  for (int i = 0; i < nv; ++i) in >> V(i, 0) >> V(i, 1) >> V(i, 2);
-  Faces F(nf, 3);
-  for (int f = 0; f < nf; ++f) {
-    int n = 0;
-    in >> n >> F(f, 0) >> F(f, 1) >> F(f, 2);
-  }
-  return TriangleMesh(V, F);
-}
-
-std::vector<int> ReadVts(const std::string& path) {  // 1-based ids → 0-based
-  std::ifstream in(path);
-  std::vector<int> ids;
-  int v;
-  while (in >> v) ids.push_back(v - 1);
-  return ids;
-}
 
 double MeanError(const SurfaceMap& P, const TriangleMesh& target, const std::vector<int>& src,
                  const std::vector<int>& tgt) {
@@ -50,42 +34,153 @@ double MeanError(const SurfaceMap& P, const TriangleMesh& target, const std::vec
   return sum / src.size() / std::sqrt(target.total_area());
 }
 
+struct Method {
+  std::string name;
+  std::function<InitialMaps(const TriangleMesh&, const TriangleMesh&, const LandmarkPairs&)> run;
+};
+
+std::vector<Method> Methods() {
+  std::vector<Method> m;
+  m.push_back({"spectral FM 35", [](auto& s, auto& t, auto& lm) {
+                 SpectralInitOptions o;
+                 o.zoomout = false;
+                 return SpectralInitialMaps(s, t, lm, o);
+               }});
+  m.push_back({"spectral FM 35 + ZoomOut 20→100", [](auto& s, auto& t, auto& lm) {
+                 return SpectralInitialMaps(s, t, lm, SpectralInitOptions{});
+               }});
+  m.push_back({"nearest, ICP", [](auto& s, auto& t, auto& lm) {
+                 return NearestInitialMaps(s, t, lm, NearestInitOptions{}).maps;
+               }});
+  m.push_back({"nearest, landmarks+ICP", [](auto& s, auto& t, auto& lm) {
+                 NearestInitOptions o;
+                 o.alignment = RigidAlignmentMethod::kLandmarksThenIcp;
+                 return NearestInitialMaps(s, t, lm, o).maps;
+               }});
+  return m;
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Runs every method on one pair and prints a row each; errors use (src_eval, tgt_eval) and the
+// optional mirrored target ids.
+void RunPair(const std::string& label, const TriangleMesh& src, const TriangleMesh& tgt,
+             const LandmarkPairs& lm, const std::vector<int>& src_eval,
+             const std::vector<int>& tgt_eval, const std::vector<int>* tgt_eval_mirrored, int repeat,
+             std::vector<std::vector<double>>* errors) {
+  const std::vector<Method> methods = Methods();
+  for (size_t m = 0; m < methods.size(); ++m) {
+    std::vector<double> times;
+    InitialMaps maps;
+    for (int r = 0; r < repeat; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      maps = methods[m].run(src, tgt, lm);
+      times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    const double fwd = MeanError(maps.forward, tgt, src_eval, tgt_eval);
+    const double bwd = MeanError(maps.backward, src, tgt_eval, src_eval);
+    char mirrored[32] = "–";
+    if (tgt_eval_mirrored)
+      std::snprintf(mirrored, sizeof mirrored, "%.4f",
+                    MeanError(maps.forward, tgt, src_eval, *tgt_eval_mirrored));
+    std::printf("| %s | %s | %.4f | %s | %.4f | %.2f |\n", label.c_str(), methods[m].name.c_str(),
+                fwd, mirrored, bwd, Median(times));
+    std::fflush(stdout);
+    (*errors)[m].push_back(fwd);
+  }
+}
+
+void PrintMeans(const std::string& group, const std::vector<std::vector<double>>& errors) {
+  const std::vector<Method> methods = Methods();
+  for (size_t m = 0; m < methods.size(); ++m) {
+    if (errors[m].empty()) continue;
+    double s = 0.0;
+    for (double e : errors[m]) s += e;
+    std::printf("| **%s mean** | %s | %.4f | | | |\n", group.c_str(), methods[m].name.c_str(),
+                s / errors[m].size());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string data = LIBMATCH_SOURCE_DIR "/../shared/data";
+  int repeat = 1;
+  bool faust = true, shrec = true;
   std::vector<std::string> pairs;
   for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a.find('-') == 3 && a.size() == 7) pairs.push_back(a);
-    else data = a;
+    const std::string a = argv[i];
+    if (a == "--data" && i + 1 < argc) data = argv[++i];
+    else if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--faust-only") shrec = false;
+    else if (a == "--shrec-only") faust = false;
+    else pairs.push_back(a), shrec = false;
   }
-  if (pairs.empty()) pairs = {"000-010", "000-001", "000-004"};
-  const std::string faust = data + "/faust_r";
-  std::printf("| pair | method | fwd err | fwd err (mirrored GT) | bwd err | time [s] |\n");
+  if (!std::ifstream(data + "/README.md")) {
+    std::printf("no benchmark data at %s\n", data.c_str());
+    return 0;
+  }
+  std::printf("| pair | method | error fwd | error fwd vs mirrored GT | error bwd | time [s] |\n");
   std::printf("|---|---|---|---|---|---|\n");
-  for (const std::string& pair : pairs) {
-    const std::string a = pair.substr(0, 3), b = pair.substr(4, 3);
-    const TriangleMesh src = ReadOff(faust + "/off/tr_reg_" + a + ".off");
-    const TriangleMesh tgt = ReadOff(faust + "/off/tr_reg_" + b + ".off");
-    const auto gt_s = ReadVts(faust + "/corres/tr_reg_" + a + ".vts");
-    const auto gt_t = ReadVts(faust + "/corres/tr_reg_" + b + ".vts");
-    const auto gt_t_sym = ReadVts(faust + "/corres/tr_reg_" + b + ".sym.vts");
-    const auto gt_s_sym = ReadVts(faust + "/corres/tr_reg_" + a + ".sym.vts");
-    LandmarkPairs lm;
-    for (int line = 0; line < 5000; line += 800) lm.pairs.emplace_back(gt_s[line], gt_t[line]);
-    for (int zoom = 0; zoom <= 1; ++zoom) {
-      SpectralInitOptions opt;
-      opt.zoomout = zoom == 1;
-      const auto t0 = std::chrono::steady_clock::now();
-      const InitialMaps maps = SpectralInitialMaps(src, tgt, lm, opt);
-      const double secs =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::printf("| %s | %s | %.4f | %.4f | %.4f | %.2f |\n", pair.c_str(),
-                  zoom ? "FM 35 + ZoomOut 20→100" : "FM 35", MeanError(maps.forward, tgt, gt_s, gt_t),
-                  MeanError(maps.forward, tgt, gt_s, gt_t_sym), MeanError(maps.backward, src, gt_t, gt_s),
-                  secs);
-      (void)gt_s_sym;
+  if (faust) {
+    const std::string dir = data + "/faust_r";
+    std::vector<std::pair<std::string, std::string>> list;
+    if (!pairs.empty()) {
+      for (const auto& p : pairs) list.emplace_back(p.substr(0, 3), p.substr(4, 3));
+    } else {
+      std::ifstream in(dir + "/test_pairs.txt");
+      std::string a, b;
+      while (in >> a >> b) {
+        a = a.substr(7), b = b.substr(7);
+        if (std::ifstream(dir + "/off/tr_reg_" + a + ".off") && std::ifstream(dir + "/off/tr_reg_" + b + ".off"))
+          list.emplace_back(a, b);
+      }
+      for (int s = 0; s < 9; ++s) {
+        char x[4], y[4];
+        std::snprintf(x, 4, "%03d", 10 * s), std::snprintf(y, 4, "%03d", 10 * (s + 1));
+        list.emplace_back(x, y);
+      }
+    }
+    std::vector<std::vector<double>> intra(Methods().size()), inter(Methods().size());
+    for (const auto& [a, b] : list) {
+      const TriangleMesh src = LoadMesh(dir + "/off/tr_reg_" + a + ".off").mesh;
+      const TriangleMesh tgt = LoadMesh(dir + "/off/tr_reg_" + b + ".off").mesh;
+      const auto gs = ReadFaustVts(dir + "/corres/tr_reg_" + a + ".vts", src.num_vertices());
+      const auto gt = ReadFaustVts(dir + "/corres/tr_reg_" + b + ".vts", tgt.num_vertices());
+      const auto gt_sym = ReadFaustVts(dir + "/corres/tr_reg_" + b + ".sym.vts", tgt.num_vertices());
+      LandmarkPairs lm;
+      for (int line = 0; line < 5000; line += 800) lm.pairs.emplace_back(gs[line], gt[line]);
+      const bool same_subject = a.substr(0, 2) == b.substr(0, 2);
+      RunPair("FAUST " + a + "→" + b, src, tgt, lm, gs, gt, &gt_sym, repeat, same_subject ? &intra : &inter);
+    }
+    PrintMeans("FAUST intra", intra);
+    PrintMeans("FAUST inter", inter);
+  }
+  if (shrec) {
+    const std::string dir = data + "/shrec07";
+    const std::vector<std::pair<std::string, std::vector<int>>> classes = {
+        {"glasses", {41, 42, 43}}, {"airplane", {61, 62, 63}}, {"teddy", {161, 162, 163}}, {"plier", {201, 202, 203}}};
+    for (const auto& [name, ids] : classes) {
+      std::vector<std::vector<double>> errors(Methods().size());
+      for (size_t i = 0; i < ids.size(); ++i)
+        for (size_t j = i + 1; j < ids.size(); ++j) {
+          const std::string a = std::to_string(ids[i]), b = std::to_string(ids[j]);
+          const TriangleMesh src = LoadMesh(dir + "/meshes/" + a + ".off").mesh;
+          const TriangleMesh tgt = LoadMesh(dir + "/meshes/" + b + ".off").mesh;
+          const auto ls = ReadShrecLandmarks(dir + "/landmarks/" + a + ".vts", src.num_vertices());
+          const auto lt = ReadShrecLandmarks(dir + "/landmarks/" + b + ".vts", tgt.num_vertices());
+          LandmarkPairs lm;
+          std::vector<int> es, et;
+          for (size_t k = 0; k < std::min(ls.size(), lt.size()); ++k) {
+            if (k % 2 == 0) lm.pairs.emplace_back(ls[k], lt[k]);
+            else es.push_back(ls[k]), et.push_back(lt[k]);
+          }
+          RunPair("SHREC " + name + " " + a + "→" + b, src, tgt, lm, es, et, nullptr, repeat, &errors);
+        }
+      PrintMeans("SHREC " + name, errors);
     }
   }
   return 0;

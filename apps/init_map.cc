@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "libmatch/init/nearest_init.h"
+#include "libmatch/init/orbifold_tutte.h"
 #include "libmatch/init/spectral_init.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
@@ -32,6 +33,8 @@ const char* kUsage =
     "  --zoomout-step N            basis growth per ZoomOut iteration (default 1)\n"
     "  --no-zoomout                convert the fitted functional map directly\n"
     "  --vertex-output             map to vertices instead of points inside triangles\n"
+    "Orbifold: the first 3 landmark pairs are the cones c1, c2 (order 4) and c3 (order 2) of the\n"
+    "  (4,4,2) Euclidean orbifold; both meshes must be closed and genus 0.\n"
     "Nearest options:\n"
     "  --alignment none|landmarks|icp|landmarks+icp   rigid alignment first (default icp)\n"
     "  --allow-reflection          let the alignment mirror the source\n"
@@ -97,10 +100,7 @@ int Run(int argc, char** argv) {
   }
   if (source_path.empty() || target_path.empty() || method.empty() || output.empty())
     throw InputError("--source, --target, --method and --output are required (see --help)");
-  if (method == "orbifold")
-    throw InputError("method 'orbifold' (orbifold Tutte embedding) is not implemented yet; use "
-                     "'spectral' or 'nearest'");
-  if (method != "spectral" && method != "nearest")
+  if (method != "spectral" && method != "nearest" && method != "orbifold")
     throw InputError("unknown --method '" + method + "' (spectral, nearest or orbifold)");
   if (alignment == "none") nearest.alignment = RigidAlignmentMethod::kNone;
   else if (alignment == "landmarks") nearest.alignment = RigidAlignmentMethod::kLandmarks;
@@ -138,11 +138,15 @@ int Run(int argc, char** argv) {
   }
   if (method == "spectral" && landmarks.empty())
     throw InputError("method 'spectral' needs landmarks (--landmarks or --source-vts/--target-vts)");
+  if (method == "orbifold" && landmarks.size() < 3)
+    throw InputError("method 'orbifold' needs 3 landmark pairs (the cones; further pairs are ignored)");
 
   const auto t0 = std::chrono::steady_clock::now();
   InitialMaps maps;
   if (method == "spectral") {
     maps = SpectralInitialMaps(source, target, landmarks, spectral);
+  } else if (method == "orbifold") {
+    maps = OrbifoldInitialMaps(source, target, landmarks);
   } else {
     const NearestInitResult r = NearestInitialMaps(source, target, landmarks, nearest);
     maps = r.maps;

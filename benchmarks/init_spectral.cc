@@ -18,9 +18,11 @@
 #include <vector>
 
 #include "libmatch/init/nearest_init.h"
+#include "libmatch/init/orbifold_tutte.h"
 #include "libmatch/init/spectral_init.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/util/error.h"
 
 using namespace libmatch;
 
@@ -49,6 +51,9 @@ std::vector<Method> Methods() {
   m.push_back({"spectral FM 35 + ZoomOut 20→100", [](auto& s, auto& t, auto& lm) {
                  return SpectralInitialMaps(s, t, lm, SpectralInitOptions{});
                }});
+  m.push_back({"orbifold (4,4,2), first 3 landmarks", [](auto& s, auto& t, auto& lm) {
+                 return OrbifoldInitialMaps(s, t, lm);
+               }});
   m.push_back({"nearest, ICP", [](auto& s, auto& t, auto& lm) {
                  return NearestInitialMaps(s, t, lm, NearestInitOptions{}).maps;
                }});
@@ -75,10 +80,15 @@ void RunPair(const std::string& label, const TriangleMesh& src, const TriangleMe
   for (size_t m = 0; m < methods.size(); ++m) {
     std::vector<double> times;
     InitialMaps maps;
-    for (int r = 0; r < repeat; ++r) {
-      const auto t0 = std::chrono::steady_clock::now();
-      maps = methods[m].run(src, tgt, lm);
-      times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    try {
+      for (int r = 0; r < repeat; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        maps = methods[m].run(src, tgt, lm);
+        times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      }
+    } catch (const InputError& e) {
+      std::printf("| %s | %s | refused: %s | | | |\n", label.c_str(), methods[m].name.c_str(), e.what());
+      continue;
     }
     const double fwd = MeanError(maps.forward, tgt, src_eval, tgt_eval);
     const double bwd = MeanError(maps.backward, src, tgt_eval, src_eval);

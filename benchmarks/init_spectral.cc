@@ -1,5 +1,6 @@
 // Initial maps on the benchmark data: accuracy and time of each initializer, printed as Markdown.
-//   bench_init_spectral [--data DIR] [--repeat N] [--faust-only | --shrec-only] [PAIR ...]
+//   bench_init_spectral [--data DIR] [--repeat N] [--faust-only | --shrec-only] [--spectral-only]
+//                       [PAIR ...]
 // PAIR = 000-010 (FAUST_r ids); default: the ten intra pairs of test_pairs.txt restricted to the
 // meshes present, the nine inter pairs 000-010 … 080-090, and all pairs within each SHREC'07 class.
 // FAUST_r landmarks: 7 ground-truth pairs (lines 1, 801, …, 4801 of the .vts files); error: mean
@@ -41,6 +42,8 @@ struct Method {
   std::function<InitialMaps(const TriangleMesh&, const TriangleMesh&, const LandmarkPairs&)> run;
 };
 
+bool g_spectral_only = false;
+
 std::vector<Method> Methods() {
   std::vector<Method> m;
   m.push_back({"spectral FM 35", [](auto& s, auto& t, auto& lm) {
@@ -51,6 +54,7 @@ std::vector<Method> Methods() {
   m.push_back({"spectral FM 35 + ZoomOut 20→100", [](auto& s, auto& t, auto& lm) {
                  return SpectralInitialMaps(s, t, lm, SpectralInitOptions{});
                }});
+  if (g_spectral_only) return m;
   m.push_back({"orbifold (4,4,2), first 3 landmarks", [](auto& s, auto& t, auto& lm) {
                  return OrbifoldInitialMaps(s, t, lm);
                }});
@@ -126,6 +130,7 @@ int main(int argc, char** argv) {
     if (a == "--data" && i + 1 < argc) data = argv[++i];
     else if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else if (a == "--faust-only") shrec = false;
+    else if (a == "--spectral-only") g_spectral_only = true;
     else if (a == "--shrec-only") faust = false;
     else pairs.push_back(a), shrec = false;
   }

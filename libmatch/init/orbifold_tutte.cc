@@ -114,39 +114,26 @@ OrbifoldEmbedding OrbifoldTutteEmbedding(const TriangleMesh& mesh, const std::ar
   std::vector<int> segment_of(n, -1);
   std::vector<int> original(n);
   for (int v = 0; v < n; ++v) original[v] = v;
-  std::vector<char> right_face_at(0);
-  // right[f] per path vertex is needed for the balance equations: store as (vertex, face) pairs.
-  std::vector<std::vector<int>> right_faces(n);
+  std::vector<std::vector<int>> right_faces(n);  // per path vertex, the faces right of the cut
   for (int idx = 1; idx + 1 < static_cast<int>(path.size()); ++idx) {
     const int v = path[idx], p = path[idx - 1], nx = path[idx + 1];
     copy_of[v] = static_cast<int>(original.size());
     original.push_back(v);
     segment_of[v] = idx < i3 ? 0 : (idx == i3 ? -1 : 1);
-    // Left faces: counter-clockwise fan from edge (v, next) to edge (v, prev).
-    std::vector<char> left_mark;
-    std::vector<int> left;
-    auto it = face_of_edge.find({v, nx});
-    if (it == face_of_edge.end()) throw InputError("orbifold: cut path edge without a face");
-    int f = it->second;
-    for (int guard = 0; guard < 1000; ++guard) {
-      const int k = corner(f, v);
-      const int a = F(f, (k + 1) % 3), b = F(f, (k + 2) % 3);
-      if (a == p) break;
-      left.push_back(f);
-      (void)b;
-      auto next = face_of_edge.find({v, b});
-      if (next == face_of_edge.end()) throw InputError("orbifold: open one-ring at a path vertex");
-      f = next->second;
-    }
-    // Every other face around v is on the right.
+    // Faces around v counter-clockwise from edge (v, next) up to edge (v, prev) lie left of the
+    // path p → v → next and keep v; the fan from (v, prev) round to (v, next) lies right and
+    // gets the copy. (A closed manifold has a complete fan around every vertex.)
     auto start = face_of_edge.find({v, p});
-    f = start->second;
-    for (int guard = 0; guard < 1000; ++guard) {
+    if (start == face_of_edge.end()) throw InputError("orbifold: cut path edge without a face");
+    int f = start->second;
+    for (int guard = 0; guard <= static_cast<int>(F.rows()); ++guard) {
       const int k = corner(f, v);
       const int a = F(f, (k + 1) % 3), b = F(f, (k + 2) % 3);
       if (a == nx) break;
       right_faces[v].push_back(f);
-      f = face_of_edge.find({v, b})->second;
+      const auto next = face_of_edge.find({v, b});
+      if (next == face_of_edge.end()) throw InputError("orbifold: open one-ring at a path vertex");
+      f = next->second;
     }
     for (int rf : right_faces[v]) out.cut_faces(rf, corner(rf, v)) = copy_of[v];
   }

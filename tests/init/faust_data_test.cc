@@ -1,0 +1,43 @@
+// Data test (skips without ../shared/data): the quality reference on FAUST_r 000→010.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "libmatch/init/spectral_init.h"
+#include "libmatch/mesh/map_io.h"
+#include "libmatch/mesh/mesh_validation.h"
+#include "test_support.h"
+
+namespace libmatch {
+namespace {
+
+double MeanError(const SurfaceMap& P, const TriangleMesh& target, const std::vector<int>& src,
+                 const std::vector<int>& tgt) {
+  double sum = 0.0;
+  for (size_t k = 0; k < src.size(); ++k)
+    sum += (P[src[k]].Evaluate(target.V(), target.F()) - target.V().row(tgt[k])).norm();
+  return sum / src.size() / std::sqrt(target.total_area());
+}
+
+TEST(FaustData, SpectralInitFrom7LandmarksIsAccurateAndNotMirrored) {
+  LIBMATCH_REQUIRE_SHARED_DATA(data);
+  const std::string dir = data + "/faust_r";
+  const TriangleMesh src = LoadMesh(dir + "/off/tr_reg_000.off").mesh;
+  const TriangleMesh tgt = LoadMesh(dir + "/off/tr_reg_010.off").mesh;
+  const auto gs = ReadFaustVts(dir + "/corres/tr_reg_000.vts", src.num_vertices());
+  const auto gt = ReadFaustVts(dir + "/corres/tr_reg_010.vts", tgt.num_vertices());
+  const auto gt_sym = ReadFaustVts(dir + "/corres/tr_reg_010.sym.vts", tgt.num_vertices());
+  LandmarkPairs lm;
+  for (int line = 0; line < 5000; line += 800) lm.pairs.emplace_back(gs[line], gt[line]);
+  const InitialMaps maps = SpectralInitialMaps(src, tgt, lm);
+  // Euclidean stand-in for the geodesic error (a lower bound); measured 0.0145 forward, 0.0152
+  // backward (geodesic, heat method: 0.0154). The target is 0.02 geodesic.
+  const double fwd = MeanError(maps.forward, tgt, gs, gt);
+  const double bwd = MeanError(maps.backward, src, gt, gs);
+  EXPECT_LT(fwd, 0.02);
+  EXPECT_LT(bwd, 0.02);
+  EXPECT_GT(MeanError(maps.forward, tgt, gs, gt_sym), 10 * fwd);
+}
+
+}  // namespace
+}  // namespace libmatch

@@ -1,0 +1,75 @@
+// The init-map program end to end on generated meshes: files in, surface-map files out, exit codes.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "init_test_meshes.h"
+#include "libmatch/mesh/map_io.h"
+#include "libmatch/mesh/mesh_io.h"
+#include "libmatch/util/error.h"
+#include "test_support.h"
+
+namespace libmatch {
+namespace {
+
+int RunInitMap(const std::string& args) {
+  const std::string command = std::string(LIBMATCH_BINARY_DIR) + "/bin/init-map " + args + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class InitMapApp : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::ifstream(std::string(LIBMATCH_BINARY_DIR) + "/bin/init-map"))
+      GTEST_SKIP() << "init-map not built";
+    dir_ = testing::MakeTempDir("init_map_app");
+    pair_ = testing::MakeEllipsoidPair(2, 3, 4);
+    WriteMesh(dir_ + "/s.off", pair_.source.V(), pair_.source.F());
+    WriteMesh(dir_ + "/t.off", pair_.target.V(), pair_.target.F());
+    std::ofstream lm(dir_ + "/pairs.txt");
+    lm << "# source target\n";
+    for (const auto& [s, t] : pair_.landmarks.pairs) lm << s << " " << t << "\n";
+  }
+  std::string dir_;
+  testing::MatchingPair pair_;
+};
+
+TEST_F(InitMapApp, EveryMethodWritesReadableMapsInBothDirections) {
+  for (const std::string method : {"spectral --fmap-size 20 --zoomout 10:40", "nearest", "orbifold"}) {
+    const std::string out = dir_ + "/P.map", rev = dir_ + "/Q.map";
+    std::remove(out.c_str());
+    std::remove(rev.c_str());
+    ASSERT_EQ(RunInitMap("--source " + dir_ + "/s.off --target " + dir_ + "/t.off --landmarks " + dir_ +
+                         "/pairs.txt --method " + method + " --output " + out + " --reverse-output " + rev),
+              kExitOk)
+        << method;
+    const SurfaceMap P = ReadSurfaceMap(out, pair_.source.num_vertices(), pair_.target.num_vertices(),
+                                        pair_.target.num_faces());
+    const SurfaceMap Q = ReadSurfaceMap(rev, pair_.target.num_vertices(), pair_.source.num_vertices(),
+                                        pair_.source.num_faces());
+    EXPECT_EQ(P.size(), pair_.source.num_vertices());
+    EXPECT_EQ(Q.size(), pair_.target.num_vertices());
+  }
+}
+
+TEST_F(InitMapApp, BadInputExitsWithCode2) {
+  const std::string base = "--source " + dir_ + "/s.off --target " + dir_ + "/t.off --output " + dir_ + "/x.map";
+  EXPECT_EQ(RunInitMap(base + " --method spectral"), kExitBadInput);  // no landmarks
+  EXPECT_EQ(RunInitMap(base + " --method bogus --landmarks " + dir_ + "/pairs.txt"), kExitBadInput);
+  EXPECT_EQ(RunInitMap("--source " + dir_ + "/missing.off --target " + dir_ + "/t.off --method nearest --output " +
+                       dir_ + "/x.map"),
+            kExitBadInput);
+  const TriangleMesh torus = MakeTorus(12, 8);
+  WriteMesh(dir_ + "/torus.off", torus.V(), torus.F());
+  std::ofstream(dir_ + "/torus_pairs.txt") << "0 0\n20 20\n50 50\n";
+  EXPECT_EQ(RunInitMap("--source " + dir_ + "/torus.off --target " + dir_ + "/torus.off --method orbifold "
+                       "--landmarks " + dir_ + "/torus_pairs.txt --output " + dir_ + "/x.map"),
+            kExitBadInput);
+}
+
+}  // namespace
+}  // namespace libmatch

@@ -30,9 +30,11 @@ Eigen::MatrixXd WaveKernelFilters(const Eigen::VectorXd& eigenvalues,
     throw InputError("wave kernel: need at least two distinct non-zero eigenvalues");
   const double step = ne > 1 ? (emax - emin) / (ne - 1) : (emax - emin);
   const double sigma = options.sigma_factor * step;
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(k, ne);
-  for (int e = 0; e < ne; ++e) {
-    const double energy = emin + e * step;
+  if (options.stride < 1) throw InputError("wave kernel: stride must be at least 1");
+  const int kept = (ne + options.stride - 1) / options.stride;
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(k, kept);
+  for (int e = 0; e < kept; ++e) {
+    const double energy = emin + e * options.stride * step;
     double total = 0.0;
     for (int j = 0; j < k; ++j) {
       if (std::isnan(loglam(j))) continue;

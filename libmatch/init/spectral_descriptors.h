@@ -12,15 +12,16 @@ namespace libmatch {
 struct WaveKernelOptions {
   int num_energies = 100;  // log-energies e_j evenly spaced over [log λ_1, log λ_max]
   double sigma_factor = 7.0;  // band width σ = sigma_factor · (spacing of the e_j)
+  int stride = 1;  // evaluate only every stride-th energy (e_0, e_stride, …); σ is unchanged
 };
 
 // WKS(x, e) = Σ_k φ_k(x)² g_e(λ_k) / Σ_k g_e(λ_k), g_e(λ) = exp(−(e − log λ)² / 2σ²), over the
-// non-zero eigenvalues of `spectrum`. Returns #V×num_energies.
+// non-zero eigenvalues of `spectrum`. Returns #V×⌈num_energies/stride⌉.
 Eigen::MatrixXd WaveKernelSignature(const LaplaceSpectrum& spectrum,
                                     const WaveKernelOptions& options = {});
 
 // Wave kernel map centred at vertex l: WKM_l(x, e) = Σ_k φ_k(x) φ_k(l) g_e(λ_k) / Σ_k g_e(λ_k).
-// One block of num_energies columns per landmark vertex: #V × (num_energies·#landmarks).
+// One block of ⌈num_energies/stride⌉ columns per landmark vertex.
 Eigen::MatrixXd WaveKernelMap(const LaplaceSpectrum& spectrum, const std::vector<int>& landmarks,
                               const WaveKernelOptions& options = {});
 

@@ -33,17 +33,11 @@ Eigen::MatrixXd Descriptors(const LaplaceSpectrum& spectrum, const std::vector<i
                             const SpectralInitOptions& o) {
   WaveKernelOptions wk;
   wk.num_energies = o.num_wks_energies;
+  wk.stride = o.descriptor_stride;
   const Eigen::MatrixXd wks = WaveKernelSignature(spectrum, wk);
   const Eigen::MatrixXd wkm = WaveKernelMap(spectrum, landmarks, wk);
-  std::vector<Eigen::Index> keep;
-  for (Eigen::Index c = 0; c < wks.cols(); c += o.descriptor_stride) keep.push_back(c);
-  const Eigen::Index per_block = static_cast<Eigen::Index>(keep.size());
-  Eigen::MatrixXd D(wks.rows(), per_block * (1 + static_cast<Eigen::Index>(landmarks.size())));
-  for (Eigen::Index j = 0; j < per_block; ++j) D.col(j) = wks.col(keep[j]);
-  for (size_t l = 0; l < landmarks.size(); ++l)
-    for (Eigen::Index j = 0; j < per_block; ++j)
-      D.col(per_block * (1 + static_cast<Eigen::Index>(l)) + j) =
-          wkm.col(static_cast<Eigen::Index>(l) * wks.cols() + keep[j]);
+  Eigen::MatrixXd D(wks.rows(), wks.cols() + wkm.cols());
+  D << wks, wkm;
   NormalizeDescriptors(spectrum.mass, &D);
   return D;
 }

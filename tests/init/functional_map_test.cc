@@ -61,10 +61,22 @@ TEST(SpectralDescriptors, WaveKernelSignatureAndMapAreInvariantUnderRenumberingA
   EXPECT_GT(wa.minCoeff(), 0.0);
 }
 
+TEST(SpectralDescriptors, StrideKeepsEveryNthEnergyExactly) {
+  const LaplaceSpectrum s = ComputeLaplaceSpectrum(Ellipsoid(2), 20);
+  WaveKernelOptions all{20, 7.0, 1}, every4{20, 7.0, 4};
+  const Eigen::MatrixXd full = WaveKernelSignature(s, all), sub = WaveKernelSignature(s, every4);
+  const Eigen::MatrixXd full_map = WaveKernelMap(s, {7}, all), sub_map = WaveKernelMap(s, {7}, every4);
+  ASSERT_EQ(sub.cols(), 5);
+  for (int j = 0; j < 5; ++j) {
+    EXPECT_LT((sub.col(j) - full.col(4 * j)).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((sub_map.col(j) - full_map.col(4 * j)).cwiseAbs().maxCoeff(), 1e-15);
+  }
+}
+
 TEST(FunctionalMap, IdenticalShapesWithLandmarkDescriptorsGiveTheIdentity) {
   const TriangleMesh mesh = Ellipsoid(2);
   const LaplaceSpectrum s = ComputeLaplaceSpectrum(mesh, 20);
-  const WaveKernelOptions wk{20, 7.0};
+  const WaveKernelOptions wk{20, 7.0, 1};
   Eigen::MatrixXd D(mesh.num_vertices(), 80);
   D.leftCols(20) = WaveKernelSignature(s, wk);
   D.rightCols(60) = WaveKernelMap(s, {3, 50, 101}, wk);
@@ -81,7 +93,7 @@ TEST(FunctionalMap, IdenticalShapesWithLandmarkDescriptorsGiveTheIdentity) {
 TEST(FunctionalMap, NonSquareSizesAndErrors) {
   const TriangleMesh mesh = Ellipsoid(2);
   const LaplaceSpectrum s = ComputeLaplaceSpectrum(mesh, 20);
-  const Eigen::MatrixXd D = WaveKernelSignature(s, WaveKernelOptions{10, 7.0});
+  const Eigen::MatrixXd D = WaveKernelSignature(s, WaveKernelOptions{10, 7.0, 1});
   const Eigen::MatrixXd C = FitFunctionalMap(s, s, D, D, 12, 8);
   EXPECT_EQ(C.rows(), 8);
   EXPECT_EQ(C.cols(), 12);

@@ -65,6 +65,23 @@ TEST(LaplaceSpectrum, EigenpairsSolveTheGeneralisedProblemAndAreMassOrthonormal)
   for (int j = 1; j < 25; ++j) EXPECT_NEAR(s.eigenvalues(j), dense.eigenvalues()(j), 1e-8 * dense.eigenvalues()(j));
 }
 
+TEST(LaplaceSpectrum, StaysFiniteAndCloseWithZeroAreaTriangles) {
+  // Move vertex (5,5) of a grid onto its neighbour (6,5): the two triangles on that edge get zero
+  // area and corners with 0/0 cotangents; the clamp keeps everything finite.
+  const TriangleMesh grid = MakeGrid(12, 12);
+  Vertices V = grid.V();
+  V.row(5 * 13 + 5) = V.row(5 * 13 + 6);
+  const TriangleMesh damaged(V, grid.F());
+  int zero_area = 0;
+  for (int f = 0; f < damaged.num_faces(); ++f) zero_area += damaged.face_areas()(f) < 1e-15;
+  ASSERT_EQ(zero_area, 2);
+  const LaplaceSpectrum clean = ComputeLaplaceSpectrum(grid, 8);
+  const LaplaceSpectrum s = ComputeLaplaceSpectrum(damaged, 8);
+  ASSERT_TRUE(s.eigenvalues.allFinite());
+  ASSERT_TRUE(s.eigenvectors.allFinite());
+  for (int j = 1; j < 8; ++j) EXPECT_NEAR(s.eigenvalues(j), clean.eigenvalues(j), 0.1 * clean.eigenvalues(j)) << j;
+}
+
 TEST(LaplaceSpectrum, RefusesTooManyEigenpairs) {
   const TriangleMesh sphere = MakeIcosphere(0);  // 12 vertices
   EXPECT_THROW(ComputeLaplaceSpectrum(sphere, 12), InputError);

@@ -33,8 +33,9 @@ const char* kUsage =
     "  --zoomout-step N            basis growth per ZoomOut iteration (default 1)\n"
     "  --no-zoomout                convert the fitted functional map directly\n"
     "  --vertex-output             map to vertices instead of points inside triangles\n"
-    "Orbifold: the first 3 landmark pairs are the cones c1, c2 (order 4) and c3 (order 2) of the\n"
-    "  (4,4,2) Euclidean orbifold; both meshes must be closed and genus 0.\n"
+    "Orbifold options (both meshes closed and genus 0; the first landmark pairs are the cones):\n"
+    "  --orbifold 442|2222         (4,4,2): 3 cones c1, c2 (order 4), c3 (order 2; default);\n"
+    "                              (2,2,2,2): 4 cones of order 2\n"
     "Nearest options:\n"
     "  --alignment none|landmarks|icp|landmarks+icp   rigid alignment first (default icp)\n"
     "  --allow-reflection          let the alignment mirror the source\n"
@@ -66,6 +67,7 @@ int Run(int argc, char** argv) {
   std::string source_vts, target_vts, vts_lines, alignment = "icp";
   SpectralInitOptions spectral;
   NearestInitOptions nearest;
+  OrbifoldType orbifold_type = OrbifoldType::k442;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -95,6 +97,12 @@ int Run(int argc, char** argv) {
     else if (arg == "--no-zoomout") spectral.zoomout = false;
     else if (arg == "--vertex-output") spectral.refine_to_surface_points = false;
     else if (arg == "--alignment") alignment = value();
+    else if (arg == "--orbifold") {
+      const std::string v = value();
+      if (v == "442") orbifold_type = OrbifoldType::k442;
+      else if (v == "2222") orbifold_type = OrbifoldType::k2222;
+      else throw InputError("--orbifold expects 442 or 2222, got '" + v + "'");
+    }
     else if (arg == "--allow-reflection") nearest.icp.allow_reflection = true;
     else throw InputError("unknown option '" + arg + "' (see --help)");
   }
@@ -138,15 +146,17 @@ int Run(int argc, char** argv) {
   }
   if (method == "spectral" && landmarks.empty())
     throw InputError("method 'spectral' needs landmarks (--landmarks or --source-vts/--target-vts)");
-  if (method == "orbifold" && landmarks.size() < 3)
-    throw InputError("method 'orbifold' needs 3 landmark pairs (the cones; further pairs are ignored)");
+  const int num_cones = orbifold_type == OrbifoldType::k442 ? 3 : 4;
+  if (method == "orbifold" && landmarks.size() < num_cones)
+    throw InputError("method 'orbifold' needs " + std::to_string(num_cones) +
+                     " landmark pairs (the cones; further pairs are ignored)");
 
   const auto t0 = std::chrono::steady_clock::now();
   InitialMaps maps;
   if (method == "spectral") {
     maps = SpectralInitialMaps(source, target, landmarks, spectral);
   } else if (method == "orbifold") {
-    maps = OrbifoldInitialMaps(source, target, landmarks);
+    maps = OrbifoldInitialMaps(source, target, landmarks, orbifold_type);
   } else {
     const NearestInitResult r = NearestInitialMaps(source, target, landmarks, nearest);
     maps = r.maps;

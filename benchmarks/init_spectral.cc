@@ -58,6 +58,9 @@ std::vector<Method> Methods() {
   m.push_back({"orbifold (4,4,2), first 3 landmarks", [](auto& s, auto& t, auto& lm) {
                  return OrbifoldInitialMaps(s, t, lm);
                }});
+  m.push_back({"orbifold (2,2,2,2), first 4 landmarks", [](auto& s, auto& t, auto& lm) {
+                 return OrbifoldInitialMaps(s, t, lm, OrbifoldType::k2222);
+               }});
   m.push_back({"nearest, ICP", [](auto& s, auto& t, auto& lm) {
                  return NearestInitialMaps(s, t, lm, NearestInitOptions{}).maps;
                }});

@@ -15,18 +15,40 @@
 namespace libmatch {
 namespace {
 
-// Fundamental domain of the (4,4,2) orbifold and the gluing of each cut segment: the copy of a
-// seam point u is pivot + R(u − pivot). Segment 0 = c1–c3 (quarter turn about c1, +90°),
-// segment 1 = c3–c2 (quarter turn about c2, −90°).
+// Layout of one Euclidean orbifold: the order in which the cut visits the cones, the pinned plane
+// position of each cone (and of the copy of each interior cone), and the isometry u ↦ R u + t
+// that takes a point of the left side of cut segment s (between cut[s] and cut[s+1]) to its twin
+// on the right side. The tile has area 1 in both layouts.
 struct OrbifoldGluing {
-  Eigen::Vector2d c1{0, 0}, c3{1, 0}, c2{1, 1}, c3_copy{0, 1};
-  Eigen::Matrix2d R[2];
-  Eigen::Vector2d pivot[2];
-  OrbifoldGluing() {
-    R[0] << 0, -1, 1, 0;  // +90°
-    R[1] << 0, 1, -1, 0;  // −90°
-    pivot[0] = c1;
-    pivot[1] = c2;
+  std::vector<int> cut;                    // cone indices in cut order
+  std::vector<Eigen::Vector2d> position;   // per cut position: the cone (left side)
+  std::vector<Eigen::Vector2d> copy;       // per interior cut position: the cone's copy
+  std::vector<Eigen::Matrix2d> R;          // per segment
+  std::vector<Eigen::Vector2d> t;          // per segment
+  explicit OrbifoldGluing(OrbifoldType type) {
+    const Eigen::Matrix2d quarter = (Eigen::Matrix2d() << 0, -1, 1, 0).finished();  // +90°
+    auto about = [this](const Eigen::Matrix2d& rotation, const Eigen::Vector2d& pivot) {
+      R.push_back(rotation);
+      t.push_back((Eigen::Matrix2d::Identity() - rotation) * pivot);
+    };
+    if (type == OrbifoldType::k442) {
+      // Square c1 (0,0) → c3 (1,0) → c2 (1,1) → c3' (0,1); quarter turns about c1 and c2.
+      cut = {0, 2, 1};
+      position = {{0, 0}, {1, 0}, {1, 1}};
+      copy = {{0, 0}, {0, 1}, {0, 0}};
+      about(quarter, position[0]);
+      about(quarter.transpose(), position[2]);
+    } else {
+      // Square with c1, c4 at the middles of the bottom and top sides and c2, c3 at the right
+      // corners (copies at the left ones): half turns about c1 and c4, a translation between.
+      cut = {0, 1, 2, 3};
+      position = {{0.5, 0}, {1, 0}, {1, 1}, {0.5, 1}};
+      copy = {{0, 0}, {0, 0}, {0, 1}, {0, 0}};
+      about(-Eigen::Matrix2d::Identity(), position[0]);
+      R.push_back(Eigen::Matrix2d::Identity());
+      t.push_back(Eigen::Vector2d(-1, 0));
+      about(-Eigen::Matrix2d::Identity(), position[3]);
+    }
   }
 };
 
@@ -62,38 +84,45 @@ std::vector<int> ShortestPath(const TriangleMesh& mesh, const std::vector<std::v
 
 }  // namespace
 
-OrbifoldEmbedding OrbifoldTutteEmbedding(const TriangleMesh& mesh, const std::array<int, 3>& cones) {
+OrbifoldEmbedding OrbifoldTutteEmbedding(const TriangleMesh& mesh, const std::vector<int>& cones,
+                                         OrbifoldType type) {
   const int n = mesh.num_vertices();
+  const OrbifoldGluing glue(type);
+  const int m = static_cast<int>(glue.cut.size());
+  if (static_cast<int>(cones.size()) != m)
+    throw InputError("orbifold: type " + std::string(type == OrbifoldType::k442 ? "(4,4,2)" : "(2,2,2,2)") +
+                     " needs " + std::to_string(m) + " cones, got " + std::to_string(cones.size()));
   if (mesh.num_components() != 1 || !mesh.boundary_loops().empty() || mesh.genus() != 0)
     throw InputError("orbifold: needs a closed, connected genus-0 mesh (this one has " +
                      std::to_string(mesh.num_components()) + " component(s), genus " +
                      std::to_string(mesh.genus()) + ", " +
                      std::to_string(mesh.boundary_loops().size()) + " boundary loop(s))");
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < m; ++k) {
     if (cones[k] < 0 || cones[k] >= n)
       throw InputError("orbifold: cone vertex " + std::to_string(cones[k]) + " outside the mesh");
-  if (cones[0] == cones[1] || cones[0] == cones[2] || cones[1] == cones[2])
-    throw InputError("orbifold: the three cones must be distinct vertices");
+    for (int l = 0; l < k; ++l)
+      if (cones[k] == cones[l]) throw InputError("orbifold: the cones must be distinct vertices");
+  }
   const Faces& F = mesh.F();
   const Vertices& X = mesh.V();
-  const int c1 = cones[0], c2 = cones[1], c3 = cones[2];
 
   std::vector<std::vector<int>> nbrs(n);
   for (int e = 0; e < mesh.num_edges(); ++e) {
     nbrs[mesh.edges()(e, 0)].push_back(mesh.edges()(e, 1));
     nbrs[mesh.edges()(e, 1)].push_back(mesh.edges()(e, 0));
   }
-  // Cut tree: c1 → c3 (not through c2), then c3 → c2 (not through the first path).
+  // Cut path through the cones in cut order; each leg avoids the earlier legs and later cones.
+  std::vector<int> path = {cones[glue.cut[0]]};
+  std::vector<int> cut_index = {0};  // path index of each cut position
   std::vector<char> blocked(n, 0);
-  blocked[c2] = 1;
-  const std::vector<int> path1 = ShortestPath(mesh, nbrs, c1, c3, blocked);
-  std::fill(blocked.begin(), blocked.end(), 0);
-  for (int v : path1) blocked[v] = 1;
-  const std::vector<int> path2 = ShortestPath(mesh, nbrs, c3, c2, blocked);
-  std::vector<int> path = path1;
-  path.insert(path.end(), path2.begin() + 1, path2.end());
-  // Segment of each interior path vertex (0: c1–c3, 1: c3–c2; c3 itself is a corner).
-  const int i3 = static_cast<int>(path1.size()) - 1;
+  for (int s = 0; s + 1 < m; ++s) {
+    std::fill(blocked.begin(), blocked.end(), 0);
+    for (int v : path) blocked[v] = 1;
+    for (int l = s + 2; l < m; ++l) blocked[cones[glue.cut[l]]] = 1;
+    const std::vector<int> leg = ShortestPath(mesh, nbrs, path.back(), cones[glue.cut[s + 1]], blocked);
+    path.insert(path.end(), leg.begin() + 1, leg.end());
+    cut_index.push_back(static_cast<int>(path.size()) - 1);
+  }
 
   // Directed edge (v, a) → face with v followed by a (counter-clockwise).
   std::map<std::pair<int, int>, int> face_of_edge;
@@ -107,6 +136,7 @@ OrbifoldEmbedding OrbifoldTutteEmbedding(const TriangleMesh& mesh, const std::ar
 
   OrbifoldEmbedding out;
   out.cones = cones;
+  out.type = type;
   out.cut_path = path;
   out.cut_faces = F;
   // Copies for the interior path vertices (c3 included); faces right of the path use them.
@@ -119,7 +149,9 @@ OrbifoldEmbedding OrbifoldTutteEmbedding(const TriangleMesh& mesh, const std::ar
     const int v = path[idx], p = path[idx - 1], nx = path[idx + 1];
     copy_of[v] = static_cast<int>(original.size());
     original.push_back(v);
-    segment_of[v] = idx < i3 ? 0 : (idx == i3 ? -1 : 1);
+    segment_of[v] = -1;  // interior cones are pinned and belong to no segment
+    for (int s = 0; s + 1 < m; ++s)
+      if (idx > cut_index[s] && idx < cut_index[s + 1]) segment_of[v] = s;
     // Faces around v counter-clockwise from edge (v, next) up to edge (v, prev) lie left of the
     // path p → v → next and keep v; the fan from (v, prev) round to (v, next) lies right and
     // gets the copy. (A closed manifold has a complete fan around every vertex.)
@@ -156,7 +188,6 @@ OrbifoldEmbedding OrbifoldTutteEmbedding(const TriangleMesh& mesh, const std::ar
       wprev(f, k) = std::max(t, 1e-12) / lb;
     }
 
-  const OrbifoldGluing glue;
   std::vector<Eigen::Triplet<double>> T;
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * N);
   // Fixed corners.
@@ -168,10 +199,11 @@ OrbifoldEmbedding OrbifoldTutteEmbedding(const TriangleMesh& mesh, const std::ar
     rhs(2 * a) = pos(0);
     rhs(2 * a + 1) = pos(1);
   };
-  fix(c1, glue.c1);
-  fix(c2, glue.c2);
-  fix(c3, glue.c3);
-  fix(copy_of[c3], glue.c3_copy);
+  for (int s = 0; s < m; ++s) {
+    const int v = cones[glue.cut[s]];
+    fix(v, glue.position[s]);
+    if (s > 0 && s + 1 < m) fix(copy_of[v], glue.copy[s]);
+  }
   // Laplacian rows, assembled per face: row of cut vertex I gets w (u_J − u_I), transformed by
   // Rᵀ when I is a copy (its equation is written in the original side's frame and added there).
   std::vector<char> is_copy(N, 0);
@@ -200,7 +232,7 @@ OrbifoldEmbedding OrbifoldTutteEmbedding(const TriangleMesh& mesh, const std::ar
     const int C = copy_of[v];
     if (C < 0 || fixed_row[C] > 0) continue;
     const Eigen::Matrix2d& R = glue.R[segment_of[v]];
-    const Eigen::Vector2d b = (Eigen::Matrix2d::Identity() - R) * glue.pivot[segment_of[v]];
+    const Eigen::Vector2d& b = glue.t[segment_of[v]];
     for (int r = 0; r < 2; ++r) {
       T.emplace_back(2 * C + r, 2 * C + r, 1.0);
       for (int c = 0; c < 2; ++c)
@@ -231,13 +263,13 @@ Eigen::VectorXd EmbeddedSignedAreas(const OrbifoldEmbedding& e) {
   return areas;
 }
 
-std::vector<PlaneIsometry> OrbifoldGroupElements(int max_length) {
-  const OrbifoldGluing glue;
+std::vector<PlaneIsometry> OrbifoldGroupElements(OrbifoldType type, int max_length) {
+  const OrbifoldGluing glue(type);
   std::vector<PlaneIsometry> generators;
-  for (int s = 0; s < 2; ++s) {
+  for (size_t s = 0; s < glue.R.size(); ++s) {
     PlaneIsometry g;
     g.R = glue.R[s];
-    g.t = (Eigen::Matrix2d::Identity() - glue.R[s]) * glue.pivot[s];
+    g.t = glue.t[s];
     generators.push_back(g);
     PlaneIsometry inv;
     inv.R = g.R.transpose();
@@ -308,7 +340,8 @@ SurfaceMap ComposeOrbifoldEmbeddings(const OrbifoldEmbedding& A, const OrbifoldE
           }
     return best;
   };
-  const std::vector<PlaneIsometry> group = OrbifoldGroupElements(3);
+  if (A.type != B.type) throw InputError("orbifold: the two embeddings use different orbifolds");
+  const std::vector<PlaneIsometry> group = OrbifoldGroupElements(A.type, 3);
   std::vector<SurfacePoint> points(num_vertices_A);
   for (int v = 0; v < num_vertices_A; ++v) {
     const Eigen::Vector2d q = A.uv.row(v).transpose();
@@ -328,16 +361,16 @@ SurfaceMap ComposeOrbifoldEmbeddings(const OrbifoldEmbedding& A, const OrbifoldE
 }
 
 InitialMaps OrbifoldInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
-                                const LandmarkPairs& landmarks) {
-  if (landmarks.size() < 3)
-    throw InputError("orbifold: needs 3 landmark pairs as cones, got " + std::to_string(landmarks.size()));
+                                const LandmarkPairs& landmarks, OrbifoldType type) {
+  const int m = type == OrbifoldType::k442 ? 3 : 4;
+  if (landmarks.size() < m)
+    throw InputError("orbifold: needs " + std::to_string(m) + " landmark pairs as cones, got " +
+                     std::to_string(landmarks.size()));
   CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
-  const std::array<int, 3> cs = {landmarks.pairs[0].first, landmarks.pairs[1].first,
-                                 landmarks.pairs[2].first};
-  const std::array<int, 3> ct = {landmarks.pairs[0].second, landmarks.pairs[1].second,
-                                 landmarks.pairs[2].second};
-  const OrbifoldEmbedding es = OrbifoldTutteEmbedding(source, cs);
-  const OrbifoldEmbedding et = OrbifoldTutteEmbedding(target, ct);
+  std::vector<int> cs, ct;
+  for (int k = 0; k < m; ++k) cs.push_back(landmarks.pairs[k].first), ct.push_back(landmarks.pairs[k].second);
+  const OrbifoldEmbedding es = OrbifoldTutteEmbedding(source, cs, type);
+  const OrbifoldEmbedding et = OrbifoldTutteEmbedding(target, ct, type);
   InitialMaps maps;
   maps.forward = ComposeOrbifoldEmbeddings(es, et, source.num_vertices());
   maps.backward = ComposeOrbifoldEmbeddings(et, es, target.num_vertices());

@@ -1,20 +1,22 @@
-// Orbifold Tutte embedding (Aigerman & Lipman 2015), Euclidean orbifold of type (4, 4, 2): a
-// closed genus-0 mesh with three cones is cut along shortest paths c1 → c3 → c2 and embedded in
-// the plane with the cones pinned at c1 = (0,0), c3 = (1,0), c2 = (1,1) and c3's copy at (0,1).
-// The two sides of the cut c1–c3 are glued by a quarter turn about c1, those of c3–c2 by a quarter
-// turn about c2; interior and seam vertices satisfy Tutte's equations with positive (mean-value)
-// weights, the seam ones across the cut. The seams are free, so the image is not the square but
-// one tile (area 1) of the tiling of the plane by the orbifold group; the embedding is injective
-// and seamless. Two meshes embedded with corresponding cones give a bijective map by point location
-// in the common flat orbifold.
+// Orbifold Tutte embeddings (Aigerman & Lipman 2015) for two Euclidean orbifolds of the sphere:
+// (4,4,2) with three cones and (2,2,2,2) with four. A closed genus-0 mesh is cut along shortest
+// paths through the cones and embedded in the plane with the cones pinned at fixed points of the
+// unit square; the two sides of each cut segment are glued by an isometry of the plane (a quarter
+// turn, a half turn or a translation), and interior and seam vertices satisfy Tutte's equations
+// with positive (mean-value) weights, the seam ones across the cut. The seams are free, so the
+// image is not the square but one tile (area 1) of the tiling of the plane by the orbifold group;
+// the embedding is injective and seamless. Two meshes embedded with corresponding cones give a
+// bijective map by point location in the common flat orbifold.
 //
-// Other orbifolds (3,3,3), (2,3,6), (2,2,2,2) and the hyperbolic variant (HOT, any number of cones)
-// change only the fundamental domain, the cut tree and the gluing transformations (rotations here,
-// hyperbolic isometries there): see OrbifoldGluing in the .cc.
+// (4,4,2): cut c1 → c3 → c2, c1 = (0,0), c3 = (1,0), c2 = (1,1), copy of c3 at (0,1), quarter
+// turns about c1 and c2. (2,2,2,2): cut c1 → c2 → c3 → c4, c1 = (½,0), c2 = (1,0), c3 = (1,1),
+// c4 = (½,1), copies of c2, c3 at (0,0), (0,1); half turns about c1 and c4, a translation between.
+// Other orbifolds ((3,3,3), (2,3,6)) need only another entry in the gluing table (OrbifoldGluing
+// in the .cc); the hyperbolic variant (HOT, any number of cones) needs hyperbolic isometries as
+// gluings and a non-linear Tutte solve, with the same cut, assembly and composition code.
 #pragma once
 
 #include <Eigen/Core>
-#include <array>
 #include <vector>
 
 #include "libmatch/init/landmarks.h"

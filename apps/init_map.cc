@@ -7,9 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "libmatch/init/nearest_init.h"
-#include "libmatch/init/orbifold_tutte.h"
-#include "libmatch/init/spectral_init.h"
+#include "libmatch/init/initial_maps.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/util/error.h"
@@ -108,8 +106,7 @@ int Run(int argc, char** argv) {
   }
   if (source_path.empty() || target_path.empty() || method.empty() || output.empty())
     throw InputError("--source, --target, --method and --output are required (see --help)");
-  if (method != "spectral" && method != "nearest" && method != "orbifold")
-    throw InputError("unknown --method '" + method + "' (spectral, nearest or orbifold)");
+  ParseInitMethod(method);  // refuses unknown names before any file is read
   if (alignment == "none") nearest.alignment = RigidAlignmentMethod::kNone;
   else if (alignment == "landmarks") nearest.alignment = RigidAlignmentMethod::kLandmarks;
   else if (alignment == "icp") nearest.alignment = RigidAlignmentMethod::kIcp;
@@ -151,13 +148,15 @@ int Run(int argc, char** argv) {
     throw InputError("method 'orbifold' needs " + std::to_string(num_cones) +
                      " landmark pairs (the cones; further pairs are ignored)");
 
+  InitOptions init;
+  init.method = ParseInitMethod(method);
+  init.spectral = spectral;
+  init.nearest = nearest;
+  init.orbifold = orbifold_type;
   const auto t0 = std::chrono::steady_clock::now();
   InitialMaps maps;
-  if (method == "spectral") {
-    maps = SpectralInitialMaps(source, target, landmarks, spectral);
-  } else if (method == "orbifold") {
-    maps = OrbifoldInitialMaps(source, target, landmarks, orbifold_type);
-  } else {
+  if (init.method == InitMethod::kNearest) {
+    // Called directly to report the alignment and a suspected mirror image.
     const NearestInitResult r = NearestInitialMaps(source, target, landmarks, nearest);
     maps = r.maps;
     std::printf("alignment: %s, rms %.6g (unit-area units)%s\n", alignment.c_str(), r.alignment.rms_error,
@@ -169,6 +168,8 @@ int Run(int argc, char** argv) {
         std::fprintf(stderr, "warning: a reflection fits the target much better than any rotation; "
                              "the source may be mirrored (try --allow-reflection)\n");
     }
+  } else {
+    maps = ComputeInitialMaps(source, target, landmarks, init);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   WriteSurfaceMap(output, maps.forward, target.num_vertices(), target.num_faces());

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "init_test_meshes.h"
+#include "libmatch/init/initial_maps.h"
 #include "libmatch/init/spectral_init.h"
 #include "libmatch/util/error.h"
 
@@ -96,6 +97,23 @@ TEST(SpectralInit, RefusesBadLandmarksAndOptions) {
   SpectralInitOptions too_big = o;
   too_big.zoomout_end = 5000;
   EXPECT_THROW(SpectralInitialMaps(pair.source, pair.target, pair.landmarks, too_big), InputError);
+}
+
+TEST(InitialMaps, DispatchByNameMatchesTheDirectCall) {
+  const MatchingPair pair = testing::MakeEllipsoidPair(2, 3, 4);
+  InitOptions o;
+  o.method = ParseInitMethod("spectral");
+  o.spectral = SmallMeshOptions();
+  o.spectral.zoomout_end = 40;
+  const InitialMaps a = ComputeInitialMaps(pair.source, pair.target, pair.landmarks, o);
+  const InitialMaps b = SpectralInitialMaps(pair.source, pair.target, pair.landmarks, o.spectral);
+  for (int i = 0; i < a.forward.size(); ++i) {
+    EXPECT_EQ(a.forward[i].face, b.forward[i].face);
+    EXPECT_EQ(a.forward[i].bary, b.forward[i].bary);
+  }
+  EXPECT_EQ(ParseInitMethod("orbifold"), InitMethod::kOrbifold);
+  EXPECT_STREQ(InitMethodName(ParseInitMethod("nearest")), "nearest");
+  EXPECT_THROW(ParseInitMethod("hot"), InputError);
 }
 
 }  // namespace

@@ -1,0 +1,36 @@
+#include "libmatch/init/initial_maps.h"
+
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+
+InitMethod ParseInitMethod(const std::string& name) {
+  if (name == "spectral") return InitMethod::kSpectral;
+  if (name == "nearest") return InitMethod::kNearest;
+  if (name == "orbifold") return InitMethod::kOrbifold;
+  throw InputError("unknown initial map method '" + name + "' (spectral, nearest or orbifold)");
+}
+
+const char* InitMethodName(InitMethod method) {
+  switch (method) {
+    case InitMethod::kSpectral: return "spectral";
+    case InitMethod::kNearest: return "nearest";
+    case InitMethod::kOrbifold: return "orbifold";
+  }
+  return "?";
+}
+
+InitialMaps ComputeInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
+                               const LandmarkPairs& landmarks, const InitOptions& options) {
+  switch (options.method) {
+    case InitMethod::kSpectral:
+      return SpectralInitialMaps(source, target, landmarks, options.spectral);
+    case InitMethod::kNearest:
+      return NearestInitialMaps(source, target, landmarks, options.nearest).maps;
+    case InitMethod::kOrbifold:
+      return OrbifoldInitialMaps(source, target, landmarks, options.orbifold);
+  }
+  throw InputError("initial maps: invalid method");
+}
+
+}  // namespace libmatch

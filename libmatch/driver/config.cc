@@ -197,11 +197,13 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   r.Get("unit_area", &c.unit_area);
 
   const FieldReader init = r.Sub("initial_map");
-  init.GetChoice("method", &c.initial_map.method, {"nearest", "map_file", "vertex_map", "spectral"});
+  init.GetChoice("method", &c.initial_map.method, {"nearest", "map_file", "vertex_map", "spectral", "orbifold"});
   init.Get("file", &c.initial_map.file);
   init.Get("reverse_file", &c.initial_map.reverse_file);
   init.Get("one_based", &c.initial_map.one_based);
-  init.GetChoice("align", &c.initial_map.align, {"none", "icp", "landmarks"});
+  init.GetChoice("align", &c.initial_map.align, {"none", "icp", "landmarks", "landmarks+icp"});
+  init.Get("allow_reflection", &c.initial_map.allow_reflection);
+  init.GetChoice("orbifold", &c.initial_map.orbifold, {"442", "2222"});
   init.Get("landmarks", &c.initial_map.landmarks);
   init.Get("source_landmarks", &c.initial_map.source_landmarks);
   init.Get("target_landmarks", &c.initial_map.target_landmarks);
@@ -312,6 +314,8 @@ std::string ConfigToYaml(const MatchConfig& c) {
   out << YAML::Key << "reverse_file" << YAML::Value << c.initial_map.reverse_file;
   out << YAML::Key << "one_based" << YAML::Value << c.initial_map.one_based;
   out << YAML::Key << "align" << YAML::Value << c.initial_map.align;
+  out << YAML::Key << "allow_reflection" << YAML::Value << c.initial_map.allow_reflection;
+  out << YAML::Key << "orbifold" << YAML::Value << YAML::DoubleQuoted << c.initial_map.orbifold;
   out << YAML::Key << "landmarks" << YAML::Value << c.initial_map.landmarks;
   out << YAML::Key << "source_landmarks" << YAML::Value << c.initial_map.source_landmarks;
   out << YAML::Key << "target_landmarks" << YAML::Value << c.initial_map.target_landmarks;
@@ -373,11 +377,16 @@ paths are relative to the config file; unknown keys are errors):
   model                     bijective (default; paper eq. 6) | injective (eq. 4)
   unit_area                 true (default): scale both meshes to unit area (paper §5.2);
                             false: partial matching, alpha/s, beta and gamma/(s·s̃) (paper §6.2)
-  initial_map.method        nearest (default) | map_file | vertex_map | spectral
+  initial_map.method        nearest (default) | map_file | vertex_map | spectral (functional
+                            map + ZoomOut, needs landmarks) | orbifold (orbifold Tutte, 3 or 4
+                            landmark cones, closed genus-0 meshes)
   initial_map.file          P for map_file (libmatch map) or vertex_map (one target id per line)
   initial_map.reverse_file  Q for map_file (default: nearest-point projection of the target)
   initial_map.one_based     vertex_map ids are 1-based (default false)
-  initial_map.align         none (default) | icp | landmarks: rigid alignment before nearest-point
+  initial_map.align         none (default) | icp | landmarks | landmarks+icp: rigid alignment
+                            of the source before nearest-point
+  initial_map.allow_reflection  may that alignment mirror the source (default false)
+  initial_map.orbifold      442 (default; 3 cones) | 2222 (4 cones)
   initial_map.landmarks     landmark pairs file ("source_vertex target_vertex", 0-based)
   initial_map.source_landmarks, initial_map.target_landmarks
                             two .vts files (SHREC'07 or FAUST_r) whose line k correspond

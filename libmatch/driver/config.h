@@ -18,11 +18,14 @@ struct InitialMapConfig {
   // nearest:    closest points of the unit-area source on the unit-area target (after `align`);
   // map_file:   P from `file` (and Q from `reverse_file`, or nearest-point when absent);
   // vertex_map: P from a vertex-to-vertex `file` (`one_based` for MATLAB-style ids);
-  // spectral:   functional map + ZoomOut from landmarks (when built with the init module).
+  // spectral:   functional map + ZoomOut from landmarks (libmatch/init/spectral_init.h);
+  // orbifold:   orbifold Tutte embeddings with 3 or 4 landmark cones (genus-0 closed meshes).
   std::string method = "nearest";
   std::string file, reverse_file;
   bool one_based = false;
-  std::string align = "none";  // none | icp | landmarks (rigid alignment before nearest-point)
+  std::string align = "none";  // none | icp | landmarks | landmarks+icp (before nearest-point)
+  bool allow_reflection = false;  // may the rigid alignment mirror the source?
+  std::string orbifold = "442";   // orbifold type: 442 (3 cones) | 2222 (4 cones)
   // Landmarks: a pairs file, or two .vts files whose line k correspond.
   std::string landmarks, source_landmarks, target_landmarks;
   std::vector<int> landmark_lines;  // 0-based lines of the .vts files to use (empty: all)

@@ -37,7 +37,4 @@ NearestInitResult NearestInitialMaps(const TriangleMesh& source, const TriangleM
                                      const LandmarkPairs& landmarks,
                                      const NearestInitOptions& options = {});
 
-// Closest point on the mesh (V #Ṽ×3, F #F×3) of every row of points (#n×3), exact.
-SurfaceMap ClosestSurfacePoints(const Vertices& points, const Vertices& V, const Faces& F);
-
 }  // namespace libmatch

@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-#include "libmatch/init/nearest_init.h"  // ClosestSurfacePoints
+#include "libmatch/projection/projector.h"
 #include "libmatch/init/nearest_rows.h"
 #include "libmatch/util/error.h"
 
@@ -85,7 +85,7 @@ RigidTransform Icp(const Vertices& source_V, const Eigen::VectorXd& weights,
     const Vertices moved = T.Apply(source_V);
     Eigen::MatrixX3d matched(moved.rows(), 3);
     if (surface != nullptr) {
-      matched = ClosestSurfacePoints(moved, surface->V(), surface->F()).Apply(surface->V(), surface->F());
+      matched = ProjectOnce(moved, surface->V(), surface->F()).Apply(surface->V(), surface->F());
     } else {
       const Eigen::VectorXi nearest = target_tree.Query(Eigen::MatrixXd(moved));
       for (Eigen::Index i = 0; i < moved.rows(); ++i) matched.row(i) = target.row(nearest(i));

@@ -118,27 +118,6 @@ TEST(RigidAlignment, IcpDetectsAMirroredSource) {
   EXPECT_LT(AngleBetween(mirrored.R * Eigen::Vector3d(1, -1, 1).asDiagonal(), pair.R), 0.02);
 }
 
-TEST(NearestInit, ClosestSurfacePointsMatchBruteForce) {
-  const TriangleMesh target = MakeTorus(20, 10, 1.0, 0.4);
-  std::mt19937 rng(8);
-  std::uniform_real_distribution<double> u(-1.6, 1.6);
-  Vertices points(200, 3);
-  for (int i = 0; i < 200; ++i) points.row(i) << u(rng), u(rng), 0.5 * u(rng);
-  const SurfaceMap found = ClosestSurfacePoints(points, target.V(), target.F());
-  for (int i = 0; i < 200; ++i) {
-    double best = 1e300;
-    for (int f = 0; f < target.num_faces(); ++f) {
-      // Dense sampling of each face is too slow; use the exact routine's result on every face.
-      SurfacePoint p;
-      const SurfaceMap one = ClosestSurfacePoints(points.row(i), target.V(), target.F().row(f));
-      p = one[0];
-      p.face = f;
-      best = std::min(best, (p.Evaluate(target.V(), target.F()) - points.row(i)).norm());
-    }
-    EXPECT_NEAR((found[i].Evaluate(target.V(), target.F()) - points.row(i)).norm(), best, 1e-12);
-  }
-}
-
 TEST(NearestInit, SelfMapOfARigidlyMovedRemeshedCopyIsAccurate) {
   const BlobPair pair = MakeBlobPair(false);
   NearestInitOptions icp_only;

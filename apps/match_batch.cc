@@ -1,0 +1,171 @@
+// match-batch --manifest FILE --data-root DIR [--output DIR] [--jobs N] [--shard i/N] [--only NAMES]
+//             [--limit N] [--collect-only] [--set key.path=value ...] [--match PATH] [--quiet]
+// Runs the pairs of a dataset manifest with `match`, resumably and in parallel, and collects
+// every pair's summary into collected.csv / collected.md.
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "libmatch/driver/batch.h"
+#include "libmatch/driver/batch_manifest.h"
+#include "libmatch/driver/batch_results.h"
+#include "libmatch/util/error.h"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+volatile std::sig_atomic_t g_signal = 0;
+void OnSignal(int sig) {
+  g_stop = 1;
+  g_signal = sig;
+}
+
+void PrintUsage(std::FILE* out) {
+  std::fprintf(out,
+      "usage: match-batch --manifest FILE --data-root DIR [--output DIR] [--jobs N] [--shard i/N]\n"
+      "                   [--only NAME,...] [--limit N] [--collect-only] [--set key.path=value ...]\n"
+      "                   [--match PATH] [--quiet]\n"
+      "\n"
+      "Runs every pair of a dataset manifest (configs/manifests/*.yaml) with `match`, each in\n"
+      "OUTPUT/<pair name>/, and collects their summaries into OUTPUT/collected.csv and collected.md.\n"
+      "\n"
+      "  --manifest FILE   the pairs (YAML; see docs/batch.md); config paths are relative to it\n"
+      "  --data-root DIR   the manifest's mesh, landmark and ground-truth paths are relative to this\n"
+      "  --output DIR      batch output (default out/batch/<manifest name>)\n"
+      "  --jobs N          pairs run at the same time (default 1); with N > 1 each run gets\n"
+      "                    threads = max(1, cores / N) unless --set threads=... is given\n"
+      "  --shard i/N       run only the pairs at manifest positions k with k mod N = i (i 0-based,\n"
+      "                    0 <= i < N): N machines or array tasks split a manifest without overlap\n"
+      "  --only NAMES      run only these pairs (comma-separated names; after --shard)\n"
+      "  --limit N         run at most the first N pairs of the selection\n"
+      "  --collect-only    run nothing: rebuild the collected tables from what is there\n"
+      "  --set K=V         override a config field for every pair (after the manifest's own)\n"
+      "  --match PATH      the match program (default: `match` beside this program)\n"
+      "  --quiet           no per-pair lines\n"
+      "\n"
+      "Resumable: a pair whose directory has summary.json is skipped; an interrupted one resumes from\n"
+      "its checkpoint when its config is unchanged, and is wiped and rerun otherwise. SIGINT/SIGTERM\n"
+      "stop the running pairs (their checkpoints stay) and write the tables.\n"
+      "\n"
+      "Exit codes: 0 every selected pair finished, 2 bad input, 3 some pair failed or is locked by\n"
+      "another match-batch, 128+signal when stopped by a signal.\n");
+}
+
+std::vector<std::string> SplitCommas(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// `match` beside this executable (/proc/self/exe), or in the same directory as argv[0].
+std::string DefaultMatchProgram(const char* argv0) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) self = fs::absolute(argv0);
+  return (self.parent_path() / "match").string();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace libmatch;
+  namespace fs = std::filesystem;
+  std::string manifest_path, output;
+  bool collect_only = false, quiet = false;
+  BatchOptions options;
+  options.match_program = DefaultMatchProgram(argv[0]);
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw InputError(arg + " needs a value");
+        return argv[++i];
+      };
+      auto integer = [&](const std::string& text) {
+        size_t used = 0;
+        int n = 0;
+        try {
+          n = std::stoi(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != text.size()) throw InputError(arg + " " + text + ": expected an integer");
+        return n;
+      };
+      if (arg == "--help" || arg == "-h") {
+        PrintUsage(stdout);
+        return kExitOk;
+      } else if (arg == "--manifest") {
+        manifest_path = value();
+      } else if (arg == "--data-root") {
+        options.data_root = value();
+      } else if (arg == "--output") {
+        output = value();
+      } else if (arg == "--jobs") {
+        options.jobs = integer(value());
+        if (options.jobs < 1) throw InputError("--jobs must be ≥ 1");
+      } else if (arg == "--shard") {
+        options.shard = ParseShard(value());
+      } else if (arg == "--only") {
+        for (const std::string& n : SplitCommas(value())) options.only.push_back(n);
+      } else if (arg == "--limit") {
+        options.limit = integer(value());
+        if (options.limit < 0) throw InputError("--limit must be ≥ 0");
+      } else if (arg == "--collect-only") {
+        collect_only = true;
+      } else if (arg == "--set") {
+        options.overrides.push_back(value());
+      } else if (arg == "--match") {
+        options.match_program = value();
+      } else if (arg == "--quiet") {
+        quiet = true;
+      } else {
+        throw InputError("unknown argument '" + arg + "' (see match-batch --help)");
+      }
+    }
+    if (manifest_path.empty()) throw InputError("--manifest FILE is required (see match-batch --help)");
+    if (!collect_only && options.data_root.empty())
+      throw InputError("--data-root DIR is required (the manifest's data paths are relative to it)");
+    const BatchManifest manifest = LoadBatchManifest(manifest_path);
+    options.output_directory =
+        output.empty() ? "out/batch/" + fs::path(manifest_path).stem().string() : output;
+    options.log = quiet ? nullptr : stderr;
+    const std::string title = fs::path(manifest_path).stem().string() +
+                              (manifest.description.empty() ? "" : ": " + manifest.description);
+
+    int exit_code = kExitOk;
+    if (!collect_only) {
+      struct sigaction action {};
+      action.sa_handler = OnSignal;
+      sigemptyset(&action.sa_mask);
+      sigaction(SIGINT, &action, nullptr);
+      sigaction(SIGTERM, &action, nullptr);
+      options.stop = &g_stop;
+      const BatchRunResult r = RunBatch(manifest, options);
+      std::printf("%zu pair(s) selected: %d finished now, %d finished before, %d failed, %d busy%s\n",
+                  r.outcomes.size(), r.finished, r.skipped, r.failed, r.busy, r.stopped ? ", stopped" : "");
+      if (r.stopped) exit_code = 128 + (g_signal ? g_signal : SIGTERM);
+      else if (r.failed > 0 || r.busy > 0) exit_code = kExitSolveFailed;
+    }
+    const std::vector<CollectedPair> rows = CollectBatch(manifest, options.output_directory);
+    WriteCollected(rows, options.output_directory, title);
+    int finished = 0;
+    for (const CollectedPair& row : rows) finished += row.status == "finished";
+    std::printf("collected %d of %zu pairs: %s/collected.csv, collected.md\n", finished, rows.size(),
+                options.output_directory.c_str());
+    return exit_code;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "match-batch: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "match-batch: error: %s\n", e.what());
+    return kExitBadInput;
+  }
+}

@@ -64,6 +64,7 @@ def summary_row(label, rows, stage, groups, with_solver_columns=True):
     cells.append(fmt(mean(stage_value(r, stage, "geodesic_median") for r in rows)))
     cells.append(fmt(mean(stage_value(r, stage, "geodesic_auc") for r in rows)))
     cells.append(fmt(mean(stage_value(r, stage, "conformal_mean") for r in rows)))
+    cells.append(fmt(mean(stage_value(r, stage, "conformal_median") for r in rows)))
     cells.append(fmt(mean(stage_value(r, stage, "area_mean") for r in rows)))
     for g in groups:
         cells.append(fmt(total(stage_value(r, stage, "mean_curvature_error") for r in rows if r["group"] == g)))
@@ -100,12 +101,18 @@ def panel(dataset_dir, methods, pair, group):
     for m in methods:
         path = os.path.join(dataset_dir, m, pair, "panel.png")
         if os.path.isfile(path):
-            images.append((m, mpimg.imread(path)))
+            img = mpimg.imread(path)
+            # Drop the white rows above and below the shapes (keep the width, so panes line up).
+            content = (img[:, :, :3] < 0.97).any(axis=(1, 2)).nonzero()[0]
+            if len(content):
+                img = img[max(content[0] - 4, 0):content[-1] + 5]
+            images.append((m, img))
     if not images:
         return None
-    height, width = images[0][1].shape[:2]
+    height = max(img.shape[0] for _, img in images)
+    width = images[0][1].shape[1]
     fig_w = 9.0
-    fig_h = fig_w * height / width * len(images) + 0.3 * len(images)
+    fig_h = fig_w * height / width * len(images) + 0.35 * len(images) + 0.3
     fig, axes = plt.subplots(len(images), 1, figsize=(fig_w, fig_h), dpi=110, squeeze=False)
     for ax, (m, img) in zip(axes[:, 0], images):
         ax.imshow(img)
@@ -156,18 +163,21 @@ def main():
     lines.append(f"{len(common)} of {len(order)} pairs finished by every method ({', '.join(methods)}); "
                  "all figures are over those pairs. Geodesic error is normalised by √(target area) "
                  "(dense ground truth on FAUST_r, the held-out landmarks on SHREC'07); mean, median and AUC "
-                 "(area under the cumulative curve on [0, 0.25]) are means over pairs, as are the mean conformal "
-                 "(σ1/σ2 + σ2/σ1 − 2) and area (|log a/â|) distortions; the mean curvature error ‖PH̃ − H‖_X is "
+                 "(area under the cumulative curve on [0, 0.25]) are means over pairs, as are the mean (and median) conformal "
+                 "(σ1/σ2 + σ2/σ1 − 2) and mean area (|log a/â|) distortions — the conformal mean is dominated by "
+                 "the few near-degenerate mapped triangles, the median is the typical triangle; the mean curvature error ‖PH̃ − H‖_X is "
                  "summed over each class (paper Table 1). Iterations and seconds (end to end, incl. evaluation) "
                  "are per pair; Σ s is the total.")
-    unfinished = {m: [r["name"] + " (" + r["status"] + ")" for r in tables[m] if r["status"] != "finished"]
-                  for m in methods}
     for m in methods:
-        if unfinished[m]:
-            lines.append(f"\n{m}: not finished: {', '.join(unfinished[m])}.")
+        problems = [f"{r['name']} ({r['status']})" for r in tables[m] if r["status"] not in ("finished", "not run")]
+        not_run = sum(r["status"] == "not run" for r in tables[m])
+        notes = ([f"{not_run} pair(s) not run"] if not_run else []) + problems
+        if notes:
+            lines.append(f"\n{m}: {', '.join(notes)}.")
     lines.append("")
     if common:
-        header = ["map", "pairs", "geodesic mean", "geodesic median", "AUC", "conformal mean", "area mean"]
+        header = ["map", "pairs", "geodesic mean", "geodesic median", "AUC", "conformal mean", "conformal median",
+                  "area mean"]
         header += [f"Σ curvature error ({g})" for g in groups] + ["iterations", "s / pair", "Σ s"]
         lines.append("| " + " | ".join(header) + " |")
         lines.append("|" + "---|" * len(header))

@@ -306,7 +306,15 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
     while (!stopping && running.size() < static_cast<size_t>(options.jobs) && !queue.empty()) {
       const size_t s = queue.front();
       queue.pop_front();
-      launch(s);
+      try {
+        launch(s);
+      } catch (const std::exception& e) {  // e.g. a full disk: this pair fails, the others go on
+        result.outcomes[s].exit_code = 1;
+        ++result.failed;
+        say(s, std::string("FAILED to start: ") + e.what());
+        ::close(locks[s]);
+        locks[s] = -1;
+      }
     }
     if (stopping) queue.clear();
     if (running.empty()) break;

@@ -321,7 +321,7 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, WNOHANG);
     if (pid == 0 || (pid < 0 && errno == EINTR)) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // stays responsive to `stop`
       continue;
     }
     if (pid < 0) throw std::runtime_error(std::string("waitpid failed: ") + std::strerror(errno));

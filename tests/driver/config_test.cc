@@ -143,8 +143,8 @@ TEST(Config, ShippedConfigsParse) {
   namespace fs = std::filesystem;
   const bool have_data = !testing::SharedDataDir().empty();
   int count = 0;
-  for (const auto& entry : fs::directory_iterator(std::string(LIBMATCH_SOURCE_DIR) + "/configs")) {
-    if (entry.path().extension() != ".yaml") continue;
+  for (const auto& entry : fs::recursive_directory_iterator(std::string(LIBMATCH_SOURCE_DIR) + "/configs")) {
+    if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "manifests") continue;
     ++count;
     const MatchConfig c = LoadMatchConfig(entry.path().string());
     const bool bundled = c.source.find("shared/data") == std::string::npos;
@@ -153,7 +153,7 @@ TEST(Config, ShippedConfigsParse) {
       EXPECT_TRUE(fs::exists(c.target)) << entry.path() << ": " << c.target;
     }
   }
-  EXPECT_GE(count, 6);
+  EXPECT_GE(count, 10);
 }
 
 }  // namespace

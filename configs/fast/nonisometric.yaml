@@ -1,0 +1,34 @@
+# Fast variant of ../nonisometric.yaml: the paper's weights, with beta ramped over 30 outer iterations
+# (not 200) and inexact CG-based LM steps. On FAUST_r 000->010 this reaches the same or lower
+# error than the paper's schedule in ~1/6 of the time (BENCHMARKS.md, "matcher").
+# Strongly non-isometric pair (paper Fig. 14 parameters): bijective, alpha 20, eta 0.002, gamma 2e4.
+# Here: SHREC'07 teddy 161 -> 162.
+source: ../../../shared/data/shrec07/meshes/161.off
+target: ../../../shared/data/shrec07/meshes/162.off
+model: bijective
+initial_map:
+  method: spectral
+  # SHREC'07 protocol: the first landmarks constrain the initial map, the rest measure the error
+  source_landmarks: ../../../shared/data/shrec07/landmarks/161.vts
+  target_landmarks: ../../../shared/data/shrec07/landmarks/162.vts
+  landmark_lines: [0, 1, 2, 3, 4, 5, 6, 7, 8]
+energy:
+  alpha: 20
+  eta: 0.002
+  mu: 1
+  lambda: 1
+  bending: cosine
+schedule:
+  beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}
+  gamma: {kind: constant, value: 2.0e+4}
+iterations:
+  max: 50
+solver:
+  path: lm
+  linear_solver: cg
+  lm_max_iterations: 2
+ground_truth:
+  type: landmarks
+  source: ../../../shared/data/shrec07/landmarks/161.vts
+  target: ../../../shared/data/shrec07/landmarks/162.vts
+  skip_landmarks: 9

@@ -1,0 +1,33 @@
+# Fast variant of ../shrec.yaml: the paper's weights, with beta ramped over 30 outer iterations
+# (not 200) and inexact CG-based LM steps. On FAUST_r 000->010 this reaches the same or lower
+# error than the paper's schedule in ~1/6 of the time (BENCHMARKS.md, "matcher").
+# SHREC'07 watertight, plier 201 -> 202 (paper Table 1): bijective, alpha 20, eta 0.1, gamma 2e4.
+source: ../../../shared/data/shrec07/meshes/201.off
+target: ../../../shared/data/shrec07/meshes/202.off
+model: bijective
+initial_map:
+  method: spectral
+  # SHREC'07 protocol: the first landmarks constrain the initial map, the rest measure the error
+  source_landmarks: ../../../shared/data/shrec07/landmarks/201.vts
+  target_landmarks: ../../../shared/data/shrec07/landmarks/202.vts
+  landmark_lines: [0, 1, 2, 3]
+energy:
+  alpha: 20
+  eta: 0.1
+  mu: 1
+  lambda: 1
+  bending: cosine
+schedule:
+  beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}
+  gamma: {kind: constant, value: 2.0e+4}
+iterations:
+  max: 50
+solver:
+  path: lm
+  linear_solver: cg
+  lm_max_iterations: 2
+ground_truth:
+  type: landmarks
+  source: ../../../shared/data/shrec07/landmarks/201.vts
+  target: ../../../shared/data/shrec07/landmarks/202.vts
+  skip_landmarks: 4

@@ -1,6 +1,5 @@
 // The `match` program's error handling: messages name the file and key, exit codes are distinct.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -13,22 +12,7 @@
 namespace libmatch {
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
-
-Result RunMatchProgram(const std::string& args) {
-  const std::string cmd = std::string(LIBMATCH_BINARY_DIR) + "/bin/match " + args + " 2>&1";
-  Result r{-1, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+testing::ProgramResult RunMatchProgram(const std::string& args) { return testing::RunProgram("match", args); }
 
 std::string Write(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;
@@ -36,7 +20,7 @@ std::string Write(const std::string& path, const std::string& text) {
 }
 
 TEST(MatchApp, HelpDocumentsTheConfiguration) {
-  const Result r = RunMatchProgram("--help");
+  const testing::ProgramResult r = RunMatchProgram("--help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* field : {"schedule.beta", "energy.alpha", "initial_map.method", "--resume", "Exit codes"})
     EXPECT_NE(r.output.find(field), std::string::npos) << field;
@@ -46,7 +30,7 @@ TEST(MatchApp, ConfigErrorsExitWithBadInput) {
   const std::string dir = testing::MakeTempDir("match_app");
   const std::string spot = std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj";
   const std::string unknown = Write(dir + "/unknown.yaml", "source: " + spot + "\ntarget: " + spot + "\nenergy: {alfa: 1}\n");
-  Result r = RunMatchProgram("--config " + unknown);
+  testing::ProgramResult r = RunMatchProgram("--config " + unknown);
   EXPECT_EQ(r.exit_code, kExitBadInput);
   EXPECT_NE(r.output.find("unknown.yaml:3: unknown key 'energy.alfa'"), std::string::npos) << r.output;
 

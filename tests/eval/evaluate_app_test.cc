@@ -1,6 +1,5 @@
 // The `evaluate` program end to end on generated meshes: outputs, exit codes, messages.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -14,22 +13,7 @@
 namespace libmatch {
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
-
-Result RunEvaluate(const std::string& args) {
-  const std::string cmd = std::string(LIBMATCH_BINARY_DIR) + "/bin/evaluate " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+testing::ProgramResult RunEvaluate(const std::string& args) { return testing::RunProgram("evaluate", args); }
 
 TEST(EvaluateApp, IdentityMapWithVertexGroundTruthAndPictures) {
   const std::string dir = testing::MakeTempDir("evaluate_app");
@@ -38,7 +22,7 @@ TEST(EvaluateApp, IdentityMapWithVertexGroundTruthAndPictures) {
   std::ofstream map(dir + "/identity.txt");
   for (int v = 0; v < sphere.num_vertices(); ++v) map << v << "\n";
   map.close();
-  const Result r = RunEvaluate("--source " + dir + "/sphere.off --target " + dir + "/sphere.off --map " + dir +
+  const testing::ProgramResult r = RunEvaluate("--source " + dir + "/sphere.off --target " + dir + "/sphere.off --map " + dir +
                        "/identity.txt --gt-v2v " + dir + "/identity.txt --reverse-map " + dir +
                        "/identity.txt --geodesic exact --threads 1 --pictures --output " + dir + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -54,7 +38,7 @@ TEST(EvaluateApp, BadInputExitsTwoWithAMessage) {
   const TriangleMesh grid = MakeGrid(2, 2);
   WriteMesh(dir + "/grid.obj", grid.V(), grid.F());
   std::ofstream(dir + "/short.txt") << "0\n1\n";
-  Result r = RunEvaluate("--source " + dir + "/grid.obj --target " + dir + "/grid.obj --map " + dir +
+  testing::ProgramResult r = RunEvaluate("--source " + dir + "/grid.obj --target " + dir + "/grid.obj --map " + dir +
                  "/short.txt --output " + dir + "/out");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("short.txt"), std::string::npos) << r.output;

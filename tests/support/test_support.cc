@@ -1,6 +1,9 @@
 #include "test_support.h"
 
 #include <Eigen/Geometry>
+#include <sys/wait.h>
+
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -20,6 +23,18 @@ std::string MakeTempDir(const std::string& tag) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
+}
+
+ProgramResult RunProgram(const std::string& program, const std::string& args) {
+  const std::string cmd = std::string(LIBMATCH_BINARY_DIR) + "/bin/" + program + " " + args + " 2>&1";
+  ProgramResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
 }
 
 Vertices RandomRigidMotion(const Vertices& V, std::mt19937& rng) {

@@ -16,6 +16,13 @@ std::string SharedDataDir();
 // A fresh, empty temporary directory for one test (removed at process exit is not guaranteed).
 std::string MakeTempDir(const std::string& tag);
 
+struct ProgramResult {
+  int exit_code = -1;  // -1 when the program could not be run or did not exit normally
+  std::string output;  // stdout and stderr together
+};
+// Runs build/bin/PROGRAM with `args` (a shell word list) and captures its output.
+ProgramResult RunProgram(const std::string& program, const std::string& args);
+
 // Positions of `mesh` moved by a random rotation + translation (for invariance tests).
 Vertices RandomRigidMotion(const Vertices& V, std::mt19937& rng);
 

@@ -1,6 +1,5 @@
 // The `render` program: a mesh picture and a map panel of the requested size, and its errors.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <fstream>
@@ -14,13 +13,9 @@ namespace libmatch {
 namespace {
 
 int RunRender(const std::string& args, std::string* output) {
-  const std::string cmd = std::string(LIBMATCH_BINARY_DIR) + "/bin/render " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return -1;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, pipe)) *output += buffer;
-  const int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const testing::ProgramResult r = testing::RunProgram("render", args);
+  *output += r.output;
+  return r.exit_code;
 }
 
 TEST(RenderApp, MeshPictureAndMapPanel) {

@@ -1,5 +1,5 @@
 // match-batch --manifest FILE --data-root DIR [--output DIR] [--jobs N] [--shard i/N] [--only NAMES]
-//             [--limit N] [--collect-only] [--set key.path=value ...] [--match PATH] [--quiet]
+//             [--limit N] [--collect-only] [--config FILE] [--set key.path=value ...] [--match PATH] [--quiet]
 // Runs the pairs of a dataset manifest with `match`, resumably and in parallel, and collects
 // every pair's summary into collected.csv / collected.md.
 #include <csignal>
@@ -27,8 +27,8 @@ void OnSignal(int sig) {
 void PrintUsage(std::FILE* out) {
   std::fprintf(out,
       "usage: match-batch --manifest FILE --data-root DIR [--output DIR] [--jobs N] [--shard i/N]\n"
-      "                   [--only NAME,...] [--limit N] [--collect-only] [--set key.path=value ...]\n"
-      "                   [--match PATH] [--quiet]\n"
+      "                   [--only NAME,...] [--limit N] [--collect-only] [--config FILE]\n"
+      "                   [--set key.path=value ...] [--match PATH] [--quiet]\n"
       "\n"
       "Runs every pair of a dataset manifest (configs/manifests/*.yaml) with `match`, each in\n"
       "OUTPUT/<pair name>/, and collects their summaries into OUTPUT/collected.csv and collected.md.\n"
@@ -43,6 +43,7 @@ void PrintUsage(std::FILE* out) {
       "  --only NAMES      run only these pairs (comma-separated names; after --shard)\n"
       "  --limit N         run at most the first N pairs of the selection\n"
       "  --collect-only    run nothing: rebuild the collected tables from what is there\n"
+      "  --config FILE     every pair's config instead of the manifest's (e.g. configs/fast/shrec.yaml)\n"
       "  --set K=V         override a config field for every pair (after the manifest's own)\n"
       "  --match PATH      the match program (default: `match` beside this program)\n"
       "  --quiet           no per-pair lines\n"
@@ -77,7 +78,7 @@ std::string DefaultMatchProgram(const char* argv0) {
 int main(int argc, char** argv) {
   using namespace libmatch;
   namespace fs = std::filesystem;
-  std::string manifest_path, output;
+  std::string manifest_path, output, config_override;
   bool collect_only = false, quiet = false;
   BatchOptions options;
   options.match_program = DefaultMatchProgram(argv[0]);
@@ -120,6 +121,8 @@ int main(int argc, char** argv) {
         if (options.limit < 0) throw InputError("--limit must be ≥ 0");
       } else if (arg == "--collect-only") {
         collect_only = true;
+      } else if (arg == "--config") {
+        config_override = value();
       } else if (arg == "--set") {
         options.overrides.push_back(value());
       } else if (arg == "--match") {
@@ -133,7 +136,11 @@ int main(int argc, char** argv) {
     if (manifest_path.empty()) throw InputError("--manifest FILE is required (see match-batch --help)");
     if (!collect_only && options.data_root.empty())
       throw InputError("--data-root DIR is required (the manifest's data paths are relative to it)");
-    const BatchManifest manifest = LoadBatchManifest(manifest_path);
+    BatchManifest manifest = LoadBatchManifest(manifest_path);
+    if (!config_override.empty()) {
+      if (!fs::is_regular_file(config_override)) throw InputError("--config " + config_override + ": no such file");
+      for (BatchPair& pair : manifest.pairs) pair.config = fs::absolute(config_override).lexically_normal().string();
+    }
     options.output_directory =
         output.empty() ? "out/batch/" + fs::path(manifest_path).stem().string() : output;
     options.log = quiet ? nullptr : stderr;

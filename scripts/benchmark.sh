@@ -3,12 +3,14 @@
 # SHREC'07) with the injective and the bijective model and both solver paths (solver.path=lm|lbfgs),
 # then per dataset a Markdown table, cumulative curves and a picture panel per class.
 #
-# usage: scripts/benchmark.sh DATA_ROOT OUT [--quick] [--jobs N] [--datasets a,b] [--methods a,b]
+# usage: scripts/benchmark.sh DATA_ROOT OUT [--quick] [--fast] [--jobs N] [--datasets a,b] [--methods a,b]
 #   DATA_ROOT   the data the manifests name (e.g. ../shared/data)
 #   OUT         results: OUT/<dataset>/<model>-<solver>/<pair>/ (match outputs; resumable),
 #               OUT/<dataset>/report.md + curve_*.png + panel_<class>.png, and OUT/report.md
 #   --quick     a smoke run of the whole pipeline in minutes: one FAUST_r pair of each kind and two
 #               SHREC'07 pairs, 20 outer iterations (iterations.max=20, β ramp over 15)
+#   --fast      the configs/fast/ variants (β ramp over 30 iterations, CG steps) instead of the
+#               paper's schedule (the manifests' configs)
 #   --jobs N    pairs at a time within a batch (default 1; each run then gets cores/N threads)
 #   --datasets  subset of faust_intra,faust_inter,shrec07;  --methods  subset of
 #               injective-lm,injective-lbfgs,bijective-lm,bijective-lbfgs
@@ -16,16 +18,17 @@
 # interrupted ones (match-batch), so it can be stopped and continued.
 set -euo pipefail
 if [[ $# -lt 2 || $1 == -h || $1 == --help ]]; then
-  sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'
   [[ ${1-} == -h || ${1-} == --help ]] && exit 0 || exit 2
 fi
 data_root=$1 out=$2; shift 2
-quick=0 jobs=1
+quick=0 fast=0 jobs=1
 datasets=(faust_intra faust_inter shrec07)
 methods=(injective-lm injective-lbfgs bijective-lm bijective-lbfgs)
 while [[ $# -gt 0 ]]; do
   case $1 in
     --quick) quick=1 ;;
+    --fast) fast=1 ;;
     --jobs) jobs=$2; shift ;;
     --datasets) IFS=, read -r -a datasets <<< "$2"; shift ;;
     --methods) IFS=, read -r -a methods <<< "$2"; shift ;;
@@ -40,6 +43,7 @@ batch=$repo/build/bin/match-batch
 mkdir -p "$out"
 
 declare -A titles=([faust_intra]="FAUST_r intra-class" [faust_inter]="FAUST_r inter-class" [shrec07]="SHREC'07")
+declare -A fast_configs=([faust_intra]=fast/faust_intra.yaml [faust_inter]=fast/faust_inter.yaml [shrec07]=fast/shrec.yaml)
 declare -A quick_pairs=([faust_intra]=000-001 [faust_inter]=000-010 [shrec07]=plier-201-203,glasses-42-43)
 start=$(date -u +%s)
 failed=()
@@ -50,6 +54,10 @@ for ds in "${datasets[@]}"; do
     model=${method%-*} solver=${method##*-}
     args=(--manifest "$manifest" --data-root "$data_root" --output "$out/$ds/$method" --jobs "$jobs"
           --set "model=$model" --set "solver.path=$solver")
+    if (( fast )); then
+      [[ -n ${fast_configs[$ds]-} ]] || { echo "benchmark.sh: no fast config for $ds" >&2; exit 2; }
+      args+=(--config "$repo/configs/${fast_configs[$ds]}")
+    fi
     if (( quick )); then
       args+=(--only "${quick_pairs[$ds]}" --set iterations.max=20 --set schedule.beta.iterations=15)
     fi
@@ -68,11 +76,13 @@ cpu=$(awk -F': ' '/model name/ {print $2; exit}' /proc/cpuinfo 2>/dev/null || tr
 {
   echo "# libmatch benchmark report"
   echo
-  echo "- command: \`scripts/benchmark.sh $data_root $out$( ((quick)) && echo " --quick")$( ((jobs > 1)) && echo " --jobs $jobs")\`"
+  echo "- command: \`scripts/benchmark.sh $data_root $out$( ((quick)) && echo " --quick")$( ((fast)) && echo " --fast")$( ((jobs > 1)) && echo " --jobs $jobs")\`"
   echo "- date: $(date -u '+%Y-%m-%d %H:%M UTC'), wall time of this invocation $(( $(date -u +%s) - start )) s"
   echo "- commit: $commit${dirty:+ (with local changes)}"
   echo "- machine: $(nproc) cores${cpu:+ ($cpu)}, $(awk '/MemTotal/ {printf "%.0f GiB", $2/1048576}' /proc/meminfo)"
-  (( quick )) && echo "- **quick run**: a few pairs, 20 outer iterations — a smoke test of the pipeline, not the paper's protocol"
+  if (( fast )); then echo "- configs: configs/fast/ (β ramp over 30 outer iterations, CG-based LM steps)"
+  else echo "- configs: the paper's parameters (configs/faust_intra.yaml, faust_inter.yaml, shrec.yaml)"; fi
+  if (( quick )); then echo "- **quick run**: a few pairs, 20 outer iterations — a smoke test of the pipeline, not the paper's protocol"; fi
   echo
   for ds in "${datasets[@]}"; do
     if [[ -f $out/$ds/report.md ]]; then

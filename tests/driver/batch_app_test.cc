@@ -78,6 +78,18 @@ TEST(MatchBatchApp, RunsAShardAndCollectsOnlyOnRequest) {
   EXPECT_FALSE(fs::exists(b.Pair("a")));
   EXPECT_EQ(ReadSummaryJson(b.Pair("b") + "/summary.json").iterations, 2);
 
+  // --config replaces every pair's config: a with 1 iteration.
+  Write(b.dir + "/one.yaml", "model: bijective\ninitial_map: {method: nearest}\niterations: {max: 1}\n"
+                             "output: {panel: false}\n");
+  r = RunCommand(common + " --data-root " + b.data + " --only a --config " + b.dir + "/one.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(ReadSummaryJson(b.Pair("a") + "/summary.json").iterations, 1);
+  EXPECT_EQ(ReadSummaryJson(b.Pair("a") + "/summary.json").model, "bijective");
+  r = RunCommand(common + " --data-root " + b.data + " --config " + b.dir + "/absent.yaml");
+  EXPECT_EQ(r.exit_code, kExitBadInput);
+  EXPECT_NE(r.output.find("absent.yaml: no such file"), std::string::npos) << r.output;
+  fs::remove_all(b.Pair("a"));
+
   // --collect-only needs no data root and runs nothing.
   fs::remove(b.output + "/collected.csv");
   r = RunCommand(common + " --collect-only");

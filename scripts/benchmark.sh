@@ -21,6 +21,7 @@ if [[ $# -lt 2 || $1 == -h || $1 == --help ]]; then
   sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'
   [[ ${1-} == -h || ${1-} == --help ]] && exit 0 || exit 2
 fi
+invocation="scripts/benchmark.sh $*"
 data_root=$1 out=$2; shift 2
 quick=0 fast=0 jobs=1
 datasets=(faust_intra faust_inter shrec07)
@@ -76,7 +77,7 @@ cpu=$(awk -F': ' '/model name/ {print $2; exit}' /proc/cpuinfo 2>/dev/null || tr
 {
   echo "# libmatch benchmark report"
   echo
-  echo "- command: \`scripts/benchmark.sh $data_root $out$( ((quick)) && echo " --quick")$( ((fast)) && echo " --fast")$( ((jobs > 1)) && echo " --jobs $jobs")\`"
+  echo "- command: \`$invocation\` (from $repo)"
   echo "- date: $(date -u '+%Y-%m-%d %H:%M UTC'), wall time of this invocation $(( $(date -u +%s) - start )) s"
   echo "- commit: $commit${dirty:+ (with local changes)}"
   echo "- machine: $(nproc) cores${cpu:+ ($cpu)}, $(awk '/MemTotal/ {printf "%.0f GiB", $2/1048576}' /proc/meminfo)"

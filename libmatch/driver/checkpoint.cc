@@ -40,6 +40,11 @@ class Parser {
     if (!(in_ >> key >> value) || key != name) Fail("expected '" + name + "'");
     return value;
   }
+  double Number(const std::string& name) {
+    double value;
+    if (!(in_ >> value)) Fail("expected a second number after '" + name + "'");
+    return value;
+  }
   Vertices ReadVertices(const std::string& name, int expected) {
     const int n = Field<int>(name);
     if (n != expected) Fail(name + " has " + std::to_string(n) + " rows, expected " + std::to_string(expected));
@@ -73,14 +78,16 @@ uint64_t Fingerprint(const std::string& text) {
 
 void SaveCheckpoint(const std::string& path, const MatchState& s, uint64_t config_fingerprint) {
   WriteFileAtomically(path, [&](std::ostream& out) {
-    char buf[64];
+    char buf[64], radii[96];
     std::snprintf(buf, sizeof buf, "%.17g", s.last_energy);
-    out << "libmatch_checkpoint 1\n"
+    std::snprintf(radii, sizeof radii, "%.17g %.17g", s.radius_forward, s.radius_backward);
+    out << "libmatch_checkpoint 2\n"
         << "config_fingerprint " << config_fingerprint << "\n"
         << "iteration " << s.iteration << "\n"
         << "last_energy " << buf << "\n"
         << "small_decrease_streak " << s.small_decrease_streak << "\n"
-        << "failed_step_streak " << s.failed_step_streak << "\n";
+        << "failed_step_streak " << s.failed_step_streak << "\n"
+        << "trust_region_radii " << radii << "\n";
     WriteVertices(out, "Y", s.Y);
     WriteVertices(out, "Ytilde", s.Ytilde);
     WriteMap(out, "P", s.P);
@@ -91,7 +98,7 @@ void SaveCheckpoint(const std::string& path, const MatchState& s, uint64_t confi
 MatchState LoadCheckpoint(const std::string& path, uint64_t config_fingerprint, int source_vertices,
                           int target_vertices) {
   Parser p(path);
-  if (p.Field<int>("libmatch_checkpoint") != 1) p.Fail("unknown version");
+  if (p.Field<int>("libmatch_checkpoint") != 2) p.Fail("unknown version");
   if (p.Field<uint64_t>("config_fingerprint") != config_fingerprint)
     p.Fail("it was written with a different configuration; remove it or run without --resume");
   MatchState s;
@@ -99,6 +106,8 @@ MatchState LoadCheckpoint(const std::string& path, uint64_t config_fingerprint, 
   s.last_energy = p.Field<double>("last_energy");
   s.small_decrease_streak = p.Field<int>("small_decrease_streak");
   s.failed_step_streak = p.Field<int>("failed_step_streak");
+  s.radius_forward = p.Field<double>("trust_region_radii");
+  s.radius_backward = p.Number("trust_region_radii");
   s.Y = p.ReadVertices("Y", source_vertices);
   // The injective model stores no Ỹ and Q (0 rows).
   s.Ytilde = p.ReadVertices("Ytilde", target_vertices);

@@ -244,6 +244,7 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   c.solver.linear_solver = linear == "cholesky" ? StepSolverOptions::LinearSolver::kSparseCholesky
                                                 : StepSolverOptions::LinearSolver::kConjugateGradients;
   solver.Get("max_linear_iterations", &c.solver.max_linear_iterations);
+  solver.GetPositive("initial_trust_region_radius", &c.solver.initial_trust_region_radius, false);
   solver.GetPositive("gradient_tolerance", &c.solver.gradient_tolerance);
   solver.GetPositive("function_tolerance", &c.solver.function_tolerance);
   if (c.solver.max_iterations < 1 || c.solver.lm_max_iterations < 1 || c.solver.max_linear_iterations < 1)
@@ -348,6 +349,7 @@ std::string ConfigToYaml(const MatchConfig& c) {
   out << YAML::Key << "linear_solver" << YAML::Value
       << (c.solver.linear_solver == StepSolverOptions::LinearSolver::kSparseCholesky ? "cholesky" : "cg");
   out << YAML::Key << "max_linear_iterations" << YAML::Value << c.solver.max_linear_iterations;
+  out << YAML::Key << "initial_trust_region_radius" << YAML::Value << c.solver.initial_trust_region_radius;
   out << YAML::Key << "gradient_tolerance" << YAML::Value << c.solver.gradient_tolerance;
   out << YAML::Key << "function_tolerance" << YAML::Value << c.solver.function_tolerance;
   out << YAML::EndMap;
@@ -412,6 +414,8 @@ paths are relative to the config file; unknown keys are errors):
   solver.linear_solver      LM's linear solver: cholesky (default; sparse Cholesky of JᵀJ,
                             SuiteSparse) | cg (conjugate gradients on the normal equations)
   solver.max_linear_iterations  cg iterations per LM iteration (default 10)
+  solver.initial_trust_region_radius  LM's trust-region radius for the first step of a run
+                            (default 1e4); later steps start from the radius the previous one ended with
   solver.gradient_tolerance (default 1e-8), solver.function_tolerance (default 1e-9)
   threads                   worker threads, 0 = all cores (default 0)
   output.directory          where results go (default out/<config name>; --output overrides)

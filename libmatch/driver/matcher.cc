@@ -80,13 +80,15 @@ DeformationStep Matcher::BackwardStep(double beta, double gamma, double eta) con
   return step;
 }
 
-bool Matcher::SolveInto(const DeformationStep& step, Vertices* Y, StepEnergies* energies,
-                        int* iterations, double* seconds, std::string* message) {
+bool Matcher::SolveInto(const DeformationStep& step, Vertices* Y, double* radius, int* iterations,
+                        double* seconds, std::string* message) {
   const auto start = std::chrono::steady_clock::now();
-  const StepReport report = SolveStep(step, config_.solver, Y);  // leaves *Y unchanged on failure
+  StepSolverOptions options = config_.solver;
+  if (*radius > 0) options.initial_trust_region_radius = *radius;
+  const StepReport report = SolveStep(step, options, Y);  // leaves *Y unchanged on failure
   *seconds = Seconds(start);
   *iterations = report.iterations;
-  *energies = report.success ? report.final : report.initial;
+  if (report.success && report.trust_region_radius > 0) *radius = report.trust_region_radius;
   if (!report.success) *message = report.message;
   return report.success && std::isfinite(report.final.total);
 }
@@ -111,8 +113,7 @@ IterationRecord Matcher::Iterate() {
   rec.p_changed = stats.rows_changed_face;
 
   // Y-step.
-  StepEnergies ignored;
-  all_steps_ok &= SolveInto(ForwardStep(rec.beta, rec.gamma, rec.eta), &state_.Y, &ignored,
+  all_steps_ok &= SolveInto(ForwardStep(rec.beta, rec.gamma, rec.eta), &state_.Y, &state_.radius_forward,
                             &rec.y_solver_iterations, &rec.seconds_y, &rec.message);
 
   if (bijective()) {
@@ -123,8 +124,9 @@ IterationRecord Matcher::Iterate() {
                                      threads, &stats);
     rec.seconds_q = Seconds(t);
     rec.q_changed = stats.rows_changed_face;
-    all_steps_ok &= SolveInto(BackwardStep(rec.beta, rec.gamma, rec.eta), &state_.Ytilde, &ignored,
-                              &rec.ytilde_solver_iterations, &rec.seconds_ytilde, &rec.message);
+    all_steps_ok &= SolveInto(BackwardStep(rec.beta, rec.gamma, rec.eta), &state_.Ytilde,
+                              &state_.radius_backward, &rec.ytilde_solver_iterations, &rec.seconds_ytilde,
+                              &rec.message);
   }
 
   // Energies of the final state of this iteration, all terms with the same P, Q, Y, Ỹ.

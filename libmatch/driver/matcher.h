@@ -35,6 +35,10 @@ struct MatchState {
   double last_energy = 0; // total energy after the last completed iteration (0 before the first)
   int small_decrease_streak = 0;
   int failed_step_streak = 0;
+  // LM trust-region radii at the end of the last Y- and Ỹ-steps (0: not yet solved). Each step
+  // starts from its previous radius: with a budget of 2–3 LM iterations, a fresh, too large radius
+  // can spend the whole budget on rejected trial steps and leave Y unchanged.
+  double radius_forward = 0, radius_backward = 0;
 };
 
 struct IterationRecord {
@@ -78,7 +82,7 @@ class Matcher {
   bool bijective() const { return config_.model == MatchModel::kBijective; }
   DeformationStep ForwardStep(double beta, double gamma, double eta) const;
   DeformationStep BackwardStep(double beta, double gamma, double eta) const;
-  bool SolveInto(const DeformationStep& step, Vertices* Y, StepEnergies* energies, int* iterations,
+  bool SolveInto(const DeformationStep& step, Vertices* Y, double* radius, int* iterations,
                  double* seconds, std::string* message);
 
   const TriangleMesh& source_;

@@ -1,5 +1,5 @@
-// The matcher's configuration: every field with a default, read from YAML (the only yaml-cpp user
-// in the library). Unknown keys and wrong types are errors naming the key, the file and the line.
+// The matcher's configuration: every field with a default, read from YAML (yaml-cpp stays inside
+// the driver's .cc files). Unknown keys and wrong types are errors naming the key, the file and the line.
 #pragma once
 
 #include <string>

@@ -253,6 +253,9 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   j.Field("source_vertices", source.num_vertices()).Field("target_vertices", target.num_vertices());
   j.Field("initial_map", initial.description);
   j.Field("iterations", summary.iterations).Field("stop_reason", summary.stop_reason);
+  // After --resume the wall times cover this invocation only; seconds_by_step covers every
+  // iteration (it is summed from the whole log).
+  j.Field("resumed_from_iteration", first_iteration);
   j.Field("seconds_total", summary.seconds).Field("seconds_matching", seconds_matching);
   j.Key("seconds_by_step").BeginObject();
   j.Field("p", totals.p).Field("y", totals.y).Field("q", totals.q).Field("ytilde", totals.ytilde);

@@ -79,9 +79,9 @@ std::string Arrow(const std::optional<double>& a, const std::optional<double>& b
   return Md(a) + " → " + Md(b);
 }
 
-// Mean over the rows that have the value (nullopt when none has it).
+// Sum and count over the rows that have the value.
 template <typename F>
-std::optional<double> MeanOf(const std::vector<const CollectedPair*>& rows, F value) {
+std::pair<double, int> SumAndCount(const std::vector<const CollectedPair*>& rows, F value) {
   double sum = 0;
   int n = 0;
   for (const CollectedPair* r : rows)
@@ -89,17 +89,17 @@ std::optional<double> MeanOf(const std::vector<const CollectedPair*>& rows, F va
       sum += *v;
       ++n;
     }
+  return {sum, n};
+}
+// Mean / sum over the rows that have the value (nullopt when none has it).
+template <typename F>
+std::optional<double> MeanOf(const std::vector<const CollectedPair*>& rows, F value) {
+  const auto [sum, n] = SumAndCount(rows, value);
   return n ? std::optional<double>(sum / n) : std::nullopt;
 }
 template <typename F>
 std::optional<double> SumOf(const std::vector<const CollectedPair*>& rows, F value) {
-  double sum = 0;
-  int n = 0;
-  for (const CollectedPair* r : rows)
-    if (const std::optional<double> v = value(*r)) {
-      sum += *v;
-      ++n;
-    }
+  const auto [sum, n] = SumAndCount(rows, value);
   return n ? std::optional<double>(sum) : std::nullopt;
 }
 

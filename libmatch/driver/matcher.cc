@@ -48,36 +48,34 @@ void Matcher::Restore(const MatchState& state) {
   state_ = state;
 }
 
-DeformationStep Matcher::ForwardStep(double beta, double gamma, double eta) const {
+// One deformation step of Algorithm 1 on `rest`, the other mesh being `other`: anchors = map·X_other
+// (P X̃ for the Y-step, Q X for the Ỹ-step), and the reverse term reverse_map·Y ≈ X_other.
+static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& other, const SurfaceMap& map,
+                         const SurfaceMap* reverse_map, const ElasticParams& elastic, double alpha_scale,
+                         double beta, double gamma, double eta) {
   DeformationStep step;
-  step.rest = &source_;
-  step.elastic = config_.elastic;
-  step.elastic.alpha *= alpha_scale_source_;
+  step.rest = &rest;
+  step.elastic = elastic;
+  step.elastic.alpha *= alpha_scale;
   step.elastic.eta = eta;
   step.beta = beta;
-  step.anchors = state_.P.Apply(target_.V(), target_.F());  // P X̃
-  if (bijective()) {
+  step.anchors = map.Apply(other.V(), other.F());
+  if (reverse_map) {
     step.gamma = gamma;
-    step.reverse_map = &state_.Q;        // Q Y ≈ X̃
-    step.reverse_targets = target_.V();
-    step.reverse_mass = target_.vertex_mass();
+    step.reverse_map = reverse_map;
+    step.reverse_targets = other.V();
+    step.reverse_mass = other.vertex_mass();
   }
   return step;
 }
 
+DeformationStep Matcher::ForwardStep(double beta, double gamma, double eta) const {
+  return MakeStep(source_, target_, state_.P, bijective() ? &state_.Q : nullptr, config_.elastic,
+                  alpha_scale_source_, beta, gamma, eta);
+}
+
 DeformationStep Matcher::BackwardStep(double beta, double gamma, double eta) const {
-  DeformationStep step;
-  step.rest = &target_;
-  step.elastic = config_.elastic;
-  step.elastic.alpha *= alpha_scale_target_;
-  step.elastic.eta = eta;
-  step.beta = beta;
-  step.anchors = state_.Q.Apply(source_.V(), source_.F());  // Q X
-  step.gamma = gamma;
-  step.reverse_map = &state_.P;          // P Ỹ ≈ X
-  step.reverse_targets = source_.V();
-  step.reverse_mass = source_.vertex_mass();
-  return step;
+  return MakeStep(target_, source_, state_.Q, &state_.P, config_.elastic, alpha_scale_target_, beta, gamma, eta);
 }
 
 bool Matcher::SolveInto(const DeformationStep& step, Vertices* Y, double* radius, int* iterations,

@@ -208,6 +208,17 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   init.Get("source_landmarks", &c.initial_map.source_landmarks);
   init.Get("target_landmarks", &c.initial_map.target_landmarks);
   init.GetList("landmark_lines", &c.initial_map.landmark_lines);
+  const FieldReader spectral = init.Sub("spectral");
+  SpectralInitOptions& so = c.initial_map.spectral;
+  spectral.Get("fmap_size", &so.num_eigs_fmap);
+  spectral.Get("zoomout", &so.zoomout);
+  spectral.Get("zoomout_start", &so.zoomout_start);
+  spectral.Get("zoomout_end", &so.zoomout_end);
+  spectral.Get("zoomout_step", &so.zoomout_step);
+  if (so.num_eigs_fmap < 2 || so.zoomout_start < 1 || so.zoomout_start > so.num_eigs_fmap ||
+      so.zoomout_end < so.zoomout_start || so.zoomout_step < 1)
+    throw InputError(path + ": initial_map.spectral needs fmap_size >= 2, 1 <= zoomout_start <= "
+                     "fmap_size, zoomout_end >= zoomout_start and zoomout_step >= 1");
 
   const FieldReader energy = r.Sub("energy");
   energy.GetPositive("alpha", &c.elastic.alpha);
@@ -321,6 +332,14 @@ std::string ConfigToYaml(const MatchConfig& c) {
   out << YAML::Key << "source_landmarks" << YAML::Value << c.initial_map.source_landmarks;
   out << YAML::Key << "target_landmarks" << YAML::Value << c.initial_map.target_landmarks;
   out << YAML::Key << "landmark_lines" << YAML::Value << YAML::Flow << c.initial_map.landmark_lines;
+  const SpectralInitOptions& so = c.initial_map.spectral;
+  out << YAML::Key << "spectral" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "fmap_size" << YAML::Value << so.num_eigs_fmap;
+  out << YAML::Key << "zoomout" << YAML::Value << so.zoomout;
+  out << YAML::Key << "zoomout_start" << YAML::Value << so.zoomout_start;
+  out << YAML::Key << "zoomout_end" << YAML::Value << so.zoomout_end;
+  out << YAML::Key << "zoomout_step" << YAML::Value << so.zoomout_step;
+  out << YAML::EndMap;
   out << YAML::EndMap;
   out << YAML::Key << "energy" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "alpha" << YAML::Value << c.elastic.alpha;
@@ -393,6 +412,11 @@ paths are relative to the config file; unknown keys are errors):
   initial_map.source_landmarks, initial_map.target_landmarks
                             two .vts files (SHREC'07 or FAUST_r) whose line k correspond
   initial_map.landmark_lines  0-based lines of the .vts files to use (default: all)
+  initial_map.spectral.fmap_size      size of the fitted functional map (default 35)
+  initial_map.spectral.zoomout        refine it with ZoomOut (default true)
+  initial_map.spectral.zoomout_start, .zoomout_end, .zoomout_step
+                            ZoomOut grows the basis from start to end eigenfunctions, step at a
+                            time (default 20, 150, 2)
   energy.alpha              membrane weight (default 20)
   energy.eta                bending weight (default 0.01)
   energy.mu, energy.lambda  Lamé coefficients (default 1, 1)

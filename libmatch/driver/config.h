@@ -9,6 +9,7 @@
 #include "libmatch/energy/deformation_step.h"
 #include "libmatch/energy/elastic_params.h"
 #include "libmatch/eval/ground_truth_files.h"
+#include "libmatch/init/spectral_init.h"
 
 namespace libmatch {
 
@@ -29,6 +30,8 @@ struct InitialMapConfig {
   // Landmarks: a pairs file, or two .vts files whose line k correspond.
   std::string landmarks, source_landmarks, target_landmarks;
   std::vector<int> landmark_lines;  // 0-based lines of the .vts files to use (empty: all)
+  // Sizes of the spectral initializer's functional map and ZoomOut (initial_map.spectral.*).
+  SpectralInitOptions spectral;
 };
 
 

@@ -70,6 +70,7 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
   // Built-in initializers (libmatch/init), on the working (unit-area) meshes.
   InitOptions options;
   options.method = ParseInitMethod(c.method);
+  options.spectral = c.spectral;
   options.nearest.alignment = Alignment(c.align);
   options.nearest.icp.allow_reflection = c.allow_reflection;
   options.nearest.normalize_area = false;  // the driver has already normalised both meshes

@@ -17,8 +17,8 @@ struct SpectralInitOptions {
   int num_eigs_fmap = 35;      // size of the fitted functional map
   bool zoomout = true;         // false: convert the fitted map directly (no refinement)
   int zoomout_start = 20;      // ZoomOut starts from the leading block of the fitted map
-  int zoomout_end = 100;       // and grows the basis to this size
-  int zoomout_step = 1;
+  int zoomout_end = 150;       // and grows the basis to this size (150, step 2: BENCHMARKS.md)
+  int zoomout_step = 2;
   int num_wks_energies = 100;  // energies of the WKS and of each landmark's wave kernel map
   int descriptor_stride = 5;   // keep every n-th energy as a descriptor (fewer, less redundant)
   FunctionalMapOptions fmap;

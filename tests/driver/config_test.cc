@@ -101,14 +101,31 @@ TEST(Config, ResolvedYamlReadsBackIdentically) {
   const std::string path = Write(dir, "c.yaml",
                                  "source: a.off\ntarget: b.off\nmodel: injective\n"
                                  "schedule: {beta: {kind: geometric, start: 10, end: 1000, iterations: 5}}\n"
-                                 "initial_map: {landmark_lines: [0, 800]}\n");
+                                 "initial_map: {landmark_lines: [0, 800], spectral: {zoomout_end: 150, zoomout_step: 2}}\n");
   const MatchConfig c = LoadMatchConfig(path);
   const std::string yaml = ConfigToYaml(c);
   const std::string again = Write(dir, "resolved.yaml", yaml);
   const MatchConfig d = LoadMatchConfig(again);
   EXPECT_EQ(ConfigToYaml(d), yaml);
   EXPECT_EQ(d.initial_map.landmark_lines, (std::vector<int>{0, 800}));
+  EXPECT_EQ(d.initial_map.spectral.zoomout_end, 150);
+  EXPECT_EQ(d.initial_map.spectral.zoomout_step, 2);
+  EXPECT_EQ(d.initial_map.spectral.num_eigs_fmap, SpectralInitOptions().num_eigs_fmap);
   EXPECT_DOUBLE_EQ(d.beta(2), 100.0);
+}
+
+TEST(Config, SpectralSizesAreChecked) {
+  const std::string dir = testing::MakeTempDir("config_spectral");
+  const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n");
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"initial_map.spectral.zoomout_end=10"}); })
+                .find("initial_map.spectral"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"initial_map.spectral.zoomout_start=50"}); })
+                .find("zoomout_start <= fmap_size"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"initial_map.spectral.zoomout_step=x"}); })
+                .find("initial_map.spectral.zoomout_step"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"initial_map.spectral.zoom=1"}); })
+                .find("initial_map.spectral.zoom"), std::string::npos);
+  EXPECT_EQ(LoadMatchConfig(path, {"initial_map.spectral.fmap_size=50"}).initial_map.spectral.num_eigs_fmap, 50);
 }
 
 // Every field the resolved config contains is documented in the reference text.

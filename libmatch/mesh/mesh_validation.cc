@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <sstream>
 
 #include "libmatch/util/error.h"
 
@@ -47,8 +48,18 @@ MeshReport ValidateMesh(const Vertices& V, const Faces& F) {
   const int nv = static_cast<int>(V.rows()), nf = static_cast<int>(F.rows());
   if (nv == 0) error("mesh has no vertices");
   if (nf == 0) error("mesh has no faces");
-  for (int i = 0; i < nv; ++i)
-    if (!V.row(i).allFinite()) error("vertex " + std::to_string(i) + " has a NaN or infinite coordinate");
+  // Beyond 1e100, squared lengths and areas (and the energies built on them) overflow to infinity.
+  constexpr double kMaxCoordinate = 1e100;
+  for (int i = 0; i < nv; ++i) {
+    if (!V.row(i).allFinite()) {
+      error("vertex " + std::to_string(i) + " has a NaN or infinite coordinate");
+    } else if (V.row(i).cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      std::ostringstream m;
+      m << "vertex " << i << " has a coordinate of magnitude " << V.row(i).cwiseAbs().maxCoeff()
+        << ", beyond 1e100 (squared lengths would overflow); rescale the mesh";
+      error(m.str());
+    }
+  }
 
   bool indices_ok = true;
   for (int f = 0; f < nf; ++f) {

@@ -132,6 +132,13 @@ TEST_F(MeshIoTest, NanCoordinates) {
   ExpectInputError([&] { ReadMesh(obj); }, {"n.obj:2", "NaN or infinite"});
 }
 
+TEST_F(MeshIoTest, CoordinatesThatWouldOverflow) {
+  const std::string path = WriteText(dir_, "huge.off", "OFF\n3 1 0\n0 0 0\n1e150 0 0\n0 1 0\n3 0 1 2\n");
+  ExpectInputError([&] { LoadMesh(path); }, {"huge.off", "vertex 1", "rescale"});
+  const std::string fine = WriteText(dir_, "large.off", "OFF\n3 1 0\n0 0 0\n1e90 0 0\n0 1e90 0\n3 0 1 2\n");
+  EXPECT_EQ(LoadMesh(fine).mesh.num_vertices(), 3);
+}
+
 TEST_F(MeshIoTest, NonManifoldEdge) {
   const std::string path = WriteText(dir_, "ne.off",
                                      "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");

@@ -219,6 +219,7 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, source, target);
   EvaluationOptions eval_options;
   eval_options.geodesic.threads = config.threads > 0 ? config.threads : 0;
+  eval_options.partial = !config.unit_area;
   const MapEvaluation initial_eval =
       EvaluateMap(source, target, initial.P, gt ? &*gt : nullptr, bijective ? &initial.Q : nullptr, eval_options);
   const MapEvaluation final_eval =

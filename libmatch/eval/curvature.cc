@@ -75,7 +75,8 @@ Eigen::VectorXd MeanCurvature(const TriangleMesh& mesh) {
   return H;
 }
 
-double MeanCurvatureError(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap& P) {
+double MeanCurvatureError(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap& P,
+                          bool common_scale) {
   if (P.size() != source.num_vertices())
     throw InputError("mean curvature error: map has " + std::to_string(P.size()) +
                      " rows but the source has " + std::to_string(source.num_vertices()) + " vertices");
@@ -83,7 +84,8 @@ double MeanCurvatureError(const TriangleMesh& source, const TriangleMesh& target
   if (!(source.total_area() > 0.0) || !(target.total_area() > 0.0))
     throw InputError("mean curvature error: a mesh has zero area");
   // At unit area: H scales by √A (curvature is 1/length), the mass by 1/A.
-  const Eigen::VectorXd H = MeanCurvature(source) * std::sqrt(source.total_area());
+  const double source_area = common_scale ? target.total_area() : source.total_area();
+  const Eigen::VectorXd H = MeanCurvature(source) * std::sqrt(source_area);
   const Eigen::VectorXd H_target = MeanCurvature(target) * std::sqrt(target.total_area());
   const Eigen::VectorXd pulled = P.Apply(Eigen::MatrixXd(H_target), target.F()).col(0);
   const Eigen::VectorXd mass = source.vertex_mass() / source.total_area();

@@ -25,6 +25,9 @@ Eigen::MatrixX3d VertexNormals(const Vertices& V, const Faces& F);
 // ‖P H̃ − H‖_X = sqrt(Σ_i m_i ((P H̃)_i − H_i)²) with H, H̃ the mean curvatures of source and
 // target and m the source's lumped mass, evaluated with both meshes scaled to unit total area
 // (so the value is dimensionless and comparable across pairs). P: #V rows on the target.
-double MeanCurvatureError(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap& P);
+// common_scale (partial matching, where the source is a part of the target): both meshes keep
+// their relative size and are scaled together by the target's area.
+double MeanCurvatureError(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap& P,
+                          bool common_scale = false);
 
 }  // namespace libmatch

@@ -65,13 +65,15 @@ MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target
 
   const Vertices Y = P.Apply(target.V(), target.F());
   e.conformal_per_face = ConformalDistortion(source.V(), Y, source.F(), options.degenerate_ratio);
-  e.area_per_face = AreaDistortion(source.V(), Y, source.F(), source.total_area(), target.total_area(),
+  e.area_per_face = AreaDistortion(source.V(), Y, source.F(),
+                                   options.partial ? target.total_area() : source.total_area(), target.total_area(),
                                    options.degenerate_ratio);
   e.conformal = SummarizeErrors(e.conformal_per_face, options.conformal_curve_max, options.curve_samples);
   e.area = SummarizeErrors(e.area_per_face, options.area_curve_max, options.curve_samples);
 
-  e.mean_curvature_source = MeanCurvature(source) * std::sqrt(source.total_area());
-  e.mean_curvature_error = MeanCurvatureError(source, target, P);
+  e.mean_curvature_source =
+      MeanCurvature(source) * std::sqrt(options.partial ? target.total_area() : source.total_area());
+  e.mean_curvature_error = MeanCurvatureError(source, target, P, options.partial);
 
   const OrientationCheck orientation = CheckOrientation(source, target, P, options.degenerate_ratio);
   e.flipped_triangles = orientation.num_flipped;

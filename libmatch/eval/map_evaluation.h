@@ -4,7 +4,8 @@
 //   WriteEvaluation(e, "out/eval");   // summary.json + *_curve.csv + per-item CSVs
 //
 // Distortions are measured on the mapped source triangles Y = P·X̃ (each source vertex sent to
-// its image on the target), with both meshes at unit area.
+// its image on the target), with both meshes at unit area (EvaluationOptions::partial: both
+// scaled by the target's area).
 #pragma once
 
 #include <Eigen/Core>
@@ -29,6 +30,10 @@ struct EvaluationOptions {
   double area_curve_max = 1.0;
   int curve_samples = 101;
   double degenerate_ratio = 1e-12;   // mapped/rest area below which a triangle is degenerate
+  // Partial matching (the source is a part of the target, config unit_area: false): the meshes
+  // keep their relative size, so area distortion and curvature compare them in common units
+  // (both scaled by the target's area) instead of each at unit area.
+  bool partial = false;
 };
 
 struct MapEvaluation {

@@ -10,6 +10,7 @@
 #include "libmatch/driver/match_pipeline.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/mesh/submesh.h"
 #include "libmatch/projection/projector.h"
 #include "libmatch/synthetic/deformed_pair.h"
 #include "test_support.h"
@@ -107,6 +108,28 @@ TEST(Matcher, BijectiveRecoversFromVertexSnappedMaps) {
   const Outcome o = RunFrom(MatchModel::kBijective, P0, Q0);
   std::printf("bijective, snapped to vertices: mean error %.4f -> %.4f\n", o.initial_error, o.final_error);
   EXPECT_LT(o.final_error, 0.7 * o.initial_error);  // measured 0.55
+}
+
+// Partial matching (paper §6.2): spot's head, about a third of its area, into the whole deformed
+// target, without unit-area scaling.
+TEST(Matcher, PartialHeadImprovesSmoothlyPerturbedMap) {
+  const UnitPair& pair = Pair();
+  int snout = 0;  // spot looks along -z
+  for (int v = 0; v < pair.source.num_vertices(); ++v)
+    if (pair.source.V()(v, 2) < pair.source.V()(snout, 2)) snout = v;
+  const Submesh head = ExtractSubmesh(pair.source, FacesWithinRadius(pair.source, snout, 0.4));
+  ASSERT_LT(head.mesh.total_area(), 0.5);
+  ASSERT_GT(head.mesh.total_area(), 0.2);
+  const SurfaceMap gt = RestrictMap(pair.gt, head);
+  const SurfaceMap P0 = SmoothlyPerturbed(gt, pair.target, 0.04);
+  MatchConfig c = TestConfig(MatchModel::kInjective);
+  c.unit_area = false;
+  Matcher matcher(head.mesh, pair.target, c);
+  matcher.Initialize(P0, {});
+  matcher.Run();
+  const double before = MeanError(P0, gt, pair.target), after = MeanError(matcher.state().P, gt, pair.target);
+  std::printf("partial (head, %d vertices): mean error %.4f -> %.4f\n", head.mesh.num_vertices(), before, after);
+  EXPECT_LT(after, 0.75 * before);
 }
 
 TEST(Matcher, ReversibilityResidualsShrink) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "libmatch/mesh/generators.h"
+#include "libmatch/mesh/submesh.h"
 #include "libmatch/util/error.h"
 #include "test_support.h"
 
@@ -64,6 +65,25 @@ TEST(EvaluateMap, IdentityMapOfASphereIsPerfect) {
       EXPECT_LT(dev.field_max_abs, 0.1);
     }
   }
+}
+
+// A cap of a sphere sent into the sphere by the identity: partial evaluation sees no distortion and
+// no curvature error; unit-area evaluation blows the cap up to the sphere's area.
+TEST(EvaluateMap, PartialEvaluationKeepsTheRelativeSize) {
+  const TriangleMesh sphere = MakeIcosphere(3, 1.0);
+  const Submesh cap = ExtractSubmesh(sphere, FacesWithinRadius(sphere, 0, 1.0));
+  const Eigen::VectorXi ids = Eigen::Map<const Eigen::VectorXi>(cap.original_vertex.data(), cap.mesh.num_vertices());
+  const SurfaceMap P = SurfaceMap::FromVertexMap(ids, sphere.F());
+  EvaluationOptions partial;
+  partial.partial = true;
+  const MapEvaluation e = EvaluateMap(cap.mesh, sphere, P, nullptr, nullptr, partial);
+  EXPECT_LT(e.area_per_face.cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(e.mean_curvature_error, 1e-3);  // not 0: the cap's boundary one-rings are cut
+  const MapEvaluation unit = EvaluateMap(cap.mesh, sphere, P, nullptr, nullptr);
+  const double blow_up = std::abs(std::log(sphere.total_area() / cap.mesh.total_area()));
+  EXPECT_GT(blow_up, 0.5);
+  EXPECT_NEAR(unit.area.mean, blow_up, 1e-9);
+  EXPECT_GT(unit.mean_curvature_error, 0.1);
 }
 
 TEST(EvaluateMap, ShiftedMapOnAGridHasTheKnownGeodesicError) {

@@ -98,6 +98,9 @@ int main(int argc, char** argv) {
       options.view = view;
       if (style == "normals") options.style = PanelStyle::kNormals;
       else if (style != "texture") throw InputError("--style must be texture or normals, not " + style);
+      options.captions = {"target"};
+      if (initial) options.captions.push_back("initial map");
+      options.captions.push_back(initial ? "result" : "source through the map");
       WritePanel(output, source, target, initial ? &*initial : nullptr, result, options);
     }
     std::printf("wrote %s\n", output.c_str());

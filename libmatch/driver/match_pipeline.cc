@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -229,7 +230,16 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
 
   // Pictures: the panel target | initial | result, the texture and the normals carried through P.
   if (config.write_panel) {
-    WritePanel(Join(dir, OutputFiles::kPanel), source_in.mesh, target_in.mesh, &initial.P, s.P);
+    // Captions name each pane and, with ground truth, its mean geodesic error.
+    auto caption = [](const char* name, const MapEvaluation& e) {
+      if (!e.geodesic) return std::string(name);
+      char text[96];
+      std::snprintf(text, sizeof text, "%s - mean error %.4f", name, e.geodesic->stats.mean);
+      return std::string(text);
+    };
+    PanelOptions panel;
+    panel.captions = {"target", caption("initial map", initial_eval), caption("result", final_eval)};
+    WritePanel(Join(dir, OutputFiles::kPanel), source_in.mesh, target_in.mesh, &initial.P, s.P, panel);
     const Eigen::MatrixX2d target_uv = PlanarProjectionUV(target_in.mesh.V());
     WriteTexturedObj(Join(dir, OutputFiles::kTexturedTarget), target_in.mesh.V(), target.F(), target_uv,
                      MakeCheckerTexture());

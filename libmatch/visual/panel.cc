@@ -5,6 +5,7 @@
 #include "libmatch/eval/curvature.h"
 #include "libmatch/util/error.h"
 #include "libmatch/visual/normal_transfer.h"
+#include "libmatch/visual/text.h"
 #include "libmatch/visual/texture.h"
 #include "libmatch/visual/texture_transfer.h"
 
@@ -55,7 +56,27 @@ Image RenderMapPanel(const TriangleMesh& source, const TriangleMesh& target, con
       panes.push_back(RenderMesh(source.V(), source.F(), colors, options.view));
     }
   }
-  return ComposeSideBySide(panes, 8, options.view.background);
+  const int gap = 8;
+  const Image row = ComposeSideBySide(panes, gap, options.view.background);
+  if (options.captions.empty()) return row;
+  if (options.captions.size() != panes.size())
+    throw InputError("panel: " + std::to_string(options.captions.size()) + " captions for " +
+                     std::to_string(panes.size()) + " panes");
+  int text_height = 0;
+  for (const std::string& c : options.captions)
+    text_height = std::max(text_height, TextSize(c, options.caption_scale)[1]);
+  const int margin = 4 * options.caption_scale, band = text_height + 2 * margin;
+  const auto& bg = options.view.background;
+  Image panel(row.width, row.height + band, bg[0], bg[1], bg[2]);
+  std::copy(row.rgb.begin(), row.rgb.end(), panel.at(0, band));
+  int x0 = 0;
+  for (size_t i = 0; i < panes.size(); ++i) {
+    const int text_width = TextSize(options.captions[i], options.caption_scale)[0];
+    DrawText(&panel, x0 + std::max(0, (panes[i].width - text_width) / 2), margin, options.captions[i],
+             options.caption_scale);
+    x0 += panes[i].width + gap;
+  }
+  return panel;
 }
 
 void WritePanel(const std::string& png_path, const TriangleMesh& source, const TriangleMesh& target,

@@ -28,6 +28,10 @@ struct PanelOptions {
   PlanarProjection projection;     // target UVs for kTexture
   int texture_size = 1024;
   int texture_cells = 24;
+  // One caption per pane, left to right (e.g. "target", "initial: error 0.031"), drawn in a band
+  // above the panes; empty: no band. Printable ASCII.
+  std::vector<std::string> captions;
+  int caption_scale = 2;  // font pixels per image pixel
 };
 
 // Panes: target, then the source through `initial` (skipped when nullptr), then through `result`.

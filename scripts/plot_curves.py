@@ -61,6 +61,9 @@ def main():
     parser.add_argument("--measure", choices=sorted(MEASURES), default="geodesic")
     parser.add_argument("--output", required=True, help="image file (.png, .pdf, .svg)")
     parser.add_argument("--title", default="")
+    parser.add_argument("--xmax", type=float, default=None,
+                        help="right end of the x axis (default: where every curve has reached 99%%, "
+                             "plus a fifth, so that curves that saturate early stay apart)")
     args = parser.parse_args()
     try:
         import matplotlib
@@ -71,6 +74,7 @@ def main():
                  "run with /usr/bin/python3)")
 
     fig, ax = plt.subplots(figsize=(5, 4), dpi=150)
+    right = 0.0
     for item in args.curves:
         if "=" not in item:
             sys.exit(f"plot_curves: '{item}' is not LABEL=DIR[,DIR...]")
@@ -78,10 +82,12 @@ def main():
         directories = [d for d in dirs.split(",") if d]
         x, y = pooled_curve(directories, args.measure)
         ax.plot(x, [100.0 * v for v in y], label=f"{label} ({len(directories)})" if len(directories) > 1 else label)
+        reached = [xi for xi, yi in zip(x, y) if yi >= 0.99]
+        right = max(right, min(x[-1], 1.2 * reached[0]) if reached else x[-1])
     ax.set_xlabel(MEASURES[args.measure][2])
     ax.set_ylabel("% of points" if args.measure == "geodesic" else "% of triangles")
     ax.set_ylim(0, 100)
-    ax.set_xlim(left=0)
+    ax.set_xlim(left=0, right=args.xmax if args.xmax else (right if right > 0 else None))
     ax.grid(True, alpha=0.3)
     ax.legend(loc="lower right")
     if args.title:

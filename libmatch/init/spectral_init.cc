@@ -1,10 +1,12 @@
 #include "libmatch/init/spectral_init.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "libmatch/init/functional_map_conversion.h"
+#include "libmatch/init/landmark_distances.h"
 #include "libmatch/init/spectral_descriptors.h"
 #include "libmatch/init/nearest_rows.h"
 #include "libmatch/init/zoomout.h"
@@ -25,6 +27,43 @@ void CheckOptions(const SpectralInitOptions& o) {
                      "zoomout_end and zoomout_step >= 1");
   if (o.num_wks_energies < 1 || o.descriptor_stride < 1)
     throw InputError("spectral init: num_wks_energies and descriptor_stride must be positive");
+  if (!(o.landmark_distance_weight >= 0.0) || !std::isfinite(o.landmark_distance_weight))
+    throw InputError("spectral init: landmark_distance_weight must be finite and non-negative");
+}
+
+// Landmark ids of one mesh, in pair order.
+struct LandmarkIds {
+  std::vector<int> A, B;
+};
+LandmarkIds SplitLandmarks(const LandmarkPairs& landmarks_AB) {
+  LandmarkIds ids;
+  for (const auto& [a, b] : landmarks_AB.pairs) ids.A.push_back(a), ids.B.push_back(b);
+  return ids;
+}
+
+// Per-mesh landmark data for guided ZoomOut: w·(edge distances to the landmarks), #V×L, or empty.
+Eigen::MatrixXd GuidanceFeatures(const SpectralShape& shape, const std::vector<int>& landmarks,
+                                 const SpectralInitOptions& o) {
+  if (o.landmark_distance_weight == 0.0) return {};
+  Eigen::MatrixXd D = LandmarkEdgeDistances(shape.V, shape.F, landmarks);
+  if (!D.allFinite())
+    throw InputError("spectral init: landmark distances need every vertex connected to every "
+                     "landmark (the mesh has several components)");
+  return o.landmark_distance_weight * D;
+}
+
+// The point of A at vertex v (on its first incident face).
+SurfacePoint PointAtVertex(const Faces& F, int v) {
+  for (int f = 0; f < F.rows(); ++f)
+    for (int c = 0; c < 3; ++c)
+      if (F(f, c) == v) {
+        SurfacePoint p;
+        p.face = f;
+        p.bary = Eigen::Vector3d::Zero();
+        p.bary(c) = 1.0;
+        return p;
+      }
+  throw InputError("spectral init: landmark vertex " + std::to_string(v) + " is on no face");
 }
 
 // WKS columns followed by one wave-kernel-map block per landmark, every stride-th energy,
@@ -42,9 +81,12 @@ Eigen::MatrixXd Descriptors(const LaplaceSpectrum& spectrum, const std::vector<i
   return D;
 }
 
-// The map B → A from descriptors already prepared on both shapes.
+// The map B → A from descriptors already prepared on both shapes. features_A/B: GuidanceFeatures
+// (or empty); ids: the landmarks, pinned when the options say so.
 SurfaceMap MapBA(const SpectralShape& A, const SpectralShape& B, const FunctionalMapInputs& in_A,
-                 const FunctionalMapInputs& in_B, const SpectralInitOptions& o) {
+                 const FunctionalMapInputs& in_B, const Eigen::MatrixXd& features_A,
+                 const Eigen::MatrixXd& features_B, const LandmarkIds& ids,
+                 const SpectralInitOptions& o) {
   Eigen::MatrixXd C_AB = FitFunctionalMap(in_A, in_B, o.fmap);
   if (!o.zoomout) {
     const Eigen::MatrixXd Phi_A = A.spectrum.eigenvectors.leftCols(o.num_eigs_fmap);
@@ -56,12 +98,22 @@ SurfaceMap MapBA(const SpectralShape& A, const SpectralShape& B, const Functiona
   ZoomOutOptions zo;
   zo.k_end = o.zoomout_end;
   zo.step = o.zoomout_step;
+  ZoomOutGuidance guidance;
+  guidance.features_A = features_A;
+  guidance.features_B = features_B;
+  if (o.pin_landmarks)
+    for (size_t l = 0; l < ids.A.size(); ++l) guidance.pinned.emplace_back(ids.A[l], ids.B[l]);
   const ZoomOutResult zoom =
-      ZoomOut(C_AB.topLeftCorner(k0, k0), A.spectrum, B.spectrum, zo, &A.neighbours);
+      ZoomOut(C_AB.topLeftCorner(k0, k0), A.spectrum, B.spectrum, zo, &A.neighbours, &guidance);
   if (!o.refine_to_surface_points) return SurfaceMap::FromVertexMap(zoom.map_BA, A.F);
-  return RefineVertexMapToSurfacePoints(zoom.C_AB, A.spectrum.eigenvectors.leftCols(o.zoomout_end),
-                                        B.spectrum.eigenvectors.leftCols(o.zoomout_end), A.F,
-                                        zoom.map_BA);
+  SurfaceMap map =
+      RefineVertexMapToSurfacePoints(zoom.C_AB, A.spectrum.eigenvectors.leftCols(o.zoomout_end),
+                                     B.spectrum.eigenvectors.leftCols(o.zoomout_end), A.F,
+                                     zoom.map_BA);
+  // The refinement may slide a pinned vertex into a neighbouring triangle: put it back.
+  if (o.pin_landmarks)
+    for (size_t l = 0; l < ids.A.size(); ++l) map[ids.B[l]] = PointAtVertex(A.F, ids.A[l]);
+  return map;
 }
 
 void CheckShapeSizes(const SpectralShape& A, const SpectralShape& B, const SpectralInitOptions& o) {
@@ -81,8 +133,8 @@ SpectralShape PrepareSpectralShape(const TriangleMesh& mesh, const SpectralInitO
                      " vertices is too small for " + std::to_string(k) + " eigenpairs");
   const Similarity unit = UnitAreaSimilarity(mesh);
   SpectralShape shape;
-  shape.spectrum =
-      ComputeLaplaceSpectrum(mesh.WithVertices(unit.Apply(mesh.V())), k, options.spectrum);
+  shape.spectrum = ComputeLaplaceSpectrum(mesh.WithVertices(unit.Apply(mesh.V())), k, options.spectrum);
+  shape.V = unit.Apply(mesh.V());
   shape.F = mesh.F();
   shape.neighbours = VertexNeighbours(mesh.F(), mesh.num_vertices());
   return shape;
@@ -95,14 +147,14 @@ SurfaceMap SpectralMapBA(const SpectralShape& A, const SpectralShape& B,
   CheckLandmarks(landmarks_AB, static_cast<int>(A.spectrum.eigenvectors.rows()),
                  static_cast<int>(B.spectrum.eigenvectors.rows()));
   CheckShapeSizes(A, B, options);
-  std::vector<int> lm_A, lm_B;
-  for (const auto& [a, b] : landmarks_AB.pairs) lm_A.push_back(a), lm_B.push_back(b);
+  const LandmarkIds ids = SplitLandmarks(landmarks_AB);
   const int k = options.num_eigs_fmap;
   const FunctionalMapInputs in_A =
-      PrepareFunctionalMapInputs(A.spectrum, Descriptors(A.spectrum, lm_A, options), k);
+      PrepareFunctionalMapInputs(A.spectrum, Descriptors(A.spectrum, ids.A, options), k);
   const FunctionalMapInputs in_B =
-      PrepareFunctionalMapInputs(B.spectrum, Descriptors(B.spectrum, lm_B, options), k);
-  return MapBA(A, B, in_A, in_B, options);
+      PrepareFunctionalMapInputs(B.spectrum, Descriptors(B.spectrum, ids.B, options), k);
+  return MapBA(A, B, in_A, in_B, GuidanceFeatures(A, ids.A, options),
+               GuidanceFeatures(B, ids.B, options), ids, options);
 }
 
 InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
@@ -112,16 +164,19 @@ InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& 
   CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
   const SpectralShape S = PrepareSpectralShape(source, options);
   const SpectralShape T = PrepareSpectralShape(target, options);
-  std::vector<int> lm_S, lm_T;
-  for (const auto& [s, t] : landmarks.pairs) lm_S.push_back(s), lm_T.push_back(t);
+  const LandmarkIds ids = SplitLandmarks(landmarks);  // A = source, B = target
+  const LandmarkIds reversed{ids.B, ids.A};
   const int k = options.num_eigs_fmap;
   const FunctionalMapInputs in_S =
-      PrepareFunctionalMapInputs(S.spectrum, Descriptors(S.spectrum, lm_S, options), k);
+      PrepareFunctionalMapInputs(S.spectrum, Descriptors(S.spectrum, ids.A, options), k);
   const FunctionalMapInputs in_T =
-      PrepareFunctionalMapInputs(T.spectrum, Descriptors(T.spectrum, lm_T, options), k);
+      PrepareFunctionalMapInputs(T.spectrum, Descriptors(T.spectrum, ids.B, options), k);
+  const Eigen::MatrixXd features_S = GuidanceFeatures(S, ids.A, options);
+  const Eigen::MatrixXd features_T = GuidanceFeatures(T, ids.B, options);
   InitialMaps maps;
-  maps.forward = MapBA(T, S, in_T, in_S, options);   // P: per source vertex a point on the target
-  maps.backward = MapBA(S, T, in_S, in_T, options);  // Q: per target vertex a point on the source
+  // P: per source vertex a point on the target; Q: per target vertex a point on the source.
+  maps.forward = MapBA(T, S, in_T, in_S, features_T, features_S, reversed, options);
+  maps.backward = MapBA(S, T, in_S, in_T, features_S, features_T, ids, options);
   return maps;
 }
 

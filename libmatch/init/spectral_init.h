@@ -22,6 +22,14 @@ struct SpectralInitOptions {
   int num_wks_energies = 100;  // energies of the WKS and of each landmark's wave kernel map
   int descriptor_stride = 5;   // keep every n-th energy as a descriptor (fewer, less redundant)
   FunctionalMapOptions fmap;
+  // Landmark guidance of ZoomOut (both off by default). landmark_distance_weight w > 0: every
+  // point-to-point step also compares w·(edge-path distance to each landmark) on the unit-area
+  // meshes, so that a vertex goes to a place about as far from each partner landmark as it is
+  // from its own: this keeps parts of an intrinsically symmetric or non-isometric shape
+  // (wings, arms, plier handles) on the side the landmarks say. pin_landmarks: every landmark
+  // vertex maps exactly onto its partner vertex.
+  double landmark_distance_weight = 0.0;
+  bool pin_landmarks = false;
   // Final conversion to points inside triangles (true) or to target vertices (false).
   bool refine_to_surface_points = true;
   LaplaceSpectrumOptions spectrum;
@@ -45,6 +53,7 @@ InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& 
 // enough eigenpairs for the options, its faces and vertex one-rings.
 struct SpectralShape {
   LaplaceSpectrum spectrum;
+  Vertices V;  // #V×3 positions of the unit-area copy (for landmark distances)
   Faces F;
   std::vector<std::vector<int>> neighbours;
 };

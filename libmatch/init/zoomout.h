@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 #include "libmatch/init/laplace_spectrum.h"
@@ -19,6 +20,17 @@ struct ZoomOutOptions {
   bool exact_nearest = false;
 };
 
+// Landmark guidance for the point-to-point steps (optional). Each step matches the rows of
+// [Φ_A C_ABᵀ | features_A] against [Φ_B | features_B] instead of the spectral embeddings alone, so
+// extra coordinates that agree between the meshes (e.g. scaled distances to corresponding
+// landmarks) pull every vertex towards the right side of a symmetric shape; then each pinned pair
+// (vertex a of A, vertex b of B) is set to b ↦ a. The induced functional maps follow.
+struct ZoomOutGuidance {
+  Eigen::MatrixXd features_A;  // #V_A×m, or empty (no extra coordinates)
+  Eigen::MatrixXd features_B;  // #V_B×m, the same m columns in the same order
+  std::vector<std::pair<int, int>> pinned;  // (vertex of A, vertex of B)
+};
+
 struct ZoomOutResult {
   Eigen::MatrixXd C_AB;      // k_end×k_end refined functional map A → B
   Eigen::VectorXi map_BA;    // #V_B vertex ids of A from the last iteration
@@ -26,8 +38,10 @@ struct ZoomOutResult {
 
 // C0_AB  k×k square initial map (k ≤ k_end). A and B hold at least k_end eigenpairs.
 // neighbours_A: one-ring of every vertex of A (VertexNeighbours), needed unless exact_nearest.
+// guidance: optional, see ZoomOutGuidance (throws InputError on mismatched sizes or ids).
 ZoomOutResult ZoomOut(const Eigen::MatrixXd& C0_AB, const LaplaceSpectrum& A,
                       const LaplaceSpectrum& B, const ZoomOutOptions& options = {},
-                      const std::vector<std::vector<int>>* neighbours_A = nullptr);
+                      const std::vector<std::vector<int>>* neighbours_A = nullptr,
+                      const ZoomOutGuidance* guidance = nullptr);
 
 }  // namespace libmatch

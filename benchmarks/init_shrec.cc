@@ -1,7 +1,9 @@
 // Landmark-guided spectral initial maps on SHREC'07 (and a FAUST_r check): geodesic error of the
 // initial maps, both directions, for several settings of the landmark guidance, as Markdown.
-//   bench_init_shrec [--data DIR] [--faust] [--no-shrec] [--exact] [--variant W:PIN ...]
-// W = SpectralInitOptions::landmark_distance_weight, PIN = 0|1 (pin_landmarks); default variants
+//   bench_init_shrec [--data DIR] [--faust] [--no-shrec] [--exact] [--class NAME ...] [--variant W:PIN[:NORM[:POS]] ...]
+// W = SpectralInitOptions::landmark_distance_weight, PIN = 0|1 (pin_landmarks), optionally
+// W:PIN:NORM[:POS] with NORM = 0|1 (normalize_landmark_distances) and POS =
+// landmark_position_weight; default variants
 // 0:0 (the plain spectral initializer) and 1:1. SHREC'07: the per-class split of
 // configs/manifests/shrec07.yaml (the first N landmark lines feed the initializer, the others
 // measure the error; N = 5, 5, 9, 4 for glasses, airplane, teddy, plier); error = mean geodesic
@@ -32,15 +34,20 @@ namespace {
 struct Variant {
   double weight = 0.0;
   bool pin = false;
+  bool normalize = false;
+  double position_weight = 0.0;
   std::string Name() const {
-    char s[64];
-    std::snprintf(s, sizeof s, "w %g%s", weight, pin ? " + pin" : "");
+    char s[96];
+    std::snprintf(s, sizeof s, "dist %g%s, pos %g%s", weight, normalize ? " normalised" : "",
+                  position_weight, pin ? ", pin" : "");
     return s;
   }
   SpectralInitOptions Options() const {
     SpectralInitOptions o;
     o.landmark_distance_weight = weight;
     o.pin_landmarks = pin;
+    o.normalize_landmark_distances = normalize;
+    o.landmark_position_weight = position_weight;
     return o;
   }
 };
@@ -88,7 +95,11 @@ int main(int argc, char** argv) {
       const size_t colon = v.find(':');
       Variant x;
       x.weight = std::atof(v.substr(0, colon).c_str());
-      x.pin = colon != std::string::npos && std::atoi(v.substr(colon + 1).c_str()) != 0;
+      // W:P or W:P:N (N = 1: normalised distances)
+      const std::string rest = colon == std::string::npos ? "" : v.substr(colon + 1);
+      x.pin = !rest.empty() && rest[0] == '1';
+      x.normalize = rest.size() >= 3 && rest[2] == '1';
+      if (rest.size() > 4) x.position_weight = std::atof(rest.substr(4).c_str());
       variants.push_back(x);
     } else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());

@@ -9,6 +9,7 @@
 #include "libmatch/init/landmark_distances.h"
 #include "libmatch/init/spectral_descriptors.h"
 #include "libmatch/init/nearest_rows.h"
+#include "libmatch/init/rigid_alignment.h"
 #include "libmatch/init/zoomout.h"
 #include "libmatch/util/error.h"
 
@@ -29,6 +30,8 @@ void CheckOptions(const SpectralInitOptions& o) {
     throw InputError("spectral init: num_wks_energies and descriptor_stride must be positive");
   if (!(o.landmark_distance_weight >= 0.0) || !std::isfinite(o.landmark_distance_weight))
     throw InputError("spectral init: landmark_distance_weight must be finite and non-negative");
+  if (!(o.landmark_position_weight >= 0.0) || !std::isfinite(o.landmark_position_weight))
+    throw InputError("spectral init: landmark_position_weight must be finite and non-negative");
 }
 
 // Landmark ids of one mesh, in pair order.
@@ -41,15 +44,50 @@ LandmarkIds SplitLandmarks(const LandmarkPairs& landmarks_AB) {
   return ids;
 }
 
-// Per-mesh landmark data for guided ZoomOut: w·(edge distances to the landmarks), #V×L, or empty.
-Eigen::MatrixXd GuidanceFeatures(const SpectralShape& shape, const std::vector<int>& landmarks,
+// w·(edge distances to the landmarks), #V×L, each column optionally divided by its mean.
+Eigen::MatrixXd DistanceFeatures(const SpectralShape& shape, const std::vector<int>& landmarks,
                                  const SpectralInitOptions& o) {
-  if (o.landmark_distance_weight == 0.0) return {};
   Eigen::MatrixXd D = LandmarkEdgeDistances(shape.V, shape.F, landmarks);
   if (!D.allFinite())
     throw InputError("spectral init: landmark distances need every vertex connected to every "
                      "landmark (the mesh has several components)");
+  if (o.normalize_landmark_distances) {
+    const Eigen::VectorXd& mass = shape.spectrum.mass;
+    for (Eigen::Index l = 0; l < D.cols(); ++l) {
+      const double mean = mass.dot(D.col(l)) / mass.sum();
+      if (mean > 0.0) D.col(l) /= mean;
+    }
+  }
   return o.landmark_distance_weight * D;
+}
+
+// The extra coordinates of guided ZoomOut for the map B → A (see SpectralInitOptions): distance
+// and/or position blocks side by side; empty when both weights are zero.
+void GuidanceFeatures(const SpectralShape& A, const SpectralShape& B, const LandmarkIds& ids,
+                      const SpectralInitOptions& o, Eigen::MatrixXd* features_A,
+                      Eigen::MatrixXd* features_B) {
+  std::vector<Eigen::MatrixXd> blocks_A, blocks_B;
+  if (o.landmark_distance_weight > 0.0) {
+    blocks_A.push_back(DistanceFeatures(A, ids.A, o));
+    blocks_B.push_back(DistanceFeatures(B, ids.B, o));
+  }
+  if (o.landmark_position_weight > 0.0) {
+    LandmarkPairs pairs;
+    for (size_t l = 0; l < ids.A.size(); ++l) pairs.pairs.emplace_back(ids.A[l], ids.B[l]);
+    const RigidTransform A_to_B = AlignByLandmarks(A.V, B.V, pairs);
+    blocks_A.push_back(o.landmark_position_weight * A_to_B.Apply(A.V));
+    blocks_B.push_back(o.landmark_position_weight * B.V);
+  }
+  auto join = [](const std::vector<Eigen::MatrixXd>& blocks, Eigen::Index rows) {
+    Eigen::Index cols = 0;
+    for (const auto& b : blocks) cols += b.cols();
+    Eigen::MatrixXd out(rows, cols);
+    Eigen::Index c = 0;
+    for (const auto& b : blocks) out.middleCols(c, b.cols()) = b, c += b.cols();
+    return out;
+  };
+  *features_A = join(blocks_A, A.V.rows());
+  *features_B = join(blocks_B, B.V.rows());
 }
 
 // The point of A at vertex v (on its first incident face).
@@ -81,11 +119,10 @@ Eigen::MatrixXd Descriptors(const LaplaceSpectrum& spectrum, const std::vector<i
   return D;
 }
 
-// The map B → A from descriptors already prepared on both shapes. features_A/B: GuidanceFeatures
-// (or empty); ids: the landmarks, pinned when the options say so.
+// The map B → A from descriptors already prepared on both shapes; ids: the landmarks (guidance
+// and pinning when the options ask for them).
 SurfaceMap MapBA(const SpectralShape& A, const SpectralShape& B, const FunctionalMapInputs& in_A,
-                 const FunctionalMapInputs& in_B, const Eigen::MatrixXd& features_A,
-                 const Eigen::MatrixXd& features_B, const LandmarkIds& ids,
+                 const FunctionalMapInputs& in_B, const LandmarkIds& ids,
                  const SpectralInitOptions& o) {
   Eigen::MatrixXd C_AB = FitFunctionalMap(in_A, in_B, o.fmap);
   if (!o.zoomout) {
@@ -99,8 +136,7 @@ SurfaceMap MapBA(const SpectralShape& A, const SpectralShape& B, const Functiona
   zo.k_end = o.zoomout_end;
   zo.step = o.zoomout_step;
   ZoomOutGuidance guidance;
-  guidance.features_A = features_A;
-  guidance.features_B = features_B;
+  GuidanceFeatures(A, B, ids, o, &guidance.features_A, &guidance.features_B);
   if (o.pin_landmarks)
     for (size_t l = 0; l < ids.A.size(); ++l) guidance.pinned.emplace_back(ids.A[l], ids.B[l]);
   const ZoomOutResult zoom =
@@ -153,8 +189,7 @@ SurfaceMap SpectralMapBA(const SpectralShape& A, const SpectralShape& B,
       PrepareFunctionalMapInputs(A.spectrum, Descriptors(A.spectrum, ids.A, options), k);
   const FunctionalMapInputs in_B =
       PrepareFunctionalMapInputs(B.spectrum, Descriptors(B.spectrum, ids.B, options), k);
-  return MapBA(A, B, in_A, in_B, GuidanceFeatures(A, ids.A, options),
-               GuidanceFeatures(B, ids.B, options), ids, options);
+  return MapBA(A, B, in_A, in_B, ids, options);
 }
 
 InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
@@ -171,12 +206,10 @@ InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& 
       PrepareFunctionalMapInputs(S.spectrum, Descriptors(S.spectrum, ids.A, options), k);
   const FunctionalMapInputs in_T =
       PrepareFunctionalMapInputs(T.spectrum, Descriptors(T.spectrum, ids.B, options), k);
-  const Eigen::MatrixXd features_S = GuidanceFeatures(S, ids.A, options);
-  const Eigen::MatrixXd features_T = GuidanceFeatures(T, ids.B, options);
   InitialMaps maps;
   // P: per source vertex a point on the target; Q: per target vertex a point on the source.
-  maps.forward = MapBA(T, S, in_T, in_S, features_T, features_S, reversed, options);
-  maps.backward = MapBA(S, T, in_S, in_T, features_S, features_T, ids, options);
+  maps.forward = MapBA(T, S, in_T, in_S, reversed, options);
+  maps.backward = MapBA(S, T, in_S, in_T, ids, options);
   return maps;
 }
 

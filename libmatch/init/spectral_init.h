@@ -29,6 +29,16 @@ struct SpectralInitOptions {
   // (wings, arms, plier handles) on the side the landmarks say. pin_landmarks: every landmark
   // vertex maps exactly onto its partner vertex.
   double landmark_distance_weight = 0.0;
+  // Divide each landmark's distance column by its area-weighted mean before weighting, so that
+  // parts stretched differently on the two shapes (a long fuselage against a short one) still
+  // agree in relative terms.
+  bool normalize_landmark_distances = false;
+  // Extrinsic guidance (off by default; for shapes in comparable poses, e.g. rigid objects):
+  // w > 0 rigidly aligns one unit-area mesh to the other by the landmark positions (Kabsch, no
+  // reflection; ≥ 3 landmarks not on one line) and appends w·(aligned vertex positions) to the
+  // embeddings of ZoomOut's point-to-point steps. Separates intrinsic twins (the top and bottom
+  // of a thin wing) that no intrinsic quantity can.
+  double landmark_position_weight = 0.0;
   bool pin_landmarks = false;
   // Final conversion to points inside triangles (true) or to target vertices (false).
   bool refine_to_surface_points = true;

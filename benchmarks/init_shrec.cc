@@ -23,6 +23,8 @@
 
 #include "libmatch/eval/geodesic_error.h"
 #include "libmatch/eval/ground_truth.h"
+#include "libmatch/eval/reversibility.h"
+#include "libmatch/init/rigid_alignment.h"
 #include "libmatch/init/spectral_init.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
@@ -58,6 +60,7 @@ struct Shape {
 };
 
 bool g_exact = false;
+bool g_print_rms = false;
 
 double GeodesicError(const TriangleMesh& target, const SurfaceMap& P, const std::vector<int>& src,
                      const std::vector<int>& tgt) {
@@ -89,6 +92,7 @@ int main(int argc, char** argv) {
     else if (a == "--faust") faust = true;
     else if (a == "--no-shrec") shrec = false;
     else if (a == "--exact") g_exact = true;
+    else if (a == "--rms") g_print_rms = true;
     else if (a == "--class" && i + 1 < argc) only_classes.push_back(argv[++i]);
     else if (a == "--variant" && i + 1 < argc) {
       const std::string v = argv[++i];
@@ -111,7 +115,8 @@ int main(int argc, char** argv) {
     std::printf("no benchmark data at %s\n", data.c_str());
     return 0;
   }
-  std::printf("| pair | variant | error fwd | error bwd | time [s] (both maps) |\n|---|---|---|---|---|\n");
+  std::printf("| pair | variant | error fwd | error bwd | time [s] (both maps) | round trips |\n"
+              "|---|---|---|---|---|---|\n");
   const SpectralInitOptions base;
   if (shrec) {
     const std::string dir = data + "/shrec07";
@@ -153,6 +158,9 @@ int main(int argc, char** argv) {
           }
           const std::string label =
               c.name + " " + std::to_string(c.ids[i]) + "→" + std::to_string(c.ids[j]);
+          if (g_print_rms)
+            std::printf("| %s | landmark Kabsch rms %.4f (unit area) |\n", label.c_str(),
+                        AlignByLandmarks(T.spectral.V, S.spectral.V, lm_TS).rms_error);
           for (size_t v = 0; v < variants.size(); ++v) {
             const auto t0 = std::chrono::steady_clock::now();
             const SpectralInitOptions o = variants[v].Options();
@@ -161,8 +169,10 @@ int main(int argc, char** argv) {
             const double t = Seconds(t0);
             const double fwd = GeodesicError(T.mesh, P, eval_S, eval_T);
             const double bwd = GeodesicError(S.mesh, Q, eval_T, eval_S);
-            std::printf("| %s | %s | %.4f | %.4f | %.2f |\n", label.c_str(), variants[v].Name().c_str(),
-                        fwd, bwd, t);
+            const Reversibility rev = ComputeReversibility(S.mesh, T.mesh, P, Q);
+            std::printf("| %s | %s | %.4f | %.4f | %.2f | %.4f |\n", label.c_str(),
+                        variants[v].Name().c_str(), fwd, bwd, t,
+                        rev.source_round_trip + rev.target_round_trip);
             std::fflush(stdout);
             sums[v] += fwd + bwd;
             overall[variants[v].Name()].push_back(fwd);

@@ -31,6 +31,12 @@ const char* kUsage =
     "  --zoomout-step N            basis growth per ZoomOut iteration (default 1)\n"
     "  --no-zoomout                convert the fitted functional map directly\n"
     "  --vertex-output             map to vertices instead of points inside triangles\n"
+    "  --landmark-distances W      ZoomOut also matches W x (edge distance to each landmark)\n"
+    "  --normalize-landmark-distances  each landmark's distances divided by their mean first\n"
+    "  --landmark-positions W      ZoomOut also matches W x (positions after landmark Kabsch)\n"
+    "  --pin-landmarks             landmark vertices map exactly onto their partners\n"
+    "                              (SHREC'07: --landmark-distances 10 --normalize-landmark-distances\n"
+    "                               --landmark-positions 30 --pin-landmarks)\n"
     "Orbifold options (both meshes closed and genus 0; the first landmark pairs are the cones):\n"
     "  --orbifold 442|2222         (4,4,2): 3 cones c1, c2 (order 4), c3 (order 2; default);\n"
     "                              (2,2,2,2): 4 cones of order 2\n"
@@ -57,6 +63,13 @@ int ParseInt(const std::string& text, const char* what) {
   const long v = std::strtol(text.c_str(), &end, 10);
   if (text.empty() || *end != '\0') throw libmatch::InputError(std::string(what) + ": not an integer: '" + text + "'");
   return static_cast<int>(v);
+}
+
+double ParseDouble(const std::string& text, const char* what) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') throw libmatch::InputError(std::string(what) + ": not a number: '" + text + "'");
+  return v;
 }
 
 int Run(int argc, char** argv) {
@@ -94,6 +107,12 @@ int Run(int argc, char** argv) {
     } else if (arg == "--zoomout-step") spectral.zoomout_step = ParseInt(value(), "--zoomout-step");
     else if (arg == "--no-zoomout") spectral.zoomout = false;
     else if (arg == "--vertex-output") spectral.refine_to_surface_points = false;
+    else if (arg == "--landmark-distances")
+      spectral.landmark_distance_weight = ParseDouble(value(), "--landmark-distances");
+    else if (arg == "--normalize-landmark-distances") spectral.normalize_landmark_distances = true;
+    else if (arg == "--landmark-positions")
+      spectral.landmark_position_weight = ParseDouble(value(), "--landmark-positions");
+    else if (arg == "--pin-landmarks") spectral.pin_landmarks = true;
     else if (arg == "--alignment") alignment = value();
     else if (arg == "--orbifold") {
       const std::string v = value();

@@ -35,6 +35,9 @@ const char* kUsage =
     "  --normalize-landmark-distances  each landmark's distances divided by their mean first\n"
     "  --landmark-positions W      ZoomOut also matches W x (positions after landmark Kabsch)\n"
     "  --pin-landmarks             landmark vertices map exactly onto their partners\n"
+    "  --select-guidance           compute the maps with guidance off, moderate (3, 10, pins) and\n"
+    "                              strong (10, 30, pins) and keep the pair with the smallest\n"
+    "                              round-trip error (no ground truth used)\n"
     "                              (SHREC'07: --landmark-distances 10 --normalize-landmark-distances\n"
     "                               --landmark-positions 30 --pin-landmarks)\n"
     "Orbifold options (both meshes closed and genus 0; the first landmark pairs are the cones):\n"
@@ -77,6 +80,7 @@ int Run(int argc, char** argv) {
   std::string source_path, target_path, method, output, reverse_output, landmarks_path;
   std::string source_vts, target_vts, vts_lines, alignment = "icp";
   SpectralInitOptions spectral;
+  bool select_guidance = false;
   NearestInitOptions nearest;
   OrbifoldType orbifold_type = OrbifoldType::k442;
   for (int i = 1; i < argc; ++i) {
@@ -113,6 +117,7 @@ int Run(int argc, char** argv) {
     else if (arg == "--landmark-positions")
       spectral.landmark_position_weight = ParseDouble(value(), "--landmark-positions");
     else if (arg == "--pin-landmarks") spectral.pin_landmarks = true;
+    else if (arg == "--select-guidance") select_guidance = true;
     else if (arg == "--alignment") alignment = value();
     else if (arg == "--orbifold") {
       const std::string v = value();
@@ -187,6 +192,14 @@ int Run(int argc, char** argv) {
         std::fprintf(stderr, "warning: a reflection fits the target much better than any rotation; "
                              "the source may be mirrored (try --allow-reflection)\n");
     }
+  } else if (select_guidance && init.method == InitMethod::kSpectral) {
+    const SpectralSelection sel =
+        SelectSpectralInitialMaps(source, target, landmarks, DefaultGuidanceCandidates(spectral));
+    static const char* kNames[] = {"off", "moderate", "strong"};
+    for (size_t c = 0; c < sel.round_trips.size(); ++c)
+      std::printf("guidance %s: round trip %.6g%s\n", kNames[c], sel.round_trips[c],
+                  static_cast<int>(c) == sel.chosen ? " (chosen)" : "");
+    maps = sel.maps;
   } else {
     maps = ComputeInitialMaps(source, target, landmarks, init);
   }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "libmatch/eval/reversibility.h"
 #include "libmatch/init/functional_map_conversion.h"
 #include "libmatch/init/landmark_distances.h"
 #include "libmatch/init/spectral_descriptors.h"
@@ -211,6 +212,54 @@ InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& 
   maps.forward = MapBA(T, S, in_T, in_S, reversed, options);
   maps.backward = MapBA(S, T, in_S, in_T, ids, options);
   return maps;
+}
+
+SpectralSelection SelectSpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
+                                            const LandmarkPairs& landmarks,
+                                            const std::vector<SpectralInitOptions>& candidates) {
+  if (candidates.empty()) throw InputError("spectral init: no candidate settings to choose from");
+  if (landmarks.empty()) throw InputError("spectral init: at least one landmark pair is needed");
+  CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
+  // One spectrum per mesh for all candidates; the descriptors use the whole spectrum, so a
+  // candidate needing fewer eigenpairs would not give its own maps.
+  for (const SpectralInitOptions& c : candidates) {
+    CheckOptions(c);
+    if (SpectrumSize(c) != SpectrumSize(candidates[0]))
+      throw InputError("spectral init: candidate settings need spectra of different sizes (" +
+                       std::to_string(SpectrumSize(c)) + " and " +
+                       std::to_string(SpectrumSize(candidates[0])) + " eigenpairs)");
+  }
+  const SpectralShape S = PrepareSpectralShape(source, candidates[0]);
+  const SpectralShape T = PrepareSpectralShape(target, candidates[0]);
+  const LandmarkPairs reversed = landmarks.Reversed();
+  SpectralSelection selection;
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    InitialMaps maps;
+    maps.forward = SpectralMapBA(T, S, reversed, candidates[c]);
+    maps.backward = SpectralMapBA(S, T, landmarks, candidates[c]);
+    const Reversibility r = ComputeReversibility(source, target, maps.forward, maps.backward);
+    const double round_trip = r.source_round_trip + r.target_round_trip;
+    if (!std::isfinite(round_trip)) throw SolveError("spectral init: round-trip error is not finite");
+    selection.round_trips.push_back(round_trip);
+    if (c == 0 || round_trip < selection.round_trips[selection.chosen]) {
+      selection.chosen = static_cast<int>(c);
+      selection.maps = std::move(maps);
+    }
+  }
+  return selection;
+}
+
+std::vector<SpectralInitOptions> DefaultGuidanceCandidates(const SpectralInitOptions& base) {
+  std::vector<SpectralInitOptions> out(3, base);
+  out[0].landmark_distance_weight = out[0].landmark_position_weight = 0.0;
+  out[0].pin_landmarks = false;
+  for (int i = 1; i < 3; ++i) {
+    out[i].normalize_landmark_distances = true;
+    out[i].pin_landmarks = true;
+  }
+  out[1].landmark_distance_weight = 3.0, out[1].landmark_position_weight = 10.0;
+  out[2].landmark_distance_weight = 10.0, out[2].landmark_position_weight = 30.0;
+  return out;
 }
 
 }  // namespace libmatch

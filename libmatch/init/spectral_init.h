@@ -58,6 +58,26 @@ InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& 
                                 const LandmarkPairs& landmarks,
                                 const SpectralInitOptions& options = {});
 
+// Automatic choice among several settings (e.g. guidance off, moderate, strong) by a criterion of
+// the inputs only: the round-trip error ‖Q P X̃ − X̃‖ + ‖P Q X − X‖ of each candidate's pair of maps
+// (ComputeReversibility, unit-area norms). A pair of maps that is wrong on a symmetric or
+// misaligned part rarely stays consistent in both directions.
+struct SpectralSelection {
+  InitialMaps maps;                // the chosen candidate's maps
+  int chosen = 0;                  // its index in `candidates`
+  std::vector<double> round_trips;  // one per candidate
+};
+// candidates: at least one; they must need the same number of eigenpairs (the spectra are computed
+// once). Throws InputError on an empty list, bad candidates or different spectrum sizes. The
+// criterion compares similar settings; it favours collapsed maps (e.g. a tiny functional map
+// without ZoomOut), so do not offer those as candidates.
+SpectralSelection SelectSpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
+                                            const LandmarkPairs& landmarks,
+                                            const std::vector<SpectralInitOptions>& candidates);
+// The three candidates measured on SHREC'07 (BENCHMARKS.md): guidance off; distances 3
+// (normalised) + positions 10 + pins; distances 10 (normalised) + positions 30 + pins.
+std::vector<SpectralInitOptions> DefaultGuidanceCandidates(const SpectralInitOptions& base = {});
+
 // The parts of SpectralInitialMaps, for callers that keep the spectra (e.g. to try several
 // landmark sets). A mesh prepared for spectral matching: spectrum of its unit-area copy with
 // enough eigenpairs for the options, its faces and vertex one-rings.

@@ -173,5 +173,32 @@ TEST(SpectralInitGuidance, RefusesBadWeightsAndTooFewLandmarksForTheAlignment) {
   EXPECT_NO_THROW(SpectralInitialMaps(pair.source, pair.target, two, o));
 }
 
+TEST(SpectralInitGuidance, SelectionKeepsTheCandidateWithTheSmallestRoundTrip) {
+  const MatchingPair pair = testing::MakeEllipsoidPair(2, 3);
+  SpectralInitOptions base;
+  base.num_eigs_fmap = 30;
+  base.zoomout_start = 15;
+  base.zoomout_end = 60;
+  const std::vector<SpectralInitOptions> candidates = DefaultGuidanceCandidates(base);
+  const SpectralSelection sel = SelectSpectralInitialMaps(pair.source, pair.target, pair.landmarks, candidates);
+  ASSERT_EQ(sel.round_trips.size(), candidates.size());
+  EXPECT_EQ(sel.round_trips[sel.chosen], *std::min_element(sel.round_trips.begin(), sel.round_trips.end()));
+  // The chosen maps are exactly that candidate's maps.
+  const InitialMaps direct =
+      SpectralInitialMaps(pair.source, pair.target, pair.landmarks, candidates[sel.chosen]);
+  ASSERT_EQ(direct.forward.size(), sel.maps.forward.size());
+  for (int i = 0; i < direct.forward.size(); ++i) {
+    EXPECT_EQ(direct.forward[i].face, sel.maps.forward[i].face);
+    EXPECT_LT((direct.forward[i].bary - sel.maps.forward[i].bary).norm(), 1e-12);
+  }
+  std::printf("round trips: off %.4f, moderate %.4f, strong %.4f; chosen %d\n", sel.round_trips[0],
+              sel.round_trips[1], sel.round_trips[2], sel.chosen);
+  EXPECT_LT(MeanMapError(sel.maps.forward, pair.target, pair.truth_forward), 0.03);
+  EXPECT_THROW(SelectSpectralInitialMaps(pair.source, pair.target, pair.landmarks, {}), InputError);
+  std::vector<SpectralInitOptions> mixed = candidates;
+  mixed[1].zoomout_end = 50;
+  EXPECT_THROW(SelectSpectralInitialMaps(pair.source, pair.target, pair.landmarks, mixed), InputError);
+}
+
 }  // namespace
 }  // namespace libmatch

@@ -22,7 +22,7 @@ struct SpectralInitOptions {
   int num_wks_energies = 100;  // energies of the WKS and of each landmark's wave kernel map
   int descriptor_stride = 5;   // keep every n-th energy as a descriptor (fewer, less redundant)
   FunctionalMapOptions fmap;
-  // Landmark guidance of ZoomOut (both off by default). landmark_distance_weight w > 0: every
+  // Landmark guidance of ZoomOut (all off by default). landmark_distance_weight w > 0: every
   // point-to-point step also compares w·(edge-path distance to each landmark) on the unit-area
   // meshes, so that a vertex goes to a place about as far from each partner landmark as it is
   // from its own: this keeps parts of an intrinsically symmetric or non-isometric shape

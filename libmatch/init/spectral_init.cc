@@ -1,12 +1,16 @@
 #include "libmatch/init/spectral_init.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
+#include "libmatch/eval/reversibility.h"
 #include "libmatch/init/functional_map_conversion.h"
+#include "libmatch/init/landmark_distances.h"
 #include "libmatch/init/spectral_descriptors.h"
 #include "libmatch/init/nearest_rows.h"
+#include "libmatch/init/rigid_alignment.h"
 #include "libmatch/init/zoomout.h"
 #include "libmatch/util/error.h"
 
@@ -25,6 +29,80 @@ void CheckOptions(const SpectralInitOptions& o) {
                      "zoomout_end and zoomout_step >= 1");
   if (o.num_wks_energies < 1 || o.descriptor_stride < 1)
     throw InputError("spectral init: num_wks_energies and descriptor_stride must be positive");
+  if (!(o.landmark_distance_weight >= 0.0) || !std::isfinite(o.landmark_distance_weight))
+    throw InputError("spectral init: landmark_distance_weight must be finite and non-negative");
+  if (!(o.landmark_position_weight >= 0.0) || !std::isfinite(o.landmark_position_weight))
+    throw InputError("spectral init: landmark_position_weight must be finite and non-negative");
+}
+
+// Landmark ids of one mesh, in pair order.
+struct LandmarkIds {
+  std::vector<int> A, B;
+};
+LandmarkIds SplitLandmarks(const LandmarkPairs& landmarks_AB) {
+  LandmarkIds ids;
+  for (const auto& [a, b] : landmarks_AB.pairs) ids.A.push_back(a), ids.B.push_back(b);
+  return ids;
+}
+
+// w·(edge distances to the landmarks), #V×L, each column optionally divided by its mean.
+Eigen::MatrixXd DistanceFeatures(const SpectralShape& shape, const std::vector<int>& landmarks,
+                                 const SpectralInitOptions& o) {
+  Eigen::MatrixXd D = LandmarkEdgeDistances(shape.V, shape.F, landmarks);
+  if (!D.allFinite())
+    throw InputError("spectral init: landmark distances need every vertex connected to every "
+                     "landmark (the mesh has several components)");
+  if (o.normalize_landmark_distances) {
+    const Eigen::VectorXd& mass = shape.spectrum.mass;
+    for (Eigen::Index l = 0; l < D.cols(); ++l) {
+      const double mean = mass.dot(D.col(l)) / mass.sum();
+      if (mean > 0.0) D.col(l) /= mean;
+    }
+  }
+  return o.landmark_distance_weight * D;
+}
+
+// The extra coordinates of guided ZoomOut for the map B → A (see SpectralInitOptions): distance
+// and/or position blocks side by side; empty when both weights are zero.
+void GuidanceFeatures(const SpectralShape& A, const SpectralShape& B, const LandmarkIds& ids,
+                      const SpectralInitOptions& o, Eigen::MatrixXd* features_A,
+                      Eigen::MatrixXd* features_B) {
+  std::vector<Eigen::MatrixXd> blocks_A, blocks_B;
+  if (o.landmark_distance_weight > 0.0) {
+    blocks_A.push_back(DistanceFeatures(A, ids.A, o));
+    blocks_B.push_back(DistanceFeatures(B, ids.B, o));
+  }
+  if (o.landmark_position_weight > 0.0) {
+    LandmarkPairs pairs;
+    for (size_t l = 0; l < ids.A.size(); ++l) pairs.pairs.emplace_back(ids.A[l], ids.B[l]);
+    const RigidTransform A_to_B = AlignByLandmarks(A.V, B.V, pairs);
+    blocks_A.push_back(o.landmark_position_weight * A_to_B.Apply(A.V));
+    blocks_B.push_back(o.landmark_position_weight * B.V);
+  }
+  auto join = [](const std::vector<Eigen::MatrixXd>& blocks, Eigen::Index rows) {
+    Eigen::Index cols = 0;
+    for (const auto& b : blocks) cols += b.cols();
+    Eigen::MatrixXd out(rows, cols);
+    Eigen::Index c = 0;
+    for (const auto& b : blocks) out.middleCols(c, b.cols()) = b, c += b.cols();
+    return out;
+  };
+  *features_A = join(blocks_A, A.V.rows());
+  *features_B = join(blocks_B, B.V.rows());
+}
+
+// The point of A at vertex v (on its first incident face).
+SurfacePoint PointAtVertex(const Faces& F, int v) {
+  for (int f = 0; f < F.rows(); ++f)
+    for (int c = 0; c < 3; ++c)
+      if (F(f, c) == v) {
+        SurfacePoint p;
+        p.face = f;
+        p.bary = Eigen::Vector3d::Zero();
+        p.bary(c) = 1.0;
+        return p;
+      }
+  throw InputError("spectral init: landmark vertex " + std::to_string(v) + " is on no face");
 }
 
 // WKS columns followed by one wave-kernel-map block per landmark, every stride-th energy,
@@ -42,9 +120,11 @@ Eigen::MatrixXd Descriptors(const LaplaceSpectrum& spectrum, const std::vector<i
   return D;
 }
 
-// The map B → A from descriptors already prepared on both shapes.
+// The map B → A from descriptors already prepared on both shapes; ids: the landmarks (guidance
+// and pinning when the options ask for them).
 SurfaceMap MapBA(const SpectralShape& A, const SpectralShape& B, const FunctionalMapInputs& in_A,
-                 const FunctionalMapInputs& in_B, const SpectralInitOptions& o) {
+                 const FunctionalMapInputs& in_B, const LandmarkIds& ids,
+                 const SpectralInitOptions& o) {
   Eigen::MatrixXd C_AB = FitFunctionalMap(in_A, in_B, o.fmap);
   if (!o.zoomout) {
     const Eigen::MatrixXd Phi_A = A.spectrum.eigenvectors.leftCols(o.num_eigs_fmap);
@@ -56,12 +136,21 @@ SurfaceMap MapBA(const SpectralShape& A, const SpectralShape& B, const Functiona
   ZoomOutOptions zo;
   zo.k_end = o.zoomout_end;
   zo.step = o.zoomout_step;
+  ZoomOutGuidance guidance;
+  GuidanceFeatures(A, B, ids, o, &guidance.features_A, &guidance.features_B);
+  if (o.pin_landmarks)
+    for (size_t l = 0; l < ids.A.size(); ++l) guidance.pinned.emplace_back(ids.A[l], ids.B[l]);
   const ZoomOutResult zoom =
-      ZoomOut(C_AB.topLeftCorner(k0, k0), A.spectrum, B.spectrum, zo, &A.neighbours);
+      ZoomOut(C_AB.topLeftCorner(k0, k0), A.spectrum, B.spectrum, zo, &A.neighbours, &guidance);
   if (!o.refine_to_surface_points) return SurfaceMap::FromVertexMap(zoom.map_BA, A.F);
-  return RefineVertexMapToSurfacePoints(zoom.C_AB, A.spectrum.eigenvectors.leftCols(o.zoomout_end),
-                                        B.spectrum.eigenvectors.leftCols(o.zoomout_end), A.F,
-                                        zoom.map_BA);
+  SurfaceMap map =
+      RefineVertexMapToSurfacePoints(zoom.C_AB, A.spectrum.eigenvectors.leftCols(o.zoomout_end),
+                                     B.spectrum.eigenvectors.leftCols(o.zoomout_end), A.F,
+                                     zoom.map_BA);
+  // The refinement may slide a pinned vertex into a neighbouring triangle: put it back.
+  if (o.pin_landmarks)
+    for (size_t l = 0; l < ids.A.size(); ++l) map[ids.B[l]] = PointAtVertex(A.F, ids.A[l]);
+  return map;
 }
 
 void CheckShapeSizes(const SpectralShape& A, const SpectralShape& B, const SpectralInitOptions& o) {
@@ -81,8 +170,8 @@ SpectralShape PrepareSpectralShape(const TriangleMesh& mesh, const SpectralInitO
                      " vertices is too small for " + std::to_string(k) + " eigenpairs");
   const Similarity unit = UnitAreaSimilarity(mesh);
   SpectralShape shape;
-  shape.spectrum =
-      ComputeLaplaceSpectrum(mesh.WithVertices(unit.Apply(mesh.V())), k, options.spectrum);
+  shape.spectrum = ComputeLaplaceSpectrum(mesh.WithVertices(unit.Apply(mesh.V())), k, options.spectrum);
+  shape.V = unit.Apply(mesh.V());
   shape.F = mesh.F();
   shape.neighbours = VertexNeighbours(mesh.F(), mesh.num_vertices());
   return shape;
@@ -95,14 +184,13 @@ SurfaceMap SpectralMapBA(const SpectralShape& A, const SpectralShape& B,
   CheckLandmarks(landmarks_AB, static_cast<int>(A.spectrum.eigenvectors.rows()),
                  static_cast<int>(B.spectrum.eigenvectors.rows()));
   CheckShapeSizes(A, B, options);
-  std::vector<int> lm_A, lm_B;
-  for (const auto& [a, b] : landmarks_AB.pairs) lm_A.push_back(a), lm_B.push_back(b);
+  const LandmarkIds ids = SplitLandmarks(landmarks_AB);
   const int k = options.num_eigs_fmap;
   const FunctionalMapInputs in_A =
-      PrepareFunctionalMapInputs(A.spectrum, Descriptors(A.spectrum, lm_A, options), k);
+      PrepareFunctionalMapInputs(A.spectrum, Descriptors(A.spectrum, ids.A, options), k);
   const FunctionalMapInputs in_B =
-      PrepareFunctionalMapInputs(B.spectrum, Descriptors(B.spectrum, lm_B, options), k);
-  return MapBA(A, B, in_A, in_B, options);
+      PrepareFunctionalMapInputs(B.spectrum, Descriptors(B.spectrum, ids.B, options), k);
+  return MapBA(A, B, in_A, in_B, ids, options);
 }
 
 InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
@@ -112,17 +200,66 @@ InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& 
   CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
   const SpectralShape S = PrepareSpectralShape(source, options);
   const SpectralShape T = PrepareSpectralShape(target, options);
-  std::vector<int> lm_S, lm_T;
-  for (const auto& [s, t] : landmarks.pairs) lm_S.push_back(s), lm_T.push_back(t);
+  const LandmarkIds ids = SplitLandmarks(landmarks);  // A = source, B = target
+  const LandmarkIds reversed{ids.B, ids.A};
   const int k = options.num_eigs_fmap;
   const FunctionalMapInputs in_S =
-      PrepareFunctionalMapInputs(S.spectrum, Descriptors(S.spectrum, lm_S, options), k);
+      PrepareFunctionalMapInputs(S.spectrum, Descriptors(S.spectrum, ids.A, options), k);
   const FunctionalMapInputs in_T =
-      PrepareFunctionalMapInputs(T.spectrum, Descriptors(T.spectrum, lm_T, options), k);
+      PrepareFunctionalMapInputs(T.spectrum, Descriptors(T.spectrum, ids.B, options), k);
   InitialMaps maps;
-  maps.forward = MapBA(T, S, in_T, in_S, options);   // P: per source vertex a point on the target
-  maps.backward = MapBA(S, T, in_S, in_T, options);  // Q: per target vertex a point on the source
+  // P: per source vertex a point on the target; Q: per target vertex a point on the source.
+  maps.forward = MapBA(T, S, in_T, in_S, reversed, options);
+  maps.backward = MapBA(S, T, in_S, in_T, ids, options);
   return maps;
+}
+
+SpectralSelection SelectSpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
+                                            const LandmarkPairs& landmarks,
+                                            const std::vector<SpectralInitOptions>& candidates) {
+  if (candidates.empty()) throw InputError("spectral init: no candidate settings to choose from");
+  if (landmarks.empty()) throw InputError("spectral init: at least one landmark pair is needed");
+  CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
+  // One spectrum per mesh for all candidates; the descriptors use the whole spectrum, so a
+  // candidate needing fewer eigenpairs would not give its own maps.
+  for (const SpectralInitOptions& c : candidates) {
+    CheckOptions(c);
+    if (SpectrumSize(c) != SpectrumSize(candidates[0]))
+      throw InputError("spectral init: candidate settings need spectra of different sizes (" +
+                       std::to_string(SpectrumSize(c)) + " and " +
+                       std::to_string(SpectrumSize(candidates[0])) + " eigenpairs)");
+  }
+  const SpectralShape S = PrepareSpectralShape(source, candidates[0]);
+  const SpectralShape T = PrepareSpectralShape(target, candidates[0]);
+  const LandmarkPairs reversed = landmarks.Reversed();
+  SpectralSelection selection;
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    InitialMaps maps;
+    maps.forward = SpectralMapBA(T, S, reversed, candidates[c]);
+    maps.backward = SpectralMapBA(S, T, landmarks, candidates[c]);
+    const Reversibility r = ComputeReversibility(source, target, maps.forward, maps.backward);
+    const double round_trip = r.source_round_trip + r.target_round_trip;
+    if (!std::isfinite(round_trip)) throw SolveError("spectral init: round-trip error is not finite");
+    selection.round_trips.push_back(round_trip);
+    if (c == 0 || round_trip < selection.round_trips[selection.chosen]) {
+      selection.chosen = static_cast<int>(c);
+      selection.maps = std::move(maps);
+    }
+  }
+  return selection;
+}
+
+std::vector<SpectralInitOptions> DefaultGuidanceCandidates(const SpectralInitOptions& base) {
+  std::vector<SpectralInitOptions> out(3, base);
+  out[0].landmark_distance_weight = out[0].landmark_position_weight = 0.0;
+  out[0].pin_landmarks = false;
+  for (int i = 1; i < 3; ++i) {
+    out[i].normalize_landmark_distances = true;
+    out[i].pin_landmarks = true;
+  }
+  out[1].landmark_distance_weight = 3.0, out[1].landmark_position_weight = 10.0;
+  out[2].landmark_distance_weight = 10.0, out[2].landmark_position_weight = 30.0;
+  return out;
 }
 
 }  // namespace libmatch

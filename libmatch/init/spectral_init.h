@@ -22,6 +22,24 @@ struct SpectralInitOptions {
   int num_wks_energies = 100;  // energies of the WKS and of each landmark's wave kernel map
   int descriptor_stride = 5;   // keep every n-th energy as a descriptor (fewer, less redundant)
   FunctionalMapOptions fmap;
+  // Landmark guidance of ZoomOut (all off by default). landmark_distance_weight w > 0: every
+  // point-to-point step also compares w·(edge-path distance to each landmark) on the unit-area
+  // meshes, so that a vertex goes to a place about as far from each partner landmark as it is
+  // from its own: this keeps parts of an intrinsically symmetric or non-isometric shape
+  // (wings, arms, plier handles) on the side the landmarks say. pin_landmarks: every landmark
+  // vertex maps exactly onto its partner vertex.
+  double landmark_distance_weight = 0.0;
+  // Divide each landmark's distance column by its area-weighted mean before weighting, so that
+  // parts stretched differently on the two shapes (a long fuselage against a short one) still
+  // agree in relative terms.
+  bool normalize_landmark_distances = false;
+  // Extrinsic guidance (off by default; for shapes in comparable poses, e.g. rigid objects):
+  // w > 0 rigidly aligns one unit-area mesh to the other by the landmark positions (Kabsch, no
+  // reflection; ≥ 3 landmarks not on one line) and appends w·(aligned vertex positions) to the
+  // embeddings of ZoomOut's point-to-point steps. Separates intrinsic twins (the top and bottom
+  // of a thin wing) that no intrinsic quantity can.
+  double landmark_position_weight = 0.0;
+  bool pin_landmarks = false;
   // Final conversion to points inside triangles (true) or to target vertices (false).
   bool refine_to_surface_points = true;
   LaplaceSpectrumOptions spectrum;
@@ -40,11 +58,32 @@ InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& 
                                 const LandmarkPairs& landmarks,
                                 const SpectralInitOptions& options = {});
 
+// Automatic choice among several settings (e.g. guidance off, moderate, strong) by a criterion of
+// the inputs only: the round-trip error ‖Q P X̃ − X̃‖ + ‖P Q X − X‖ of each candidate's pair of maps
+// (ComputeReversibility, unit-area norms). A pair of maps that is wrong on a symmetric or
+// misaligned part rarely stays consistent in both directions.
+struct SpectralSelection {
+  InitialMaps maps;                // the chosen candidate's maps
+  int chosen = 0;                  // its index in `candidates`
+  std::vector<double> round_trips;  // one per candidate
+};
+// candidates: at least one; they must need the same number of eigenpairs (the spectra are computed
+// once). Throws InputError on an empty list, bad candidates or different spectrum sizes. The
+// criterion compares similar settings; it favours collapsed maps (e.g. a tiny functional map
+// without ZoomOut), so do not offer those as candidates.
+SpectralSelection SelectSpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
+                                            const LandmarkPairs& landmarks,
+                                            const std::vector<SpectralInitOptions>& candidates);
+// The three candidates measured on SHREC'07 (BENCHMARKS.md): guidance off; distances 3
+// (normalised) + positions 10 + pins; distances 10 (normalised) + positions 30 + pins.
+std::vector<SpectralInitOptions> DefaultGuidanceCandidates(const SpectralInitOptions& base = {});
+
 // The parts of SpectralInitialMaps, for callers that keep the spectra (e.g. to try several
 // landmark sets). A mesh prepared for spectral matching: spectrum of its unit-area copy with
 // enough eigenpairs for the options, its faces and vertex one-rings.
 struct SpectralShape {
   LaplaceSpectrum spectrum;
+  Vertices V;  // #V×3 positions of the unit-area copy (for landmark distances)
   Faces F;
   std::vector<std::vector<int>> neighbours;
 };

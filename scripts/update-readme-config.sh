@@ -2,7 +2,7 @@
 # Refreshes README.md's configuration reference from `match --help` (a test checks they agree).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build/bin/match --help | sed -n '/^Configuration fields/,$p' > /tmp/libmatch-config-ref.txt
+${LIBMATCH_BUILD:-build}/bin/match --help | sed -n '/^Configuration fields/,$p' > /tmp/libmatch-config-ref.txt
 python3 - <<'PY'
 import re
 readme = open("README.md").read()

@@ -12,6 +12,9 @@ initial_map:
   source_landmarks: ../../../shared/data/shrec07/landmarks/161.vts
   target_landmarks: ../../../shared/data/shrec07/landmarks/162.vts
   landmark_lines: [0, 1, 2, 3, 4, 5, 6, 7, 8]
+  # Landmark-guided ZoomOut, the setting chosen per pair by the maps' round-trip error (no ground
+  # truth): on SHREC'07 it halves the initial error (BENCHMARKS.md, "landmark-driven initial maps")
+  spectral: {landmark_guidance: select}
 energy:
   alpha: 20
   eta: 0.002

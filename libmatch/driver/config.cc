@@ -215,6 +215,8 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   spectral.Get("zoomout_start", &so.zoomout_start);
   spectral.Get("zoomout_end", &so.zoomout_end);
   spectral.Get("zoomout_step", &so.zoomout_step);
+  spectral.GetChoice("landmark_guidance", &c.initial_map.landmark_guidance,
+                     {"none", "moderate", "strong", "select"});
   if (so.num_eigs_fmap < 2 || so.zoomout_start < 1 || so.zoomout_start > so.num_eigs_fmap ||
       so.zoomout_end < so.zoomout_start || so.zoomout_step < 1)
     throw InputError(path + ": initial_map.spectral needs fmap_size >= 2, 1 <= zoomout_start <= "
@@ -339,6 +341,7 @@ std::string ConfigToYaml(const MatchConfig& c) {
   out << YAML::Key << "zoomout_start" << YAML::Value << so.zoomout_start;
   out << YAML::Key << "zoomout_end" << YAML::Value << so.zoomout_end;
   out << YAML::Key << "zoomout_step" << YAML::Value << so.zoomout_step;
+  out << YAML::Key << "landmark_guidance" << YAML::Value << c.initial_map.landmark_guidance;
   out << YAML::EndMap;
   out << YAML::EndMap;
   out << YAML::Key << "energy" << YAML::Value << YAML::BeginMap;
@@ -417,6 +420,10 @@ paths are relative to the config file; unknown keys are errors):
   initial_map.spectral.zoomout_start, .zoomout_end, .zoomout_step
                             ZoomOut grows the basis from start to end eigenfunctions, step at a
                             time (default 20, 150, 2)
+  initial_map.spectral.landmark_guidance  none (default) | moderate | strong: ZoomOut also
+                            matches landmark distances and landmark-aligned positions, and pins
+                            the landmarks (docs/init.md) | select: all three, keeping the maps
+                            with the smallest round-trip error (no ground truth used)
   energy.alpha              membrane weight (default 20)
   energy.eta                bending weight (default 0.01)
   energy.mu, energy.lambda  Lamé coefficients (default 1, 1)

@@ -32,6 +32,9 @@ struct InitialMapConfig {
   std::vector<int> landmark_lines;  // 0-based lines of the .vts files to use (empty: all)
   // Sizes of the spectral initializer's functional map and ZoomOut (initial_map.spectral.*).
   SpectralInitOptions spectral;
+  // Landmark guidance of ZoomOut: none | moderate | strong (DefaultGuidanceCandidates) | select
+  // (all three, keeping the maps with the smallest round-trip error ‖QPX̃−X̃‖ + ‖PQX−X‖).
+  std::string landmark_guidance = "none";
 };
 
 

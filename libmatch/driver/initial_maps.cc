@@ -1,6 +1,11 @@
 #include "libmatch/driver/initial_maps.h"
 
+#include <cstdio>
+#include <string>
+#include <vector>
+
 #include "libmatch/init/initial_maps.h"
+#include "libmatch/init/spectral_init.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/projection/projector.h"
 #include "libmatch/util/error.h"
@@ -76,10 +81,28 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
   options.nearest.normalize_area = false;  // the driver has already normalised both meshes
   options.orbifold = c.orbifold == "2222" ? OrbifoldType::k2222 : OrbifoldType::k442;
   const LandmarkPairs landmarks = ConfiguredLandmarks(c, source, target);
-  const InitialMaps built = ComputeInitialMaps(source, target, landmarks, options);
+  const std::vector<SpectralInitOptions> guided = DefaultGuidanceCandidates(c.spectral);
+  std::string guidance;
+  InitialMaps built;
+  if (options.method == InitMethod::kSpectral && c.landmark_guidance == "select") {
+    const SpectralSelection selection = SelectSpectralInitialMaps(source, target, landmarks, guided);
+    static const char* kNames[] = {"none", "moderate", "strong"};
+    char text[160];
+    std::snprintf(text, sizeof text, ", landmark guidance selected: %s (round trips %.4g / %.4g / %.4g)",
+                  kNames[selection.chosen], selection.round_trips[0], selection.round_trips[1],
+                  selection.round_trips[2]);
+    guidance = text;
+    built = selection.maps;
+  } else {
+    if (c.landmark_guidance == "moderate") options.spectral = guided[1];
+    if (c.landmark_guidance == "strong") options.spectral = guided[2];
+    if (options.method == InitMethod::kSpectral && c.landmark_guidance != "none")
+      guidance = ", landmark guidance " + c.landmark_guidance;
+    built = ComputeInitialMaps(source, target, landmarks, options);
+  }
   maps.P = built.forward;
   maps.Q = built.backward;
-  maps.description = c.method + " initial maps";
+  maps.description = c.method + " initial maps" + guidance;
   if (c.method == "nearest") maps.description += " (alignment: " + c.align + ")";
   if (!landmarks.empty()) maps.description += " from " + std::to_string(landmarks.size()) + " landmarks";
   return maps;

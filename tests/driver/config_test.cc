@@ -126,6 +126,10 @@ TEST(Config, SpectralSizesAreChecked) {
   EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"initial_map.spectral.zoom=1"}); })
                 .find("initial_map.spectral.zoom"), std::string::npos);
   EXPECT_EQ(LoadMatchConfig(path, {"initial_map.spectral.fmap_size=50"}).initial_map.spectral.num_eigs_fmap, 50);
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"initial_map.spectral.landmark_guidance=auto"}); })
+                .find("none, moderate, strong, select"), std::string::npos);
+  EXPECT_EQ(LoadMatchConfig(path, {"initial_map.spectral.landmark_guidance=select"}).initial_map.landmark_guidance,
+            "select");
 }
 
 // Every field the resolved config contains is documented in the reference text.

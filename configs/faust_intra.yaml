@@ -1,4 +1,7 @@
 # FAUST_r intra-class pair (same subject, different pose), paper §6.1: injective, alpha 20, eta 0.01.
+# From our spectral initial maps the injective model makes 3 of the 10 intra pairs worse (000->006:
+# 0.023 -> 0.034; 006 holds its arms in front of the chest); `--set model=bijective` improves 9 of 10 (mean
+# 0.0204 -> 0.0193; BENCHMARKS.md, "Benchmark report").
 source: ../../shared/data/faust_r/off/tr_reg_000.off
 target: ../../shared/data/faust_r/off/tr_reg_001.off
 model: injective

@@ -248,11 +248,13 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
     if (o.action == PairAction::kSkip) {
       ++result.skipped;
       say(s, "skipped: " + plans[s].reason);
-      ::close(locks[s]);
-      locks[s] = -1;
     } else {
       queue.push_back(s);
     }
+    // Claimed again only when it starts, so that batches running side by side on the same output
+    // (a second terminal, two machines on a shared disk) split the remaining pairs between them.
+    ::close(locks[s]);
+    locks[s] = -1;
   }
 
   std::map<pid_t, Running> running;
@@ -306,6 +308,25 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
     while (!stopping && running.size() < static_cast<size_t>(options.jobs) && !queue.empty()) {
       const size_t s = queue.front();
       queue.pop_front();
+      PairOutcome& o = result.outcomes[s];
+      if (locks[s] < 0) {  // not held yet (a retry keeps its lock): claim, and look again
+        locks[s] = LockPair(options.output_directory, o.name);
+        if (locks[s] < 0) {
+          o.action = PairAction::kBusy;
+          ++result.busy;
+          say(s, "busy (another match-batch is running it)");
+          continue;
+        }
+        plans[s] = PlanPair(selection[s], configs[s]);
+        o.action = plans[s].action;
+        if (o.action == PairAction::kSkip) {
+          ++result.skipped;
+          say(s, "skipped: " + plans[s].reason + " (by another match-batch)");
+          ::close(locks[s]);
+          locks[s] = -1;
+          continue;
+        }
+      }
       try {
         launch(s);
       } catch (const std::exception& e) {  // e.g. a full disk: this pair fails, the others go on

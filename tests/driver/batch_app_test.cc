@@ -66,6 +66,27 @@ TEST(MatchBatchApp, HelpAndBadOptions) {
   EXPECT_FALSE(fs::exists(b.output)) << "nothing may run or be written on bad input";
 }
 
+// Two batches started side by side on the same output split the pairs: a pair is claimed when it
+// starts, not when the batch starts, and none runs twice.
+TEST(MatchBatchApp, SideBySideBatchesShareThePairs) {
+  const TinyBatch b("batch_app_side_by_side");
+  const std::string run = kBatch + " --manifest " + b.manifest_path + " --output " + b.output +
+                          " --data-root " + b.data + " --jobs 1 --set iterations.max=40";
+  RunCommand(run + " > " + b.dir + "/first.log 2>&1 & sleep 0.3; " + run + " > " + b.dir + "/second.log 2>&1; wait");
+  const std::string first = Read(b.dir + "/first.log"), second = Read(b.dir + "/second.log");
+  std::printf("first batch:\n%s\nsecond batch:\n%s\n", first.c_str(), second.c_str());
+  int started_by_second = 0;
+  for (const char* pair : {"a", "b", "c"}) {
+    EXPECT_TRUE(fs::exists(b.Pair(pair) + "/summary.json")) << pair;
+    const std::string log = Read(b.Pair(pair) + "/match.log");
+    size_t runs = 0;
+    for (size_t at = log.find("== match-batch"); at != std::string::npos; at = log.find("== match-batch", at + 1)) ++runs;
+    EXPECT_EQ(runs, 1u) << pair << " ran " << runs << " times";
+    started_by_second += second.find(std::string("] ") + pair + ": starting") != std::string::npos;
+  }
+  EXPECT_GE(started_by_second, 1) << "the second batch found every pair claimed";
+}
+
 TEST(MatchBatchApp, RunsAShardAndCollectsOnlyOnRequest) {
   const TinyBatch b("batch_app_run");
   const std::string common = kBatch + " --manifest " + b.manifest_path + " --output " + b.output;

@@ -233,24 +233,29 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
       std::fflush(log);
     }
   };
-  for (size_t s = 0; s < selection.size(); ++s) {
+  // Locks pair s and plans it; false (lock released) when it is busy or has nothing to do.
+  auto claim = [&](size_t s, const std::string& skip_note) {
     PairOutcome& o = result.outcomes[s];
-    o.name = manifest.pairs[selection[s]].name;
     locks[s] = LockPair(options.output_directory, o.name);
     if (locks[s] < 0) {
       o.action = PairAction::kBusy;
       ++result.busy;
       say(s, "busy (another match-batch is running it)");
-      continue;
+      return false;
     }
     plans[s] = PlanPair(selection[s], configs[s]);
     o.action = plans[s].action;
-    if (o.action == PairAction::kSkip) {
-      ++result.skipped;
-      say(s, "skipped: " + plans[s].reason);
-    } else {
-      queue.push_back(s);
-    }
+    if (o.action != PairAction::kSkip) return true;
+    ++result.skipped;
+    say(s, "skipped: " + plans[s].reason + skip_note);
+    ::close(locks[s]);
+    locks[s] = -1;
+    return false;
+  };
+  for (size_t s = 0; s < selection.size(); ++s) {
+    result.outcomes[s].name = manifest.pairs[selection[s]].name;
+    if (!claim(s, "")) continue;
+    queue.push_back(s);
     // Claimed again only when it starts, so that batches running side by side on the same output
     // (a second terminal, two machines on a shared disk) split the remaining pairs between them.
     ::close(locks[s]);
@@ -308,25 +313,8 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
     while (!stopping && running.size() < static_cast<size_t>(options.jobs) && !queue.empty()) {
       const size_t s = queue.front();
       queue.pop_front();
-      PairOutcome& o = result.outcomes[s];
-      if (locks[s] < 0) {  // not held yet (a retry keeps its lock): claim, and look again
-        locks[s] = LockPair(options.output_directory, o.name);
-        if (locks[s] < 0) {
-          o.action = PairAction::kBusy;
-          ++result.busy;
-          say(s, "busy (another match-batch is running it)");
-          continue;
-        }
-        plans[s] = PlanPair(selection[s], configs[s]);
-        o.action = plans[s].action;
-        if (o.action == PairAction::kSkip) {
-          ++result.skipped;
-          say(s, "skipped: " + plans[s].reason + " (by another match-batch)");
-          ::close(locks[s]);
-          locks[s] = -1;
-          continue;
-        }
-      }
+      // Not held yet (a retry keeps its lock): claim it, and look again at what it needs.
+      if (locks[s] < 0 && !claim(s, " (by another match-batch)")) continue;
       try {
         launch(s);
       } catch (const std::exception& e) {  // e.g. a full disk: this pair fails, the others go on

@@ -1,13 +1,11 @@
 #include "libmatch/mesh/submesh.h"
 
 #include <algorithm>
-#include <functional>
-#include <limits>
 #include <numeric>
-#include <queue>
 #include <string>
 #include <utility>
 
+#include "libmatch/mesh/edge_path_distances.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -104,35 +102,8 @@ Submesh ExtractSubmesh(const TriangleMesh& mesh, const std::vector<char>& keep_f
   return part;
 }
 
-std::vector<double> EdgePathDistances(const TriangleMesh& mesh, int center) {
-  const int nv = mesh.num_vertices();
-  if (center < 0 || center >= nv)
-    throw InputError("EdgePathDistances: vertex " + std::to_string(center) + " outside [0, " +
-                     std::to_string(nv) + ")");
-  std::vector<std::vector<std::pair<int, double>>> adjacent(nv);
-  for (int e = 0; e < mesh.num_edges(); ++e) {
-    const int a = mesh.edges()(e, 0), b = mesh.edges()(e, 1);
-    const double length = (mesh.V().row(a) - mesh.V().row(b)).norm();
-    adjacent[a].emplace_back(b, length);
-    adjacent[b].emplace_back(a, length);
-  }
-  std::vector<double> distance(nv, std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  distance[center] = 0;
-  queue.emplace(0.0, center);
-  while (!queue.empty()) {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (d > distance[v]) continue;
-    for (const auto& [w, length] : adjacent[v])
-      if (d + length < distance[w]) queue.emplace(distance[w] = d + length, w);
-  }
-  return distance;
-}
-
 std::vector<char> FacesWithinRadius(const TriangleMesh& mesh, int center, double radius) {
-  const std::vector<double> distance = EdgePathDistances(mesh, center);
+  const Eigen::VectorXd distance = EdgePathDistances(mesh.V(), mesh.F(), {center}).col(0);
   std::vector<char> keep(mesh.num_faces(), 0);
   for (int f = 0; f < mesh.num_faces(); ++f)
     keep[f] = distance[mesh.F()(f, 0)] <= radius && distance[mesh.F()(f, 1)] <= radius &&

@@ -22,10 +22,8 @@ struct Submesh {
 // Throws InputError if keep_face has the wrong size or selects nothing.
 Submesh ExtractSubmesh(const TriangleMesh& mesh, const std::vector<char>& keep_face);
 
-// Edge-path (Dijkstra) distance from `center` to every vertex; infinity where unreachable.
-std::vector<double> EdgePathDistances(const TriangleMesh& mesh, int center);
-
-// keep_face for the faces whose three vertices lie within `radius` of `center` along edges.
+// keep_face for the faces whose three vertices lie within `radius` of `center` along edges
+// (EdgePathDistances, edge_path_distances.h). Throws InputError if center is not a vertex.
 std::vector<char> FacesWithinRadius(const TriangleMesh& mesh, int center, double radius);
 
 // The rows of `map` (one SurfacePoint per vertex of the whole mesh) for the part's vertices.

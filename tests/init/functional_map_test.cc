@@ -15,13 +15,7 @@
 namespace libmatch {
 namespace {
 
-TriangleMesh Ellipsoid(int subdiv) {
-  const TriangleMesh sphere = MakeIcosphere(subdiv);
-  Vertices V = sphere.V();
-  V.col(0) *= 1.5;
-  V.col(2) *= 0.7;
-  return TriangleMesh(V, sphere.F());
-}
+using testing::Ellipsoid;
 
 // The mesh with vertex i renamed perm(i); faces follow.
 TriangleMesh Renumbered(const TriangleMesh& mesh, const Eigen::VectorXi& perm) {

@@ -37,6 +37,17 @@ inline Eigen::Matrix3d TestRotation() {
   return Eigen::AngleAxisd(0.9, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
 }
 
+// The ellipsoid with semi-axes 1.5, 1, 0.7 on an icosphere with `subdiv` subdivisions. x ↦ −x is
+// an isometry of it, so a map that swaps the two halves is as good as the true one for every
+// intrinsic quantity.
+inline TriangleMesh Ellipsoid(int subdiv) {
+  const TriangleMesh sphere = MakeIcosphere(subdiv);
+  Vertices V = sphere.V();
+  V.col(0) *= 1.5;
+  V.col(2) *= 0.7;
+  return TriangleMesh(V, sphere.F());
+}
+
 namespace detail {
 inline int NearestRow(const Vertices& V, const Eigen::RowVector3d& p) {
   int best = 0;

@@ -18,6 +18,7 @@
 namespace libmatch {
 namespace {
 
+using testing::Ellipsoid;
 using testing::MatchingPair;
 using testing::MeanMapError;
 
@@ -49,16 +50,6 @@ TEST(LandmarkEdgeDistances, AgreeWithBellmanFordAndBoundTheStraightLine) {
   }
   EXPECT_THROW(LandmarkEdgeDistances(grid.V(), grid.F(), {grid.num_vertices()}), InputError);
   EXPECT_THROW(LandmarkEdgeDistances(grid.V(), grid.F(), {-1}), InputError);
-}
-
-// Ellipsoid with semi-axes 1.5, 1, 0.7: x ↦ −x is an isometry, so a functional map that swaps the
-// two halves is as good as the true one for every intrinsic quantity.
-TriangleMesh Ellipsoid(int subdiv) {
-  const TriangleMesh sphere = MakeIcosphere(subdiv);
-  Vertices V = sphere.V();
-  V.col(0) *= 1.5;
-  V.col(2) *= 0.7;
-  return TriangleMesh(V, sphere.F());
 }
 
 TEST(ZoomOutGuidance, LandmarkAnchoredCoordinatesUndoAMirroredStart) {

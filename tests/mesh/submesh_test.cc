@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "libmatch/mesh/edge_path_distances.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/util/error.h"
@@ -36,7 +37,7 @@ TEST(Submesh, SphereCapIsADiscWithConsistentIndices) {
 
 TEST(Submesh, EdgePathDistancesAreShortestPaths) {
   const TriangleMesh grid = MakeGrid(6, 4, 5.0, 3.0);  // unit squares, split into triangles
-  const std::vector<double> d = EdgePathDistances(grid, 0);
+  const Eigen::VectorXd d = EdgePathDistances(grid.V(), grid.F(), {0}).col(0);
   EXPECT_EQ(d[0], 0.0);
   for (int v = 0; v < grid.num_vertices(); ++v) {
     // Never shorter than the straight line, never longer than the axis-aligned path.
@@ -44,7 +45,8 @@ TEST(Submesh, EdgePathDistancesAreShortestPaths) {
     EXPECT_GE(d[v], delta.norm() - 1e-12);
     EXPECT_LE(d[v], std::abs(delta.x()) + std::abs(delta.y()) + 1e-12);
   }
-  EXPECT_THROW(EdgePathDistances(grid, grid.num_vertices()), InputError);
+  EXPECT_THROW(EdgePathDistances(grid.V(), grid.F(), {grid.num_vertices()}), InputError);
+  EXPECT_THROW(FacesWithinRadius(grid, -1, 1.0), InputError);
 }
 
 // Two selected faces of a grid touching at one vertex only: the part keeps one of them, so it is

@@ -1,8 +1,8 @@
 // deform-handles [MESH] [--lift H] [--out FILE]: the "add our terms to your own ceres::Problem"
-// example. It deforms a mesh with a few handle constraints using only libmatch's public term
-// headers and plain Ceres:
-//   - one MembraneResidual (membrane.h) per triangle and one CosineBendingResidual (bending.h) per
-//     interior edge, built from the rest positions;
+// example. It deforms a mesh with a few handle constraints using only libmatch's public headers
+// and plain Ceres:
+//   - AddShellEnergy (shell_elements.h): one MembraneResidual per triangle and one cosine bending
+//     residual per interior edge, built from the rest positions;
 //   - one MismatchResidual (mismatch.h) per handle vertex, with a large weight, pulling it to its
 //     goal position;
 //   - Levenberg–Marquardt on SPARSE_NORMAL_CHOLESKY.
@@ -21,10 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "libmatch/energy/bending.h"
 #include "libmatch/energy/elastic_params.h"
-#include "libmatch/energy/membrane.h"
 #include "libmatch/energy/mismatch.h"
+#include "libmatch/energy/shell_elements.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
@@ -69,22 +68,13 @@ int main(int argc, char** argv) {
 
     // The user's own problem: one 3-vector parameter block per vertex.
     ElasticParams params;  // μ = λ = 1, ε = 1e-4
-    const double alpha = 1.0, eta = 1e-2, handle_weight = 1e4;
+    params.alpha = 1.0;
+    params.eta = 1e-2;
+    const double handle_weight = 1e4;
     Vertices Y = X;
     ceres::Problem problem;
     double* y = Y.data();
-    for (int f = 0; f < rest.num_faces(); ++f) {
-      const int a = rest.F()(f, 0), b = rest.F()(f, 1), c = rest.F()(f, 2);
-      const MembraneRest r(X.row(a).transpose(), X.row(b).transpose(), X.row(c).transpose());
-      problem.AddResidualBlock(MembraneResidual::Create(r, params, alpha), nullptr, y + 3 * a,
-                               y + 3 * b, y + 3 * c);
-    }
-    for (const Hinge& h : rest.hinges()) {
-      const BendingRest r(X.row(h.v0).transpose(), X.row(h.v1).transpose(),
-                          X.row(h.opp0).transpose(), X.row(h.opp1).transpose());
-      problem.AddResidualBlock(CosineBendingResidual::Create(r, eta), nullptr, y + 3 * h.v0,
-                               y + 3 * h.v1, y + 3 * h.opp0, y + 3 * h.opp1);
-    }
+    AddShellEnergy(&problem, rest, params, y);  // α W_mem + η W_bnd (cosine bending)
     for (const auto& [v, goal] : handles)
       problem.AddResidualBlock(MismatchResidual::Create(goal, handle_weight), nullptr, y + 3 * v);
 

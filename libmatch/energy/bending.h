@@ -71,31 +71,61 @@ bool HingeNormals(const T* y0, const T* y1, const T* o0, const T* o1, double min
   return Dot(n0, n0) > min0_sq && Dot(n1, n1) > min1_sq;
 }
 
+// The two residuals given the scale √(2·weight·l̂²/d̂) (shared by the functors below).
+template <typename T>
+bool CosineResidual(const BendingRest& rest, double scale, const char* admissible, const T* y0,
+                    const T* y1, const T* o0, const T* o1, T* residual) {
+  using std::sqrt;
+  if (admissible != nullptr && !*admissible) {
+    residual[0] = T(0.0);  // masked out
+    return true;
+  }
+  T n0[3], n1[3], edge[3];
+  if (!HingeNormals(y0, y1, o0, o1, rest.min_norm0_sq, rest.min_norm1_sq, n0, n1, edge)) {
+    residual[0] = T(0.0);  // degenerate here
+    return admissible == nullptr;
+  }
+  const T cos_angle = Dot(n0, n1) / sqrt(Dot(n0, n0) * Dot(n1, n1));
+  residual[0] = scale * (rest.cos_angle - cos_angle);
+  return true;
+}
+
+template <typename T>
+bool DiscreteShellsResidual(const BendingRest& rest, double scale, const char* admissible,
+                            const T* y0, const T* y1, const T* o0, const T* o1, T* residual) {
+  using std::atan2;
+  using std::sqrt;
+  if (admissible != nullptr && !*admissible) {
+    residual[0] = T(0.0);  // masked out
+    return true;
+  }
+  T n0[3], n1[3], edge[3];
+  if (!HingeNormals(y0, y1, o0, o1, rest.min_norm0_sq, rest.min_norm1_sq, n0, n1, edge)) {
+    residual[0] = T(0.0);  // degenerate here
+    return admissible == nullptr;
+  }
+  T m[3];
+  Cross(n0, n1, m);
+  const T angle = atan2(Dot(m, edge) / sqrt(Dot(edge, edge)), Dot(n0, n1));
+  residual[0] = scale * (rest.angle - angle);
+  return true;
+}
+
+inline double BendingScale(const BendingRest& rest, double weight) {
+  return std::sqrt(2.0 * weight * rest.length_sq_over_d);
+}
+
 }  // namespace bending_internal
 
 // Cosine bending (eq. 9): residual blocks y0, y1, o0, o1 (3 each), 1 residual.
 class CosineBendingResidual {
  public:
   CosineBendingResidual(const BendingRest& rest, double weight, const char* admissible = nullptr)
-      : rest_(rest), scale_(std::sqrt(2.0 * weight * rest.length_sq_over_d)), admissible_(admissible) {}
+      : rest_(rest), scale_(bending_internal::BendingScale(rest, weight)), admissible_(admissible) {}
 
   template <typename T>
   bool operator()(const T* y0, const T* y1, const T* o0, const T* o1, T* residual) const {
-    using std::sqrt;
-    if (admissible_ != nullptr && !*admissible_) {
-      residual[0] = T(0.0);  // masked out
-      return true;
-    }
-    T n0[3], n1[3], edge[3];
-    if (!bending_internal::HingeNormals(y0, y1, o0, o1, rest_.min_norm0_sq, rest_.min_norm1_sq,
-                                        n0, n1, edge)) {
-      residual[0] = T(0.0);  // degenerate here
-      return admissible_ == nullptr;
-    }
-    using bending_internal::Dot;
-    const T cos_angle = Dot(n0, n1) / sqrt(Dot(n0, n0) * Dot(n1, n1));
-    residual[0] = scale_ * (rest_.cos_angle - cos_angle);
-    return true;
+    return bending_internal::CosineResidual(rest_, scale_, admissible_, y0, y1, o0, o1, residual);
   }
 
   static ceres::CostFunction* Create(const BendingRest& rest, double weight,
@@ -114,28 +144,12 @@ class CosineBendingResidual {
 class DiscreteShellsBendingResidual {
  public:
   DiscreteShellsBendingResidual(const BendingRest& rest, double weight, const char* admissible = nullptr)
-      : rest_(rest), scale_(std::sqrt(2.0 * weight * rest.length_sq_over_d)), admissible_(admissible) {}
+      : rest_(rest), scale_(bending_internal::BendingScale(rest, weight)), admissible_(admissible) {}
 
   template <typename T>
   bool operator()(const T* y0, const T* y1, const T* o0, const T* o1, T* residual) const {
-    using std::atan2;
-    using std::sqrt;
-    if (admissible_ != nullptr && !*admissible_) {
-      residual[0] = T(0.0);  // masked out
-      return true;
-    }
-    T n0[3], n1[3], edge[3];
-    if (!bending_internal::HingeNormals(y0, y1, o0, o1, rest_.min_norm0_sq, rest_.min_norm1_sq,
-                                        n0, n1, edge)) {
-      residual[0] = T(0.0);  // degenerate here
-      return admissible_ == nullptr;
-    }
-    using bending_internal::Dot;
-    T m[3];
-    bending_internal::Cross(n0, n1, m);
-    const T angle = atan2(Dot(m, edge) / sqrt(Dot(edge, edge)), Dot(n0, n1));
-    residual[0] = scale_ * (rest_.angle - angle);
-    return true;
+    return bending_internal::DiscreteShellsResidual(rest_, scale_, admissible_, y0, y1, o0, o1,
+                                                    residual);
   }
 
   static ceres::CostFunction* Create(const BendingRest& rest, double weight,
@@ -145,6 +159,35 @@ class DiscreteShellsBendingResidual {
   }
 
  private:
+  const BendingRest rest_;
+  const double scale_;
+  const char* const admissible_;
+};
+
+// Either model, chosen at run time: one functor type for tables that hold both (shell_energy.h).
+class BendingResidual {
+ public:
+  BendingResidual(BendingModel model, const BendingRest& rest, double weight,
+                  const char* admissible = nullptr)
+      : model_(model), rest_(rest), scale_(bending_internal::BendingScale(rest, weight)),
+        admissible_(admissible) {}
+
+  template <typename T>
+  bool operator()(const T* y0, const T* y1, const T* o0, const T* o1, T* residual) const {
+    if (model_ == BendingModel::kDiscreteShells)
+      return bending_internal::DiscreteShellsResidual(rest_, scale_, admissible_, y0, y1, o0, o1,
+                                                      residual);
+    return bending_internal::CosineResidual(rest_, scale_, admissible_, y0, y1, o0, o1, residual);
+  }
+
+  static ceres::CostFunction* Create(BendingModel model, const BendingRest& rest, double weight,
+                                     const char* admissible = nullptr) {
+    return new ceres::AutoDiffCostFunction<BendingResidual, 1, 3, 3, 3, 3>(
+        new BendingResidual(model, rest, weight, admissible));
+  }
+
+ private:
+  const BendingModel model_;
   const BendingRest rest_;
   const double scale_;
   const char* const admissible_;

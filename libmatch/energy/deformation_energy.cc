@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "libmatch/energy/bending.h"
+#include "libmatch/energy/shell_elements.h"
 #include "libmatch/energy/step_terms.h"
 #include "libmatch/util/error.h"
 
@@ -28,7 +28,7 @@ DeformationEnergies DeformationEnergy(const TriangleMesh& rest, const Vertices& 
   ElasticParams unit = params;  // evaluate the unweighted terms, weight afterwards
   unit.alpha = 1.0;
   unit.eta = 1.0;
-  const internal::StepTerms terms(rest, unit);
+  const internal::StepTerms terms(std::make_shared<const ShellElements>(rest), unit);
   const StepEnergies e = internal::EvaluateTerms(terms, Y.data());
   DeformationEnergies out;
   out.membrane = e.membrane;
@@ -40,17 +40,7 @@ DeformationEnergies DeformationEnergy(const TriangleMesh& rest, const Vertices& 
 
 std::vector<char> AdmissibleHinges(const TriangleMesh& rest, const Vertices& Y) {
   CheckDeformed(rest, Y);
-  std::vector<char> mask;
-  mask.reserve(rest.hinges().size());
-  for (const Hinge& h : rest.hinges()) {
-    const BendingRest r(rest.V().row(h.v0).transpose(), rest.V().row(h.v1).transpose(),
-                        rest.V().row(h.opp0).transpose(), rest.V().row(h.opp1).transpose());
-    double n0[3], n1[3], e[3];
-    mask.push_back(bending_internal::HingeNormals(&Y(h.v0, 0), &Y(h.v1, 0), &Y(h.opp0, 0),
-                                                  &Y(h.opp1, 0), r.min_norm0_sq, r.min_norm1_sq,
-                                                  n0, n1, e));
-  }
-  return mask;
+  return AdmissibleHinges(ShellElements(rest), Y.data());
 }
 
 }  // namespace libmatch

@@ -9,11 +9,11 @@
 #include <chrono>
 #include <cmath>
 #include <string>
-#include <thread>
 
 #include "libmatch/energy/step_gradient_function.h"
 #include "libmatch/energy/step_terms.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parallel_for.h"
 
 namespace libmatch {
 namespace {
@@ -30,10 +30,6 @@ void RequireShape(const Vertices& Y, int rows, const std::string& name) {
     throw InputError(name + " has " + std::to_string(Y.rows()) + " rows, expected " +
                      std::to_string(rows));
   RequireFinite(Y, name);
-}
-
-int ResolveThreads(int threads) {
-  return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 }  // namespace
@@ -95,7 +91,7 @@ StepReport SolveStep(const DeformationStep& step, const StepSolverOptions& optio
   // sees is continuous) and refreshed after each one (paper §5.2): an iteration callback computes
   // the mask at the new iterate and, if it differs, ends the Ceres solve; the solve then resumes
   // from there with the new mask and the remaining iteration budget.
-  std::vector<char> mask = internal::AdmissibleMask(terms, work.data());
+  std::vector<char> mask = AdmissibleHinges(*terms.elements, work.data());
   std::vector<char> next_mask;
   class MaskWatcher : public ceres::IterationCallback {
    public:
@@ -104,7 +100,7 @@ StepReport SolveStep(const DeformationStep& step, const StepSolverOptions& optio
         : terms_(terms), y_(y), mask_(mask), next_(next) {}
     ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
       if (summary.iteration == 0 || !summary.step_is_successful) return ceres::SOLVER_CONTINUE;
-      *next_ = internal::AdmissibleMask(terms_, y_);
+      *next_ = AdmissibleHinges(*terms_.elements, y_);
       return *next_ == mask_ ? ceres::SOLVER_CONTINUE : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
 
@@ -116,7 +112,7 @@ StepReport SolveStep(const DeformationStep& step, const StepSolverOptions& optio
   };
 
   if (options.path == SolverPath::kLbfgs) {
-    auto* function = new StepGradientFunction(step, threads);
+    auto* function = new StepGradientFunction(terms, threads);
     function->RefreshAdmissible(work.data());
     ceres::GradientProblem problem(function);
     int budget = options.max_iterations;

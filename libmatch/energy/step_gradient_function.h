@@ -1,11 +1,11 @@
 // The reference path's objective (DESIGN §4b): a deformation step as a ceres::FirstOrderFunction
 // over the 3·#V coordinates of Y (row-major), for ceres::GradientProblemSolver.
 //
-// Value and gradient are assembled per element with Jets (Jet<double,9> per triangle, scalar
-// membrane form; Jet<double,12> per hinge), in parallel over a fixed partition of the elements
-// into chunks. Each element writes its gradient into its own slots; each vertex then sums its
-// incident slots in a fixed order, and the chunk energies are added in chunk order. The result is
-// therefore bit-identical for any thread count.
+// Value and gradient are assembled per element of every term family (element_terms.h; Jets of
+// 3·k coordinates for an element on k vertices, the membrane in its scalar form), in parallel
+// over a fixed partition of each family's elements into chunks. Each element writes its gradient
+// into its own slots; each vertex then sums its incident slots in a fixed order, and the chunk
+// energies are added in chunk order. The result is therefore bit-identical for any thread count.
 #pragma once
 
 #include <memory>
@@ -23,10 +23,12 @@ struct StepTerms;
 
 class StepGradientFunction final : public ceres::FirstOrderFunction {
  public:
-  // Keeps a copy of everything it needs from `step` (call step.Check() first); threads ≤ 0 means
-  // std::thread::hardware_concurrency(). The admissible mask starts as "all hinges admissible
+  // Keeps a copy of everything it needs from `step` (call step.Check() first); threads as in
+  // util/parallel_for.h (0 = all cores). The admissible mask starts as "all hinges admissible
   // whose triangles are non-degenerate at the rest positions"; call RefreshAdmissible(y0).
   StepGradientFunction(const DeformationStep& step, int threads);
+  // The same from a step's term table (shares its element table).
+  StepGradientFunction(const internal::StepTerms& terms, int threads);
   ~StepGradientFunction() override;
 
   // false (and no NaN handed on) when the energy or gradient is not finite, or a hinge marked
@@ -43,15 +45,20 @@ class StepGradientFunction final : public ceres::FirstOrderFunction {
   std::unique_ptr<internal::StepTerms> terms_;
   int num_vertices_ = 0;
   int threads_ = 1;
-  // Gradient slots: [9 per triangle | 12 per hinge | 3 per reverse row], and per vertex the list
-  // (CSR) of (slot offset, coefficient) pairs that add up to its gradient.
-  int hinge_offset_ = 0, reverse_offset_ = 0;
+  // Gradient slots: 3·k per element on k vertices, family after family (StepTerms::ForEach
+  // order), and per vertex the list (CSR) of the slots that add up to its gradient.
+  struct FamilyLayout {
+    int slot_offset = 0, first_chunk = 0, num_chunks = 0;
+  };
+  std::vector<FamilyLayout> layout_;  // one per family
+  int num_chunks_ = 0;
   std::vector<int> incidence_start_;
-  std::vector<int> incidence_offset_;
-  std::vector<double> incidence_coefficient_;
+  std::vector<int> incidence_slot_;
+  int vertex_chunks_ = 0;
   std::vector<char> admissible_;
   mutable std::vector<double> slots_;
   mutable std::vector<double> chunk_energy_;
+  mutable std::vector<char> chunk_failed_;
 };
 
 }  // namespace libmatch

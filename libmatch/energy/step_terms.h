@@ -1,55 +1,54 @@
-// Internal: the precomputed elements of a deformation step, shared by EvaluateStep, the L-BFGS
-// gradient function and the Levenberg–Marquardt problem builder. Not part of the stable API.
+// Internal (not installed): the term table of one deformation step — the mesh's shared element
+// table plus the step's weights, anchors and reverse rows — and what is derived from it for
+// EvaluateStep, the L-BFGS gradient function and the Levenberg–Marquardt problem.
 #pragma once
-
-#include <array>
-#include <functional>
-#include <vector>
 
 #include <ceres/problem.h>
 
-#include "libmatch/energy/bending.h"
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "libmatch/energy/deformation_step.h"
-#include "libmatch/energy/membrane.h"
+#include "libmatch/energy/element_terms.h"
 
 namespace libmatch::internal {
 
-struct ReverseRow {
-  std::array<int, 3> vertices;  // face of the rest mesh the row lands on
-  Eigen::Vector3d bary;
-  Eigen::Vector3d target;       // x̃_j
-  double weight;                // γ m̃_j
-};
-
 struct StepTerms {
-  // W_def of `rest` only (no mismatch, no reversibility).
-  StepTerms(const TriangleMesh& rest, const ElasticParams& elastic);
-  // The whole step (call step.Check() first).
+  // W_def of the mesh of `elements` only (no mismatch, no reversibility).
+  StepTerms(std::shared_ptr<const ShellElements> elements, const ElasticParams& elastic);
+  // The whole step (call step.Check() first); `elements` must be those of *step.rest.
+  StepTerms(std::shared_ptr<const ShellElements> elements, const DeformationStep& step);
+  // The same, building the element table of *step.rest.
   explicit StepTerms(const DeformationStep& step);
 
+  // Replaces β, the anchors, γ and the reverse rows by those of `step` (same rest mesh).
+  void SetCoupling(const DeformationStep& step);
+
+  // Calls fn(family) for every term family, in the fixed order that defines sums and layouts.
+  template <class Fn>
+  void ForEach(Fn&& fn) const {
+    fn(membrane);
+    fn(bending);
+    fn(mismatch);
+    fn(reversibility);
+  }
+
+  std::shared_ptr<const ShellElements> elements;
   int num_vertices = 0;
-  ElasticParams elastic;
-  std::vector<std::array<int, 3>> triangles;
-  std::vector<MembraneRest> membrane;
-  std::vector<std::array<int, 4>> hinges;  // v0, v1, opp0, opp1
-  std::vector<BendingRest> bending;
-  std::vector<double> mismatch_weight;     // β m_i, empty when β = 0
-  Vertices anchors;
-  std::vector<ReverseRow> reverse;         // empty when γ = 0
+  MembraneTerm membrane;
+  BendingTerm bending;  // mask null; solvers apply theirs with WithMask
+  MismatchTerm mismatch;
+  ReversibilityTerm reversibility;
 };
 
-// Term values at y (#V×3 row-major), each times its weight; sequential, double precision.
+// Term values at y (#V×3 row-major), each times its weight; sequential, double precision. The
+// bending terms apply the geometric admissibility test at y (regardless of terms.bending.mask).
 StepEnergies EvaluateTerms(const StepTerms& terms, const double* y);
-
-// The admissible-edge mask at y: 1 per hinge whose two deformed triangles are non-degenerate.
-std::vector<char> AdmissibleMask(const StepTerms& terms, const double* y);
 
 // Adds every term as residual blocks on the per-vertex blocks y + 3 i (i < num_vertices). The
 // bending residuals read their admissible flag from (*mask)[h], which must outlive the problem.
 void AddResidualBlocks(const StepTerms& terms, double* y, const std::vector<char>* mask,
                        ceres::Problem* problem);
-
-// Runs task(i) for i in [0, num_tasks) on `threads` threads (≤ 0: hardware concurrency).
-void ParallelFor(int num_tasks, int threads, const std::function<void(int)>& task);
 
 }  // namespace libmatch::internal

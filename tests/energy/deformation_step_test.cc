@@ -90,7 +90,7 @@ TEST(DeformationStep, LeastSquaresFormAgreesWithScalarForm) {
     const internal::StepTerms terms(f.step);
     Vertices y = f.Y;
     ceres::Problem problem;
-    const std::vector<char> mask = internal::AdmissibleMask(terms, y.data());
+    const std::vector<char> mask = AdmissibleHinges(*terms.elements, y.data());
     internal::AddResidualBlocks(terms, y.data(), &mask, &problem);
     double cost;
     std::vector<double> lm_gradient;

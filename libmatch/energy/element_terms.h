@@ -1,0 +1,215 @@
+// Internal (not installed): the term families of a deformation step and the generic code that
+// derives everything the solvers need from each family's one functor.
+//
+// A term family is a set of elements, each touching kVertices vertices of Y, with
+//   static constexpr int kVertices;                 vertices per element
+//   static constexpr int kResiduals;                residuals per element, ½‖r‖² = its energy
+//   static constexpr double StepEnergies::*kEnergy; where its (weighted) value is reported
+//   int size() const;                               number of elements (0 when inactive)
+//   std::array<int, kVertices> vertices(int e) const;
+//   Residual residual(int e) const;                 Ceres-style functor
+//                                                   bool operator()(const T* y_0, …, T* r) const
+// and optionally (the membrane) a scalar form used for values and gradients instead of ½‖r‖²:
+//   static constexpr bool kScalarForm = true;
+//   Energy energy(int e) const;                     bool operator()(const T* y /*3·kVertices*/, T*
+//   E)
+// From that, ElementEnergy gives value and gradient (Jets), AddFamilyBlocks the residual blocks.
+// A new term (e.g. a Dirichlet energy) is one more family here and one more entry in
+// StepTerms::ForEach (step_terms.h).
+#pragma once
+
+#include <ceres/autodiff_cost_function.h>
+#include <ceres/jet.h>
+#include <ceres/problem.h>
+
+#include <array>
+#include <utility>
+#include <vector>
+
+#include "libmatch/energy/bending.h"
+#include "libmatch/energy/deformation_step.h"
+#include "libmatch/energy/membrane.h"
+#include "libmatch/energy/mismatch.h"
+#include "libmatch/energy/reversibility.h"
+#include "libmatch/energy/shell_elements.h"
+
+namespace libmatch::internal {
+
+// α W_mem: one element per triangle.
+struct MembraneTerm {
+  static constexpr int kVertices = 3;
+  static constexpr int kResiduals = MembraneResidual::kNumResiduals;
+  static constexpr bool kScalarForm = true;
+  static constexpr double StepEnergies::*kEnergy = &StepEnergies::membrane;
+
+  MembraneTerm(const ShellElements* shell, const ElasticParams& elastic)
+      : elements(shell), params(elastic) {}
+  const ShellElements* elements;
+  ElasticParams params;  // weight params.alpha
+  int size() const { return params.alpha > 0.0 ? static_cast<int>(elements->triangles.size()) : 0; }
+  std::array<int, 3> vertices(int e) const { return elements->triangles[e]; }
+  MembraneResidual residual(int e) const {
+    return MembraneResidual(elements->membrane[e], params.mu, params.lambda, params.epsilon,
+                            params.alpha);
+  }
+  MembraneEnergy energy(int e) const {
+    return MembraneEnergy(elements->membrane[e], params.mu, params.lambda, params.epsilon,
+                          params.alpha);
+  }
+};
+
+// η W_bnd of `model`: one element per hinge. With a mask, hinge h reads its flag (*mask)[h].
+struct BendingTerm {
+  static constexpr int kVertices = 4;
+  static constexpr int kResiduals = 1;
+  static constexpr bool kScalarForm = false;
+  static constexpr double StepEnergies::*kEnergy = &StepEnergies::bending;
+
+  BendingTerm(const ShellElements* shell, const ElasticParams& elastic,
+              const std::vector<char>* admissible = nullptr)
+      : elements(shell), model(elastic.bending), weight(elastic.eta), mask(admissible) {}
+  const ShellElements* elements;
+  BendingModel model;
+  double weight;  // η
+  const std::vector<char>* mask;
+  int size() const { return weight > 0.0 ? static_cast<int>(elements->hinges.size()) : 0; }
+  std::array<int, 4> vertices(int e) const { return elements->hinges[e]; }
+  BendingResidual residual(int e) const {
+    return BendingResidual(model, elements->bending[e], weight, mask ? &(*mask)[e] : nullptr);
+  }
+};
+
+// β‖PX̃ − Y‖²_X: one element per vertex.
+struct MismatchTerm {
+  static constexpr int kVertices = 1;
+  static constexpr int kResiduals = 3;
+  static constexpr bool kScalarForm = false;
+  static constexpr double StepEnergies::*kEnergy = &StepEnergies::mismatch;
+
+  std::vector<double> weight;  // #V: β m_i (empty when β = 0)
+  Vertices anchors;            // #V×3: P X̃
+  int size() const { return static_cast<int>(weight.size()); }
+  std::array<int, 1> vertices(int e) const { return {e}; }
+  MismatchResidual residual(int e) const {
+    return MismatchResidual(anchors.row(e).transpose(), weight[e]);
+  }
+};
+
+// γ‖QY − X̃‖²_X̃: one element per row of Q.
+struct ReverseRow {
+  std::array<int, 3> vertices;  // face of the rest mesh the row lands on
+  Eigen::Vector3d bary;
+  Eigen::Vector3d target;  // x̃_j
+  double weight;           // γ m̃_j
+};
+
+struct ReversibilityTerm {
+  static constexpr int kVertices = 3;
+  static constexpr int kResiduals = 3;
+  static constexpr bool kScalarForm = false;
+  static constexpr double StepEnergies::*kEnergy = &StepEnergies::reversibility;
+
+  std::vector<ReverseRow> rows;  // empty when γ = 0
+  int size() const { return static_cast<int>(rows.size()); }
+  std::array<int, 3> vertices(int e) const { return rows[e].vertices; }
+  ReversibilityResidual residual(int e) const {
+    return ReversibilityResidual(rows[e].bary, rows[e].target, rows[e].weight);
+  }
+};
+
+// The family as it reads the admissible-edge mask `mask` (only bending reads one).
+template <class Family>
+const Family& WithMask(const Family& family, const std::vector<char>*) {
+  return family;
+}
+inline BendingTerm WithMask(const BendingTerm& family, const std::vector<char>* mask) {
+  BendingTerm masked = family;
+  masked.mask = mask;
+  return masked;
+}
+
+// ---- Generic derivations --------------------------------------------------------------------
+
+template <class Functor, typename T, size_t... I>
+bool CallOnBlocks(const Functor& f, const T* x, T* r, std::index_sequence<I...>) {
+  return f((x + 3 * I)..., r);
+}
+
+// The energy of element e of `family` at its gathered coordinates x (3·kVertices values).
+template <class Family, typename T>
+bool ElementEnergyAt(const Family& family, int e, const T* x, T* energy) {
+  if constexpr (Family::kScalarForm) {
+    return family.energy(e)(x, energy);
+  } else {
+    T r[Family::kResiduals];
+    if (!CallOnBlocks(family.residual(e), x, r, std::make_index_sequence<Family::kVertices>()))
+      return false;
+    T sum = r[0] * r[0];
+    for (int i = 1; i < Family::kResiduals; ++i) sum += r[i] * r[i];
+    *energy = 0.5 * sum;
+    return true;
+  }
+}
+
+// Energy of element e at y (#V×3 row-major) and, when gradient is not null, its 3·kVertices
+// partial derivatives (vertex by vertex) by forward-mode autodiff. False if the functor fails.
+template <class Family>
+bool ElementEnergy(const Family& family, int e, const double* y, double* energy, double* gradient) {
+  constexpr int n = 3 * Family::kVertices;
+  const std::array<int, Family::kVertices> v = family.vertices(e);
+  if (gradient == nullptr) {
+    double x[n];
+    for (int k = 0; k < Family::kVertices; ++k)
+      for (int d = 0; d < 3; ++d) x[3 * k + d] = y[3 * v[k] + d];
+    return ElementEnergyAt(family, e, x, energy);
+  }
+  using Jet = ceres::Jet<double, n>;
+  Jet x[n];
+  for (int k = 0; k < Family::kVertices; ++k)
+    for (int d = 0; d < 3; ++d) x[3 * k + d] = Jet(y[3 * v[k] + d], 3 * k + d);
+  Jet value;
+  if (!ElementEnergyAt(family, e, x, &value)) return false;
+  *energy = value.a;
+  for (int i = 0; i < n; ++i) gradient[i] = value.v[i];
+  return true;
+}
+
+// Sum of the family's element energies at y, in element order (sequential).
+template <class Family>
+double FamilyEnergy(const Family& family, const double* y) {
+  double sum = 0.0;
+  for (int e = 0; e < family.size(); ++e) {
+    double value = 0.0;
+    ElementEnergy(family, e, y, &value, nullptr);
+    sum += value;
+  }
+  return sum;
+}
+
+template <size_t>
+constexpr int kThree = 3;
+
+template <class Family, size_t... I>
+ceres::ResidualBlockId AddElementBlock(const Family& family, int e, double* y,
+                                       ceres::Problem* problem, std::index_sequence<I...>) {
+  using Residual = decltype(family.residual(0));
+  using Cost = ceres::AutoDiffCostFunction<Residual, Family::kResiduals, kThree<I>...>;
+  const std::array<int, Family::kVertices> v = family.vertices(e);
+  return problem->AddResidualBlock(new Cost(new Residual(family.residual(e))), nullptr,
+                                   (y + 3 * v[I])...);
+}
+
+// Element e of `family` as a residual block on the per-vertex blocks y + 3i.
+template <class Family>
+ceres::ResidualBlockId AddElementBlock(const Family& family, int e, double* y,
+                                       ceres::Problem* problem) {
+  return AddElementBlock(family, e, y, problem, std::make_index_sequence<Family::kVertices>());
+}
+
+// Every element of `family`, in element order.
+template <class Family>
+void AddFamilyBlocks(const Family& family, double* y, ceres::Problem* problem) {
+  for (int e = 0; e < family.size(); ++e) AddElementBlock(family, e, y, problem);
+}
+
+}  // namespace libmatch::internal

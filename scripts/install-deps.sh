@@ -10,6 +10,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libstb-dev libspectra-dev libnanoflann-dev
   python3 python3-matplotlib
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-scipy python3-pytest
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -171,17 +171,9 @@ const char* ScheduleKind(const Schedule& s) {
                                               : s.kind == Schedule::Kind::kLinear ? "linear" : "geometric";
 }
 
-}  // namespace
-
-MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path + ": cannot open config file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+// The config in `root`, read from `path` (named in messages); relative paths resolve against `base`.
+MatchConfig ReadMatchConfig(YAML::Node root, const std::string& path, const fs::path& base,
+                            const std::vector<std::string>& overrides) {
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   for (const std::string& o : overrides) ApplyOverride(root, o);
 
@@ -289,7 +281,6 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   }
 
   // Paths in the file are relative to the file's directory.
-  const fs::path base = fs::path(path).parent_path();
   for (std::string* p : {&c.source, &c.target, &c.initial_map.file, &c.initial_map.reverse_file,
                          &c.initial_map.landmarks, &c.initial_map.source_landmarks,
                          &c.initial_map.target_landmarks, &c.ground_truth.source, &c.ground_truth.target,
@@ -301,6 +292,31 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   if ((c.initial_map.method == "map_file" || c.initial_map.method == "vertex_map") && c.initial_map.file.empty())
     throw InputError(path + ": initial_map.method '" + c.initial_map.method + "' needs initial_map.file");
   return c;
+}
+
+}  // namespace
+
+MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path + ": cannot open config file");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  return ReadMatchConfig(root, path, fs::path(path).parent_path(), overrides);
+}
+
+MatchConfig LoadMatchConfigFromText(const std::string& yaml, const std::string& name,
+                                    const std::string& base_directory, const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  return ReadMatchConfig(root, name, base_directory, overrides);
 }
 
 std::string ConfigToYaml(const MatchConfig& c) {

@@ -70,6 +70,12 @@ struct MatchConfig {
 // relative mesh and map paths against the directory of `path`, and checks every field.
 MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::string>& overrides = {});
 
+// The same from YAML text in memory (e.g. the Python module's dicts): `name` stands for the file
+// in messages and config_path, and relative paths resolve against `base_directory`.
+MatchConfig LoadMatchConfigFromText(const std::string& yaml, const std::string& name,
+                                    const std::string& base_directory,
+                                    const std::vector<std::string>& overrides = {});
+
 // Every field (defaults filled in) as YAML, readable by LoadMatchConfig.
 std::string ConfigToYaml(const MatchConfig& config);
 

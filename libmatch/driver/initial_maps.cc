@@ -52,6 +52,13 @@ RigidAlignmentMethod Alignment(const std::string& name) {
 
 InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& source,
                                 const TriangleMesh& target) {
+  if (config.initial_map.method == "map_file" || config.initial_map.method == "vertex_map")
+    return BuildInitialMaps(config, source, target, LandmarkPairs());
+  return BuildInitialMaps(config, source, target, ConfiguredLandmarks(config.initial_map, source, target));
+}
+
+InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& source,
+                                const TriangleMesh& target, const LandmarkPairs& landmarks) {
   const InitialMapConfig& c = config.initial_map;
   const int threads = config.threads;
   InitialMapPair maps;
@@ -80,7 +87,6 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
   options.nearest.icp.allow_reflection = c.allow_reflection;
   options.nearest.normalize_area = false;  // the driver has already normalised both meshes
   options.orbifold = c.orbifold == "2222" ? OrbifoldType::k2222 : OrbifoldType::k442;
-  const LandmarkPairs landmarks = ConfiguredLandmarks(c, source, target);
   const std::vector<SpectralInitOptions> guided = DefaultGuidanceCandidates(c.spectral);
   std::string guidance;
   InitialMaps built;

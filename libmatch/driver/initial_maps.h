@@ -3,6 +3,7 @@
 #pragma once
 
 #include "libmatch/driver/config.h"
+#include "libmatch/init/landmarks.h"
 #include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
 
@@ -17,5 +18,10 @@ struct InitialMapPair {
 // source, target: the meshes in working units (unit area unless partial matching).
 InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& source,
                                 const TriangleMesh& target);
+
+// The same with these landmark pairs (source vertex, target vertex) instead of the files the
+// config names (for callers that hold them in memory).
+InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& source,
+                                const TriangleMesh& target, const LandmarkPairs& landmarks);
 
 }  // namespace libmatch

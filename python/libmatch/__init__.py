@@ -122,7 +122,10 @@ def _initial_maps(initial, FT):
         return None, None
     if isinstance(initial, SurfaceMap):
         return initial, None
-    if isinstance(initial, tuple) and len(initial) == 2:
+    if isinstance(initial, tuple):
+        if len(initial) != 2 or not isinstance(initial[0], SurfaceMap) or \
+                not isinstance(initial[1], (SurfaceMap, type(None))):
+            raise TypeError("initial must be a SurfaceMap, a pair (SurfaceMap P, SurfaceMap Q or None) or a vertex map")
         return initial
     return SurfaceMap.from_vertex_map(np.asarray(initial), FT), None
 

@@ -1,16 +1,18 @@
 # The Python package `libmatch` (pybind11 + NumPy): built into build/python/libmatch/, importable
 # with PYTHONPATH=build/python, installed into the Python site directory under the install prefix.
 #
-# The interpreter is the first of Python_EXECUTABLE (when given), `python3` on PATH and
-# /usr/bin/python3 that can import NumPy: a pyenv or conda python first on PATH usually lacks the
-# Debian NumPy, and a module built for it could not be tested or used with the Debian packages.
+# The interpreter is Python_EXECUTABLE when given, else the first of `python3` on PATH and
+# /usr/bin/python3 that can import NumPy and has its C headers: a pyenv or conda python first on
+# PATH usually lacks the Debian NumPy, and a module built for it could not be used or tested.
 if(NOT Python_EXECUTABLE)
   find_program(LIBMATCH_PATH_PYTHON3 NAMES python3 NO_CACHE)
   foreach(candidate ${LIBMATCH_PATH_PYTHON3} /usr/bin/python3)
     if(EXISTS "${candidate}")
-      execute_process(COMMAND "${candidate}" -c "import numpy" RESULT_VARIABLE numpy_missing
-                      OUTPUT_QUIET ERROR_QUIET)
-      if(numpy_missing EQUAL 0)
+      execute_process(
+        COMMAND "${candidate}" -c
+                "import numpy, os, sysconfig; assert os.path.exists(os.path.join(sysconfig.get_paths()['include'], 'Python.h'))"
+        RESULT_VARIABLE unusable OUTPUT_QUIET ERROR_QUIET)
+      if(unusable EQUAL 0)
         set(Python_EXECUTABLE "${candidate}" CACHE FILEPATH "Python interpreter for the libmatch module")
         break()
       endif()
@@ -18,7 +20,7 @@ if(NOT Python_EXECUTABLE)
   endforeach()
 endif()
 if(NOT Python_EXECUTABLE)
-  message(STATUS "libmatch Python module: skipped (no python3 with NumPy; install python3-numpy)")
+  message(STATUS "libmatch Python module: skipped (no python3 with NumPy and headers; install python3-numpy python3-dev)")
   return()
 endif()
 
@@ -71,7 +73,7 @@ if(LIBMATCH_BUILD_TESTS)
     add_test(NAME python_tests
              COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     set_tests_properties(python_tests PROPERTIES
-      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LIBMATCH_BIN_DIR=${PROJECT_BINARY_DIR}/bin;LIBMATCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;LIBMATCH_BIN_DIR=${PROJECT_BINARY_DIR}/bin;LIBMATCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
       TIMEOUT 600)
   else()
     message(STATUS "libmatch Python tests: skipped (install python3-pytest)")

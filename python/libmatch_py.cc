@@ -236,15 +236,6 @@ WorkingMeshes ToWorkingUnits(const TriangleMesh& source, const TriangleMesh& tar
 
 // ---- the functions of the module ----
 
-MatchConfig ConfigFromPath(const std::string& path, const std::vector<std::string>& overrides) {
-  return LoadMatchConfig(path, overrides);
-}
-
-MatchConfig ConfigFromText(const std::string& yaml, const std::string& name, const std::string& base,
-                           const std::vector<std::string>& overrides) {
-  return LoadMatchConfigFromText(yaml, name, base, overrides);
-}
-
 py::tuple ReadMeshArrays(const std::string& path, bool triangulate) {
   ReadOptions options;
   options.triangulate = triangulate;
@@ -335,6 +326,8 @@ py::dict Match(const py::handle& VS, const py::handle& FS, const py::handle& VT,
                         : BuildInitialMaps(config, w.source, w.target);
   }
 
+  // Read before the solve, so that a bad ground-truth file fails at once.
+  const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, w.source, w.target);
   Matcher matcher(w.source, w.target, config);
   matcher.Initialize(initial.P, initial.Q);
   const IterationRecord first = matcher.EvaluateCurrent();
@@ -351,7 +344,6 @@ py::dict Match(const py::handle& VS, const py::handle& FS, const py::handle& VT,
   }
 
   const MatchState& s = matcher.state();
-  const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, w.source, w.target);
   EvaluationOptions eval_options;
   eval_options.geodesic.threads = WorkerThreads(config.threads);
   eval_options.partial = !config.unit_area;
@@ -539,8 +531,8 @@ PYBIND11_MODULE(_libmatch, m) {
   py::class_<MatchConfig>(m, "Config", "A validated match configuration (the YAML schema of `match --help`).")
       .def_property_readonly("yaml", &ConfigToYaml, "Every field, defaults filled in, as YAML")
       .def_property_readonly("threads", [](const MatchConfig& c) { return c.threads; });
-  m.def("_config_from_path", &ConfigFromPath);
-  m.def("_config_from_text", &ConfigFromText);
+  m.def("_config_from_path", &LoadMatchConfig);
+  m.def("_config_from_text", &LoadMatchConfigFromText);
   m.def("config_reference", &ConfigReference, "Documentation of every configuration field.");
 
   m.def("read_mesh", &ReadMeshArrays, py::arg("path"), py::arg("triangulate") = false);

@@ -2,6 +2,7 @@
 import json
 import pickle
 import subprocess
+import sys
 import threading
 import time
 
@@ -173,6 +174,17 @@ def test_surface_map_conversions(spot_deformed):
     np.testing.assert_array_equal(Q.barycentrics, P.barycentrics)
     R = libmatch.SurfaceMap(P.faces, P.barycentrics)
     np.testing.assert_array_equal(R.points(VT, FT), P.points(VT, FT))
+
+
+def test_sparse_matrix_without_scipy(monkeypatch, spot_deformed):
+    VT, FT = spot_deformed
+    P = libmatch.SurfaceMap([0, 1], [[0.5, 0.25, 0.25], [0, 0, 1]])
+    monkeypatch.setitem(sys.modules, "scipy.sparse", None)  # `import scipy.sparse` now fails
+    rows, cols, values, shape = P.to_sparse(VT, FT)
+    assert shape == (2, len(VT))
+    np.testing.assert_array_equal(rows, [0, 0, 0, 1, 1, 1])
+    np.testing.assert_array_equal(cols, np.concatenate([FT[0], FT[1]]))
+    np.testing.assert_array_equal(values, [0.5, 0.25, 0.25, 0, 0, 1])
 
 
 def test_surface_map_refuses_bad_rows(spot_deformed):

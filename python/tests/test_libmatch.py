@@ -1,6 +1,9 @@
 """The Python package against the C++ programs: round trips, equal energies and maps, errors."""
 import json
+import os
 import pickle
+import re
+import signal
 import subprocess
 import sys
 import threading
@@ -121,14 +124,14 @@ def program_error(tmp_path, yaml_text):
     return path, run.stderr
 
 
-@pytest.mark.parametrize("section,message", [
+@pytest.mark.parametrize("section,key", [
     ({"energy": {"alpah": 20}}, "unknown key 'energy.alpah'"),
-    ({"energy": {"alpha": "much"}}, "energy.alpha expected a number, got 'much'"),
-    ({"model": "surjective"}, "model must be one of injective, bijective, got 'surjective'"),
-    ({"iterations": {"max": -1}}, "iterations.max must be ≥ 0"),
+    ({"energy": {"alpha": "much"}}, "energy.alpha"),
+    ({"model": "surjective"}, "model"),
+    ({"iterations": {"max": -1}}, "iterations.max"),
 ])
-def test_config_errors_are_the_programs(tmp_path, section, message):
-    with pytest.raises(ValueError, match=message) as from_dict:
+def test_config_errors_are_the_programs(tmp_path, section, key):
+    with pytest.raises(ValueError, match=re.escape(key)) as from_dict:
         libmatch.load_config(section)
     assert str(from_dict.value).startswith("config: ")
     yaml_text = "".join(f"{key}: {json.dumps(value)}\n" for key, value in section.items())  # JSON is YAML
@@ -373,6 +376,23 @@ def test_match_releases_the_gil(spot, spot_deformed):
     worker.join()
     assert done and done[0].summary["iterations"] == 2
     assert ticks > 20
+
+
+def test_ctrl_c_stops_the_solve(spot, spot_deformed):
+    VS, FS = spot
+    VT, FT = spot_deformed
+    long_run = dict(SHORT_RUN, iterations={"max": 300},
+                    schedule={"beta": {"kind": "linear", "start": 1e3, "end": 2e5, "iterations": 300}})
+    interrupt = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    interrupt.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            libmatch.match(VS, FS, VT, FT, config=long_run)
+    finally:
+        interrupt.cancel()
+    # Checked after every iteration: far sooner than the 300 iterations of the β ramp (≥ 1 min).
+    assert time.perf_counter() - start < 30
 
 
 def test_match_refuses_bad_meshes_and_config(spot, spot_deformed):

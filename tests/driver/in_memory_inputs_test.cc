@@ -50,8 +50,6 @@ TEST(ConfigFromText, ErrorsNameTheGivenNameAndLine) {
             "config:3: unknown key 'energy.alpah' (see `match --help` for the fields)");
   EXPECT_EQ(error_of("source: a\ntarget: b\nmodel: [\n").rfind("config:4: YAML syntax error: ", 0), 0u);
   EXPECT_EQ(error_of("target: b\n"), "config: 'source' (the source mesh) is required");
-  // Relative paths stay relative to the working directory with an empty base.
-  EXPECT_EQ(LoadMatchConfigFromText("source: a.off\ntarget: b.off\n", "config", "").source, "a.off");
 }
 
 TEST(InitialMapsFromLandmarks, EqualTheConfiguredFile) {

@@ -10,6 +10,8 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -23,6 +25,7 @@
 #include "libmatch/energy/deformation_energy.h"
 #include "libmatch/eval/ground_truth_files.h"
 #include "libmatch/eval/map_evaluation.h"
+#include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/projection/projector.h"
@@ -252,6 +255,30 @@ void WriteMeshArrays(const std::string& path, const py::handle& V_obj, const py:
   const Faces F = ToFaces(F_obj, "F", V.rows());
   py::gil_scoped_release release;
   WriteMesh(path, V, F, binary_ply);
+}
+
+// A surface map file, checked against the counts on its own header line (the library's reader
+// reports a missing or malformed header itself).
+SurfaceMap ReadMapFile(const std::string& path) {
+  long n = 0, m = 0, f = 0;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    if (std::sscanf(line.c_str(), " source_vertices %ld target_vertices %ld target_faces %ld", &n, &m, &f) != 3)
+      n = m = f = 0;
+    break;
+  }
+  const auto count = [](long v) { return static_cast<int>(std::clamp<long>(v, 0, std::numeric_limits<int>::max())); };
+  py::gil_scoped_release release;
+  return ReadSurfaceMap(path, count(n), count(m), count(f));
+}
+
+void WriteMapFile(const std::string& path, const SurfaceMap& map, const py::handle& V_obj, const py::handle& F_obj) {
+  const Vertices V = ToVertices(V_obj, "V");
+  const Faces F = ToFaces(F_obj, "F", V.rows());
+  map.Check(static_cast<int>(F.rows()));
+  py::gil_scoped_release release;
+  WriteSurfaceMap(path, map, static_cast<int>(V.rows()), static_cast<int>(F.rows()));
 }
 
 // The quantities of the shell-energy program, computed as it does.
@@ -537,6 +564,9 @@ PYBIND11_MODULE(_libmatch, m) {
 
   m.def("read_mesh", &ReadMeshArrays, py::arg("path"), py::arg("triangulate") = false);
   m.def("write_mesh", &WriteMeshArrays, py::arg("path"), py::arg("V"), py::arg("F"), py::arg("binary_ply") = false);
+  m.def("read_map", &ReadMapFile, py::arg("path"), "A libmatch surface map file (e.g. match's map.txt).");
+  m.def("write_map", &WriteMapFile, py::arg("path"), py::arg("map"), py::arg("V"), py::arg("F"),
+        "Writes a map onto the mesh (V, F) as a libmatch surface map file (%.17g, atomically).");
   m.def("shell_energy", &ShellEnergy, py::arg("V_rest"), py::arg("F"), py::arg("V_def"), py::arg("mu") = 1.0,
         py::arg("lam") = 1.0, py::arg("epsilon") = 1e-4, py::arg("alpha") = 20.0, py::arg("eta") = 0.01,
         py::arg("unit_area") = false);

@@ -32,15 +32,18 @@ from ._libmatch import (  # noqa: F401  (re-exported)
     __version__,
     config_reference,
     project,
+    read_map,
     read_mesh,
     shell_energy,
+    write_map,
     write_mesh,
 )
 from . import _libmatch
 
 __all__ = [
     "Config", "InputError", "SolveError", "SurfaceMap", "MatchResult", "config_reference", "evaluate",
-    "init_map", "load_config", "match", "project", "read_mesh", "shell_energy", "write_mesh",
+    "init_map", "load_config", "match", "project", "read_map", "read_mesh", "shell_energy", "write_map",
+    "write_mesh",
 ]
 
 # match() and init_map() take the meshes as arrays: these stand in for the config's mesh paths.

@@ -190,6 +190,25 @@ def test_sparse_matrix_without_scipy(monkeypatch, spot_deformed):
     np.testing.assert_array_equal(values, [0.5, 0.25, 0.25, 0, 0, 1])
 
 
+def test_map_files_round_trip(tmp_path, spot_deformed):
+    VT, FT = spot_deformed
+    P = ground_truth_map()
+    rows = np.loadtxt(EXAMPLE / "ground_truth.txt", skiprows=2)  # header, counts
+    np.testing.assert_array_equal(P.faces, rows[:, 0].astype(int))
+    np.testing.assert_array_equal(P.barycentrics, rows[:, 1:])
+    libmatch.write_map(str(tmp_path / "p.txt"), P, VT, FT)
+    Q = libmatch.read_map(str(tmp_path / "p.txt"))
+    np.testing.assert_array_equal(Q.faces, P.faces)
+    np.testing.assert_array_equal(Q.barycentrics, P.barycentrics)
+    with pytest.raises(ValueError, match="outside"):
+        libmatch.write_map(str(tmp_path / "q.txt"), P, VT[:3], FT[:1])
+    (tmp_path / "bad.txt").write_text("# libmatch surface map\nsource_vertices 2 target_vertices 3 target_faces 1\n0 1 0 0\n")
+    with pytest.raises(ValueError, match="bad.txt"):
+        libmatch.read_map(str(tmp_path / "bad.txt"))
+    with pytest.raises(ValueError, match="missing.txt"):
+        libmatch.read_map(str(tmp_path / "missing.txt"))
+
+
 def test_surface_map_refuses_bad_rows(spot_deformed):
     VT, FT = spot_deformed
     with pytest.raises(ValueError, match="negative barycentric"):
@@ -220,9 +239,8 @@ def test_project_finds_closest_points(spot, spot_deformed):
 # ---- initial maps, evaluation ----
 
 def ground_truth_map():
-    """The exact map of the bundled example (data/example/ground_truth.txt) as a SurfaceMap."""
-    rows = np.loadtxt(EXAMPLE / "ground_truth.txt", comments="#", skiprows=2)
-    return libmatch.SurfaceMap(rows[:, 0].astype(int), rows[:, 1:])
+    """The exact map of the bundled example (data/example/ground_truth.txt)."""
+    return libmatch.read_map(str(EXAMPLE / "ground_truth.txt"))
 
 
 def ground_truth_pairs(spot_deformed, count):
@@ -329,9 +347,9 @@ def test_match_equals_the_program(tmp_path, short_run):
     subprocess.run([program("match"), "--config", path], check=True, capture_output=True)
     Y, _ = libmatch.read_mesh(str(tmp_path / "out" / "deformed_source.obj"))
     np.testing.assert_allclose(Y, r.Y, rtol=0, atol=1e-12 * np.abs(Y).max())
-    rows = np.loadtxt(tmp_path / "out" / "map.txt", comments="#", skiprows=2)
-    np.testing.assert_array_equal(rows[:, 0].astype(int), r.P.faces)
-    np.testing.assert_allclose(rows[:, 1:], r.P.barycentrics, rtol=0, atol=1e-15)
+    P = libmatch.read_map(str(tmp_path / "out" / "map.txt"))
+    np.testing.assert_array_equal(P.faces, r.P.faces)
+    np.testing.assert_array_equal(P.barycentrics, r.P.barycentrics)
 
 
 def test_match_from_initial_maps_and_landmarks(spot, spot_deformed):

@@ -10,6 +10,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -341,6 +342,7 @@ py::dict Match(const py::handle& VS, const py::handle& FS, const py::handle& VT,
   const bool bijective = config.model == MatchModel::kBijective;
 
   py::gil_scoped_release release;
+  const auto start = std::chrono::steady_clock::now();
   const WorkingMeshes w = ToWorkingUnits(source_in, target_in, config);
   InitialMapPair initial;
   if (initial_P) {
@@ -393,6 +395,7 @@ py::dict Match(const py::handle& VS, const py::handle& FS, const py::handle& VT,
   evaluation["initial"] = EvaluationDict(initial_eval);
   evaluation["result"] = EvaluationDict(final_eval);
   summary["evaluation"] = evaluation;
+  summary["seconds_total"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   py::dict r;
   r["P"] = s.P, r["initial_P"] = initial.P;

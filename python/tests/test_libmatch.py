@@ -322,7 +322,7 @@ def test_match_returns_the_maps_log_and_summary(short_run, spot, spot_deformed):
     VT, FT = spot_deformed
     assert len(r.P) == len(VS) and len(r.Q) == len(VT)
     assert r.Y.shape == VS.shape and r.Ytilde.shape == VT.shape
-    assert r.summary["iterations"] == 3 and r.summary["finished"]
+    assert r.summary["iterations"] == 3 and r.summary["finished"] and r.summary["seconds_total"] > 0
     assert [rec["iteration"] for rec in records] == [1, 2, 3]
     np.testing.assert_array_equal(r.log["iteration"], [1, 2, 3])
     np.testing.assert_array_equal(r.log["total"], [rec["total"] for rec in records])
@@ -345,8 +345,9 @@ def test_match_equals_the_program(tmp_path, short_run):
                   output={"directory": str(tmp_path / "out"), "panel": False, "progress": False})
     path = write_yaml(tmp_path / "run.yaml", json.dumps(config))
     subprocess.run([program("match"), "--config", path], check=True, capture_output=True)
-    Y, _ = libmatch.read_mesh(str(tmp_path / "out" / "deformed_source.obj"))
-    np.testing.assert_allclose(Y, r.Y, rtol=0, atol=1e-12 * np.abs(Y).max())
+    for name, ours in (("deformed_source.obj", r.Y), ("deformed_target.obj", r.Ytilde)):
+        theirs, _ = libmatch.read_mesh(str(tmp_path / "out" / name))
+        np.testing.assert_allclose(ours, theirs, rtol=0, atol=1e-12 * np.abs(theirs).max())
     P = libmatch.read_map(str(tmp_path / "out" / "map.txt"))
     np.testing.assert_array_equal(P.faces, r.P.faces)
     np.testing.assert_array_equal(P.barycentrics, r.P.barycentrics)

@@ -49,17 +49,13 @@ foreach(source ${LIBMATCH_PYTHON_SOURCES})
   configure_file(${source} ${LIBMATCH_PYTHON_PACKAGE_DIR}/${name} COPYONLY)
 endforeach()
 
-# Install: a wheel build (scikit-build-core) puts the package at the wheel's root; otherwise the
-# site directory of the interpreter's scheme relative to the prefix (Debian: lib/python3/dist-packages).
-if(SKBUILD)
-  set(LIBMATCH_PYTHON_INSTALL_DIR_DEFAULT ".")
-else()
-  execute_process(
-    COMMAND "${Python_EXECUTABLE}" -c
-            "import sysconfig as s; n = 'deb_system' if 'deb_system' in s.get_scheme_names() else 'posix_prefix'; print(s.get_path('platlib', n, vars={'platbase': '.', 'base': '.'}))"
-    OUTPUT_VARIABLE LIBMATCH_PYTHON_INSTALL_DIR_DEFAULT OUTPUT_STRIP_TRAILING_WHITESPACE)
-  string(REGEX REPLACE "^\\./" "" LIBMATCH_PYTHON_INSTALL_DIR_DEFAULT "${LIBMATCH_PYTHON_INSTALL_DIR_DEFAULT}")
-endif()
+# Install: into the site directory of the interpreter's scheme, relative to the prefix (Debian:
+# lib/python3/dist-packages). `pip install .` (setup.py) takes the module from the build tree instead.
+execute_process(
+  COMMAND "${Python_EXECUTABLE}" -c
+          "import sysconfig as s; n = 'deb_system' if 'deb_system' in s.get_scheme_names() else 'posix_prefix'; print(s.get_path('platlib', n, vars={'platbase': '.', 'base': '.'}))"
+  OUTPUT_VARIABLE LIBMATCH_PYTHON_INSTALL_DIR_DEFAULT OUTPUT_STRIP_TRAILING_WHITESPACE)
+string(REGEX REPLACE "^\\./" "" LIBMATCH_PYTHON_INSTALL_DIR_DEFAULT "${LIBMATCH_PYTHON_INSTALL_DIR_DEFAULT}")
 set(LIBMATCH_PYTHON_INSTALL_DIR "${LIBMATCH_PYTHON_INSTALL_DIR_DEFAULT}" CACHE STRING
     "Where `cmake --install` puts the libmatch package (relative: under the install prefix)")
 install(TARGETS _libmatch LIBRARY DESTINATION ${LIBMATCH_PYTHON_INSTALL_DIR}/libmatch COMPONENT python)

@@ -16,10 +16,10 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
+option(LIBMATCH_BUILD_PYTHON "Build the Python module (skipped when pybind11 or NumPy is missing)" ON)
 option(LIBMATCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LIBMATCH_BUILD_APPS "Build the command-line programs" ON)
 option(LIBMATCH_BUILD_BENCHMARKS "Build the benchmarks" ON)
-option(LIBMATCH_BUILD_PYTHON "Build the Python module (skipped when pybind11 or NumPy is missing)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)

@@ -34,15 +34,14 @@ int main(int argc, char** argv) {
   const TriangleMesh source = pair.source.WithVertices(s.Apply(pair.source.V()));
   const TriangleMesh target = pair.target.WithVertices(t.Apply(pair.target.V()));
 
-  MatchConfig config;  // the configs/fast settings
-  config.model = MatchModel::kBijective;
-  config.elastic.eta = 0.001;
-  config.beta = Schedule::Linear(1e3, 2e5, 30);
-  config.eta = Schedule::Constant(config.elastic.eta);
-  config.max_iterations = iterations;
-  config.solver.linear_solver = StepSolverOptions::LinearSolver::kConjugateGradients;
-  config.solver.lm_max_iterations = 2;
-  Matcher matcher(source, target, config);
+  MatcherOptions options;  // the configs/fast settings
+  options.model = MatchModel::kBijective;
+  options.beta = Schedule::Linear(1e3, 2e5, 30);
+  options.eta = Schedule::Constant(0.001);
+  options.max_iterations = iterations;
+  options.solver.linear_solver = StepSolverOptions::LinearSolver::kConjugateGradients;
+  options.solver.lm_max_iterations = 2;
+  Matcher matcher(source, target, options);
   // Initial maps: the nearest-point projections of the unit-area meshes.
   matcher.Initialize(ProjectOnce(source.V(), target.V(), target.F()), ProjectOnce(target.V(), source.V(), source.F()));
   double p = 0, y = 0, q = 0, yt = 0;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "libmatch/driver/matcher.h"
 #include "libmatch/driver/schedule.h"
 #include "libmatch/energy/deformation_step.h"
 #include "libmatch/energy/elastic_params.h"
@@ -12,8 +13,6 @@
 #include "libmatch/init/spectral_init.h"
 
 namespace libmatch {
-
-enum class MatchModel { kInjective, kBijective };
 
 struct InitialMapConfig {
   // nearest:    closest points of the unit-area source on the unit-area target (after `align`);

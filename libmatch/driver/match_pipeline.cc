@@ -137,6 +137,23 @@ struct Totals {
 
 }  // namespace
 
+MatcherOptions ToMatcherOptions(const MatchConfig& config) {
+  MatcherOptions options;
+  options.model = config.model;
+  options.unit_area = config.unit_area;
+  options.elastic = config.elastic;
+  options.beta = config.beta;
+  options.gamma = config.gamma;
+  options.eta = config.eta;
+  options.max_iterations = config.max_iterations;
+  options.relative_tolerance = config.relative_tolerance;
+  options.patience = config.patience;
+  options.max_failed_steps = config.max_failed_steps;
+  options.solver = config.solver;
+  options.threads = config.threads;
+  return options;
+}
+
 RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   const auto start = Clock::now();
   RunSummary summary;
@@ -165,7 +182,7 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   if (bijective)
     WriteSurfaceMap(Join(dir, OutputFiles::kInitialMapReverse), initial.Q, source.num_vertices(), source.num_faces());
 
-  Matcher matcher(source, target, config);
+  Matcher matcher(source, target, ToMatcherOptions(config));
   matcher.Initialize(initial.P, initial.Q);
   summary.initial = matcher.EvaluateCurrent();
   std::vector<IterationRecord> log;

@@ -28,6 +28,9 @@ struct RunSummary {
   bool finished = false;    // false when stopped by stop_after
 };
 
+// The algorithm's part of an app configuration.
+MatcherOptions ToMatcherOptions(const MatchConfig& config);
+
 // Throws InputError for bad input (files, config) and SolveError when the optimisation fails.
 RunSummary RunMatch(const MatchConfig& config, const RunOptions& options = {});
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "libmatch/energy/deformation_solver.h"
 #include "libmatch/projection/projector.h"
 #include "libmatch/util/error.h"
 
@@ -15,16 +16,20 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 }  // namespace
 
-Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target, const MatchConfig& config)
-    : source_(source), target_(target), config_(config) {
-  if (!config_.unit_area) {
+Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target, const MatcherOptions& options)
+    : source_(source), target_(target), options_(options) {
+  if (!options_.unit_area) {
     // Partial matching (paper §6.2): no rescaling, so the weights absorb the areas instead.
     alpha_scale_source_ = 1.0 / source_.total_area();
     alpha_scale_target_ = 1.0 / target_.total_area();
     weight_scale_ = 1.0 / (source_.total_area() * target_.total_area());
   }
   onto_target_ = std::make_unique<Projector>(target_.F(), target_.V());
-  if (bijective()) onto_source_ = std::make_unique<Projector>(source_.F(), source_.V());
+  forward_ = std::make_unique<DeformationSolver>(source_);
+  if (bijective()) {
+    onto_source_ = std::make_unique<Projector>(source_.F(), source_.V());
+    backward_ = std::make_unique<DeformationSolver>(target_);
+  }
 }
 
 Matcher::~Matcher() = default;
@@ -69,21 +74,44 @@ static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& ot
   return step;
 }
 
-DeformationStep Matcher::ForwardStep(double beta, double gamma, double eta) const {
-  return MakeStep(source_, target_, state_.P, bijective() ? &state_.Q : nullptr, config_.elastic,
-                  alpha_scale_source_, beta, gamma, eta);
+IterationRecord Matcher::Weights(int iteration) const {
+  IterationRecord rec;
+  rec.beta = options_.beta(iteration) * weight_scale_;
+  rec.gamma = bijective() ? options_.gamma(iteration) * weight_scale_ : 0.0;
+  rec.eta = options_.eta(iteration);
+  return rec;
 }
 
-DeformationStep Matcher::BackwardStep(double beta, double gamma, double eta) const {
-  return MakeStep(target_, source_, state_.Q, &state_.P, config_.elastic, alpha_scale_target_, beta, gamma, eta);
+DeformationStep Matcher::ForwardStep(const IterationRecord& w) const {
+  return MakeStep(source_, target_, state_.P, bijective() ? &state_.Q : nullptr, options_.elastic,
+                  alpha_scale_source_, w.beta, w.gamma, w.eta);
 }
 
-bool Matcher::SolveInto(const DeformationStep& step, Vertices* Y, double* radius, int* iterations,
-                        double* seconds, std::string* message) {
+DeformationStep Matcher::BackwardStep(const IterationRecord& w) const {
+  return MakeStep(target_, source_, state_.Q, &state_.P, options_.elastic, alpha_scale_target_, w.beta,
+                  w.gamma, w.eta);
+}
+
+void Matcher::EvaluateInto(IterationRecord* rec) const {
+  rec->forward = forward_->Evaluate(ForwardStep(*rec), state_.Y);
+  rec->total = rec->forward.total;
+  if (bijective()) {
+    rec->backward = backward_->Evaluate(BackwardStep(*rec), state_.Ytilde);
+    rec->total += rec->backward.total;
+  }
+}
+
+bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y, double* radius,
+                        int* iterations, double* seconds, std::string* message) {
   const auto start = std::chrono::steady_clock::now();
-  StepSolverOptions options = config_.solver;
+  StepSolverOptions options = options_.solver;
   if (*radius > 0) options.initial_trust_region_radius = *radius;
-  const StepReport report = SolveStep(step, options, Y);  // leaves *Y unchanged on failure
+  const Vertices before = step_observer_ ? *Y : Vertices();
+  StepReport report = solver.Solve(step, options, Y);  // leaves *Y unchanged on failure
+  if (step_observer_) {
+    step_observer_(&report);
+    if (!report.success) *Y = before;
+  }
   *seconds = Seconds(start);
   *iterations = report.iterations;
   if (report.success && report.trust_region_radius > 0) *radius = report.trust_region_radius;
@@ -92,13 +120,10 @@ bool Matcher::SolveInto(const DeformationStep& step, Vertices* Y, double* radius
 }
 
 IterationRecord Matcher::Iterate() {
-  IterationRecord rec;
   const int k = state_.iteration;
+  IterationRecord rec = Weights(k);
   rec.iteration = k + 1;
-  rec.beta = config_.beta(k) * weight_scale_;
-  rec.gamma = bijective() ? config_.gamma(k) * weight_scale_ : 0.0;
-  rec.eta = config_.eta(k);
-  const int threads = config_.threads;
+  const int threads = options_.threads;
   ProjectionStats stats;
   bool all_steps_ok = true;
 
@@ -111,7 +136,7 @@ IterationRecord Matcher::Iterate() {
   rec.p_changed = stats.rows_changed_face;
 
   // Y-step.
-  all_steps_ok &= SolveInto(ForwardStep(rec.beta, rec.gamma, rec.eta), &state_.Y, &state_.radius_forward,
+  all_steps_ok &= SolveInto(*forward_, ForwardStep(rec), &state_.Y, &state_.radius_forward,
                             &rec.y_solver_iterations, &rec.seconds_y, &rec.message);
 
   if (bijective()) {
@@ -122,32 +147,26 @@ IterationRecord Matcher::Iterate() {
                                      threads, &stats);
     rec.seconds_q = Seconds(t);
     rec.q_changed = stats.rows_changed_face;
-    all_steps_ok &= SolveInto(BackwardStep(rec.beta, rec.gamma, rec.eta), &state_.Ytilde,
-                              &state_.radius_backward, &rec.ytilde_solver_iterations, &rec.seconds_ytilde,
-                              &rec.message);
+    all_steps_ok &= SolveInto(*backward_, BackwardStep(rec), &state_.Ytilde, &state_.radius_backward,
+                              &rec.ytilde_solver_iterations, &rec.seconds_ytilde, &rec.message);
   }
 
   // Energies of the final state of this iteration, all terms with the same P, Q, Y, Ỹ.
-  rec.forward = EvaluateStep(ForwardStep(rec.beta, rec.gamma, rec.eta), state_.Y);
-  rec.total = rec.forward.total;
-  if (bijective()) {
-    rec.backward = EvaluateStep(BackwardStep(rec.beta, rec.gamma, rec.eta), state_.Ytilde);
-    rec.total += rec.backward.total;
-  }
+  EvaluateInto(&rec);
 
   rec.rejected = !all_steps_ok || !std::isfinite(rec.total);
   state_.failed_step_streak = rec.rejected ? state_.failed_step_streak + 1 : 0;
-  if (state_.failed_step_streak >= config_.max_failed_steps)
+  if (state_.failed_step_streak >= options_.max_failed_steps)
     throw SolveError("deformation step failed " + std::to_string(state_.failed_step_streak) +
                      " outer iterations in a row (last: " + rec.message + ")");
 
   // Stopping rule: relative decrease below tolerance for `patience` iterations, counted only once
   // the schedules have stopped moving the energy landscape.
   const bool schedules_final =
-      config_.beta.Finished(k) && (!bijective() || config_.gamma.Finished(k)) && config_.eta.Finished(k);
+      options_.beta.Finished(k) && (!bijective() || options_.gamma.Finished(k)) && options_.eta.Finished(k);
   if (k > 0 && schedules_final && !rec.rejected) {
     const double decrease = (state_.last_energy - rec.total) / std::max(std::abs(state_.last_energy), 1e-300);
-    state_.small_decrease_streak = decrease < config_.relative_tolerance ? state_.small_decrease_streak + 1 : 0;
+    state_.small_decrease_streak = decrease < options_.relative_tolerance ? state_.small_decrease_streak + 1 : 0;
   }
   if (!rec.rejected) state_.last_energy = rec.total;
   state_.iteration = k + 1;
@@ -155,15 +174,15 @@ IterationRecord Matcher::Iterate() {
 }
 
 bool Matcher::Done() const {
-  return state_.iteration >= config_.max_iterations || state_.small_decrease_streak >= config_.patience;
+  return state_.iteration >= options_.max_iterations || state_.small_decrease_streak >= options_.patience;
 }
 
 std::string Matcher::StopReason() const {
-  if (state_.small_decrease_streak >= config_.patience)
-    return "converged: relative energy decrease below " + std::to_string(config_.relative_tolerance) +
-           " for " + std::to_string(config_.patience) + " iterations";
-  if (state_.iteration >= config_.max_iterations)
-    return "reached the iteration limit (" + std::to_string(config_.max_iterations) + ")";
+  if (state_.small_decrease_streak >= options_.patience)
+    return "converged: relative energy decrease below " + std::to_string(options_.relative_tolerance) +
+           " for " + std::to_string(options_.patience) + " iterations";
+  if (state_.iteration >= options_.max_iterations)
+    return "reached the iteration limit (" + std::to_string(options_.max_iterations) + ")";
   return "running";
 }
 
@@ -175,19 +194,12 @@ void Matcher::Run(const std::function<void(const IterationRecord&, const MatchSt
 }
 
 IterationRecord Matcher::EvaluateCurrent() const {
-  IterationRecord rec;
-  const int k = state_.iteration;
-  rec.iteration = k;
-  rec.beta = config_.beta(k) * weight_scale_;
-  rec.gamma = bijective() ? config_.gamma(k) * weight_scale_ : 0.0;
-  rec.eta = config_.eta(k);
-  rec.forward = EvaluateStep(ForwardStep(rec.beta, rec.gamma, rec.eta), state_.Y);
-  rec.total = rec.forward.total;
-  if (bijective()) {
-    rec.backward = EvaluateStep(BackwardStep(rec.beta, rec.gamma, rec.eta), state_.Ytilde);
-    rec.total += rec.backward.total;
-  }
+  IterationRecord rec = Weights(state_.iteration);
+  rec.iteration = state_.iteration;
+  EvaluateInto(&rec);
   return rec;
 }
+
+void Matcher::SetStepObserver(std::function<void(StepReport*)> observer) { step_observer_ = std::move(observer); }
 
 }  // namespace libmatch

@@ -16,14 +16,39 @@
 #include <string>
 #include <vector>
 
-#include "libmatch/driver/config.h"
+#include "libmatch/driver/schedule.h"
 #include "libmatch/energy/deformation_step.h"
+#include "libmatch/energy/elastic_params.h"
 #include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
 
 namespace libmatch {
 
+class DeformationSolver;
 class Projector;
+
+enum class MatchModel { kInjective /* paper eq. 4 */, kBijective /* eq. 6 */ };
+
+// The algorithm's settings (no files, outputs or reporting: those are the app's MatchConfig,
+// driver/config.h, converted by ToMatcherOptions in match_pipeline.h).
+struct MatcherOptions {
+  MatchModel model = MatchModel::kBijective;
+  // Meshes are at unit area (paper §5.2). false: partial matching — α is divided by the source
+  // area and β, γ by the product of both areas (paper §6.2).
+  bool unit_area = true;
+  ElasticParams elastic;  // α, μ, λ, ε, the bending model; η comes from `eta`
+  Schedule beta = Schedule::Linear(1e3, 2e5, 200);
+  Schedule gamma = Schedule::Constant(2e4);  // reversibility weight (bijective model)
+  Schedule eta = Schedule::Constant(0.01);   // bending weight
+  int max_iterations = 300;
+  // Stop when the relative decrease of the total energy stays below this for `patience`
+  // consecutive outer iterations once every schedule has reached its final value.
+  double relative_tolerance = 1e-5;
+  int patience = 3;
+  int max_failed_steps = 5;   // consecutive rejected iterations before SolveError
+  StepSolverOptions solver;   // path (L-BFGS / LM), linear solver, iteration caps, threads
+  int threads = 0;            // projections; 0 = all cores
+};
 
 // Everything that determines the rest of a run: saving and restoring it resumes exactly.
 struct MatchState {
@@ -56,8 +81,8 @@ struct IterationRecord {
 
 class Matcher {
  public:
-  // source, target: meshes in working units; config: weights, schedules, solver, model.
-  Matcher(const TriangleMesh& source, const TriangleMesh& target, const MatchConfig& config);
+  // source, target: meshes in working units (they must outlive the matcher).
+  Matcher(const TriangleMesh& source, const TriangleMesh& target, const MatcherOptions& options);
   ~Matcher();
 
   // Y ← P X̃, Ỹ ← Q X (Q ignored for the injective model).
@@ -65,7 +90,7 @@ class Matcher {
   // Continue from a saved state (same meshes and config).
   void Restore(const MatchState& state);
 
-  // One outer iteration; throws SolveError after config.max_failed_steps consecutive rejections.
+  // One outer iteration; throws SolveError after options.max_failed_steps consecutive rejections.
   IterationRecord Iterate();
   // True when the stopping rule (relative decrease, patience, schedules finished) or K is met.
   bool Done() const;
@@ -78,20 +103,29 @@ class Matcher {
   // Energies of the current state with the weights of iteration `iteration`, without solving.
   IterationRecord EvaluateCurrent() const;
 
+  // Test seam: called with the report of every deformation step before the matcher acts on it;
+  // setting report->success = false makes the step count as failed (its Y is then restored).
+  void SetStepObserver(std::function<void(StepReport*)> observer);
+
  private:
-  bool bijective() const { return config_.model == MatchModel::kBijective; }
-  DeformationStep ForwardStep(double beta, double gamma, double eta) const;
-  DeformationStep BackwardStep(double beta, double gamma, double eta) const;
-  bool SolveInto(const DeformationStep& step, Vertices* Y, double* radius, int* iterations,
-                 double* seconds, std::string* message);
+  bool bijective() const { return options_.model == MatchModel::kBijective; }
+  IterationRecord Weights(int iteration) const;  // β, γ, η of 0-based `iteration`
+  DeformationStep ForwardStep(const IterationRecord& weights) const;
+  DeformationStep BackwardStep(const IterationRecord& weights) const;
+  void EvaluateInto(IterationRecord* rec) const;  // rec->forward/backward/total at the state
+  bool SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y, double* radius,
+                 int* iterations, double* seconds, std::string* message);
 
   const TriangleMesh& source_;
   const TriangleMesh& target_;
-  MatchConfig config_;
+  MatcherOptions options_;
   double alpha_scale_source_ = 1, alpha_scale_target_ = 1, weight_scale_ = 1;  // partial matching
   std::unique_ptr<Projector> onto_target_;  // faces of X̃, primary X̃, secondary Ỹ
   std::unique_ptr<Projector> onto_source_;  // faces of X, primary X, secondary Y
+  std::unique_ptr<DeformationSolver> forward_;   // Y-steps (rest X)
+  std::unique_ptr<DeformationSolver> backward_;  // Ỹ-steps (rest X̃), bijective model
   MatchState state_;
+  std::function<void(StepReport*)> step_observer_;
 };
 
 }  // namespace libmatch

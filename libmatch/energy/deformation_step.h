@@ -7,14 +7,16 @@
 //
 // Solver paths (both minimise exactly the same function, see EvaluateStep):
 //  kLbfgs — reference, as in the paper: a ceres::FirstOrderFunction that evaluates every element
-//    with Jets (Jet<double,9> per triangle, Jet<double,12> per hinge) in parallel over a fixed
-//    partition of the elements and sums deterministically (same bits for any thread count),
-//    solved by ceres::GradientProblemSolver with L-BFGS and a Wolfe line search.
+//    with Jets in parallel over a fixed partition of the elements and sums deterministically (same
+//    bits for any thread count), solved by ceres::GradientProblemSolver with L-BFGS and a Wolfe
+//    line search.
 //  kLevenbergMarquardt — fast: every term as residual blocks (membrane.h residual form, bending.h,
 //    mismatch.h, reversibility.h) of a ceres::Problem with one 3-vector block per vertex, solved by
-//    Levenberg–Marquardt with SPARSE_NORMAL_CHOLESKY (SuiteSparse). Warm-started from *Y.
-// The admissible-edge mask is evaluated inside the bending residual at every point (bending.h),
-// so it is refreshed after each inner iteration of both solvers.
+//    Levenberg–Marquardt (sparse Cholesky or CGNR). Warm-started from *Y.
+// The admissible-edge mask (bending.h) is held fixed during each inner iteration of either solver
+// and refreshed after it (paper §5.2), so the energy a solver sees is continuous within an iteration.
+// SolveStep builds everything for one call; DeformationSolver (deformation_solver.h) keeps it
+// across the steps of a run.
 #pragma once
 
 #include <Eigen/Core>
@@ -56,9 +58,9 @@ enum class SolverPath { kLbfgs /* reference, paper */, kLevenbergMarquardt /* fa
 struct StepSolverOptions {
   SolverPath path = SolverPath::kLevenbergMarquardt;
   // Iteration cap. L-BFGS: 50 (paper §5.1). LM uses lm_max_iterations instead: each LM iteration
-  // costs a sparse factorisation (≈ 0.15–0.25 s at 5K vertices here), and warm-started from the
-  // previous outer iteration one LM iteration already goes below 50 L-BFGS iterations; 3 gets
-  // most of what 10 would (BENCHMARKS.md, "energy").
+  // costs a sparse factorisation (or a CG solve), and warm-started from the previous outer
+  // iteration one LM iteration already goes below 50 L-BFGS iterations; 3 gets most of what 10
+  // would (BENCHMARKS.md, "energy").
   int max_iterations = 50;
   int lm_max_iterations = 3;
   // LM's initial trust-region radius (Ceres' default 1e4). Rejected trial steps count as
@@ -71,7 +73,7 @@ struct StepSolverOptions {
   // (the outer loop's own stopping test is relative decrease ~1e-6), so it only cuts idle
   // iterations near convergence.
   double function_tolerance = 1e-9;
-  int threads = 0;                   // 0 = std::thread::hardware_concurrency()
+  int threads = 0;                   // 0 = all cores (util/parallel_for.h)
   int lbfgs_rank = 20;               // L-BFGS memory (Ceres' default)
   // LM's linear solver: exact sparse Cholesky of JᵀJ (SPARSE_NORMAL_CHOLESKY, SuiteSparse), or
   // inexact steps by Jacobi-preconditioned conjugate gradients on the normal equations (CGNR),

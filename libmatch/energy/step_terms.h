@@ -42,6 +42,9 @@ struct StepTerms {
   ReversibilityTerm reversibility;
 };
 
+// Throws InputError unless Y has `rows` rows, all finite (`name` names it in the message).
+void RequireShape(const Vertices& Y, int rows, const std::string& name);
+
 // Term values at y (#V×3 row-major), each times its weight; sequential, double precision. The
 // bending terms apply the geometric admissibility test at y (regardless of terms.bending.mask).
 StepEnergies EvaluateTerms(const StepTerms& terms, const double* y);

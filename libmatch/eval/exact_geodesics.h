@@ -1,8 +1,8 @@
 // Exact polyhedral geodesic distances on a triangle mesh (CGAL Surface_mesh_shortest_path, an
 // implementation of the Xin–Wang window propagation), from and to arbitrary surface points.
 //
-// Cost: building the sequence tree for one source is the expensive part (≈1.4 s on 10K vertices on
-// this machine); querying any number of points for that source is cheap. Use HeatGeodesics for
+// Cost: building the sequence tree for one source is the expensive part (timings in BENCHMARKS.md,
+// "eval"); querying any number of points for that source is cheap. Use HeatGeodesics for
 // dense evaluations with thousands of sources.
 #pragma once
 

@@ -15,8 +15,8 @@
 namespace libmatch {
 
 enum class GeodesicMethod {
-  kExact,  // CGAL Surface_mesh_shortest_path: exact, ≈1.8 s per distinct ground-truth point (10K V)
-  kHeat,   // CGAL heat method, a few ms per distinct point, + exact local patches for short
+  kExact,  // CGAL Surface_mesh_shortest_path: exact, one sequence tree per distinct ground-truth point
+  kHeat,   // CGAL heat method, far cheaper per distinct point, + exact local patches for short
            // distances (GeodesicErrorOptions::local_exact_radius); long distances approximate
   kAuto,   // exact up to GeodesicErrorOptions::max_exact_sources distinct points, heat beyond
 };

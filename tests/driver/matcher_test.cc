@@ -58,8 +58,8 @@ SurfaceMap SnappedToVertices(const SurfaceMap& map, const TriangleMesh& target) 
   return SurfaceMap::FromVertexMap(map.ToVertexMap(target), target.F());
 }
 
-MatchConfig TestConfig(MatchModel model) {
-  MatchConfig c;
+MatcherOptions TestConfig(MatchModel model) {
+  MatcherOptions c;
   c.model = model;
   c.elastic.alpha = 20;
   c.elastic.eta = 0.002;
@@ -69,6 +69,21 @@ MatchConfig TestConfig(MatchModel model) {
   c.max_iterations = 25;
   c.threads = 2;
   c.solver.threads = 2;
+  return c;
+}
+
+// The same settings as an app configuration (for RunMatch).
+MatchConfig TestAppConfig(MatchModel model) {
+  const MatcherOptions o = TestConfig(model);
+  MatchConfig c;
+  c.model = o.model;
+  c.elastic = o.elastic;
+  c.beta = o.beta;
+  c.gamma = o.gamma;
+  c.eta = o.eta;
+  c.max_iterations = o.max_iterations;
+  c.threads = o.threads;
+  c.solver = o.solver;
   return c;
 }
 
@@ -122,7 +137,7 @@ TEST(Matcher, PartialHeadImprovesSmoothlyPerturbedMap) {
   ASSERT_GT(head.mesh.total_area(), 0.2);
   const SurfaceMap gt = RestrictMap(pair.gt, head);
   const SurfaceMap P0 = SmoothlyPerturbed(gt, pair.target, 0.04);
-  MatchConfig c = TestConfig(MatchModel::kInjective);
+  MatcherOptions c = TestConfig(MatchModel::kInjective);
   c.unit_area = false;
   Matcher matcher(head.mesh, pair.target, c);
   matcher.Initialize(P0, {});
@@ -161,7 +176,7 @@ TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {
   // Files for the pipeline: the meshes as they are (unit area already) and a config.
   WriteMesh(dir + "/s.off", pair.source.V(), pair.source.F());
   WriteMesh(dir + "/t.off", pair.target.V(), pair.target.F());
-  MatchConfig c = TestConfig(MatchModel::kBijective);
+  MatchConfig c = TestAppConfig(MatchModel::kBijective);
   c.source = dir + "/s.off";
   c.target = dir + "/t.off";
   c.max_iterations = 8;

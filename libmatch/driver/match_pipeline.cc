@@ -236,7 +236,7 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   // Error measures of the initial and the final map (paper §6.1), when ground truth is named.
   const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, source, target);
   EvaluationOptions eval_options;
-  eval_options.geodesic.threads = config.threads > 0 ? config.threads : 0;
+  eval_options.geodesic.threads = config.threads;  // 0 = all cores, as everywhere
   eval_options.partial = !config.unit_area;
   const MapEvaluation initial_eval =
       EvaluateMap(source, target, initial.P, gt ? &*gt : nullptr, bijective ? &initial.Q : nullptr, eval_options);

@@ -3,16 +3,14 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <map>
-#include <mutex>
-#include <thread>
 #include <tuple>
 
 #include "libmatch/eval/exact_geodesics.h"
 #include "libmatch/eval/heat_geodesics.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parallel_for.h"
 
 namespace libmatch {
 namespace {
@@ -47,57 +45,26 @@ void SolveGroup(Solver& solver, const std::vector<int>& group, const std::vector
   for (size_t j = 0; j < group.size(); ++j) out(group[j]) = d(j);
 }
 
-// Solves every group with `threads` workers, each owning its own solver (CGAL's solvers keep
-// per-source state, so one instance cannot be shared). Groups write disjoint entries of `out`.
+// Solves every group with `threads` workers (0 = all cores), each owning its own solver (CGAL's
+// solvers keep per-source state, so one instance cannot be shared). Groups write disjoint entries
+// of `out`, so the result does not depend on the schedule.
 template <typename Solver>
 void SolveAllGroups(const TriangleMesh& mesh, const std::vector<std::vector<int>>& groups,
                     const std::vector<SurfacePoint>& from, const std::vector<SurfacePoint>& to, int threads,
                     Eigen::VectorXd& out) {
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(groups.size())));
+  const int workers = std::max(1, std::min<int>(ResolveThreads(threads), static_cast<int>(groups.size())));
   std::atomic<size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto work = [&] {
-    try {
-      Solver solver(mesh);
-      for (size_t g = next++; g < groups.size(); g = next++) SolveGroup(solver, groups[g], from, to, out);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      next = groups.size();
+  ParallelFor(workers, workers, [&](int) {
+    Solver solver(mesh);
+    for (size_t g = next++; g < groups.size(); g = next++) {
+      try {
+        SolveGroup(solver, groups[g], from, to, out);
+      } catch (...) {
+        next = groups.size();  // the other workers stop too; ParallelFor rethrows
+        throw;
+      }
     }
-  };
-  if (threads == 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
-    for (std::thread& t : pool) t.join();
-  }
-  if (failure) std::rethrow_exception(failure);
-}
-
-// Runs fn(i) for i in [0, count) on `threads` workers; the first exception is rethrown.
-template <typename Fn>
-void ParallelFor(size_t count, int threads, Fn&& fn) {
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(count)));
-  std::atomic<size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto work = [&] {
-    try {
-      for (size_t i = next++; i < count; i = next++) fn(i);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      next = count;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  });
 }
 
 // Exact distances for the pairs of one group whose current (heat) distance is ≤ max_radius,
@@ -239,7 +206,7 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
                                     (V.row(F(f, 2)) - V.row(F(f, 0))).norm()});
       std::atomic<int> replaced{0};
       const double radius = options.local_exact_radius / normaliser;
-      ParallelFor(groups.size(), options.threads, [&](size_t g) {
+      ParallelFor(static_cast<int>(groups.size()), options.threads, [&](int g) {
         replaced += RefineGroupLocally(target, longest_edge, groups[g], from, to, radius, distances);
       });
       result.locally_exact_pairs = replaced;

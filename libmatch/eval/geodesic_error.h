@@ -33,7 +33,7 @@ struct GeodesicErrorOptions {
   int deviation_samples = 8;
   double curve_max = 0.25;  // cumulative curve on [0, curve_max] (normalised geodesic units)
   int curve_samples = 101;
-  // Worker threads for the geodesic solves (each holds its own copy of the solver).
+  // Worker threads for the geodesic solves (each holds its own copy of the solver); 0 = all cores.
   int threads = 1;
   // Heat method only: pairs whose distance is at most this (normalised units) are recomputed
   // exactly on the patch of target faces that can hold their geodesic (faces within that

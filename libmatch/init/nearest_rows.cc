@@ -5,12 +5,17 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "libmatch/util/error.h"
+#include "libmatch/util/parallel_for.h"
 
 namespace libmatch {
+namespace {
+
+constexpr int kRowChunk = 256;  // queries per task
+
+}  // namespace
 
 struct NearestRows::Tree {
   using Adaptor = nanoflann::KDTreeEigenMatrixAdaptor<Eigen::MatrixXd, -1, nanoflann::metric_L2, true>;
@@ -41,14 +46,9 @@ Eigen::VectorXi NearestRows::Query(const Eigen::MatrixXd& queries) const {
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Q = queries;
   Eigen::VectorXi out(Q.rows());
   const int n = static_cast<int>(Q.rows());
-  const int num_threads = std::max(1, std::min<int>(std::thread::hardware_concurrency(), n / 256));
-  auto work = [&](int t) {
-    for (int i = t; i < n; i += num_threads) out(i) = Query(Q.row(i).data());
-  };
-  std::vector<std::thread> threads;
-  for (int t = 1; t < num_threads; ++t) threads.emplace_back(work, t);
-  work(0);
-  for (auto& th : threads) th.join();
+  ParallelFor((n + kRowChunk - 1) / kRowChunk, 0, [&](int c) {
+    for (int i = c * kRowChunk; i < std::min(n, (c + 1) * kRowChunk); ++i) out(i) = Query(Q.row(i).data());
+  });
   return out;
 }
 
@@ -86,9 +86,8 @@ Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
   const RowMatrix P = points, Q = queries;
   Eigen::VectorXi out(Q.rows());
   const int n = static_cast<int>(Q.rows());
-  const int num_threads = std::max(1, std::min<int>(std::thread::hardware_concurrency(), n / 256));
-  auto work = [&](int t) {
-    for (int i = t; i < n; i += num_threads) {
+  ParallelFor((n + kRowChunk - 1) / kRowChunk, 0, [&](int c) {
+    for (int i = c * kRowChunk; i < std::min(n, (c + 1) * kRowChunk); ++i) {
       int current = start(i);
       if (current < 0 || current >= P.rows()) current = 0;
       double best = (P.row(current) - Q.row(i)).squaredNorm();
@@ -103,11 +102,7 @@ Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
       }
       out(i) = current;
     }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 1; t < num_threads; ++t) threads.emplace_back(work, t);
-  work(0);
-  for (auto& th : threads) th.join();
+  });
   return out;
 }
 

@@ -5,16 +5,14 @@
 #include <chrono>
 #include <cstdint>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "libmatch/projection/face_tree.h"
 #include "libmatch/projection/joint_mesh.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parallel_for.h"
 
 namespace libmatch {
 namespace internal {
@@ -128,34 +126,15 @@ std::vector<int> SpatialOrder(const Vertices& X) {
   return order;
 }
 
-// Runs body(begin, end, &candidates) over blocks of rows on `threads` threads. Rows are
-// independent and each is written by exactly one call, so the result does not depend on the
-// schedule; the counters are integers, so their sum does not either.
+// Runs body(begin, end, &candidates) over blocks of rows on `threads` threads (0 = all cores).
+// Rows are independent and each is written by exactly one call, so the result does not depend on
+// the schedule; the counters are integers summed in block order, so their sum does not either.
 template <typename Body>
 long RunBlocks(int rows, int threads, const Body& body) {
   constexpr int kBlock = 64;
   const int blocks = (rows + kBlock - 1) / kBlock;
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, blocks));
-  std::atomic<int> next{0};
-  std::vector<long> counts(threads, 0);
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const auto work = [&](int worker) {
-    try {
-      for (int b = next++; b < blocks; b = next++)
-        body(b * kBlock, std::min(rows, (b + 1) * kBlock), &counts[worker]);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      next = blocks;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (std::thread& thread : pool) thread.join();
-  if (failure) std::rethrow_exception(failure);
+  std::vector<long> counts(blocks, 0);
+  ParallelFor(blocks, threads, [&](int b) { body(b * kBlock, std::min(rows, (b + 1) * kBlock), &counts[b]); });
   long total = 0;
   for (long c : counts) total += c;
   return total;

@@ -15,8 +15,8 @@
 namespace libmatch {
 
 enum class GeodesicMethod {
-  kExact,  // CGAL Surface_mesh_shortest_path: exact, ≈1.8 s per distinct ground-truth point (10K V)
-  kHeat,   // CGAL heat method, a few ms per distinct point, + exact local patches for short
+  kExact,  // CGAL Surface_mesh_shortest_path: exact, one sequence tree per distinct ground-truth point
+  kHeat,   // CGAL heat method, far cheaper per distinct point, + exact local patches for short
            // distances (GeodesicErrorOptions::local_exact_radius); long distances approximate
   kAuto,   // exact up to GeodesicErrorOptions::max_exact_sources distinct points, heat beyond
 };
@@ -33,7 +33,7 @@ struct GeodesicErrorOptions {
   int deviation_samples = 8;
   double curve_max = 0.25;  // cumulative curve on [0, curve_max] (normalised geodesic units)
   int curve_samples = 101;
-  // Worker threads for the geodesic solves (each holds its own copy of the solver).
+  // Worker threads for the geodesic solves (each holds its own copy of the solver); 0 = all cores.
   int threads = 1;
   // Heat method only: pairs whose distance is at most this (normalised units) are recomputed
   // exactly on the patch of target faces that can hold their geodesic (faces within that

@@ -137,6 +137,23 @@ struct Totals {
 
 }  // namespace
 
+MatcherOptions ToMatcherOptions(const MatchConfig& config) {
+  MatcherOptions options;
+  options.model = config.model;
+  options.unit_area = config.unit_area;
+  options.elastic = config.elastic;
+  options.beta = config.beta;
+  options.gamma = config.gamma;
+  options.eta = config.eta;
+  options.max_iterations = config.max_iterations;
+  options.relative_tolerance = config.relative_tolerance;
+  options.patience = config.patience;
+  options.max_failed_steps = config.max_failed_steps;
+  options.solver = config.solver;
+  options.threads = config.threads;
+  return options;
+}
+
 RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   const auto start = Clock::now();
   RunSummary summary;
@@ -165,7 +182,7 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   if (bijective)
     WriteSurfaceMap(Join(dir, OutputFiles::kInitialMapReverse), initial.Q, source.num_vertices(), source.num_faces());
 
-  Matcher matcher(source, target, config);
+  Matcher matcher(source, target, ToMatcherOptions(config));
   matcher.Initialize(initial.P, initial.Q);
   summary.initial = matcher.EvaluateCurrent();
   std::vector<IterationRecord> log;
@@ -219,7 +236,7 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   // Error measures of the initial and the final map (paper §6.1), when ground truth is named.
   const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, source, target);
   EvaluationOptions eval_options;
-  eval_options.geodesic.threads = config.threads > 0 ? config.threads : 0;
+  eval_options.geodesic.threads = config.threads;  // 0 = all cores, as everywhere
   eval_options.partial = !config.unit_area;
   const MapEvaluation initial_eval =
       EvaluateMap(source, target, initial.P, gt ? &*gt : nullptr, bijective ? &initial.Q : nullptr, eval_options);

@@ -22,6 +22,7 @@
 
 #include "libmatch/driver/config.h"
 #include "libmatch/driver/initial_maps.h"
+#include "libmatch/driver/match_pipeline.h"
 #include "libmatch/driver/matcher.h"
 #include "libmatch/energy/deformation_energy.h"
 #include "libmatch/eval/ground_truth_files.h"
@@ -357,7 +358,7 @@ py::dict Match(const py::handle& VS, const py::handle& FS, const py::handle& VT,
 
   // Read before the solve, so that a bad ground-truth file fails at once.
   const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, w.source, w.target);
-  Matcher matcher(w.source, w.target, config);
+  Matcher matcher(w.source, w.target, ToMatcherOptions(config));
   matcher.Initialize(initial.P, initial.Q);
   const IterationRecord first = matcher.EvaluateCurrent();
   std::vector<IterationRecord> log;

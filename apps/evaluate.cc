@@ -46,22 +46,6 @@ const char* kUsage =
     "                    DIR/panel.png (target | source through the map)\n"
     "Exit code: 0 ok, 2 bad input, 3 a geodesic solver failed.\n";
 
-bool IsSurfaceMapFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw libmatch::InputError("cannot open map file " + path);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) return line.find("libmatch surface map") != std::string::npos;
-  return false;
-}
-
-libmatch::SurfaceMap ReadAnyMap(const std::string& path, const libmatch::TriangleMesh& from,
-                                const libmatch::TriangleMesh& to, bool one_based) {
-  using namespace libmatch;
-  if (IsSurfaceMapFile(path)) return ReadSurfaceMap(path, from.num_vertices(), to.num_vertices(), to.num_faces());
-  return SurfaceMap::FromVertexMap(ReadVertexMap(path, from.num_vertices(), to.num_vertices(), one_based), to.F());
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -107,7 +91,7 @@ int main(int argc, char** argv) {
 
     const TriangleMesh source = LoadMesh(source_path).mesh;
     const TriangleMesh target = LoadMesh(target_path).mesh;
-    const SurfaceMap P = ReadAnyMap(map_path, source, target, one_based);
+    const SurfaceMap P = ReadAnyMap(map_path, source.num_vertices(), target.num_vertices(), target.F(), one_based);
 
     if (!sym_path.empty() && gt_kind != "vts") throw InputError("--gt-sym goes with --gt-vts");
     GroundTruthFiles files;
@@ -121,7 +105,7 @@ int main(int argc, char** argv) {
     else if (gt) std::printf("ground truth: %d pairs\n", gt->size());
 
     std::optional<SurfaceMap> Q;
-    if (!reverse_path.empty()) Q = ReadAnyMap(reverse_path, target, source, one_based);
+    if (!reverse_path.empty()) Q = ReadAnyMap(reverse_path, target.num_vertices(), source.num_vertices(), source.F(), one_based);
 
     EvaluationOptions options;
     options.geodesic.method = ParseGeodesicMethod(geodesic);

@@ -27,19 +27,6 @@ const char* kUsage =
     "  Maps: a libmatch surface map file or a 0-based vertex map (one target vertex per line).\n"
     "Exit code: 0 ok, 2 bad input.\n";
 
-libmatch::SurfaceMap ReadAnyMap(const std::string& path, const libmatch::TriangleMesh& from,
-                                const libmatch::TriangleMesh& to) {
-  using namespace libmatch;
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open map file " + path);
-  std::string line;
-  while (std::getline(in, line) && line.empty()) {
-  }
-  if (line.find("libmatch surface map") != std::string::npos)
-    return ReadSurfaceMap(path, from.num_vertices(), to.num_vertices(), to.num_faces());
-  return SurfaceMap::FromVertexMap(ReadVertexMap(path, from.num_vertices(), to.num_vertices()), to.F());
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -91,9 +78,9 @@ int main(int argc, char** argv) {
         throw InputError("give --mesh, or --source, --target and --map");
       const TriangleMesh source = LoadMesh(source_path).mesh;
       const TriangleMesh target = LoadMesh(target_path).mesh;
-      const SurfaceMap result = ReadAnyMap(map_path, source, target);
+      const SurfaceMap result = ReadAnyMap(map_path, source.num_vertices(), target.num_vertices(), target.F());
       std::optional<SurfaceMap> initial;
-      if (!initial_path.empty()) initial = ReadAnyMap(initial_path, source, target);
+      if (!initial_path.empty()) initial = ReadAnyMap(initial_path, source.num_vertices(), target.num_vertices(), target.F());
       PanelOptions options;
       options.view = view;
       if (style == "normals") options.style = PanelStyle::kNormals;

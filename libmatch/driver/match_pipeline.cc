@@ -241,10 +241,10 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
     panel.captions = {"target", caption("initial map", initial_eval), caption("result", final_eval)};
     WritePanel(Join(dir, OutputFiles::kPanel), source_in.mesh, target_in.mesh, &initial.P, s.P, panel);
     const Eigen::MatrixX2d target_uv = PlanarProjectionUV(target_in.mesh.V());
-    WriteTexturedObj(Join(dir, OutputFiles::kTexturedTarget), target_in.mesh.V(), target.F(), target_uv,
-                     MakeCheckerTexture());
+    const Image texture = MakeCheckerTexture(1024, DefaultCheckerCells(target.num_vertices()));
+    WriteTexturedObj(Join(dir, OutputFiles::kTexturedTarget), target_in.mesh.V(), target.F(), target_uv, texture);
     WriteTexturedObj(Join(dir, OutputFiles::kTexturedSource), source_in.mesh.V(), source.F(),
-                     TransferUV(s.P, target_uv, target.F()), MakeCheckerTexture());
+                     TransferUV(s.P, target_uv, target.F()), texture);
     WriteColoredPly(Join(dir, OutputFiles::kNormalsSource), source_in.mesh.V(), source.F(),
                     TransferNormalColors(s.P, target_in.mesh));
   }

@@ -185,4 +185,16 @@ std::vector<std::pair<int, int>> ReadLandmarkPairs(const std::string& path, int 
   return pairs;
 }
 
+SurfaceMap ReadAnyMap(const std::string& path, int source_vertices, int target_vertices,
+                      const Faces& target_faces, bool one_based) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open map file " + path);
+  std::string line;
+  while (std::getline(in, line) && line.empty()) {
+  }
+  if (line.find("libmatch surface map") != std::string::npos)
+    return ReadSurfaceMap(path, source_vertices, target_vertices, static_cast<int>(target_faces.rows()));
+  return SurfaceMap::FromVertexMap(ReadVertexMap(path, source_vertices, target_vertices, one_based), target_faces);
+}
+
 }  // namespace libmatch

@@ -24,6 +24,12 @@ void WriteSurfaceMap(const std::string& path, const SurfaceMap& map, int target_
 SurfaceMap ReadSurfaceMap(const std::string& path, int source_vertices, int target_vertices,
                           int target_faces);
 
+// Either kind of map file, told apart by the surface map's header: a surface map (checked as
+// ReadSurfaceMap does) or a vertex map (ReadVertexMap), returned as a SurfaceMap on the target
+// (target_faces #F̃×3 on target_vertices vertices).
+SurfaceMap ReadAnyMap(const std::string& path, int source_vertices, int target_vertices,
+                      const Faces& target_faces, bool one_based = false);
+
 // Vertex-to-vertex maps: `expected_rows` ids in [0, target_vertices).
 Eigen::VectorXi ReadVertexMap(const std::string& path, int expected_rows, int target_vertices,
                               bool one_based = false);

@@ -56,10 +56,16 @@ class LineReader {
 
 struct FaceBuilder {
   std::vector<Eigen::Vector3i> faces;
-  bool triangulate;
+  bool triangulate = false;
+  bool keep_polygons = false;            // collect `polygons` as read instead of triangles
+  std::vector<std::vector<int>> polygons;
   // Adds polygon `poly`; returns an error message or "".
   std::string Add(const std::vector<int>& poly) {
     if (poly.size() < 3) return "face has " + std::to_string(poly.size()) + " corners (need 3)";
+    if (keep_polygons) {
+      polygons.push_back(poly);
+      return "";
+    }
     if (poly.size() > 3 && !triangulate)
       return "face has " + std::to_string(poly.size()) +
              " corners; only triangles are accepted (ask for triangulation explicitly to split polygons)";
@@ -99,7 +105,8 @@ bool ParseInt(const std::string& token, long* value) {
 }
 
 // ---------------------------------------------------------------- OFF
-MeshData ReadOff(std::istream& in, const std::string& path, const ReadOptions& options) {
+// Reads the vertices and hands every face to `faces`.
+std::vector<Eigen::Vector3d> ReadOff(std::istream& in, const std::string& path, FaceBuilder& faces) {
   LineReader reader(in, path);
   std::string line;
   if (!reader.NextContent(&line)) throw InputError(path + ": empty file");
@@ -130,7 +137,6 @@ MeshData ReadOff(std::istream& in, const std::string& path, const ReadOptions& o
     CheckFinite(p, reader, static_cast<int>(i));
     v.push_back(p);
   }
-  FaceBuilder faces{{}, options.triangulate};
   for (long i = 0; i < nf; ++i) {
     if (!reader.NextContent(&line))
       reader.Fail("file ends after " + std::to_string(i) + " of " + std::to_string(nf) + " faces");
@@ -149,15 +155,15 @@ MeshData ReadOff(std::istream& in, const std::string& path, const ReadOptions& o
     const std::string error = faces.Add(poly);
     if (!error.empty()) reader.Fail("face " + std::to_string(i) + ": " + error);
   }
-  return Assemble(v, faces.faces, path);
+  return v;
 }
 
 // ---------------------------------------------------------------- OBJ
-MeshData ReadObj(std::istream& in, const std::string& path, const ReadOptions& options) {
+// Reads the vertices and hands every face to `faces`.
+std::vector<Eigen::Vector3d> ReadObj(std::istream& in, const std::string& path, FaceBuilder& faces) {
   LineReader reader(in, path);
   std::string line;
   std::vector<Eigen::Vector3d> v;
-  FaceBuilder faces{{}, options.triangulate};
   std::vector<std::pair<std::vector<long>, int>> pending;  // raw ids, line number
   while (reader.Next(&line)) {
     std::istringstream s(line);
@@ -191,7 +197,7 @@ MeshData ReadObj(std::istream& in, const std::string& path, const ReadOptions& o
     // vt, vn, o, g, s, usemtl, mtllib, l: not needed for geometry.
   }
   if (reader.line() == 0) throw InputError(path + ": empty file");
-  return Assemble(v, faces.faces, path);
+  return v;
 }
 
 // ---------------------------------------------------------------- PLY
@@ -243,7 +249,8 @@ class PlyBinary {
   const std::string& path_;
 };
 
-MeshData ReadPly(std::istream& in, const std::string& path, const ReadOptions& options) {
+// Reads the vertices and hands every face to `faces`.
+std::vector<Eigen::Vector3d> ReadPly(std::istream& in, const std::string& path, FaceBuilder& faces) {
   LineReader reader(in, path);
   std::string line;
   if (!reader.Next(&line)) throw InputError(path + ": empty file");
@@ -286,7 +293,6 @@ MeshData ReadPly(std::istream& in, const std::string& path, const ReadOptions& o
   if (!have_format) reader.Fail("header has no format line");
 
   std::vector<Eigen::Vector3d> v;
-  FaceBuilder faces{{}, options.triangulate};
   PlyBinary binary(in, format == PlyFormat::kBinaryBig, path);
   long num_vertices = 0;
   for (const PlyElement& e : elements)
@@ -354,7 +360,7 @@ MeshData ReadPly(std::istream& in, const std::string& path, const ReadOptions& o
       }
     }
   }
-  return Assemble(v, faces.faces, path);
+  return v;
 }
 
 // ---------------------------------------------------------------- writers
@@ -405,16 +411,60 @@ void WritePly(std::ostream& out, const Vertices& V, const Faces& F, bool binary)
   for (int f = 0; f < F.rows(); ++f) out << "3 " << F(f, 0) << " " << F(f, 1) << " " << F(f, 2) << "\n";
 }
 
-}  // namespace
-
-MeshData ReadMesh(const std::string& path, const ReadOptions& options) {
+std::vector<Eigen::Vector3d> ReadAny(const std::string& path, FaceBuilder& faces) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   const std::string ext = Extension(path);
-  if (ext == "off") return ReadOff(in, path, options);
-  if (ext == "obj") return ReadObj(in, path, options);
-  if (ext == "ply") return ReadPly(in, path, options);
+  if (ext == "off") return ReadOff(in, path, faces);
+  if (ext == "obj") return ReadObj(in, path, faces);
+  if (ext == "ply") return ReadPly(in, path, faces);
   throw InputError(path + ": unknown mesh format '." + ext + "' (expected .off, .obj or .ply)");
+}
+
+}  // namespace
+
+MeshData ReadMesh(const std::string& path, const ReadOptions& options) {
+  FaceBuilder faces;
+  faces.triangulate = options.triangulate;
+  const std::vector<Eigen::Vector3d> v = ReadAny(path, faces);
+  return Assemble(v, faces.faces, path);
+}
+
+PolygonMeshData ReadPolygonMesh(const std::string& path) {
+  FaceBuilder faces;
+  faces.keep_polygons = true;
+  const std::vector<Eigen::Vector3d> v = ReadAny(path, faces);
+  if (v.empty()) throw InputError(path + ": file contains no vertices");
+  if (faces.polygons.empty()) throw InputError(path + ": file contains no faces");
+  PolygonMeshData m;
+  m.V.resize(static_cast<int>(v.size()), 3);
+  for (size_t i = 0; i < v.size(); ++i) m.V.row(i) = v[i].transpose();
+  m.faces = std::move(faces.polygons);
+  return m;
+}
+
+void WritePolygonMesh(const std::string& path, const Vertices& V, const std::vector<std::vector<int>>& faces) {
+  const std::string ext = Extension(path);
+  if (ext != "off" && ext != "obj")
+    throw InputError(path + ": polygon meshes are written as .off or .obj, not '." + ext + "'");
+  for (const std::vector<int>& face : faces)
+    for (int id : face)
+      if (id < 0 || id >= V.rows())
+        throw InputError(path + ": a face refers to vertex " + std::to_string(id) + " of " + std::to_string(V.rows()));
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    const bool off = ext == "off";
+    char buf[100];
+    if (off) out << "OFF\n" << V.rows() << " " << faces.size() << " 0\n";
+    for (int i = 0; i < V.rows(); ++i) {
+      std::snprintf(buf, sizeof buf, "%s%.17g %.17g %.17g\n", off ? "" : "v ", V(i, 0), V(i, 1), V(i, 2));
+      out << buf;
+    }
+    for (const std::vector<int>& face : faces) {
+      out << (off ? std::to_string(face.size()) : std::string("f"));
+      for (int id : face) out << " " << (off ? id : id + 1);
+      out << "\n";
+    }
+  });
 }
 
 void WriteMesh(const std::string& path, const Vertices& V, const Faces& F, bool binary_ply) {

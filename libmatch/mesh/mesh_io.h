@@ -28,6 +28,19 @@ struct ReadOptions {
 // non-triangle faces (unless options.triangulate), NaN/Inf coordinates.
 MeshData ReadMesh(const std::string& path, const ReadOptions& options = {});
 
+// A polygon mesh as read: faces of any size ≥ 3 (triangles, quads, mixed), never split.
+struct PolygonMeshData {
+  Vertices V;                           // #V×3 positions
+  std::vector<std::vector<int>> faces;  // 0-based vertex ids per face, in file order
+};
+
+// OFF, OBJ or PLY with polygons kept; the same syntax checks and messages as ReadMesh.
+PolygonMeshData ReadPolygonMesh(const std::string& path);
+
+// Writes .off or .obj (by extension) with round-trip precision, atomically. Throws InputError on
+// another extension or a face id outside [0, #V).
+void WritePolygonMesh(const std::string& path, const Vertices& V, const std::vector<std::vector<int>>& faces);
+
 // Writes by extension (.off, .obj, .ply — ASCII; .ply binary little-endian when `binary_ply`), with
 // round-trip precision, atomically (temporary file, then rename).
 void WriteMesh(const std::string& path, const Vertices& V, const Faces& F, bool binary_ply = false);

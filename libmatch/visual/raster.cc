@@ -13,10 +13,26 @@
 
 namespace libmatch {
 
+void ViewFrame(const RenderView& view, Eigen::Vector3d* eye, Eigen::Vector3d* right, Eigen::Vector3d* up) {
+  if (view.direction.squaredNorm() > 0.0) {
+    *eye = view.direction.normalized();
+  } else {
+    const double az = view.azimuth_deg * M_PI / 180.0, el = view.elevation_deg * M_PI / 180.0;
+    *eye = Eigen::Vector3d(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+  }
+  const Eigen::Vector3d hint = view.direction.squaredNorm() > 0.0 ? view.up : Eigen::Vector3d::UnitY();
+  *right = hint.cross(*eye);
+  if (right->norm() < 1e-9)  // looking along the up hint
+    *right = std::abs(eye->x()) < 0.9 ? Eigen::Vector3d(Eigen::Vector3d::UnitX()) : eye->unitOrthogonal();
+  right->normalize();
+  *up = eye->cross(*right);
+}
+
 Image RenderMesh(const Vertices& V, const Faces& F, const SurfaceColors& colors, const RenderView& view) {
   if (view.width <= 0 || view.height <= 0 || view.supersample < 1 || view.supersample > 8)
     throw InputError("render: image size must be positive and supersample in [1, 8]");
-  if (!V.allFinite()) throw InputError("render: vertex positions are not finite");
+  if (!V.allFinite() || !view.frame_points.allFinite() || !view.direction.allFinite() || !view.up.allFinite())
+    throw InputError("render: vertex positions or view vectors are not finite");
   if (F.size() > 0 && (F.minCoeff() < 0 || F.maxCoeff() >= V.rows()))
     throw InputError("render: a face index is outside [0, " + std::to_string(V.rows()) + ")");
   const bool use_colors = colors.vertex_colors.rows() > 0;
@@ -30,24 +46,25 @@ Image RenderMesh(const Vertices& V, const Faces& F, const SurfaceColors& colors,
 
   const int k = view.supersample;
   const int W = view.width * k, H = view.height * k;
-  const double az = view.azimuth_deg * M_PI / 180.0, el = view.elevation_deg * M_PI / 180.0;
-  const Eigen::Vector3d eye(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
-  Eigen::Vector3d right = Eigen::Vector3d::UnitY().cross(eye);
-  if (right.norm() < 1e-9) right = Eigen::Vector3d::UnitX();  // looking straight up or down
-  right.normalize();
-  const Eigen::Vector3d up = eye.cross(right);
+  Eigen::Vector3d eye, right, up;
+  ViewFrame(view, &eye, &right, &up);
 
-  // Orthographic projection onto (right, up); the projected bounding box is centred and scaled to
-  // fill the image minus the margin.
-  Eigen::MatrixX3d S(V.rows(), 3);  // screen x (right), y (down), depth (larger = nearer)
-  for (int i = 0; i < V.rows(); ++i) {
-    const Eigen::Vector3d p = V.row(i).transpose();
-    S(i, 0) = p.dot(right);
-    S(i, 1) = -p.dot(up);
-    S(i, 2) = p.dot(eye);
-  }
-  if (V.rows() > 0) {
-    const Eigen::RowVector3d lo = S.colwise().minCoeff(), hi = S.colwise().maxCoeff();
+  // Orthographic projection onto (right, up); the projected bounding box (of the mesh or of
+  // view.frame_points) is centred and scaled to fill the image minus the margin.
+  const auto project = [&](const Vertices& P) {
+    Eigen::MatrixX3d S(P.rows(), 3);  // screen x (right), y (down), depth (larger = nearer)
+    for (int i = 0; i < P.rows(); ++i) {
+      const Eigen::Vector3d p = P.row(i).transpose();
+      S(i, 0) = p.dot(right);
+      S(i, 1) = -p.dot(up);
+      S(i, 2) = p.dot(eye);
+    }
+    return S;
+  };
+  Eigen::MatrixX3d S = project(V);
+  const Eigen::MatrixX3d framed = view.frame_points.rows() > 0 ? project(view.frame_points) : S;
+  if (framed.rows() > 0) {
+    const Eigen::RowVector3d lo = framed.colwise().minCoeff(), hi = framed.colwise().maxCoeff();
     const double extent_x = std::max(hi(0) - lo(0), 1e-300), extent_y = std::max(hi(1) - lo(1), 1e-300);
     const double scale = (1.0 - 2.0 * view.margin) * std::min(W / extent_x, H / extent_y);
     S.col(0) = ((S.col(0).array() - 0.5 * (lo(0) + hi(0))) * scale + 0.5 * W).matrix();

@@ -33,6 +33,10 @@ Image MakeCheckerTexture(int size, int cells) {
   return image;
 }
 
+int DefaultCheckerCells(int num_vertices) {
+  return std::clamp(static_cast<int>(std::lround(0.5 * std::sqrt(std::max(num_vertices, 0)))), 24, 64);
+}
+
 void SampleTexture(const Image& texture, double u, double v, double rgb[3]) {
   const double fx = (u - std::floor(u)) * texture.width - 0.5;
   const double fy = (1.0 - (v - std::floor(v))) * texture.height - 0.5;

@@ -10,6 +10,10 @@ namespace libmatch {
 // size×size pixels, cells×cells checker squares (UV [0,1]² covers the image once).
 Image MakeCheckerTexture(int size = 1024, int cells = 24);
 
+// The default number of checker cells for a textured shape of `num_vertices` vertices: finer for
+// finer meshes, about one cell per two vertex spacings along the texture's width (24 to 64).
+int DefaultCheckerCells(int num_vertices);
+
 // Bilinear lookup at (u, v), repeating outside [0,1) (v = 0 is the image's bottom row). RGB in [0,1].
 void SampleTexture(const Image& texture, double u, double v, double rgb[3]);
 

@@ -18,13 +18,14 @@ namespace {
 const char* kUsage =
     "usage: interpolate --source S --deformed D --output DIR [--frames K] [--alpha A] [--eta E]\n"
     "                   [--bending cosine|discrete_shells] [--mu M] [--lambda L]\n"
-    "                   [--max-iterations N] [--threads N] [--pane-size PX] [--no-unit-area]\n"
+    "                   [--max-iterations N] [--cg N] [--threads N] [--pane-size PX] [--no-unit-area]\n"
     "  S and D share connectivity (D: e.g. a match's deformed_source.obj or remeshed_target.obj).\n"
     "  Computes S = S_0, S_1, ..., S_{K+1} = D minimising (K+1) sum_k W_def(S_k, S_{k+1}),\n"
     "  W_def = alpha W_mem + eta W_bnd (the matcher's thin-shell energy), from the linear blend,\n"
     "  at unit area of S unless --no-unit-area (defaults: K = 6, alpha = 20, eta = 0.01, cosine).\n"
     "  Writes DIR/frame_000.obj ... frame_{K+1}.obj, DIR/filmstrip.png and DIR/energies.json\n"
-    "  (path energy of the result and of the linear blend).\n"
+    "  (path energy of the result and of the linear blend). --cg N: inexact LM steps with N\n"
+    "  conjugate-gradient iterations instead of sparse Cholesky (faster on large meshes).\n"
     "Exit code: 0 ok, 2 bad input, 3 the optimisation failed.\n";
 
 std::string FramePath(const std::string& dir, int k) {
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
       else if (arg == "--bending") bending = value(i);
       else if (arg == "--max-iterations") options.max_iterations = std::stoi(value(i));
       else if (arg == "--threads") options.threads = std::stoi(value(i));
+      else if (arg == "--cg") options.max_linear_iterations = std::stoi(value(i));
       else if (arg == "--pane-size") pane_size = std::stoi(value(i));
       else if (arg == "--no-unit-area") options.unit_area = false;
       else throw InputError("unknown option " + arg);

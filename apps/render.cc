@@ -3,7 +3,6 @@
 //   render --source S --target T --map P [--initial-map P0] --output OUT.png [--style texture|normals]
 // Common: [--width W] [--height H] [--azimuth DEG] [--elevation DEG]
 #include <cstdio>
-#include <fstream>
 #include <optional>
 #include <string>
 
@@ -14,6 +13,7 @@
 #include "libmatch/visual/normal_transfer.h"
 #include "libmatch/visual/panel.h"
 #include "libmatch/visual/texture.h"
+#include "libmatch/visual/view.h"
 
 namespace {
 
@@ -22,6 +22,8 @@ const char* kUsage =
     "       render --source S --target T --map P [--initial-map P0] --output OUT.png\n"
     "              [--style texture|normals]\n"
     "  common: [--width W] [--height H] (per pane, default 512) [--azimuth DEG] [--elevation DEG]\n"
+    "  The view is chosen automatically (principal axis with the largest silhouette, one view for\n"
+    "  source and target) unless --azimuth or --elevation fixes the camera.\n"
     "  The second form draws the panel 'target | initial map | result': the target with its\n"
     "  planar-projection texture (or normal colours) and the source coloured through each map.\n"
     "  Maps: a libmatch surface map file or a 0-based vertex map (one target vertex per line).\n"
@@ -34,6 +36,7 @@ int main(int argc, char** argv) {
   std::string mesh_path, source_path, target_path, map_path, initial_path, output;
   std::string color = "grey", style = "texture";
   RenderView view;
+  bool fixed_view = false;
   try {
     auto value = [&](int& i) -> std::string {
       if (i + 1 >= argc) throw InputError(std::string("option ") + argv[i] + " needs a value");
@@ -54,21 +57,27 @@ int main(int argc, char** argv) {
       else if (arg == "--style") style = value(i);
       else if (arg == "--width") view.width = std::stoi(value(i));
       else if (arg == "--height") view.height = std::stoi(value(i));
-      else if (arg == "--azimuth") view.azimuth_deg = std::stod(value(i));
-      else if (arg == "--elevation") view.elevation_deg = std::stod(value(i));
+      else if (arg == "--azimuth") view.azimuth_deg = std::stod(value(i)), fixed_view = true;
+      else if (arg == "--elevation") view.elevation_deg = std::stod(value(i)), fixed_view = true;
       else throw InputError("unknown option " + arg);
     }
     if (output.empty()) throw InputError("--output is required");
     if (!mesh_path.empty()) {
       const TriangleMesh mesh = LoadMesh(mesh_path).mesh;
+      if (!fixed_view) view = AutomaticView({&mesh}, view);
       SurfaceColors colors;
       Image texture;
       if (color == "normals") {
         colors.vertex_colors = NormalColors(VertexNormals(mesh.V(), mesh.F()));
       } else if (color == "texture") {
-        texture = MakeCheckerTexture();
+        texture = MakeCheckerTexture(1024, DefaultCheckerCells(mesh.num_vertices()));
         colors.texture = &texture;
-        colors.uv = PlanarProjectionUV(mesh.V());
+        PlanarProjection projection;
+        if (!fixed_view) {  // the texture faces the camera
+          projection.normal = view.direction;
+          projection.up = view.up;
+        }
+        colors.uv = PlanarProjectionUV(mesh.V(), projection);
       } else if (color != "grey") {
         throw InputError("--color must be grey, normals or texture, not " + color);
       }
@@ -83,6 +92,7 @@ int main(int argc, char** argv) {
       if (!initial_path.empty()) initial = ReadAnyMap(initial_path, source.num_vertices(), target.num_vertices(), target.F());
       PanelOptions options;
       options.view = view;
+      options.automatic_view = !fixed_view;
       if (style == "normals") options.style = PanelStyle::kNormals;
       else if (style != "texture") throw InputError("--style must be texture or normals, not " + style);
       options.captions = {"target"};

@@ -91,6 +91,12 @@ ShellPath ComputeShellGeodesic(const TriangleMesh& input, const Vertices& input_
   solver.minimizer_type = ceres::TRUST_REGION;
   solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   solver.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  if (options.max_linear_iterations > 0) {
+    solver.linear_solver_type = ceres::CGNR;
+    solver.preconditioner_type = ceres::JACOBI;
+    solver.min_linear_solver_iterations = 0;
+    solver.max_linear_solver_iterations = options.max_linear_iterations;
+  }
   solver.max_num_iterations = options.max_iterations;
   solver.function_tolerance = options.function_tolerance;
   solver.gradient_tolerance = options.gradient_tolerance;

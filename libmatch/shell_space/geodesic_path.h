@@ -24,6 +24,9 @@ struct ShellPathOptions {
   double function_tolerance = 1e-9;
   double gradient_tolerance = 1e-10;
   int threads = 1;            // Ceres threads (≤ 0: hardware concurrency)
+  // LM's linear solver: exact sparse Cholesky of JᵀJ, or (max_linear_iterations > 0) that many
+  // Jacobi-preconditioned conjugate-gradient iterations (inexact steps, much cheaper per step).
+  int max_linear_iterations = 0;
   // Solve at unit area: both shells scaled by the similarity that takes A to unit area (the
   // matcher's convention, paper §5.2, so α and η mean what they mean there); frames are returned
   // in input units, energies in unit-area units.

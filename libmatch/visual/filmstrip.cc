@@ -28,7 +28,10 @@ Image RenderFilmstrip(const std::vector<Vertices>& frames, const Faces& F, const
   const Image texture = MakeCheckerTexture(1024, DefaultCheckerCells(static_cast<int>(frames[0].rows())));
   SurfaceColors colors;
   colors.texture = &texture;
-  colors.uv = PlanarProjectionUV(frames[0]);
+  PlanarProjection facing;  // the texture faces the camera
+  facing.normal = view.direction;
+  facing.up = view.up;
+  colors.uv = PlanarProjectionUV(frames[0], facing);
   std::vector<Image> panes;
   for (const Vertices& X : frames) panes.push_back(RenderMesh(X, F, colors, view));
   return ComposeCaptioned(panes, options.captions, options.caption_scale, view.background);

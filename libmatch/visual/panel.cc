@@ -64,7 +64,12 @@ Image RenderMapPanel(const TriangleMesh& source, const TriangleMesh& target, con
     const Image texture = MakeCheckerTexture(
         options.texture_size,
         options.texture_cells > 0 ? options.texture_cells : DefaultCheckerCells(target.num_vertices()));
-    const Eigen::MatrixX2d uv = PlanarProjectionUV(target.V(), options.projection);
+    PlanarProjection projection = options.projection;
+    if (options.automatic_view && projection.drop_axis < 0 && projection.normal.squaredNorm() == 0.0) {
+      projection.normal = view.direction;  // the texture faces the camera
+      projection.up = view.up;
+    }
+    const Eigen::MatrixX2d uv = PlanarProjectionUV(target.V(), projection);
     SurfaceColors colors;
     colors.texture = &texture;
     colors.uv = uv;

@@ -33,7 +33,8 @@ struct PanelOptions {
   // keeping view's size and background; false: view's direction / azimuth and elevation as given.
   bool automatic_view = true;
   PanelStyle style = PanelStyle::kTexture;
-  PlanarProjection projection;     // target UVs for kTexture
+  PlanarProjection projection;     // target UVs for kTexture (PCA default: with automatic_view,
+                                   // the plane facing the camera instead)
   int texture_size = 1024;
   int texture_cells = 0;           // checker cells; 0: DefaultCheckerCells(target vertices)
   // One caption per pane, left to right (e.g. "target", "initial: error 0.031"), drawn in a band

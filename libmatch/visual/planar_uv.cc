@@ -1,6 +1,7 @@
 #include "libmatch/visual/planar_uv.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <string>
 
 #include "libmatch/util/error.h"
@@ -13,7 +14,13 @@ Eigen::MatrixX2d PlanarProjectionUV(const Vertices& V, const PlanarProjection& p
     throw InputError("planar projection: drop_axis must be -1, 0, 1 or 2, not " +
                      std::to_string(projection.drop_axis));
   Eigen::Matrix<double, 3, 2> axes = Eigen::Matrix<double, 3, 2>::Zero();
-  if (projection.drop_axis >= 0) {
+  if (projection.normal.squaredNorm() > 0.0) {
+    const Eigen::Vector3d n = projection.normal.normalized();
+    Eigen::Vector3d u = projection.up.cross(n);
+    if (u.norm() < 1e-9) u = n.unitOrthogonal();
+    axes.col(0) = u.normalized();
+    axes.col(1) = n.cross(axes.col(0));
+  } else if (projection.drop_axis >= 0) {
     const int a = (projection.drop_axis + 1) % 3, b = (projection.drop_axis + 2) % 3;
     axes(std::min(a, b), 0) = 1.0;
     axes(std::max(a, b), 1) = 1.0;

@@ -14,6 +14,11 @@ struct PlanarProjection {
   int drop_axis = -1;
   // UV units: the larger extent of the projection spans [0, repeats]; the texture repeats.
   double repeats = 1.0;
+  // When non-zero (overrides drop_axis): the plane perpendicular to this direction, with u along
+  // up × normal and v along `up` made perpendicular — the screen of a camera looking along
+  // normal, so that a picture from there shows the texture undistorted.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();
 };
 
 // UV per vertex (#V×2): projected, shifted to start at 0 and uniformly scaled (no stretch

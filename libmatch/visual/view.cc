@@ -55,20 +55,28 @@ RenderView AutomaticView(const std::vector<const TriangleMesh*>& shapes, const R
     normalised.push_back(std::move(X));
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
-  Eigen::Vector3d best = Eigen::Vector3d::UnitZ();
-  double best_area = -1.0;
-  for (int c = 0; c < 3; ++c) {  // ascending spread: the smallest axis first wins ties
-    const Eigen::Vector3d axis = eigen.eigenvectors().col(c);
-    double area = 0.0;
-    for (size_t s = 0; s < shapes.size(); ++s) area += SilhouetteArea(normalised[s], shapes[s]->F(), axis);
-    if (area > best_area * (1.0 + 1e-9)) best_area = area, best = axis;
+  // Ascending spread: axis 0 is the thinnest, the texture projection's normal (planar_uv.h). When
+  // the next is nearly as thin, the more horizontal of the two (a y-up shape seen from the side).
+  Eigen::Vector3d axes[3];
+  double areas[3];
+  for (int c = 0; c < 3; ++c) {
+    axes[c] = eigen.eigenvectors().col(c);
+    areas[c] = 0.0;
+    for (size_t s = 0; s < shapes.size(); ++s) areas[c] += SilhouetteArea(normalised[s], shapes[s]->F(), axes[c]);
   }
+  const Eigen::Vector3d spread = eigen.eigenvalues();
+  int best = spread(1) < kNearlyAsThin * spread(0) && std::abs(axes[1].y()) < std::abs(axes[0].y()) ? 1 : 0;
+  int largest_area = 0;
+  for (int c = 1; c < 3; ++c)
+    if (areas[c] > areas[largest_area]) largest_area = c;
+  if (areas[largest_area] > kSilhouetteAdvantage * areas[best]) best = largest_area;
+  Eigen::Vector3d direction = axes[best];
   Eigen::Index largest;
-  best.cwiseAbs().maxCoeff(&largest);
-  if (best(largest) < 0.0) best = -best;
+  direction.cwiseAbs().maxCoeff(&largest);
+  if (direction(largest) < 0.0) direction = -direction;
   RenderView view = base;
-  view.direction = best;
-  view.up = std::abs(best.y()) > 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
+  view.direction = direction;
+  view.up = std::abs(direction.y()) > 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
   return view;
 }
 

@@ -3,6 +3,7 @@
 // and a triangle points against the target only where the map itself flips it.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <fstream>
 
 #include "libmatch/eval/distortion.h"

@@ -19,6 +19,12 @@ endif()
 option(LIBMATCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LIBMATCH_BUILD_APPS "Build the command-line programs" ON)
 option(LIBMATCH_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# Everything built with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/test.sh --sanitize).
+option(LIBMATCH_SANITIZE "Build with ASan + UBSan" OFF)
+if(LIBMATCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)

@@ -29,6 +29,7 @@
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 
 int main(int argc, char** argv) {
   using namespace libmatch;
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
         std::puts("usage: deform-handles [MESH] [--lift H] [--out FILE]  (see the source for details)");
         return kExitOk;
       } else if (arg == "--lift" && i + 1 < argc) {
-        lift = std::atof(argv[++i]);
+        lift = ParseNumber(argv[++i], "--lift");
       } else if (arg == "--out" && i + 1 < argc) {
         out_path = argv[++i];
       } else if (!arg.empty() && arg[0] == '-') {

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <thread>
@@ -16,12 +17,15 @@
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 #include "libmatch/visual/normal_transfer.h"
 #include "libmatch/visual/panel.h"
 #include "libmatch/visual/texture.h"
 #include "libmatch/visual/texture_transfer.h"
 
 namespace {
+
+constexpr int kMaxThreads = 1024;
 
 const char* kUsage =
     "usage: evaluate --source S --target T --map P --output DIR\n"
@@ -41,7 +45,7 @@ const char* kUsage =
     "  --geodesic M      exact (CGAL shortest paths), heat (CGAL heat method, its deviation from\n"
     "                    exact is measured on a sample and printed) or auto (default: exact up to\n"
     "                    64 distinct ground-truth points)\n"
-    "  --threads N       workers for the geodesic solves (default: all cores)\n"
+    "  --threads N       workers for the geodesic solves, 1 to 1024 (default: all cores)\n"
     "  --pictures        also write DIR/texture.obj+.mtl+_texture.png, DIR/normals.ply and\n"
     "                    DIR/panel.png (target | source through the map)\n"
     "Exit code: 0 ok, 2 bad input, 3 a geodesic solver failed.\n";
@@ -94,16 +98,16 @@ int main(int argc, char** argv) {
         gt_b = value(i);
         gt_kind = arg == "--gt-vts" ? "vts" : "landmarks";
       } else if (arg == "--gt-sym") sym_path = value(i);
-      else if (arg == "--skip-landmarks") skip_landmarks = std::stoi(value(i));
+      else if (arg == "--skip-landmarks")
+        skip_landmarks = ParseInt(value(i), "--skip-landmarks", 0, std::numeric_limits<int>::max());
       else if (arg == "--geodesic") geodesic = value(i);
-      else if (arg == "--threads") threads = std::stoi(value(i));
+      else if (arg == "--threads") threads = ParseInt(value(i), "--threads", 1, kMaxThreads);
       else if (arg == "--one-based") one_based = true;
       else if (arg == "--pictures") pictures = true;
       else throw InputError("unknown option " + arg);
     }
     if (source_path.empty() || target_path.empty() || map_path.empty() || output.empty())
       throw InputError("--source, --target, --map and --output are required");
-    if (skip_landmarks < 0) throw InputError("--skip-landmarks must be ≥ 0");
 
     const TriangleMesh source = LoadMesh(source_path).mesh;
     const TriangleMesh target = LoadMesh(target_path).mesh;
@@ -125,7 +129,6 @@ int main(int argc, char** argv) {
 
     EvaluationOptions options;
     options.geodesic.method = ParseGeodesicMethod(geodesic);
-    if (threads < 1) throw InputError("--threads must be ≥ 1");
     options.geodesic.threads = threads;
     const MapEvaluation e = EvaluateMap(source, target, P, gt ? &*gt : nullptr, Q ? &*Q : nullptr, options);
     WriteEvaluation(e, output);
@@ -147,8 +150,8 @@ int main(int argc, char** argv) {
   } catch (const SolveError& error) {
     std::fprintf(stderr, "evaluate: %s\n", error.what());
     return kExitSolveFailed;
-  } catch (const std::invalid_argument&) {
-    std::fprintf(stderr, "evaluate: a numeric option has a non-numeric value\n%s", kUsage);
+  } catch (const std::exception& error) {  // e.g. out of memory: still a message and an exit code
+    std::fprintf(stderr, "evaluate: error: %s\n", error.what());
     return kExitBadInput;
   }
 }

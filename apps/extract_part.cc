@@ -13,6 +13,7 @@
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/mesh/submesh.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 
 namespace {
 
@@ -30,14 +31,6 @@ const char* kUsage =
     "                        does to start partial matching from a distorted projection\n"
     "Exit codes: 0 ok, 2 bad input.\n";
 
-double ParseNumber(const std::string& text, const std::string& what) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v))
-    throw libmatch::InputError(what + ": not a number: '" + text + "'");
-  return v;
-}
-
 int Run(int argc, char** argv) {
   using namespace libmatch;
   std::string mesh_path, output, index_output, map_path, map_target, map_output, rotate;
@@ -54,7 +47,7 @@ int Run(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return kExitOk;
     } else if (arg == "--mesh") mesh_path = value();
-    else if (arg == "--center") center = static_cast<int>(ParseNumber(value(), arg));
+    else if (arg == "--center") center = ParseInt(value(), arg, 0);
     else if (arg == "--radius") radius = ParseNumber(value(), arg);
     else if (arg == "--relative-radius") relative = true;
     else if (arg == "--output") output = value();

@@ -3,14 +3,20 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <sstream>
+#include <filesystem>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "libmatch/init/init_choices.h"
 #include "libmatch/init/initial_maps.h"
+#include "libmatch/init/landmark_files.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/util/atomic_file.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 
 namespace {
 
@@ -24,7 +30,8 @@ const char* kUsage =
     "  --source-vts A --target-vts B\n"
     "                              dataset landmark files (SHREC'07 'vid x y z', FAUST_r 1-based\n"
     "                              ids); line k of A corresponds to line k of B\n"
-    "  --vts-lines L1,L2,...       use only these 1-based lines of the .vts files\n"
+    "  --landmark-lines L1,L2,...  use only these lines of the .vts files, 0-based (the first\n"
+    "                              landmark is line 0), as initial_map.landmark_lines in configs\n"
     "Spectral options:\n"
     "  --fmap-size K               functional map size (default 35)\n"
     "  --zoomout K0:K1             ZoomOut from K0 to K1 eigenfunctions (default 20:150)\n"
@@ -35,9 +42,11 @@ const char* kUsage =
     "  --normalize-landmark-distances  each landmark's distances divided by their mean first\n"
     "  --landmark-positions W      ZoomOut also matches W x (positions after landmark Kabsch)\n"
     "  --pin-landmarks             landmark vertices map exactly onto their partners\n"
-    "  --select-guidance           compute the maps with guidance off, moderate (3, 10, pins) and\n"
-    "                              strong (10, 30, pins) and keep the pair with the smallest\n"
-    "                              round-trip error (no ground truth used)\n"
+    "  --landmark-guidance G       none (default) | moderate (3, 10, pins) | strong (10, 30, pins) |\n"
+    "                              select: all three, keeping the pair with the smallest round-trip\n"
+    "                              error (no ground truth used); as\n"
+    "                              initial_map.spectral.landmark_guidance in configs\n"
+    "  --select-guidance           the same as --landmark-guidance select\n"
     "                              (SHREC'07: --landmark-distances 10 --normalize-landmark-distances\n"
     "                               --landmark-positions 30 --pin-landmarks)\n"
     "Orbifold options (both meshes closed and genus 0; the first landmark pairs are the cones):\n"
@@ -48,41 +57,17 @@ const char* kUsage =
     "  --allow-reflection          let the alignment mirror the source\n"
     "Exit codes: 0 ok, 2 bad input, 3 solver failure.\n";
 
-std::vector<int> ParseIntList(const std::string& text) {
-  std::vector<int> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    const long v = std::strtol(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0') throw libmatch::InputError("not an integer list: '" + text + "'");
-    out.push_back(static_cast<int>(v));
-  }
-  return out;
-}
-
-int ParseInt(const std::string& text, const char* what) {
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0') throw libmatch::InputError(std::string(what) + ": not an integer: '" + text + "'");
-  return static_cast<int>(v);
-}
-
-double ParseDouble(const std::string& text, const char* what) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') throw libmatch::InputError(std::string(what) + ": not a number: '" + text + "'");
-  return v;
-}
-
 int Run(int argc, char** argv) {
   using namespace libmatch;
-  std::string source_path, target_path, method, output, reverse_output, landmarks_path;
-  std::string source_vts, target_vts, vts_lines, alignment = "icp";
+  std::string source_path, target_path, method, output, reverse_output;
+  LandmarkFiles landmark_files;
+  std::string alignment = "icp";
   SpectralInitOptions spectral;
-  bool select_guidance = false;
+  LandmarkGuidance guidance = LandmarkGuidance::kNone;
+  bool explicit_guidance_weights = false;
   NearestInitOptions nearest;
   OrbifoldType orbifold_type = OrbifoldType::k442;
+  constexpr int kMaxBasis = 100000;  // eigenfunctions; far beyond any mesh this program can load
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -97,83 +82,67 @@ int Run(int argc, char** argv) {
     else if (arg == "--method") method = value();
     else if (arg == "--output") output = value();
     else if (arg == "--reverse-output") reverse_output = value();
-    else if (arg == "--landmarks") landmarks_path = value();
-    else if (arg == "--source-vts") source_vts = value();
-    else if (arg == "--target-vts") target_vts = value();
-    else if (arg == "--vts-lines") vts_lines = value();
-    else if (arg == "--fmap-size") spectral.num_eigs_fmap = ParseInt(value(), "--fmap-size");
+    else if (arg == "--landmarks") landmark_files.pairs = value();
+    else if (arg == "--source-vts") landmark_files.source_vts = value();
+    else if (arg == "--target-vts") landmark_files.target_vts = value();
+    else if (arg == "--landmark-lines")
+      landmark_files.lines = ParseIntList(value(), "--landmark-lines", 0, std::numeric_limits<int>::max());
+    else if (arg == "--vts-lines")
+      throw InputError("--vts-lines (1-based) was replaced by --landmark-lines, which is 0-based like "
+                       "initial_map.landmark_lines in configs: subtract 1 from each line");
+    else if (arg == "--fmap-size") spectral.num_eigs_fmap = ParseInt(value(), "--fmap-size", 2, kMaxBasis);
     else if (arg == "--zoomout") {
       const std::string v = value();
       const size_t colon = v.find(':');
       if (colon == std::string::npos) throw InputError("--zoomout expects K0:K1, got '" + v + "'");
-      spectral.zoomout_start = ParseInt(v.substr(0, colon), "--zoomout");
-      spectral.zoomout_end = ParseInt(v.substr(colon + 1), "--zoomout");
-    } else if (arg == "--zoomout-step") spectral.zoomout_step = ParseInt(value(), "--zoomout-step");
+      spectral.zoomout_start = ParseInt(v.substr(0, colon), "--zoomout K0", 1, kMaxBasis);
+      spectral.zoomout_end = ParseInt(v.substr(colon + 1), "--zoomout K1", 1, kMaxBasis);
+    } else if (arg == "--zoomout-step") spectral.zoomout_step = ParseInt(value(), "--zoomout-step", 1, kMaxBasis);
     else if (arg == "--no-zoomout") spectral.zoomout = false;
     else if (arg == "--vertex-output") spectral.refine_to_surface_points = false;
-    else if (arg == "--landmark-distances")
-      spectral.landmark_distance_weight = ParseDouble(value(), "--landmark-distances");
-    else if (arg == "--normalize-landmark-distances") spectral.normalize_landmark_distances = true;
-    else if (arg == "--landmark-positions")
-      spectral.landmark_position_weight = ParseDouble(value(), "--landmark-positions");
-    else if (arg == "--pin-landmarks") spectral.pin_landmarks = true;
-    else if (arg == "--select-guidance") select_guidance = true;
+    else if (arg == "--landmark-distances") {
+      spectral.landmark_distance_weight = ParseNumber(value(), "--landmark-distances", 0);
+      explicit_guidance_weights = true;
+    } else if (arg == "--normalize-landmark-distances") spectral.normalize_landmark_distances = true;
+    else if (arg == "--landmark-positions") {
+      spectral.landmark_position_weight = ParseNumber(value(), "--landmark-positions", 0);
+      explicit_guidance_weights = true;
+    } else if (arg == "--pin-landmarks") spectral.pin_landmarks = true;
+    else if (arg == "--landmark-guidance")
+      guidance = ParseChoice(value(), "--landmark-guidance", LandmarkGuidanceChoices());
+    else if (arg == "--select-guidance") guidance = LandmarkGuidance::kSelect;
     else if (arg == "--alignment") alignment = value();
-    else if (arg == "--orbifold") {
-      const std::string v = value();
-      if (v == "442") orbifold_type = OrbifoldType::k442;
-      else if (v == "2222") orbifold_type = OrbifoldType::k2222;
-      else throw InputError("--orbifold expects 442 or 2222, got '" + v + "'");
-    }
+    else if (arg == "--orbifold") orbifold_type = ParseChoice(value(), "--orbifold", OrbifoldChoices());
     else if (arg == "--allow-reflection") nearest.icp.allow_reflection = true;
     else throw InputError("unknown option '" + arg + "' (see --help)");
   }
   if (source_path.empty() || target_path.empty() || method.empty() || output.empty())
     throw InputError("--source, --target, --method and --output are required (see --help)");
-  ParseInitMethod(method);  // refuses unknown names before any file is read
-  if (alignment == "none") nearest.alignment = RigidAlignmentMethod::kNone;
-  else if (alignment == "landmarks") nearest.alignment = RigidAlignmentMethod::kLandmarks;
-  else if (alignment == "icp") nearest.alignment = RigidAlignmentMethod::kIcp;
-  else if (alignment == "landmarks+icp") nearest.alignment = RigidAlignmentMethod::kLandmarksThenIcp;
-  else throw InputError("unknown --alignment '" + alignment + "'");
+  const InitMethod init_method = ParseChoice(method, "--method", InitMethodChoices());
+  nearest.alignment = ParseChoice(alignment, "--alignment", AlignmentChoices());
+  if (spectral.zoomout_start > spectral.num_eigs_fmap || spectral.zoomout_end < spectral.zoomout_start)
+    throw InputError("--zoomout K0:K1 needs K0 <= --fmap-size and K1 >= K0");
+  if (guidance != LandmarkGuidance::kNone && explicit_guidance_weights)
+    throw InputError("--landmark-guidance chooses the guidance weights; do not combine it with "
+                     "--landmark-distances or --landmark-positions");
+  // Refuse unwritable outputs before any work, and never write one of them without the other.
+  CheckWritable(output);
+  if (!reverse_output.empty()) CheckWritable(reverse_output);
+  if (!reverse_output.empty() && std::filesystem::absolute(reverse_output) == std::filesystem::absolute(output))
+    throw InputError("--output and --reverse-output name the same file");
 
   const TriangleMesh source = LoadMesh(source_path).mesh;
   const TriangleMesh target = LoadMesh(target_path).mesh;
-  LandmarkPairs landmarks;
-  if (!landmarks_path.empty()) {
-    landmarks.pairs = ReadLandmarkPairs(landmarks_path, source.num_vertices(), target.num_vertices());
-  } else if (!source_vts.empty() || !target_vts.empty()) {
-    if (source_vts.empty() || target_vts.empty())
-      throw InputError("--source-vts and --target-vts go together");
-    const std::vector<int> a = ReadVts(source_vts, source.num_vertices());
-    const std::vector<int> b = ReadVts(target_vts, target.num_vertices());
-    if (a.size() != b.size())
-      throw InputError(source_vts + " has " + std::to_string(a.size()) + " landmarks, " + target_vts +
-                       " has " + std::to_string(b.size()));
-    std::vector<int> lines;
-    if (vts_lines.empty()) {
-      for (size_t k = 0; k < a.size(); ++k) lines.push_back(static_cast<int>(k) + 1);
-    } else {
-      lines = ParseIntList(vts_lines);
-    }
-    for (int line : lines) {
-      if (line < 1 || line > static_cast<int>(a.size()))
-        throw InputError("--vts-lines: line " + std::to_string(line) + " outside [1, " +
-                         std::to_string(a.size()) + "]");
-      landmarks.pairs.emplace_back(a[line - 1], b[line - 1]);
-    }
-  } else if (vts_lines.size()) {
-    throw InputError("--vts-lines needs --source-vts and --target-vts");
-  }
-  if (method == "spectral" && landmarks.empty())
+  const LandmarkPairs landmarks = ReadLandmarkFiles(landmark_files, source.num_vertices(), target.num_vertices());
+  if (init_method == InitMethod::kSpectral && landmarks.empty())
     throw InputError("method 'spectral' needs landmarks (--landmarks or --source-vts/--target-vts)");
   const int num_cones = orbifold_type == OrbifoldType::k442 ? 3 : 4;
-  if (method == "orbifold" && landmarks.size() < num_cones)
+  if (init_method == InitMethod::kOrbifold && landmarks.size() < num_cones)
     throw InputError("method 'orbifold' needs " + std::to_string(num_cones) +
                      " landmark pairs (the cones; further pairs are ignored)");
 
   InitOptions init;
-  init.method = ParseInitMethod(method);
+  init.method = init_method;
   init.spectral = spectral;
   init.nearest = nearest;
   init.orbifold = orbifold_type;
@@ -192,21 +161,29 @@ int Run(int argc, char** argv) {
         std::fprintf(stderr, "warning: a reflection fits the target much better than any rotation; "
                              "the source may be mirrored (try --allow-reflection)\n");
     }
-  } else if (select_guidance && init.method == InitMethod::kSpectral) {
+  } else if (guidance == LandmarkGuidance::kSelect && init.method == InitMethod::kSpectral) {
     const SpectralSelection sel =
         SelectSpectralInitialMaps(source, target, landmarks, DefaultGuidanceCandidates(spectral));
-    static const char* kNames[] = {"off", "moderate", "strong"};
     for (size_t c = 0; c < sel.round_trips.size(); ++c)
-      std::printf("guidance %s: round trip %.6g%s\n", kNames[c], sel.round_trips[c],
+      std::printf("guidance %s: round trip %.6g%s\n", LandmarkGuidanceChoices()[c].name, sel.round_trips[c],
                   static_cast<int>(c) == sel.chosen ? " (chosen)" : "");
     maps = sel.maps;
   } else {
+    if (guidance == LandmarkGuidance::kModerate) init.spectral = DefaultGuidanceCandidates(spectral)[1];
+    if (guidance == LandmarkGuidance::kStrong) init.spectral = DefaultGuidanceCandidates(spectral)[2];
     maps = ComputeInitialMaps(source, target, landmarks, init);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  WriteSurfaceMap(output, maps.forward, target.num_vertices(), target.num_faces());
-  if (!reverse_output.empty())
-    WriteSurfaceMap(reverse_output, maps.backward, source.num_vertices(), source.num_faces());
+  // Both maps go to temporaries first; the final names appear together or not at all.
+  AtomicPath forward_file(output);
+  WriteSurfaceMap(forward_file.temporary(), maps.forward, target.num_vertices(), target.num_faces());
+  std::optional<AtomicPath> backward_file;
+  if (!reverse_output.empty()) {
+    backward_file.emplace(reverse_output);
+    WriteSurfaceMap(backward_file->temporary(), maps.backward, source.num_vertices(), source.num_faces());
+    backward_file->Commit();
+  }
+  forward_file.Commit();
   std::printf("method %s, %d landmarks, %.2f s; wrote %s (%d rows)%s%s\n", method.c_str(),
               landmarks.size(), seconds, output.c_str(), maps.forward.size(),
               reverse_output.empty() ? "" : " and ", reverse_output.c_str());
@@ -224,5 +201,8 @@ int main(int argc, char** argv) {
   } catch (const libmatch::SolveError& e) {
     std::fprintf(stderr, "init-map: solver failed: %s\n", e.what());
     return libmatch::kExitSolveFailed;
+  } catch (const std::exception& e) {  // e.g. out of memory: still a message and an exit code
+    std::fprintf(stderr, "init-map: error: %s\n", e.what());
+    return libmatch::kExitBadInput;
   }
 }

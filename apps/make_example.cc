@@ -10,6 +10,7 @@
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/synthetic/deformed_pair.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 
 int main(int argc, char** argv) {
   using namespace libmatch;
@@ -30,7 +31,14 @@ int main(int argc, char** argv) {
     }
     if (a == "--base") base = argv[++i];
     else if (a == "--output") out = argv[++i];
-    else if (a == "--edge") edge = std::atof(argv[++i]);
+    else if (a == "--edge") {
+      try {
+        edge = ParseNumber(argv[++i], "--edge", 0);
+      } catch (const InputError& e) {
+        std::fprintf(stderr, "make-example: %s\n", e.what());
+        return kExitBadInput;
+      }
+    }
     else {
       std::fprintf(stderr, "make-example: unknown argument %s\n", a.c_str());
       return kExitBadInput;

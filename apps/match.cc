@@ -1,15 +1,26 @@
 // match --config FILE [--set key.path=value ...] [--output DIR] [--resume] [--quiet]
 // Runs the elastic correspondence of a mesh pair as the configuration describes.
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "libmatch/driver/config.h"
 #include "libmatch/driver/match_pipeline.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 
 namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+volatile std::sig_atomic_t g_signal = 0;
+void OnSignal(int sig) {
+  g_stop = 1;
+  g_signal = sig;
+}
 
 void PrintUsage(std::FILE* out) {
   std::fprintf(out,
@@ -22,7 +33,7 @@ void PrintUsage(std::FILE* out) {
                "  --config FILE     YAML configuration (see below); paths in it are relative to it\n"
                "  --set K=V         override one field, e.g. --set energy.eta=0.1 --set iterations.max=50\n"
                "  --output DIR      output directory (overrides output.directory)\n"
-               "  --resume          continue from DIR/checkpoint.txt (same config) when it exists\n"
+               "  --resume          continue from DIR/checkpoint.txt (same config); an error when absent\n"
                "  --quiet           no progress output\n"
                "\n"
                "Outputs in the output directory: map.txt (P: one 'face b0 b1 b2' row per source\n"
@@ -30,7 +41,11 @@ void PrintUsage(std::FILE* out) {
                "deformed_target.obj (Ỹ), remeshed_target.obj (P X̃ on the source mesh), config.yaml\n"
                "(resolved), log.csv/log.json (per iteration), summary.json, checkpoint.txt.\n"
                "\n"
-               "Exit codes: 0 success, 2 bad input (files, config, options), 3 the optimisation failed.\n"
+               "SIGINT/SIGTERM stop the run after the current iteration with a checkpoint (--resume\n"
+               "continues it); the program then ends by that signal.\n"
+               "\n"
+               "Exit codes: 0 success, 2 bad input (files, config, options), 3 the optimisation failed\n"
+               "(iterations.max_failed_steps rejected steps in a row).\n"
                "\n%s",
                libmatch::ConfigReference().c_str());
 }
@@ -40,6 +55,7 @@ void PrintUsage(std::FILE* out) {
 int main(int argc, char** argv) {
   using namespace libmatch;
   std::string config_path, output;
+  bool output_given = false;
   std::vector<std::string> overrides;
   RunOptions options;
   for (int i = 1; i < argc; ++i) {
@@ -60,6 +76,7 @@ int main(int argc, char** argv) {
       overrides.push_back(value("--set"));
     } else if (arg == "--output") {
       output = value("--output");
+      output_given = true;
     } else if (arg == "--resume") {
       options.resume = true;
     } else if (arg == "--quiet") {
@@ -73,11 +90,32 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "match: --config FILE is required (see match --help)\n");
     return kExitBadInput;
   }
+  if (output_given && output.empty()) {
+    std::fprintf(stderr, "match: --output needs a directory name, got ''\n");
+    return kExitBadInput;
+  }
+  struct sigaction action {};
+  action.sa_handler = OnSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  options.stop = &g_stop;
   try {
+    // Tests of the failed-step rule (exit code 3): every deformation step from iteration N on fails.
+    if (const char* n = std::getenv("LIBMATCH_TEST_FAIL_STEPS_FROM")) {
+      const int from = ParseInt(n, "LIBMATCH_TEST_FAIL_STEPS_FROM", 1);
+      options.inject_step_failure = [from](int iteration) { return iteration >= from; };
+    }
     MatchConfig config = LoadMatchConfig(config_path, overrides);
-    if (!output.empty()) config.output_directory = output;
+    if (!output.empty()) config.output_directory = std::filesystem::absolute(output).lexically_normal().string();
     if (!config.progress) options.progress = nullptr;
     const RunSummary summary = RunMatch(config, options);
+    if (g_stop) {
+      std::fprintf(stderr, "match: stopped by signal %d after iteration %d; resume with --resume\n",
+                   static_cast<int>(g_signal), summary.iterations);
+      std::signal(g_signal, SIG_DFL);
+      std::raise(g_signal);  // end as the signal would have, so callers (match-batch) see it
+    }
     std::printf("%s after %d iterations in %.1f s; E %.6e -> %.6e\nresults in %s/\n", summary.stop_reason.c_str(),
                 summary.iterations, summary.seconds, summary.initial.total, summary.final.total,
                 summary.output_directory.c_str());

@@ -14,6 +14,7 @@
 #include "libmatch/driver/batch_manifest.h"
 #include "libmatch/driver/batch_results.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 
 namespace {
 
@@ -89,17 +90,7 @@ int main(int argc, char** argv) {
         if (i + 1 >= argc) throw InputError(arg + " needs a value");
         return argv[++i];
       };
-      auto integer = [&](const std::string& text) {
-        size_t used = 0;
-        int n = 0;
-        try {
-          n = std::stoi(text, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used == 0 || used != text.size()) throw InputError(arg + " " + text + ": expected an integer");
-        return n;
-      };
+      auto integer = [&](const std::string& text) { return ParseInt(text, arg, 0); };
       if (arg == "--help" || arg == "-h") {
         PrintUsage(stdout);
         return kExitOk;

@@ -10,18 +10,24 @@
 #include "libmatch/eval/curvature.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/util/atomic_file.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 #include "libmatch/visual/normal_transfer.h"
 #include "libmatch/visual/panel.h"
 #include "libmatch/visual/texture.h"
 
 namespace {
 
+// Limits of the options: a pane of 8192² pixels is 256 MB of colour and depth; angles in degrees.
+constexpr int kMaxPaneSide = 8192;
+constexpr double kMaxAngle = 3600;
+
 const char* kUsage =
     "usage: render --mesh M --output OUT.png [--color grey|normals|texture]\n"
     "       render --source S --target T --map P [--initial-map P0] --output OUT.png\n"
     "              [--style texture|normals]\n"
-    "  common: [--width W] [--height H] (per pane, default 512) [--azimuth DEG] [--elevation DEG]\n"
+    "  common: [--width W] [--height H] (per pane, 1 to 8192, default 512) [--azimuth DEG] [--elevation DEG]\n"
     "  The second form draws the panel 'target | initial map | result': the target with its\n"
     "  planar-projection texture (or normal colours) and the source coloured through each map.\n"
     "  Maps: a libmatch surface map file or a 0-based vertex map (one target vertex per line).\n"
@@ -65,13 +71,14 @@ int main(int argc, char** argv) {
       else if (arg == "--output") output = value(i);
       else if (arg == "--color") color = value(i);
       else if (arg == "--style") style = value(i);
-      else if (arg == "--width") view.width = std::stoi(value(i));
-      else if (arg == "--height") view.height = std::stoi(value(i));
-      else if (arg == "--azimuth") view.azimuth_deg = std::stod(value(i));
-      else if (arg == "--elevation") view.elevation_deg = std::stod(value(i));
+      else if (arg == "--width") view.width = ParseInt(value(i), "--width", 1, kMaxPaneSide);
+      else if (arg == "--height") view.height = ParseInt(value(i), "--height", 1, kMaxPaneSide);
+      else if (arg == "--azimuth") view.azimuth_deg = ParseNumber(value(i), "--azimuth", -kMaxAngle, kMaxAngle);
+      else if (arg == "--elevation") view.elevation_deg = ParseNumber(value(i), "--elevation", -kMaxAngle, kMaxAngle);
       else throw InputError("unknown option " + arg);
     }
     if (output.empty()) throw InputError("--output is required");
+    CheckWritable(output);
     if (!mesh_path.empty()) {
       const TriangleMesh mesh = LoadMesh(mesh_path).mesh;
       SurfaceColors colors;
@@ -108,8 +115,8 @@ int main(int argc, char** argv) {
   } catch (const InputError& error) {
     std::fprintf(stderr, "render: %s\n", error.what());
     return kExitBadInput;
-  } catch (const std::invalid_argument&) {
-    std::fprintf(stderr, "render: a numeric option has a non-numeric value\n%s", kUsage);
+  } catch (const std::exception& error) {  // e.g. out of memory: still a message and an exit code
+    std::fprintf(stderr, "render: error: %s\n", error.what());
     return kExitBadInput;
   }
 }

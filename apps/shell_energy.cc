@@ -10,6 +10,7 @@
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 
 namespace {
 
@@ -27,14 +28,6 @@ const char* kUsage =
     "  --alpha 20 --eta 0.01. The meshes are evaluated as given; --unit-area first scales each to\n"
     "  unit total area about its area-weighted centroid.\n"
     "Exit code 0, or 2 on bad input (unreadable or invalid mesh, different connectivity, bad option).\n";
-
-double ParseNumber(const char* option, const char* text) {
-  char* end = nullptr;
-  const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0')
-    throw libmatch::InputError(std::string(option) + ": not a number: '" + text + "'");
-  return value;
-}
 
 }  // namespace
 
@@ -54,15 +47,15 @@ int main(int argc, char** argv) {
         std::fputs(kUsage, stdout);
         return kExitOk;
       } else if (arg == "--mu") {
-        params.mu = ParseNumber("--mu", value());
+        params.mu = ParseNumber(value(), "--mu");
       } else if (arg == "--lambda") {
-        params.lambda = ParseNumber("--lambda", value());
+        params.lambda = ParseNumber(value(), "--lambda");
       } else if (arg == "--epsilon") {
-        params.epsilon = ParseNumber("--epsilon", value());
+        params.epsilon = ParseNumber(value(), "--epsilon");
       } else if (arg == "--alpha") {
-        params.alpha = ParseNumber("--alpha", value());
+        params.alpha = ParseNumber(value(), "--alpha");
       } else if (arg == "--eta") {
-        params.eta = ParseNumber("--eta", value());
+        params.eta = ParseNumber(value(), "--eta");
       } else if (arg == "--unit-area") {
         unit_area = true;
       } else if (!arg.empty() && arg[0] == '-') {

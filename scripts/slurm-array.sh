@@ -23,10 +23,11 @@
 # overlapping resubmissions never run one pair twice at the same time).
 # Environment: CPUS_PER_TASK (default 4), JOBS_PER_TASK (pairs at a time within a task, default 1),
 # MEMORY_PER_TASK (default 8G), SBATCH (default sbatch: the submit command, which gets the job
-# script on stdin and must print the job id as `sbatch --parsable` does).
+# script on stdin and must print the job id as `sbatch --parsable` does), LIBMATCH_BUILD (the
+# build folder holding bin/match-batch, default build/).
 set -euo pipefail
 if [[ $# -lt 4 || $1 == -h || $1 == --help ]]; then
-  sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'
   [[ ${1-} == -h || ${1-} == --help ]] && exit 0 || exit 2
 fi
 manifest=$1 data_root=$2 output=$3 shards=$4
@@ -41,7 +42,8 @@ done
 [[ -d $data_root ]] || { echo "slurm-array.sh: data root $data_root is not a directory" >&2; exit 2; }
 
 repo=$(cd "$(dirname "$0")/.." && pwd)
-batch="$repo/build/bin/match-batch"
+build=${LIBMATCH_BUILD:-$repo/build}
+batch="$(cd "$build" 2>/dev/null && pwd)/bin/match-batch"
 [[ -x $batch ]] || { echo "slurm-array.sh: $batch not built (scripts/build.sh)" >&2; exit 2; }
 # Absolute paths: the jobs may start in another directory.
 manifest=$(realpath "$manifest"); data_root=$(realpath "$data_root")

@@ -31,3 +31,32 @@ add_test(NAME install_consumer
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
+
+# The parsers once more, built with AddressSanitizer + UndefinedBehaviorSanitizer and run under the
+# mutation fuzzer (tests/fuzz): hostile input lands in exactly these files, and this build is small
+# enough (~20 files) for every CI run. A whole sanitized build and suite: scripts/test.sh --sanitize.
+option(LIBMATCH_SANITIZED_FUZZ "Build and run test_fuzz_sanitized (ASan+UBSan parsers under the fuzzer)" ON)
+if(LIBMATCH_SANITIZED_FUZZ AND NOT LIBMATCH_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(PARSER_SOURCES
+      util/parse.cc util/atomic_file.cc
+      mesh/mesh_io.cc mesh/mesh_validation.cc mesh/triangle_mesh.cc mesh/surface_map.cc mesh/map_io.cc
+      mesh/generators.cc
+      init/landmark_files.cc init/landmarks.cc init/init_choices.cc
+      energy/elastic_params.cc
+      driver/config.cc driver/schedule.cc driver/checkpoint.cc driver/batch_manifest.cc)
+  list(TRANSFORM PARSER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/libmatch/)
+  add_executable(test_fuzz_sanitized ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_test.cc
+                 ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cc ${PARSER_SOURCES})
+  target_include_directories(test_fuzz_sanitized PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(test_fuzz_sanitized PRIVATE LIBMATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             LIBMATCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set(LIBMATCH_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_compile_options(test_fuzz_sanitized PRIVATE ${LIBMATCH_SANITIZER_FLAGS} -O1 -g ${LIBMATCH_WARNINGS})
+  target_link_options(test_fuzz_sanitized PRIVATE ${LIBMATCH_SANITIZER_FLAGS})
+  target_link_libraries(test_fuzz_sanitized PRIVATE GTest::gtest_main GTest::gtest Eigen3::Eigen Ceres::ceres
+                        yaml-cpp Threads::Threads)
+  add_test(NAME fuzz_sanitized COMMAND test_fuzz_sanitized)
+  # Leak checking needs ptrace rights that containers often lack; memory errors and UB are the aim.
+  set_tests_properties(fuzz_sanitized PROPERTIES TIMEOUT 300 WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1")
+endif()

@@ -1,5 +1,6 @@
 #include "libmatch/driver/checkpoint.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -51,15 +52,26 @@ class Parser {
     Vertices V(n, 3);
     for (int i = 0; i < n; ++i)
       if (!(in_ >> V(i, 0) >> V(i, 1) >> V(i, 2))) Fail("truncated " + name);
+    if (!V.allFinite()) Fail(name + " has a NaN or infinite coordinate");
     return V;
   }
-  SurfaceMap ReadMap(const std::string& name, int expected) {
+  // Rows on the `faces` faces of the other mesh, as ReadSurfaceMap checks them.
+  SurfaceMap ReadMap(const std::string& name, int expected, int faces) {
     const int n = Field<int>(name);
     if (n != expected) Fail(name + " has " + std::to_string(n) + " rows, expected " + std::to_string(expected));
     std::vector<SurfacePoint> points(n);
-    for (auto& p : points)
+    for (int i = 0; i < n; ++i) {
+      SurfacePoint& p = points[i];
       if (!(in_ >> p.face >> p.bary(0) >> p.bary(1) >> p.bary(2))) Fail("truncated " + name);
+      if (p.face < 0 || p.face >= faces || !p.bary.allFinite() || p.bary.minCoeff() < -1e-9 ||
+          std::abs(p.bary.sum() - 1) > 1e-6)
+        Fail(name + " row " + std::to_string(i) + " is not a point of a face in [0, " + std::to_string(faces) + ")");
+    }
     return SurfaceMap(std::move(points));
+  }
+  void ExpectEnd() {
+    std::string rest;
+    if (in_ >> rest) Fail("unexpected '" + rest + "' after the last row");
   }
   [[noreturn]] void Fail(const std::string& what) { throw InputError(path_ + ": bad checkpoint: " + what); }
 
@@ -96,7 +108,7 @@ void SaveCheckpoint(const std::string& path, const MatchState& s, uint64_t confi
 }
 
 MatchState LoadCheckpoint(const std::string& path, uint64_t config_fingerprint, int source_vertices,
-                          int target_vertices) {
+                          int source_faces, int target_vertices, int target_faces) {
   Parser p(path);
   if (p.Field<int>("libmatch_checkpoint") != 2) p.Fail("unknown version");
   if (p.Field<uint64_t>("config_fingerprint") != config_fingerprint)
@@ -108,11 +120,16 @@ MatchState LoadCheckpoint(const std::string& path, uint64_t config_fingerprint, 
   s.failed_step_streak = p.Field<int>("failed_step_streak");
   s.radius_forward = p.Field<double>("trust_region_radii");
   s.radius_backward = p.Number("trust_region_radii");
+  if (s.iteration < 0 || s.small_decrease_streak < 0 || s.failed_step_streak < 0 || !std::isfinite(s.last_energy) ||
+      !(s.radius_forward >= 0 && s.radius_backward >= 0 && std::isfinite(s.radius_forward) &&
+        std::isfinite(s.radius_backward)))
+    p.Fail("negative counters, or a non-finite energy or radius");
   s.Y = p.ReadVertices("Y", source_vertices);
   // The injective model stores no Ỹ and Q (0 rows).
   s.Ytilde = p.ReadVertices("Ytilde", target_vertices);
-  s.P = p.ReadMap("P", source_vertices);
-  s.Q = p.ReadMap("Q", target_vertices);
+  s.P = p.ReadMap("P", source_vertices, target_faces);
+  s.Q = p.ReadMap("Q", target_vertices, source_faces);
+  p.ExpectEnd();
   return s;
 }
 

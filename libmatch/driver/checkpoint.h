@@ -15,9 +15,11 @@ uint64_t Fingerprint(const std::string& text);
 void SaveCheckpoint(const std::string& path, const MatchState& state, uint64_t config_fingerprint);
 
 // Reads a checkpoint; throws InputError when it is malformed, was written for another
-// configuration (fingerprint differs) or for meshes with other vertex counts. target_vertices
-// is the expected number of Ỹ and Q rows: 0 for the injective model.
+// configuration (fingerprint differs) or for meshes with other vertex counts, or holds a value
+// no run can produce (non-finite positions, map rows off their faces, negative counters).
+// target_vertices is the expected number of Ỹ and Q rows: 0 for the injective model; P rows lie on
+// the target's faces, Q rows on the source's.
 MatchState LoadCheckpoint(const std::string& path, uint64_t config_fingerprint, int source_vertices,
-                          int target_vertices);
+                          int source_faces, int target_vertices, int target_faces);
 
 }  // namespace libmatch

@@ -4,115 +4,442 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
+#include "libmatch/init/init_choices.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 
 namespace libmatch {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Reads typed fields from one YAML map and remembers which keys were read, so that anything left
-// over can be reported as unknown.
-class FieldReader {
+constexpr int kIntMax = std::numeric_limits<int>::max();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Where a value came from, for error messages: "FILE:LINE: key why", or "--set key=value: key why"
+// when the key (or a section containing it) was set on the command line.
+class Origin {
  public:
-  FieldReader(const YAML::Node& node, std::string prefix, const std::string& file,
-              std::set<std::string>* used)
-      : node_(node), prefix_(std::move(prefix)), file_(file), used_(used) {
-    if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap())
-      Fail(node_, prefix_.empty() ? "the document" : "'" + prefix_ + "'", "must be a mapping");
-  }
+  Origin(std::string file, std::map<std::string, std::string> overrides)
+      : file_(std::move(file)), overrides_(std::move(overrides)) {}
 
-  template <typename T>
-  void Get(const std::string& key, T* value) const {
-    const YAML::Node n = Child(key);
-    if (!n.IsDefined()) return;
-    if (!n.IsScalar()) Fail(n, Name(key), "must be a single value");
-    try {
-      *value = n.as<T>();
-    } catch (const YAML::Exception&) {
-      Fail(n, Name(key), std::string("expected ") + TypeName<T>() + ", got '" + n.Scalar() + "'");
+  // "KEY why", at the key's origin.
+  [[noreturn]] void Fail(const std::string& key, const YAML::Node& node, const std::string& why) const {
+    Throw(key, node, key + " " + why);
+  }
+  [[noreturn]] void Throw(const std::string& key, const YAML::Node& node, const std::string& message) const {
+    for (std::string k = key;; k = k.substr(0, k.rfind('.'))) {
+      const auto it = overrides_.find(k);
+      if (it != overrides_.end()) throw InputError("--set " + it->second + ": " + message);
+      if (k.find('.') == std::string::npos) break;
     }
+    throw InputError(file_ + ":" + std::to_string(node.Mark().line + 1) + ": " + message);
   }
-
-  void GetList(const std::string& key, std::vector<int>* value) const {
-    const YAML::Node n = Child(key);
-    if (!n.IsDefined()) return;
-    if (!n.IsSequence()) Fail(n, Name(key), "must be a list of integers");
-    value->clear();
-    for (const YAML::Node& item : n) {
-      try {
-        value->push_back(item.as<int>());
-      } catch (const YAML::Exception&) {
-        Fail(item, Name(key), "expected integers, got '" + item.Scalar() + "'");
-      }
-    }
-  }
-
-  void GetChoice(const std::string& key, std::string* value, const std::vector<std::string>& choices) const {
-    Get(key, value);
-    const YAML::Node n = Child(key);
-    if (!n.IsDefined()) return;
-    for (const std::string& c : choices)
-      if (*value == c) return;
-    std::string list;
-    for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
-    Fail(n, Name(key), "must be one of " + list + ", got '" + *value + "'");
-  }
-
-  void GetPositive(const std::string& key, double* value, bool allow_zero = true) const {
-    Get(key, value);
-    const YAML::Node n = Child(key);
-    if (n.IsDefined() && (!std::isfinite(*value) || *value < 0 || (!allow_zero && *value == 0)))
-      Fail(n, Name(key), allow_zero ? "must be a finite number ≥ 0" : "must be a finite number > 0");
-  }
-
-  FieldReader Sub(const std::string& key) const {
-    return FieldReader(Child(key), Name(key), file_, used_);
-  }
-  bool Has(const std::string& key) const { return Child(key).IsDefined(); }
-  [[noreturn]] void Fail(const YAML::Node& n, const std::string& what, const std::string& why) const {
-    throw InputError(file_ + ":" + std::to_string(n.Mark().line + 1) + ": " + what + " " + why);
-  }
-  std::string Name(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  const std::string& file() const { return file_; }
 
  private:
-  YAML::Node Child(const std::string& key) const {
-    if (!node_.IsDefined() || node_.IsNull()) return YAML::Node(YAML::NodeType::Undefined);
-    used_->insert(Name(key));
-    return node_[key];
-  }
-  template <typename T>
-  static const char* TypeName() {
-    if (std::is_same<T, bool>::value) return "true or false";
-    if (std::is_integral<T>::value) return "an integer";
-    if (std::is_floating_point<T>::value) return "a number";
-    return "a string";
-  }
-
-  YAML::Node node_;
-  std::string prefix_;
-  const std::string& file_;
-  std::set<std::string>* used_;
+  std::string file_;
+  std::map<std::string, std::string> overrides_;  // key -> "key=value" as given
 };
 
-void ReportUnknownKeys(const YAML::Node& node, const std::string& prefix, const std::set<std::string>& used,
-                       const std::string& file) {
-  if (!node.IsMap()) return;
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    const std::string name = prefix.empty() ? key : prefix + "." + key;
-    if (!used.count(name))
-      throw InputError(file + ":" + std::to_string(kv.first.Mark().line + 1) + ": unknown key '" + name +
-                       "' (see `match --help` for the fields)");
-    ReportUnknownKeys(kv.second, name, used, file);
-  }
+// One configuration field: its dotted key, its documentation, how to read it from a YAML node
+// and how to write it back. The table of these (Fields()) drives LoadMatchConfig, ConfigToYaml and
+// ConfigReference, so the three cannot disagree.
+struct Field {
+  std::string key;
+  std::string doc;
+  std::function<void(const YAML::Node&, MatchConfig&, const Origin&)> read;
+  std::function<YAML::Node(const MatchConfig&)> write;  // an undefined node: nothing to write
+  bool is_section_value = false;                         // the value is a mapping (schedules)
+};
+
+// Field accessors are written `[](MatchConfig& c) -> T& { return c.member; }`.
+#define LIBMATCH_FIELD(member) [](MatchConfig & c) -> decltype(auto) { return (c.member); }
+
+std::string Text(const YAML::Node& n, const std::string& key, const Origin& origin) {
+  if (!n.IsScalar()) origin.Fail(key, n, "must be a single value");
+  return n.Scalar();
 }
 
-// Sets key.path=value in `root`, creating maps on the way.
-void ApplyOverride(YAML::Node root, const std::string& assignment) {
+template <typename Get>
+Field BoolField(std::string key, Get get, std::string doc) {
+  Field f{key, std::move(doc), {}, {}};
+  f.read = [key, get](const YAML::Node& n, MatchConfig& c, const Origin& o) {
+    Text(n, key, o);
+    try {
+      get(c) = n.as<bool>();
+    } catch (const YAML::Exception&) {
+      o.Fail(key, n, "expected true or false, got '" + n.Scalar() + "'");
+    }
+  };
+  f.write = [get](const MatchConfig& c) { return YAML::Node(get(const_cast<MatchConfig&>(c))); };
+  return f;
+}
+
+template <typename Get>
+Field IntField(std::string key, Get get, long long min, long long max, std::string doc) {
+  Field f{key, std::move(doc), {}, {}};
+  f.read = [key, get, min, max](const YAML::Node& n, MatchConfig& c, const Origin& o) {
+    long long v = 0;
+    const std::string text = Text(n, key, o);
+    if (!TryParseInteger(text, &v) || v < min || v > max)
+      o.Fail(key, n, "must be an integer " +
+                         (max == kIntMax ? "≥ " + std::to_string(min)
+                                         : "in [" + std::to_string(min) + ", " + std::to_string(max) + "]") +
+                         ", got '" + text + "'");
+    get(c) = static_cast<int>(v);
+  };
+  f.write = [get](const MatchConfig& c) { return YAML::Node(get(const_cast<MatchConfig&>(c))); };
+  return f;
+}
+
+// A finite number ≥ min (> min when `exclusive`).
+template <typename Get>
+Field NumberField(std::string key, Get get, double min, bool exclusive, std::string doc) {
+  Field f{key, std::move(doc), {}, {}};
+  f.read = [key, get, min, exclusive](const YAML::Node& n, MatchConfig& c, const Origin& o) {
+    double v = 0;
+    const std::string text = Text(n, key, o);
+    std::ostringstream bound;
+    bound << (exclusive ? "> " : "≥ ") << min;
+    if (!TryParseDouble(text, &v) || !std::isfinite(v) || v < min || (exclusive && v == min))
+      o.Fail(key, n, "must be a finite number " + bound.str() + ", got '" + text + "'");
+    get(c) = v;
+  };
+  f.write = [get](const MatchConfig& c) { return YAML::Node(get(const_cast<MatchConfig&>(c))); };
+  return f;
+}
+
+template <typename Get>
+Field TextField(std::string key, Get get, std::string doc) {
+  Field f{key, std::move(doc), {}, {}};
+  f.read = [key, get](const YAML::Node& n, MatchConfig& c, const Origin& o) { get(c) = Text(n, key, o); };
+  f.write = [get](const MatchConfig& c) { return YAML::Node(get(const_cast<MatchConfig&>(c))); };
+  return f;
+}
+
+std::string ChoiceText(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : " | ") + n;
+  return list + ": ";
+}
+
+// A string field limited to `choices` (kept as text in MatchConfig).
+template <typename Get>
+Field NameField(std::string key, Get get, std::function<std::vector<std::string>()> choices, std::string doc) {
+  Field f{key, std::move(doc), {}, {}};
+  f.read = [key, get, choices](const YAML::Node& n, MatchConfig& c, const Origin& o) {
+    const std::string text = Text(n, key, o);
+    std::string list;
+    for (const std::string& name : choices()) {
+      if (name == text) {
+        get(c) = text;
+        return;
+      }
+      list += (list.empty() ? "" : ", ") + name;
+    }
+    o.Fail(key, n, "must be one of " + list + ", got '" + text + "'");
+  };
+  f.write = [get](const MatchConfig& c) { return YAML::Node(get(const_cast<MatchConfig&>(c))); };
+  f.doc = ChoiceText(choices()) + f.doc;
+  return f;
+}
+
+// An enum field with its choice table.
+template <typename E, typename Get>
+Field EnumField(std::string key, Get get, const std::vector<Choice<E>>& choices, std::string doc) {
+  Field f{key, std::move(doc), {}, {}};
+  f.read = [key, get, &choices](const YAML::Node& n, MatchConfig& c, const Origin& o) {
+    const std::string text = Text(n, key, o);
+    for (const Choice<E>& choice : choices)
+      if (text == choice.name) {
+        get(c) = choice.value;
+        return;
+      }
+    o.Fail(key, n, "must be one of " + ChoiceList(choices, ", ") + ", got '" + text + "'");
+  };
+  f.write = [get, &choices](const MatchConfig& c) {
+    return YAML::Node(ChoiceName(get(const_cast<MatchConfig&>(c)), choices));
+  };
+  f.doc = ChoiceList(choices) + ": " + f.doc;
+  return f;
+}
+
+template <typename Get>
+Field IntListField(std::string key, Get get, int min, std::string doc) {
+  Field f{key, std::move(doc), {}, {}};
+  f.read = [key, get, min](const YAML::Node& n, MatchConfig& c, const Origin& o) {
+    if (!n.IsSequence()) o.Fail(key, n, "must be a list of integers, e.g. [0, 1, 2]");
+    std::vector<int>& list = get(c);
+    list.clear();
+    for (const YAML::Node& item : n) {
+      long long v = 0;
+      if (!item.IsScalar() || !TryParseInteger(item.Scalar(), &v) || v < min || v > kIntMax)
+        o.Fail(key, item, "must be a list of integers ≥ " + std::to_string(min) + ", got '" +
+                              (item.IsScalar() ? item.Scalar() : std::string("(not a value)")) + "'");
+      list.push_back(static_cast<int>(v));
+    }
+  };
+  f.write = [get](const MatchConfig& c) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const int v : get(const_cast<MatchConfig&>(c))) list.push_back(v);
+    list.SetStyle(YAML::EmitterStyle::Flow);
+    return list;
+  };
+  return f;
+}
+
+const std::vector<Choice<Schedule::Kind>>& ScheduleKinds() {
+  static const std::vector<Choice<Schedule::Kind>> kinds = {
+      {"constant", Schedule::Kind::kConstant},
+      {"linear", Schedule::Kind::kLinear},
+      {"geometric", Schedule::Kind::kGeometric}};
+  return kinds;
+}
+
+// {kind: constant, value: V} or {kind: linear|geometric, start: A, end: B, iterations: N}.
+// `present` (optional) records that the config gave the schedule.
+template <typename Get>
+Field ScheduleField(std::string key, Get get, bool* (*present)(MatchConfig&), std::string doc) {
+  Field f{key, std::move(doc), {}, {}, true};
+  f.read = [key, get, present](const YAML::Node& n, MatchConfig& c, const Origin& o) {
+    if (!n.IsMap()) o.Fail(key, n, "must be a mapping {kind: ..., ...}");
+    Schedule& s = get(c);
+    if (present) *present(c) = true;
+    std::string kind = ChoiceName(s.kind, ScheduleKinds());
+    if (n["kind"]) kind = Text(n["kind"], key + ".kind", o);
+    const std::set<std::string> keys =
+        kind == "constant" ? std::set<std::string>{"kind", "value"}
+                           : std::set<std::string>{"kind", "start", "end", "iterations"};
+    for (const auto& kv : n) {
+      const std::string sub = key + "." + kv.first.Scalar();
+      if (!keys.count(kv.first.Scalar())) o.Fail(sub, kv.first, "is not a field of a " + kind + " schedule");
+    }
+    auto number = [&](const char* name, double* value) {
+      const YAML::Node v = n[name];
+      if (!v) return;
+      const std::string text = Text(v, key + "." + name, o);
+      if (!TryParseDouble(text, value) || !std::isfinite(*value) || *value < 0)
+        o.Fail(key + "." + name, v, "must be a finite number ≥ 0, got '" + text + "'");
+    };
+    if (kind == "constant") {
+      double value = s.start;
+      number("value", &value);
+      s = Schedule::Constant(value);
+      return;
+    }
+    if (kind != "linear" && kind != "geometric")
+      o.Fail(key + ".kind", n["kind"], "must be one of " + ChoiceList(ScheduleKinds(), ", ") + ", got '" + kind + "'");
+    s.kind = kind == "linear" ? Schedule::Kind::kLinear : Schedule::Kind::kGeometric;
+    number("start", &s.start);
+    number("end", &s.end);
+    if (const YAML::Node it = n["iterations"]) {
+      long long v = 0;
+      const std::string text = Text(it, key + ".iterations", o);
+      if (!TryParseInteger(text, &v) || v < 1 || v > kIntMax)
+        o.Fail(key + ".iterations", it, "must be an integer ≥ 1, got '" + text + "'");
+      s.ramp_iterations = static_cast<int>(v);
+    }
+    if (s.kind == Schedule::Kind::kGeometric && !(s.start > 0 && s.end > 0))
+      o.Fail(key, n, "is geometric and needs start, end > 0");
+  };
+  f.write = [get, present](const MatchConfig& c) {
+    MatchConfig& m = const_cast<MatchConfig&>(c);
+    if (present && !*present(m)) return YAML::Node(YAML::NodeType::Undefined);
+    const Schedule& s = get(m);
+    YAML::Node node;
+    node["kind"] = ChoiceName(s.kind, ScheduleKinds());
+    if (s.kind == Schedule::Kind::kConstant) {
+      node["value"] = s.start;
+    } else {
+      node["start"] = s.start;
+      node["end"] = s.end;
+      node["iterations"] = s.ramp_iterations;
+    }
+    return node;
+  };
+  return f;
+}
+
+std::vector<std::string> InitialMapMethods() {
+  // The driver's own (read from files) plus every built-in initializer.
+  std::vector<std::string> names = {"map_file", "vertex_map"};
+  for (const auto& c : InitMethodChoices()) names.push_back(c.name);
+  return names;
+}
+
+template <typename E>
+std::vector<std::string> Names(const std::vector<Choice<E>>& choices) {
+  std::vector<std::string> names;
+  for (const auto& c : choices) names.push_back(c.name);
+  return names;
+}
+
+const std::vector<Choice<MatchModel>>& ModelChoices() {
+  static const std::vector<Choice<MatchModel>> c = {{"injective", MatchModel::kInjective},
+                                                    {"bijective", MatchModel::kBijective}};
+  return c;
+}
+const std::vector<Choice<BendingModel>>& BendingChoices() {
+  static const std::vector<Choice<BendingModel>> c = {{"cosine", BendingModel::kCosine},
+                                                      {"discrete_shells", BendingModel::kDiscreteShells}};
+  return c;
+}
+const std::vector<Choice<SolverPath>>& SolverPathChoices() {
+  static const std::vector<Choice<SolverPath>> c = {{"lm", SolverPath::kLevenbergMarquardt},
+                                                    {"lbfgs", SolverPath::kLbfgs}};
+  return c;
+}
+const std::vector<Choice<StepSolverOptions::LinearSolver>>& LinearSolverChoices() {
+  static const std::vector<Choice<StepSolverOptions::LinearSolver>> c = {
+      {"cholesky", StepSolverOptions::LinearSolver::kSparseCholesky},
+      {"cg", StepSolverOptions::LinearSolver::kConjugateGradients}};
+  return c;
+}
+
+bool* EtaScheduled(MatchConfig& c) { return &c.eta_scheduled; }
+
+// Every field, in the order of the saved config.yaml and of the reference.
+const std::vector<Field>& Fields() {
+  static const std::vector<Field> fields = {
+      TextField("source", LIBMATCH_FIELD(source), "the source mesh (OFF, OBJ, PLY); required"),
+      TextField("target", LIBMATCH_FIELD(target), "the target mesh (OFF, OBJ, PLY); required"),
+      EnumField("model", LIBMATCH_FIELD(model), ModelChoices(),
+                "the bijective model (paper eq. 6) or the injective one (eq. 4)"),
+      BoolField("unit_area", LIBMATCH_FIELD(unit_area),
+                "true: scale both meshes to unit area (paper §5.2); false: partial matching, alpha/s, "
+                "beta and gamma/(s·s̃) (paper §6.2)"),
+      NameField("initial_map.method", LIBMATCH_FIELD(initial_map.method), InitialMapMethods,
+                "P read from initial_map.file (a libmatch map, or a vertex map: one target id per "
+                "line), or built: nearest point after initial_map.align, spectral (functional map + "
+                "ZoomOut, needs landmarks), orbifold (orbifold Tutte, 3 or 4 landmark cones, closed "
+                "genus-0 meshes)"),
+      TextField("initial_map.file", LIBMATCH_FIELD(initial_map.file), "P for map_file or vertex_map"),
+      TextField("initial_map.reverse_file", LIBMATCH_FIELD(initial_map.reverse_file),
+                "Q for map_file (empty: nearest-point projection of the target)"),
+      BoolField("initial_map.one_based", LIBMATCH_FIELD(initial_map.one_based), "vertex_map ids are 1-based"),
+      NameField("initial_map.align", LIBMATCH_FIELD(initial_map.align),
+                [] { return Names(AlignmentChoices()); }, "rigid alignment of the source before nearest-point"),
+      BoolField("initial_map.allow_reflection", LIBMATCH_FIELD(initial_map.allow_reflection),
+                "may that alignment mirror the source"),
+      NameField("initial_map.orbifold", LIBMATCH_FIELD(initial_map.orbifold), [] { return Names(OrbifoldChoices()); },
+                "3 cones (4,4,2) or 4 cones (2,2,2,2)"),
+      TextField("initial_map.landmarks", LIBMATCH_FIELD(initial_map.landmarks),
+                "landmark pairs file (\"source_vertex target_vertex\" per line, 0-based ids)"),
+      TextField("initial_map.source_landmarks", LIBMATCH_FIELD(initial_map.source_landmarks),
+                "with target_landmarks: two .vts files (SHREC'07 or FAUST_r) whose line k correspond"),
+      TextField("initial_map.target_landmarks", LIBMATCH_FIELD(initial_map.target_landmarks),
+                "see source_landmarks"),
+      IntListField("initial_map.landmark_lines", LIBMATCH_FIELD(initial_map.landmark_lines), 0,
+                   "which .vts lines to use, 0-based (the first landmark is line 0; init-map "
+                   "--landmark-lines alike); empty: all"),
+      IntField("initial_map.spectral.fmap_size", LIBMATCH_FIELD(initial_map.spectral.num_eigs_fmap), 2, 100000,
+               "size of the fitted functional map"),
+      BoolField("initial_map.spectral.zoomout", LIBMATCH_FIELD(initial_map.spectral.zoomout),
+                "refine it with ZoomOut"),
+      IntField("initial_map.spectral.zoomout_start", LIBMATCH_FIELD(initial_map.spectral.zoomout_start), 1, 100000,
+               "ZoomOut's first basis size (≤ fmap_size)"),
+      IntField("initial_map.spectral.zoomout_end", LIBMATCH_FIELD(initial_map.spectral.zoomout_end), 1, 100000,
+               "ZoomOut's last basis size (≥ zoomout_start)"),
+      IntField("initial_map.spectral.zoomout_step", LIBMATCH_FIELD(initial_map.spectral.zoomout_step), 1, 100000,
+               "basis growth per ZoomOut iteration"),
+      NameField("initial_map.spectral.landmark_guidance", LIBMATCH_FIELD(initial_map.landmark_guidance),
+                [] { return Names(LandmarkGuidanceChoices()); },
+                "moderate and strong: ZoomOut also matches landmark distances and landmark-aligned "
+                "positions and pins the landmarks (docs/init.md); select: all three, keeping the maps "
+                "with the smallest round-trip error (no ground truth used); init-map "
+                "--landmark-guidance alike"),
+      NumberField("energy.alpha", LIBMATCH_FIELD(elastic.alpha), 0, false, "membrane weight"),
+      NumberField("energy.eta", LIBMATCH_FIELD(elastic.eta), 0, false, "bending weight"),
+      NumberField("energy.mu", LIBMATCH_FIELD(elastic.mu), 0, false, "Lamé coefficient mu"),
+      NumberField("energy.lambda", LIBMATCH_FIELD(elastic.lambda), 0, false, "Lamé coefficient lambda"),
+      NumberField("energy.epsilon", LIBMATCH_FIELD(elastic.epsilon), 0, true,
+                  "det G below which -log continues linearly"),
+      EnumField("energy.bending", LIBMATCH_FIELD(elastic.bending), BendingChoices(),
+                "the cosine bending energy (eq. 9) or discrete shells (eq. 8)"),
+      ScheduleField("schedule.beta", LIBMATCH_FIELD(beta), nullptr, "mismatch weight schedule"),
+      ScheduleField("schedule.gamma", LIBMATCH_FIELD(gamma), nullptr, "reversibility weight schedule"),
+      ScheduleField("schedule.eta", LIBMATCH_FIELD(eta), EtaScheduled,
+                    "bending weight schedule (absent: constant energy.eta)"),
+      IntField("iterations.max", LIBMATCH_FIELD(max_iterations), 0, kIntMax, "outer iterations K"),
+      NumberField("iterations.relative_tolerance", LIBMATCH_FIELD(relative_tolerance), 0, false,
+                  "stop when the relative energy decrease stays below this for iterations.patience "
+                  "outer iterations, once all schedules are at their final value"),
+      IntField("iterations.patience", LIBMATCH_FIELD(patience), 1, kIntMax, "see relative_tolerance"),
+      IntField("iterations.max_failed_steps", LIBMATCH_FIELD(max_failed_steps), 1, kIntMax,
+               "consecutive rejected steps before the run fails (exit code 3)"),
+      EnumField("solver.path", LIBMATCH_FIELD(solver.path), SolverPathChoices(),
+                "Levenberg-Marquardt or the paper's quasi-Newton L-BFGS"),
+      IntField("solver.lbfgs_max_iterations", LIBMATCH_FIELD(solver.max_iterations), 1, kIntMax,
+               "inner L-BFGS iterations per step"),
+      IntField("solver.lm_max_iterations", LIBMATCH_FIELD(solver.lm_max_iterations), 1, kIntMax,
+               "inner LM iterations per step"),
+      EnumField("solver.linear_solver", LIBMATCH_FIELD(solver.linear_solver), LinearSolverChoices(),
+                "LM's linear solver: sparse Cholesky of JᵀJ (SuiteSparse) or conjugate gradients on "
+                "the normal equations"),
+      IntField("solver.max_linear_iterations", LIBMATCH_FIELD(solver.max_linear_iterations), 1, kIntMax,
+               "cg iterations per LM iteration"),
+      NumberField("solver.initial_trust_region_radius", LIBMATCH_FIELD(solver.initial_trust_region_radius), 0,
+                  true, "LM's trust-region radius for the first step of a run; later steps start "
+                        "from the radius the previous one ended with"),
+      NumberField("solver.gradient_tolerance", LIBMATCH_FIELD(solver.gradient_tolerance), 0, false,
+                  "inner solver gradient tolerance"),
+      NumberField("solver.function_tolerance", LIBMATCH_FIELD(solver.function_tolerance), 0, false,
+                  "inner solver function tolerance"),
+      IntField("threads", LIBMATCH_FIELD(threads), 0, 1024, "worker threads, 0 = all cores"),
+      TextField("output.directory", LIBMATCH_FIELD(output_directory),
+                "where results go, relative to the working directory (empty: out/<config name>; "
+                "--output overrides)"),
+      IntField("output.checkpoint_interval", LIBMATCH_FIELD(checkpoint_interval), 0, kIntMax,
+               "outer iterations between checkpoints, 0 = never"),
+      BoolField("output.panel", LIBMATCH_FIELD(write_panel),
+                "write the pictures: panel.png (target | initial | result), the source textured "
+                "through the map (source_textured.obj + .mtl + PNG) and the target's normals carried "
+                "to the source (source_normals.ply)"),
+      BoolField("output.progress", LIBMATCH_FIELD(progress), "print per-iteration progress"),
+      NameField("ground_truth.type", LIBMATCH_FIELD(ground_truth.type),
+                [] { return std::vector<std::string>{"none", "vts", "landmarks", "v2v", "map"}; },
+                "vts (FAUST_r, 1-based ids, line k <-> line k), landmarks (SHREC'07 \"vid x y z\", "
+                "0-based), v2v (one 0-based target vertex per source vertex), map (a libmatch "
+                "surface map file)"),
+      TextField("ground_truth.source", LIBMATCH_FIELD(ground_truth.source), "the source's ground-truth file"),
+      TextField("ground_truth.target", LIBMATCH_FIELD(ground_truth.target),
+                "the target's ground-truth file (vts, landmarks)"),
+      TextField("ground_truth.target_symmetric", LIBMATCH_FIELD(ground_truth.target_symmetric),
+                "FAUST .sym.vts of the target, to detect left/right flips"),
+      BoolField("ground_truth.find_symmetric", LIBMATCH_FIELD(ground_truth.find_symmetric),
+                "vts: use TARGET.sym.vts beside TARGET.vts when present"),
+      IntField("ground_truth.skip_landmarks", LIBMATCH_FIELD(ground_truth.skip_landmarks), 0, kIntMax,
+               "landmarks: the first lines left out of the error (they fed the initializer)"),
+  };
+  return fields;
+}
+
+#undef LIBMATCH_FIELD
+
+// The config fields that name files: resolved against the config file's directory.
+std::vector<std::string*> PathFields(MatchConfig& c) {
+  return {&c.source, &c.target, &c.initial_map.file, &c.initial_map.reverse_file, &c.initial_map.landmarks,
+          &c.initial_map.source_landmarks, &c.initial_map.target_landmarks, &c.ground_truth.source,
+          &c.ground_truth.target, &c.ground_truth.target_symmetric};
+}
+
+std::vector<std::string> SplitKey(const std::string& key) {
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string k; std::getline(ss, k, '.');) parts.push_back(k);
+  if (!key.empty() && key.back() == '.') parts.push_back("");
+  return parts;
+}
+
+// Sets key.path=value in `root`, creating sections on the way; returns the key.
+std::string ApplyOverride(YAML::Node root, const std::string& assignment) {
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set " + assignment + ": expected key.path=value");
@@ -121,59 +448,93 @@ void ApplyOverride(YAML::Node root, const std::string& assignment) {
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    throw InputError("--set " + assignment + ": cannot parse value: " + e.what());
+    throw InputError("--set " + assignment + ": cannot parse the value: " + e.msg);
   }
-  std::vector<std::string> keys;
-  std::stringstream ss(path);
-  for (std::string k; std::getline(ss, k, '.');) keys.push_back(k);
+  const std::vector<std::string> keys = SplitKey(path);
+  for (const std::string& k : keys)
+    if (k.empty()) throw InputError("--set " + assignment + ": empty name in key '" + path + "'");
   std::vector<YAML::Node> chain{root};
   for (size_t i = 0; i + 1 < keys.size(); ++i) {
     YAML::Node next = chain.back()[keys[i]];
-    if (next && !next.IsMap())
+    if (next && !next.IsMap() && !next.IsNull())
       throw InputError("--set " + assignment + ": '" + keys[i] + "' is not a section");
-    if (!next) chain.back()[keys[i]] = YAML::Node(YAML::NodeType::Map);
+    if (!next || next.IsNull()) chain.back()[keys[i]] = YAML::Node(YAML::NodeType::Map);
     chain.push_back(chain.back()[keys[i]]);
   }
   chain.back()[keys.back()] = value;
+  return path;
 }
 
-Schedule ReadSchedule(const FieldReader& parent, const std::string& key, Schedule fallback) {
-  if (!parent.Has(key)) return fallback;
-  const FieldReader r = parent.Sub(key);
-  std::string kind = fallback.kind == Schedule::Kind::kConstant
-                         ? "constant"
-                         : fallback.kind == Schedule::Kind::kLinear ? "linear" : "geometric";
-  double value = fallback.start;
-  r.GetChoice("kind", &kind, {"constant", "linear", "geometric"});
-  Schedule s = fallback;
-  if (kind == "constant") {
-    r.GetPositive("value", &value);
-    s = Schedule::Constant(value);
-  } else {
-    s.kind = kind == "linear" ? Schedule::Kind::kLinear : Schedule::Kind::kGeometric;
-    r.GetPositive("start", &s.start);
-    r.GetPositive("end", &s.end);
-    r.Get("iterations", &s.ramp_iterations);
-    if (s.ramp_iterations < 1) throw InputError(parent.Name(key) + ".iterations must be ≥ 1");
-    if (s.kind == Schedule::Kind::kGeometric && !(s.start > 0 && s.end > 0))
-      throw InputError(parent.Name(key) + ": a geometric schedule needs start, end > 0");
+// Checks the tree's structure against the table: every key a field or a section of fields, no
+// key twice in a mapping, sections are mappings. Calls visit(field, node) for every field given.
+void Walk(const YAML::Node& node, const std::string& prefix, const Origin& origin,
+          const std::function<void(const Field&, const YAML::Node&)>& visit) {
+  std::map<std::string, int> seen;  // key -> line
+  for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) origin.Fail(prefix.empty() ? "the document" : prefix, kv.first, "has a key that is not a name");
+    const std::string key = kv.first.Scalar();
+    const std::string name = prefix.empty() ? key : prefix + "." + key;
+    const auto [it, inserted] = seen.emplace(key, kv.first.Mark().line + 1);
+    if (!inserted)
+      origin.Fail(name, kv.first, "is given twice (first on line " + std::to_string(it->second) + ")");
+    const Field* field = nullptr;
+    bool section = false;
+    for (const Field& f : Fields()) {
+      if (f.key == name) field = &f;
+      if (f.key.rfind(name + ".", 0) == 0) section = true;
+    }
+    if (field) {
+      visit(*field, kv.second);
+    } else if (section) {
+      if (kv.second.IsNull()) continue;  // an empty section
+      if (!kv.second.IsMap()) origin.Fail(name, kv.second, "is a section and must be a mapping");
+      Walk(kv.second, name, origin, visit);
+    } else {
+      origin.Throw(name, kv.first, "unknown key '" + name + "' (see `match --help` for the fields)");
+    }
   }
-  return s;
 }
 
-std::string Resolve(const fs::path& base, const std::string& p) {
-  if (p.empty() || fs::path(p).is_absolute()) return p;
-  return (base / p).lexically_normal().string();
+std::string Absolute(const fs::path& base, const std::string& p) {
+  if (p.empty()) return p;
+  const fs::path path = fs::path(p).is_absolute() ? fs::path(p) : base / p;
+  return fs::absolute(path).lexically_normal().string();
 }
 
-const char* ScheduleKind(const Schedule& s) {
-  return s.kind == Schedule::Kind::kConstant ? "constant"
-                                              : s.kind == Schedule::Kind::kLinear ? "linear" : "geometric";
+// "(default X)" for the reference, from a default-constructed config.
+std::string DefaultText(const Field& f) {
+  const YAML::Node n = f.write(MatchConfig());
+  if (!n.IsDefined()) return "";
+  if (n.IsScalar()) return n.Scalar().empty() ? "" : " (default " + n.Scalar() + ")";
+  if (n.IsMap()) {
+    if (n["value"]) return " (default " + n["kind"].Scalar() + " " + n["value"].Scalar() + ")";
+    return " (default " + n["kind"].Scalar() + " " + n["start"].Scalar() + " -> " + n["end"].Scalar() + " over " +
+           n["iterations"].Scalar() + " iterations)";
+  }
+  return "";
+}
+
+// Word-wraps `text` into lines of at most `width` characters (counting UTF-8 code points).
+std::vector<std::string> Wrap(const std::string& text, size_t width) {
+  auto length = [](const std::string& s) {
+    size_t n = 0;
+    for (const unsigned char c : s) n += (c & 0xC0) != 0x80;
+    return n;
+  };
+  std::vector<std::string> lines(1);
+  std::istringstream words(text);
+  for (std::string w; words >> w;) {
+    if (!lines.back().empty() && length(lines.back()) + 1 + length(w) > width) lines.emplace_back();
+    lines.back() += (lines.back().empty() ? "" : " ") + w;
+  }
+  return lines;
 }
 
 }  // namespace
 
 MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a config file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -183,286 +544,81 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  for (const std::string& o : overrides) ApplyOverride(root, o);
+  if (!root.IsMap()) throw InputError(path + ": a config file is a mapping of fields (key: value)");
+  std::map<std::string, std::string> overridden;
+  for (const std::string& o : overrides) overridden[ApplyOverride(root, o)] = o;
+  const Origin origin(path, overridden);
 
   MatchConfig c;
   c.config_path = path;
-  std::set<std::string> used;
-  const FieldReader r(root, "", path, &used);
-  r.Get("source", &c.source);
-  r.Get("target", &c.target);
-  std::string model = "bijective";
-  r.GetChoice("model", &model, {"injective", "bijective"});
-  c.model = model == "injective" ? MatchModel::kInjective : MatchModel::kBijective;
-  r.Get("unit_area", &c.unit_area);
-
-  const FieldReader init = r.Sub("initial_map");
-  init.GetChoice("method", &c.initial_map.method, {"nearest", "map_file", "vertex_map", "spectral", "orbifold"});
-  init.Get("file", &c.initial_map.file);
-  init.Get("reverse_file", &c.initial_map.reverse_file);
-  init.Get("one_based", &c.initial_map.one_based);
-  init.GetChoice("align", &c.initial_map.align, {"none", "icp", "landmarks", "landmarks+icp"});
-  init.Get("allow_reflection", &c.initial_map.allow_reflection);
-  init.GetChoice("orbifold", &c.initial_map.orbifold, {"442", "2222"});
-  init.Get("landmarks", &c.initial_map.landmarks);
-  init.Get("source_landmarks", &c.initial_map.source_landmarks);
-  init.Get("target_landmarks", &c.initial_map.target_landmarks);
-  init.GetList("landmark_lines", &c.initial_map.landmark_lines);
-  const FieldReader spectral = init.Sub("spectral");
-  SpectralInitOptions& so = c.initial_map.spectral;
-  spectral.Get("fmap_size", &so.num_eigs_fmap);
-  spectral.Get("zoomout", &so.zoomout);
-  spectral.Get("zoomout_start", &so.zoomout_start);
-  spectral.Get("zoomout_end", &so.zoomout_end);
-  spectral.Get("zoomout_step", &so.zoomout_step);
-  spectral.GetChoice("landmark_guidance", &c.initial_map.landmark_guidance,
-                     {"none", "moderate", "strong", "select"});
-  if (so.num_eigs_fmap < 2 || so.zoomout_start < 1 || so.zoomout_start > so.num_eigs_fmap ||
-      so.zoomout_end < so.zoomout_start || so.zoomout_step < 1)
-    throw InputError(path + ": initial_map.spectral needs fmap_size >= 2, 1 <= zoomout_start <= "
-                     "fmap_size, zoomout_end >= zoomout_start and zoomout_step >= 1");
-
-  const FieldReader energy = r.Sub("energy");
-  energy.GetPositive("alpha", &c.elastic.alpha);
-  energy.GetPositive("eta", &c.elastic.eta);
-  energy.GetPositive("mu", &c.elastic.mu);
-  energy.GetPositive("lambda", &c.elastic.lambda);
-  energy.GetPositive("epsilon", &c.elastic.epsilon, false);
-  std::string bending = "cosine";
-  energy.GetChoice("bending", &bending, {"cosine", "discrete_shells"});
-  c.elastic.bending = bending == "cosine" ? BendingModel::kCosine : BendingModel::kDiscreteShells;
-
-  const FieldReader schedule = r.Sub("schedule");
-  c.beta = ReadSchedule(schedule, "beta", c.beta);
-  c.gamma = ReadSchedule(schedule, "gamma", c.gamma);
-  c.eta_scheduled = schedule.Has("eta");
-  c.eta = ReadSchedule(schedule, "eta", Schedule::Constant(c.elastic.eta));
-
-  const FieldReader iterations = r.Sub("iterations");
-  iterations.Get("max", &c.max_iterations);
-  iterations.GetPositive("relative_tolerance", &c.relative_tolerance);
-  iterations.Get("patience", &c.patience);
-  iterations.Get("max_failed_steps", &c.max_failed_steps);
-  if (c.max_iterations < 0 || c.patience < 1 || c.max_failed_steps < 1)
-    throw InputError(path + ": iterations.max must be ≥ 0, patience and max_failed_steps ≥ 1");
-
-  const FieldReader solver = r.Sub("solver");
-  std::string solver_path = "lm";
-  solver.GetChoice("path", &solver_path, {"lm", "lbfgs"});
-  c.solver.path = solver_path == "lm" ? SolverPath::kLevenbergMarquardt : SolverPath::kLbfgs;
-  solver.Get("lbfgs_max_iterations", &c.solver.max_iterations);
-  solver.Get("lm_max_iterations", &c.solver.lm_max_iterations);
-  std::string linear = c.solver.linear_solver == StepSolverOptions::LinearSolver::kSparseCholesky ? "cholesky" : "cg";
-  solver.GetChoice("linear_solver", &linear, {"cholesky", "cg"});
-  c.solver.linear_solver = linear == "cholesky" ? StepSolverOptions::LinearSolver::kSparseCholesky
-                                                : StepSolverOptions::LinearSolver::kConjugateGradients;
-  solver.Get("max_linear_iterations", &c.solver.max_linear_iterations);
-  solver.GetPositive("initial_trust_region_radius", &c.solver.initial_trust_region_radius, false);
-  solver.GetPositive("gradient_tolerance", &c.solver.gradient_tolerance);
-  solver.GetPositive("function_tolerance", &c.solver.function_tolerance);
-  if (c.solver.max_iterations < 1 || c.solver.lm_max_iterations < 1 || c.solver.max_linear_iterations < 1)
-    throw InputError(path + ": solver iteration limits must be ≥ 1");
-
-  r.Get("threads", &c.threads);
-  if (c.threads < 0) throw InputError(path + ": threads must be ≥ 0 (0 = all cores)");
+  Walk(root, "", origin, [&](const Field& f, const YAML::Node& n) { f.read(n, c, origin); });
+  if (!c.eta_scheduled) c.eta = Schedule::Constant(c.elastic.eta);
   c.solver.threads = c.threads;
 
-  const FieldReader output = r.Sub("output");
-  output.Get("directory", &c.output_directory);
-  output.Get("checkpoint_interval", &c.checkpoint_interval);
-  output.Get("panel", &c.write_panel);
-  output.Get("progress", &c.progress);
-
-  const FieldReader gt = r.Sub("ground_truth");
-  gt.GetChoice("type", &c.ground_truth.type, {"none", "vts", "landmarks", "v2v", "map"});
-  gt.Get("source", &c.ground_truth.source);
-  gt.Get("target", &c.ground_truth.target);
-  gt.Get("target_symmetric", &c.ground_truth.target_symmetric);
-  gt.Get("find_symmetric", &c.ground_truth.find_symmetric);
-  gt.Get("skip_landmarks", &c.ground_truth.skip_landmarks);
-
-  ReportUnknownKeys(root, "", used, path);
+  const SpectralInitOptions& so = c.initial_map.spectral;
+  if (so.zoomout_start > so.num_eigs_fmap || so.zoomout_end < so.zoomout_start)
+    throw InputError(path + ": initial_map.spectral needs zoomout_start <= fmap_size and zoomout_end >= "
+                     "zoomout_start");
   try {
     c.elastic.Check();
   } catch (const InputError& e) {
     throw InputError(path + ": energy: " + e.what());
   }
 
-  // Paths in the file are relative to the file's directory.
+  // Paths in the file are relative to the file's directory; kept absolute, so that a saved
+  // config.yaml reruns from anywhere.
   const fs::path base = fs::path(path).parent_path();
-  for (std::string* p : {&c.source, &c.target, &c.initial_map.file, &c.initial_map.reverse_file,
-                         &c.initial_map.landmarks, &c.initial_map.source_landmarks,
-                         &c.initial_map.target_landmarks, &c.ground_truth.source, &c.ground_truth.target,
-                         &c.ground_truth.target_symmetric})
-    *p = Resolve(base, *p);
+  for (std::string* p : PathFields(c)) *p = Absolute(base, *p);
   if (c.source.empty()) throw InputError(path + ": 'source' (the source mesh) is required");
   if (c.target.empty()) throw InputError(path + ": 'target' (the target mesh) is required");
   if (c.output_directory.empty()) c.output_directory = "out/" + fs::path(path).stem().string();
+  c.output_directory = Absolute(fs::current_path(), c.output_directory);
   if ((c.initial_map.method == "map_file" || c.initial_map.method == "vertex_map") && c.initial_map.file.empty())
     throw InputError(path + ": initial_map.method '" + c.initial_map.method + "' needs initial_map.file");
   return c;
 }
 
 std::string ConfigToYaml(const MatchConfig& c) {
-  YAML::Emitter out;
-  auto schedule = [&](const char* key, const Schedule& s) {
-    out << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "kind" << YAML::Value
-        << ScheduleKind(s);
-    if (s.kind == Schedule::Kind::kConstant) {
-      out << YAML::Key << "value" << YAML::Value << s.start;
-    } else {
-      out << YAML::Key << "start" << YAML::Value << s.start << YAML::Key << "end" << YAML::Value << s.end
-          << YAML::Key << "iterations" << YAML::Value << s.ramp_iterations;
+  YAML::Node root(YAML::NodeType::Map);
+  for (const Field& f : Fields()) {
+    const YAML::Node value = f.write(c);
+    if (!value.IsDefined()) continue;
+    const std::vector<std::string> keys = SplitKey(f.key);
+    std::vector<YAML::Node> chain{root};
+    for (size_t i = 0; i + 1 < keys.size(); ++i) {
+      if (!chain.back()[keys[i]]) chain.back()[keys[i]] = YAML::Node(YAML::NodeType::Map);
+      chain.push_back(chain.back()[keys[i]]);
     }
-    out << YAML::EndMap;
-  };
+    chain.back()[keys.back()] = value;
+  }
+  YAML::Emitter out;
   out.SetDoublePrecision(17);
-  out << YAML::BeginMap;
-  out << YAML::Key << "source" << YAML::Value << c.source;
-  out << YAML::Key << "target" << YAML::Value << c.target;
-  out << YAML::Key << "model" << YAML::Value << (c.model == MatchModel::kInjective ? "injective" : "bijective");
-  out << YAML::Key << "unit_area" << YAML::Value << c.unit_area;
-  out << YAML::Key << "initial_map" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "method" << YAML::Value << c.initial_map.method;
-  out << YAML::Key << "file" << YAML::Value << c.initial_map.file;
-  out << YAML::Key << "reverse_file" << YAML::Value << c.initial_map.reverse_file;
-  out << YAML::Key << "one_based" << YAML::Value << c.initial_map.one_based;
-  out << YAML::Key << "align" << YAML::Value << c.initial_map.align;
-  out << YAML::Key << "allow_reflection" << YAML::Value << c.initial_map.allow_reflection;
-  out << YAML::Key << "orbifold" << YAML::Value << YAML::DoubleQuoted << c.initial_map.orbifold;
-  out << YAML::Key << "landmarks" << YAML::Value << c.initial_map.landmarks;
-  out << YAML::Key << "source_landmarks" << YAML::Value << c.initial_map.source_landmarks;
-  out << YAML::Key << "target_landmarks" << YAML::Value << c.initial_map.target_landmarks;
-  out << YAML::Key << "landmark_lines" << YAML::Value << YAML::Flow << c.initial_map.landmark_lines;
-  const SpectralInitOptions& so = c.initial_map.spectral;
-  out << YAML::Key << "spectral" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "fmap_size" << YAML::Value << so.num_eigs_fmap;
-  out << YAML::Key << "zoomout" << YAML::Value << so.zoomout;
-  out << YAML::Key << "zoomout_start" << YAML::Value << so.zoomout_start;
-  out << YAML::Key << "zoomout_end" << YAML::Value << so.zoomout_end;
-  out << YAML::Key << "zoomout_step" << YAML::Value << so.zoomout_step;
-  out << YAML::Key << "landmark_guidance" << YAML::Value << c.initial_map.landmark_guidance;
-  out << YAML::EndMap;
-  out << YAML::EndMap;
-  out << YAML::Key << "energy" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "alpha" << YAML::Value << c.elastic.alpha;
-  out << YAML::Key << "eta" << YAML::Value << c.elastic.eta;
-  out << YAML::Key << "mu" << YAML::Value << c.elastic.mu;
-  out << YAML::Key << "lambda" << YAML::Value << c.elastic.lambda;
-  out << YAML::Key << "epsilon" << YAML::Value << c.elastic.epsilon;
-  out << YAML::Key << "bending" << YAML::Value
-      << (c.elastic.bending == BendingModel::kCosine ? "cosine" : "discrete_shells");
-  out << YAML::EndMap;
-  out << YAML::Key << "schedule" << YAML::Value << YAML::BeginMap;
-  schedule("beta", c.beta);
-  schedule("gamma", c.gamma);
-  if (c.eta_scheduled) schedule("eta", c.eta);
-  out << YAML::EndMap;
-  out << YAML::Key << "iterations" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "max" << YAML::Value << c.max_iterations;
-  out << YAML::Key << "relative_tolerance" << YAML::Value << c.relative_tolerance;
-  out << YAML::Key << "patience" << YAML::Value << c.patience;
-  out << YAML::Key << "max_failed_steps" << YAML::Value << c.max_failed_steps;
-  out << YAML::EndMap;
-  out << YAML::Key << "solver" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "path" << YAML::Value << (c.solver.path == SolverPath::kLbfgs ? "lbfgs" : "lm");
-  out << YAML::Key << "lbfgs_max_iterations" << YAML::Value << c.solver.max_iterations;
-  out << YAML::Key << "lm_max_iterations" << YAML::Value << c.solver.lm_max_iterations;
-  out << YAML::Key << "linear_solver" << YAML::Value
-      << (c.solver.linear_solver == StepSolverOptions::LinearSolver::kSparseCholesky ? "cholesky" : "cg");
-  out << YAML::Key << "max_linear_iterations" << YAML::Value << c.solver.max_linear_iterations;
-  out << YAML::Key << "initial_trust_region_radius" << YAML::Value << c.solver.initial_trust_region_radius;
-  out << YAML::Key << "gradient_tolerance" << YAML::Value << c.solver.gradient_tolerance;
-  out << YAML::Key << "function_tolerance" << YAML::Value << c.solver.function_tolerance;
-  out << YAML::EndMap;
-  out << YAML::Key << "threads" << YAML::Value << c.threads;
-  out << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "directory" << YAML::Value << c.output_directory;
-  out << YAML::Key << "checkpoint_interval" << YAML::Value << c.checkpoint_interval;
-  out << YAML::Key << "panel" << YAML::Value << c.write_panel;
-  out << YAML::Key << "progress" << YAML::Value << c.progress;
-  out << YAML::EndMap;
-  out << YAML::Key << "ground_truth" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "type" << YAML::Value << c.ground_truth.type;
-  out << YAML::Key << "source" << YAML::Value << c.ground_truth.source;
-  out << YAML::Key << "target" << YAML::Value << c.ground_truth.target;
-  out << YAML::Key << "target_symmetric" << YAML::Value << c.ground_truth.target_symmetric;
-  out << YAML::Key << "find_symmetric" << YAML::Value << c.ground_truth.find_symmetric;
-  out << YAML::Key << "skip_landmarks" << YAML::Value << c.ground_truth.skip_landmarks;
-  out << YAML::EndMap;
-  out << YAML::EndMap;
+  out << root;
   return std::string(out.c_str()) + "\n";
 }
 
 std::string ConfigReference() {
-  return R"(Configuration fields (YAML; every field optional except source and target;
-paths are relative to the config file; unknown keys are errors):
-  source, target            mesh files (OFF, OBJ, PLY)
-  model                     bijective (default; paper eq. 6) | injective (eq. 4)
-  unit_area                 true (default): scale both meshes to unit area (paper §5.2);
-                            false: partial matching, alpha/s, beta and gamma/(s·s̃) (paper §6.2)
-  initial_map.method        nearest (default) | map_file | vertex_map | spectral (functional
-                            map + ZoomOut, needs landmarks) | orbifold (orbifold Tutte, 3 or 4
-                            landmark cones, closed genus-0 meshes)
-  initial_map.file          P for map_file (libmatch map) or vertex_map (one target id per line)
-  initial_map.reverse_file  Q for map_file (default: nearest-point projection of the target)
-  initial_map.one_based     vertex_map ids are 1-based (default false)
-  initial_map.align         none (default) | icp | landmarks | landmarks+icp: rigid alignment
-                            of the source before nearest-point
-  initial_map.allow_reflection  may that alignment mirror the source (default false)
-  initial_map.orbifold      442 (default; 3 cones) | 2222 (4 cones)
-  initial_map.landmarks     landmark pairs file ("source_vertex target_vertex", 0-based)
-  initial_map.source_landmarks, initial_map.target_landmarks
-                            two .vts files (SHREC'07 or FAUST_r) whose line k correspond
-  initial_map.landmark_lines  0-based lines of the .vts files to use (default: all)
-  initial_map.spectral.fmap_size      size of the fitted functional map (default 35)
-  initial_map.spectral.zoomout        refine it with ZoomOut (default true)
-  initial_map.spectral.zoomout_start, .zoomout_end, .zoomout_step
-                            ZoomOut grows the basis from start to end eigenfunctions, step at a
-                            time (default 20, 150, 2)
-  initial_map.spectral.landmark_guidance  none (default) | moderate | strong: ZoomOut also
-                            matches landmark distances and landmark-aligned positions, and pins
-                            the landmarks (docs/init.md) | select: all three, keeping the maps
-                            with the smallest round-trip error (no ground truth used)
-  energy.alpha              membrane weight (default 20)
-  energy.eta                bending weight (default 0.01)
-  energy.mu, energy.lambda  Lamé coefficients (default 1, 1)
-  energy.epsilon            det G below which -log continues linearly (default 1e-4)
-  energy.bending            cosine (default; eq. 9) | discrete_shells (eq. 8)
-  schedule.beta             mismatch weight schedule (default linear 1e3 -> 2e5 over 200 it.)
-  schedule.gamma            reversibility weight schedule (default constant 2e4)
-  schedule.eta              optional bending weight schedule (default constant energy.eta)
-                            each schedule: {kind: constant, value: V} or
-                            {kind: linear|geometric, start: A, end: B, iterations: N}
-  iterations.max            outer iterations K (default 300)
-  iterations.relative_tolerance  stop when the relative energy decrease stays below this
-                            (default 1e-5) for iterations.patience (default 3) outer iterations,
-                            once all schedules are at their final value
-  iterations.max_failed_steps  consecutive rejected steps before the run fails (default 5)
-  solver.path               lm (default; Levenberg-Marquardt) | lbfgs (the paper's quasi-Newton)
-  solver.lbfgs_max_iterations  inner L-BFGS iterations per step (default 50)
-  solver.lm_max_iterations  inner LM iterations per step (default 3)
-  solver.linear_solver      LM's linear solver: cholesky (default; sparse Cholesky of JᵀJ,
-                            SuiteSparse) | cg (conjugate gradients on the normal equations)
-  solver.max_linear_iterations  cg iterations per LM iteration (default 10)
-  solver.initial_trust_region_radius  LM's trust-region radius for the first step of a run
-                            (default 1e4); later steps start from the radius the previous one ended with
-  solver.gradient_tolerance (default 1e-8), solver.function_tolerance (default 1e-9)
-  threads                   worker threads, 0 = all cores (default 0)
-  output.directory          where results go (default out/<config name>; --output overrides)
-  output.checkpoint_interval  outer iterations between checkpoints, 0 = never (default 25)
-  output.panel              write the pictures (default true): panel.png (target | initial | result),
-                            the source textured through the map (source_textured.obj + .mtl + PNG)
-                            and the target's normals carried to the source (source_normals.ply)
-  output.progress           print per-iteration progress (default true)
-  ground_truth.type         none (default) | vts (FAUST_r, 1-based, line k <-> line k) |
-                            landmarks (SHREC'07 "vid x y z", 0-based) | v2v (one 0-based target
-                            vertex per source vertex) | map (a libmatch surface map file)
-  ground_truth.source, ground_truth.target  the ground-truth files (v2v, map: source only)
-  ground_truth.target_symmetric  FAUST .sym.vts of the target, to detect left/right flips
-  ground_truth.find_symmetric    vts: use TARGET.sym.vts beside TARGET.vts when present (default true)
-  ground_truth.skip_landmarks    landmarks lines left out of the error (they fed the initializer)
-)";
+  std::string out =
+      "Configuration fields (YAML; every field optional except source and target; paths are\n"
+      "relative to the config file; unknown or repeated keys are errors; numbers are range checked):\n";
+  constexpr size_t kKeyColumn = 30, kWidth = 100;
+  for (const Field& f : Fields()) {
+    std::string line = "  " + f.key;
+    const std::vector<std::string> doc = Wrap(f.doc + DefaultText(f), kWidth - kKeyColumn);
+    if (line.size() + 1 > kKeyColumn) {
+      out += line + "\n";
+      line.clear();
+    }
+    for (const std::string& d : doc) {
+      line.resize(kKeyColumn, ' ');
+      out += line + d + "\n";
+      line.clear();
+    }
+  }
+  out +=
+      "Each schedule is {kind: constant, value: V} or {kind: linear|geometric, start: A, end: B,\n"
+      "iterations: N}. The saved config.yaml of a run has every field, with absolute paths.\n";
+  return out;
 }
 
 }  // namespace libmatch

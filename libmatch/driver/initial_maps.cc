@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "libmatch/init/init_choices.h"
 #include "libmatch/init/initial_maps.h"
+#include "libmatch/init/landmark_files.h"
 #include "libmatch/init/spectral_init.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/projection/projector.h"
@@ -13,39 +15,18 @@
 namespace libmatch {
 namespace {
 
-// The landmark pairs the config names: a pairs file, or line k of two .vts files (a subset of
-// lines when landmark_lines is given). Empty when none is configured.
 LandmarkPairs ConfiguredLandmarks(const InitialMapConfig& c, const TriangleMesh& source,
                                   const TriangleMesh& target) {
-  LandmarkPairs lm;
-  if (!c.landmarks.empty()) {
-    lm.pairs = ReadLandmarkPairs(c.landmarks, source.num_vertices(), target.num_vertices());
-  } else if (!c.source_landmarks.empty() || !c.target_landmarks.empty()) {
-    if (c.source_landmarks.empty() || c.target_landmarks.empty())
-      throw InputError("initial_map: source_landmarks and target_landmarks go together");
-    const std::vector<int> a = ReadVts(c.source_landmarks, source.num_vertices());
-    const std::vector<int> b = ReadVts(c.target_landmarks, target.num_vertices());
-    if (a.size() != b.size())
-      throw InputError(c.source_landmarks + " and " + c.target_landmarks + " have " + std::to_string(a.size()) +
-                       " and " + std::to_string(b.size()) + " lines; line k must correspond to line k");
-    std::vector<int> lines = c.landmark_lines;
-    if (lines.empty())
-      for (size_t k = 0; k < a.size(); ++k) lines.push_back(static_cast<int>(k));
-    for (int k : lines) {
-      if (k < 0 || k >= static_cast<int>(a.size()))
-        throw InputError("initial_map.landmark_lines: line " + std::to_string(k) + " is outside [0, " +
-                         std::to_string(a.size()) + ")");
-      lm.pairs.emplace_back(a[k], b[k]);
-    }
+  LandmarkFiles files;
+  files.pairs = c.landmarks;
+  files.source_vts = c.source_landmarks;
+  files.target_vts = c.target_landmarks;
+  files.lines = c.landmark_lines;
+  try {
+    return ReadLandmarkFiles(files, source.num_vertices(), target.num_vertices());
+  } catch (const InputError& e) {
+    throw InputError(std::string("initial_map: ") + e.what());
   }
-  return lm;
-}
-
-RigidAlignmentMethod Alignment(const std::string& name) {
-  if (name == "none") return RigidAlignmentMethod::kNone;
-  if (name == "landmarks") return RigidAlignmentMethod::kLandmarks;
-  if (name == "icp") return RigidAlignmentMethod::kIcp;
-  return RigidAlignmentMethod::kLandmarksThenIcp;  // "landmarks+icp" (the config checks the name)
 }
 
 }  // namespace
@@ -76,27 +57,28 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
   InitOptions options;
   options.method = ParseInitMethod(c.method);
   options.spectral = c.spectral;
-  options.nearest.alignment = Alignment(c.align);
+  options.nearest.alignment = ParseChoice(c.align, "initial_map.align", AlignmentChoices());
   options.nearest.icp.allow_reflection = c.allow_reflection;
   options.nearest.normalize_area = false;  // the driver has already normalised both meshes
-  options.orbifold = c.orbifold == "2222" ? OrbifoldType::k2222 : OrbifoldType::k442;
+  options.orbifold = ParseChoice(c.orbifold, "initial_map.orbifold", OrbifoldChoices());
+  const LandmarkGuidance guidance_choice =
+      ParseChoice(c.landmark_guidance, "initial_map.spectral.landmark_guidance", LandmarkGuidanceChoices());
   const LandmarkPairs landmarks = ConfiguredLandmarks(c, source, target);
   const std::vector<SpectralInitOptions> guided = DefaultGuidanceCandidates(c.spectral);
   std::string guidance;
   InitialMaps built;
-  if (options.method == InitMethod::kSpectral && c.landmark_guidance == "select") {
+  if (options.method == InitMethod::kSpectral && guidance_choice == LandmarkGuidance::kSelect) {
     const SpectralSelection selection = SelectSpectralInitialMaps(source, target, landmarks, guided);
-    static const char* kNames[] = {"none", "moderate", "strong"};
     char text[160];
     std::snprintf(text, sizeof text, ", landmark guidance selected: %s (round trips %.4g / %.4g / %.4g)",
-                  kNames[selection.chosen], selection.round_trips[0], selection.round_trips[1],
+                  LandmarkGuidanceChoices()[selection.chosen].name, selection.round_trips[0], selection.round_trips[1],
                   selection.round_trips[2]);
     guidance = text;
     built = selection.maps;
   } else {
-    if (c.landmark_guidance == "moderate") options.spectral = guided[1];
-    if (c.landmark_guidance == "strong") options.spectral = guided[2];
-    if (options.method == InitMethod::kSpectral && c.landmark_guidance != "none")
+    if (guidance_choice == LandmarkGuidance::kModerate) options.spectral = guided[1];
+    if (guidance_choice == LandmarkGuidance::kStrong) options.spectral = guided[2];
+    if (options.method == InitMethod::kSpectral && guidance_choice != LandmarkGuidance::kNone)
       guidance = ", landmark guidance " + c.landmark_guidance;
     built = ComputeInitialMaps(source, target, landmarks, options);
   }

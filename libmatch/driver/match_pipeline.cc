@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "libmatch/driver/checkpoint.h"
@@ -131,11 +132,56 @@ std::vector<IterationRecord> ReadLogCsv(const std::string& path, int up_to_itera
   return log;
 }
 
+// Refuses a run whose outputs would overwrite one of its inputs (e.g. source = OUT/deformed_source.obj).
+void CheckOutputsSpareInputs(const MatchConfig& c) {
+  if (c.output_directory.empty()) throw InputError("the output directory is empty (--output or output.directory)");
+  std::error_code ec;
+  if (fs::exists(c.output_directory, ec) && !fs::is_directory(c.output_directory, ec))
+    throw InputError(c.output_directory + ": the output directory is a file");
+  const std::vector<std::pair<const char*, std::string>> inputs = {
+      {"source", c.source}, {"target", c.target}, {"initial_map.file", c.initial_map.file},
+      {"initial_map.reverse_file", c.initial_map.reverse_file}, {"initial_map.landmarks", c.initial_map.landmarks},
+      {"initial_map.source_landmarks", c.initial_map.source_landmarks},
+      {"initial_map.target_landmarks", c.initial_map.target_landmarks}, {"ground_truth.source", c.ground_truth.source},
+      {"ground_truth.target", c.ground_truth.target}, {"ground_truth.target_symmetric", c.ground_truth.target_symmetric}};
+  const fs::path dir = fs::weakly_canonical(c.output_directory, ec);
+  for (const auto& [field, file] : inputs) {
+    if (file.empty()) continue;
+    const fs::path in = fs::weakly_canonical(file, ec);
+    if (in.parent_path() == dir && OutputFiles::IsOutputName(in.filename().string()))
+      throw InputError(std::string(field) + " " + file + " is an output of this run (in " + c.output_directory +
+                       "); copy it elsewhere or choose another --output");
+  }
+}
+
+// A fresh run into a used directory first removes what an earlier run wrote there, so that the
+// directory never mixes two runs (the config.yaml of one, the map of another).
+void RemoveEarlierResults(const std::string& dir) {
+  std::error_code ec;
+  for (const char* name : OutputFiles::All()) fs::remove(Join(dir, name), ec);
+  fs::remove_all(Join(dir, "evaluation"), ec);
+}
+
 struct Totals {
   double p = 0, y = 0, q = 0, ytilde = 0;
 };
 
 }  // namespace
+
+const std::vector<const char*>& OutputFiles::All() {
+  static const std::vector<const char*> names = {
+      kMap, kMapReverse, kInitialMap, kInitialMapReverse, kDeformedSource, kDeformedTarget, kRemeshedTarget,
+      kConfig, kLogCsv, kLogJson, kSummary, kCheckpoint, kPanel, kTexturedTarget, "target_textured.mtl",
+      "target_textured_texture.png", kTexturedSource, "source_textured.mtl", "source_textured_texture.png",
+      kNormalsSource};
+  return names;
+}
+
+bool OutputFiles::IsOutputName(const std::string& name) {
+  for (const char* n : All())
+    if (name == n) return true;
+  return false;
+}
 
 RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   const auto start = Clock::now();
@@ -155,43 +201,54 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
     for (const auto& [name, mesh] : {std::pair{"source", &source_in}, std::pair{"target", &target_in}})
       for (const std::string& w : mesh->warnings) std::fprintf(options.progress, "warning: %s mesh: %s\n", name, w.c_str());
 
-  fs::create_directories(dir);
+  // Every input is read and checked before anything in the output directory is touched: a
+  // refused run leaves an earlier result there as it was.
+  CheckOutputsSpareInputs(config);
   const std::string resolved = ConfigToYaml(config);
   const uint64_t fingerprint = Fingerprint(resolved);
-  WriteFileAtomically(Join(dir, OutputFiles::kConfig), [&](std::ostream& out) { out << resolved; });
-
   const InitialMapPair initial = BuildInitialMaps(config, source, target);
-  WriteSurfaceMap(Join(dir, OutputFiles::kInitialMap), initial.P, target.num_vertices(), target.num_faces());
-  if (bijective)
-    WriteSurfaceMap(Join(dir, OutputFiles::kInitialMapReverse), initial.Q, source.num_vertices(), source.num_faces());
-
+  const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, source, target);
   Matcher matcher(source, target, config);
+  if (options.inject_step_failure) matcher.SetStepFailureHook(options.inject_step_failure);
   matcher.Initialize(initial.P, initial.Q);
   summary.initial = matcher.EvaluateCurrent();
-  std::vector<IterationRecord> log;
   const std::string checkpoint = Join(dir, OutputFiles::kCheckpoint);
-  if (options.resume && fs::exists(checkpoint)) {
-    matcher.Restore(LoadCheckpoint(checkpoint, fingerprint, source.num_vertices(),
-                                   bijective ? target.num_vertices() : 0));
+  if (options.resume) {
+    if (!fs::exists(checkpoint))
+      throw InputError("--resume: there is no checkpoint " + checkpoint + " (run without --resume to start)");
+    matcher.Restore(LoadCheckpoint(checkpoint, fingerprint, source.num_vertices(), source.num_faces(),
+                                   bijective ? target.num_vertices() : 0, target.num_faces()));
+  }
+
+  std::vector<IterationRecord> log;
+  fs::create_directories(dir);
+  if (options.resume) {
     log = ReadLogCsv(Join(dir, OutputFiles::kLogCsv), matcher.state().iteration);
     if (options.progress)
       std::fprintf(options.progress, "resuming from %s at iteration %d\n", checkpoint.c_str(),
                    matcher.state().iteration);
-  } else if (options.progress) {
-    std::fprintf(options.progress, "%s → %s (%s model, %d × %d vertices); initial map: %s; E0 = %.6e\n",
-                 config.source.c_str(), config.target.c_str(), bijective ? "bijective" : "injective",
-                 source.num_vertices(), target.num_vertices(), initial.description.c_str(), summary.initial.total);
+  } else {
+    RemoveEarlierResults(dir);  // the directory then holds this run only, even if it fails
+    if (options.progress)
+      std::fprintf(options.progress, "%s → %s (%s model, %d × %d vertices); initial map: %s; E0 = %.6e\n",
+                   config.source.c_str(), config.target.c_str(), bijective ? "bijective" : "injective",
+                   source.num_vertices(), target.num_vertices(), initial.description.c_str(), summary.initial.total);
   }
+  WriteFileAtomically(Join(dir, OutputFiles::kConfig), [&](std::ostream& out) { out << resolved; });
+  WriteSurfaceMap(Join(dir, OutputFiles::kInitialMap), initial.P, target.num_vertices(), target.num_faces());
+  if (bijective)
+    WriteSurfaceMap(Join(dir, OutputFiles::kInitialMapReverse), initial.Q, source.num_vertices(), source.num_faces());
 
   Progress progress(options.progress, config.max_iterations);
   const int first_iteration = matcher.state().iteration;
   int run_here = 0;
-  while (!matcher.Done() && (options.stop_after < 0 || run_here < options.stop_after)) {
+  auto stop_requested = [&] { return options.stop && *options.stop; };
+  while (!matcher.Done() && (options.stop_after < 0 || run_here < options.stop_after) && !stop_requested()) {
     const IterationRecord rec = matcher.Iterate();
     ++run_here;
     log.push_back(rec);
     progress.Report(rec, first_iteration);
-    const bool stopping = matcher.Done() || run_here == options.stop_after;
+    const bool stopping = matcher.Done() || run_here == options.stop_after || stop_requested();
     if (config.checkpoint_interval > 0 && (rec.iteration % config.checkpoint_interval == 0 || stopping)) {
       SaveCheckpoint(checkpoint, matcher.state(), fingerprint);
       WriteLogs(dir, log);
@@ -201,6 +258,8 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   summary.iterations = matcher.state().iteration;
   summary.finished = matcher.Done();
   summary.stop_reason = summary.finished ? matcher.StopReason() : "stopped on request";
+  if (!summary.finished && config.checkpoint_interval > 0 && run_here == 0 && !options.resume)
+    SaveCheckpoint(checkpoint, matcher.state(), fingerprint);  // stopped before the first iteration
   summary.final = log.empty() ? summary.initial : log.back();
   WriteLogs(dir, log);
   if (!summary.finished) return summary;
@@ -217,7 +276,6 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   const double seconds_matching = std::chrono::duration<double>(Clock::now() - start).count();
 
   // Error measures of the initial and the final map (paper §6.1), when ground truth is named.
-  const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, source, target);
   EvaluationOptions eval_options;
   eval_options.geodesic.threads = config.threads > 0 ? config.threads : 0;
   eval_options.partial = !config.unit_area;

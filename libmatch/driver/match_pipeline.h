@@ -2,8 +2,11 @@
 // with progress, logs and checkpoints, and write every output (atomically) in input units.
 #pragma once
 
+#include <csignal>
 #include <cstdio>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "libmatch/driver/config.h"
 #include "libmatch/driver/matcher.h"
@@ -11,11 +14,16 @@
 namespace libmatch {
 
 struct RunOptions {
-  bool resume = false;            // continue from <output>/checkpoint.txt when it exists
+  bool resume = false;            // continue from <output>/checkpoint.txt (an InputError when absent)
   std::FILE* progress = stderr;   // progress lines (an updating line when a terminal); null: quiet
   // Stop after this many outer iterations of this invocation (simulates a killed run in tests;
   // -1 = no limit). The checkpoint is written before stopping.
   int stop_after = -1;
+  // Set (e.g. by a SIGTERM handler) to stop after the current iteration; the checkpoint is written.
+  const volatile std::sig_atomic_t* stop = nullptr;
+  // Tests: called before each deformation step with the 1-based iteration; true rejects the step
+  // as a solver failure would (see Matcher::SetStepFailureHook).
+  std::function<bool(int iteration)> inject_step_failure;
 };
 
 struct RunSummary {
@@ -25,7 +33,7 @@ struct RunSummary {
   double seconds = 0;
   IterationRecord initial;  // energies of the initial state
   IterationRecord final;    // the last iteration
-  bool finished = false;    // false when stopped by stop_after
+  bool finished = false;    // false when stopped by stop_after or `stop`
 };
 
 // Throws InputError for bad input (files, config) and SolveError when the optimisation fails.
@@ -50,6 +58,10 @@ struct OutputFiles {
   static constexpr const char* kTexturedSource = "source_textured.obj";    // UVs carried through P
   static constexpr const char* kNormalsSource = "source_normals.ply";      // target normals via P
   // evaluation/{initial,result}/summary.json + CSV curves, evaluation/comparison.csv
+
+  // Every file name above, with the .mtl and texture images of the textured OBJs.
+  static const std::vector<const char*>& All();
+  static bool IsOutputName(const std::string& name);
 };
 
 }  // namespace libmatch

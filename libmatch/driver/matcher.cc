@@ -83,6 +83,10 @@ bool Matcher::SolveInto(const DeformationStep& step, Vertices* Y, double* radius
   const auto start = std::chrono::steady_clock::now();
   StepSolverOptions options = config_.solver;
   if (*radius > 0) options.initial_trust_region_radius = *radius;
+  if (fail_step_ && fail_step_(state_.iteration + 1)) {
+    *message = "injected failure";
+    return false;
+  }
   const StepReport report = SolveStep(step, options, Y);  // leaves *Y unchanged on failure
   *seconds = Seconds(start);
   *iterations = report.iterations;

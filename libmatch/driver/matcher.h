@@ -75,6 +75,9 @@ class Matcher {
   void Run(const std::function<void(const IterationRecord&, const MatchState&)>& on_iteration = {});
 
   const MatchState& state() const { return state_; }
+  // Tests: `fail(iteration)` returning true rejects that iteration's deformation steps as a solver
+  // failure would, to exercise the failed-step rule (SolveError, exit code 3).
+  void SetStepFailureHook(std::function<bool(int iteration)> fail) { fail_step_ = std::move(fail); }
   // Energies of the current state with the weights of iteration `iteration`, without solving.
   IterationRecord EvaluateCurrent() const;
 
@@ -92,6 +95,7 @@ class Matcher {
   std::unique_ptr<Projector> onto_target_;  // faces of X̃, primary X̃, secondary Ỹ
   std::unique_ptr<Projector> onto_source_;  // faces of X, primary X, secondary Y
   MatchState state_;
+  std::function<bool(int)> fail_step_;
 };
 
 }  // namespace libmatch

@@ -1,24 +1,15 @@
 #include "libmatch/init/initial_maps.h"
 
+#include "libmatch/init/init_choices.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
 
 InitMethod ParseInitMethod(const std::string& name) {
-  if (name == "spectral") return InitMethod::kSpectral;
-  if (name == "nearest") return InitMethod::kNearest;
-  if (name == "orbifold") return InitMethod::kOrbifold;
-  throw InputError("unknown initial map method '" + name + "' (spectral, nearest or orbifold)");
+  return ParseChoice(name, "initial map method", InitMethodChoices());
 }
 
-const char* InitMethodName(InitMethod method) {
-  switch (method) {
-    case InitMethod::kSpectral: return "spectral";
-    case InitMethod::kNearest: return "nearest";
-    case InitMethod::kOrbifold: return "orbifold";
-  }
-  return "?";
-}
+const char* InitMethodName(InitMethod method) { return ChoiceName(method, InitMethodChoices()); }
 
 InitialMaps ComputeInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
                                const LandmarkPairs& landmarks, const InitOptions& options) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -15,6 +16,8 @@ namespace {
 class DataLines {
  public:
   explicit DataLines(const std::string& path) : path_(path), in_(path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
     if (!in_) throw InputError(path + ": cannot open file");
   }
   bool Next(std::istringstream* line) {
@@ -22,6 +25,7 @@ class DataLines {
     while (std::getline(in_, text)) {
       ++line_no_;
       if (!text.empty() && text.back() == '\r') text.pop_back();
+      if (line_no_ == 1 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);  // UTF-8 BOM
       const size_t start = text.find_first_not_of(" \t");
       if (start == std::string::npos || text[start] == '#') continue;
       line->clear();

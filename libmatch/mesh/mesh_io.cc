@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "libmatch/util/atomic_file.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 
 namespace libmatch {
 namespace {
@@ -31,6 +35,8 @@ class LineReader {
     if (!std::getline(in_, *line)) return false;
     ++line_no_;
     if (!line->empty() && line->back() == '\r') line->pop_back();
+    // A UTF-8 byte-order mark (some Windows editors write one) is not part of the first line.
+    if (line_no_ == 1 && line->compare(0, 3, "\xEF\xBB\xBF") == 0) line->erase(0, 3);
     return true;
   }
   // Next line that is neither empty nor a '#' comment.
@@ -84,19 +90,18 @@ MeshData Assemble(const std::vector<Eigen::Vector3d>& v, const std::vector<Eigen
   return m;
 }
 
-bool ParseDouble(const std::string& token, double* value) {
-  const char* s = token.c_str();
-  char* end = nullptr;
-  *value = std::strtod(s, &end);
-  return end != s && *end == '\0';
+bool ParseDouble(const std::string& token, double* value) { return TryParseDouble(token, value); }
+
+bool ParseInt(const std::string& token, long long* value) { return TryParseInteger(token, value); }
+
+std::string FormatNumber(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
 }
 
-bool ParseInt(const std::string& token, long* value) {
-  const char* s = token.c_str();
-  char* end = nullptr;
-  *value = std::strtol(s, &end, 10);
-  return end != s && *end == '\0';
-}
+// The largest element count a header may announce: beyond what an int index can address.
+constexpr long long kMaxCount = std::numeric_limits<int>::max();
 
 // ---------------------------------------------------------------- OFF
 MeshData ReadOff(std::istream& in, const std::string& path, const ReadOptions& options) {
@@ -108,16 +113,20 @@ MeshData ReadOff(std::istream& in, const std::string& path, const ReadOptions& o
   header >> magic;
   if (magic.size() < 3 || magic.substr(magic.size() - 3) != "OFF")
     reader.Fail("expected 'OFF' header, found '" + magic + "'");
-  long nv = -1, nf = -1;
-  if (!(header >> nv >> nf)) {
+  long long nv = -1, nf = -1;
+  std::string count_text[2];
+  if (!(header >> count_text[0] >> count_text[1])) {
     if (!reader.NextContent(&line)) reader.Fail("missing vertex/face counts");
     std::istringstream counts(line);
-    if (!(counts >> nv >> nf)) reader.Fail("cannot read vertex and face counts");
+    if (!(counts >> count_text[0] >> count_text[1])) reader.Fail("cannot read vertex and face counts");
   }
-  if (nv < 0 || nf < 0) reader.Fail("negative vertex or face count");
+  if (!ParseInt(count_text[0], &nv) || !ParseInt(count_text[1], &nf) || nv < 0 || nf < 0 || nv > kMaxCount ||
+      nf > kMaxCount)
+    reader.Fail("vertex and face counts must be integers in [0, " + std::to_string(kMaxCount) + "], got '" +
+                count_text[0] + "' and '" + count_text[1] + "'");
   std::vector<Eigen::Vector3d> v;
-  v.reserve(nv);
-  for (long i = 0; i < nv; ++i) {
+  v.reserve(static_cast<size_t>(std::min<long long>(nv, 1 << 20)));  // the file may be shorter than it says
+  for (long long i = 0; i < nv; ++i) {
     if (!reader.NextContent(&line))
       reader.Fail("file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
     std::istringstream s(line);
@@ -131,24 +140,35 @@ MeshData ReadOff(std::istream& in, const std::string& path, const ReadOptions& o
     v.push_back(p);
   }
   FaceBuilder faces{{}, options.triangulate};
-  for (long i = 0; i < nf; ++i) {
+  // When the header's vertex count is too small, the first "face" is really a vertex.
+  const std::string header_hint = " (the header announces " + std::to_string(nv) + " vertices and " +
+                                  std::to_string(nf) + " faces; do the counts match the file?)";
+  for (long long i = 0; i < nf; ++i) {
     if (!reader.NextContent(&line))
       reader.Fail("file ends after " + std::to_string(i) + " of " + std::to_string(nf) + " faces");
     std::istringstream s(line);
-    long n;
-    if (!(s >> n)) reader.Fail("face " + std::to_string(i) + ": cannot read corner count");
+    std::string count;
+    long long n = 0;
+    s >> count;
+    if (!ParseInt(count, &n) || n < 0 || n > 1000000)
+      reader.Fail("face " + std::to_string(i) + ": '" + count + "' is not a corner count" + header_hint);
     std::vector<int> poly;
-    for (long k = 0; k < n; ++k) {
-      long id;
-      if (!(s >> id)) reader.Fail("face " + std::to_string(i) + ": expected " + std::to_string(n) + " vertex ids");
+    for (long long k = 0; k < n; ++k) {
+      std::string token;
+      long long id;
+      if (!(s >> token) || !ParseInt(token, &id))
+        reader.Fail("face " + std::to_string(i) + ": expected " + std::to_string(n) + " integer vertex ids" +
+                    header_hint);
       if (id < 0 || id >= nv)
         reader.Fail("face " + std::to_string(i) + ": vertex id " + std::to_string(id) +
                     " out of range [0, " + std::to_string(nv) + ")");
       poly.push_back(static_cast<int>(id));
     }
     const std::string error = faces.Add(poly);
-    if (!error.empty()) reader.Fail("face " + std::to_string(i) + ": " + error);
+    if (!error.empty()) reader.Fail("face " + std::to_string(i) + ": " + error + (n < 3 ? header_hint : ""));
   }
+  if (reader.NextContent(&line))
+    reader.Fail("unexpected content after the last of the " + std::to_string(nf) + " faces" + header_hint);
   return Assemble(v, faces.faces, path);
 }
 
@@ -175,12 +195,16 @@ MeshData ReadObj(std::istream& in, const std::string& path, const ReadOptions& o
       std::vector<int> poly;
       std::string corner;
       while (s >> corner) {
-        long id;
+        long long id;
         const std::string first = corner.substr(0, corner.find('/'));
         if (!ParseInt(first, &id) || id == 0) reader.Fail("bad face corner '" + corner + "'");
         // OBJ ids are 1-based; negative ids count back from the last vertex read so far.
-        const long zero_based = id > 0 ? id - 1 : static_cast<long>(v.size()) + id;
-        if (zero_based < 0 || zero_based >= static_cast<long>(v.size()))
+        const long long count = static_cast<long long>(v.size());
+        if (id < -count || id > count)
+          reader.Fail("face corner '" + corner + "' refers to vertex " + std::to_string(id) + " but only " +
+                      std::to_string(v.size()) + " vertices precede it");
+        const long long zero_based = id > 0 ? id - 1 : count + id;
+        if (zero_based < 0 || zero_based >= count)
           reader.Fail("face corner '" + corner + "' refers to vertex " + std::to_string(id) +
                       " but only " + std::to_string(v.size()) + " vertices precede it");
         poly.push_back(static_cast<int>(zero_based));
@@ -268,7 +292,12 @@ MeshData ReadPly(std::istream& in, const std::string& path, const ReadOptions& o
       have_format = true;
     } else if (word == "element") {
       PlyElement e;
-      if (!(s >> e.name >> e.count) || e.count < 0) reader.Fail("malformed element line");
+      std::string count;
+      long long n = -1;
+      if (!(s >> e.name >> count) || !ParseInt(count, &n) || n < 0 || n > kMaxCount)
+        reader.Fail("malformed element line (expected 'element NAME COUNT', COUNT in [0, " +
+                    std::to_string(kMaxCount) + "])");
+      e.count = static_cast<long>(n);
       elements.push_back(e);
     } else if (word == "property") {
       if (elements.empty()) reader.Fail("property before any element");
@@ -333,12 +362,13 @@ MeshData ReadPly(std::istream& in, const std::string& path, const ReadOptions& o
             if (static_cast<int>(k) == xyz[c]) p(c) = value;
         } else {
           const double n = read_value(prop.list_count_type);
-          if (n < 0 || n > 1e6) throw InputError(path + ": " + where + ": bad list length");
+          if (!(n >= 0 && n <= 1e6 && n == std::floor(n)))
+            throw InputError(path + ": " + where + ": bad list length");
           for (int c = 0; c < static_cast<int>(n); ++c) {
             const double id = read_value(prop.type);
             if (static_cast<int>(k) == face_list) {
-              if (id < 0 || id >= num_vertices)
-                throw InputError(path + ": " + where + ": vertex id " + std::to_string(static_cast<long>(id)) +
+              if (!(id >= 0 && id < num_vertices && id == std::floor(id)))
+                throw InputError(path + ": " + where + ": vertex id " + FormatNumber(id) +
                                  " out of range [0, " + std::to_string(num_vertices) + ")");
               poly.push_back(static_cast<int>(id));
             }
@@ -408,6 +438,8 @@ void WritePly(std::ostream& out, const Vertices& V, const Faces& F, bool binary)
 }  // namespace
 
 MeshData ReadMesh(const std::string& path, const ReadOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   const std::string ext = Extension(path);

@@ -131,14 +131,22 @@ MeshReport ValidateMesh(const Vertices& V, const Faces& F) {
           " unreferenced vertices (used by no face: " + ids + "); remove them explicitly to proceed");
   }
 
+  // Zero-area faces are refused by every program: the membrane energy divides by the rest area,
+  // so on such a face it is undefined (or, just above zero, ~1e12 and stuck), and no repair is
+  // faithful to the input. Collapse them in a mesh editor first.
   const double diag2 = (V.colwise().maxCoeff() - V.colwise().minCoeff()).squaredNorm();
+  std::string ids;
   for (int f = 0; f < nf; ++f) {
     const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
-    if (0.5 * (b - a).cross(c - a).norm() <= 1e-14 * diag2) ++report.zero_area_faces;
+    if (0.5 * (b - a).cross(c - a).norm() <= 1e-14 * diag2) {
+      if (report.zero_area_faces < 5) ids += (ids.empty() ? "" : ", ") + std::to_string(f);
+      ++report.zero_area_faces;
+    }
   }
   if (report.zero_area_faces)
-    report.problems.push_back({MeshProblem::Severity::kWarning,
-                               std::to_string(report.zero_area_faces) + " zero-area faces"});
+    error(std::to_string(report.zero_area_faces) + " zero-area faces (" + ids +
+          (report.zero_area_faces > 5 ? ", …" : "") +
+          "): the elastic energy is undefined on them; collapse them (e.g. in MeshLab) before matching");
   return report;
 }
 

@@ -27,8 +27,9 @@ struct MeshReport {
 
 // Checks V (#V×3) and F (#F×3): empty mesh, NaN/Inf coordinates, indices out of range, repeated
 // vertex in a face, non-manifold edges (> 2 faces), inconsistent orientation across an edge,
-// non-manifold vertices (incident faces not one edge-connected fan), unreferenced vertices (error)
-// and zero-area faces (warning, counted).
+// non-manifold vertices (incident faces not one edge-connected fan), unreferenced vertices and
+// zero-area faces (area ≤ 1e-14 × bounding-box diagonal²). All are errors: every program refuses
+// such a mesh (one rule; the elastic energy is undefined on a zero-area face).
 MeshReport ValidateMesh(const Vertices& V, const Faces& F);
 
 struct LoadOptions {

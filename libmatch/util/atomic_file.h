@@ -9,9 +9,13 @@
 namespace libmatch {
 
 // Calls writer(stream) on a temporary file beside `path`, then renames it to `path`. Throws
-// std::runtime_error naming the file if it cannot be written; the temporary is removed on failure.
+// InputError naming the file if it cannot be written; the temporary is removed on failure.
 void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& writer,
                          bool binary = false);
+
+// Throws InputError naming `path` unless a file can be written there (not empty, not a directory,
+// in an existing, writable directory). Programs call it before long computations.
+void CheckWritable(const std::string& path);
 
 // For code that writes a file by name itself (e.g. an image library): hands out a temporary path;
 // Commit() renames it to the final path; destruction without Commit() removes the temporary.

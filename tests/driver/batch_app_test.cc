@@ -53,7 +53,7 @@ TEST(MatchBatchApp, HelpAndBadOptions) {
            {m, "--data-root DIR is required"},
            {m + " --data-root " + b.data + " --shard 2/2", "0 ≤ i < N"},
            {m + " --data-root " + b.data + " --jobs 0", "--jobs must be ≥ 1"},
-           {m + " --data-root " + b.data + " --jobs two", "--jobs two: expected an integer"},
+           {m + " --data-root " + b.data + " --jobs two", "--jobs: expected an integer"},
            {m + " --data-root " + b.dir + "/nothing", "not a directory"},
            {m + " --data-root " + b.data + " --only zzz", "--only zzz: no such pair"},
            {m + " --data-root " + b.data + " --match /nonexistent/match", "is not executable"},
@@ -133,7 +133,8 @@ TEST(SlurmArrayScript, SubmitsOneTaskPerShardAndACollectStep) {
                                  "cat > \"$d/job-$n.sh\"; printf '%s\\n' \"$@\" > \"$d/job-$n.args\"; echo \"10$n\"\n");
   fs::permissions(fake, fs::perms::owner_all);
   const std::string script = std::string(LIBMATCH_SOURCE_DIR) + "/scripts/slurm-array.sh";
-  Result r = RunCommand("SBATCH=" + fake + " bash " + script + " " + b.manifest_path + " " + b.data + " " + b.output +
+  // The build folder under test, which need not be build/ (LIBMATCH_BUILD tells the script).
+  Result r = RunCommand("LIBMATCH_BUILD=" + std::string(LIBMATCH_BINARY_DIR) + " SBATCH=" + fake + " bash " + script + " " + b.manifest_path + " " + b.data + " " + b.output +
                  " 2 --set iterations.max=2 -- --partition=test");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("submitted array job 101 (2 shards) and collect job 102"), std::string::npos) << r.output;

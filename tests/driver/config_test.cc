@@ -55,7 +55,47 @@ TEST(Config, DefaultsAndRelativePaths) {
   EXPECT_DOUBLE_EQ(c.beta(0), 1e3);
   EXPECT_DOUBLE_EQ(c.beta(199), 2e5);
   EXPECT_DOUBLE_EQ(c.elastic.alpha, 20.0);
-  EXPECT_EQ(c.output_directory, "out/c");
+  // Relative to the working directory, and kept absolute so that the saved config reruns anywhere.
+  EXPECT_EQ(c.output_directory, (std::filesystem::current_path() / "out/c").string());
+}
+
+TEST(Config, OverrideErrorsNameTheOptionNotTheFile) {
+  const std::string dir = testing::MakeTempDir("config_set_blame");
+  const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n");
+  EXPECT_EQ(ErrorOf([&] { LoadMatchConfig(path, {"energy.alpha=heavy"}); }).rfind("--set energy.alpha=heavy: ", 0), 0u);
+  EXPECT_EQ(ErrorOf([&] { LoadMatchConfig(path, {"schedule.beta={kind: linear, iterations: 0}"}); })
+                .rfind("--set schedule.beta={kind: linear, iterations: 0}: schedule.beta.iterations", 0),
+            0u);
+  EXPECT_EQ(ErrorOf([&] { LoadMatchConfig(path, {"energy.alfa=1"}); }).rfind("--set energy.alfa=1: unknown key", 0), 0u);
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"energy..alpha=1"}); }).find("empty name"), std::string::npos);
+  // The file's own errors still name the file and line.
+  const std::string bad = Write(dir, "b.yaml", "source: a.off\ntarget: b.off\nenergy: {alpha: heavy}\n");
+  EXPECT_EQ(ErrorOf([&] { LoadMatchConfig(bad, {"threads=1"}); }).rfind(bad + ":3: energy.alpha", 0), 0u);
+}
+
+TEST(Config, RepeatedKeysAndOutOfRangeNumbersAreRefused) {
+  const std::string dir = testing::MakeTempDir("config_garbage");
+  const std::string dup = Write(dir, "d.yaml", "source: a.off\ntarget: b.off\nenergy:\n  eta: 1\n  eta: 2\n");
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(dup); }).find("d.yaml:5: energy.eta is given twice (first on line 4)"),
+            std::string::npos);
+  const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n");
+  for (const char* o : {"threads=99999999999", "iterations.max=99999999999", "iterations.max=-1",
+                        "output.checkpoint_interval=-1", "energy.alpha=1e999", "energy.alpha=nan", "energy.mu=.inf",
+                        "initial_map.spectral.fmap_size=99999999999", "initial_map.landmark_lines=[0, -1]",
+                        "initial_map.landmark_lines=[99999999999]", "iterations.patience=0", "threads=1.5"})
+    EXPECT_EQ(ErrorOf([&] { LoadMatchConfig(path, {o}); }).rfind(std::string("--set ") + o + ": ", 0), 0u) << o;
+}
+
+TEST(Config, FilePathsAreKeptAbsolute) {
+  const std::string dir = testing::MakeTempDir("config_absolute");
+  const std::string path = Write(dir, "c.yaml",
+                                 "source: a.off\ntarget: sub/../b.off\ninitial_map: {landmarks: l.txt}\n"
+                                 "ground_truth: {type: v2v, source: gt.txt}\n");
+  const MatchConfig c = LoadMatchConfig(path);
+  for (const std::string* p : {&c.source, &c.target, &c.initial_map.landmarks, &c.ground_truth.source})
+    EXPECT_TRUE(std::filesystem::path(*p).is_absolute()) << *p;
+  EXPECT_EQ(c.target, (std::filesystem::absolute(dir) / "b.off").lexically_normal().string());
+  EXPECT_TRUE(c.initial_map.file.empty());  // empty stays empty
 }
 
 TEST(Config, UnknownKeyNamesKeyFileAndLine) {

@@ -37,7 +37,7 @@ TEST(MatchApp, ConfigErrorsExitWithBadInput) {
   const std::string type = Write(dir + "/type.yaml", "source: " + spot + "\ntarget: " + spot + "\nthreads: two\n");
   r = RunMatchProgram("--config " + type);
   EXPECT_EQ(r.exit_code, kExitBadInput);
-  EXPECT_NE(r.output.find("type.yaml:3: threads expected an integer, got 'two'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("type.yaml:3: threads must be an integer in [0, 1024], got 'two'"), std::string::npos) << r.output;
 
   const std::string missing = Write(dir + "/missing.yaml", "source: nothere.off\ntarget: " + spot + "\n");
   r = RunMatchProgram("--config " + missing + " --output " + dir + "/out");

@@ -169,17 +169,55 @@ TEST_F(MeshIoTest, UnreferencedVerticesReportedAndRemovedOnRequest) {
   EXPECT_EQ(m.mesh.V().row(1), Eigen::RowVector3d(1, 0, 0));
 }
 
-TEST_F(MeshIoTest, ZeroAreaFacesAreAWarningWithCount) {
+TEST_F(MeshIoTest, ZeroAreaFacesAreRefusedWithCountAndFile) {
+  // One rule for every program: the membrane energy is undefined on a zero-area face.
   const std::string path = WriteText(dir_, "z.off",
-                                     "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n1 1 0\n3 0 1 2\n3 1 3 4\n3 1 4 2\n");
-  MeshData data = ReadMesh(path);
-  // Make face 1 collinear.
-  data.V.row(4) << 1.5, 0, 0;
+                                     "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n1.5 0 0\n3 0 1 2\n3 1 3 4\n3 1 4 2\n");
+  const MeshData data = ReadMesh(path);
   const MeshReport report = ValidateMesh(data.V, data.F);
-  EXPECT_TRUE(report.ok());
+  EXPECT_FALSE(report.ok());
   EXPECT_EQ(report.zero_area_faces, 1);
-  ASSERT_EQ(report.problems.size(), 1u);
-  EXPECT_EQ(report.problems[0].severity, MeshProblem::Severity::kWarning);
+  ExpectInputError([&] { LoadMesh(path); }, {"z.off", "1 zero-area faces (1)"});
+}
+
+TEST_F(MeshIoTest, MisleadingInputsGetPreciseMessages) {
+  // A directory is not "an empty file".
+  ExpectInputError([&] { ReadMesh(dir_); }, {"is a directory"});
+  std::filesystem::create_directories(dir_ + "/folder.off");
+  ExpectInputError([&] { LoadMesh(dir_ + "/folder.off"); }, {"folder.off", "is a directory"});
+  // A UTF-8 byte-order mark does not swallow the first vertex.
+  const std::string bom = WriteText(dir_, "bom.obj", "\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(ReadMesh(bom).V.rows(), 3);
+  const std::string bom_off = WriteText(dir_, "bom.off", "\xEF\xBB\xBFOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(ReadMesh(bom_off).F.rows(), 1);
+  // Header counts that disagree with the file are named as such.
+  const std::string few_vertices =
+      WriteText(dir_, "fv.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n0.5 0.5 1\n3 0 1 2\n");
+  ExpectInputError([&] { ReadMesh(few_vertices); }, {"fv.off:6", "face 0", "header announces 3 vertices"});
+  const std::string integer_vertex = WriteText(dir_, "iv.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n0 1 1\n3 0 1 2\n");
+  ExpectInputError([&] { ReadMesh(integer_vertex); }, {"iv.off:6", "0 corners", "header announces 3 vertices"});
+  const std::string few_faces =
+      WriteText(dir_, "ff.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 3 2\n");
+  ExpectInputError([&] { ReadMesh(few_faces); }, {"ff.off:8", "after the last of the 1 faces"});
+  const std::string junk = WriteText(dir_, "junk.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\nthis is junk\n");
+  ExpectInputError([&] { ReadMesh(junk); }, {"junk.off:7", "unexpected content"});
+  // Counts beyond an int are refused, not wrapped.
+  const std::string huge = WriteText(dir_, "huge.off", "OFF\n99999999999 1 0\n0 0 0\n");
+  ExpectInputError([&] { ReadMesh(huge); }, {"huge.off:2", "counts must be integers"});
+  const std::string huge_ply = WriteText(dir_, "huge.ply",
+                                         "ply\nformat ascii 1.0\nelement vertex 99999999999\nproperty float x\n"
+                                         "end_header\n");
+  ExpectInputError([&] { ReadMesh(huge_ply); }, {"huge.ply:3", "malformed element line"});
+  // A NaN vertex id in a binary PLY is refused (it used to be cast to int).
+  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 1\nproperty list uchar float vertex_indices\nend_header\n";
+  const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  ply.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+  ply += '\3';
+  const float ids[3] = {0, 1, std::nanf("")};
+  ply.append(reinterpret_cast<const char*>(ids), sizeof ids);
+  const std::string nan_ply = WriteText(dir_, "nan.ply", ply);
+  ExpectInputError([&] { ReadMesh(nan_ply); }, {"nan.ply", "face 0", "out of range"});
 }
 
 TEST_F(MeshIoTest, UnknownExtension) {

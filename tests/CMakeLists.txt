@@ -58,5 +58,5 @@ if(LIBMATCH_SANITIZED_FUZZ AND NOT LIBMATCH_SANITIZE AND CMAKE_CXX_COMPILER_ID M
   add_test(NAME fuzz_sanitized COMMAND test_fuzz_sanitized)
   # Leak checking needs ptrace rights that containers often lack; memory errors and UB are the aim.
   set_tests_properties(fuzz_sanitized PROPERTIES TIMEOUT 300 WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
-                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1")
+                       ENVIRONMENT "LIBMATCH_FUZZ_CASES=1000;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1")
 endif()

@@ -75,6 +75,8 @@ std::string Quoted(const std::string& s) {
   return q + "'";
 }
 
+BatchManifest ReadBatchManifest(const std::string& path);
+
 std::string Where(const BatchManifest& m, const BatchPair& p) {
   return m.path + ":" + std::to_string(p.line) + ": pair '" + p.name + "': ";
 }
@@ -90,6 +92,19 @@ const std::vector<std::string>& BatchDataFields() {
 }
 
 BatchManifest LoadBatchManifest(const std::string& path) {
+  // yaml-cpp's own conversions (a key that is a list, ...) are this file's errors too.
+  try {
+    return ReadBatchManifest(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+namespace {
+
+BatchManifest ReadBatchManifest(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a manifest");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -166,6 +181,8 @@ BatchManifest LoadBatchManifest(const std::string& path) {
   }
   return m;
 }
+
+}  // namespace
 
 Shard ParseShard(const std::string& text) {
   const size_t slash = text.find('/');

@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -34,11 +36,10 @@ class Origin {
     Throw(key, node, key + " " + why);
   }
   [[noreturn]] void Throw(const std::string& key, const YAML::Node& node, const std::string& message) const {
-    for (std::string k = key;; k = k.substr(0, k.rfind('.'))) {
-      const auto it = overrides_.find(k);
-      if (it != overrides_.end()) throw InputError("--set " + it->second + ": " + message);
-      if (k.find('.') == std::string::npos) break;
-    }
+    // The key, a section holding it, or a section an override created on its way to a deeper key.
+    for (const auto& [k, assignment] : overrides_)
+      if (k == key || key.rfind(k + ".", 0) == 0 || (k.rfind(key + ".", 0) == 0 && node.Mark().is_null()))
+        throw InputError("--set " + assignment + ": " + message);
     throw InputError(file_ + ":" + std::to_string(node.Mark().line + 1) + ": " + message);
   }
   const std::string& file() const { return file_; }
@@ -501,15 +502,27 @@ std::string Absolute(const fs::path& base, const std::string& p) {
   return fs::absolute(path).lexically_normal().string();
 }
 
+// The shortest text that reads back as the same number (1e-09, not 1.0000000000000001e-09).
+std::string Short(const std::string& text) {
+  double v = 0;
+  if (!TryParseDouble(text, &v)) return text;
+  char buf[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
 // "(default X)" for the reference, from a default-constructed config.
 std::string DefaultText(const Field& f) {
   const YAML::Node n = f.write(MatchConfig());
   if (!n.IsDefined()) return "";
-  if (n.IsScalar()) return n.Scalar().empty() ? "" : " (default " + n.Scalar() + ")";
+  if (n.IsScalar()) return n.Scalar().empty() ? "" : " (default " + Short(n.Scalar()) + ")";
   if (n.IsMap()) {
-    if (n["value"]) return " (default " + n["kind"].Scalar() + " " + n["value"].Scalar() + ")";
-    return " (default " + n["kind"].Scalar() + " " + n["start"].Scalar() + " -> " + n["end"].Scalar() + " over " +
-           n["iterations"].Scalar() + " iterations)";
+    if (n["value"]) return " (default " + n["kind"].Scalar() + " " + Short(n["value"].Scalar()) + ")";
+    return " (default " + n["kind"].Scalar() + " " + Short(n["start"].Scalar()) + " -> " +
+           Short(n["end"].Scalar()) + " over " + n["iterations"].Scalar() + " iterations)";
   }
   return "";
 }
@@ -530,9 +543,22 @@ std::vector<std::string> Wrap(const std::string& text, size_t width) {
   return lines;
 }
 
+MatchConfig ReadMatchConfig(const std::string& path, const std::vector<std::string>& overrides);
+
 }  // namespace
 
 MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::string>& overrides) {
+  // yaml-cpp's own conversion errors are this file's errors too.
+  try {
+    return ReadMatchConfig(path, overrides);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+namespace {
+
+MatchConfig ReadMatchConfig(const std::string& path, const std::vector<std::string>& overrides) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a config file");
   YAML::Node root;
@@ -578,6 +604,8 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   return c;
 }
 
+}  // namespace
+
 std::string ConfigToYaml(const MatchConfig& c) {
   YAML::Node root(YAML::NodeType::Map);
   for (const Field& f : Fields()) {
@@ -605,7 +633,7 @@ std::string ConfigReference() {
   for (const Field& f : Fields()) {
     std::string line = "  " + f.key;
     const std::vector<std::string> doc = Wrap(f.doc + DefaultText(f), kWidth - kKeyColumn);
-    if (line.size() + 1 > kKeyColumn) {
+    if (line.size() + 2 > kKeyColumn) {
       out += line + "\n";
       line.clear();
     }

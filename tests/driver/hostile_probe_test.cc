@@ -229,6 +229,7 @@ TEST(HostileProbe, SigtermLeavesAResumableCheckpoint) {
   const std::string out = t.dir + "/out";
   const std::string match = kBin + "match --config " + t.config + " --set iterations.max=1000000 " +
                             "--set output.checkpoint_interval=100000 --set iterations.relative_tolerance=0 " +
+                            "--set output.progress=true " +
                             "--output " + out;
   // Wait until the run is iterating (its initial map is written just before), then stop it.
   Shell r = Run(match + " & pid=$!; for i in $(seq 200); do [ -f " + out +

@@ -4,8 +4,8 @@
 // that the parser either accepts it with its documented guarantees holding or throws InputError;
 // anything else (another exception, a crash, a sanitizer report, a case taking seconds) fails.
 //
-// LIBMATCH_FUZZ_CASES (default 1500) sets the cases per format and LIBMATCH_FUZZ_SEED (default 1)
-// the seed: scripts/fuzz.sh runs many more. A failing case is saved under the temporary folder
+// LIBMATCH_FUZZ_CASES (default 2000; 1000 in the sanitized CI run) sets the cases per format and
+// LIBMATCH_FUZZ_SEED (default 1) the seed: scripts/fuzz.sh runs many more. A failing case is saved under the temporary folder
 // and named in the failure message.
 #include <gtest/gtest.h>
 
@@ -139,7 +139,7 @@ struct FuzzStats {
 // inside with EXPECT/ASSERT) or throw InputError.
 FuzzStats Fuzz(const std::string& format, const std::string& dir, const std::string& extension,
                const std::vector<std::string>& seeds, const std::function<void(const std::string&)>& parse) {
-  const long cases = EnvOr("LIBMATCH_FUZZ_CASES", 1500);
+  const long cases = EnvOr("LIBMATCH_FUZZ_CASES", 2000);
   const uint64_t base_seed = static_cast<uint64_t>(EnvOr("LIBMATCH_FUZZ_SEED", 1));
   FuzzStats stats;
   const std::string path = dir + "/case" + extension;

@@ -32,11 +32,12 @@ add_test(NAME install_consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
 
-# The parsers once more, built with AddressSanitizer + UndefinedBehaviorSanitizer and run under the
-# mutation fuzzer (tests/fuzz): hostile input lands in exactly these files, and this build is small
-# enough (~20 files) for every CI run. A whole sanitized build and suite: scripts/test.sh --sanitize.
-option(LIBMATCH_SANITIZED_FUZZ "Build and run test_fuzz_sanitized (ASan+UBSan parsers under the fuzzer)" ON)
-if(LIBMATCH_SANITIZED_FUZZ AND NOT LIBMATCH_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+# The parsers once more, built with AddressSanitizer + UndefinedBehaviorSanitizer, under their unit
+# tests and the mutation fuzzer (tests/fuzz): hostile input lands in exactly these files, and this
+# build is small enough (~20 files) for every CI run. A whole sanitized build and suite:
+# scripts/test.sh --sanitize (docs/robustness.md).
+option(LIBMATCH_SANITIZED_PARSERS "Build and run test_sanitized (ASan+UBSan parsers, their tests, the fuzzer)" ON)
+if(LIBMATCH_SANITIZED_PARSERS AND NOT LIBMATCH_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(PARSER_SOURCES
       util/parse.cc util/atomic_file.cc
       mesh/mesh_io.cc mesh/mesh_validation.cc mesh/triangle_mesh.cc mesh/surface_map.cc mesh/map_io.cc
@@ -45,18 +46,20 @@ if(LIBMATCH_SANITIZED_FUZZ AND NOT LIBMATCH_SANITIZE AND CMAKE_CXX_COMPILER_ID M
       energy/elastic_params.cc
       driver/config.cc driver/schedule.cc driver/checkpoint.cc driver/batch_manifest.cc)
   list(TRANSFORM PARSER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/libmatch/)
-  add_executable(test_fuzz_sanitized ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_test.cc
-                 ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cc ${PARSER_SOURCES})
-  target_include_directories(test_fuzz_sanitized PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_compile_definitions(test_fuzz_sanitized PRIVATE LIBMATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  set(PARSER_TESTS fuzz/fuzz_test.cc util/parse_test.cc mesh/mesh_io_test.cc mesh/map_io_test.cc
+      mesh/triangle_mesh_test.cc driver/config_test.cc support/test_support.cc)
+  list(TRANSFORM PARSER_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  add_executable(test_sanitized ${PARSER_TESTS} ${PARSER_SOURCES})
+  target_include_directories(test_sanitized PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(test_sanitized PRIVATE LIBMATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              LIBMATCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set(LIBMATCH_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_compile_options(test_fuzz_sanitized PRIVATE ${LIBMATCH_SANITIZER_FLAGS} -O1 -g ${LIBMATCH_WARNINGS})
-  target_link_options(test_fuzz_sanitized PRIVATE ${LIBMATCH_SANITIZER_FLAGS})
-  target_link_libraries(test_fuzz_sanitized PRIVATE GTest::gtest_main GTest::gtest Eigen3::Eigen Ceres::ceres
+  target_compile_options(test_sanitized PRIVATE ${LIBMATCH_SANITIZER_FLAGS} -O1 -g ${LIBMATCH_WARNINGS})
+  target_link_options(test_sanitized PRIVATE ${LIBMATCH_SANITIZER_FLAGS})
+  target_link_libraries(test_sanitized PRIVATE GTest::gtest_main GTest::gtest Eigen3::Eigen Ceres::ceres
                         yaml-cpp Threads::Threads)
-  add_test(NAME fuzz_sanitized COMMAND test_fuzz_sanitized)
+  add_test(NAME sanitized_parsers COMMAND test_sanitized)
   # Leak checking needs ptrace rights that containers often lack; memory errors and UB are the aim.
-  set_tests_properties(fuzz_sanitized PROPERTIES TIMEOUT 300 WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+  set_tests_properties(sanitized_parsers PROPERTIES TIMEOUT 600 WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
                        ENVIRONMENT "LIBMATCH_FUZZ_CASES=1000;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1")
 endif()

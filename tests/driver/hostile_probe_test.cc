@@ -31,7 +31,7 @@ struct Shell {
   std::string output;
 };
 
-Shell Run(const std::string& command) {
+Shell RunShell(const std::string& command) {
   Shell r;
   FILE* pipe = popen(("(" + command + ") 2>&1").c_str(), "r");
   if (!pipe) return r;
@@ -63,7 +63,7 @@ struct TinyMatch {
     Write(config, "source: source.off\ntarget: target.off\nthreads: 1\niterations: {max: 3}\n"
                   "output: {panel: false, progress: false, checkpoint_interval: 1}\n");
   }
-  Shell Match(const std::string& args) const { return Run(kBin + "match --config " + config + " " + args); }
+  Shell Match(const std::string& args) const { return RunShell(kBin + "match --config " + config + " " + args); }
   std::string dir, config;
 };
 
@@ -72,34 +72,34 @@ TEST(HostileProbe, InitMapRefusesUnwritableOutputsUpFront) {
   const TinyMatch t("probe_init_map");
   const std::string common = kBin + "init-map --source " + t.dir + "/source.off --target " + t.dir +
                              "/target.off --method nearest --alignment none";
-  Shell r = Run(common + " --output /proc/x.txt");
+  Shell r = RunShell(common + " --output /proc/x.txt");
   EXPECT_EQ(r.exit_code, kExitBadInput) << r.output;
   EXPECT_NE(r.output.find("/proc/x.txt: cannot write"), std::string::npos) << r.output;
 
   fs::create_directories(t.dir + "/adir");
-  r = Run(common + " --output " + t.dir + "/adir");
+  r = RunShell(common + " --output " + t.dir + "/adir");
   EXPECT_EQ(r.exit_code, kExitBadInput) << r.output;
   EXPECT_NE(r.output.find("is a directory"), std::string::npos) << r.output;
   for (const auto& e : fs::directory_iterator(t.dir))
     EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
 
   // A failing reverse output: the forward map is not written either.
-  r = Run(common + " --output " + t.dir + "/forward.txt --reverse-output " + t.dir + "/missing/reverse.txt");
+  r = RunShell(common + " --output " + t.dir + "/forward.txt --reverse-output " + t.dir + "/missing/reverse.txt");
   EXPECT_EQ(r.exit_code, kExitBadInput) << r.output;
   EXPECT_FALSE(fs::exists(t.dir + "/forward.txt"));
-  r = Run(common + " --output " + t.dir + "/forward.txt --reverse-output " + t.dir + "/reverse.txt");
+  r = RunShell(common + " --output " + t.dir + "/forward.txt --reverse-output " + t.dir + "/reverse.txt");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(t.dir + "/forward.txt") && fs::exists(t.dir + "/reverse.txt"));
 
   // 9. Sizes beyond an int are refused, not wrapped to 1215752191.
   for (const char* option : {"--fmap-size 99999999999", "--zoomout-step 99999999999", "--zoomout 5:99999999999",
                              "--landmark-lines 1,99999999999", "--landmark-distances nan"}) {
-    r = Run(common + " --output " + t.dir + "/x.txt " + option);
+    r = RunShell(common + " --output " + t.dir + "/x.txt " + option);
     EXPECT_EQ(r.exit_code, kExitBadInput) << option << "\n" << r.output;
     EXPECT_NE(r.output.find("expected"), std::string::npos) << option << "\n" << r.output;
   }
   // 1-based --vts-lines is gone; its 0-based successor says so.
-  r = Run(common + " --output " + t.dir + "/x.txt --vts-lines 1,2");
+  r = RunShell(common + " --output " + t.dir + "/x.txt --vts-lines 1,2");
   EXPECT_EQ(r.exit_code, kExitBadInput);
   EXPECT_NE(r.output.find("--landmark-lines, which is 0-based"), std::string::npos) << r.output;
 }
@@ -110,11 +110,11 @@ TEST(HostileProbe, RenderRefusesHugeOrNonFiniteViews) {
   const std::string common = kBin + "render --mesh " + t.dir + "/source.off --output " + t.dir + "/p.png";
   for (const char* option : {"--width 100000 --height 100000", "--width 99999999999", "--azimuth 1e999",
                              "--azimuth nan", "--elevation inf", "--height 0", "--width 12abc"}) {
-    const Shell r = Run(common + " " + option);
+    const Shell r = RunShell(common + " " + option);
     EXPECT_EQ(r.exit_code, kExitBadInput) << option << "\n" << r.output;
     EXPECT_FALSE(fs::exists(t.dir + "/p.png")) << option;
   }
-  const Shell r = Run(common + " --width 64 --height 48 --azimuth 30");
+  const Shell r = RunShell(common + " --width 64 --height 48 --azimuth 30");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(t.dir + "/p.png"));
 }
@@ -124,7 +124,7 @@ TEST(HostileProbe, EvaluateRefusesOutOfRangeCounts) {
   const TinyMatch t("probe_evaluate");
   for (const char* option : {"--threads 99999999999", "--skip-landmarks 99999999999", "--threads 0",
                              "--skip-landmarks -1"}) {
-    const Shell r = Run(kBin + "evaluate --source " + t.dir + "/source.off --target " + t.dir +
+    const Shell r = RunShell(kBin + "evaluate --source " + t.dir + "/source.off --target " + t.dir +
                         "/target.off --map m.txt --output " + t.dir + "/e " + option);
     EXPECT_EQ(r.exit_code, kExitBadInput) << option << "\n" << r.output;
     EXPECT_NE(r.output.find("expected an integer"), std::string::npos) << option << "\n" << r.output;
@@ -140,7 +140,7 @@ TEST(HostileProbe, MatchRefusesZeroAreaFaces) {
   WriteMesh(t.dir + "/source.off", V, a.F());
   for (const std::string& program : {kBin + "match --quiet --config " + t.config,
                                      kBin + "shell-energy " + t.dir + "/source.off " + t.dir + "/source.off"}) {
-    const Shell r = Run(program);
+    const Shell r = RunShell(program);
     EXPECT_EQ(r.exit_code, kExitBadInput) << program << "\n" << r.output;
     EXPECT_NE(r.output.find("source.off: invalid mesh"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("zero-area faces"), std::string::npos) << r.output;
@@ -180,11 +180,11 @@ TEST(HostileProbe, RefusedRunLeavesTheOutputFolderAlone) {
 TEST(HostileProbe, SavedConfigRerunsFromAnotherDirectory) {
   const TinyMatch t("probe_rerun");
   fs::create_directories(t.dir + "/elsewhere");
-  Shell r = Run("cd " + t.dir + " && " + kBin + "match --config c.yaml --output out");
+  Shell r = RunShell("cd " + t.dir + " && " + kBin + "match --config c.yaml --output out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string saved = Read(t.dir + "/out/config.yaml");
   EXPECT_NE(saved.find("source: " + fs::canonical(t.dir).string() + "/source.off"), std::string::npos) << saved;
-  r = Run("cd " + t.dir + "/elsewhere && " + kBin + "match --config ../out/config.yaml --output again");
+  r = RunShell("cd " + t.dir + "/elsewhere && " + kBin + "match --config ../out/config.yaml --output again");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(t.dir + "/elsewhere/again/map.txt"));
 }
@@ -206,7 +206,7 @@ TEST(HostileProbe, ConfigGarbageIsRefusedAndBlamedCorrectly) {
   EXPECT_EQ(r.exit_code, kExitBadInput);
   EXPECT_NE(r.output.find("--output needs a directory name"), std::string::npos) << r.output;
   Write(t.dir + "/dup.yaml", "source: source.off\ntarget: target.off\niterations: {max: 3}\niterations: {max: 9}\n");
-  r = Run(kBin + "match --config " + t.dir + "/dup.yaml");
+  r = RunShell(kBin + "match --config " + t.dir + "/dup.yaml");
   EXPECT_EQ(r.exit_code, kExitBadInput);
   EXPECT_NE(r.output.find("dup.yaml:4: iterations is given twice (first on line 3)"), std::string::npos) << r.output;
 }
@@ -232,20 +232,20 @@ TEST(HostileProbe, SigtermLeavesAResumableCheckpoint) {
                             "--set output.progress=true " +
                             "--output " + out;
   // Wait until the run is iterating (its initial map is written just before), then stop it.
-  Shell r = Run(match + " & pid=$!; for i in $(seq 200); do [ -f " + out +
+  Shell r = RunShell(match + " & pid=$!; for i in $(seq 200); do [ -f " + out +
                 "/initial_map.txt ] && break; sleep 0.05; done; sleep 0.3; kill -TERM $pid; wait $pid; echo rc=$?");
   EXPECT_NE(r.output.find("rc=143"), std::string::npos) << r.output;  // ended by the signal, for match-batch
   EXPECT_NE(r.output.find("stopped by signal 15"), std::string::npos) << r.output;
   ASSERT_TRUE(fs::exists(out + "/checkpoint.txt")) << r.output;
   EXPECT_EQ(Read(out + "/checkpoint.txt").rfind("libmatch_checkpoint 2\n", 0), 0u);
-  r = Run("timeout -s TERM 1 " + match + " --resume");
+  r = RunShell("timeout -s TERM 1 " + match + " --resume");
   EXPECT_NE(r.output.find("resuming from"), std::string::npos) << r.output;
 }
 
 // ---- The exit-3 path: repeated (injected) solver failures end the run with exit code 3.
 TEST(HostileProbe, RepeatedStepFailuresExitWithCode3) {
   const TinyMatch t("probe_exit3");
-  Shell r = Run("LIBMATCH_TEST_FAIL_STEPS_FROM=2 " + kBin + "match --config " + t.config +
+  Shell r = RunShell("LIBMATCH_TEST_FAIL_STEPS_FROM=2 " + kBin + "match --config " + t.config +
                 " --set iterations.max=10 --set iterations.max_failed_steps=3 --output " + t.dir + "/out");
   EXPECT_EQ(r.exit_code, kExitSolveFailed) << r.output;
   EXPECT_NE(r.output.find("deformation step failed 3 outer iterations in a row (last: injected failure)"),

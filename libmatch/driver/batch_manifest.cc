@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "libmatch/driver/config_inputs.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -228,20 +229,9 @@ MatchConfig ResolveBatchPair(const BatchManifest& manifest, const BatchPair& pai
 }
 
 void CheckPairFiles(const BatchManifest& manifest, const BatchPair& pair, const MatchConfig& c) {
-  const std::vector<std::pair<const char*, const std::string*>> files = {
-      {"source", &c.source},
-      {"target", &c.target},
-      {"initial_map.file", &c.initial_map.file},
-      {"initial_map.reverse_file", &c.initial_map.reverse_file},
-      {"initial_map.landmarks", &c.initial_map.landmarks},
-      {"initial_map.source_landmarks", &c.initial_map.source_landmarks},
-      {"initial_map.target_landmarks", &c.initial_map.target_landmarks},
-      {"ground_truth.source", &c.ground_truth.source},
-      {"ground_truth.target", &c.ground_truth.target},
-      {"ground_truth.target_symmetric", &c.ground_truth.target_symmetric}};
-  for (const auto& [field, path] : files)
-    if (!path->empty() && !fs::is_regular_file(*path))
-      throw InputError(Where(manifest, pair) + field + ": " + *path + " does not exist");
+  for (const auto& [field, path] : ConfigInputFiles(c))
+    if (!path.empty() && !fs::is_regular_file(path))
+      throw InputError(Where(manifest, pair) + field + ": " + path + " does not exist");
 }
 
 }  // namespace libmatch

@@ -1,4 +1,5 @@
 #include "libmatch/driver/config.h"
+#include "libmatch/driver/config_inputs.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -424,7 +425,11 @@ const std::vector<Field>& Fields() {
 
 #undef LIBMATCH_FIELD
 
-// The config fields that name files: resolved against the config file's directory.
+// The config fields that name files (resolved against the config file's directory), and their keys.
+const char* const kPathKeys[] = {"source", "target", "initial_map.file", "initial_map.reverse_file",
+                                 "initial_map.landmarks", "initial_map.source_landmarks",
+                                 "initial_map.target_landmarks", "ground_truth.source", "ground_truth.target",
+                                 "ground_truth.target_symmetric"};
 std::vector<std::string*> PathFields(MatchConfig& c) {
   return {&c.source, &c.target, &c.initial_map.file, &c.initial_map.reverse_file, &c.initial_map.landmarks,
           &c.initial_map.source_landmarks, &c.initial_map.target_landmarks, &c.ground_truth.source,
@@ -605,6 +610,14 @@ MatchConfig ReadMatchConfig(const std::string& path, const std::vector<std::stri
 }
 
 }  // namespace
+
+std::vector<std::pair<std::string, std::string>> ConfigInputFiles(const MatchConfig& c) {
+  MatchConfig& m = const_cast<MatchConfig&>(c);
+  std::vector<std::pair<std::string, std::string>> files;
+  const std::vector<std::string*> paths = PathFields(m);
+  for (size_t k = 0; k < paths.size(); ++k) files.emplace_back(kPathKeys[k], *paths[k]);
+  return files;
+}
 
 std::string ConfigToYaml(const MatchConfig& c) {
   YAML::Node root(YAML::NodeType::Map);

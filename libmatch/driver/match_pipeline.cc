@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "libmatch/driver/checkpoint.h"
+#include "libmatch/driver/config_inputs.h"
 #include "libmatch/driver/initial_maps.h"
 #include "libmatch/eval/ground_truth_files.h"
 #include "libmatch/eval/map_evaluation.h"
@@ -138,18 +139,12 @@ void CheckOutputsSpareInputs(const MatchConfig& c) {
   std::error_code ec;
   if (fs::exists(c.output_directory, ec) && !fs::is_directory(c.output_directory, ec))
     throw InputError(c.output_directory + ": the output directory is a file");
-  const std::vector<std::pair<const char*, std::string>> inputs = {
-      {"source", c.source}, {"target", c.target}, {"initial_map.file", c.initial_map.file},
-      {"initial_map.reverse_file", c.initial_map.reverse_file}, {"initial_map.landmarks", c.initial_map.landmarks},
-      {"initial_map.source_landmarks", c.initial_map.source_landmarks},
-      {"initial_map.target_landmarks", c.initial_map.target_landmarks}, {"ground_truth.source", c.ground_truth.source},
-      {"ground_truth.target", c.ground_truth.target}, {"ground_truth.target_symmetric", c.ground_truth.target_symmetric}};
   const fs::path dir = fs::weakly_canonical(c.output_directory, ec);
-  for (const auto& [field, file] : inputs) {
+  for (const auto& [field, file] : ConfigInputFiles(c)) {
     if (file.empty()) continue;
     const fs::path in = fs::weakly_canonical(file, ec);
     if (in.parent_path() == dir && OutputFiles::IsOutputName(in.filename().string()))
-      throw InputError(std::string(field) + " " + file + " is an output of this run (in " + c.output_directory +
+      throw InputError(field + " " + file + " is an output of this run (in " + c.output_directory +
                        "); copy it elsewhere or choose another --output");
   }
 }

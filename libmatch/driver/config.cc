@@ -23,7 +23,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kIntMax = std::numeric_limits<int>::max();
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Where a value came from, for error messages: "FILE:LINE: key why", or "--set key=value: key why"
 // when the key (or a section containing it) was set on the command line.

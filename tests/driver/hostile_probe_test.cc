@@ -153,17 +153,17 @@ TEST(HostileProbe, RefusedRunLeavesTheOutputFolderAlone) {
   fs::create_directories(t.dir + "/old");
   Write(t.dir + "/old/config.yaml", "earlier result\n");
   Write(t.dir + "/old/map.txt", "earlier map\n");
-  for (const std::string& bad :
+  for (const char* bad :
        {"--set initial_map.method=spectral --set initial_map.landmarks=missing.txt",
         "--set initial_map.method=map_file --set initial_map.file=missing.txt",
         "--set initial_map.method=spectral --set initial_map.source_landmarks=source.off "
         "--set initial_map.target_landmarks=target.off",
         "--set ground_truth.type=v2v --set ground_truth.source=missing.txt", "--resume"}) {
-    Shell r = t.Match(bad + " --output " + t.dir + "/old");
+    Shell r = t.Match(std::string(bad) + " --output " + t.dir + "/old");
     EXPECT_EQ(r.exit_code, kExitBadInput) << bad << "\n" << r.output;
     EXPECT_EQ(Read(t.dir + "/old/config.yaml"), "earlier result\n") << bad;
     EXPECT_EQ(Read(t.dir + "/old/map.txt"), "earlier map\n") << bad;
-    r = t.Match(bad + " --output " + t.dir + "/new");
+    r = t.Match(std::string(bad) + " --output " + t.dir + "/new");
     EXPECT_EQ(r.exit_code, kExitBadInput) << bad << "\n" << r.output;
     EXPECT_FALSE(fs::exists(t.dir + "/new")) << bad;
   }

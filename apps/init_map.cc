@@ -174,7 +174,7 @@ int Run(int argc, char** argv) {
     maps = ComputeInitialMaps(source, target, landmarks, init);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // Both maps go to temporaries first; the final names appear together or not at all.
+  // Both maps are complete in temporaries before either final name appears.
   AtomicPath forward_file(output);
   WriteSurfaceMap(forward_file.temporary(), maps.forward, target.num_vertices(), target.num_faces());
   std::optional<AtomicPath> backward_file;

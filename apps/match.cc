@@ -12,15 +12,9 @@
 #include "libmatch/driver/match_pipeline.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parse.h"
+#include "libmatch/util/stop_signal.h"
 
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-volatile std::sig_atomic_t g_signal = 0;
-void OnSignal(int sig) {
-  g_stop = 1;
-  g_signal = sig;
-}
 
 void PrintUsage(std::FILE* out) {
   std::fprintf(out,
@@ -94,12 +88,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "match: --output needs a directory name, got ''\n");
     return kExitBadInput;
   }
-  struct sigaction action {};
-  action.sa_handler = OnSignal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-  options.stop = &g_stop;
+  options.stop = StopOnSignals();
   try {
     // Tests of the failed-step rule (exit code 3): every deformation step from iteration N on fails.
     if (const char* n = std::getenv("LIBMATCH_TEST_FAIL_STEPS_FROM")) {
@@ -110,11 +99,11 @@ int main(int argc, char** argv) {
     if (!output.empty()) config.output_directory = std::filesystem::absolute(output).lexically_normal().string();
     if (!config.progress) options.progress = nullptr;
     const RunSummary summary = RunMatch(config, options);
-    if (g_stop) {
-      std::fprintf(stderr, "match: stopped by signal %d after iteration %d; resume with --resume\n",
-                   static_cast<int>(g_signal), summary.iterations);
-      std::signal(g_signal, SIG_DFL);
-      std::raise(g_signal);  // end as the signal would have, so callers (match-batch) see it
+    if (const int sig = StopSignal()) {
+      std::fprintf(stderr, "match: stopped by signal %d after iteration %d; resume with --resume\n", sig,
+                   summary.iterations);
+      std::signal(sig, SIG_DFL);
+      std::raise(sig);  // end as the signal would have, so callers (match-batch) see it
     }
     std::printf("%s after %d iterations in %.1f s; E %.6e -> %.6e\nresults in %s/\n", summary.stop_reason.c_str(),
                 summary.iterations, summary.seconds, summary.initial.total, summary.final.total,

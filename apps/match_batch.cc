@@ -15,15 +15,9 @@
 #include "libmatch/driver/batch_results.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parse.h"
+#include "libmatch/util/stop_signal.h"
 
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-volatile std::sig_atomic_t g_signal = 0;
-void OnSignal(int sig) {
-  g_stop = 1;
-  g_signal = sig;
-}
 
 void PrintUsage(std::FILE* out) {
   std::fprintf(out,
@@ -140,16 +134,11 @@ int main(int argc, char** argv) {
 
     int exit_code = kExitOk;
     if (!collect_only) {
-      struct sigaction action {};
-      action.sa_handler = OnSignal;
-      sigemptyset(&action.sa_mask);
-      sigaction(SIGINT, &action, nullptr);
-      sigaction(SIGTERM, &action, nullptr);
-      options.stop = &g_stop;
+      options.stop = StopOnSignals();
       const BatchRunResult r = RunBatch(manifest, options);
       std::printf("%zu pair(s) selected: %d finished now, %d finished before, %d failed, %d busy%s\n",
                   r.outcomes.size(), r.finished, r.skipped, r.failed, r.busy, r.stopped ? ", stopped" : "");
-      if (r.stopped) exit_code = 128 + (g_signal ? g_signal : SIGTERM);
+      if (r.stopped) exit_code = 128 + (StopSignal() ? StopSignal() : SIGTERM);
       else if (r.failed > 0 || r.busy > 0) exit_code = kExitSolveFailed;
     }
     const std::vector<CollectedPair> rows = CollectBatch(manifest, options.output_directory);

@@ -4,6 +4,8 @@
 // ends a run with exit code 3.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -24,8 +26,21 @@ namespace fs = std::filesystem;
 
 const std::string kBin = std::string(LIBMATCH_BINARY_DIR) + "/bin/";
 
-using Shell = testing::ProgramResult;
-using testing::RunShell;
+struct Shell {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Shell RunShell(const std::string& command) {
+  Shell r;
+  FILE* pipe = popen(("(" + command + ") 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
 
 std::string Read(const std::string& path) {
   std::ifstream in(path);

@@ -25,19 +25,16 @@ std::string MakeTempDir(const std::string& tag) {
   return dir.string();
 }
 
-ProgramResult RunShell(const std::string& command) {
+ProgramResult RunProgram(const std::string& program, const std::string& args) {
+  const std::string cmd = std::string(LIBMATCH_BINARY_DIR) + "/bin/" + program + " " + args + " 2>&1";
   ProgramResult r;
-  FILE* pipe = popen(("(" + command + ") 2>&1").c_str(), "r");
+  FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
   char buffer[512];
   while (std::fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
-}
-
-ProgramResult RunProgram(const std::string& program, const std::string& args) {
-  return RunShell(std::string(LIBMATCH_BINARY_DIR) + "/bin/" + program + " " + args);
 }
 
 Vertices RandomRigidMotion(const Vertices& V, std::mt19937& rng) {

@@ -22,8 +22,6 @@ struct ProgramResult {
 };
 // Runs build/bin/PROGRAM with `args` (a shell word list) and captures its output.
 ProgramResult RunProgram(const std::string& program, const std::string& args);
-// Runs a shell command line (stdout and stderr captured together).
-ProgramResult RunShell(const std::string& command);
 
 // Positions of `mesh` moved by a random rotation + translation (for invariance tests).
 Vertices RandomRigidMotion(const Vertices& V, std::mt19937& rng);

@@ -231,6 +231,12 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   std::string bending = "cosine";
   energy.GetChoice("bending", &bending, {"cosine", "discrete_shells"});
   c.elastic.bending = bending == "cosine" ? BendingModel::kCosine : BendingModel::kDiscreteShells;
+  std::string deformation = "elastic";
+  energy.GetChoice("model", &deformation, {"elastic", "harmonic"});
+  c.elastic.model = deformation == "elastic" ? DeformationModel::kElastic : DeformationModel::kHarmonic;
+  energy.GetPositive("fold_weight", &c.elastic.fold_weight);
+  energy.Get("fold_margin", &c.elastic.fold_margin);
+  energy.GetPositive("landmark_weight", &c.landmark_weight);
 
   const FieldReader schedule = r.Sub("schedule");
   c.beta = ReadSchedule(schedule, "beta", c.beta);
@@ -270,6 +276,8 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   const FieldReader output = r.Sub("output");
   output.Get("directory", &c.output_directory);
   output.Get("checkpoint_interval", &c.checkpoint_interval);
+  output.Get("diagnostics_interval", &c.diagnostics_interval);
+  if (c.diagnostics_interval < 0) throw InputError(path + ": output.diagnostics_interval must be ≥ 0 (0 = never)");
   output.Get("panel", &c.write_panel);
   output.Get("progress", &c.progress);
 
@@ -352,6 +360,11 @@ std::string ConfigToYaml(const MatchConfig& c) {
   out << YAML::Key << "epsilon" << YAML::Value << c.elastic.epsilon;
   out << YAML::Key << "bending" << YAML::Value
       << (c.elastic.bending == BendingModel::kCosine ? "cosine" : "discrete_shells");
+  out << YAML::Key << "model" << YAML::Value
+      << (c.elastic.model == DeformationModel::kElastic ? "elastic" : "harmonic");
+  out << YAML::Key << "fold_weight" << YAML::Value << c.elastic.fold_weight;
+  out << YAML::Key << "fold_margin" << YAML::Value << c.elastic.fold_margin;
+  out << YAML::Key << "landmark_weight" << YAML::Value << c.landmark_weight;
   out << YAML::EndMap;
   out << YAML::Key << "schedule" << YAML::Value << YAML::BeginMap;
   schedule("beta", c.beta);
@@ -379,6 +392,7 @@ std::string ConfigToYaml(const MatchConfig& c) {
   out << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "directory" << YAML::Value << c.output_directory;
   out << YAML::Key << "checkpoint_interval" << YAML::Value << c.checkpoint_interval;
+  out << YAML::Key << "diagnostics_interval" << YAML::Value << c.diagnostics_interval;
   out << YAML::Key << "panel" << YAML::Value << c.write_panel;
   out << YAML::Key << "progress" << YAML::Value << c.progress;
   out << YAML::EndMap;
@@ -429,6 +443,14 @@ paths are relative to the config file; unknown keys are errors):
   energy.mu, energy.lambda  Lamé coefficients (default 1, 1)
   energy.epsilon            det G below which -log continues linearly (default 1e-4)
   energy.bending            cosine (default; eq. 9) | discrete_shells (eq. 8)
+  energy.model              elastic (default; W_def, the thin shell) | harmonic (alpha times the
+                            Dirichlet energy in place of W_def, no bending: the RHM-style baseline,
+                            same mismatch, reversibility, projection and schedules)
+  energy.fold_weight        weight of the fold penalty on deformed triangles whose normal opposes
+                            the other surface's normal where they map (default 0 = off)
+  energy.fold_margin        signed area ratio along that normal below which it acts (default 0.1)
+  energy.landmark_weight    soft landmark anchors during refinement: the initial_map landmarks
+                            pull the deformed meshes with this weight, unit-area units (default 0 = off)
   schedule.beta             mismatch weight schedule (default linear 1e3 -> 2e5 over 200 it.)
   schedule.gamma            reversibility weight schedule (default constant 2e4)
   schedule.eta              optional bending weight schedule (default constant energy.eta)
@@ -451,6 +473,9 @@ paths are relative to the config file; unknown keys are errors):
   threads                   worker threads, 0 = all cores (default 0)
   output.directory          where results go (default out/<config name>; --output overrides)
   output.checkpoint_interval  outer iterations between checkpoints, 0 = never (default 25)
+  output.diagnostics_interval  outer iterations between map diagnostics in log.csv (curvature
+                            error, flipped triangles, area distortion of P and Q; also after the
+                            last iteration), 0 = never (default 5)
   output.panel              write the pictures (default true): panel.png (target | initial | result),
                             the source textured through the map (source_textured.obj + .mtl + PNG)
                             and the target's normals carried to the source (source_normals.ply)

@@ -47,6 +47,9 @@ struct MatchConfig {
   bool unit_area = true;
   InitialMapConfig initial_map;
   ElasticParams elastic;
+  // Soft landmark anchors during refinement (energy.landmark_weight; 0 = off): the configured
+  // initial_map landmarks pull the deformed meshes, weight · Σ_k |y_{s_k} − x̃_{t_k}|² (working units).
+  double landmark_weight = 0.0;
   Schedule beta = Schedule::Linear(1e3, 2e5, 200);
   Schedule gamma = Schedule::Constant(2e4);  // reversibility weight (bijective model)
   Schedule eta;                              // bending weight; default: constant elastic.eta
@@ -61,6 +64,7 @@ struct MatchConfig {
   int threads = 0;  // 0 = all cores; used by projection and solver evaluation
   std::string output_directory;  // default: out/<config file stem>
   int checkpoint_interval = 25;  // outer iterations between checkpoints (0 = never)
+  int diagnostics_interval = 5;  // outer iterations between map diagnostics in the log (0 = never)
   bool write_panel = true;
   bool progress = true;
   GroundTruthFiles ground_truth;  // evaluated at the end of a run (eval/ground_truth_files.h)

@@ -13,8 +13,8 @@
 namespace libmatch {
 namespace {
 
-// The landmark pairs the config names: a pairs file, or line k of two .vts files (a subset of
-// lines when landmark_lines is given). Empty when none is configured.
+}  // namespace
+
 LandmarkPairs ConfiguredLandmarks(const InitialMapConfig& c, const TriangleMesh& source,
                                   const TriangleMesh& target) {
   LandmarkPairs lm;
@@ -40,6 +40,8 @@ LandmarkPairs ConfiguredLandmarks(const InitialMapConfig& c, const TriangleMesh&
   }
   return lm;
 }
+
+namespace {
 
 RigidAlignmentMethod Alignment(const std::string& name) {
   if (name == "none") return RigidAlignmentMethod::kNone;

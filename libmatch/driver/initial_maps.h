@@ -3,6 +3,7 @@
 #pragma once
 
 #include "libmatch/driver/config.h"
+#include "libmatch/init/landmarks.h"
 #include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
 
@@ -13,6 +14,11 @@ struct InitialMapPair {
   SurfaceMap Q;  // #Ṽ rows on source faces
   std::string description;  // how they were made, for the log
 };
+
+// The landmark pairs the config names: a pairs file, or line k of two .vts files (a subset of
+// lines when landmark_lines is given). Empty when none is configured.
+LandmarkPairs ConfiguredLandmarks(const InitialMapConfig& config, const TriangleMesh& source,
+                                  const TriangleMesh& target);
 
 // source, target: the meshes in working units (unit area unless partial matching).
 InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& source,

@@ -7,7 +7,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "libmatch/driver/checkpoint.h"
 #include "libmatch/driver/initial_maps.h"
@@ -63,7 +66,8 @@ class Progress {
 void AddEnergies(JsonWriter& j, const char* key, const StepEnergies& e) {
   j.Key(key).BeginObject();
   j.Field("membrane", e.membrane).Field("bending", e.bending).Field("mismatch", e.mismatch);
-  j.Field("reversibility", e.reversibility).Field("total", e.total).Field("admissible_edges", e.admissible_edges);
+  j.Field("reversibility", e.reversibility).Field("fold", e.fold).Field("landmarks", e.landmarks);
+  j.Field("total", e.total).Field("admissible_edges", e.admissible_edges);
   j.EndObject();
 }
 
@@ -79,25 +83,56 @@ void AddRecord(JsonWriter& j, const IterationRecord& r) {
   j.Field("y_solver_iterations", r.y_solver_iterations).Field("ytilde_solver_iterations", r.ytilde_solver_iterations);
   j.Field("rejected", r.rejected);
   if (!r.message.empty()) j.Field("message", r.message);
+  for (const auto& [key, d] : {std::pair{"diagnostics", &r.diagnostics}, std::pair{"diagnostics_rev", &r.diagnostics_reverse}})
+    if (*d) {
+      j.Key(key).BeginObject();
+      j.Field("curvature_error", (*d)->curvature_error).Field("flipped", (*d)->flipped_triangles);
+      j.Field("degenerate", (*d)->degenerate_triangles).Field("area_distortion", (*d)->area_distortion_mean);
+      j.EndObject();
+    }
   j.EndObject();
+}
+
+// The diagnostics columns of log.csv: empty on iterations without diagnostics.
+constexpr const char* kDiagnosticsColumns =
+    "curvature_error,flipped,degenerate,area_distortion,curvature_error_rev,flipped_rev,degenerate_rev,area_distortion_rev";
+
+std::string DiagnosticsCells(const std::optional<MapDiagnostics>& d) {
+  if (!d) return ",,,";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.10g,%d,%d,%.10g", d->curvature_error, d->flipped_triangles,
+                d->degenerate_triangles, d->area_distortion_mean);
+  return buf;
+}
+
+// Inverse of DiagnosticsCells on the four cells from cells[first] (absent when empty).
+std::optional<MapDiagnostics> ParseDiagnostics(const std::vector<std::string>& cells, size_t first) {
+  if (cells.size() < first + 4 || cells[first].empty()) return std::nullopt;
+  MapDiagnostics d;
+  d.curvature_error = std::stod(cells[first]);
+  d.flipped_triangles = std::stoi(cells[first + 1]);
+  d.degenerate_triangles = std::stoi(cells[first + 2]);
+  d.area_distortion_mean = std::stod(cells[first + 3]);
+  return d;
 }
 
 void WriteLogs(const std::string& dir, const std::vector<IterationRecord>& log) {
   WriteFileAtomically(Join(dir, OutputFiles::kLogCsv), [&](std::ostream& out) {
     out << "iteration,beta,gamma,eta,total,membrane,bending,mismatch,reversibility,"
            "membrane_rev,bending_rev,mismatch_rev,reversibility_rev,admissible_edges,admissible_edges_rev,"
-           "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_iterations,rejected\n";
+           "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_iterations,rejected,"
+        << kDiagnosticsColumns << "\n";
     char buf[1024];
     for (const IterationRecord& r : log) {
       std::snprintf(buf, sizeof buf,
                     "%d,%.10g,%.10g,%.10g,%.12g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d,"
-                    "%.6f,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d\n",
+                    "%.6f,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d,",
                     r.iteration, r.beta, r.gamma, r.eta, r.total, r.forward.membrane, r.forward.bending,
                     r.forward.mismatch, r.forward.reversibility, r.backward.membrane, r.backward.bending,
                     r.backward.mismatch, r.backward.reversibility, r.forward.admissible_edges,
                     r.backward.admissible_edges, r.seconds_p, r.seconds_y, r.seconds_q, r.seconds_ytilde,
                     r.p_changed, r.q_changed, r.y_solver_iterations, r.ytilde_solver_iterations, r.rejected ? 1 : 0);
-      out << buf;
+      out << buf << DiagnosticsCells(r.diagnostics) << "," << DiagnosticsCells(r.diagnostics_reverse) << "\n";
     }
   });
   JsonWriter j;
@@ -126,6 +161,12 @@ std::vector<IterationRecord> ReadLogCsv(const std::string& path, int up_to_itera
                     &rejected) != 24)
       break;
     r.rejected = rejected != 0;
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    r.diagnostics = ParseDiagnostics(cells, 24);
+    r.diagnostics_reverse = ParseDiagnostics(cells, 28);
     if (r.iteration <= up_to_iteration) log.push_back(r);
   }
   return log;
@@ -167,6 +208,7 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
 
   Matcher matcher(source, target, config);
   matcher.Initialize(initial.P, initial.Q);
+  if (config.landmark_weight > 0.0) matcher.SetLandmarkAnchors(ConfiguredLandmarks(config.initial_map, source, target).pairs);
   summary.initial = matcher.EvaluateCurrent();
   std::vector<IterationRecord> log;
   const std::string checkpoint = Join(dir, OutputFiles::kCheckpoint);

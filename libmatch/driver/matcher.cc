@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "libmatch/eval/distortion.h"
 #include "libmatch/projection/projector.h"
 #include "libmatch/util/error.h"
 
@@ -25,6 +26,10 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target, const M
   }
   onto_target_ = std::make_unique<Projector>(target_.F(), target_.V());
   if (bijective()) onto_source_ = std::make_unique<Projector>(source_.F(), source_.V());
+  if (config_.diagnostics_interval > 0) {
+    diagnose_p_ = std::make_unique<MapDiagnosticsEvaluator>(source_, target_, !config_.unit_area);
+    if (bijective()) diagnose_q_ = std::make_unique<MapDiagnosticsEvaluator>(target_, source_, !config_.unit_area);
+  }
 }
 
 Matcher::~Matcher() = default;
@@ -48,11 +53,21 @@ void Matcher::Restore(const MatchState& state) {
   state_ = state;
 }
 
+void Matcher::SetLandmarkAnchors(const std::vector<std::pair<int, int>>& pairs) {
+  for (const auto& [s, t] : pairs)
+    if (s < 0 || s >= source_.num_vertices() || t < 0 || t >= target_.num_vertices())
+      throw InputError("landmark anchor (" + std::to_string(s) + ", " + std::to_string(t) + ") is outside the meshes");
+  landmarks_ = pairs;
+}
+
 // One deformation step of Algorithm 1 on `rest`, the other mesh being `other`: anchors = map·X_other
-// (P X̃ for the Y-step, Q X for the Ỹ-step), and the reverse term reverse_map·Y ≈ X_other.
+// (P X̃ for the Y-step, Q X for the Ỹ-step), the reverse term reverse_map·Y ≈ X_other, and the
+// optional fold penalty (normals of `other` where map sends each triangle) and landmark anchors
+// (landmarks: (vertex of rest, vertex of other) pairs).
 static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& other, const SurfaceMap& map,
-                         const SurfaceMap* reverse_map, const ElasticParams& elastic, double alpha_scale,
-                         double beta, double gamma, double eta) {
+                                const SurfaceMap* reverse_map, const ElasticParams& elastic, double alpha_scale,
+                                double beta, double gamma, double eta,
+                                const std::vector<std::pair<int, int>>& landmarks, double landmark_weight) {
   DeformationStep step;
   step.rest = &rest;
   step.elastic = elastic;
@@ -66,16 +81,28 @@ static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& ot
     step.reverse_targets = other.V();
     step.reverse_mass = other.vertex_mass();
   }
+  if (elastic.fold_weight > 0.0) step.fold_normals = MappedTriangleNormals(rest, other, map);
+  if (landmark_weight > 0.0 && !landmarks.empty()) {
+    step.landmark_weight = landmark_weight;
+    step.landmark_positions.resize(static_cast<int>(landmarks.size()), 3);
+    for (size_t k = 0; k < landmarks.size(); ++k) {
+      step.landmark_vertices.push_back(landmarks[k].first);
+      step.landmark_positions.row(static_cast<int>(k)) = other.V().row(landmarks[k].second);
+    }
+  }
   return step;
 }
 
 DeformationStep Matcher::ForwardStep(double beta, double gamma, double eta) const {
   return MakeStep(source_, target_, state_.P, bijective() ? &state_.Q : nullptr, config_.elastic,
-                  alpha_scale_source_, beta, gamma, eta);
+                  alpha_scale_source_, beta, gamma, eta, landmarks_, config_.landmark_weight * weight_scale_);
 }
 
 DeformationStep Matcher::BackwardStep(double beta, double gamma, double eta) const {
-  return MakeStep(target_, source_, state_.Q, &state_.P, config_.elastic, alpha_scale_target_, beta, gamma, eta);
+  std::vector<std::pair<int, int>> reversed;
+  for (const auto& [s, t] : landmarks_) reversed.emplace_back(t, s);
+  return MakeStep(target_, source_, state_.Q, &state_.P, config_.elastic, alpha_scale_target_, beta, gamma, eta,
+                  reversed, config_.landmark_weight * weight_scale_);
 }
 
 bool Matcher::SolveInto(const DeformationStep& step, Vertices* Y, double* radius, int* iterations,
@@ -151,6 +178,10 @@ IterationRecord Matcher::Iterate() {
   }
   if (!rec.rejected) state_.last_energy = rec.total;
   state_.iteration = k + 1;
+  if (diagnose_p_ && (rec.iteration % config_.diagnostics_interval == 0 || Done())) {
+    rec.diagnostics = diagnose_p_->Evaluate(state_.P);
+    if (diagnose_q_) rec.diagnostics_reverse = diagnose_q_->Evaluate(state_.Q);
+  }
   return rec;
 }
 

@@ -13,11 +13,14 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "libmatch/driver/config.h"
 #include "libmatch/energy/deformation_step.h"
+#include "libmatch/eval/map_diagnostics.h"
 #include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
 
@@ -52,6 +55,9 @@ struct IterationRecord {
   int y_solver_iterations = 0, ytilde_solver_iterations = 0;
   bool rejected = false;      // a deformation step failed; its previous value was kept
   std::string message;        // the failure message when rejected
+  // Curvature error, flips and area distortion of P (and Q) after this iteration: every
+  // config.diagnostics_interval iterations and at the last one (absent otherwise).
+  std::optional<MapDiagnostics> diagnostics, diagnostics_reverse;
 };
 
 class Matcher {
@@ -64,6 +70,9 @@ class Matcher {
   void Initialize(const SurfaceMap& P, const SurfaceMap& Q);
   // Continue from a saved state (same meshes and config).
   void Restore(const MatchState& state);
+  // Soft landmark anchors (config.landmark_weight > 0): (source vertex, target vertex) pairs; the
+  // Y-step pulls y_s towards x̃_t, the Ỹ-step ỹ_t towards x_s.
+  void SetLandmarkAnchors(const std::vector<std::pair<int, int>>& pairs);
 
   // One outer iteration; throws SolveError after config.max_failed_steps consecutive rejections.
   IterationRecord Iterate();
@@ -91,6 +100,8 @@ class Matcher {
   double alpha_scale_source_ = 1, alpha_scale_target_ = 1, weight_scale_ = 1;  // partial matching
   std::unique_ptr<Projector> onto_target_;  // faces of X̃, primary X̃, secondary Ỹ
   std::unique_ptr<Projector> onto_source_;  // faces of X, primary X, secondary Y
+  std::unique_ptr<MapDiagnosticsEvaluator> diagnose_p_, diagnose_q_;  // when diagnostics are on
+  std::vector<std::pair<int, int>> landmarks_;  // soft anchors (source vertex, target vertex)
   MatchState state_;
 };
 

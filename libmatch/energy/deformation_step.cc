@@ -64,6 +64,21 @@ void DeformationStep::Check() const {
       throw InputError(std::string("DeformationStep.reverse_map: ") + e.what());
     }
   }
+  if (elastic.fold_weight > 0.0) {
+    if (fold_normals.rows() != rest->num_faces())
+      throw InputError("DeformationStep.fold_normals has " + std::to_string(fold_normals.rows()) +
+                       " rows, expected " + std::to_string(rest->num_faces()) + " (one per face)");
+    RequireFinite(fold_normals, "DeformationStep.fold_normals");
+  }
+  if (!std::isfinite(landmark_weight) || landmark_weight < 0.0)
+    throw InputError("DeformationStep.landmark_weight must be finite and >= 0");
+  if (landmark_weight > 0.0) {
+    RequireShape(landmark_positions, static_cast<int>(landmark_vertices.size()), "DeformationStep.landmark_positions");
+    for (int v : landmark_vertices)
+      if (v < 0 || v >= n)
+        throw InputError("DeformationStep.landmark_vertices: vertex " + std::to_string(v) + " is outside [0, " +
+                         std::to_string(n) + ")");
+  }
 }
 
 StepEnergies EvaluateStep(const DeformationStep& step, const Vertices& Y) {

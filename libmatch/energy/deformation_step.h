@@ -3,7 +3,9 @@
 // The Y-step (P, Q, Ỹ fixed) minimises over Y (#V×3)
 //   W_def(X, Y) + β ‖P X̃ − Y‖²_X + γ ‖Q Y − X̃‖²_X̃
 // (γ = 0: the injective model (4); γ > 0: the Y-part of the bijective model (6)). The Ỹ-step is
-// the same object with the roles of the two meshes swapped.
+// the same object with the roles of the two meshes swapped. The harmonic model
+// (elastic.model = kHarmonic) puts α E_D (dirichlet.h) in place of W_def; optional terms: the fold
+// penalty (fold_penalty.h) and soft landmark anchors.
 //
 // Solver paths (both minimise exactly the same function, see EvaluateStep):
 //  kLbfgs — reference, as in the paper: a ceres::FirstOrderFunction that evaluates every element
@@ -19,6 +21,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "libmatch/energy/elastic_params.h"
 #include "libmatch/mesh/surface_map.h"
@@ -36,6 +39,13 @@ struct DeformationStep {
                                             //    faces of rest->F()
   Vertices reverse_targets;            // #Ṽ×3: X̃ (what Q Y should equal)
   Eigen::VectorXd reverse_mass;        // #Ṽ: lumped mass of the other mesh (M_X̃)
+  // Fold penalty (elastic.fold_weight > 0): the other surface's unit normal where each rest
+  // triangle is mapped (#F×3, eval/distortion.h MappedTriangleNormals).
+  Eigen::MatrixX3d fold_normals;
+  // Soft landmark anchors: landmark_weight · Σ_k |y_{v_k} − a_k|² (mismatch.h residuals).
+  std::vector<int> landmark_vertices;  // #L vertices of rest
+  Vertices landmark_positions;         // #L×3 anchors a_k (the landmarks on the other surface)
+  double landmark_weight = 0.0;
 
   // Throws InputError naming the first inconsistency (null rest, bad parameters, wrong array
   // sizes, a reverse row whose face is out of range or whose barycentrics are invalid, NaN).
@@ -44,7 +54,8 @@ struct DeformationStep {
 };
 
 struct StepEnergies {  // each term already multiplied by its weight; total = sum
-  double membrane = 0, bending = 0, mismatch = 0, reversibility = 0, total = 0;
+  // membrane: α W_mem, or α E_D for the harmonic model; fold, landmarks: the optional terms.
+  double membrane = 0, bending = 0, mismatch = 0, reversibility = 0, fold = 0, landmarks = 0, total = 0;
   int admissible_edges = 0;
 };
 

@@ -8,7 +8,13 @@ enum class BendingModel {
   kDiscreteShells,  // eq. 8: (θ̂ − θ)² l̂²/d̂ with the signed dihedral angle (for comparison)
 };
 
+enum class DeformationModel {
+  kElastic,   // W_def = α W_mem + η W_bnd, the paper's thin shell (default)
+  kHarmonic,  // α E_D, the Dirichlet energy (dirichlet.h): the RHM-style baseline, no bending
+};
+
 struct ElasticParams {
+  DeformationModel model = DeformationModel::kElastic;
   double alpha = 20.0;  // membrane weight: W_def = alpha W_mem + eta W_bnd (eq. 2)
   double eta = 0.01;    // bending weight
   double mu = 1.0;      // Lamé coefficients of the membrane density W (eq. 7)
@@ -21,9 +27,13 @@ struct ElasticParams {
   // (DESIGN §4b); ElasticParams::Check enforces it.
   double epsilon = 1e-4;
   BendingModel bending = BendingModel::kCosine;
+  // Optional fold penalty (fold_penalty.h; beyond the paper): weight 0 = off; margin = the signed
+  // area ratio along the target normal below which a deformed triangle is penalised.
+  double fold_weight = 0.0;
+  double fold_margin = 0.1;
 
-  // Throws InputError naming the offending field unless alpha, eta ≥ 0, mu, lambda ≥ 0
-  // (not both 0) and 0 < epsilon < 1/e, all finite.
+  // Throws InputError naming the offending field unless alpha, eta, fold_weight ≥ 0, mu, lambda ≥ 0
+  // (not both 0), 0 < epsilon < 1/e and fold_margin ≤ 1, all finite.
   void Check() const;
 };
 

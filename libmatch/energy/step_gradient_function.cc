@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "libmatch/energy/dirichlet.h"
 #include "libmatch/energy/step_terms.h"
 
 namespace libmatch {
@@ -15,6 +16,26 @@ constexpr int kReverseChunk = 512;
 constexpr int kVertexChunk = 512;
 
 int NumChunks(size_t n, int chunk) { return static_cast<int>((n + chunk - 1) / chunk); }
+
+// Every per-triangle term at y (the triangle's 9 coordinates): α W_mem or α E_D, and the fold
+// penalty when it is on; residual forms count as ½‖r‖².
+template <typename T>
+T TriangleEnergy(const internal::StepTerms& t, size_t e, const T* y) {
+  const ElasticParams& p = t.elastic;
+  T value(0.0);
+  if (t.harmonic) {
+    T r[DirichletResidual::kNumResiduals];
+    DirichletResidual(t.membrane[e], p.alpha)(y, y + 3, y + 6, r);
+    for (const T& v : r) value += 0.5 * v * v;
+  } else {
+    MembraneEnergy(t.membrane[e], p.mu, p.lambda, p.epsilon, p.alpha)(y, &value);
+  }
+  if (!t.fold_normals.empty()) {
+    const T r = internal::FoldResidual(t, e, y, y + 3, y + 6);
+    value += 0.5 * r * r;
+  }
+  return value;
+}
 
 }  // namespace
 
@@ -72,7 +93,7 @@ bool StepGradientFunction::Evaluate(const double* y, double* cost, double* gradi
   const bool want_gradient = gradient != nullptr;
   const int triangle_chunks = NumChunks(t.triangles.size(), kTriangleChunk);
   // (with η = 0 the hinge slots keep their initial zeros)
-  const int hinge_chunks = p.eta > 0.0 ? NumChunks(t.hinges.size(), kHingeChunk) : 0;
+  const int hinge_chunks = t.has_bending() ? NumChunks(t.hinges.size(), kHingeChunk) : 0;
   const int reverse_chunks = NumChunks(t.reverse.size(), kReverseChunk);
   const int vertex_chunks = NumChunks(num_vertices_, kVertexChunk);
 
@@ -82,21 +103,18 @@ bool StepGradientFunction::Evaluate(const double* y, double* cost, double* gradi
     double sum = 0.0;
     for (size_t e = size_t(c) * kTriangleChunk; e < end; ++e) {
       const auto& v = t.triangles[e];
-      const MembraneEnergy energy(t.membrane[e], p.mu, p.lambda, p.epsilon, p.alpha);
       if (want_gradient) {
         Jet yj[9];
         for (int k = 0; k < 3; ++k)
           for (int d = 0; d < 3; ++d) yj[3 * k + d] = Jet(y[3 * v[k] + d], 3 * k + d);
-        Jet value;
-        energy(yj, &value);
+        const Jet value = TriangleEnergy(t, e, yj);
         sum += value.a;
         for (int i = 0; i < 9; ++i) slots_[9 * e + i] = value.v[i];
       } else {
-        double yd[9], value;
+        double yd[9];
         for (int k = 0; k < 3; ++k)
           for (int d = 0; d < 3; ++d) yd[3 * k + d] = y[3 * v[k] + d];
-        energy(yd, &value);
-        sum += value;
+        sum += TriangleEnergy(t, e, yd);
       }
     }
     chunk_energy_[c] = sum;
@@ -191,6 +209,13 @@ bool StepGradientFunction::Evaluate(const double* y, double* cost, double* gradi
     if (failed) return false;
   double total = 0.0;
   for (double e : chunk_energy_) total += e;
+  for (size_t k = 0; k < t.landmark_vertices.size(); ++k)  // a few soft anchors, sequentially
+    for (int d = 0; d < 3; ++d) {
+      const int i = 3 * t.landmark_vertices[k] + d;
+      const double diff = y[i] - t.landmark_positions(k, d);
+      total += t.landmark_weight * diff * diff;
+      if (want_gradient) gradient[i] += 2.0 * t.landmark_weight * diff;
+    }
   if (!std::isfinite(total)) return false;
   if (want_gradient)
     for (int i = 0; i < 3 * num_vertices_; ++i)

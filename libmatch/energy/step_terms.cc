@@ -4,6 +4,7 @@
 #include <cmath>
 #include <thread>
 
+#include "libmatch/energy/dirichlet.h"
 #include "libmatch/energy/mismatch.h"
 #include "libmatch/energy/reversibility.h"
 #include "libmatch/util/error.h"
@@ -11,7 +12,7 @@
 namespace libmatch::internal {
 
 StepTerms::StepTerms(const TriangleMesh& rest, const ElasticParams& params)
-    : num_vertices(rest.num_vertices()), elastic(params) {
+    : num_vertices(rest.num_vertices()), elastic(params), harmonic(params.model == DeformationModel::kHarmonic) {
   const Vertices& X = rest.V();
   const Faces& F = rest.F();
   triangles.reserve(F.rows());
@@ -53,6 +54,13 @@ StepTerms::StepTerms(const DeformationStep& step) : StepTerms(*step.rest, step.e
                          step.gamma * step.reverse_mass(j)});
     }
   }
+  if (step.elastic.fold_weight > 0.0)
+    for (int f = 0; f < step.fold_normals.rows(); ++f) fold_normals.push_back(step.fold_normals.row(f).transpose());
+  if (step.landmark_weight > 0.0) {
+    landmark_vertices = step.landmark_vertices;
+    landmark_positions = step.landmark_positions;
+    landmark_weight = step.landmark_weight;
+  }
 }
 
 StepEnergies EvaluateTerms(const StepTerms& terms, const double* y) {
@@ -65,11 +73,26 @@ StepEnergies EvaluateTerms(const StepTerms& terms, const double* y) {
                           y[3 * v[1]], y[3 * v[1] + 1], y[3 * v[1] + 2],
                           y[3 * v[2]], y[3 * v[2] + 1], y[3 * v[2] + 2]};
     double e = 0.0;
-    MembraneEnergy(terms.membrane[t], p.mu, p.lambda, p.epsilon, 1.0)(yt, &e);
+    if (terms.harmonic) {
+      double r[DirichletResidual::kNumResiduals];
+      DirichletResidual(terms.membrane[t], 1.0)(yt, yt + 3, yt + 6, r);
+      for (double v : r) e += 0.5 * v * v;
+    } else {
+      MembraneEnergy(terms.membrane[t], p.mu, p.lambda, p.epsilon, 1.0)(yt, &e);
+    }
     membrane += e;
+    if (!terms.fold_normals.empty()) {
+      const double r = FoldResidual(terms, t, yt, yt + 3, yt + 6);
+      out.fold += 0.5 * r * r;
+    }
   }
+  for (size_t k = 0; k < terms.landmark_vertices.size(); ++k)
+    for (int d = 0; d < 3; ++d) {
+      const double diff = y[3 * terms.landmark_vertices[k] + d] - terms.landmark_positions(k, d);
+      out.landmarks += terms.landmark_weight * diff * diff;
+    }
   double bending = 0.0;
-  for (size_t h = 0; h < terms.hinges.size(); ++h) {
+  for (size_t h = 0; h < (terms.harmonic ? 0 : terms.hinges.size()); ++h) {
     const auto& v = terms.hinges[h];
     double r = 0.0;
     const double *a = y + 3 * v[0], *b = y + 3 * v[1], *c = y + 3 * v[2], *d = y + 3 * v[3];
@@ -101,11 +124,12 @@ StepEnergies EvaluateTerms(const StepTerms& terms, const double* y) {
   out.bending = p.eta * bending;
   out.mismatch = mismatch;
   out.reversibility = reversibility;
-  out.total = out.membrane + out.bending + out.mismatch + out.reversibility;
+  out.total = out.membrane + out.bending + out.mismatch + out.reversibility + out.fold + out.landmarks;
   return out;
 }
 
 std::vector<char> AdmissibleMask(const StepTerms& terms, const double* y) {
+  if (!terms.has_bending()) return std::vector<char>(terms.hinges.size(), 1);  // nothing to mask
   std::vector<char> mask(terms.hinges.size());
   for (size_t h = 0; h < terms.hinges.size(); ++h) {
     const auto& v = terms.hinges[h];
@@ -123,10 +147,21 @@ void AddResidualBlocks(const StepTerms& terms, double* y, const std::vector<char
   if (p.alpha > 0.0)
     for (size_t t = 0; t < terms.triangles.size(); ++t) {
       const auto& v = terms.triangles[t];
-      problem->AddResidualBlock(MembraneResidual::Create(terms.membrane[t], p, p.alpha), nullptr,
-                                y + 3 * v[0], y + 3 * v[1], y + 3 * v[2]);
+      problem->AddResidualBlock(terms.harmonic ? DirichletResidual::Create(terms.membrane[t], p.alpha)
+                                               : MembraneResidual::Create(terms.membrane[t], p, p.alpha),
+                                nullptr, y + 3 * v[0], y + 3 * v[1], y + 3 * v[2]);
     }
-  if (p.eta > 0.0)
+  for (size_t t = 0; t < terms.fold_normals.size(); ++t) {
+    const auto& v = terms.triangles[t];
+    problem->AddResidualBlock(FoldPenaltyResidual::Create(terms.membrane[t].area, terms.fold_normals[t],
+                                                          p.fold_margin, p.fold_weight),
+                              nullptr, y + 3 * v[0], y + 3 * v[1], y + 3 * v[2]);
+  }
+  for (size_t k = 0; k < terms.landmark_vertices.size(); ++k)
+    problem->AddResidualBlock(
+        MismatchResidual::Create(terms.landmark_positions.row(k).transpose(), terms.landmark_weight), nullptr,
+        y + 3 * terms.landmark_vertices[k]);
+  if (terms.has_bending())
     for (size_t h = 0; h < terms.hinges.size(); ++h) {
       const auto& v = terms.hinges[h];
       problem->AddResidualBlock(

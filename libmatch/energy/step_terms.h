@@ -10,6 +10,7 @@
 
 #include "libmatch/energy/bending.h"
 #include "libmatch/energy/deformation_step.h"
+#include "libmatch/energy/fold_penalty.h"
 #include "libmatch/energy/membrane.h"
 
 namespace libmatch::internal {
@@ -36,7 +37,23 @@ struct StepTerms {
   std::vector<double> mismatch_weight;     // β m_i, empty when β = 0
   Vertices anchors;
   std::vector<ReverseRow> reverse;         // empty when γ = 0
+  bool harmonic = false;                   // α E_D in place of W_def (no bending)
+  std::vector<Eigen::Vector3d> fold_normals;  // per triangle; empty when the fold penalty is off
+  std::vector<int> landmark_vertices;      // empty when there are no landmark anchors
+  Vertices landmark_positions;
+  double landmark_weight = 0.0;
+
+  bool has_bending() const { return !harmonic && elastic.eta > 0.0; }
 };
+
+// The triangle's fold penalty residual (fold_penalty.h) at its corners y0, y1, y2.
+template <typename T>
+T FoldResidual(const StepTerms& terms, size_t t, const T* y0, const T* y1, const T* y2) {
+  T r;
+  FoldPenaltyResidual(terms.membrane[t].area, terms.fold_normals[t], terms.elastic.fold_margin,
+                      terms.elastic.fold_weight)(y0, y1, y2, &r);
+  return r;
+}
 
 // Term values at y (#V×3 row-major), each times its weight; sequential, double precision.
 StepEnergies EvaluateTerms(const StepTerms& terms, const double* y);

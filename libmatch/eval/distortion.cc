@@ -85,13 +85,12 @@ Eigen::VectorXd AreaDistortion(const Vertices& X, const Vertices& Y, const Faces
   return out;
 }
 
-OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh& target,
-                                  const SurfaceMap& P, double degenerate_ratio) {
+Eigen::MatrixX3d MappedTriangleNormals(const TriangleMesh& source, const TriangleMesh& target,
+                                       const SurfaceMap& P) {
   if (P.size() != source.num_vertices())
     throw InputError("orientation check: map has " + std::to_string(P.size()) + " rows but the source has " +
                      std::to_string(source.num_vertices()) + " vertices");
   P.Check(target.num_faces(), 1e-6);
-  const Vertices Y = P.Apply(target.V(), target.F());
   const Faces& F = source.F();
   const Faces& TF = target.F();
   const Eigen::MatrixX3d vertex_normals = VertexNormals(target.V(), TF);
@@ -103,7 +102,40 @@ OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh
     const int v = VertexOfSurfacePoint(p, TF, 1e-9);
     return v >= 0 ? faces_of_vertex[v] : std::vector<int>{p.face};
   };
+  Eigen::MatrixX3d normals(F.rows(), 3);
+  for (int f = 0; f < F.rows(); ++f) {
+    // A target face holding all three mapped corners if there is one (exact for a map that sends
+    // the triangle into one face), else the target's smooth vertex-normal field summed over the
+    // three mapped corners.
+    std::vector<int> common = faces_of_point(P[F(f, 0)]);
+    for (int k = 1; k < 3 && !common.empty(); ++k) {
+      const std::vector<int> other = faces_of_point(P[F(f, k)]);
+      std::vector<int> kept;
+      for (int c : common)
+        if (std::find(other.begin(), other.end(), c) != other.end()) kept.push_back(c);
+      common.swap(kept);
+    }
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    if (!common.empty()) {
+      n = target.face_normals().row(common.front()).transpose();
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        const SurfacePoint& p = P[F(f, k)];
+        for (int j = 0; j < 3; ++j) n += p.bary(j) * vertex_normals.row(TF(p.face, j)).transpose();
+      }
+    }
+    const double length = n.norm();
+    if (length > 0.0) n /= length;
+    normals.row(f) = n.transpose();
+  }
+  return normals;
+}
 
+OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh& target,
+                                  const SurfaceMap& P, double degenerate_ratio) {
+  const Eigen::MatrixX3d reference = MappedTriangleNormals(source, target, P);
+  const Vertices Y = P.Apply(target.V(), target.F());
+  const Faces& F = source.F();
   OrientationCheck check;
   check.flipped = Eigen::VectorXi::Zero(F.rows());
   for (int f = 0; f < F.rows(); ++f) {
@@ -114,27 +146,7 @@ OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh
       ++check.num_degenerate;
       continue;
     }
-    // Reference normal: a target face holding all three mapped corners if there is one (exact for
-    // a map that sends the triangle into one face), else the target's smooth vertex-normal field
-    // summed over the three mapped corners.
-    Eigen::Vector3d surface_normal = Eigen::Vector3d::Zero();
-    std::vector<int> common = faces_of_point(P[F(f, 0)]);
-    for (int k = 1; k < 3 && !common.empty(); ++k) {
-      const std::vector<int> other = faces_of_point(P[F(f, k)]);
-      std::vector<int> kept;
-      for (int c : common)
-        if (std::find(other.begin(), other.end(), c) != other.end()) kept.push_back(c);
-      common.swap(kept);
-    }
-    if (!common.empty()) {
-      surface_normal = target.face_normals().row(common.front()).transpose();
-    } else {
-      for (int k = 0; k < 3; ++k) {
-        const SurfacePoint& p = P[F(f, k)];
-        for (int j = 0; j < 3; ++j) surface_normal += p.bary(j) * vertex_normals.row(TF(p.face, j)).transpose();
-      }
-    }
-    if (normal.dot(surface_normal) < 0.0) {
+    if (normal.dot(reference.row(f).transpose()) < 0.0) {
       check.flipped(f) = 1;
       ++check.num_flipped;
     }

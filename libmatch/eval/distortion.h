@@ -30,10 +30,15 @@ struct OrientationCheck {
   int num_degenerate = 0;   // mapped triangles too small to have an orientation
 };
 
+// The unit normal of the target where each source triangle is mapped (#F(source)×3): the normal
+// of a target face containing all three mapped corners if one exists, otherwise the normalised sum
+// over the three corners of the target's (area-weighted, linearly interpolated) vertex normals.
+// The reference of CheckOrientation and of the fold penalty (energy/fold_penalty.h).
+Eigen::MatrixX3d MappedTriangleNormals(const TriangleMesh& source, const TriangleMesh& target,
+                                       const SurfaceMap& P);
+
 // A mapped triangle (P's images of the three corners of source face t) is flipped when its normal
-// points against the target surface there: the normal of a target face containing all three
-// mapped corners if one exists, otherwise the sum over the three corners of the target's
-// (area-weighted, linearly interpolated) vertex normals. Degenerate mapped triangles (area below
+// points against the target surface there (MappedTriangleNormals). Degenerate mapped triangles (area below
 // degenerate_ratio × the rest area) count as degenerate, not flipped.
 OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh& target,
                                   const SurfaceMap& P, double degenerate_ratio = 1e-12);

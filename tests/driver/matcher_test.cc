@@ -4,10 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "libmatch/driver/match_pipeline.h"
+#include "libmatch/eval/map_diagnostics.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/mesh/submesh.h"
@@ -34,6 +40,20 @@ const UnitPair& Pair() {
                     p.ground_truth, p.ground_truth_reverse};
   }();
   return pair;
+}
+
+// Cells of a CSV file, one vector per line (a trailing comma gives an empty last cell).
+std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    rows.push_back(cells);
+  }
+  return rows;
 }
 
 // Mean distance (unit-area units) between mapped points and their ground-truth points.
@@ -164,8 +184,9 @@ TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {
   MatchConfig c = TestConfig(MatchModel::kBijective);
   c.source = dir + "/s.off";
   c.target = dir + "/t.off";
-  c.max_iterations = 8;
+  c.max_iterations = 7;
   c.checkpoint_interval = 3;
+  c.diagnostics_interval = 2;
   c.output_directory = dir + "/straight";
   RunOptions quiet;
   quiet.progress = nullptr;
@@ -181,7 +202,7 @@ TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {
   resume.resume = true;
   const RunSummary rest = RunMatch(c, resume);
   EXPECT_TRUE(rest.finished);
-  EXPECT_EQ(rest.iterations, 8);
+  EXPECT_EQ(rest.iterations, 7);
 
   const SurfaceMap a = ReadSurfaceMap(dir + "/straight/map.txt", pair.source.num_vertices(),
                                       pair.target.num_vertices(), pair.target.num_faces());
@@ -191,6 +212,28 @@ TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {
     ASSERT_EQ(a[i].face, b[i].face) << "row " << i;
     ASSERT_EQ(a[i].bary, b[i].bary) << "row " << i;
   }
+
+  // Map diagnostics in log.csv on iterations 2, 4, 6 and the last (7), the same in both runs
+  // (the resumed log re-reads the first five rows), the last equal to those of map.txt.
+  const std::vector<std::vector<std::string>> straight = ReadCsv(dir + "/straight/log.csv");
+  const std::vector<std::vector<std::string>> resumed = ReadCsv(dir + "/resumed/log.csv");
+  ASSERT_EQ(straight.size(), 8u);
+  ASSERT_EQ(resumed.size(), 8u);
+  const std::vector<std::string>& header = straight[0];
+  const size_t first = std::find(header.begin(), header.end(), "curvature_error") - header.begin();
+  ASSERT_EQ(header.size(), first + 8) << "diagnostics columns for P and Q at the end";
+  for (size_t row = 1; row < straight.size(); ++row) {
+    const bool expected = row % 2 == 0 || row == 7;
+    for (size_t k = first; k < first + 8; ++k) {
+      EXPECT_EQ(!straight[row][k].empty(), expected) << "iteration " << row << " column " << header[k];
+      EXPECT_EQ(straight[row][k], resumed[row][k]) << "iteration " << row << " column " << header[k];
+    }
+  }
+  const MapDiagnostics last = ComputeMapDiagnostics(pair.source, pair.target, a);
+  EXPECT_NEAR(std::stod(straight[7][first]), last.curvature_error, 1e-8 * last.curvature_error);
+  EXPECT_EQ(std::stoi(straight[7][first + 1]), last.flipped_triangles);
+  EXPECT_EQ(std::stoi(straight[7][first + 2]), last.degenerate_triangles);
+  EXPECT_NEAR(std::stod(straight[7][first + 3]), last.area_distortion_mean, 1e-8 * last.area_distortion_mean);
 }
 
 }  // namespace

@@ -50,6 +50,18 @@ struct Fixture {
     step.reverse_mass = Eigen::VectorXd::Constant(30, 0.1) + 0.05 * Eigen::VectorXd::Random(30);
     Y = Jitter(rest.V(), 0.15, rng);
   }
+  // The optional terms on top: the fold penalty against random normals (so some triangles face
+  // away and the term acts) and three landmark anchors.
+  void AddOptionalTerms() {
+    step.elastic.fold_weight = 2.0;
+    step.elastic.fold_margin = 0.1;
+    step.fold_normals.resize(rest.num_faces(), 3);
+    for (int f = 0; f < rest.num_faces(); ++f)
+      step.fold_normals.row(f) = Jitter(Vertices::Zero(1, 3), 1.0, rng).row(0).normalized();
+    step.landmark_vertices = {0, 5, 9};
+    step.landmark_positions = Jitter(Vertices::Zero(3, 3), 1.0, rng);
+    step.landmark_weight = 5.0;
+  }
   std::mt19937 rng;
   TriangleMesh rest;
   SurfaceMap reverse;
@@ -57,9 +69,26 @@ struct Fixture {
   Vertices Y;
 };
 
+// The step variants the consistency checks run over: both bending models, the harmonic model and
+// the optional terms with either deformation energy.
+std::vector<Fixture> Variants(unsigned seed) {
+  std::vector<Fixture> out;
+  out.emplace_back(seed, BendingModel::kCosine);
+  out.emplace_back(seed, BendingModel::kDiscreteShells);
+  out.emplace_back(seed);
+  out.back().step.elastic.model = DeformationModel::kHarmonic;
+  out.emplace_back(seed);
+  out.back().AddOptionalTerms();
+  out.emplace_back(seed);
+  out.back().step.elastic.model = DeformationModel::kHarmonic;
+  out.back().AddOptionalTerms();
+  for (Fixture& f : out) f.step.rest = &f.rest;  // the copies' own rest meshes
+  for (Fixture& f : out) f.step.reverse_map = &f.reverse;
+  return out;
+}
+
 TEST(DeformationStep, FirstOrderGradientMatchesCentralDifferences) {
-  for (BendingModel model : {BendingModel::kCosine, BendingModel::kDiscreteShells}) {
-    Fixture f(21, model);
+  for (Fixture& f : Variants(21)) {
     StepGradientFunction function(f.step, 2);
     function.RefreshAdmissible(f.Y.data());
     const int n = function.NumParameters();
@@ -85,8 +114,7 @@ TEST(DeformationStep, FirstOrderGradientMatchesCentralDifferences) {
 }
 
 TEST(DeformationStep, LeastSquaresFormAgreesWithScalarForm) {
-  for (BendingModel model : {BendingModel::kCosine, BendingModel::kDiscreteShells}) {
-    Fixture f(22, model);
+  for (Fixture& f : Variants(22)) {
     const internal::StepTerms terms(f.step);
     Vertices y = f.Y;
     ceres::Problem problem;
@@ -99,6 +127,11 @@ TEST(DeformationStep, LeastSquaresFormAgreesWithScalarForm) {
     ASSERT_TRUE(problem.Evaluate(options, &cost, nullptr, &lm_gradient, nullptr));
     const StepEnergies e = EvaluateStep(f.step, f.Y);
     EXPECT_NEAR(cost, e.total, 1e-12 * e.total);
+    if (f.step.landmark_weight > 0.0) {
+      EXPECT_GT(e.fold, 0.0);
+      EXPECT_GT(e.landmarks, 0.0);
+    }
+    if (f.step.elastic.model == DeformationModel::kHarmonic) EXPECT_EQ(e.bending, 0.0);
     StepGradientFunction function(f.step, 1);
     function.RefreshAdmissible(f.Y.data());
     std::vector<double> gradient(function.NumParameters());
@@ -141,7 +174,9 @@ TEST(DeformationStep, EvaluationIsBitIdenticalForAnyThreadCount) {
 }
 
 TEST(DeformationStep, BothSolverPathsReachTheSameMinimum) {
-  Fixture f(24);
+  std::vector<Fixture> fixtures = Variants(24);
+  for (int variant : {0, 4}) {  // the elastic model; harmonic with the optional terms
+  Fixture& f = fixtures[variant];
   StepSolverOptions lm;
   lm.path = SolverPath::kLevenbergMarquardt;
   lm.lm_max_iterations = 200;
@@ -166,9 +201,11 @@ TEST(DeformationStep, BothSolverPathsReachTheSameMinimum) {
   const StepEnergies check = EvaluateStep(f.step, y_lm);
   EXPECT_DOUBLE_EQ(check.total, a.final.total);
   EXPECT_NEAR(check.total,
-              check.membrane + check.bending + check.mismatch + check.reversibility, 1e-12 * check.total);
+              check.membrane + check.bending + check.mismatch + check.reversibility + check.fold + check.landmarks,
+              1e-12 * check.total);
   EXPECT_GT(a.iterations, 0);
   EXPECT_GT(b.iterations, a.iterations);
+  }
 }
 
 TEST(DeformationStep, ConjugateGradientStepsReachTheCholeskyMinimum) {

@@ -249,6 +249,7 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   iterations.GetPositive("relative_tolerance", &c.relative_tolerance);
   iterations.Get("patience", &c.patience);
   iterations.Get("max_failed_steps", &c.max_failed_steps);
+  iterations.Get("final_projection", &c.final_projection);
   if (c.max_iterations < 0 || c.patience < 1 || c.max_failed_steps < 1)
     throw InputError(path + ": iterations.max must be ≥ 0, patience and max_failed_steps ≥ 1");
 
@@ -376,6 +377,7 @@ std::string ConfigToYaml(const MatchConfig& c) {
   out << YAML::Key << "relative_tolerance" << YAML::Value << c.relative_tolerance;
   out << YAML::Key << "patience" << YAML::Value << c.patience;
   out << YAML::Key << "max_failed_steps" << YAML::Value << c.max_failed_steps;
+  out << YAML::Key << "final_projection" << YAML::Value << c.final_projection;
   out << YAML::EndMap;
   out << YAML::Key << "solver" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "path" << YAML::Value << (c.solver.path == SolverPath::kLbfgs ? "lbfgs" : "lm");
@@ -460,6 +462,8 @@ paths are relative to the config file; unknown keys are errors):
   iterations.relative_tolerance  stop when the relative energy decrease stays below this
                             (default 1e-5) for iterations.patience (default 3) outer iterations,
                             once all schedules are at their final value
+  iterations.final_projection  read the maps out by projecting the final deformed meshes once
+                            more (default false: the last iteration's projection steps)
   iterations.max_failed_steps  consecutive rejected steps before the run fails (default 5)
   solver.path               lm (default; Levenberg-Marquardt) | lbfgs (the paper's quasi-Newton)
   solver.lbfgs_max_iterations  inner L-BFGS iterations per step (default 50)

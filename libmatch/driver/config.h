@@ -59,6 +59,9 @@ struct MatchConfig {
   // consecutive outer iterations once every schedule has reached its final value.
   double relative_tolerance = 1e-5;
   int patience = 3;
+  // Read P and Q out by projecting the final Y, Ỹ once more (Matcher::ProjectFinal) instead of
+  // keeping those of the last iteration's projection steps.
+  bool final_projection = false;
   int max_failed_steps = 5;  // consecutive rejected steps before the run is declared failed
   StepSolverOptions solver;
   int threads = 0;  // 0 = all cores; used by projection and solver evaluation

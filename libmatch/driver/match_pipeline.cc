@@ -247,6 +247,7 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   WriteLogs(dir, log);
   if (!summary.finished) return summary;
 
+  if (config.final_projection) matcher.ProjectFinal();
   // Results, in the input units of the mesh each lives on.
   const MatchState& s = matcher.state();
   WriteSurfaceMap(Join(dir, OutputFiles::kMap), s.P, target.num_vertices(), target.num_faces());

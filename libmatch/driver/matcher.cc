@@ -118,6 +118,29 @@ bool Matcher::SolveInto(const DeformationStep& step, Vertices* Y, double* radius
   return report.success && std::isfinite(report.final.total);
 }
 
+int Matcher::ProjectP(double beta, double gamma) {
+  ProjectionStats stats;
+  if (bijective()) onto_target_->SetSecondary(state_.Ytilde);
+  state_.P = onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr, bijective() ? beta : 1.0, gamma,
+                                   &state_.P, config_.threads, &stats);
+  return stats.rows_changed_face;
+}
+
+int Matcher::ProjectQ(double beta, double gamma) {
+  ProjectionStats stats;
+  onto_source_->SetSecondary(state_.Y);
+  state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), beta, gamma, &state_.Q, config_.threads, &stats);
+  return stats.rows_changed_face;
+}
+
+void Matcher::ProjectFinal() {
+  const int k = std::max(0, state_.iteration - 1);  // the weights of the last iteration
+  const double beta = config_.beta(k) * weight_scale_;
+  const double gamma = bijective() ? config_.gamma(k) * weight_scale_ : 0.0;
+  ProjectP(beta, gamma);
+  if (bijective()) ProjectQ(beta, gamma);
+}
+
 IterationRecord Matcher::Iterate() {
   IterationRecord rec;
   const int k = state_.iteration;
@@ -125,17 +148,12 @@ IterationRecord Matcher::Iterate() {
   rec.beta = config_.beta(k) * weight_scale_;
   rec.gamma = bijective() ? config_.gamma(k) * weight_scale_ : 0.0;
   rec.eta = config_.eta(k);
-  const int threads = config_.threads;
-  ProjectionStats stats;
   bool all_steps_ok = true;
 
   // P-step: exact projection of (√β y_i, √γ x_i) onto the target embedded with (√β X̃, √γ Ỹ).
   auto t = std::chrono::steady_clock::now();
-  if (bijective()) onto_target_->SetSecondary(state_.Ytilde);
-  state_.P = onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr,
-                                   bijective() ? rec.beta : 1.0, rec.gamma, &state_.P, threads, &stats);
+  rec.p_changed = ProjectP(rec.beta, rec.gamma);
   rec.seconds_p = Seconds(t);
-  rec.p_changed = stats.rows_changed_face;
 
   // Y-step.
   all_steps_ok &= SolveInto(ForwardStep(rec.beta, rec.gamma, rec.eta), &state_.Y, &state_.radius_forward,
@@ -144,11 +162,8 @@ IterationRecord Matcher::Iterate() {
   if (bijective()) {
     // Q-step, then Ỹ-step: the mirror images.
     t = std::chrono::steady_clock::now();
-    onto_source_->SetSecondary(state_.Y);
-    state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), rec.beta, rec.gamma, &state_.Q,
-                                     threads, &stats);
+    rec.q_changed = ProjectQ(rec.beta, rec.gamma);
     rec.seconds_q = Seconds(t);
-    rec.q_changed = stats.rows_changed_face;
     all_steps_ok &= SolveInto(BackwardStep(rec.beta, rec.gamma, rec.eta), &state_.Ytilde,
                               &state_.radius_backward, &rec.ytilde_solver_iterations, &rec.seconds_ytilde,
                               &rec.message);

@@ -83,6 +83,11 @@ class Matcher {
   // Runs until Done(); calls on_iteration after each iteration (progress, logs, checkpoints).
   void Run(const std::function<void(const IterationRecord&, const MatchState&)>& on_iteration = {});
 
+  // The map read-out after the last iteration (config.final_projection): the P- and Q-steps once
+  // more, from the final Y and Ỹ with the last weights (without it, P and Q are those of the last
+  // iteration's projection steps, taken before its deformation steps).
+  void ProjectFinal();
+
   const MatchState& state() const { return state_; }
   // Energies of the current state with the weights of iteration `iteration`, without solving.
   IterationRecord EvaluateCurrent() const;
@@ -91,6 +96,8 @@ class Matcher {
   bool bijective() const { return config_.model == MatchModel::kBijective; }
   DeformationStep ForwardStep(double beta, double gamma, double eta) const;
   DeformationStep BackwardStep(double beta, double gamma, double eta) const;
+  int ProjectP(double beta, double gamma);  // P-step; returns the rows whose face changed
+  int ProjectQ(double beta, double gamma);  // Q-step (bijective model)
   bool SolveInto(const DeformationStep& step, Vertices* Y, double* radius, int* iterations,
                  double* seconds, std::string* message);
 

@@ -175,6 +175,35 @@ TEST(Matcher, ReversibilityResidualsShrink) {
   EXPECT_LT(after.second, 0.2 * before.second);  // measured 0.06
 }
 
+TEST(Matcher, FinalProjectionProjectsTheFinalDeformedMeshes) {
+  const UnitPair& pair = Pair();
+  MatchConfig c = TestConfig(MatchModel::kBijective);
+  c.max_iterations = 3;
+  Matcher matcher(pair.source, pair.target, c);
+  matcher.Initialize(SmoothlyPerturbed(pair.gt, pair.target, 0.04), SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.04));
+  matcher.Run();
+  const MatchState before = matcher.state();
+  matcher.ProjectFinal();
+  const MatchState& after = matcher.state();
+  EXPECT_EQ(after.Y, before.Y);
+  EXPECT_EQ(after.Ytilde, before.Ytilde);
+  // The exact 6-D projections of the final Y (with Ỹ) and Ỹ (with the final Y), last weights.
+  const double beta = c.beta(2), gamma = c.gamma(2);
+  Projector onto_target(pair.target.F(), pair.target.V());
+  onto_target.SetSecondary(after.Ytilde);
+  const SurfaceMap P = onto_target.Project(after.Y, &pair.source.V(), beta, gamma, nullptr, 1, nullptr);
+  Projector onto_source(pair.source.F(), pair.source.V());
+  onto_source.SetSecondary(after.Y);
+  const SurfaceMap Q = onto_source.Project(after.Ytilde, &pair.target.V(), beta, gamma, nullptr, 1, nullptr);
+  int moved = 0;
+  for (int i = 0; i < P.size(); ++i) {
+    EXPECT_EQ(after.P[i].face, P[i].face) << "row " << i;
+    moved += after.P[i].face != before.P[i].face;
+  }
+  for (int j = 0; j < Q.size(); ++j) EXPECT_EQ(after.Q[j].face, Q[j].face) << "row " << j;
+  EXPECT_GT(moved, 0) << "the last deformation steps moved Y, so some rows change faces";
+}
+
 TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {
   const std::string dir = testing::MakeTempDir("resume");
   const UnitPair& pair = Pair();

@@ -22,6 +22,12 @@ energy:
   mu: 1
   lambda: 1
   bending: cosine
+  # Fold penalty (beyond the paper): deformed triangles whose normal opposes the target's normal
+  # where they map are pushed back. From our spectral initial maps it removes most flipped triangles
+  # (teddy 161->162: 1929 -> 36 flips, 1375 without it) and lowers TOSCA man<->woman's geodesic
+  # error; a larger bending weight instead made curvature error and flips rise (BENCHMARKS.md,
+  # "Non-isometric pairs"). Here with the fast schedule.
+  fold_weight: 100
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}
   gamma: {kind: constant, value: 2.0e+4}

@@ -13,6 +13,7 @@
 #include "libmatch/eval/curvature.h"
 #include "libmatch/eval/exact_geodesics.h"
 #include "libmatch/eval/heat_geodesics.h"
+#include "libmatch/eval/map_diagnostics.h"
 #include "libmatch/eval/map_evaluation.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/mesh/map_io.h"
@@ -141,6 +142,11 @@ int main(int argc, char** argv) {
     EvaluationOptions exact;
     exact.geodesic.method = GeodesicMethod::kExact;
     row("FAUST 000->001 10 landmarks, exact", [&] { EvaluateMap(faust0, faust1, P, &sparse, nullptr, exact); });
+    // What the matcher pays per logged iteration (output.diagnostics_interval), after the
+    // evaluator's one-off set-up (both meshes' curvatures).
+    const MapDiagnosticsEvaluator diagnostics(faust0, faust1);
+    row("FAUST 000->001 map diagnostics (per iteration)", [&] { diagnostics.Evaluate(P); });
+    row("FAUST 000->001 map diagnostics set-up", [&] { MapDiagnosticsEvaluator(faust0, faust1); });
   }
   return 0;
 }

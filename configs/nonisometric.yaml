@@ -1,4 +1,5 @@
-# Strongly non-isometric pair (paper Fig. 14 parameters): bijective, alpha 20, eta 0.002, gamma 2e4.
+# Strongly non-isometric pairs: bijective, alpha 20, gamma 2e4 as in the paper's Fig. 14, with a smaller
+# bending weight (eta 0.0005, not 0.002) and the fold penalty (issue 14).
 # Here: SHREC'07 teddy 161 -> 162.
 source: ../../shared/data/shrec07/meshes/161.off
 target: ../../shared/data/shrec07/meshes/162.off
@@ -15,15 +16,18 @@ initial_map:
   spectral: {landmark_guidance: select}
 energy:
   alpha: 20
-  eta: 0.002
+  # Smaller than the paper's Fig. 14 value (0.002): from our vertex-wise spectral initial maps the
+  # bending term first straightens the crumpled initial deformed mesh and drags the map off the
+  # features while beta is small; 0.0005 lowered curvature error, flips and area distortion on
+  # TOSCA man<->woman and geodesic error, flips and area distortion on SHREC'07 glasses and airplane
+  # (BENCHMARKS.md, "Non-isometric pairs").
+  eta: 0.0005
   mu: 1
   lambda: 1
   bending: cosine
   # Fold penalty (beyond the paper): deformed triangles whose normal opposes the target's normal
-  # where they map are pushed back. From our spectral initial maps it removes most flipped triangles
-  # (teddy 161->162: 1929 -> 36 flips, 1375 without it) and lowers TOSCA man<->woman's geodesic
-  # error; a larger bending weight instead made curvature error and flips rise (BENCHMARKS.md,
-  # "Non-isometric pairs"). Here with the paper's schedule (measured only with the fast schedule, configs/fast/nonisometric.yaml).
+  # where they map are pushed back; cosine bending has no gradient at a fully folded hinge and the
+  # membrane cannot see orientation, so without it most folds of the initial map persist.
   fold_weight: 100
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 200}

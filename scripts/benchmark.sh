@@ -13,7 +13,8 @@
 #               paper's schedule (the manifests' configs)
 #   --jobs N    pairs at a time within a batch (default 1; each run then gets cores/N threads)
 #   --datasets  subset of faust_intra,faust_inter,shrec07;  --methods  subset of
-#               injective-lm,injective-lbfgs,bijective-lm,bijective-lbfgs
+#               injective-lm,injective-lbfgs,bijective-lm,bijective-lbfgs (default all four), and
+#               harmonic-bijective-lm etc. for the harmonic baseline (energy.model: harmonic)
 # A full run takes hours on 2 cores. Rerunning the same command skips finished pairs and resumes
 # interrupted ones (match-batch), so it can be stopped and continued.
 set -euo pipefail
@@ -52,9 +53,12 @@ for ds in "${datasets[@]}"; do
   manifest=$repo/configs/manifests/$ds.yaml
   [[ -f $manifest ]] || { echo "benchmark.sh: no manifest $manifest" >&2; exit 2; }
   for method in "${methods[@]}"; do
-    model=${method%-*} solver=${method##*-}
+    # harmonic-<model>-<solver>: the RHM-style baseline (energy.model: harmonic), same model and solver.
+    energy=elastic base=$method
+    if [[ $method == harmonic-* ]]; then energy=harmonic base=${method#harmonic-}; fi
+    model=${base%-*} solver=${base##*-}
     args=(--manifest "$manifest" --data-root "$data_root" --output "$out/$ds/$method" --jobs "$jobs"
-          --set "model=$model" --set "solver.path=$solver")
+          --set "model=$model" --set "solver.path=$solver" --set "energy.model=$energy")
     if (( fast )); then
       [[ -n ${fast_configs[$ds]-} ]] || { echo "benchmark.sh: no fast config for $ds" >&2; exit 2; }
       args+=(--config "$repo/configs/${fast_configs[$ds]}")

@@ -30,7 +30,8 @@ struct ShellElements {
   std::vector<BendingRest> bending;           // #H: rest data of each hinge
 };
 
-// Adds params.alpha·W_mem (MembraneResidual) and params.bending's params.eta·W_bnd to `problem`
+// Adds params.alpha·W_mem (MembraneResidual) and params.bending's params.eta·W_bnd (for
+// params.model = kHarmonic: params.alpha·E_D, DirichletResidual, instead of both) to `problem`
 // as residual blocks on the parameter blocks y + 3i, i < elements.num_vertices (y: #V×3
 // row-major, owned by the caller). A term whose weight is 0 adds no blocks.
 // admissible: optional #H per-hinge flags read at every evaluation (bending.h; they must outlive

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "energy_test_util.h"
+#include "libmatch/energy/shell_elements.h"
 #include "libmatch/mesh/generators.h"
 #include "test_support.h"
 
@@ -75,6 +76,28 @@ TEST(Dirichlet, SumOverAMeshIsTheCotangentFormula) {
   }
   EXPECT_GT(negative, 0);
   EXPECT_NEAR(triangle_sum, edge_sum, 1e-12 * edge_sum);
+}
+
+TEST(Dirichlet, AddShellEnergyOfTheHarmonicModelIsAlphaTimesTheDirichletEnergy) {
+  std::mt19937 rng(34);
+  const TriangleMesh rest = MakeIcosphere(1);
+  Vertices Y = rest.V();
+  for (int v = 0; v < Y.rows(); ++v) Y.row(v) += 0.2 * RandomPoint(rng).transpose();
+  ElasticParams params;
+  params.model = DeformationModel::kHarmonic;
+  params.alpha = 3.0;
+  double expected = 0.0;
+  const Faces& F = rest.F();
+  for (int f = 0; f < F.rows(); ++f)
+    expected += Term(MembraneRest(rest.V().row(F(f, 0)).transpose(), rest.V().row(F(f, 1)).transpose(),
+                                  rest.V().row(F(f, 2)).transpose()),
+                     params.alpha, Y.row(F(f, 0)).transpose(), Y.row(F(f, 1)).transpose(), Y.row(F(f, 2)).transpose());
+  ceres::Problem problem;
+  AddShellEnergy(&problem, rest, params, Y.data());
+  EXPECT_EQ(problem.NumResidualBlocks(), rest.num_faces());  // no membrane, no bending blocks
+  double cost = 0.0;
+  ASSERT_TRUE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr));
+  EXPECT_NEAR(cost, expected, 1e-12 * expected);
 }
 
 TEST(Dirichlet, GradientCheck) {

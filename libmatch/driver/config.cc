@@ -292,6 +292,11 @@ const std::vector<Choice<BendingModel>>& BendingChoices() {
                                                       {"discrete_shells", BendingModel::kDiscreteShells}};
   return c;
 }
+const std::vector<Choice<DeformationModel>>& DeformationModelChoices() {
+  static const std::vector<Choice<DeformationModel>> c = {{"elastic", DeformationModel::kElastic},
+                                                          {"harmonic", DeformationModel::kHarmonic}};
+  return c;
+}
 const std::vector<Choice<SolverPath>>& SolverPathChoices() {
   static const std::vector<Choice<SolverPath>> c = {{"lm", SolverPath::kLevenbergMarquardt},
                                                     {"lbfgs", SolverPath::kLbfgs}};
@@ -364,6 +369,18 @@ const std::vector<Field>& Fields() {
                   "det G below which -log continues linearly"),
       EnumField("energy.bending", LIBMATCH_FIELD(elastic.bending), BendingChoices(),
                 "the cosine bending energy (eq. 9) or discrete shells (eq. 8)"),
+      EnumField("energy.model", LIBMATCH_FIELD(elastic.model), DeformationModelChoices(),
+                "elastic: W_def, the thin shell; harmonic: alpha times the Dirichlet energy in place "
+                "of W_def, no bending (the RHM-style baseline, same mismatch, reversibility, "
+                "projection and schedules)"),
+      NumberField("energy.fold_weight", LIBMATCH_FIELD(elastic.fold_weight), 0, false,
+                  "weight of the fold penalty on deformed triangles whose normal opposes the other "
+                  "surface's normal where they map (0 = off)"),
+      NumberField("energy.fold_margin", LIBMATCH_FIELD(elastic.fold_margin), -1e300, false,
+                  "signed area ratio along that normal below which the fold penalty acts"),
+      NumberField("energy.landmark_weight", LIBMATCH_FIELD(landmark_weight), 0, false,
+                  "soft landmark anchors during refinement: the initial_map landmarks pull the "
+                  "deformed meshes with this weight, unit-area units (0 = off)"),
       ScheduleField("schedule.beta", LIBMATCH_FIELD(beta), nullptr, "mismatch weight schedule"),
       ScheduleField("schedule.gamma", LIBMATCH_FIELD(gamma), nullptr, "reversibility weight schedule"),
       ScheduleField("schedule.eta", LIBMATCH_FIELD(eta), EtaScheduled,
@@ -375,6 +392,9 @@ const std::vector<Field>& Fields() {
       IntField("iterations.patience", LIBMATCH_FIELD(patience), 1, kIntMax, "see relative_tolerance"),
       IntField("iterations.max_failed_steps", LIBMATCH_FIELD(max_failed_steps), 1, kIntMax,
                "consecutive rejected steps before the run fails (exit code 3)"),
+      BoolField("iterations.final_projection", LIBMATCH_FIELD(final_projection),
+                "read the maps out by projecting the final deformed meshes once more (false: the "
+                "last iteration's projection steps)"),
       EnumField("solver.path", LIBMATCH_FIELD(solver.path), SolverPathChoices(),
                 "Levenberg-Marquardt or the paper's quasi-Newton L-BFGS"),
       IntField("solver.lbfgs_max_iterations", LIBMATCH_FIELD(solver.max_iterations), 1, kIntMax,
@@ -399,6 +419,9 @@ const std::vector<Field>& Fields() {
                 "--output overrides)"),
       IntField("output.checkpoint_interval", LIBMATCH_FIELD(checkpoint_interval), 0, kIntMax,
                "outer iterations between checkpoints, 0 = never"),
+      IntField("output.diagnostics_interval", LIBMATCH_FIELD(diagnostics_interval), 0, kIntMax,
+               "outer iterations between map diagnostics in log.csv (curvature error, flipped "
+               "triangles, area distortion of P and Q; also after the last iteration), 0 = never"),
       BoolField("output.panel", LIBMATCH_FIELD(write_panel),
                 "write the pictures: panel.png (target | initial | result), the source textured "
                 "through the map (source_textured.obj + .mtl + PNG) and the target's normals carried "

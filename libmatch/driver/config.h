@@ -46,6 +46,9 @@ struct MatchConfig {
   bool unit_area = true;
   InitialMapConfig initial_map;
   ElasticParams elastic;
+  // Soft landmark anchors during refinement (energy.landmark_weight; 0 = off): the configured
+  // initial_map landmarks pull the deformed meshes, weight · Σ_k |y_{s_k} − x̃_{t_k}|² (working units).
+  double landmark_weight = 0.0;
   Schedule beta = Schedule::Linear(1e3, 2e5, 200);
   Schedule gamma = Schedule::Constant(2e4);  // reversibility weight (bijective model)
   Schedule eta;                              // bending weight; default: constant elastic.eta
@@ -55,11 +58,15 @@ struct MatchConfig {
   // consecutive outer iterations once every schedule has reached its final value.
   double relative_tolerance = 1e-5;
   int patience = 3;
+  // Read P and Q out by projecting the final Y, Ỹ once more (Matcher::ProjectFinal) instead of
+  // keeping those of the last iteration's projection steps.
+  bool final_projection = false;
   int max_failed_steps = 5;  // consecutive rejected steps before the run is declared failed
   StepSolverOptions solver;
   int threads = 0;  // 0 = all cores; used by projection and solver evaluation
   std::string output_directory;  // default: out/<config file stem>
   int checkpoint_interval = 25;  // outer iterations between checkpoints (0 = never)
+  int diagnostics_interval = 5;  // outer iterations between map diagnostics in the log (0 = never)
   bool write_panel = true;
   bool progress = true;
   GroundTruthFiles ground_truth;  // evaluated at the end of a run (eval/ground_truth_files.h)

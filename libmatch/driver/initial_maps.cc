@@ -13,7 +13,6 @@
 #include "libmatch/util/error.h"
 
 namespace libmatch {
-namespace {
 
 LandmarkPairs ConfiguredLandmarks(const InitialMapConfig& c, const TriangleMesh& source,
                                   const TriangleMesh& target) {
@@ -28,8 +27,6 @@ LandmarkPairs ConfiguredLandmarks(const InitialMapConfig& c, const TriangleMesh&
     throw InputError(std::string("initial_map: ") + e.what());
   }
 }
-
-}  // namespace
 
 InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& source,
                                 const TriangleMesh& target) {

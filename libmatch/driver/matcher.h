@@ -13,12 +13,15 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "libmatch/driver/schedule.h"
 #include "libmatch/energy/deformation_step.h"
 #include "libmatch/energy/elastic_params.h"
+#include "libmatch/eval/map_diagnostics.h"
 #include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
 
@@ -48,6 +51,11 @@ struct MatcherOptions {
   int max_failed_steps = 5;   // consecutive rejected iterations before SolveError
   StepSolverOptions solver;   // path (L-BFGS / LM), linear solver, iteration caps, threads
   int threads = 0;            // projections; 0 = all cores
+  // Map diagnostics (curvature error, flips, area distortion) every this many iterations and at
+  // the last one; 0 = never.
+  int diagnostics_interval = 5;
+  // Weight of the soft landmark anchors (SetLandmarkAnchors); 0 = off. Scaled like β.
+  double landmark_weight = 0;
 };
 
 // Everything that determines the rest of a run: saving and restoring it resumes exactly.
@@ -77,6 +85,9 @@ struct IterationRecord {
   int y_solver_iterations = 0, ytilde_solver_iterations = 0;
   bool rejected = false;      // a deformation step failed; its previous value was kept
   std::string message;        // the failure message when rejected
+  // Curvature error, flips and area distortion of P (and Q) after this iteration: every
+  // options.diagnostics_interval iterations and at the last one (absent otherwise).
+  std::optional<MapDiagnostics> diagnostics, diagnostics_reverse;
 };
 
 class Matcher {
@@ -89,6 +100,9 @@ class Matcher {
   void Initialize(const SurfaceMap& P, const SurfaceMap& Q);
   // Continue from a saved state (same meshes and config).
   void Restore(const MatchState& state);
+  // Soft landmark anchors (options.landmark_weight > 0): (source vertex, target vertex) pairs; the
+  // Y-step pulls y_s towards x̃_t, the Ỹ-step ỹ_t towards x_s.
+  void SetLandmarkAnchors(const std::vector<std::pair<int, int>>& pairs);
 
   // One outer iteration; throws SolveError after options.max_failed_steps consecutive rejections.
   IterationRecord Iterate();
@@ -98,6 +112,11 @@ class Matcher {
 
   // Runs until Done(); calls on_iteration after each iteration (progress, logs, checkpoints).
   void Run(const std::function<void(const IterationRecord&, const MatchState&)>& on_iteration = {});
+
+  // The map read-out after the last iteration (config.final_projection): the P- and Q-steps once
+  // more, from the final Y and Ỹ with the last weights (without it, P and Q are those of the last
+  // iteration's projection steps, taken before its deformation steps).
+  void ProjectFinal();
 
   const MatchState& state() const { return state_; }
   // Energies of the current state with the weights of iteration `iteration`, without solving.
@@ -113,6 +132,8 @@ class Matcher {
   DeformationStep ForwardStep(const IterationRecord& weights) const;
   DeformationStep BackwardStep(const IterationRecord& weights) const;
   void EvaluateInto(IterationRecord* rec) const;  // rec->forward/backward/total at the state
+  int ProjectP(double beta, double gamma);        // P-step; returns the rows whose face changed
+  int ProjectQ(double beta, double gamma);        // Q-step (bijective model)
   bool SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y, double* radius,
                  int* iterations, double* seconds, std::string* message);
 
@@ -124,6 +145,8 @@ class Matcher {
   std::unique_ptr<Projector> onto_source_;  // faces of X, primary X, secondary Y
   std::unique_ptr<DeformationSolver> forward_;   // Y-steps (rest X)
   std::unique_ptr<DeformationSolver> backward_;  // Ỹ-steps (rest X̃), bijective model
+  std::unique_ptr<MapDiagnosticsEvaluator> diagnose_p_, diagnose_q_;  // when diagnostics are on
+  std::vector<std::pair<int, int>> landmarks_;  // soft anchors (source vertex, target vertex)
   MatchState state_;
   std::function<void(StepReport*)> step_observer_;
 };

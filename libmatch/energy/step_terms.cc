@@ -8,7 +8,12 @@ StepTerms::StepTerms(std::shared_ptr<const ShellElements> shared, const ElasticP
     : elements(std::move(shared)),
       num_vertices(elements->num_vertices),
       membrane(elements.get(), elastic),
-      bending(elements.get(), elastic) {}
+      dirichlet(elements.get(), elastic),
+      bending(elements.get(), elastic) {
+  fold.elements = elements.get();
+  fold.weight = elastic.fold_weight;
+  fold.margin = elastic.fold_margin;
+}
 
 StepTerms::StepTerms(std::shared_ptr<const ShellElements> shared, const DeformationStep& step)
     : StepTerms(std::move(shared), step.elastic) {
@@ -44,14 +49,24 @@ void StepTerms::SetCoupling(const DeformationStep& step) {
                                     step.gamma * step.reverse_mass(j)});
     }
   }
+  fold.normals.clear();
+  if (step.elastic.fold_weight > 0.0)
+    for (int f = 0; f < step.fold_normals.rows(); ++f) fold.normals.push_back(step.fold_normals.row(f).transpose());
+  landmarks.landmark_vertices.clear();
+  landmarks.positions.resize(0, 3);
+  if (step.landmark_weight > 0.0) {
+    landmarks.landmark_vertices = step.landmark_vertices;
+    landmarks.positions = step.landmark_positions;
+    landmarks.weight = step.landmark_weight;
+  }
 }
 
 StepEnergies EvaluateTerms(const StepTerms& terms, const double* y) {
   StepEnergies out;
   terms.ForEach([&](const auto& family) {
-    out.*family.kEnergy = FamilyEnergy(WithMask(family, nullptr), y);
+    out.*family.kEnergy += FamilyEnergy(WithMask(family, nullptr), y);  // membrane and dirichlet share a slot
   });
-  out.total = out.membrane + out.bending + out.mismatch + out.reversibility;
+  out.total = out.membrane + out.bending + out.mismatch + out.reversibility + out.fold + out.landmarks;
   for (char admissible : AdmissibleHinges(*terms.elements, y)) out.admissible_edges += admissible;
   return out;
 }

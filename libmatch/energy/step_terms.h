@@ -22,24 +22,31 @@ struct StepTerms {
   // The same, building the element table of *step.rest.
   explicit StepTerms(const DeformationStep& step);
 
-  // Replaces β, the anchors, γ and the reverse rows by those of `step` (same rest mesh).
+  // Replaces β, the anchors, γ, the reverse rows, the fold normals and the landmark anchors by
+  // those of `step` (same rest mesh).
   void SetCoupling(const DeformationStep& step);
 
   // Calls fn(family) for every term family, in the fixed order that defines sums and layouts.
   template <class Fn>
   void ForEach(Fn&& fn) const {
     fn(membrane);
+    fn(dirichlet);
     fn(bending);
     fn(mismatch);
     fn(reversibility);
+    fn(fold);
+    fn(landmarks);
   }
 
   std::shared_ptr<const ShellElements> elements;
   int num_vertices = 0;
-  MembraneTerm membrane;
+  MembraneTerm membrane;    // elastic model
+  DirichletTerm dirichlet;  // harmonic model, in place of membrane and bending
   BendingTerm bending;  // mask null; solvers apply theirs with WithMask
   MismatchTerm mismatch;
   ReversibilityTerm reversibility;
+  FoldPenaltyTerm fold;     // optional (elastic.fold_weight > 0)
+  LandmarkTerm landmarks;   // optional (landmark_weight > 0)
 };
 
 // Throws InputError unless Y has `rows` rows, all finite (`name` names it in the message).

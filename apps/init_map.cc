@@ -15,7 +15,7 @@
 namespace {
 
 const char* kUsage =
-    "usage: init-map --source S --target T --method spectral|nearest|orbifold --output MAP\n"
+    "usage: init-map --source S --target T --method spectral|nearest|orbifold|hot --output MAP\n"
     "                [--reverse-output MAP2] [landmarks] [options]\n"
     "Computes an initial map source -> target (one surface point per source vertex) and, with\n"
     "--reverse-output, the map target -> source, written in the libmatch surface-map format.\n"
@@ -43,6 +43,8 @@ const char* kUsage =
     "Orbifold options (both meshes closed and genus 0; the first landmark pairs are the cones):\n"
     "  --orbifold 442|2222         (4,4,2): 3 cones c1, c2 (order 4), c3 (order 2; default);\n"
     "                              (2,2,2,2): 4 cones of order 2\n"
+    "HOT (hyperbolic orbifold Tutte; both meshes closed and genus 0): every landmark pair is a\n"
+    "  cone (at least 3, distinct, not adjacent); the maps are bijective and landmark-exact\n"
     "Nearest options:\n"
     "  --alignment none|landmarks|icp|landmarks+icp   rigid alignment first (default icp)\n"
     "  --allow-reflection          let the alignment mirror the source\n"
@@ -172,11 +174,17 @@ int Run(int argc, char** argv) {
     throw InputError("method 'orbifold' needs " + std::to_string(num_cones) +
                      " landmark pairs (the cones; further pairs are ignored)");
 
+  if (method == "hot" && landmarks.size() < 3)
+    throw InputError("method 'hot' needs at least 3 landmark pairs (all of them become cones), got " +
+                     std::to_string(landmarks.size()));
+
   InitOptions init;
   init.method = ParseInitMethod(method);
   init.spectral = spectral;
   init.nearest = nearest;
   init.orbifold = orbifold_type;
+  init.hot.source_name = source_path;
+  init.hot.target_name = target_path;
   const auto t0 = std::chrono::steady_clock::now();
   InitialMaps maps;
   if (init.method == InitMethod::kNearest) {

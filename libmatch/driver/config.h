@@ -21,6 +21,7 @@ struct InitialMapConfig {
   // vertex_map: P from a vertex-to-vertex `file` (`one_based` for MATLAB-style ids);
   // spectral:   functional map + ZoomOut from landmarks (libmatch/init/spectral_init.h);
   // orbifold:   orbifold Tutte embeddings with 3 or 4 landmark cones (genus-0 closed meshes).
+  // hot:        hyperbolic orbifold Tutte embeddings, every landmark a cone (n >= 3; genus-0 closed).
   std::string method = "nearest";
   std::string file, reverse_file;
   bool one_based = false;

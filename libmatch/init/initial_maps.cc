@@ -8,7 +8,8 @@ InitMethod ParseInitMethod(const std::string& name) {
   if (name == "spectral") return InitMethod::kSpectral;
   if (name == "nearest") return InitMethod::kNearest;
   if (name == "orbifold") return InitMethod::kOrbifold;
-  throw InputError("unknown initial map method '" + name + "' (spectral, nearest or orbifold)");
+  if (name == "hot") return InitMethod::kHot;
+  throw InputError("unknown initial map method '" + name + "' (spectral, nearest, orbifold or hot)");
 }
 
 const char* InitMethodName(InitMethod method) {
@@ -16,6 +17,7 @@ const char* InitMethodName(InitMethod method) {
     case InitMethod::kSpectral: return "spectral";
     case InitMethod::kNearest: return "nearest";
     case InitMethod::kOrbifold: return "orbifold";
+    case InitMethod::kHot: return "hot";
   }
   return "?";
 }
@@ -29,6 +31,8 @@ InitialMaps ComputeInitialMaps(const TriangleMesh& source, const TriangleMesh& t
       return NearestInitialMaps(source, target, landmarks, options.nearest).maps;
     case InitMethod::kOrbifold:
       return OrbifoldInitialMaps(source, target, landmarks, options.orbifold);
+    case InitMethod::kHot:
+      return HotInitialMaps(source, target, landmarks, options.hot);
   }
   throw InputError("initial maps: invalid method");
 }

@@ -6,10 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
-#include <queue>
 #include <string>
 
+#include "libmatch/init/cone_cut.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -52,36 +51,6 @@ struct OrbifoldGluing {
   }
 };
 
-// Shortest edge path from `from` to `to` avoiding `blocked` vertices (Dijkstra on edge lengths).
-std::vector<int> ShortestPath(const TriangleMesh& mesh, const std::vector<std::vector<int>>& nbrs,
-                              int from, int to, const std::vector<char>& blocked) {
-  const int n = mesh.num_vertices();
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<int> prev(n, -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  dist[from] = 0.0;
-  queue.emplace(0.0, from);
-  while (!queue.empty()) {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (d > dist[v]) continue;
-    if (v == to) break;
-    for (int w : nbrs[v]) {
-      if (blocked[w] && w != to) continue;
-      const double nd = d + (mesh.V().row(v) - mesh.V().row(w)).norm();
-      if (nd < dist[w]) dist[w] = nd, prev[w] = v, queue.emplace(nd, w);
-    }
-  }
-  if (prev[to] < 0 && to != from)
-    throw InputError("orbifold: no cut path between cone vertices " + std::to_string(from) + " and " +
-                     std::to_string(to));
-  std::vector<int> path;
-  for (int v = to; v != -1; v = prev[v]) path.push_back(v);
-  std::reverse(path.begin(), path.end());
-  return path;
-}
-
 }  // namespace
 
 OrbifoldEmbedding OrbifoldTutteEmbedding(const TriangleMesh& mesh, const std::vector<int>& cones,
@@ -92,83 +61,23 @@ OrbifoldEmbedding OrbifoldTutteEmbedding(const TriangleMesh& mesh, const std::ve
   if (static_cast<int>(cones.size()) != m)
     throw InputError("orbifold: type " + std::string(type == OrbifoldType::k442 ? "(4,4,2)" : "(2,2,2,2)") +
                      " needs " + std::to_string(m) + " cones, got " + std::to_string(cones.size()));
-  if (mesh.num_components() != 1 || !mesh.boundary_loops().empty() || mesh.genus() != 0)
-    throw InputError("orbifold: needs a closed, connected genus-0 mesh (this one has " +
-                     std::to_string(mesh.num_components()) + " component(s), genus " +
-                     std::to_string(mesh.genus()) + ", " +
-                     std::to_string(mesh.boundary_loops().size()) + " boundary loop(s))");
-  for (int k = 0; k < m; ++k) {
-    if (cones[k] < 0 || cones[k] >= n)
-      throw InputError("orbifold: cone vertex " + std::to_string(cones[k]) + " outside the mesh");
-    for (int l = 0; l < k; ++l)
-      if (cones[k] == cones[l]) throw InputError("orbifold: the cones must be distinct vertices");
-  }
+  CheckClosedGenusZero(mesh, "orbifold");
+  CheckCones(mesh, cones, /*forbid_adjacent=*/false, "orbifold");
   const Faces& F = mesh.F();
   const Vertices& X = mesh.V();
 
-  std::vector<std::vector<int>> nbrs(n);
-  for (int e = 0; e < mesh.num_edges(); ++e) {
-    nbrs[mesh.edges()(e, 0)].push_back(mesh.edges()(e, 1));
-    nbrs[mesh.edges()(e, 1)].push_back(mesh.edges()(e, 0));
-  }
-  // Cut path through the cones in cut order; each leg avoids the earlier legs and later cones.
-  std::vector<int> path = {cones[glue.cut[0]]};
-  std::vector<int> cut_index = {0};  // path index of each cut position
-  std::vector<char> blocked(n, 0);
-  for (int s = 0; s + 1 < m; ++s) {
-    std::fill(blocked.begin(), blocked.end(), 0);
-    for (int v : path) blocked[v] = 1;
-    for (int l = s + 2; l < m; ++l) blocked[cones[glue.cut[l]]] = 1;
-    const std::vector<int> leg = ShortestPath(mesh, nbrs, path.back(), cones[glue.cut[s + 1]], blocked);
-    path.insert(path.end(), leg.begin() + 1, leg.end());
-    cut_index.push_back(static_cast<int>(path.size()) - 1);
-  }
-
-  // Directed edge (v, a) → face with v followed by a (counter-clockwise).
-  std::map<std::pair<int, int>, int> face_of_edge;
-  for (int f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) face_of_edge[{F(f, k), F(f, (k + 1) % 3)}] = f;
-  auto corner = [&](int f, int v) {
-    for (int k = 0; k < 3; ++k)
-      if (F(f, k) == v) return k;
-    return -1;
-  };
+  std::vector<int> cut_order;
+  for (int s = 0; s < m; ++s) cut_order.push_back(cones[glue.cut[s]]);
+  const ConeCut cut = CutThroughCones(mesh, cut_order, "orbifold");
+  const std::vector<int>& copy_of = cut.copy_of;
+  const std::vector<int>& segment_of = cut.segment_of;
+  const std::vector<int>& original = cut.original;
 
   OrbifoldEmbedding out;
   out.cones = cones;
   out.type = type;
-  out.cut_path = path;
-  out.cut_faces = F;
-  // Copies for the interior path vertices (c3 included); faces right of the path use them.
-  std::vector<int> copy_of(n, -1);
-  std::vector<int> segment_of(n, -1);
-  std::vector<int> original(n);
-  for (int v = 0; v < n; ++v) original[v] = v;
-  std::vector<std::vector<int>> right_faces(n);  // per path vertex, the faces right of the cut
-  for (int idx = 1; idx + 1 < static_cast<int>(path.size()); ++idx) {
-    const int v = path[idx], p = path[idx - 1], nx = path[idx + 1];
-    copy_of[v] = static_cast<int>(original.size());
-    original.push_back(v);
-    segment_of[v] = -1;  // interior cones are pinned and belong to no segment
-    for (int s = 0; s + 1 < m; ++s)
-      if (idx > cut_index[s] && idx < cut_index[s + 1]) segment_of[v] = s;
-    // Faces around v counter-clockwise from edge (v, next) up to edge (v, prev) lie left of the
-    // path p → v → next and keep v; the fan from (v, prev) round to (v, next) lies right and
-    // gets the copy. (A closed manifold has a complete fan around every vertex.)
-    auto start = face_of_edge.find({v, p});
-    if (start == face_of_edge.end()) throw InputError("orbifold: cut path edge without a face");
-    int f = start->second;
-    for (int guard = 0; guard <= static_cast<int>(F.rows()); ++guard) {
-      const int k = corner(f, v);
-      const int a = F(f, (k + 1) % 3), b = F(f, (k + 2) % 3);
-      if (a == nx) break;
-      right_faces[v].push_back(f);
-      const auto next = face_of_edge.find({v, b});
-      if (next == face_of_edge.end()) throw InputError("orbifold: open one-ring at a path vertex");
-      f = next->second;
-    }
-    for (int rf : right_faces[v]) out.cut_faces(rf, corner(rf, v)) = copy_of[v];
-  }
+  out.cut_path = cut.path;
+  out.cut_faces = cut.cut_faces;
   const int N = static_cast<int>(original.size());
   out.original_vertex = Eigen::Map<const Eigen::VectorXi>(original.data(), N);
 

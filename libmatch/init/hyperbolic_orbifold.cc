@@ -1,0 +1,462 @@
+#include "libmatch/init/hyperbolic_orbifold.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "libmatch/init/cone_cut.h"
+#include "libmatch/init/cotangent_laplacian.h"
+#include "libmatch/init/landmark_distances.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace {
+
+const Eigen::Matrix3d kMinkowski = Eigen::Vector3d(-1, 1, 1).asDiagonal();
+
+// Reflection in the geodesic through hyperboloid points a, b: X ↦ X − 2⟨X, m⟩ m with m the
+// unit spacelike normal of the plane spanned by a and b.
+Eigen::Matrix3d ReflectionThrough(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  Eigen::Vector3d m = kMinkowski * a.cross(b);  // ⟨m, a⟩ = ⟨m, b⟩ = 0
+  m /= std::sqrt(MinkowskiDot(m, m));
+  return Eigen::Matrix3d::Identity() - 2.0 * m * (kMinkowski * m).transpose();
+}
+
+// The inverse of a Lorentz matrix: J Λᵀ J.
+Eigen::Matrix3d LorentzInverse(const Eigen::Matrix3d& L) { return kMinkowski * L.transpose() * kMinkowski; }
+
+// Back onto the hyperboloid (X timelike, future).
+bool Normalize(Eigen::Vector3d* x) {
+  const double q = -MinkowskiDot(*x, *x);
+  if (!(q > 0.0) || !((*x)(0) > 0.0)) return false;
+  *x /= std::sqrt(q);
+  return true;
+}
+
+int ConeOrderFor(int n) {
+  int p = 2;
+  while (n * (1.0 - 1.0 / p) <= 2.0 + 1e-12) ++p;  // hyperbolic: Σ (1 − 1/p) > 2
+  return p;
+}
+
+// Starting positions (the reference's "pseudo-Tutte"): the cut's sides pinned on the straight
+// Klein-model segments between their corners of Π (spaced by edge length along the path), the
+// copies at the gluing's images, the rest by Tutte's equations in Klein coordinates, where
+// geodesics are straight, so the start is an embedding. w: per-face half edge weights.
+Eigen::MatrixX3d InitialEmbedding(const ConeCut& cut, const std::vector<int>& cones,
+                                  const HyperbolicOrbifold& orbifold, const Eigen::MatrixX3d& w,
+                                  const Vertices& V) {
+  const int N = cut.num_cut_vertices();
+  const int m = static_cast<int>(cones.size());
+  Eigen::MatrixX3d X(N, 3);
+  std::vector<char> fixed(N, 0);
+  auto klein = [](const Eigen::Vector3d& x) { return Eigen::Vector2d(x(1) / x(0), x(2) / x(0)); };
+  auto lift = [](const Eigen::Vector2d& k) -> Eigen::Vector3d {
+    return Eigen::Vector3d(1.0, k(0), k(1)) / std::sqrt(std::max(1e-300, 1.0 - k.squaredNorm()));
+  };
+  for (int s = 0; s + 1 < m; ++s) {
+    const int begin = cut.cone_path_index[s], end = cut.cone_path_index[s + 1];
+    std::vector<double> length = {0.0};
+    for (int i = begin + 1; i <= end; ++i)
+      length.push_back(length.back() + (V.row(cut.path[i]) - V.row(cut.path[i - 1])).norm());
+    const Eigen::Vector2d a = klein(orbifold.cone(s)), b = klein(orbifold.cone(s + 1));
+    for (int i = begin; i <= end; ++i) {
+      const int v = cut.path[i];
+      const double t = length[i - begin] / length.back();
+      X.row(v) = lift((1 - t) * a + t * b).transpose();
+      fixed[v] = 1;
+      if (cut.copy_of[v] >= 0) {
+        Eigen::Vector3d image = orbifold.gluings[s] * X.row(v).transpose();
+        if (i == begin) image = orbifold.cone_copy(s);    // an interior cone's copy is pinned
+        if (i == end) image = orbifold.cone_copy(s + 1);
+        X.row(cut.copy_of[v]) = image.transpose();
+        fixed[cut.copy_of[v]] = 1;
+      }
+    }
+  }
+  for (int s = 0; s < m; ++s) X.row(cones[s]) = orbifold.cone(s).transpose();
+  std::vector<int> unknown(N, -1);
+  int num_unknowns = 0;
+  for (int a = 0; a < N; ++a)
+    if (!fixed[a]) unknown[a] = num_unknowns++;
+  std::vector<Eigen::Triplet<double>> T;
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(num_unknowns, 2);
+  const Faces& CF = cut.cut_faces;
+  for (int f = 0; f < CF.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int I = CF(f, k), J = CF(f, (k + 1) % 3);
+      for (const auto& [a, b] : {std::pair<int, int>{I, J}, std::pair<int, int>{J, I}}) {
+        if (unknown[a] < 0) continue;
+        T.emplace_back(unknown[a], unknown[a], w(f, k));
+        if (unknown[b] >= 0) T.emplace_back(unknown[a], unknown[b], -w(f, k));
+        else rhs.row(unknown[a]) += w(f, k) * klein(X.row(b).transpose()).transpose();
+      }
+    }
+  Eigen::SparseMatrix<double> A(num_unknowns, num_unknowns);
+  A.setFromTriplets(T.begin(), T.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+  if (ldlt.info() != Eigen::Success) throw SolveError("hot: factorisation of the starting Tutte system failed");
+  const Eigen::MatrixX2d k = ldlt.solve(rhs);
+  if (!k.allFinite()) throw SolveError("hot: the starting Tutte system has no finite solution");
+  for (int a = 0; a < N; ++a)
+    if (unknown[a] >= 0) X.row(a) = lift(k.row(unknown[a]).transpose()).transpose();
+  return X;
+}
+
+}  // namespace
+
+double MinkowskiDot(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return -a(0) * b(0) + a(1) * b(1) + a(2) * b(2);
+}
+
+double HyperbolicDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acosh(std::max(1.0, -MinkowskiDot(a, b)));
+}
+
+HyperbolicOrbifold MakeHyperbolicOrbifold(int n) {
+  if (n < 3) throw InputError("hot: a hyperbolic orbifold of the sphere needs at least 3 cones, got " + std::to_string(n));
+  HyperbolicOrbifold o;
+  o.num_cones = n;
+  o.cone_order = ConeOrderFor(n);
+  const double half_angle = 0.5 * M_PI / o.cone_order;  // half the interior angle π/p of the n-gon
+  // Regular n-gon about the origin: circumradius R and apothem a from the right triangle
+  // (centre, mid-side, corner) with angles π/n, π/2, π/(2p).
+  const double R = std::acosh(1.0 / (std::tan(M_PI / n) * std::tan(half_angle)));
+  const double a = std::acosh(std::cos(half_angle) / std::sin(M_PI / n));
+  // Corners at angles π/n + 2πk/n, so side vn v1 is centred on the +x axis; a boost by −a moves
+  // its midpoint to the origin, the side onto the vertical diameter, the n-gon to x < 0 and σ
+  // becomes X1 ↦ −X1.
+  Eigen::Matrix3d boost;
+  boost << std::cosh(a), -std::sinh(a), 0, -std::sinh(a), std::cosh(a), 0, 0, 0, 1;
+  const Eigen::Matrix3d sigma = Eigen::Vector3d(1, -1, 1).asDiagonal();
+  std::vector<Eigen::Vector3d> polygon;
+  for (int k = 0; k < n; ++k) {
+    const double theta = M_PI / n + 2.0 * M_PI * k / n;
+    polygon.push_back(boost * Eigen::Vector3d(std::cosh(R), std::sinh(R) * std::cos(theta),
+                                              std::sinh(R) * std::sin(theta)));
+  }
+  o.corners = polygon;
+  for (int k = n - 2; k >= 1; --k) o.corners.push_back(sigma * polygon[k]);
+  for (int s = 0; s + 1 < n; ++s) o.gluings.push_back(sigma * ReflectionThrough(polygon[s], polygon[s + 1]));
+  return o;
+}
+
+std::vector<Eigen::Matrix3d> NeighbourTiles(const HyperbolicOrbifold& o) {
+  std::vector<Eigen::Matrix3d> generators;
+  for (const Eigen::Matrix3d& g : o.gluings) generators.push_back(g), generators.push_back(LorentzInverse(g));
+  auto touches = [&](const Eigen::Matrix3d& h) {
+    for (const Eigen::Vector3d& c : o.corners)
+      for (const Eigen::Vector3d& d : o.corners)
+        if (-MinkowskiDot(h * c, d) < 1.0 + 1e-9) return true;
+    return false;
+  };
+  std::vector<Eigen::Matrix3d> tiles = {Eigen::Matrix3d::Identity()};
+  for (size_t i = 0; i < tiles.size() && tiles.size() < 4096; ++i)
+    for (const Eigen::Matrix3d& g : generators) {
+      const Eigen::Matrix3d h = tiles[i] * g;  // the neighbour of tile h(Π) across one of its sides
+      if (!touches(h)) continue;
+      bool known = false;
+      for (const Eigen::Matrix3d& t : tiles)
+        if ((t - h).cwiseAbs().maxCoeff() < 1e-7 * h.cwiseAbs().maxCoeff()) known = true;
+      if (!known) tiles.push_back(h);
+    }
+  return tiles;
+}
+
+Eigen::MatrixX2d HyperbolicEmbedding::Poincare() const {
+  Eigen::MatrixX2d p(X.rows(), 2);
+  for (int i = 0; i < X.rows(); ++i) p.row(i) = X.row(i).tail<2>() / (1.0 + X(i, 0));
+  return p;
+}
+
+Eigen::MatrixX2d HyperbolicEmbedding::Klein() const {
+  Eigen::MatrixX2d k(X.rows(), 2);
+  for (int i = 0; i < X.rows(); ++i) k.row(i) = X.row(i).tail<2>() / X(i, 0);
+  return k;
+}
+
+HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh, const std::vector<int>& cones,
+                                             const HyperbolicTutteOptions& options) {
+  const int m = static_cast<int>(cones.size());
+  if (m < 3) throw InputError("hot: needs at least 3 cones, got " + std::to_string(m));
+  CheckClosedGenusZero(mesh, "hot");
+  CheckCones(mesh, cones, /*forbid_adjacent=*/true, "hot");
+  const HyperbolicOrbifold orbifold = MakeHyperbolicOrbifold(m);
+  const ConeCut cut = CutThroughCones(mesh, cones, "hot");
+  const int n = mesh.num_vertices();
+  const int N = cut.num_cut_vertices();
+  const Faces& F = mesh.F();
+  const Faces& CF = cut.cut_faces;
+
+  // Pinned positions: the cones and the copies of the interior cones, at the corners of Π.
+  std::vector<int> pinned(N, -1);  // corner index or −1
+  for (int s = 0; s < m; ++s) {
+    pinned[cones[s]] = s;
+    if (s > 0 && s + 1 < m) pinned[cut.copy_of[cones[s]]] = 2 * m - 2 - s;
+  }
+  // Edge weights: cotangent weights ½(cot α + cot β), raised to min_weight; each face carries
+  // half of each of its edges' weights (the two halves sum to the edge weight).
+  const Eigen::SparseMatrix<double> L = CotangentLaplacian(mesh.V(), F);
+  auto edge_weight = [&](int a, int b) { return std::max(-L.coeff(a, b), options.min_weight); };
+  Eigen::MatrixX3d w(F.rows(), 3);  // w(f, k): half weight of edge (F(f,k), F(f,k+1))
+  for (int f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) w(f, k) = 0.5 * edge_weight(F(f, k), F(f, (k + 1) % 3));
+  std::vector<char> is_copy(N, 0);
+  std::vector<Eigen::Matrix3d> to_original(N, Eigen::Matrix3d::Identity());  // g_s⁻¹ for copies
+  for (int v = 0; v < n; ++v)
+    if (cut.copy_of[v] >= 0 && cut.segment_of[v] >= 0) {
+      is_copy[cut.copy_of[v]] = 1;
+      to_original[cut.copy_of[v]] = LorentzInverse(orbifold.gluings[cut.segment_of[v]]);
+    }
+
+  // Assembly with the coefficients of the current positions X. The
+  // triplets come in the same order every time, so the sparsity pattern is analysed once.
+  Eigen::MatrixX3d X;
+  std::vector<Eigen::Triplet<double>> T;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(3 * N);
+  auto assemble = [&]() {
+    T.clear();
+    for (int a = 0; a < N; ++a)
+      if (pinned[a] >= 0) {
+        for (int r = 0; r < 3; ++r) T.emplace_back(3 * a + r, 3 * a + r, 1.0);
+        rhs.segment<3>(3 * a) = orbifold.corners[pinned[a]];
+      }
+    for (int f = 0; f < F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int I = CF(f, k);
+        const int v = cut.original[I];
+        if (pinned[I] >= 0 || pinned[v] >= 0) continue;
+        const int Js[2] = {CF(f, (k + 1) % 3), CF(f, (k + 2) % 3)};
+        const double ws[2] = {w(f, k), w(f, (k + 2) % 3)};
+        for (int s = 0; s < 2; ++s) {
+          const double d = HyperbolicDistance(X.row(I).transpose(), X.row(Js[s]).transpose());
+          const double wt = d > 1e-8 ? ws[s] * d / std::sinh(d) : ws[s];
+          const double diag = wt * std::cosh(d);
+          // Row of v: + w̃ X_J (in v's frame) − w̃ cosh d X_v.
+          const Eigen::Matrix3d& M = to_original[I];
+          for (int r = 0; r < 3; ++r) {
+            T.emplace_back(3 * v + r, 3 * v + r, -diag);
+            for (int c = 0; c < 3; ++c)
+              if (is_copy[I] || r == c) T.emplace_back(3 * v + r, 3 * Js[s] + c, wt * M(r, c));
+          }
+        }
+      }
+    // Gluing rows: X_copy − g_s X_original = 0.
+    for (int v = 0; v < n; ++v) {
+      const int C = cut.copy_of[v];
+      if (C < 0 || pinned[C] >= 0) continue;
+      const Eigen::Matrix3d& g = orbifold.gluings[cut.segment_of[v]];
+      for (int r = 0; r < 3; ++r) {
+        T.emplace_back(3 * C + r, 3 * C + r, 1.0);
+        for (int c = 0; c < 3; ++c) T.emplace_back(3 * C + r, 3 * v + c, -g(r, c));
+      }
+    }
+  };
+
+  HyperbolicEmbedding out;
+  out.cut_faces = CF;
+  out.original_vertex = Eigen::Map<const Eigen::VectorXi>(cut.original.data(), N);
+  out.cones = cones;
+  out.cut_path = cut.path;
+  Eigen::SparseMatrix<double> A(3 * N, 3 * N);
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  X = InitialEmbedding(cut, cones, orbifold, w, mesh.V());
+  for (int it = 0; it < options.max_iterations; ++it) {
+    assemble();
+    A.setFromTriplets(T.begin(), T.end());
+    if (it == 0) lu.analyzePattern(A);
+    lu.factorize(A);
+    if (lu.info() != Eigen::Success) throw SolveError("hot: factorisation of the hyperbolic Tutte system failed");
+    const Eigen::VectorXd u = lu.solve(rhs);
+    if (lu.info() != Eigen::Success || !u.allFinite())
+      throw SolveError("hot: the hyperbolic Tutte system has no finite solution");
+    Eigen::MatrixX3d next(N, 3);
+    for (int a = 0; a < N; ++a) {
+      Eigen::Vector3d x = u.segment<3>(3 * a);
+      if (!Normalize(&x)) throw SolveError("hot: an iterate left the hyperboloid (vertex " + std::to_string(cut.original[a]) + ")");
+      next.row(a) = x.transpose();
+    }
+    out.iterations = it + 1;
+    out.last_step = 0.0;
+    for (int a = 0; a < N; ++a)
+      out.last_step = std::max(out.last_step, HyperbolicDistance(next.row(a).transpose(), X.row(a).transpose()));
+    X = std::move(next);
+    if (out.last_step < options.tolerance) break;
+  }
+  out.X = X;
+  return out;
+}
+
+Eigen::VectorXd HyperbolicSignedAreas(const HyperbolicEmbedding& e) {
+  const Eigen::MatrixX2d k = e.Klein();
+  Eigen::VectorXd areas(e.cut_faces.rows());
+  for (int f = 0; f < e.cut_faces.rows(); ++f) {
+    const Eigen::RowVector2d a = k.row(e.cut_faces(f, 0)), b = k.row(e.cut_faces(f, 1)), c = k.row(e.cut_faces(f, 2));
+    areas(f) = 0.5 * ((b - a)(0) * (c - a)(1) - (b - a)(1) * (c - a)(0));
+  }
+  return areas;
+}
+
+SurfaceMap ComposeHyperbolicEmbeddings(const HyperbolicEmbedding& A, const HyperbolicEmbedding& B,
+                                       int num_vertices_A, int* located_outside) {
+  if (A.cones.size() != B.cones.size()) throw InputError("hot: the two embeddings have different numbers of cones");
+  const HyperbolicOrbifold orbifold = MakeHyperbolicOrbifold(static_cast<int>(A.cones.size()));
+  const std::vector<Eigen::Matrix3d> tiles = NeighbourTiles(orbifold);
+  const int nf = static_cast<int>(B.cut_faces.rows());
+  // Cone of each face: β = M_f⁻¹ y writes y as a combination of the corners (Lorentz-invariant).
+  std::vector<Eigen::Matrix3d> inverse(nf);
+  for (int f = 0; f < nf; ++f) {
+    Eigen::Matrix3d M;
+    for (int k = 0; k < 3; ++k) M.col(k) = B.X.row(B.cut_faces(f, k)).transpose();
+    inverse[f] = M.inverse();
+  }
+  // Uniform grid over the Klein disk image of B (triangles are straight there).
+  const Eigen::MatrixX2d K = B.Klein();
+  const Eigen::Vector2d lo = K.colwise().minCoeff().transpose(), hi = K.colwise().maxCoeff().transpose();
+  const int g = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(nf)) / 1.5));
+  const Eigen::Vector2d cell_size = (hi - lo) / g;
+  auto cell = [&](double x, int axis) {
+    return std::clamp(static_cast<int>(std::floor((x - lo(axis)) / cell_size(axis))), 0, g - 1);
+  };
+  std::vector<std::vector<int>> cells(g * g);
+  for (int f = 0; f < nf; ++f) {
+    Eigen::Vector2d flo(1e300, 1e300), fhi(-1e300, -1e300);
+    for (int k = 0; k < 3; ++k) {
+      flo = flo.cwiseMin(K.row(B.cut_faces(f, k)).transpose());
+      fhi = fhi.cwiseMax(K.row(B.cut_faces(f, k)).transpose());
+    }
+    for (int i = cell(flo(0), 0); i <= cell(fhi(0), 0); ++i)
+      for (int j = cell(flo(1), 1); j <= cell(fhi(1), 1); ++j) cells[i * g + j].push_back(f);
+  }
+  // Best triangle of B for hyperboloid point y: the largest smallest Klein barycentric (≥ 0 inside).
+  auto locate = [&](const Eigen::Vector3d& y, double* best, SurfacePoint* point) {
+    const Eigen::Vector2d q = y.tail<2>() / y(0);
+    if ((q.array() < lo.array() - 1e-9).any() || (q.array() > hi.array() + 1e-9).any()) return;
+    for (int f : cells[cell(q(0), 0) * g + cell(q(1), 1)]) {
+      const Eigen::Vector3d beta = inverse[f] * y;
+      Eigen::Vector3d klein;  // Klein barycentrics β_k X_k0 / y0 (they sum to 1)
+      for (int k = 0; k < 3; ++k) klein(k) = beta(k) * B.X(B.cut_faces(f, k), 0) / y(0);
+      if (klein.minCoeff() > *best) {
+        *best = klein.minCoeff();
+        point->face = f;
+        point->bary = beta.cwiseMax(0.0) / beta.cwiseMax(0.0).sum();
+      }
+    }
+  };
+  std::vector<SurfacePoint> points(num_vertices_A);
+  int outside = 0;
+  for (int v = 0; v < num_vertices_A; ++v) {
+    const Eigen::Vector3d x = A.X.row(v).transpose();
+    double best = -std::numeric_limits<double>::infinity();
+    for (const Eigen::Matrix3d& h : tiles) {
+      locate(h * x, &best, &points[v]);
+      if (best >= -1e-12) break;
+    }
+    if (points[v].face < 0) throw SolveError("hot: could not locate vertex " + std::to_string(v));
+    if (best < -1e-9) ++outside;
+  }
+  // The cones map exactly onto their partners.
+  for (size_t c = 0; c < A.cones.size(); ++c) {
+    const int target_vertex = B.cones[c];
+    for (int f = 0; f < nf; ++f) {
+      int corner = -1;
+      for (int k = 0; k < 3; ++k)
+        if (B.original_vertex(B.cut_faces(f, k)) == target_vertex) corner = k;
+      if (corner < 0) continue;
+      points[A.cones[c]].face = f;
+      points[A.cones[c]].bary = Eigen::Vector3d::Unit(corner);
+      break;
+    }
+  }
+  if (located_outside) *located_outside = outside;
+  return SurfaceMap(std::move(points));
+}
+
+std::vector<int> ConeCutOrder(const TriangleMesh& mesh, const std::vector<int>& cones) {
+  const int n = static_cast<int>(cones.size());
+  const Eigen::MatrixXd to_cone = LandmarkEdgeDistances(mesh.V(), mesh.F(), cones);
+  Eigen::MatrixXd D(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) D(i, j) = to_cone(cones[i], j);
+  std::vector<int> tour;
+  if (n <= 12) {
+    // Held–Karp over subsets containing cone 0.
+    const int full = 1 << n;
+    std::vector<double> cost(static_cast<size_t>(full) * n, std::numeric_limits<double>::infinity());
+    std::vector<int> parent(static_cast<size_t>(full) * n, -1);
+    cost[1 * n + 0] = 0.0;
+    for (int set = 1; set < full; set += 2)
+      for (int last = 0; last < n; ++last) {
+        const double c = cost[static_cast<size_t>(set) * n + last];
+        if (!(set >> last & 1) || c == std::numeric_limits<double>::infinity()) continue;
+        for (int next = 1; next < n; ++next) {
+          if (set >> next & 1) continue;
+          const size_t key = static_cast<size_t>(set | 1 << next) * n + next;
+          if (c + D(last, next) < cost[key]) cost[key] = c + D(last, next), parent[key] = last;
+        }
+      }
+    int last = 1, set = full - 1;
+    for (int k = 1; k < n; ++k)
+      if (cost[static_cast<size_t>(set) * n + k] + D(k, 0) < cost[static_cast<size_t>(set) * n + last] + D(last, 0))
+        last = k;
+    while (last >= 0) {
+      tour.push_back(last);
+      const int prev = parent[static_cast<size_t>(set) * n + last];
+      set &= ~(1 << last);
+      last = prev;
+    }
+    std::reverse(tour.begin(), tour.end());
+  } else {
+    tour.resize(n);
+    std::iota(tour.begin(), tour.end(), 0);
+    for (bool improved = true; improved;) {  // 2-opt
+      improved = false;
+      for (int i = 0; i + 1 < n; ++i)
+        for (int j = i + 2; j < n; ++j) {
+          const int a = tour[i], b = tour[i + 1], c = tour[j], d = tour[(j + 1) % n];
+          if (a == d) continue;
+          if (D(a, c) + D(b, d) < D(a, b) + D(c, d) - 1e-12) {
+            std::reverse(tour.begin() + i + 1, tour.begin() + j + 1);
+            improved = true;
+          }
+        }
+    }
+  }
+  // Open the tour at its longest leg.
+  int longest = 0;
+  for (int k = 0; k < n; ++k)
+    if (D(tour[k], tour[(k + 1) % n]) > D(tour[longest], tour[(longest + 1) % n])) longest = k;
+  std::rotate(tour.begin(), tour.begin() + (longest + 1) % n, tour.end());
+  return tour;
+}
+
+InitialMaps HotInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
+                           const LandmarkPairs& landmarks, const HotInitOptions& options) {
+  if (landmarks.size() < 3)
+    throw InputError("hot: needs at least 3 landmark pairs (the cones), got " + std::to_string(landmarks.size()));
+  CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
+  CheckClosedGenusZero(source, "hot: " + options.source_name);
+  CheckClosedGenusZero(target, "hot: " + options.target_name);
+  std::vector<int> cs, ct;
+  for (const auto& [a, b] : landmarks.pairs) cs.push_back(a), ct.push_back(b);
+  CheckCones(source, cs, /*forbid_adjacent=*/true, "hot: " + options.source_name + " landmarks (cone k = landmark pair k)");
+  CheckCones(target, ct, /*forbid_adjacent=*/true, "hot: " + options.target_name + " landmarks (cone k = landmark pair k)");
+  const std::vector<int> order = ConeCutOrder(source, cs);
+  std::vector<int> os, ot;
+  for (int k : order) os.push_back(cs[k]), ot.push_back(ct[k]);
+  const HyperbolicEmbedding es = HyperbolicTutteEmbedding(source, os, options.tutte);
+  const HyperbolicEmbedding et = HyperbolicTutteEmbedding(target, ot, options.tutte);
+  InitialMaps maps;
+  maps.forward = ComposeHyperbolicEmbeddings(es, et, source.num_vertices());
+  maps.backward = ComposeHyperbolicEmbeddings(et, es, target.num_vertices());
+  return maps;
+}
+
+}  // namespace libmatch
+

@@ -1,0 +1,170 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "init_test_meshes.h"
+#include "libmatch/eval/distortion.h"
+#include "libmatch/init/hyperbolic_orbifold.h"
+#include "libmatch/init/initial_maps.h"
+#include "libmatch/mesh/generators.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace {
+
+using testing::MatchingPair;
+using testing::MeanMapError;
+
+const Eigen::Matrix3d kJ = Eigen::Vector3d(-1, 1, 1).asDiagonal();
+
+// Interior angle at a of the geodesic triangle (a, b, c) on the hyperboloid, from the tangent
+// directions b − cosh d(a,b)·a (and likewise for c), measured with the Minkowski metric.
+double Angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d tb = b + MinkowskiDot(a, b) * a, tc = c + MinkowskiDot(a, c) * a;
+  return std::acos(std::clamp(MinkowskiDot(tb, tc) / std::sqrt(MinkowskiDot(tb, tb) * MinkowskiDot(tc, tc)), -1.0, 1.0));
+}
+
+double HyperbolicArea(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  return M_PI - Angle(a, b, c) - Angle(b, c, a) - Angle(c, a, b);  // Gauss–Bonnet, curvature −1
+}
+
+TEST(HyperbolicOrbifold, PolygonGluingsAreIsometriesPairingTheCutSides) {
+  for (int n : {3, 4, 5, 7, 12}) {
+    const HyperbolicOrbifold o = MakeHyperbolicOrbifold(n);
+    ASSERT_EQ(static_cast<int>(o.corners.size()), 2 * n - 2);
+    ASSERT_EQ(static_cast<int>(o.gluings.size()), n - 1);
+    const int p = o.cone_order;
+    EXPECT_GT(n * (1.0 - 1.0 / p), 2.0) << n;  // hyperbolic
+    for (const auto& x : o.corners) EXPECT_NEAR(MinkowskiDot(x, x), -1.0, 1e-9);
+    for (int s = 0; s + 1 < n; ++s) {
+      const Eigen::Matrix3d& g = o.gluings[s];
+      EXPECT_LT((g.transpose() * kJ * g - kJ).cwiseAbs().maxCoeff(), 1e-9);  // Lorentz
+      EXPECT_NEAR(g.determinant(), 1.0, 1e-9);                                // orientation kept
+      EXPECT_GT(g(0, 0), 0.0);                                                // future kept
+      // Side s (cone s → s+1) goes onto its copy, endpoint to endpoint (the end cones are their own copies).
+      const Eigen::Vector3d from = o.cone(s), to = o.cone(s + 1);
+      const Eigen::Vector3d from_copy = s == 0 ? o.cone(0) : o.cone_copy(s);
+      const Eigen::Vector3d to_copy = s + 2 == n ? o.cone(n - 1) : o.cone_copy(s + 1);
+      EXPECT_LT((g * from - from_copy).norm(), 1e-9) << n << " " << s;
+      EXPECT_LT((g * to - to_copy).norm(), 1e-9) << n << " " << s;
+    }
+    // Interior angles: π/p at the doubled corners, 2π/p at the two end cones, so every cone of the
+    // orbifold has angle 2π/p; the area is the orbifold's, 2π(n(1 − 1/p) − 2).
+    const int m = 2 * n - 2;
+    double area = 0.0;
+    for (int k = 0; k < m; ++k) {
+      const double angle = Angle(o.corners[k], o.corners[(k + 1) % m], o.corners[(k + m - 1) % m]);
+      EXPECT_NEAR(angle, (k == 0 || k == n - 1 ? 2.0 : 1.0) * M_PI / p, 1e-9) << n << " corner " << k;
+      if (k > 0 && k + 1 < m) area += HyperbolicArea(o.corners[0], o.corners[k], o.corners[k + 1]);
+    }
+    EXPECT_NEAR(area, 2 * M_PI * (n * (1.0 - 1.0 / p) - 2.0), 1e-9) << n;
+    const std::vector<Eigen::Matrix3d> tiles = NeighbourTiles(o);
+    EXPECT_LT((tiles[0] - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    EXPECT_GE(static_cast<int>(tiles.size()), 2 * n - 1);  // at least one tile across each side
+  }
+}
+
+std::vector<int> SourceCones(const LandmarkPairs& lm, bool source) {
+  std::vector<int> c;
+  for (const auto& [a, b] : lm.pairs) c.push_back(source ? a : b);
+  return c;
+}
+
+// Injective, cones pinned, seam copies the seam isometry of their originals, harmonic (each free
+// vertex the weighted hyperbolic centroid of its neighbours, up to the iteration's tolerance),
+// and a fundamental domain: the triangles' hyperbolic areas add up to the orbifold's.
+TEST(HyperbolicOrbifold, EmbeddingIsInjectiveSeamlessAndCoversOneTile) {
+  const MatchingPair pair = testing::MakeEllipsoidPair(3, 4, 6, /*bumps=*/true);
+  for (const TriangleMesh* mesh : {&pair.source, &pair.target}) {
+    const std::vector<int> cones = SourceCones(pair.landmarks, mesh == &pair.source);
+    const int n = static_cast<int>(cones.size());
+    const HyperbolicEmbedding e = HyperbolicTutteEmbedding(*mesh, cones);
+    const HyperbolicOrbifold o = MakeHyperbolicOrbifold(n);
+    std::printf("hot embedding: %d iterations, last step %.2e\n", e.iterations, e.last_step);
+    EXPECT_LT(e.last_step, 1e-9);
+    EXPECT_GT(HyperbolicSignedAreas(e).minCoeff(), 0.0);
+    for (int s = 0; s < n; ++s) EXPECT_LT((e.X.row(cones[s]).transpose() - o.cone(s)).norm(), 1e-12);
+    double area = 0.0;
+    for (int f = 0; f < e.cut_faces.rows(); ++f)
+      area += HyperbolicArea(e.X.row(e.cut_faces(f, 0)).transpose(), e.X.row(e.cut_faces(f, 1)).transpose(),
+                             e.X.row(e.cut_faces(f, 2)).transpose());
+    EXPECT_NEAR(area, 2 * M_PI * (n * (1.0 - 1.0 / o.cone_order) - 2.0), 1e-6);
+    const int nv = mesh->num_vertices();
+    for (int c = nv; c < e.X.rows(); ++c) {
+      const Eigen::Vector3d x = e.X.row(e.original_vertex(c)).transpose(), y = e.X.row(c).transpose();
+      double d = 1e300;
+      for (const Eigen::Matrix3d& g : o.gluings) d = std::min(d, (y - g * x).norm());
+      for (int s = 0; s < n; ++s) d = std::min(d, (y - o.cone_copy(std::clamp(s, 1, n - 2))).norm());
+      EXPECT_LT(d, 1e-8) << c;
+    }
+  }
+}
+
+TEST(HyperbolicOrbifold, MapsLandmarksExactlyAndIsBijectiveUpToDiscretisation) {
+  for (int num_landmarks : {3, 4, 6}) {
+    const MatchingPair pair = testing::MakeEllipsoidPair(3, 4, num_landmarks, /*bumps=*/true);
+    const InitialMaps maps = HotInitialMaps(pair.source, pair.target, pair.landmarks);
+    maps.forward.Check(pair.target.num_faces());
+    maps.backward.Check(pair.source.num_faces());
+    for (const auto& [s, t] : pair.landmarks.pairs) {
+      EXPECT_LT((maps.forward[s].Evaluate(pair.target.V(), pair.target.F()) - pair.target.V().row(t)).norm(), 1e-12);
+      EXPECT_LT((maps.backward[t].Evaluate(pair.source.V(), pair.source.F()) - pair.source.V().row(s)).norm(), 1e-12);
+    }
+    const OrientationCheck fwd = CheckOrientation(pair.source, pair.target, maps.forward);
+    const OrientationCheck bwd = CheckOrientation(pair.target, pair.source, maps.backward);
+    EXPECT_LE(fwd.num_flipped, 0.005 * pair.source.num_faces()) << num_landmarks;
+    EXPECT_LE(bwd.num_flipped, 0.005 * pair.target.num_faces()) << num_landmarks;
+    const double ef = MeanMapError(maps.forward, pair.target, pair.truth_forward);
+    const double eb = MeanMapError(maps.backward, pair.source, pair.truth_backward);
+    std::printf("hot, %d landmarks: forward %.4f backward %.4f, flipped %d / %d\n", num_landmarks, ef, eb,
+                fwd.num_flipped, bwd.num_flipped);
+    EXPECT_LT(ef, 0.05) << num_landmarks;
+    EXPECT_LT(eb, 0.05) << num_landmarks;
+    EXPECT_LT(ef, MeanMapError(maps.forward, pair.target, pair.truth_forward_mirrored));
+  }
+}
+
+TEST(HyperbolicOrbifold, RefusesBadInputWithClearMessages) {
+  const MatchingPair pair = testing::MakeEllipsoidPair(2, 2, 4);
+  auto message = [](auto&& f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  LandmarkPairs two;
+  two.pairs = {pair.landmarks.pairs[0], pair.landmarks.pairs[1]};
+  EXPECT_NE(message([&] { HotInitialMaps(pair.source, pair.target, two); }).find("at least 3"), std::string::npos);
+  LandmarkPairs repeated = pair.landmarks;
+  repeated.pairs[2].first = repeated.pairs[0].first;
+  EXPECT_NE(message([&] { HotInitialMaps(pair.source, pair.target, repeated); }).find("pair"), std::string::npos);
+  // Adjacent cones: landmark 3 moved next to landmark 1 on the source.
+  LandmarkPairs adjacent = pair.landmarks;
+  const int a = adjacent.pairs[1].first;
+  for (int e = 0; e < pair.source.num_edges(); ++e)
+    if (pair.source.edges()(e, 0) == a) adjacent.pairs[3].first = pair.source.edges()(e, 1);
+  const std::string adj = message([&] { HotInitialMaps(pair.source, pair.target, adjacent); });
+  EXPECT_NE(adj.find("adjacent"), std::string::npos) << adj;
+  EXPECT_NE(adj.find("cones 1 and 3"), std::string::npos) << adj;
+  const testing::MatchingPair torus = testing::MakeTorusPair(12, 6, 12, 6);
+  HotInitOptions named;
+  named.source_name = "torus.off";
+  const std::string genus = message([&] { HotInitialMaps(torus.source, torus.target, torus.landmarks, named); });
+  EXPECT_NE(genus.find("torus.off"), std::string::npos) << genus;
+  EXPECT_NE(genus.find("genus 1"), std::string::npos) << genus;
+  const TriangleMesh disk = MakeGrid(6, 6);
+  LandmarkPairs three;
+  three.pairs = {{0, 0}, {14, 14}, {28, 28}};
+  const std::string open = message([&] { HotInitialMaps(disk, disk, three); });
+  EXPECT_NE(open.find("boundary"), std::string::npos) << open;
+}
+
+TEST(HyperbolicOrbifold, IsSelectedByName) {
+  EXPECT_EQ(ParseInitMethod("hot"), InitMethod::kHot);
+  EXPECT_STREQ(InitMethodName(InitMethod::kHot), "hot");
+}
+
+}  // namespace
+}  // namespace libmatch

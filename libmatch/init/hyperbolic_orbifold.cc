@@ -3,7 +3,6 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
 
 #include <algorithm>
 #include <cmath>
@@ -207,86 +206,89 @@ HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh, const std
   Eigen::MatrixX3d w(F.rows(), 3);  // w(f, k): half weight of edge (F(f,k), F(f,k+1))
   for (int f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) w(f, k) = 0.5 * edge_weight(F(f, k), F(f, (k + 1) % 3));
-  std::vector<char> is_copy(N, 0);
-  std::vector<Eigen::Matrix3d> to_original(N, Eigen::Matrix3d::Identity());  // g_s⁻¹ for copies
+  // Gluing of each cut vertex: g_s for the copies on segment s, identity for the others.
+  std::vector<Eigen::Matrix3d> gluing(N, Eigen::Matrix3d::Identity());
   for (int v = 0; v < n; ++v)
-    if (cut.copy_of[v] >= 0 && cut.segment_of[v] >= 0) {
-      is_copy[cut.copy_of[v]] = 1;
-      to_original[cut.copy_of[v]] = LorentzInverse(orbifold.gluings[cut.segment_of[v]]);
-    }
+    if (cut.copy_of[v] >= 0 && cut.segment_of[v] >= 0) gluing[cut.copy_of[v]] = orbifold.gluings[cut.segment_of[v]];
+  // Unknowns: a tangent step δ ∈ R² per free input vertex (its copy moves with it).
+  std::vector<int> unknown(n, -1);
+  int num_unknowns = 0;
+  for (int v = 0; v < n; ++v)
+    if (pinned[v] < 0) unknown[v] = num_unknowns++;
 
-  // Assembly with the coefficients of the current positions X. The
-  // triplets come in the same order every time, so the sparsity pattern is analysed once.
-  Eigen::MatrixX3d X;
-  std::vector<Eigen::Triplet<double>> T;
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(3 * N);
-  auto assemble = [&]() {
-    T.clear();
-    for (int a = 0; a < N; ++a)
-      if (pinned[a] >= 0) {
-        for (int r = 0; r < 3; ++r) T.emplace_back(3 * a + r, 3 * a + r, 1.0);
-        rhs.segment<3>(3 * a) = orbifold.corners[pinned[a]];
-      }
-    for (int f = 0; f < F.rows(); ++f)
-      for (int k = 0; k < 3; ++k) {
-        const int I = CF(f, k);
-        const int v = cut.original[I];
-        if (pinned[I] >= 0 || pinned[v] >= 0) continue;
-        const int Js[2] = {CF(f, (k + 1) % 3), CF(f, (k + 2) % 3)};
-        const double ws[2] = {w(f, k), w(f, (k + 2) % 3)};
-        for (int s = 0; s < 2; ++s) {
-          const double d = HyperbolicDistance(X.row(I).transpose(), X.row(Js[s]).transpose());
-          const double wt = d > 1e-8 ? ws[s] * d / std::sinh(d) : ws[s];
-          const double diag = wt * std::cosh(d);
-          // Row of v: + w̃ X_J (in v's frame) − w̃ cosh d X_v.
-          const Eigen::Matrix3d& M = to_original[I];
-          for (int r = 0; r < 3; ++r) {
-            T.emplace_back(3 * v + r, 3 * v + r, -diag);
-            for (int c = 0; c < 3; ++c)
-              if (is_copy[I] || r == c) T.emplace_back(3 * v + r, 3 * Js[s] + c, wt * M(r, c));
-          }
-        }
-      }
-    // Gluing rows: X_copy − g_s X_original = 0.
-    for (int v = 0; v < n; ++v) {
-      const int C = cut.copy_of[v];
-      if (C < 0 || pinned[C] >= 0) continue;
-      const Eigen::Matrix3d& g = orbifold.gluings[cut.segment_of[v]];
-      for (int r = 0; r < 3; ++r) {
-        T.emplace_back(3 * C + r, 3 * C + r, 1.0);
-        for (int c = 0; c < 3; ++c) T.emplace_back(3 * C + r, 3 * v + c, -g(r, c));
-      }
-    }
-  };
-
+  // Newton-type steps on the centroid condition. With B_i a Minkowski-orthonormal basis of the
+  // tangent plane at X_i and X_j + B_j δ_j the moved neighbours, the tangential part of
+  // Σ_j w̃_ij X_j − c_i X_i = 0 (c_i = Σ_j w̃_ij cosh d_ij) is
+  //   c_i δ_i − Σ_j w̃_ij (B_iᵀ J B_j) δ_j = B_iᵀ J Σ_j w̃_ij X_j,
+  // a symmetric positive definite system (the Hessian of the hyperbolic Dirichlet energy up to
+  // the O(d²) variation of the coefficients, so convergence is nearly quadratic). A copy's basis
+  // is its original's moved by the gluing, so δ is shared across the seam.
   HyperbolicEmbedding out;
   out.cut_faces = CF;
   out.original_vertex = Eigen::Map<const Eigen::VectorXi>(cut.original.data(), N);
   out.cones = cones;
   out.cut_path = cut.path;
-  Eigen::SparseMatrix<double> A(3 * N, 3 * N);
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-  X = InitialEmbedding(cut, cones, orbifold, w, mesh.V());
-  for (int it = 0; it < options.max_iterations; ++it) {
-    assemble();
-    A.setFromTriplets(T.begin(), T.end());
-    if (it == 0) lu.analyzePattern(A);
-    lu.factorize(A);
-    if (lu.info() != Eigen::Success) throw SolveError("hot: factorisation of the hyperbolic Tutte system failed");
-    const Eigen::VectorXd u = lu.solve(rhs);
-    if (lu.info() != Eigen::Success || !u.allFinite())
-      throw SolveError("hot: the hyperbolic Tutte system has no finite solution");
-    Eigen::MatrixX3d next(N, 3);
-    for (int a = 0; a < N; ++a) {
-      Eigen::Vector3d x = u.segment<3>(3 * a);
-      if (!Normalize(&x)) throw SolveError("hot: an iterate left the hyperboloid (vertex " + std::to_string(cut.original[a]) + ")");
-      next.row(a) = x.transpose();
+  Eigen::MatrixX3d X = InitialEmbedding(cut, cones, orbifold, w, mesh.V());
+  std::vector<Eigen::Matrix<double, 3, 2>> B(N);
+  std::vector<Eigen::Triplet<double>> T;
+  Eigen::SparseMatrix<double> A(2 * num_unknowns, 2 * num_unknowns);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  for (int it = 0; it < options.max_iterations && num_unknowns > 0; ++it) {
+    for (int v = 0; v < n; ++v) {
+      const Eigen::Vector3d x = X.row(v).transpose();
+      Eigen::Vector3d b1 = Eigen::Vector3d::UnitY() + x(1) * x;  // projections of e1, e2 (⟨e, x⟩ = x_e)
+      b1 /= std::sqrt(MinkowskiDot(b1, b1));
+      Eigen::Vector3d b2 = Eigen::Vector3d::UnitZ() + x(2) * x;
+      b2 -= MinkowskiDot(b2, b1) * b1;
+      b2 /= std::sqrt(MinkowskiDot(b2, b2));
+      B[v] << b1, b2;
     }
-    out.iterations = it + 1;
+    for (int I = n; I < N; ++I) B[I] = gluing[I] * B[cut.original[I]];
+    T.clear();
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * num_unknowns);
+    for (int f = 0; f < F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int I = CF(f, k);
+        const int row = unknown[cut.original[I]];
+        if (row < 0) continue;
+        const int Js[2] = {CF(f, (k + 1) % 3), CF(f, (k + 2) % 3)};
+        const double ws[2] = {w(f, k), w(f, (k + 2) % 3)};
+        const Eigen::Matrix<double, 2, 3> BtJ = B[I].transpose() * kMinkowski;
+        for (int s = 0; s < 2; ++s) {
+          const Eigen::Vector3d xj = X.row(Js[s]).transpose();
+          const double d = HyperbolicDistance(X.row(I).transpose(), xj);
+          const double wt = d > 1e-8 ? ws[s] * d / std::sinh(d) : ws[s];
+          const double c = wt * std::cosh(d);
+          rhs.segment<2>(2 * row) += wt * BtJ * xj;
+          for (int r = 0; r < 2; ++r) T.emplace_back(2 * row + r, 2 * row + r, c);
+          const int col = unknown[cut.original[Js[s]]];
+          if (col < 0) continue;
+          const Eigen::Matrix2d block = -wt * BtJ * B[Js[s]];
+          for (int r = 0; r < 2; ++r)
+            for (int q = 0; q < 2; ++q) T.emplace_back(2 * row + r, 2 * col + q, block(r, q));
+        }
+      }
+    A.setFromTriplets(T.begin(), T.end());
+    if (it == 0) ldlt.analyzePattern(A);
+    ldlt.factorize(A);
+    if (ldlt.info() != Eigen::Success) throw SolveError("hot: factorisation of the hyperbolic Tutte system failed");
+    const Eigen::VectorXd delta = ldlt.solve(rhs);
+    if (!delta.allFinite()) throw SolveError("hot: the hyperbolic Tutte system has no finite solution");
+    // Move along the geodesics: X ← cosh|t| X + sinh|t| t/|t|, t = B δ.
     out.last_step = 0.0;
-    for (int a = 0; a < N; ++a)
-      out.last_step = std::max(out.last_step, HyperbolicDistance(next.row(a).transpose(), X.row(a).transpose()));
-    X = std::move(next);
+    for (int v = 0; v < n; ++v) {
+      if (unknown[v] < 0) continue;
+      const Eigen::Vector2d dv = delta.segment<2>(2 * unknown[v]);
+      const double len = dv.norm();
+      out.last_step = std::max(out.last_step, len);
+      if (len == 0.0) continue;
+      Eigen::Vector3d x = std::cosh(len) * X.row(v).transpose() + std::sinh(len) / len * (B[v] * dv);
+      if (!Normalize(&x)) throw SolveError("hot: an iterate left the hyperboloid (vertex " + std::to_string(v) + ")");
+      X.row(v) = x.transpose();
+    }
+    for (int I = n; I < N; ++I)
+      if (pinned[I] < 0) X.row(I) = (gluing[I] * X.row(cut.original[I]).transpose()).transpose();
+    out.iterations = it + 1;
     if (out.last_step < options.tolerance) break;
   }
   out.X = X;

@@ -45,6 +45,7 @@ const char* kUsage =
     "                              (2,2,2,2): 4 cones of order 2\n"
     "HOT (hyperbolic orbifold Tutte; both meshes closed and genus 0): every landmark pair is a\n"
     "  cone (at least 3, distinct, not adjacent); the maps are bijective and landmark-exact\n"
+    "  --hot-weights cotangent|mean-value|uniform   Tutte edge weights (default mean-value)\n"
     "Nearest options:\n"
     "  --alignment none|landmarks|icp|landmarks+icp   rigid alignment first (default icp)\n"
     "  --allow-reflection          let the alignment mirror the source\n"
@@ -85,6 +86,7 @@ int Run(int argc, char** argv) {
   bool select_guidance = false;
   NearestInitOptions nearest;
   OrbifoldType orbifold_type = OrbifoldType::k442;
+  TutteWeights hot_weights = TutteWeights::kMeanValue;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -126,6 +128,13 @@ int Run(int argc, char** argv) {
       if (v == "442") orbifold_type = OrbifoldType::k442;
       else if (v == "2222") orbifold_type = OrbifoldType::k2222;
       else throw InputError("--orbifold expects 442 or 2222, got '" + v + "'");
+    }
+    else if (arg == "--hot-weights") {
+      const std::string v = value();
+      if (v == "cotangent") hot_weights = TutteWeights::kCotangent;
+      else if (v == "mean-value") hot_weights = TutteWeights::kMeanValue;
+      else if (v == "uniform") hot_weights = TutteWeights::kUniform;
+      else throw InputError("--hot-weights expects cotangent, mean-value or uniform, got '" + v + "'");
     }
     else if (arg == "--allow-reflection") nearest.icp.allow_reflection = true;
     else throw InputError("unknown option '" + arg + "' (see --help)");
@@ -183,6 +192,7 @@ int Run(int argc, char** argv) {
   init.spectral = spectral;
   init.nearest = nearest;
   init.orbifold = orbifold_type;
+  init.hot.tutte.weights = hot_weights;
   init.hot.source_name = source_path;
   init.hot.target_name = target_path;
   const auto t0 = std::chrono::steady_clock::now();

@@ -44,6 +44,37 @@ int ConeOrderFor(int n) {
   return p;
 }
 
+// w(f, k): the share of face f in the weight of its edge (F(f,k), F(f,k+1)); the shares of the
+// two faces at an edge sum to the (symmetric, positive) edge weight.
+Eigen::MatrixX3d FaceEdgeWeights(const TriangleMesh& mesh, const HyperbolicTutteOptions& options) {
+  const Faces& F = mesh.F();
+  const Vertices& V = mesh.V();
+  Eigen::MatrixX3d w(F.rows(), 3);
+  if (options.weights == TutteWeights::kUniform) {
+    w.setConstant(0.5);
+  } else if (options.weights == TutteWeights::kCotangent) {
+    const Eigen::SparseMatrix<double> L = CotangentLaplacian(V, F);
+    for (int f = 0; f < F.rows(); ++f)
+      for (int k = 0; k < 3; ++k)
+        w(f, k) = 0.5 * std::max(-L.coeff(F(f, k), F(f, (k + 1) % 3)), options.min_weight);
+  } else {
+    // Mean value: corner i of the face adds tan(θ_i/2)/|x_i − x_j| to w_ij; symmetrised.
+    for (int f = 0; f < F.rows(); ++f) {
+      Eigen::Vector3d half_tan;
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::RowVector3d a = V.row(F(f, (k + 1) % 3)) - V.row(F(f, k)), b = V.row(F(f, (k + 2) % 3)) - V.row(F(f, k));
+        const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
+        half_tan(k) = std::max(std::tan(0.5 * angle), 1e-12);
+      }
+      for (int k = 0; k < 3; ++k) {
+        const double len = std::max((V.row(F(f, (k + 1) % 3)) - V.row(F(f, k))).norm(), 1e-300);
+        w(f, k) = 0.5 * (half_tan(k) + half_tan((k + 1) % 3)) / len;
+      }
+    }
+  }
+  return w;
+}
+
 // Starting positions (the reference's "pseudo-Tutte"): the cut's sides pinned on the straight
 // Klein-model segments between their corners of Π (spaced by edge length along the path), the
 // copies at the gluing's images, the rest by Tutte's equations in Klein coordinates, where
@@ -199,13 +230,7 @@ HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh, const std
     pinned[cones[s]] = s;
     if (s > 0 && s + 1 < m) pinned[cut.copy_of[cones[s]]] = 2 * m - 2 - s;
   }
-  // Edge weights: cotangent weights ½(cot α + cot β), raised to min_weight; each face carries
-  // half of each of its edges' weights (the two halves sum to the edge weight).
-  const Eigen::SparseMatrix<double> L = CotangentLaplacian(mesh.V(), F);
-  auto edge_weight = [&](int a, int b) { return std::max(-L.coeff(a, b), options.min_weight); };
-  Eigen::MatrixX3d w(F.rows(), 3);  // w(f, k): half weight of edge (F(f,k), F(f,k+1))
-  for (int f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) w(f, k) = 0.5 * edge_weight(F(f, k), F(f, (k + 1) % 3));
+  const Eigen::MatrixX3d w = FaceEdgeWeights(mesh, options);
   // Gluing of each cut vertex: g_s for the copies on segment s, identity for the others.
   std::vector<Eigen::Matrix3d> gluing(N, Eigen::Matrix3d::Identity());
   for (int v = 0; v < n; ++v)

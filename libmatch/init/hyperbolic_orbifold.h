@@ -11,7 +11,7 @@
 //
 // The embedding: the mesh is cut through the cones (cone_cut.h), cones and their copies are pinned
 // at the vertices of Π, every other vertex is the weighted hyperbolic centroid of its neighbours
-// (Σ_j w_ij log_x_i(x_j) = 0, positive weights: cotangents clamped from below as in the reference),
+// (Σ_j w_ij log_x_i(x_j) = 0, positive symmetric weights: mean-value by default, see TutteWeights),
 // and the two sides of each cut segment satisfy x_copy = g_s(x_original) — the seams are free.
 // Points are kept on the hyperboloid model {X ∈ R³: −X0² + X1² + X2² = −1, X0 > 0}, where the
 // isometries are linear (Lorentz matrices) and the centroid condition reads
@@ -55,7 +55,14 @@ std::vector<Eigen::Matrix3d> NeighbourTiles(const HyperbolicOrbifold& orbifold);
 double MinkowskiDot(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 double HyperbolicDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
+// Positive edge weights of the Tutte equations. kMeanValue (default): Floater's mean-value
+// weights, symmetrised; kCotangent: ½(cot α + cot β) raised to min_weight (the reference's
+// choice); kUniform: 1 per edge. Mean-value weights gave lower errors and far fewer degenerate
+// mapped triangles than cotangents on FAUST_r and TOSCA (BENCHMARKS.md, "HOT initial maps").
+enum class TutteWeights { kCotangent, kMeanValue, kUniform };
+
 struct HyperbolicTutteOptions {
+  TutteWeights weights = TutteWeights::kMeanValue;
   int max_iterations = 40;
   double tolerance = 1e-9;      // stop when no vertex moved farther (hyperbolic distance)
   double min_weight = 1e-2;     // cotangent edge weights below this are raised to it (positivity)

@@ -118,8 +118,8 @@ TEST(HyperbolicOrbifold, MapsLandmarksExactlyAndIsBijectiveUpToDiscretisation) {
     const double eb = MeanMapError(maps.backward, pair.source, pair.truth_backward);
     std::printf("hot, %d landmarks: forward %.4f backward %.4f, flipped %d / %d\n", num_landmarks, ef, eb,
                 fwd.num_flipped, bwd.num_flipped);
-    EXPECT_LT(ef, 0.05) << num_landmarks;
-    EXPECT_LT(eb, 0.05) << num_landmarks;
+    EXPECT_LT(ef, 0.03) << num_landmarks;
+    EXPECT_LT(eb, 0.03) << num_landmarks;
     EXPECT_LT(ef, MeanMapError(maps.forward, pair.target, pair.truth_forward_mirrored));
   }
 }

@@ -129,7 +129,7 @@ TEST(Config, SpectralSizesAreChecked) {
   EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"initial_map.spectral.landmark_guidance=auto"}); })
                 .find("none, moderate, strong, select"), std::string::npos);
   EXPECT_EQ(LoadMatchConfig(path, {"initial_map.spectral.landmark_guidance=select"}).initial_map.landmark_guidance,
-            "select");
+            "select");  EXPECT_EQ(LoadMatchConfig(path, {"initial_map.method=hot"}).initial_map.method, "hot");
 }
 
 // Every field the resolved config contains is documented in the reference text.

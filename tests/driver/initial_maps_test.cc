@@ -1,4 +1,4 @@
-// The driver's spectral initial maps with landmark guidance (initial_map.spectral.landmark_guidance).
+// The driver's built-in initial maps: spectral with landmark guidance (initial_map.spectral.landmark_guidance), hot.
 #include "libmatch/driver/initial_maps.h"
 
 #include <gtest/gtest.h>
@@ -71,6 +71,19 @@ TEST(DriverInitialMaps, SelectReturnsOneCandidateExactly) {
   const InitialMapPair named = Build(name);
   EXPECT_TRUE(SameMap(selected.P, named.P));
   EXPECT_TRUE(SameMap(selected.Q, named.Q));
+}
+
+TEST(DriverInitialMaps, HotUsesEveryLandmarkAsAnExactCone) {
+  MatchConfig config = Case().config;
+  config.initial_map.method = "hot";
+  const InitialMapPair hot = BuildInitialMaps(config, Case().source, Case().target);
+  EXPECT_NE(hot.description.find("hot initial maps from 6 landmarks"), std::string::npos) << hot.description;
+  const Vertices at = hot.P.Apply(Case().target.V(), Case().target.F());
+  const Vertices back = hot.Q.Apply(Case().source.V(), Case().source.F());
+  for (const auto& [s, t] : Case().landmarks) {
+    EXPECT_LT((at.row(s) - Case().target.V().row(t)).norm(), 1e-12) << "landmark " << s;
+    EXPECT_LT((back.row(t) - Case().source.V().row(s)).norm(), 1e-12) << "landmark " << s;
+  }
 }
 
 }  // namespace

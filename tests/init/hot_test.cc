@@ -144,7 +144,8 @@ TEST(HyperbolicOrbifold, RefusesBadInputWithClearMessages) {
   LandmarkPairs adjacent = pair.landmarks;
   const int a = adjacent.pairs[1].first;
   for (int e = 0; e < pair.source.num_edges(); ++e)
-    if (pair.source.edges()(e, 0) == a) adjacent.pairs[3].first = pair.source.edges()(e, 1);
+    for (int k = 0; k < 2; ++k)
+      if (pair.source.edges()(e, k) == a) adjacent.pairs[3].first = pair.source.edges()(e, 1 - k);
   const std::string adj = message([&] { HotInitialMaps(pair.source, pair.target, adjacent); });
   EXPECT_NE(adj.find("adjacent"), std::string::npos) << adj;
   EXPECT_NE(adj.find("cones 1 and 3"), std::string::npos) << adj;

@@ -3,6 +3,8 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
+#include <tuple>
 #include <string>
 #include <sys/wait.h>
 
@@ -39,7 +41,7 @@ class InitMapApp : public ::testing::Test {
 };
 
 TEST_F(InitMapApp, EveryMethodWritesReadableMapsInBothDirections) {
-  for (const std::string method : {"spectral --fmap-size 20 --zoomout 10:40", "nearest", "orbifold"}) {
+  for (const std::string method : {"spectral --fmap-size 20 --zoomout 10:40", "nearest", "orbifold", "hot"}) {
     const std::string out = dir_ + "/P.map", rev = dir_ + "/Q.map";
     std::remove(out.c_str());
     std::remove(rev.c_str());
@@ -69,6 +71,51 @@ TEST_F(InitMapApp, BadInputExitsWithCode2) {
   EXPECT_EQ(RunInitMap("--source " + dir_ + "/torus.off --target " + dir_ + "/torus.off --method orbifold "
                        "--landmarks " + dir_ + "/torus_pairs.txt --output " + dir_ + "/x.map"),
             kExitBadInput);
+}
+
+// init-map's exit code and what it printed on stderr.
+std::pair<int, std::string> RunInitMapCapture(const std::string& args, const std::string& log) {
+  const std::string command = std::string(LIBMATCH_BINARY_DIR) + "/bin/init-map " + args + " > /dev/null 2> " + log;
+  const int status = std::system(command.c_str());
+  std::ifstream in(log);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
+          std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>())};
+}
+
+TEST_F(InitMapApp, HotRefusesBadInputNamingTheFileOrLandmark) {
+  const std::string log = dir_ + "/err.txt", out = dir_ + "/hot.map";
+  const TriangleMesh torus = MakeTorus(12, 8);
+  WriteMesh(dir_ + "/torus.off", torus.V(), torus.F());
+  std::ofstream(dir_ + "/torus_pairs.txt") << "0 0\n20 20\n50 50\n";
+  auto [code, err] = RunInitMapCapture("--source " + dir_ + "/s.off --target " + dir_ + "/torus.off --method hot --landmarks " +
+                                           dir_ + "/torus_pairs.txt --output " + out, log);
+  EXPECT_EQ(code, kExitBadInput);
+  EXPECT_NE(err.find(dir_ + "/torus.off"), std::string::npos) << err;
+  EXPECT_NE(err.find("genus 1"), std::string::npos) << err;
+  std::ofstream(dir_ + "/two.txt") << pair_.landmarks.pairs[0].first << " " << pair_.landmarks.pairs[0].second << "\n"
+                                   << pair_.landmarks.pairs[1].first << " " << pair_.landmarks.pairs[1].second << "\n";
+  std::tie(code, err) = RunInitMapCapture("--source " + dir_ + "/s.off --target " + dir_ + "/t.off --method hot --landmarks " +
+                                              dir_ + "/two.txt --output " + out, log);
+  EXPECT_EQ(code, kExitBadInput);
+  EXPECT_NE(err.find("at least 3"), std::string::npos) << err;
+  // Landmark pair 2 moved onto a neighbour of landmark pair 0 on the target.
+  const int a = pair_.landmarks.pairs[0].second;
+  int neighbour = -1;
+  for (int e = 0; e < pair_.target.num_edges(); ++e)
+    for (int k = 0; k < 2; ++k)
+      if (pair_.target.edges()(e, k) == a) neighbour = pair_.target.edges()(e, 1 - k);
+  ASSERT_GE(neighbour, 0);
+  std::ofstream adjacent(dir_ + "/adjacent.txt");
+  for (int k = 0; k < pair_.landmarks.size(); ++k)
+    adjacent << pair_.landmarks.pairs[k].first << " " << (k == 2 ? neighbour : pair_.landmarks.pairs[k].second) << "\n";
+  adjacent.close();
+  std::tie(code, err) = RunInitMapCapture("--source " + dir_ + "/s.off --target " + dir_ + "/t.off --method hot --landmarks " +
+                                              dir_ + "/adjacent.txt --output " + out, log);
+  EXPECT_EQ(code, kExitBadInput);
+  EXPECT_NE(err.find(dir_ + "/t.off"), std::string::npos) << err;
+  EXPECT_NE(err.find("cones 0 and 2"), std::string::npos) << err;
+  EXPECT_NE(err.find("adjacent"), std::string::npos) << err;
+  EXPECT_FALSE(std::ifstream(out).good());  // nothing written
 }
 
 }  // namespace

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# Initial maps from HOT against the other initializers (nearest, orbifold, spectral) on FAUST_r,
+# TOSCA man<->woman and SHREC'07, through the programs (init-map + evaluate). One Markdown row per
+# pair and method: mean / median geodesic error of P, mean against the mirrored ground truth,
+# flipped mapped triangles, worst-region error (mean over the 10 % worst measured vertices),
+# init-map wall time (both directions, file reading included).
+#   benchmarks/hot_init_report.sh [BUILD_DIR] [DATA_DIR] [faust|tosca|shrec ...]
+set -euo pipefail
+B=${1:-build}/bin
+DATA=${2:-../shared/data}
+shift $(( $# > 2 ? 2 : $# )) || true
+SETS=${*:-faust tosca shrec}
+OUT=$(mktemp -d)
+trap 'rm -rf "$OUT"' EXIT
+
+row() {  # name method src tgt init-args eval-args
+  local name=$1 method=$2 src=$3 tgt=$4 init_args=$5 eval_args=$6
+  local t0 t1 margs=$method
+  [ "$method" = nearest ] && margs="nearest --alignment landmarks+icp"
+  [ "$method" = spectral-select ] && margs="spectral --select-guidance"
+  t0=$(date +%s.%N)
+  if ! $B/init-map --source "$src" --target "$tgt" --method $margs $init_args \
+        --output "$OUT/P.map" --reverse-output "$OUT/Q.map" > "$OUT/init.log" 2>&1; then
+    echo "| $name | $method | refused: $(tail -c 120 "$OUT/init.log" | tr '\n|' '  ') | | | | | |"
+    return
+  fi
+  t1=$(date +%s.%N)
+  rm -rf "$OUT/ev"
+  $B/evaluate --source "$src" --target "$tgt" --map "$OUT/P.map" $eval_args --geodesic heat --threads 2 \
+    --output "$OUT/ev" > /dev/null
+  python3 - "$OUT/ev" "$name" "$method" "$(echo "$t1 - $t0" | bc)" <<'PY'
+import csv, json, sys
+d, name, method, secs = sys.argv[1:]
+s = json.load(open(d + "/summary.json"))
+err = sorted((float(r["error"]) for r in csv.DictReader(open(d + "/geodesic_errors.csv"))), reverse=True)
+k = max(1, len(err) // 10)
+g = s["geodesic_error"]
+mirr = g.get("mean_symmetric")
+print("| %s | %s | %.4f | %.4f | %s | %d | %.4f | %.1f |" % (
+    name, method, g["mean"], g["median"], "%.4f" % mirr if mirr else "–", s["flipped_triangles"],
+    sum(err[:k]) / k, float(secs)))
+PY
+}
+
+echo "| pair | method | mean | median | mirrored | flips | worst 10 % | time [s] |"
+echo "|---|---|---|---|---|---|---|---|"
+for set in $SETS; do
+  case $set in
+  faust)
+    D=$DATA/faust_r
+    for p in 000-010 000-001 000-004 010-020 001-011; do
+      a=tr_reg_${p%-*}; b=tr_reg_${p#*-}
+      for m in nearest orbifold spectral hot; do
+        row "FAUST $p" $m $D/off/$a.off $D/off/$b.off \
+          "--source-vts $D/corres/$a.vts --target-vts $D/corres/$b.vts --vts-lines 1,801,1601,2401,3201,4001,4801" \
+          "--gt-vts $D/corres/$a.vts $D/corres/$b.vts"
+      done
+    done ;;
+  tosca)
+    D=$DATA/tosca_noniso
+    while read -r a b; do
+      [ -z "$a" ] && continue
+      for m in nearest orbifold spectral hot; do
+        row "TOSCA $a→$b" $m $D/off/$a.off $D/off/$b.off \
+          "--source-vts $D/corres/$a.vts --target-vts $D/corres/$b.vts --vts-lines 1,129,257,385,513,641,769" \
+          "--gt-vts $D/corres/$a.vts $D/corres/$b.vts"
+      done
+    done < $D/test_pairs.txt ;;
+  shrec)
+    D=$DATA/shrec07
+    for c in "glasses 41 42 5" "glasses 41 43 5" "airplane 61 62 5" "airplane 61 63 5" \
+             "teddy 161 162 9" "teddy 161 163 9" "plier 201 202 4" "plier 201 203 4"; do
+      set -- $c
+      lines=$(seq -s, 1 $4)
+      for m in nearest orbifold spectral-select hot; do
+        row "SHREC $1 $2→$3" $m $D/meshes/$2.off $D/meshes/$3.off \
+          "--source-vts $D/landmarks/$2.vts --target-vts $D/landmarks/$3.vts --vts-lines $lines" \
+          "--gt-landmarks $D/landmarks/$2.vts $D/landmarks/$3.vts --skip-landmarks $4"
+      done
+    done ;;
+  esac
+done

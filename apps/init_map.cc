@@ -15,8 +15,9 @@
 namespace {
 
 const char* kUsage =
-    "usage: init-map --source S --target T --method spectral|nearest|orbifold|hot --output MAP\n"
-    "                [--reverse-output MAP2] [landmarks] [options]\n"
+    "usage: init-map --source S --target T --method spectral|nearest|orbifold|hot|hot_or_spectral\n"
+    "                --output MAP"
+    " [--reverse-output MAP2] [landmarks] [options]\n"
     "Computes an initial map source -> target (one surface point per source vertex) and, with\n"
     "--reverse-output, the map target -> source, written in the libmatch surface-map format.\n"
     "Landmarks (0-based vertex ids):\n"
@@ -46,6 +47,8 @@ const char* kUsage =
     "HOT (hyperbolic orbifold Tutte; both meshes closed and genus 0): every landmark pair is a\n"
     "  cone (at least 3, distinct, not adjacent); the maps are bijective and landmark-exact\n"
     "  --hot-weights cotangent|mean-value|uniform   Tutte edge weights (default mean-value)\n"
+    "  hot_or_spectral computes both (spectral with the options above) and keeps the pair of maps\n"
+    "  with the smaller round-trip error |QPX~ - X~| + |PQX - X|\n"
     "Nearest options:\n"
     "  --alignment none|landmarks|icp|landmarks+icp   rigid alignment first (default icp)\n"
     "  --allow-reflection          let the alignment mirror the source\n"
@@ -176,8 +179,8 @@ int Run(int argc, char** argv) {
   } else if (vts_lines.size()) {
     throw InputError("--vts-lines needs --source-vts and --target-vts");
   }
-  if (method == "spectral" && landmarks.empty())
-    throw InputError("method 'spectral' needs landmarks (--landmarks or --source-vts/--target-vts)");
+  if ((method == "spectral" || method == "hot_or_spectral") && landmarks.empty())
+    throw InputError("method '" + method + "' needs landmarks (--landmarks or --source-vts/--target-vts)");
   const int num_cones = orbifold_type == OrbifoldType::k442 ? 3 : 4;
   if (method == "orbifold" && landmarks.size() < num_cones)
     throw InputError("method 'orbifold' needs " + std::to_string(num_cones) +
@@ -217,6 +220,12 @@ int Run(int argc, char** argv) {
     for (size_t c = 0; c < sel.round_trips.size(); ++c)
       std::printf("guidance %s: round trip %.6g%s\n", kNames[c], sel.round_trips[c],
                   static_cast<int>(c) == sel.chosen ? " (chosen)" : "");
+    maps = sel.maps;
+  } else if (init.method == InitMethod::kHotOrSpectral) {
+    const HotOrSpectralSelection sel = SelectHotOrSpectral(source, target, landmarks, init);
+    std::printf("hot: round trip %.6g%s\nspectral: round trip %.6g%s\n", sel.hot_round_trip,
+                sel.chose_hot ? " (chosen)" : "", sel.spectral_round_trip, sel.chose_hot ? "" : " (chosen)");
+    if (!sel.hot_refusal.empty()) std::printf("hot refused: %s\n", sel.hot_refusal.c_str());
     maps = sel.maps;
   } else {
     maps = ComputeInitialMaps(source, target, landmarks, init);

@@ -197,7 +197,7 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   r.Get("unit_area", &c.unit_area);
 
   const FieldReader init = r.Sub("initial_map");
-  init.GetChoice("method", &c.initial_map.method, {"nearest", "map_file", "vertex_map", "spectral", "orbifold", "hot"});
+  init.GetChoice("method", &c.initial_map.method, {"nearest", "map_file", "vertex_map", "spectral", "orbifold", "hot", "hot_or_spectral"});
   init.Get("file", &c.initial_map.file);
   init.Get("reverse_file", &c.initial_map.reverse_file);
   init.Get("one_based", &c.initial_map.one_based);
@@ -404,7 +404,8 @@ paths are relative to the config file; unknown keys are errors):
   initial_map.method        nearest (default) | map_file | vertex_map | spectral (functional
                             map + ZoomOut, needs landmarks) | orbifold (orbifold Tutte, 3 or 4
                             landmark cones, closed genus-0 meshes) | hot (hyperbolic orbifold
-                            Tutte, all landmarks as cones, >= 3, closed genus-0 meshes)
+                            Tutte, all landmarks as cones, >= 3, closed genus-0 meshes) |
+                            hot_or_spectral (both; keeps the smaller round-trip error)
   initial_map.file          P for map_file (libmatch map) or vertex_map (one target id per line)
   initial_map.reverse_file  Q for map_file (default: nearest-point projection of the target)
   initial_map.one_based     vertex_map ids are 1-based (default false)

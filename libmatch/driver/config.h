@@ -22,6 +22,7 @@ struct InitialMapConfig {
   // spectral:   functional map + ZoomOut from landmarks (libmatch/init/spectral_init.h);
   // orbifold:   orbifold Tutte embeddings with 3 or 4 landmark cones (genus-0 closed meshes).
   // hot:        hyperbolic orbifold Tutte embeddings, every landmark a cone (n >= 3; genus-0 closed).
+  // hot_or_spectral: hot and spectral, keeping the pair of maps with the smaller round-trip error.
   std::string method = "nearest";
   std::string file, reverse_file;
   bool one_based = false;

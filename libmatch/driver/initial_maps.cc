@@ -93,6 +93,14 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
                   selection.round_trips[2]);
     guidance = text;
     built = selection.maps;
+  } else if (options.method == InitMethod::kHotOrSpectral) {
+    const HotOrSpectralSelection selection = SelectHotOrSpectral(source, target, landmarks, options);
+    char text[200];
+    std::snprintf(text, sizeof text, ", selected: %s (round trips hot %.4g, spectral %.4g)",
+                  selection.chose_hot ? "hot" : "spectral", selection.hot_round_trip, selection.spectral_round_trip);
+    guidance = text;
+    if (!selection.hot_refusal.empty()) guidance += "; hot refused: " + selection.hot_refusal;
+    built = selection.maps;
   } else {
     if (c.landmark_guidance == "moderate") options.spectral = guided[1];
     if (c.landmark_guidance == "strong") options.spectral = guided[2];

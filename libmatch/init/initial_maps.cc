@@ -1,5 +1,9 @@
 #include "libmatch/init/initial_maps.h"
 
+#include <cmath>
+#include <limits>
+
+#include "libmatch/eval/reversibility.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -9,7 +13,8 @@ InitMethod ParseInitMethod(const std::string& name) {
   if (name == "nearest") return InitMethod::kNearest;
   if (name == "orbifold") return InitMethod::kOrbifold;
   if (name == "hot") return InitMethod::kHot;
-  throw InputError("unknown initial map method '" + name + "' (spectral, nearest, orbifold or hot)");
+  if (name == "hot_or_spectral") return InitMethod::kHotOrSpectral;
+  throw InputError("unknown initial map method '" + name + "' (spectral, nearest, orbifold, hot or hot_or_spectral)");
 }
 
 const char* InitMethodName(InitMethod method) {
@@ -18,8 +23,36 @@ const char* InitMethodName(InitMethod method) {
     case InitMethod::kNearest: return "nearest";
     case InitMethod::kOrbifold: return "orbifold";
     case InitMethod::kHot: return "hot";
+    case InitMethod::kHotOrSpectral: return "hot_or_spectral";
   }
   return "?";
+}
+
+HotOrSpectralSelection SelectHotOrSpectral(const TriangleMesh& source, const TriangleMesh& target,
+                                           const LandmarkPairs& landmarks, const InitOptions& options) {
+  CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
+  HotOrSpectralSelection out;
+  auto round_trip = [&](const InitialMaps& maps) {
+    const Reversibility r = ComputeReversibility(source, target, maps.forward, maps.backward);
+    const double sum = r.source_round_trip + r.target_round_trip;
+    if (!std::isfinite(sum)) throw SolveError("hot_or_spectral: round-trip error is not finite");
+    return sum;
+  };
+  InitialMaps hot;
+  try {
+    hot = HotInitialMaps(source, target, landmarks, options.hot);
+    out.hot_round_trip = round_trip(hot);
+  } catch (const InputError& e) {
+    out.hot_refusal = e.what();
+    out.hot_round_trip = std::numeric_limits<double>::infinity();
+  }
+  out.maps = SpectralInitialMaps(source, target, landmarks, options.spectral);
+  out.spectral_round_trip = round_trip(out.maps);
+  if (out.hot_round_trip < out.spectral_round_trip) {
+    out.chose_hot = true;
+    out.maps = std::move(hot);
+  }
+  return out;
 }
 
 InitialMaps ComputeInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
@@ -33,6 +66,8 @@ InitialMaps ComputeInitialMaps(const TriangleMesh& source, const TriangleMesh& t
       return OrbifoldInitialMaps(source, target, landmarks, options.orbifold);
     case InitMethod::kHot:
       return HotInitialMaps(source, target, landmarks, options.hot);
+    case InitMethod::kHotOrSpectral:
+      return SelectHotOrSpectral(source, target, landmarks, options).maps;
   }
   throw InputError("initial maps: invalid method");
 }

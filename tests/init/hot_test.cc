@@ -165,6 +165,37 @@ TEST(HyperbolicOrbifold, RefusesBadInputWithClearMessages) {
 TEST(HyperbolicOrbifold, IsSelectedByName) {
   EXPECT_EQ(ParseInitMethod("hot"), InitMethod::kHot);
   EXPECT_STREQ(InitMethodName(InitMethod::kHot), "hot");
+  EXPECT_EQ(ParseInitMethod("hot_or_spectral"), InitMethod::kHotOrSpectral);
+}
+
+bool SameMap(const SurfaceMap& a, const SurfaceMap& b) {
+  if (a.size() != b.size()) return false;
+  for (int i = 0; i < a.size(); ++i)
+    if (a[i].face != b[i].face || a[i].bary != b[i].bary) return false;
+  return true;
+}
+
+// The combined initializer returns exactly the candidate with the smaller round trip, and
+// falls back to spectral (saying why) when HOT refuses the meshes.
+TEST(HyperbolicOrbifold, HotOrSpectralKeepsTheSmallerRoundTrip) {
+  const MatchingPair pair = testing::MakeEllipsoidPair(3, 3, 6, /*bumps=*/true);
+  InitOptions options;
+  options.spectral.num_eigs_fmap = 20;
+  options.spectral.zoomout_start = 10;
+  options.spectral.zoomout_end = 40;
+  const HotOrSpectralSelection sel = SelectHotOrSpectral(pair.source, pair.target, pair.landmarks, options);
+  std::printf("round trips: hot %.4g, spectral %.4g\n", sel.hot_round_trip, sel.spectral_round_trip);
+  EXPECT_EQ(sel.chose_hot, sel.hot_round_trip < sel.spectral_round_trip);
+  const InitialMaps hot = HotInitialMaps(pair.source, pair.target, pair.landmarks);
+  const InitialMaps spectral = SpectralInitialMaps(pair.source, pair.target, pair.landmarks, options.spectral);
+  const InitialMaps& chosen = sel.chose_hot ? hot : spectral;
+  EXPECT_TRUE(SameMap(sel.maps.forward, chosen.forward));
+  EXPECT_TRUE(SameMap(sel.maps.backward, chosen.backward));
+
+  const MatchingPair torus = testing::MakeTorusPair(24, 10, 24, 10);
+  const HotOrSpectralSelection fallback = SelectHotOrSpectral(torus.source, torus.target, torus.landmarks, options);
+  EXPECT_FALSE(fallback.chose_hot);
+  EXPECT_NE(fallback.hot_refusal.find("genus 1"), std::string::npos) << fallback.hot_refusal;
 }
 
 }  // namespace

@@ -113,7 +113,7 @@ TEST(InitialMaps, DispatchByNameMatchesTheDirectCall) {
   }
   EXPECT_EQ(ParseInitMethod("orbifold"), InitMethod::kOrbifold);
   EXPECT_STREQ(InitMethodName(ParseInitMethod("nearest")), "nearest");
-  EXPECT_THROW(ParseInitMethod("hot"), InputError);
+  EXPECT_THROW(ParseInitMethod("bogus"), InputError);
 }
 
 }  // namespace

@@ -12,8 +12,8 @@
 // turns about c1 and c2. (2,2,2,2): cut c1 → c2 → c3 → c4, c1 = (½,0), c2 = (1,0), c3 = (1,1),
 // c4 = (½,1), copies of c2, c3 at (0,0), (0,1); half turns about c1 and c4, a translation between.
 // Other orbifolds ((3,3,3), (2,3,6)) need only another entry in the gluing table (OrbifoldGluing
-// in the .cc); the hyperbolic variant (HOT, any number of cones) needs hyperbolic isometries as
-// gluings and a non-linear Tutte solve, with the same cut, assembly and composition code.
+// in the .cc); the hyperbolic variant (HOT, any number n ≥ 3 of cones) is hyperbolic_orbifold.h,
+// sharing the cut through the cones (cone_cut.h).
 #pragma once
 
 #include <Eigen/Core>

@@ -21,8 +21,9 @@
 namespace {
 
 const char* kUsage =
-    "usage: init-map --source S --target T --method spectral|nearest|orbifold --output MAP\n"
-    "                [--reverse-output MAP2] [landmarks] [options]\n"
+    "usage: init-map --source S --target T --method spectral|nearest|orbifold|hot|hot_or_spectral\n"
+    "                --output MAP"
+    " [--reverse-output MAP2] [landmarks] [options]\n"
     "Computes an initial map source -> target (one surface point per source vertex) and, with\n"
     "--reverse-output, the map target -> source, written in the libmatch surface-map format.\n"
     "Landmarks (0-based vertex ids):\n"
@@ -52,6 +53,11 @@ const char* kUsage =
     "Orbifold options (both meshes closed and genus 0; the first landmark pairs are the cones):\n"
     "  --orbifold 442|2222         (4,4,2): 3 cones c1, c2 (order 4), c3 (order 2; default);\n"
     "                              (2,2,2,2): 4 cones of order 2\n"
+    "HOT (hyperbolic orbifold Tutte; both meshes closed and genus 0): every landmark pair is a\n"
+    "  cone (at least 3, distinct, not adjacent); the maps are bijective and landmark-exact\n"
+    "  --hot-weights cotangent|mean-value|uniform   Tutte edge weights (default mean-value)\n"
+    "  hot_or_spectral computes both (spectral with the options above) and keeps the pair of maps\n"
+    "  with the smaller round-trip error |QPX~ - X~| + |PQX - X|\n"
     "Nearest options:\n"
     "  --alignment none|landmarks|icp|landmarks+icp   rigid alignment first (default icp)\n"
     "  --allow-reflection          let the alignment mirror the source\n"
@@ -68,6 +74,7 @@ int Run(int argc, char** argv) {
   NearestInitOptions nearest;
   OrbifoldType orbifold_type = OrbifoldType::k442;
   constexpr int kMaxBasis = 100000;  // eigenfunctions; far beyond any mesh this program can load
+  TutteWeights hot_weights = TutteWeights::kMeanValue;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -113,6 +120,7 @@ int Run(int argc, char** argv) {
     else if (arg == "--select-guidance") guidance = LandmarkGuidance::kSelect;
     else if (arg == "--alignment") alignment = value();
     else if (arg == "--orbifold") orbifold_type = ParseChoice(value(), "--orbifold", OrbifoldChoices());
+    else if (arg == "--hot-weights") hot_weights = ParseChoice(value(), "--hot-weights", TutteWeightChoices());
     else if (arg == "--allow-reflection") nearest.icp.allow_reflection = true;
     else throw InputError("unknown option '" + arg + "' (see --help)");
   }
@@ -134,18 +142,25 @@ int Run(int argc, char** argv) {
   const TriangleMesh source = LoadMesh(source_path).mesh;
   const TriangleMesh target = LoadMesh(target_path).mesh;
   const LandmarkPairs landmarks = ReadLandmarkFiles(landmark_files, source.num_vertices(), target.num_vertices());
-  if (init_method == InitMethod::kSpectral && landmarks.empty())
-    throw InputError("method 'spectral' needs landmarks (--landmarks or --source-vts/--target-vts)");
+  if ((init_method == InitMethod::kSpectral || init_method == InitMethod::kHotOrSpectral) && landmarks.empty())
+    throw InputError("method '" + method + "' needs landmarks (--landmarks or --source-vts/--target-vts)");
   const int num_cones = orbifold_type == OrbifoldType::k442 ? 3 : 4;
   if (init_method == InitMethod::kOrbifold && landmarks.size() < num_cones)
     throw InputError("method 'orbifold' needs " + std::to_string(num_cones) +
                      " landmark pairs (the cones; further pairs are ignored)");
+
+  if (method == "hot" && landmarks.size() < 3)
+    throw InputError("method 'hot' needs at least 3 landmark pairs (all of them become cones), got " +
+                     std::to_string(landmarks.size()));
 
   InitOptions init;
   init.method = init_method;
   init.spectral = spectral;
   init.nearest = nearest;
   init.orbifold = orbifold_type;
+  init.hot.tutte.weights = hot_weights;
+  init.hot.source_name = source_path;
+  init.hot.target_name = target_path;
   const auto t0 = std::chrono::steady_clock::now();
   InitialMaps maps;
   if (init.method == InitMethod::kNearest) {
@@ -167,6 +182,12 @@ int Run(int argc, char** argv) {
     for (size_t c = 0; c < sel.round_trips.size(); ++c)
       std::printf("guidance %s: round trip %.6g%s\n", LandmarkGuidanceChoices()[c].name, sel.round_trips[c],
                   static_cast<int>(c) == sel.chosen ? " (chosen)" : "");
+    maps = sel.maps;
+  } else if (init.method == InitMethod::kHotOrSpectral) {
+    const HotOrSpectralSelection sel = SelectHotOrSpectral(source, target, landmarks, init);
+    std::printf("hot: round trip %.6g%s\nspectral: round trip %.6g%s\n", sel.hot_round_trip,
+                sel.chose_hot ? " (chosen)" : "", sel.spectral_round_trip, sel.chose_hot ? "" : " (chosen)");
+    if (!sel.hot_refusal.empty()) std::printf("hot refused: %s\n", sel.hot_refusal.c_str());
     maps = sel.maps;
   } else {
     if (guidance == LandmarkGuidance::kModerate) init.spectral = DefaultGuidanceCandidates(spectral)[1];

@@ -325,7 +325,8 @@ const std::vector<Field>& Fields() {
                 "P read from initial_map.file (a libmatch map, or a vertex map: one target id per "
                 "line), or built: nearest point after initial_map.align, spectral (functional map + "
                 "ZoomOut, needs landmarks), orbifold (orbifold Tutte, 3 or 4 landmark cones, closed "
-                "genus-0 meshes)"),
+                "genus-0 meshes), hot (hyperbolic orbifold Tutte, every landmark a cone, at least 3, "
+                "closed genus-0 meshes), hot_or_spectral (both, keeping the smaller round-trip error)"),
       TextField("initial_map.file", LIBMATCH_FIELD(initial_map.file), "P for map_file or vertex_map"),
       TextField("initial_map.reverse_file", LIBMATCH_FIELD(initial_map.reverse_file),
                 "Q for map_file (empty: nearest-point projection of the target)"),

@@ -7,6 +7,17 @@ const std::vector<Choice<InitMethod>>& InitMethodChoices() {
       {"nearest", InitMethod::kNearest},
       {"spectral", InitMethod::kSpectral},
       {"orbifold", InitMethod::kOrbifold},
+      {"hot", InitMethod::kHot},
+      {"hot_or_spectral", InitMethod::kHotOrSpectral},
+  };
+  return choices;
+}
+
+const std::vector<Choice<TutteWeights>>& TutteWeightChoices() {
+  static const std::vector<Choice<TutteWeights>> choices = {
+      {"mean-value", TutteWeights::kMeanValue},
+      {"cotangent", TutteWeights::kCotangent},
+      {"uniform", TutteWeights::kUniform},
   };
   return choices;
 }

@@ -95,6 +95,12 @@ struct SharedReversibilityTerm {
   SharedReversibilityResidual residual(int e) const { return {&(*rows)[e]}; }
 };
 
+// Terms only the one-step form of LmProblem carries.
+bool NeedsTermTable(const DeformationStep& step) {
+  return step.elastic.model != DeformationModel::kElastic || step.elastic.fold_weight > 0.0 ||
+         (step.landmark_weight > 0.0 && !step.landmark_vertices.empty());
+}
+
 bool SameMaterial(const ElasticParams& a, const ElasticParams& b) {
   return a.alpha == b.alpha && a.mu == b.mu && a.lambda == b.lambda && a.epsilon == b.epsilon &&
          a.bending == b.bending;
@@ -142,8 +148,29 @@ class DeformationSolver::LmProblem final : public ceres::EvaluationCallback {
     row_blocks_.assign(num_rows_, nullptr);  // added by the first Update
   }
 
+  // Every term of `step` as blocks of its own term table (step_terms.h), for the terms the shared
+  // storage above does not hold (the harmonic model, the fold penalty, landmark anchors). Such a
+  // problem serves one step only (Fits is false).
+  LmProblem(std::shared_ptr<const ShellElements> shared, const DeformationStep& step)
+      : elements_(*shared),
+        elastic_(step.elastic),
+        bending_(step.elastic.eta > 0.0),
+        mismatch_(false),
+        num_rows_(0),
+        y_(shared->num_vertices, 3),
+        mask_(shared->hinges.size(), 1),
+        term_table_(std::make_unique<internal::StepTerms>(shared, step)) {
+    ceres::Problem::Options options;
+    options.disable_all_safety_checks = true;
+    options.evaluation_callback = this;
+    problem_ = std::make_unique<ceres::Problem>(options);
+    y_.setZero();
+    internal::AddResidualBlocks(*term_table_, y_.data(), &mask_, problem_.get());
+  }
+
   // Whether this problem has the blocks `step` needs (otherwise build a new one).
   bool Fits(const DeformationStep& step) const {
+    if (term_table_ != nullptr) return false;
     return SameMaterial(elastic_, step.elastic) && bending_ == (step.elastic.eta > 0.0) &&
            mismatch_ == (step.beta > 0.0) &&
            num_rows_ == (step.gamma > 0.0 ? step.reverse_map->size() : 0);
@@ -152,6 +179,12 @@ class DeformationSolver::LmProblem final : public ceres::EvaluationCallback {
   // Overwrites the weights, anchors, reverse rows, the parameters (from Y) and the mask.
   void Update(const DeformationStep& step, const Vertices& Y) {
     std::copy(Y.data(), Y.data() + Y.size(), y_.data());
+    if (term_table_ != nullptr) {  // built for this very step: only Y and the mask are new
+      const std::vector<char> mask = AdmissibleHinges(elements_, y_.data());
+      std::copy(mask.begin(), mask.end(), mask_.begin());  // the blocks point into mask_
+      mask_changed_ = false;
+      return;
+    }
     bending_root_weight_ = std::sqrt(step.elastic.eta);
     if (mismatch_) {
       std::copy(step.anchors.data(), step.anchors.data() + step.anchors.size(), anchors_.data());
@@ -217,6 +250,7 @@ class DeformationSolver::LmProblem final : public ceres::EvaluationCallback {
   std::vector<double> mismatch_scale_;
   std::vector<SharedRow> rows_;
   std::vector<ceres::ResidualBlockId> row_blocks_;
+  std::unique_ptr<internal::StepTerms> term_table_;  // the one-step form only
   std::unique_ptr<ceres::Problem> problem_;  // last: destroyed first, its blocks read the above
 };
 
@@ -245,7 +279,8 @@ DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
     throw InputError("StepSolverOptions.initial_trust_region_radius must be finite and > 0");
   if (lm_ == nullptr || !lm_->Fits(step)) {
     lm_.reset();  // the old problem's blocks point into its own storage only
-    lm_ = std::make_unique<LmProblem>(*elements_, step);
+    lm_ = NeedsTermTable(step) ? std::make_unique<LmProblem>(elements_, step)
+                               : std::make_unique<LmProblem>(*elements_, step);
   }
   lm_->Update(step, *work);
   if (lm_->problem()->NumResidualBlocks() == 0 || options.lm_max_iterations == 0) {

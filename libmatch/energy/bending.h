@@ -71,20 +71,33 @@ bool HingeNormals(const T* y0, const T* y1, const T* o0, const T* o1, double min
   return Dot(n0, n0) > min0_sq && Dot(n1, n1) > min1_sq;
 }
 
+// The part both residuals share: the mask and the degeneracy test. Returns true when the hinge
+// contributes (normals and edge filled in); otherwise sets the residual to 0 and *ok to the
+// evaluation's result (a degenerate hinge marked admissible fails).
+template <typename T>
+bool ActiveHinge(const BendingRest& rest, const char* admissible, const T* y0, const T* y1,
+                 const T* o0, const T* o1, T* n0, T* n1, T* edge, T* residual, bool* ok) {
+  *ok = true;
+  if (admissible != nullptr && !*admissible) {
+    residual[0] = T(0.0);  // masked out
+    return false;
+  }
+  if (!HingeNormals(y0, y1, o0, o1, rest.min_norm0_sq, rest.min_norm1_sq, n0, n1, edge)) {
+    residual[0] = T(0.0);  // degenerate here
+    *ok = admissible == nullptr;
+    return false;
+  }
+  return true;
+}
+
 // The two residuals given the scale √(2·weight·l̂²/d̂) (shared by the functors below).
 template <typename T>
 bool CosineResidual(const BendingRest& rest, double scale, const char* admissible, const T* y0,
                     const T* y1, const T* o0, const T* o1, T* residual) {
   using std::sqrt;
-  if (admissible != nullptr && !*admissible) {
-    residual[0] = T(0.0);  // masked out
-    return true;
-  }
   T n0[3], n1[3], edge[3];
-  if (!HingeNormals(y0, y1, o0, o1, rest.min_norm0_sq, rest.min_norm1_sq, n0, n1, edge)) {
-    residual[0] = T(0.0);  // degenerate here
-    return admissible == nullptr;
-  }
+  bool ok;
+  if (!ActiveHinge(rest, admissible, y0, y1, o0, o1, n0, n1, edge, residual, &ok)) return ok;
   const T cos_angle = Dot(n0, n1) / sqrt(Dot(n0, n0) * Dot(n1, n1));
   residual[0] = scale * (rest.cos_angle - cos_angle);
   return true;
@@ -95,15 +108,9 @@ bool DiscreteShellsResidual(const BendingRest& rest, double scale, const char* a
                             const T* y0, const T* y1, const T* o0, const T* o1, T* residual) {
   using std::atan2;
   using std::sqrt;
-  if (admissible != nullptr && !*admissible) {
-    residual[0] = T(0.0);  // masked out
-    return true;
-  }
   T n0[3], n1[3], edge[3];
-  if (!HingeNormals(y0, y1, o0, o1, rest.min_norm0_sq, rest.min_norm1_sq, n0, n1, edge)) {
-    residual[0] = T(0.0);  // degenerate here
-    return admissible == nullptr;
-  }
+  bool ok;
+  if (!ActiveHinge(rest, admissible, y0, y1, o0, o1, n0, n1, edge, residual, &ok)) return ok;
   T m[3];
   Cross(n0, n1, m);
   const T angle = atan2(Dot(m, edge) / sqrt(Dot(edge, edge)), Dot(n0, n1));

@@ -265,6 +265,18 @@ MatchConfig ReadMatchConfig(YAML::Node root, const std::string& path, const fs::
   output.Get("panel", &c.write_panel);
   output.Get("progress", &c.progress);
 
+  const FieldReader multiscale = r.Sub("multiscale");
+  multiscale.GetList("levels", &c.multiscale.levels);
+  multiscale.GetList("iterations", &c.multiscale.iterations);
+  for (size_t l = 0; l < c.multiscale.levels.size(); ++l)
+    if (c.multiscale.levels[l] < 4 || (l > 0 && c.multiscale.levels[l] <= c.multiscale.levels[l - 1]))
+      throw InputError(path + ": multiscale.levels must be increasing vertex counts, each ≥ 4");
+  if (!c.multiscale.iterations.empty() && c.multiscale.iterations.size() != c.multiscale.levels.size() + 1)
+    throw InputError(path + ": multiscale.iterations needs one entry per level, the full meshes last (" +
+                     std::to_string(c.multiscale.levels.size() + 1) + " entries)");
+  for (int n : c.multiscale.iterations)
+    if (n < 1) throw InputError(path + ": multiscale.iterations must be ≥ 1");
+
   const FieldReader gt = r.Sub("ground_truth");
   gt.GetChoice("type", &c.ground_truth.type, {"none", "vts", "landmarks", "v2v", "map"});
   gt.Get("source", &c.ground_truth.source);
@@ -406,6 +418,12 @@ std::string ConfigToYaml(const MatchConfig& c) {
   out << YAML::Key << "find_symmetric" << YAML::Value << c.ground_truth.find_symmetric;
   out << YAML::Key << "skip_landmarks" << YAML::Value << c.ground_truth.skip_landmarks;
   out << YAML::EndMap;
+  if (!c.multiscale.levels.empty()) {  // only when used, so single-level configs resolve as before
+    out << YAML::Key << "multiscale" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "levels" << YAML::Value << YAML::Flow << c.multiscale.levels;
+    out << YAML::Key << "iterations" << YAML::Value << YAML::Flow << c.multiscale.iterations;
+    out << YAML::EndMap;
+  }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
@@ -478,6 +496,13 @@ paths are relative to the config file; unknown keys are errors):
   ground_truth.target_symmetric  FAUST .sym.vts of the target, to detect left/right flips
   ground_truth.find_symmetric    vts: use TARGET.sym.vts beside TARGET.vts when present (default true)
   ground_truth.skip_landmarks    landmarks lines left out of the error (they fed the initializer)
+  multiscale.levels         vertex counts of coarser levels, coarsest first, e.g. [2000, 10000]
+                            (default []: one level). Levels are edge-collapse simplifications
+                            keeping landmark vertices; the full meshes are always the last level
+  multiscale.iterations     outer iterations per level, full meshes last (default 40 at the
+                            coarsest level, 15 at each later one). The coarsest level runs the
+                            schedules compressed into its first 2/3; later levels run at their
+                            final values (docs/multiscale.md)
 )";
 }
 

@@ -38,6 +38,12 @@ struct InitialMapConfig {
 };
 
 
+// Coarse-to-fine matching (libmatch/multiscale): match on simplified meshes first, then prolong.
+struct MultiscaleConfig {
+  std::vector<int> levels;      // vertex counts of the coarser levels, coarsest first (empty: one level)
+  std::vector<int> iterations;  // outer iterations per level, full meshes last (empty: 40, then 15 each)
+};
+
 struct MatchConfig {
   std::string config_path;  // the file this was read from ("" for defaults)
   std::string source, target;  // mesh paths (resolved against the config file's directory)
@@ -64,6 +70,7 @@ struct MatchConfig {
   bool write_panel = true;
   bool progress = true;
   GroundTruthFiles ground_truth;  // evaluated at the end of a run (eval/ground_truth_files.h)
+  MultiscaleConfig multiscale;
 };
 
 // Reads `path`, applies `overrides` ("key.path=value", YAML scalars or flow sequences), resolves

@@ -13,10 +13,19 @@
 namespace libmatch {
 namespace {
 
-// The landmark pairs the config names: a pairs file, or line k of two .vts files (a subset of
-// lines when landmark_lines is given). Empty when none is configured.
-LandmarkPairs ConfiguredLandmarks(const InitialMapConfig& c, const TriangleMesh& source,
+RigidAlignmentMethod Alignment(const std::string& name) {
+  if (name == "none") return RigidAlignmentMethod::kNone;
+  if (name == "landmarks") return RigidAlignmentMethod::kLandmarks;
+  if (name == "icp") return RigidAlignmentMethod::kIcp;
+  return RigidAlignmentMethod::kLandmarksThenIcp;  // "landmarks+icp" (the config checks the name)
+}
+
+}  // namespace
+
+LandmarkPairs ConfiguredLandmarks(const MatchConfig& config, const TriangleMesh& source,
                                   const TriangleMesh& target) {
+  const InitialMapConfig& c = config.initial_map;
+  if (c.method == "map_file" || c.method == "vertex_map") return {};
   LandmarkPairs lm;
   if (!c.landmarks.empty()) {
     lm.pairs = ReadLandmarkPairs(c.landmarks, source.num_vertices(), target.num_vertices());
@@ -41,20 +50,9 @@ LandmarkPairs ConfiguredLandmarks(const InitialMapConfig& c, const TriangleMesh&
   return lm;
 }
 
-RigidAlignmentMethod Alignment(const std::string& name) {
-  if (name == "none") return RigidAlignmentMethod::kNone;
-  if (name == "landmarks") return RigidAlignmentMethod::kLandmarks;
-  if (name == "icp") return RigidAlignmentMethod::kIcp;
-  return RigidAlignmentMethod::kLandmarksThenIcp;  // "landmarks+icp" (the config checks the name)
-}
-
-}  // namespace
-
 InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& source,
                                 const TriangleMesh& target) {
-  if (config.initial_map.method == "map_file" || config.initial_map.method == "vertex_map")
-    return BuildInitialMaps(config, source, target, LandmarkPairs());
-  return BuildInitialMaps(config, source, target, ConfiguredLandmarks(config.initial_map, source, target));
+  return BuildInitialMaps(config, source, target, ConfiguredLandmarks(config, source, target));
 }
 
 InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& source,

@@ -15,6 +15,12 @@ struct InitialMapPair {
   std::string description;  // how they were made, for the log
 };
 
+// The landmark pairs the config names: a pairs file, or line k of two .vts files (a subset of
+// lines when landmark_lines is given). Empty when none is configured or the initial maps come
+// from files.
+LandmarkPairs ConfiguredLandmarks(const MatchConfig& config, const TriangleMesh& source,
+                                  const TriangleMesh& target);
+
 // source, target: the meshes in working units (unit area unless partial matching).
 InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& source,
                                 const TriangleMesh& target);

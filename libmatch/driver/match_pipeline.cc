@@ -6,16 +6,20 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 
 #include "libmatch/driver/checkpoint.h"
 #include "libmatch/driver/initial_maps.h"
+#include "libmatch/driver/level_config.h"
 #include "libmatch/eval/ground_truth_files.h"
 #include "libmatch/eval/map_evaluation.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/multiscale/mesh_hierarchy.h"
+#include "libmatch/multiscale/prolongation.h"
 #include "libmatch/util/atomic_file.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/json_writer.h"
@@ -67,8 +71,9 @@ void AddEnergies(JsonWriter& j, const char* key, const StepEnergies& e) {
   j.EndObject();
 }
 
-void AddRecord(JsonWriter& j, const IterationRecord& r) {
+void AddRecord(JsonWriter& j, const IterationRecord& r, int level = -1) {
   j.BeginObject();
+  if (level >= 0) j.Field("level", level);
   j.Field("iteration", r.iteration).Field("beta", r.beta).Field("gamma", r.gamma).Field("eta", r.eta);
   j.Field("total", r.total);
   AddEnergies(j, "forward", r.forward);
@@ -82,27 +87,40 @@ void AddRecord(JsonWriter& j, const IterationRecord& r) {
   j.EndObject();
 }
 
-void WriteLogs(const std::string& dir, const std::vector<IterationRecord>& log) {
+// The iteration log: one record per outer iteration and the level it ran at (0 for single-level runs).
+struct RunLog {
+  std::vector<IterationRecord> records;
+  std::vector<int> levels;
+  void Add(const IterationRecord& r, int level) {
+    records.push_back(r);
+    levels.push_back(level);
+  }
+};
+
+void WriteLogs(const std::string& dir, const RunLog& run_log) {
+  const std::vector<IterationRecord>& log = run_log.records;
   WriteFileAtomically(Join(dir, OutputFiles::kLogCsv), [&](std::ostream& out) {
     out << "iteration,beta,gamma,eta,total,membrane,bending,mismatch,reversibility,"
            "membrane_rev,bending_rev,mismatch_rev,reversibility_rev,admissible_edges,admissible_edges_rev,"
-           "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_iterations,rejected\n";
+           "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_iterations,rejected,level\n";
     char buf[1024];
-    for (const IterationRecord& r : log) {
+    for (size_t i = 0; i < log.size(); ++i) {
+      const IterationRecord& r = log[i];
       std::snprintf(buf, sizeof buf,
                     "%d,%.10g,%.10g,%.10g,%.12g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d,"
-                    "%.6f,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d\n",
+                    "%.6f,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d,%d\n",
                     r.iteration, r.beta, r.gamma, r.eta, r.total, r.forward.membrane, r.forward.bending,
                     r.forward.mismatch, r.forward.reversibility, r.backward.membrane, r.backward.bending,
                     r.backward.mismatch, r.backward.reversibility, r.forward.admissible_edges,
                     r.backward.admissible_edges, r.seconds_p, r.seconds_y, r.seconds_q, r.seconds_ytilde,
-                    r.p_changed, r.q_changed, r.y_solver_iterations, r.ytilde_solver_iterations, r.rejected ? 1 : 0);
+                    r.p_changed, r.q_changed, r.y_solver_iterations, r.ytilde_solver_iterations, r.rejected ? 1 : 0,
+                    run_log.levels[i]);
       out << buf;
     }
   });
   JsonWriter j;
   j.BeginArray();
-  for (const IterationRecord& r : log) AddRecord(j, r);
+  for (size_t i = 0; i < log.size(); ++i) AddRecord(j, log[i], run_log.levels[i]);
   j.EndArray();
   WriteFileAtomically(Join(dir, OutputFiles::kLogJson), [&](std::ostream& out) { out << j.str(); });
 }
@@ -134,6 +152,108 @@ std::vector<IterationRecord> ReadLogCsv(const std::string& path, int up_to_itera
 struct Totals {
   double p = 0, y = 0, q = 0, ytilde = 0;
 };
+
+// Iterates `matcher` until it is done or this invocation's budget (options.stop_after, counted in
+// *run_here) is spent. Each record is renumbered by `offset` (the iterations of earlier levels),
+// logged with its level, and passed to after_iteration with whether the loop stops after it.
+void IterateLevel(Matcher& matcher, int level, int offset, int max_iterations, const RunOptions& options,
+                  int* run_here, RunLog* log,
+                  const std::function<void(const IterationRecord&, bool)>& after_iteration = {}) {
+  Progress progress(options.progress, offset + max_iterations);
+  const int done_before = offset + matcher.state().iteration;
+  while (!matcher.Done() && (options.stop_after < 0 || *run_here < options.stop_after)) {
+    IterationRecord rec = matcher.Iterate();
+    rec.iteration += offset;
+    ++*run_here;
+    log->Add(rec, level);
+    progress.Report(rec, done_before);
+    if (after_iteration) after_iteration(rec, matcher.Done() || *run_here == options.stop_after);
+  }
+  progress.Finish();
+}
+
+struct LevelSummary {
+  int level = 0, source_vertices = 0, target_vertices = 0, iterations = 0;
+  std::string stop_reason;
+  double seconds_setup = 0;  // simplification (level 0: of every level) or prolongation onto this level
+  double seconds = 0;        // the iterations at this level
+  double final_total = 0;    // total energy after the level's last iteration
+};
+
+struct MultiscaleOutcome {
+  MatchState state;  // on the full meshes (when finished)
+  bool finished = false;
+  std::string stop_reason;
+};
+
+// The coarse-to-fine run (config.multiscale): simplify both meshes keeping the landmark vertices,
+// restrict the initial maps to the coarsest level, then at each level iterate with LevelConfig and
+// prolong Y, Ỹ, P, Q to the next.
+MultiscaleOutcome RunLevels(const MatchConfig& config, const TriangleMesh& source, const TriangleMesh& target,
+                            const InitialMapPair& initial, const RunOptions& options, RunLog* log,
+                            std::vector<LevelSummary>* levels) {
+  const bool bijective = config.model == MatchModel::kBijective;
+  const int threads = config.threads;
+  auto t = Clock::now();
+  std::vector<int> keep_source, keep_target;
+  for (const auto& [a, b] : ConfiguredLandmarks(config, source, target).pairs) {
+    keep_source.push_back(a);
+    keep_target.push_back(b);
+  }
+  const MeshHierarchy sources(source, config.multiscale.levels, keep_source, threads);
+  const MeshHierarchy targets(target, config.multiscale.levels, keep_target, threads);
+  MatchState state;
+  state.P = RestrictMap(sources.coarse(0).full_vertex, target, targets.mesh(0), initial.P, threads);
+  if (bijective) state.Q = RestrictMap(targets.coarse(0).full_vertex, source, sources.mesh(0), initial.Q, threads);
+
+  MultiscaleOutcome outcome;
+  int run_here = 0;
+  for (int l = 0; l < sources.num_levels(); ++l) {
+    LevelSummary level;
+    level.level = l;
+    level.source_vertices = sources.mesh(l).num_vertices();
+    level.target_vertices = targets.mesh(l).num_vertices();
+    const MatchConfig level_config = LevelConfig(config, l);
+    Matcher matcher(sources.mesh(l), targets.mesh(l), level_config);
+    if (l == 0)
+      matcher.Initialize(state.P, state.Q);
+    else
+      matcher.Restore(state);
+    level.seconds_setup = std::chrono::duration<double>(Clock::now() - t).count();
+    if (options.progress)
+      std::fprintf(options.progress, "level %d: %d × %d vertices, at most %d iterations\n", l, level.source_vertices,
+                   level.target_vertices, level_config.max_iterations);
+    t = Clock::now();
+    IterateLevel(matcher, l, static_cast<int>(log->records.size()), level_config.max_iterations, options, &run_here,
+                 log);
+    level.seconds = std::chrono::duration<double>(Clock::now() - t).count();
+    level.iterations = matcher.state().iteration;
+    level.final_total = log->records.empty() ? 0.0 : log->records.back().total;
+    outcome.finished = matcher.Done();
+    level.stop_reason = outcome.finished ? matcher.StopReason() : "stopped on request";
+    outcome.stop_reason = level.stop_reason;
+    levels->push_back(level);
+    if (!outcome.finished) return outcome;
+
+    t = Clock::now();
+    const MatchState& done = matcher.state();
+    if (l + 1 == sources.num_levels()) {
+      outcome.state = done;
+      break;
+    }
+    // Prolong to level l + 1 (fresh trust regions and stopping counters: a new problem size).
+    const MeshLevel& s_level = sources.coarse(l);
+    const MeshLevel& t_level = targets.coarse(l);
+    state = MatchState();
+    state.Y = ProlongPositions(s_level, done.Y);
+    state.P = ProlongMap(s_level, targets.mesh(l), targets.mesh(l + 1), done.P, threads);
+    if (bijective) {
+      state.Ytilde = ProlongPositions(t_level, done.Ytilde);
+      state.Q = ProlongMap(t_level, sources.mesh(l), sources.mesh(l + 1), done.Q, threads);
+    }
+  }
+  return outcome;
+}
 
 }  // namespace
 
@@ -168,45 +288,58 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   Matcher matcher(source, target, config);
   matcher.Initialize(initial.P, initial.Q);
   summary.initial = matcher.EvaluateCurrent();
-  std::vector<IterationRecord> log;
+  RunLog log;
+  std::vector<LevelSummary> levels;
   const std::string checkpoint = Join(dir, OutputFiles::kCheckpoint);
-  if (options.resume && fs::exists(checkpoint)) {
-    matcher.Restore(LoadCheckpoint(checkpoint, fingerprint, source.num_vertices(),
-                                   bijective ? target.num_vertices() : 0));
-    log = ReadLogCsv(Join(dir, OutputFiles::kLogCsv), matcher.state().iteration);
-    if (options.progress)
-      std::fprintf(options.progress, "resuming from %s at iteration %d\n", checkpoint.c_str(),
-                   matcher.state().iteration);
-  } else if (options.progress) {
-    std::fprintf(options.progress, "%s → %s (%s model, %d × %d vertices); initial map: %s; E0 = %.6e\n",
-                 config.source.c_str(), config.target.c_str(), bijective ? "bijective" : "injective",
-                 source.num_vertices(), target.num_vertices(), initial.description.c_str(), summary.initial.total);
-  }
-
-  Progress progress(options.progress, config.max_iterations);
-  const int first_iteration = matcher.state().iteration;
+  int first_iteration = 0;
   int run_here = 0;
-  while (!matcher.Done() && (options.stop_after < 0 || run_here < options.stop_after)) {
-    const IterationRecord rec = matcher.Iterate();
-    ++run_here;
-    log.push_back(rec);
-    progress.Report(rec, first_iteration);
-    const bool stopping = matcher.Done() || run_here == options.stop_after;
-    if (config.checkpoint_interval > 0 && (rec.iteration % config.checkpoint_interval == 0 || stopping)) {
-      SaveCheckpoint(checkpoint, matcher.state(), fingerprint);
-      WriteLogs(dir, log);
+  MatchState result;
+  if (!config.multiscale.levels.empty()) {
+    if (options.resume && fs::exists(checkpoint))
+      throw InputError(config.config_path + ": --resume is not supported with multiscale.levels yet");
+    if (options.progress)
+      std::fprintf(options.progress, "%s → %s (%s model, %d × %d vertices, %zu coarser levels); initial map: %s; E0 = %.6e\n",
+                   config.source.c_str(), config.target.c_str(), bijective ? "bijective" : "injective",
+                   source.num_vertices(), target.num_vertices(), config.multiscale.levels.size(),
+                   initial.description.c_str(), summary.initial.total);
+    const MultiscaleOutcome outcome = RunLevels(config, source, target, initial, options, &log, &levels);
+    result = outcome.state;
+    summary.finished = outcome.finished;
+    summary.stop_reason = outcome.stop_reason;
+    summary.iterations = static_cast<int>(log.records.size());
+  } else {
+    if (options.resume && fs::exists(checkpoint)) {
+      matcher.Restore(LoadCheckpoint(checkpoint, fingerprint, source.num_vertices(),
+                                     bijective ? target.num_vertices() : 0));
+      for (const IterationRecord& r : ReadLogCsv(Join(dir, OutputFiles::kLogCsv), matcher.state().iteration))
+        log.Add(r, 0);
+      if (options.progress)
+        std::fprintf(options.progress, "resuming from %s at iteration %d\n", checkpoint.c_str(),
+                     matcher.state().iteration);
+    } else if (options.progress) {
+      std::fprintf(options.progress, "%s → %s (%s model, %d × %d vertices); initial map: %s; E0 = %.6e\n",
+                   config.source.c_str(), config.target.c_str(), bijective ? "bijective" : "injective",
+                   source.num_vertices(), target.num_vertices(), initial.description.c_str(), summary.initial.total);
     }
+    first_iteration = matcher.state().iteration;
+    IterateLevel(matcher, 0, 0, config.max_iterations, options, &run_here, &log,
+                 [&](const IterationRecord& rec, bool stopping) {
+                   if (config.checkpoint_interval > 0 && (rec.iteration % config.checkpoint_interval == 0 || stopping)) {
+                     SaveCheckpoint(checkpoint, matcher.state(), fingerprint);
+                     WriteLogs(dir, log);
+                   }
+                 });
+    result = matcher.state();
+    summary.iterations = result.iteration;
+    summary.finished = matcher.Done();
+    summary.stop_reason = summary.finished ? matcher.StopReason() : "stopped on request";
   }
-  progress.Finish();
-  summary.iterations = matcher.state().iteration;
-  summary.finished = matcher.Done();
-  summary.stop_reason = summary.finished ? matcher.StopReason() : "stopped on request";
-  summary.final = log.empty() ? summary.initial : log.back();
+  summary.final = log.records.empty() ? summary.initial : log.records.back();
   WriteLogs(dir, log);
   if (!summary.finished) return summary;
 
   // Results, in the input units of the mesh each lives on.
-  const MatchState& s = matcher.state();
+  const MatchState& s = result;
   WriteSurfaceMap(Join(dir, OutputFiles::kMap), s.P, target.num_vertices(), target.num_faces());
   WriteMesh(Join(dir, OutputFiles::kDeformedSource), to_unit_target.Inverse(s.Y), source.F());
   WriteMesh(Join(dir, OutputFiles::kRemeshedTarget), s.P.Apply(target_in.mesh.V(), target.F()), source.F());
@@ -251,7 +384,7 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
   Totals totals;
-  for (const IterationRecord& r : log) {
+  for (const IterationRecord& r : log.records) {
     totals.p += r.seconds_p;
     totals.y += r.seconds_y;
     totals.q += r.seconds_q;
@@ -271,6 +404,17 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   j.Key("seconds_by_step").BeginObject();
   j.Field("p", totals.p).Field("y", totals.y).Field("q", totals.q).Field("ytilde", totals.ytilde);
   j.EndObject();
+  if (!levels.empty()) {
+    j.Key("levels").BeginArray();
+    for (const LevelSummary& l : levels) {
+      j.BeginObject();
+      j.Field("level", l.level).Field("source_vertices", l.source_vertices).Field("target_vertices", l.target_vertices);
+      j.Field("iterations", l.iterations).Field("stop_reason", l.stop_reason);
+      j.Field("seconds_setup", l.seconds_setup).Field("seconds", l.seconds).Field("final_total", l.final_total);
+      j.EndObject();
+    }
+    j.EndArray();
+  }
   j.Key("initial_energy");
   AddRecord(j, summary.initial);
   j.Key("final_energy");

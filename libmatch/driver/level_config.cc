@@ -1,0 +1,33 @@
+#include "libmatch/driver/level_config.h"
+
+#include <algorithm>
+
+namespace libmatch {
+namespace {
+
+Schedule Compressed(Schedule s, int iterations) {
+  if (s.kind != Schedule::Kind::kConstant) s.ramp_iterations = std::min(s.ramp_iterations, std::max(2, 2 * iterations / 3));
+  return s;
+}
+
+Schedule AtEnd(const Schedule& s) { return Schedule::Constant(s.end); }
+
+}  // namespace
+
+MatchConfig LevelConfig(const MatchConfig& config, int level) {
+  MatchConfig c = config;
+  const std::vector<int>& iterations = config.multiscale.iterations;
+  c.max_iterations = iterations.empty() ? (level == 0 ? 40 : 15) : iterations.at(level);
+  if (level == 0) {
+    c.beta = Compressed(c.beta, c.max_iterations);
+    c.gamma = Compressed(c.gamma, c.max_iterations);
+    c.eta = Compressed(c.eta, c.max_iterations);
+  } else {
+    c.beta = AtEnd(c.beta);
+    c.gamma = AtEnd(c.gamma);
+    c.eta = AtEnd(c.eta);
+  }
+  return c;
+}
+
+}  // namespace libmatch

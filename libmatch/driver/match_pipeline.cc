@@ -262,6 +262,8 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   RunSummary summary;
   summary.output_directory = config.output_directory;
   const std::string& dir = config.output_directory;
+  if (!config.multiscale.levels.empty() && options.resume && fs::exists(Join(dir, OutputFiles::kCheckpoint)))
+    throw InputError(config.config_path + ": --resume is not supported with multiscale.levels yet");
 
   // Inputs in input units, then working units.
   const LoadedMesh source_in = LoadMesh(config.source);
@@ -295,8 +297,6 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   int run_here = 0;
   MatchState result;
   if (!config.multiscale.levels.empty()) {
-    if (options.resume && fs::exists(checkpoint))
-      throw InputError(config.config_path + ": --resume is not supported with multiscale.levels yet");
     if (options.progress)
       std::fprintf(options.progress, "%s → %s (%s model, %d × %d vertices, %zu coarser levels); initial map: %s; E0 = %.6e\n",
                    config.source.c_str(), config.target.c_str(), bijective ? "bijective" : "injective",

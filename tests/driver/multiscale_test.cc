@@ -1,0 +1,142 @@
+// Multiscale runs (config multiscale.levels): config keys, per-level schedules and an end-to-end
+// coarse-to-fine run of the pipeline on a small pair with ground truth.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "libmatch/driver/level_config.h"
+#include "libmatch/driver/match_pipeline.h"
+#include "libmatch/mesh/map_io.h"
+#include "libmatch/mesh/mesh_io.h"
+#include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/synthetic/deformed_pair.h"
+#include "libmatch/util/error.h"
+#include "test_support.h"
+
+namespace libmatch {
+namespace {
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(MultiscaleConfig, KeysParseResolveAndAreChecked) {
+  const std::string dir = testing::MakeTempDir("multiscale_config");
+  std::ofstream(dir + "/c.yaml") << "source: a.off\ntarget: b.off\nmultiscale: {levels: [500, 2000], iterations: [30, 10, 5]}\n";
+  const MatchConfig c = LoadMatchConfig(dir + "/c.yaml");
+  EXPECT_EQ(c.multiscale.levels, (std::vector<int>{500, 2000}));
+  EXPECT_EQ(c.multiscale.iterations, (std::vector<int>{30, 10, 5}));
+  std::ofstream(dir + "/resolved.yaml") << ConfigToYaml(c);
+  EXPECT_EQ(LoadMatchConfig(dir + "/resolved.yaml").multiscale.levels, c.multiscale.levels);
+  EXPECT_THROW(LoadMatchConfig(dir + "/c.yaml", {"multiscale.levels=[2000, 500]"}), InputError);
+  EXPECT_THROW(LoadMatchConfig(dir + "/c.yaml", {"multiscale.iterations=[30, 10]"}), InputError);
+  EXPECT_THROW(LoadMatchConfig(dir + "/c.yaml", {"multiscale.iterations=[30, 0, 5]"}), InputError);
+  // Absent: a single level, and the resolved config does not mention it.
+  std::ofstream(dir + "/plain.yaml") << "source: a.off\ntarget: b.off\n";
+  const MatchConfig plain = LoadMatchConfig(dir + "/plain.yaml");
+  EXPECT_TRUE(plain.multiscale.levels.empty());
+  EXPECT_EQ(ConfigToYaml(plain).find("\nmultiscale:"), std::string::npos);
+}
+
+TEST(MultiscaleConfig, CoarsestLevelCompressesTheSchedulesLaterLevelsStartAtTheEnd) {
+  MatchConfig c;
+  c.beta = Schedule::Linear(1e3, 2e5, 200);
+  c.multiscale.levels = {1000};
+  c.multiscale.iterations = {30, 12};
+  const MatchConfig coarse = LevelConfig(c, 0), fine = LevelConfig(c, 1);
+  EXPECT_EQ(coarse.max_iterations, 30);
+  EXPECT_DOUBLE_EQ(coarse.beta(0), 1e3);
+  EXPECT_DOUBLE_EQ(coarse.beta(19), 2e5);  // reached after 2/3 of the level
+  EXPECT_LT(coarse.beta(18), 2e5);
+  EXPECT_EQ(fine.max_iterations, 12);
+  EXPECT_DOUBLE_EQ(fine.beta(0), 2e5);
+  EXPECT_TRUE(fine.beta.Finished(0));
+  c.multiscale.iterations.clear();
+  EXPECT_EQ(LevelConfig(c, 0).max_iterations, 40);
+  EXPECT_EQ(LevelConfig(c, 1).max_iterations, 15);
+}
+
+// Mean distance between the mapped points and the ground-truth points on the target.
+double MeanError(const SurfaceMap& map, const SurfaceMap& gt, const TriangleMesh& target) {
+  const Vertices a = map.Apply(target.V(), target.F()), b = gt.Apply(target.V(), target.F());
+  return (a - b).rowwise().norm().mean();
+}
+
+TEST(MultiscalePipeline, CoarseToFineRunImprovesTheMapAndLogsEachLevel) {
+  const std::string dir = testing::MakeTempDir("multiscale_run");
+  const TriangleMesh spot = LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj").mesh;
+  const SyntheticPair pair = MakeDeformedRemeshedPair(spot, ExampleDeformation, 0.1, 0.11);
+  WriteMesh(dir + "/s.off", pair.source.V(), pair.source.F());
+  WriteMesh(dir + "/t.off", pair.target.V(), pair.target.F());
+  MatchConfig c;
+  c.source = dir + "/s.off";
+  c.target = dir + "/t.off";
+  c.elastic.eta = 0.002;
+  c.eta = Schedule::Constant(c.elastic.eta);
+  c.beta = Schedule::Linear(1e3, 2e5, 20);
+  c.threads = 2;
+  c.solver.threads = 2;
+  c.write_panel = false;
+  c.multiscale.levels = {150};
+  c.multiscale.iterations = {12, 4};
+  c.output_directory = dir + "/out";
+  RunOptions quiet;
+  quiet.progress = nullptr;
+  const RunSummary summary = RunMatch(c, quiet);
+  ASSERT_TRUE(summary.finished);
+
+  // log.csv: iterations numbered 1..N across levels, level 0 rows first, then level 1 rows.
+  std::istringstream csv(ReadFile(dir + "/out/log.csv"));
+  std::string line;
+  std::getline(csv, line);
+  ASSERT_EQ(line.substr(line.rfind(',') + 1), "level");
+  int rows = 0, last_level = 0;
+  std::vector<int> per_level(2, 0);
+  while (std::getline(csv, line)) {
+    ++rows;
+    EXPECT_EQ(std::stoi(line.substr(0, line.find(','))), rows);
+    const int level = std::stoi(line.substr(line.rfind(',') + 1));
+    ASSERT_TRUE(level == 0 || level == 1) << line;
+    EXPECT_GE(level, last_level);
+    last_level = level;
+    ++per_level[level];
+  }
+  EXPECT_EQ(rows, summary.iterations);
+  EXPECT_GE(per_level[0], 1);
+  EXPECT_LE(per_level[0], 12);
+  EXPECT_GE(per_level[1], 1);
+  EXPECT_LE(per_level[1], 4);
+  const std::string json = ReadFile(dir + "/out/summary.json");
+  EXPECT_NE(json.find("\"levels\""), std::string::npos);
+  EXPECT_NE(json.find("\"source_vertices\": 150"), std::string::npos) << json;
+
+  // The result lives on the full meshes and is closer to the ground truth than the initial map.
+  const int nt = pair.target.num_vertices(), ft = pair.target.num_faces();
+  const SurfaceMap initial = ReadSurfaceMap(dir + "/out/initial_map.txt", pair.source.num_vertices(), nt, ft);
+  const SurfaceMap result = ReadSurfaceMap(dir + "/out/map.txt", pair.source.num_vertices(), nt, ft);
+  const double before = MeanError(initial, pair.ground_truth, pair.target);
+  const double after = MeanError(result, pair.ground_truth, pair.target);
+  std::printf("multiscale: mean error %.4f -> %.4f (%d iterations)\n", before, after, summary.iterations);
+  EXPECT_LT(after, 0.75 * before);  // measured 0.71 (0.70 with a 300-vertex level)
+}
+
+TEST(MultiscalePipeline, ResumeIsRefusedClearly) {
+  const std::string dir = testing::MakeTempDir("multiscale_resume");
+  std::ofstream(dir + "/checkpoint.txt") << "x\n";
+  MatchConfig c;
+  c.source = std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj";
+  c.target = c.source;
+  c.multiscale.levels = {100};
+  c.output_directory = dir;
+  RunOptions resume;
+  resume.progress = nullptr;
+  resume.resume = true;
+  EXPECT_THROW(RunMatch(c, resume), InputError);
+}
+
+}  // namespace
+}  // namespace libmatch

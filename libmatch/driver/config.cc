@@ -442,6 +442,14 @@ const std::vector<Field>& Fields() {
                 "vts: use TARGET.sym.vts beside TARGET.vts when present"),
       IntField("ground_truth.skip_landmarks", LIBMATCH_FIELD(ground_truth.skip_landmarks), 0, kIntMax,
                "landmarks: the first lines left out of the error (they fed the initializer)"),
+      IntListField("multiscale.levels", LIBMATCH_FIELD(multiscale.levels), 4,
+                   "vertex counts of coarser levels, coarsest first, e.g. [2000, 10000] (empty: one "
+                   "level); levels are edge-collapse simplifications keeping landmark vertices, the "
+                   "full meshes are always the last level (docs/multiscale.md)"),
+      IntListField("multiscale.iterations", LIBMATCH_FIELD(multiscale.iterations), 1,
+                   "outer iterations per level, full meshes last (empty: 40 at the coarsest level, 15 "
+                   "at each later one); the coarsest level runs the schedules compressed into its "
+                   "first 2/3, later levels run at their final values"),
   };
   return fields;
 }
@@ -590,6 +598,12 @@ MatchConfig ReadMatchConfig(YAML::Node root, const std::string& path, const fs::
   if (so.zoomout_start > so.num_eigs_fmap || so.zoomout_end < so.zoomout_start)
     throw InputError(path + ": initial_map.spectral needs zoomout_start <= fmap_size and zoomout_end >= "
                      "zoomout_start");
+  for (size_t l = 0; l < c.multiscale.levels.size(); ++l)
+    if (l > 0 && c.multiscale.levels[l] <= c.multiscale.levels[l - 1])
+      throw InputError(path + ": multiscale.levels must be increasing vertex counts, each ≥ 4");
+  if (!c.multiscale.iterations.empty() && c.multiscale.iterations.size() != c.multiscale.levels.size() + 1)
+    throw InputError(path + ": multiscale.iterations needs one entry per level, the full meshes last (" +
+                     std::to_string(c.multiscale.levels.size() + 1) + " entries)");
   try {
     c.elastic.Check();
   } catch (const InputError& e) {

@@ -311,6 +311,15 @@ const std::vector<Choice<StepSolverOptions::LinearSolver>>& LinearSolverChoices(
 
 bool* EtaScheduled(MatchConfig& c) { return &c.eta_scheduled; }
 
+// A multiscale field is written only when levels are configured, so single-level configs (and
+// their checkpoint fingerprints) resolve as before multiscale existed.
+Field WhenMultiscale(Field f) {
+  f.write = [write = f.write](const MatchConfig& c) {
+    return c.multiscale.levels.empty() ? YAML::Node(YAML::NodeType::Undefined) : write(c);
+  };
+  return f;
+}
+
 // Every field, in the order of the saved config.yaml and of the reference.
 const std::vector<Field>& Fields() {
   static const std::vector<Field> fields = {
@@ -442,14 +451,14 @@ const std::vector<Field>& Fields() {
                 "vts: use TARGET.sym.vts beside TARGET.vts when present"),
       IntField("ground_truth.skip_landmarks", LIBMATCH_FIELD(ground_truth.skip_landmarks), 0, kIntMax,
                "landmarks: the first lines left out of the error (they fed the initializer)"),
-      IntListField("multiscale.levels", LIBMATCH_FIELD(multiscale.levels), 4,
+      WhenMultiscale(IntListField("multiscale.levels", LIBMATCH_FIELD(multiscale.levels), 4,
                    "vertex counts of coarser levels, coarsest first, e.g. [2000, 10000] (empty: one "
                    "level); levels are edge-collapse simplifications keeping landmark vertices, the "
-                   "full meshes are always the last level (docs/multiscale.md)"),
-      IntListField("multiscale.iterations", LIBMATCH_FIELD(multiscale.iterations), 1,
+                   "full meshes are always the last level (docs/multiscale.md)")),
+      WhenMultiscale(IntListField("multiscale.iterations", LIBMATCH_FIELD(multiscale.iterations), 1,
                    "outer iterations per level, full meshes last (empty: 40 at the coarsest level, 15 "
                    "at each later one); the coarsest level runs the schedules compressed into its "
-                   "first 2/3, later levels run at their final values"),
+                   "first 2/3, later levels run at their final values")),
   };
   return fields;
 }

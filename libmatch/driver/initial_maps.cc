@@ -30,7 +30,9 @@ LandmarkPairs ConfiguredLandmarks(const InitialMapConfig& c, const TriangleMesh&
 
 InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& source,
                                 const TriangleMesh& target) {
-  return BuildInitialMaps(config, source, target, ConfiguredLandmarks(config, source, target));
+  if (config.initial_map.method == "map_file" || config.initial_map.method == "vertex_map")
+    return BuildInitialMaps(config, source, target, LandmarkPairs());
+  return BuildInitialMaps(config, source, target, ConfiguredLandmarks(config.initial_map, source, target));
 }
 
 InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& source,

@@ -137,21 +137,21 @@ void WriteLogs(const std::string& dir, const RunLog& run_log) {
   WriteFileAtomically(Join(dir, OutputFiles::kLogCsv), [&](std::ostream& out) {
     out << "iteration,beta,gamma,eta,total,membrane,bending,mismatch,reversibility,"
            "membrane_rev,bending_rev,mismatch_rev,reversibility_rev,admissible_edges,admissible_edges_rev,"
-           "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_iterations,rejected,"
-        << kDiagnosticsColumns << ",level\n";
+           "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_iterations,rejected,level,"
+        << kDiagnosticsColumns << "\n";
     char buf[1024];
     for (size_t i = 0; i < log.size(); ++i) {
       const IterationRecord& r = log[i];
       std::snprintf(buf, sizeof buf,
                     "%d,%.10g,%.10g,%.10g,%.12g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d,"
-                    "%.6f,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d,",
+                    "%.6f,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d,%d,",
                     r.iteration, r.beta, r.gamma, r.eta, r.total, r.forward.membrane, r.forward.bending,
                     r.forward.mismatch, r.forward.reversibility, r.backward.membrane, r.backward.bending,
                     r.backward.mismatch, r.backward.reversibility, r.forward.admissible_edges,
                     r.backward.admissible_edges, r.seconds_p, r.seconds_y, r.seconds_q, r.seconds_ytilde,
-                    r.p_changed, r.q_changed, r.y_solver_iterations, r.ytilde_solver_iterations, r.rejected ? 1 : 0);
-      out << buf << DiagnosticsCells(r.diagnostics) << "," << DiagnosticsCells(r.diagnostics_reverse) << ","
-          << run_log.levels[i] << "\n";
+                    r.p_changed, r.q_changed, r.y_solver_iterations, r.ytilde_solver_iterations, r.rejected ? 1 : 0,
+                    run_log.levels[i]);
+      out << buf << DiagnosticsCells(r.diagnostics) << "," << DiagnosticsCells(r.diagnostics_reverse) << "\n";
     }
   });
   JsonWriter j;
@@ -184,8 +184,8 @@ std::vector<IterationRecord> ReadLogCsv(const std::string& path, int up_to_itera
     std::stringstream row(line);
     for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
     if (!line.empty() && line.back() == ',') cells.push_back("");
-    r.diagnostics = ParseDiagnostics(cells, 24);
-    r.diagnostics_reverse = ParseDiagnostics(cells, 28);
+    r.diagnostics = ParseDiagnostics(cells, 25);  // after the 24 numbers above and the level
+    r.diagnostics_reverse = ParseDiagnostics(cells, 29);
     if (r.iteration <= up_to_iteration) log.push_back(r);
   }
   return log;

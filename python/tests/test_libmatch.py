@@ -149,7 +149,8 @@ def test_config_from_dict_path_and_defaults(tmp_path):
     assert "max: 7" in cfg.yaml and "eta: 0.5" in cfg.yaml
     path = write_yaml(tmp_path / "c.yaml", "iterations: {max: 7}\nenergy: {eta: 0.5}\n")
     def without_output_directory(yaml):  # its default is named after the file
-        return [line for line in yaml.splitlines() if "directory:" not in line]
+        # the in-memory meshes' placeholder paths are made absolute against each config's base
+        return [re.sub(r"\S*/\(array\)", "(array)", line) for line in yaml.splitlines() if "directory:" not in line]
     assert without_output_directory(libmatch.load_config(path).yaml.replace(str(tmp_path) + "/", "")) == \
         without_output_directory(cfg.yaml)
     with pytest.raises(ValueError, match="cannot open config file"):

@@ -114,13 +114,13 @@ TEST(MatcherRules, CheckpointAndRestoreCheckTheSizes) {
   matcher.Iterate();
   const std::string path = testing::MakeTempDir("checkpoint_sizes") + "/checkpoint.txt";
   SaveCheckpoint(path, matcher.state(), 42);
-  const int n = pair.mesh.num_vertices();
-  const MatchState loaded = LoadCheckpoint(path, 42, n, n);
+  const int n = pair.mesh.num_vertices(), f = pair.mesh.num_faces();
+  const MatchState loaded = LoadCheckpoint(path, 42, n, f, n, f);
   EXPECT_EQ(loaded.iteration, 1);
   EXPECT_EQ(loaded.Y, matcher.state().Y);
-  EXPECT_THROW(LoadCheckpoint(path, 42, n + 1, n), InputError);  // source vertex count
-  EXPECT_THROW(LoadCheckpoint(path, 42, n, n - 1), InputError);  // target vertex count
-  EXPECT_THROW(LoadCheckpoint(path, 43, n, n), InputError);      // another configuration
+  EXPECT_THROW(LoadCheckpoint(path, 42, n + 1, f, n, f), InputError);  // source vertex count
+  EXPECT_THROW(LoadCheckpoint(path, 42, n, f, n - 1, f), InputError);  // target vertex count
+  EXPECT_THROW(LoadCheckpoint(path, 43, n, f, n, f), InputError);      // another configuration
   Matcher bigger(other, pair.mesh, Options(100));
   EXPECT_THROW(bigger.Restore(loaded), InputError);
   Matcher same(pair.mesh, pair.mesh, Options(100));

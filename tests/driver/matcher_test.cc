@@ -192,7 +192,7 @@ TEST(Matcher, ReversibilityResidualsShrink) {
 
 TEST(Matcher, FinalProjectionProjectsTheFinalDeformedMeshes) {
   const UnitPair& pair = Pair();
-  MatchConfig c = TestConfig(MatchModel::kBijective);
+  MatcherOptions c = TestConfig(MatchModel::kBijective);
   c.max_iterations = 3;
   Matcher matcher(pair.source, pair.target, c);
   matcher.Initialize(SmoothlyPerturbed(pair.gt, pair.target, 0.04), SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.04));

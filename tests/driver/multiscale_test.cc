@@ -2,6 +2,7 @@
 // coarse-to-fine run of the pipeline on a small pair with ground truth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -93,13 +94,19 @@ TEST(MultiscalePipeline, CoarseToFineRunImprovesTheMapAndLogsEachLevel) {
   std::istringstream csv(ReadFile(dir + "/out/log.csv"));
   std::string line;
   std::getline(csv, line);
-  ASSERT_EQ(line.substr(line.rfind(',') + 1), "level");
+  std::vector<std::string> header;
+  for (std::istringstream cells(line); std::getline(cells, line, ',');) header.push_back(line);
+  const size_t level_column = std::find(header.begin(), header.end(), "level") - header.begin();
+  ASSERT_LT(level_column, header.size()) << "log.csv has a level column";
   int rows = 0, last_level = 0;
   std::vector<int> per_level(2, 0);
   while (std::getline(csv, line)) {
     ++rows;
     EXPECT_EQ(std::stoi(line.substr(0, line.find(','))), rows);
-    const int level = std::stoi(line.substr(line.rfind(',') + 1));
+    std::vector<std::string> cells;
+    for (std::istringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
+    ASSERT_GT(cells.size(), level_column);
+    const int level = std::stoi(cells[level_column]);
     ASSERT_TRUE(level == 0 || level == 1) << line;
     EXPECT_GE(level, last_level);
     last_level = level;

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <thread>
@@ -16,12 +17,15 @@
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 #include "libmatch/visual/normal_transfer.h"
 #include "libmatch/visual/panel.h"
 #include "libmatch/visual/texture.h"
 #include "libmatch/visual/texture_transfer.h"
 
 namespace {
+
+constexpr int kMaxThreads = 1024;
 
 const char* kUsage =
     "usage: evaluate --source S --target T --map P --output DIR\n"
@@ -41,26 +45,10 @@ const char* kUsage =
     "  --geodesic M      exact (CGAL shortest paths), heat (CGAL heat method, its deviation from\n"
     "                    exact is measured on a sample and printed) or auto (default: exact up to\n"
     "                    64 distinct ground-truth points)\n"
-    "  --threads N       workers for the geodesic solves (default: all cores)\n"
+    "  --threads N       workers for the geodesic solves, 1 to 1024 (default: all cores)\n"
     "  --pictures        also write DIR/texture.obj+.mtl+_texture.png, DIR/normals.ply and\n"
     "                    DIR/panel.png (target | source through the map)\n"
     "Exit code: 0 ok, 2 bad input, 3 a geodesic solver failed.\n";
-
-bool IsSurfaceMapFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw libmatch::InputError("cannot open map file " + path);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) return line.find("libmatch surface map") != std::string::npos;
-  return false;
-}
-
-libmatch::SurfaceMap ReadAnyMap(const std::string& path, const libmatch::TriangleMesh& from,
-                                const libmatch::TriangleMesh& to, bool one_based) {
-  using namespace libmatch;
-  if (IsSurfaceMapFile(path)) return ReadSurfaceMap(path, from.num_vertices(), to.num_vertices(), to.num_faces());
-  return SurfaceMap::FromVertexMap(ReadVertexMap(path, from.num_vertices(), to.num_vertices(), one_based), to.F());
-}
 
 }  // namespace
 
@@ -94,20 +82,20 @@ int main(int argc, char** argv) {
         gt_b = value(i);
         gt_kind = arg == "--gt-vts" ? "vts" : "landmarks";
       } else if (arg == "--gt-sym") sym_path = value(i);
-      else if (arg == "--skip-landmarks") skip_landmarks = std::stoi(value(i));
+      else if (arg == "--skip-landmarks")
+        skip_landmarks = ParseInt(value(i), "--skip-landmarks", 0, std::numeric_limits<int>::max());
       else if (arg == "--geodesic") geodesic = value(i);
-      else if (arg == "--threads") threads = std::stoi(value(i));
+      else if (arg == "--threads") threads = ParseInt(value(i), "--threads", 1, kMaxThreads);
       else if (arg == "--one-based") one_based = true;
       else if (arg == "--pictures") pictures = true;
       else throw InputError("unknown option " + arg);
     }
     if (source_path.empty() || target_path.empty() || map_path.empty() || output.empty())
       throw InputError("--source, --target, --map and --output are required");
-    if (skip_landmarks < 0) throw InputError("--skip-landmarks must be ≥ 0");
 
     const TriangleMesh source = LoadMesh(source_path).mesh;
     const TriangleMesh target = LoadMesh(target_path).mesh;
-    const SurfaceMap P = ReadAnyMap(map_path, source, target, one_based);
+    const SurfaceMap P = ReadAnyMap(map_path, source.num_vertices(), target.num_vertices(), target.F(), one_based);
 
     if (!sym_path.empty() && gt_kind != "vts") throw InputError("--gt-sym goes with --gt-vts");
     GroundTruthFiles files;
@@ -121,11 +109,10 @@ int main(int argc, char** argv) {
     else if (gt) std::printf("ground truth: %d pairs\n", gt->size());
 
     std::optional<SurfaceMap> Q;
-    if (!reverse_path.empty()) Q = ReadAnyMap(reverse_path, target, source, one_based);
+    if (!reverse_path.empty()) Q = ReadAnyMap(reverse_path, target.num_vertices(), source.num_vertices(), source.F(), one_based);
 
     EvaluationOptions options;
     options.geodesic.method = ParseGeodesicMethod(geodesic);
-    if (threads < 1) throw InputError("--threads must be ≥ 1");
     options.geodesic.threads = threads;
     const MapEvaluation e = EvaluateMap(source, target, P, gt ? &*gt : nullptr, Q ? &*Q : nullptr, options);
     WriteEvaluation(e, output);
@@ -147,8 +134,8 @@ int main(int argc, char** argv) {
   } catch (const SolveError& error) {
     std::fprintf(stderr, "evaluate: %s\n", error.what());
     return kExitSolveFailed;
-  } catch (const std::invalid_argument&) {
-    std::fprintf(stderr, "evaluate: a numeric option has a non-numeric value\n%s", kUsage);
+  } catch (const std::exception& error) {  // e.g. out of memory: still a message and an exit code
+    std::fprintf(stderr, "evaluate: error: %s\n", error.what());
     return kExitBadInput;
   }
 }

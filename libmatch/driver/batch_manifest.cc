@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "libmatch/driver/config_inputs.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -75,6 +76,8 @@ std::string Quoted(const std::string& s) {
   return q + "'";
 }
 
+BatchManifest ReadBatchManifest(const std::string& path);
+
 std::string Where(const BatchManifest& m, const BatchPair& p) {
   return m.path + ":" + std::to_string(p.line) + ": pair '" + p.name + "': ";
 }
@@ -90,6 +93,19 @@ const std::vector<std::string>& BatchDataFields() {
 }
 
 BatchManifest LoadBatchManifest(const std::string& path) {
+  // yaml-cpp's own conversions (a key that is a list, ...) are this file's errors too.
+  try {
+    return ReadBatchManifest(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+namespace {
+
+BatchManifest ReadBatchManifest(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a manifest");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -167,6 +183,8 @@ BatchManifest LoadBatchManifest(const std::string& path) {
   return m;
 }
 
+}  // namespace
+
 Shard ParseShard(const std::string& text) {
   const size_t slash = text.find('/');
   Shard s;
@@ -211,20 +229,9 @@ MatchConfig ResolveBatchPair(const BatchManifest& manifest, const BatchPair& pai
 }
 
 void CheckPairFiles(const BatchManifest& manifest, const BatchPair& pair, const MatchConfig& c) {
-  const std::vector<std::pair<const char*, const std::string*>> files = {
-      {"source", &c.source},
-      {"target", &c.target},
-      {"initial_map.file", &c.initial_map.file},
-      {"initial_map.reverse_file", &c.initial_map.reverse_file},
-      {"initial_map.landmarks", &c.initial_map.landmarks},
-      {"initial_map.source_landmarks", &c.initial_map.source_landmarks},
-      {"initial_map.target_landmarks", &c.initial_map.target_landmarks},
-      {"ground_truth.source", &c.ground_truth.source},
-      {"ground_truth.target", &c.ground_truth.target},
-      {"ground_truth.target_symmetric", &c.ground_truth.target_symmetric}};
-  for (const auto& [field, path] : files)
-    if (!path->empty() && !fs::is_regular_file(*path))
-      throw InputError(Where(manifest, pair) + field + ": " + *path + " does not exist");
+  for (const auto& [field, path] : ConfigInputFiles(c))
+    if (!path.empty() && !fs::is_regular_file(path))
+      throw InputError(Where(manifest, pair) + field + ": " + path + " does not exist");
 }
 
 }  // namespace libmatch

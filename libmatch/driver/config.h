@@ -20,6 +20,8 @@ struct InitialMapConfig {
   // vertex_map: P from a vertex-to-vertex `file` (`one_based` for MATLAB-style ids);
   // spectral:   functional map + ZoomOut from landmarks (libmatch/init/spectral_init.h);
   // orbifold:   orbifold Tutte embeddings with 3 or 4 landmark cones (genus-0 closed meshes).
+  // hot:        hyperbolic orbifold Tutte embeddings, every landmark a cone (n >= 3; genus-0 closed).
+  // hot_or_spectral: hot and spectral, keeping the pair of maps with the smaller round-trip error.
   std::string method = "nearest";
   std::string file, reverse_file;
   bool one_based = false;
@@ -37,6 +39,12 @@ struct InitialMapConfig {
 };
 
 
+// Coarse-to-fine matching (libmatch/multiscale): match on simplified meshes first, then prolong.
+struct MultiscaleConfig {
+  std::vector<int> levels;      // vertex counts of the coarser levels, coarsest first (empty: one level)
+  std::vector<int> iterations;  // outer iterations per level, full meshes last (empty: 40, then 15 each)
+};
+
 struct MatchConfig {
   std::string config_path;  // the file this was read from ("" for defaults)
   std::string source, target;  // mesh paths (resolved against the config file's directory)
@@ -46,6 +54,9 @@ struct MatchConfig {
   bool unit_area = true;
   InitialMapConfig initial_map;
   ElasticParams elastic;
+  // Soft landmark anchors during refinement (energy.landmark_weight; 0 = off): the configured
+  // initial_map landmarks pull the deformed meshes, weight · Σ_k |y_{s_k} − x̃_{t_k}|² (working units).
+  double landmark_weight = 0.0;
   Schedule beta = Schedule::Linear(1e3, 2e5, 200);
   Schedule gamma = Schedule::Constant(2e4);  // reversibility weight (bijective model)
   Schedule eta;                              // bending weight; default: constant elastic.eta
@@ -55,14 +66,19 @@ struct MatchConfig {
   // consecutive outer iterations once every schedule has reached its final value.
   double relative_tolerance = 1e-5;
   int patience = 3;
+  // Read P and Q out by projecting the final Y, Ỹ once more (Matcher::ProjectFinal) instead of
+  // keeping those of the last iteration's projection steps.
+  bool final_projection = false;
   int max_failed_steps = 5;  // consecutive rejected steps before the run is declared failed
   StepSolverOptions solver;
   int threads = 0;  // 0 = all cores; used by projection and solver evaluation
   std::string output_directory;  // default: out/<config file stem>
   int checkpoint_interval = 25;  // outer iterations between checkpoints (0 = never)
+  int diagnostics_interval = 5;  // outer iterations between map diagnostics in the log (0 = never)
   bool write_panel = true;
   bool progress = true;
   GroundTruthFiles ground_truth;  // evaluated at the end of a run (eval/ground_truth_files.h)
+  MultiscaleConfig multiscale;
 };
 
 // Reads `path`, applies `overrides` ("key.path=value", YAML scalars or flow sequences), resolves

@@ -6,16 +6,24 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "libmatch/driver/checkpoint.h"
+#include "libmatch/driver/config_inputs.h"
 #include "libmatch/driver/initial_maps.h"
+#include "libmatch/driver/level_config.h"
 #include "libmatch/eval/ground_truth_files.h"
 #include "libmatch/eval/map_evaluation.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/multiscale/mesh_hierarchy.h"
+#include "libmatch/multiscale/prolongation.h"
 #include "libmatch/util/atomic_file.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/json_writer.h"
@@ -63,12 +71,14 @@ class Progress {
 void AddEnergies(JsonWriter& j, const char* key, const StepEnergies& e) {
   j.Key(key).BeginObject();
   j.Field("membrane", e.membrane).Field("bending", e.bending).Field("mismatch", e.mismatch);
-  j.Field("reversibility", e.reversibility).Field("total", e.total).Field("admissible_edges", e.admissible_edges);
+  j.Field("reversibility", e.reversibility).Field("fold", e.fold).Field("landmarks", e.landmarks);
+  j.Field("total", e.total).Field("admissible_edges", e.admissible_edges);
   j.EndObject();
 }
 
-void AddRecord(JsonWriter& j, const IterationRecord& r) {
+void AddRecord(JsonWriter& j, const IterationRecord& r, int level = -1) {
   j.BeginObject();
+  if (level >= 0) j.Field("level", level);
   j.Field("iteration", r.iteration).Field("beta", r.beta).Field("gamma", r.gamma).Field("eta", r.eta);
   j.Field("total", r.total);
   AddEnergies(j, "forward", r.forward);
@@ -79,30 +89,74 @@ void AddRecord(JsonWriter& j, const IterationRecord& r) {
   j.Field("y_solver_iterations", r.y_solver_iterations).Field("ytilde_solver_iterations", r.ytilde_solver_iterations);
   j.Field("rejected", r.rejected);
   if (!r.message.empty()) j.Field("message", r.message);
+  for (const auto& [key, d] : {std::pair{"diagnostics", &r.diagnostics}, std::pair{"diagnostics_rev", &r.diagnostics_reverse}})
+    if (*d) {
+      j.Key(key).BeginObject();
+      j.Field("curvature_error", (*d)->curvature_error).Field("flipped", (*d)->flipped_triangles);
+      j.Field("degenerate", (*d)->degenerate_triangles).Field("area_distortion", (*d)->area_distortion_mean);
+      j.EndObject();
+    }
   j.EndObject();
 }
 
-void WriteLogs(const std::string& dir, const std::vector<IterationRecord>& log) {
+// The diagnostics columns of log.csv: empty on iterations without diagnostics.
+constexpr const char* kDiagnosticsColumns =
+    "curvature_error,flipped,degenerate,area_distortion,curvature_error_rev,flipped_rev,degenerate_rev,area_distortion_rev";
+
+std::string DiagnosticsCells(const std::optional<MapDiagnostics>& d) {
+  if (!d) return ",,,";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.10g,%d,%d,%.10g", d->curvature_error, d->flipped_triangles,
+                d->degenerate_triangles, d->area_distortion_mean);
+  return buf;
+}
+
+// Inverse of DiagnosticsCells on the four cells from cells[first] (absent when empty).
+std::optional<MapDiagnostics> ParseDiagnostics(const std::vector<std::string>& cells, size_t first) {
+  if (cells.size() < first + 4 || cells[first].empty()) return std::nullopt;
+  MapDiagnostics d;
+  d.curvature_error = std::stod(cells[first]);
+  d.flipped_triangles = std::stoi(cells[first + 1]);
+  d.degenerate_triangles = std::stoi(cells[first + 2]);
+  d.area_distortion_mean = std::stod(cells[first + 3]);
+  return d;
+}
+
+// The iteration log: one record per outer iteration and the level it ran at (0 for single-level runs).
+struct RunLog {
+  std::vector<IterationRecord> records;
+  std::vector<int> levels;
+  void Add(const IterationRecord& r, int level) {
+    records.push_back(r);
+    levels.push_back(level);
+  }
+};
+
+void WriteLogs(const std::string& dir, const RunLog& run_log) {
+  const std::vector<IterationRecord>& log = run_log.records;
   WriteFileAtomically(Join(dir, OutputFiles::kLogCsv), [&](std::ostream& out) {
     out << "iteration,beta,gamma,eta,total,membrane,bending,mismatch,reversibility,"
            "membrane_rev,bending_rev,mismatch_rev,reversibility_rev,admissible_edges,admissible_edges_rev,"
-           "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_iterations,rejected\n";
+           "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_iterations,rejected,level,"
+        << kDiagnosticsColumns << "\n";
     char buf[1024];
-    for (const IterationRecord& r : log) {
+    for (size_t i = 0; i < log.size(); ++i) {
+      const IterationRecord& r = log[i];
       std::snprintf(buf, sizeof buf,
                     "%d,%.10g,%.10g,%.10g,%.12g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d,"
-                    "%.6f,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d\n",
+                    "%.6f,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d,%d,",
                     r.iteration, r.beta, r.gamma, r.eta, r.total, r.forward.membrane, r.forward.bending,
                     r.forward.mismatch, r.forward.reversibility, r.backward.membrane, r.backward.bending,
                     r.backward.mismatch, r.backward.reversibility, r.forward.admissible_edges,
                     r.backward.admissible_edges, r.seconds_p, r.seconds_y, r.seconds_q, r.seconds_ytilde,
-                    r.p_changed, r.q_changed, r.y_solver_iterations, r.ytilde_solver_iterations, r.rejected ? 1 : 0);
-      out << buf;
+                    r.p_changed, r.q_changed, r.y_solver_iterations, r.ytilde_solver_iterations, r.rejected ? 1 : 0,
+                    run_log.levels[i]);
+      out << buf << DiagnosticsCells(r.diagnostics) << "," << DiagnosticsCells(r.diagnostics_reverse) << "\n";
     }
   });
   JsonWriter j;
   j.BeginArray();
-  for (const IterationRecord& r : log) AddRecord(j, r);
+  for (size_t i = 0; i < log.size(); ++i) AddRecord(j, log[i], run_log.levels[i]);
   j.EndArray();
   WriteFileAtomically(Join(dir, OutputFiles::kLogJson), [&](std::ostream& out) { out << j.str(); });
 }
@@ -126,14 +180,151 @@ std::vector<IterationRecord> ReadLogCsv(const std::string& path, int up_to_itera
                     &rejected) != 24)
       break;
     r.rejected = rejected != 0;
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    r.diagnostics = ParseDiagnostics(cells, 25);  // after the 24 numbers above and the level
+    r.diagnostics_reverse = ParseDiagnostics(cells, 29);
     if (r.iteration <= up_to_iteration) log.push_back(r);
   }
   return log;
 }
 
+// Refuses a run whose outputs would overwrite one of its inputs (e.g. source = OUT/deformed_source.obj).
+void CheckOutputsSpareInputs(const MatchConfig& c) {
+  if (c.output_directory.empty()) throw InputError("the output directory is empty (--output or output.directory)");
+  std::error_code ec;
+  if (fs::exists(c.output_directory, ec) && !fs::is_directory(c.output_directory, ec))
+    throw InputError(c.output_directory + ": the output directory is a file");
+  const fs::path dir = fs::weakly_canonical(c.output_directory, ec);
+  for (const auto& [field, file] : ConfigInputFiles(c)) {
+    if (file.empty()) continue;
+    const fs::path in = fs::weakly_canonical(file, ec);
+    if (in.parent_path() == dir && OutputFiles::IsOutputName(in.filename().string()))
+      throw InputError(field + " " + file + " is an output of this run (in " + c.output_directory +
+                       "); copy it elsewhere or choose another --output");
+  }
+}
+
+// A fresh run into a used directory first removes what an earlier run wrote there, so that the
+// directory never mixes two runs (the config.yaml of one, the map of another).
+void RemoveEarlierResults(const std::string& dir) {
+  std::error_code ec;
+  for (const char* name : OutputFiles::All()) fs::remove(Join(dir, name), ec);
+  fs::remove_all(Join(dir, "evaluation"), ec);
+}
+
 struct Totals {
   double p = 0, y = 0, q = 0, ytilde = 0;
 };
+
+// Iterates `matcher` until it is done, a stop is requested, or this invocation's budget
+// (options.stop_after, counted in *run_here) is spent. Each record is renumbered by `offset` (the
+// iterations of earlier levels), logged with its level, and passed to after_iteration with whether
+// the loop stops after it.
+void IterateLevel(Matcher& matcher, int level, int offset, int max_iterations, const RunOptions& options,
+                  int* run_here, RunLog* log,
+                  const std::function<void(const IterationRecord&, bool)>& after_iteration = {}) {
+  Progress progress(options.progress, offset + max_iterations);
+  const int done_before = offset + matcher.state().iteration;
+  auto stop_requested = [&] { return options.stop && *options.stop; };
+  while (!matcher.Done() && (options.stop_after < 0 || *run_here < options.stop_after) && !stop_requested()) {
+    IterationRecord rec = matcher.Iterate();
+    rec.iteration += offset;
+    ++*run_here;
+    log->Add(rec, level);
+    progress.Report(rec, done_before);
+    if (after_iteration)
+      after_iteration(rec, matcher.Done() || *run_here == options.stop_after || stop_requested());
+  }
+  progress.Finish();
+}
+
+struct LevelSummary {
+  int level = 0, source_vertices = 0, target_vertices = 0, iterations = 0;
+  std::string stop_reason;
+  double seconds_setup = 0;  // simplification (level 0: of every level) or prolongation onto this level
+  double seconds = 0;        // the iterations at this level
+  double final_total = 0;    // total energy after the level's last iteration
+};
+
+struct MultiscaleOutcome {
+  MatchState state;  // on the full meshes (when finished)
+  bool finished = false;
+  std::string stop_reason;
+};
+
+// The coarse-to-fine run (config.multiscale): simplify both meshes keeping the landmark vertices,
+// restrict the initial maps to the coarsest level, then at each level iterate with LevelConfig and
+// prolong Y, Ỹ, P, Q to the next. (Soft landmark anchors act at single-level runs only.)
+MultiscaleOutcome RunLevels(const MatchConfig& config, const TriangleMesh& source, const TriangleMesh& target,
+                            const InitialMapPair& initial, const RunOptions& options, RunLog* log,
+                            std::vector<LevelSummary>* levels) {
+  const bool bijective = config.model == MatchModel::kBijective;
+  const int threads = config.threads;
+  auto t = Clock::now();
+  std::vector<int> keep_source, keep_target;
+  for (const auto& [a, b] : ConfiguredLandmarks(config.initial_map, source, target).pairs) {
+    keep_source.push_back(a);
+    keep_target.push_back(b);
+  }
+  const MeshHierarchy sources(source, config.multiscale.levels, keep_source, threads);
+  const MeshHierarchy targets(target, config.multiscale.levels, keep_target, threads);
+  MatchState state;
+  state.P = RestrictMap(sources.coarse(0).full_vertex, target, targets.mesh(0), initial.P, threads);
+  if (bijective) state.Q = RestrictMap(targets.coarse(0).full_vertex, source, sources.mesh(0), initial.Q, threads);
+
+  MultiscaleOutcome outcome;
+  int run_here = 0;
+  for (int l = 0; l < sources.num_levels(); ++l) {
+    LevelSummary level;
+    level.level = l;
+    level.source_vertices = sources.mesh(l).num_vertices();
+    level.target_vertices = targets.mesh(l).num_vertices();
+    MatcherOptions level_options = ToMatcherOptions(LevelConfig(config, l));
+    level_options.landmark_weight = 0.0;
+    Matcher matcher(sources.mesh(l), targets.mesh(l), level_options);
+    if (l == 0)
+      matcher.Initialize(state.P, state.Q);
+    else
+      matcher.Restore(state);
+    level.seconds_setup = std::chrono::duration<double>(Clock::now() - t).count();
+    if (options.progress)
+      std::fprintf(options.progress, "level %d: %d × %d vertices, at most %d iterations\n", l, level.source_vertices,
+                   level.target_vertices, level_options.max_iterations);
+    t = Clock::now();
+    IterateLevel(matcher, l, static_cast<int>(log->records.size()), level_options.max_iterations, options, &run_here,
+                 log);
+    level.seconds = std::chrono::duration<double>(Clock::now() - t).count();
+    level.iterations = matcher.state().iteration;
+    level.final_total = log->records.empty() ? 0.0 : log->records.back().total;
+    outcome.finished = matcher.Done();
+    level.stop_reason = outcome.finished ? matcher.StopReason() : "stopped on request";
+    outcome.stop_reason = level.stop_reason;
+    levels->push_back(level);
+    if (!outcome.finished) return outcome;
+
+    t = Clock::now();
+    if (l + 1 == sources.num_levels()) {
+      if (config.final_projection) matcher.ProjectFinal();
+      outcome.state = matcher.state();
+      break;
+    }
+    // Prolong to level l + 1 (fresh trust regions and stopping counters: a new problem size).
+    const MatchState& done = matcher.state();
+    const MeshLevel& s_level = sources.coarse(l);
+    const MeshLevel& t_level = targets.coarse(l);
+    state = MatchState();
+    state.Y = ProlongPositions(s_level, done.Y);
+    state.P = ProlongMap(s_level, targets.mesh(l), targets.mesh(l + 1), done.P, threads);
+    if (bijective) {
+      state.Ytilde = ProlongPositions(t_level, done.Ytilde);
+      state.Q = ProlongMap(t_level, sources.mesh(l), sources.mesh(l + 1), done.Q, threads);
+    }
+  }
+  return outcome;
+}
 
 }  // namespace
 
@@ -151,7 +342,24 @@ MatcherOptions ToMatcherOptions(const MatchConfig& config) {
   options.max_failed_steps = config.max_failed_steps;
   options.solver = config.solver;
   options.threads = config.threads;
+  options.diagnostics_interval = config.diagnostics_interval;
+  options.landmark_weight = config.landmark_weight;
   return options;
+}
+
+const std::vector<const char*>& OutputFiles::All() {
+  static const std::vector<const char*> names = {
+      kMap, kMapReverse, kInitialMap, kInitialMapReverse, kDeformedSource, kDeformedTarget, kRemeshedTarget,
+      kConfig, kLogCsv, kLogJson, kSummary, kCheckpoint, kPanel, kTexturedTarget, "target_textured.mtl",
+      "target_textured_texture.png", kTexturedSource, "source_textured.mtl", "source_textured_texture.png",
+      kNormalsSource};
+  return names;
+}
+
+bool OutputFiles::IsOutputName(const std::string& name) {
+  for (const char* n : All())
+    if (name == n) return true;
+  return false;
 }
 
 RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
@@ -159,6 +367,9 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   RunSummary summary;
   summary.output_directory = config.output_directory;
   const std::string& dir = config.output_directory;
+  const bool multiscale = !config.multiscale.levels.empty();
+  if (multiscale && options.resume)
+    throw InputError(config.config_path + ": --resume is not supported with multiscale.levels yet");
 
   // Inputs in input units, then working units.
   const LoadedMesh source_in = LoadMesh(config.source);
@@ -172,58 +383,85 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
     for (const auto& [name, mesh] : {std::pair{"source", &source_in}, std::pair{"target", &target_in}})
       for (const std::string& w : mesh->warnings) std::fprintf(options.progress, "warning: %s mesh: %s\n", name, w.c_str());
 
-  fs::create_directories(dir);
+  // Every input is read and checked before anything in the output directory is touched: a
+  // refused run leaves an earlier result there as it was.
+  CheckOutputsSpareInputs(config);
   const std::string resolved = ConfigToYaml(config);
   const uint64_t fingerprint = Fingerprint(resolved);
-  WriteFileAtomically(Join(dir, OutputFiles::kConfig), [&](std::ostream& out) { out << resolved; });
-
   const InitialMapPair initial = BuildInitialMaps(config, source, target);
+  const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, source, target);
+  Matcher matcher(source, target, ToMatcherOptions(config));
+  if (options.inject_step_failure) {
+    matcher.SetStepObserver([&matcher, fail = options.inject_step_failure](StepReport* report) {
+      if (!fail(matcher.state().iteration + 1)) return;
+      report->success = false;
+      report->message = "injected failure";
+    });
+  }
+  matcher.Initialize(initial.P, initial.Q);
+  if (config.landmark_weight > 0.0) matcher.SetLandmarkAnchors(ConfiguredLandmarks(config.initial_map, source, target).pairs);
+  summary.initial = matcher.EvaluateCurrent();
+  const std::string checkpoint = Join(dir, OutputFiles::kCheckpoint);
+  if (options.resume) {
+    if (!fs::exists(checkpoint))
+      throw InputError("--resume: there is no checkpoint " + checkpoint + " (run without --resume to start)");
+    matcher.Restore(LoadCheckpoint(checkpoint, fingerprint, source.num_vertices(), source.num_faces(),
+                                   bijective ? target.num_vertices() : 0, target.num_faces()));
+  }
+
+  RunLog log;
+  std::vector<LevelSummary> levels;
+  fs::create_directories(dir);
+  if (options.resume) {
+    for (const IterationRecord& r : ReadLogCsv(Join(dir, OutputFiles::kLogCsv), matcher.state().iteration))
+      log.Add(r, 0);
+    if (options.progress)
+      std::fprintf(options.progress, "resuming from %s at iteration %d\n", checkpoint.c_str(),
+                   matcher.state().iteration);
+  } else {
+    RemoveEarlierResults(dir);  // the directory then holds this run only, even if it fails
+    if (options.progress)
+      std::fprintf(options.progress, "%s → %s (%s model, %d × %d vertices, %zu coarser levels); initial map: %s; E0 = %.6e\n",
+                   config.source.c_str(), config.target.c_str(), bijective ? "bijective" : "injective",
+                   source.num_vertices(), target.num_vertices(), config.multiscale.levels.size(),
+                   initial.description.c_str(), summary.initial.total);
+  }
+  WriteFileAtomically(Join(dir, OutputFiles::kConfig), [&](std::ostream& out) { out << resolved; });
   WriteSurfaceMap(Join(dir, OutputFiles::kInitialMap), initial.P, target.num_vertices(), target.num_faces());
   if (bijective)
     WriteSurfaceMap(Join(dir, OutputFiles::kInitialMapReverse), initial.Q, source.num_vertices(), source.num_faces());
 
-  Matcher matcher(source, target, ToMatcherOptions(config));
-  matcher.Initialize(initial.P, initial.Q);
-  summary.initial = matcher.EvaluateCurrent();
-  std::vector<IterationRecord> log;
-  const std::string checkpoint = Join(dir, OutputFiles::kCheckpoint);
-  if (options.resume && fs::exists(checkpoint)) {
-    matcher.Restore(LoadCheckpoint(checkpoint, fingerprint, source.num_vertices(),
-                                   bijective ? target.num_vertices() : 0));
-    log = ReadLogCsv(Join(dir, OutputFiles::kLogCsv), matcher.state().iteration);
-    if (options.progress)
-      std::fprintf(options.progress, "resuming from %s at iteration %d\n", checkpoint.c_str(),
-                   matcher.state().iteration);
-  } else if (options.progress) {
-    std::fprintf(options.progress, "%s → %s (%s model, %d × %d vertices); initial map: %s; E0 = %.6e\n",
-                 config.source.c_str(), config.target.c_str(), bijective ? "bijective" : "injective",
-                 source.num_vertices(), target.num_vertices(), initial.description.c_str(), summary.initial.total);
-  }
-
-  Progress progress(options.progress, config.max_iterations);
   const int first_iteration = matcher.state().iteration;
   int run_here = 0;
-  while (!matcher.Done() && (options.stop_after < 0 || run_here < options.stop_after)) {
-    const IterationRecord rec = matcher.Iterate();
-    ++run_here;
-    log.push_back(rec);
-    progress.Report(rec, first_iteration);
-    const bool stopping = matcher.Done() || run_here == options.stop_after;
-    if (config.checkpoint_interval > 0 && (rec.iteration % config.checkpoint_interval == 0 || stopping)) {
-      SaveCheckpoint(checkpoint, matcher.state(), fingerprint);
-      WriteLogs(dir, log);
-    }
+  MatchState result;
+  if (multiscale) {
+    const MultiscaleOutcome outcome = RunLevels(config, source, target, initial, options, &log, &levels);
+    result = outcome.state;
+    summary.finished = outcome.finished;
+    summary.stop_reason = outcome.stop_reason;
+    summary.iterations = static_cast<int>(log.records.size());
+  } else {
+    IterateLevel(matcher, 0, 0, config.max_iterations, options, &run_here, &log,
+                 [&](const IterationRecord& rec, bool stopping) {
+                   if (config.checkpoint_interval > 0 && (rec.iteration % config.checkpoint_interval == 0 || stopping)) {
+                     SaveCheckpoint(checkpoint, matcher.state(), fingerprint);
+                     WriteLogs(dir, log);
+                   }
+                 });
+    summary.iterations = matcher.state().iteration;
+    summary.finished = matcher.Done();
+    summary.stop_reason = summary.finished ? matcher.StopReason() : "stopped on request";
+    if (!summary.finished && config.checkpoint_interval > 0 && run_here == 0 && !options.resume)
+      SaveCheckpoint(checkpoint, matcher.state(), fingerprint);  // stopped before the first iteration
+    if (summary.finished && config.final_projection) matcher.ProjectFinal();
+    result = matcher.state();
   }
-  progress.Finish();
-  summary.iterations = matcher.state().iteration;
-  summary.finished = matcher.Done();
-  summary.stop_reason = summary.finished ? matcher.StopReason() : "stopped on request";
-  summary.final = log.empty() ? summary.initial : log.back();
+  summary.final = log.records.empty() ? summary.initial : log.records.back();
   WriteLogs(dir, log);
   if (!summary.finished) return summary;
 
   // Results, in the input units of the mesh each lives on.
-  const MatchState& s = matcher.state();
+  const MatchState& s = result;
   WriteSurfaceMap(Join(dir, OutputFiles::kMap), s.P, target.num_vertices(), target.num_faces());
   WriteMesh(Join(dir, OutputFiles::kDeformedSource), to_unit_target.Inverse(s.Y), source.F());
   WriteMesh(Join(dir, OutputFiles::kRemeshedTarget), s.P.Apply(target_in.mesh.V(), target.F()), source.F());
@@ -234,7 +472,6 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   const double seconds_matching = std::chrono::duration<double>(Clock::now() - start).count();
 
   // Error measures of the initial and the final map (paper §6.1), when ground truth is named.
-  const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, source, target);
   EvaluationOptions eval_options;
   eval_options.geodesic.threads = config.threads;  // 0 = all cores, as everywhere
   eval_options.partial = !config.unit_area;
@@ -258,17 +495,17 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
     panel.captions = {"target", caption("initial map", initial_eval), caption("result", final_eval)};
     WritePanel(Join(dir, OutputFiles::kPanel), source_in.mesh, target_in.mesh, &initial.P, s.P, panel);
     const Eigen::MatrixX2d target_uv = PlanarProjectionUV(target_in.mesh.V());
-    WriteTexturedObj(Join(dir, OutputFiles::kTexturedTarget), target_in.mesh.V(), target.F(), target_uv,
-                     MakeCheckerTexture());
+    const Image texture = MakeCheckerTexture(1024, DefaultCheckerCells(target.num_vertices()));
+    WriteTexturedObj(Join(dir, OutputFiles::kTexturedTarget), target_in.mesh.V(), target.F(), target_uv, texture);
     WriteTexturedObj(Join(dir, OutputFiles::kTexturedSource), source_in.mesh.V(), source.F(),
-                     TransferUV(s.P, target_uv, target.F()), MakeCheckerTexture());
+                     TransferUV(s.P, target_uv, target.F()), texture);
     WriteColoredPly(Join(dir, OutputFiles::kNormalsSource), source_in.mesh.V(), source.F(),
                     TransferNormalColors(s.P, target_in.mesh));
   }
   summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
   Totals totals;
-  for (const IterationRecord& r : log) {
+  for (const IterationRecord& r : log.records) {
     totals.p += r.seconds_p;
     totals.y += r.seconds_y;
     totals.q += r.seconds_q;
@@ -288,6 +525,17 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   j.Key("seconds_by_step").BeginObject();
   j.Field("p", totals.p).Field("y", totals.y).Field("q", totals.q).Field("ytilde", totals.ytilde);
   j.EndObject();
+  if (!levels.empty()) {
+    j.Key("levels").BeginArray();
+    for (const LevelSummary& l : levels) {
+      j.BeginObject();
+      j.Field("level", l.level).Field("source_vertices", l.source_vertices).Field("target_vertices", l.target_vertices);
+      j.Field("iterations", l.iterations).Field("stop_reason", l.stop_reason);
+      j.Field("seconds_setup", l.seconds_setup).Field("seconds", l.seconds).Field("final_total", l.final_total);
+      j.EndObject();
+    }
+    j.EndArray();
+  }
   j.Key("initial_energy");
   AddRecord(j, summary.initial);
   j.Key("final_energy");

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "libmatch/energy/deformation_solver.h"
+#include "libmatch/eval/distortion.h"
 #include "libmatch/projection/projector.h"
 #include "libmatch/util/error.h"
 
@@ -30,6 +31,10 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target, const M
     onto_source_ = std::make_unique<Projector>(source_.F(), source_.V());
     backward_ = std::make_unique<DeformationSolver>(target_);
   }
+  if (options_.diagnostics_interval > 0) {
+    diagnose_p_ = std::make_unique<MapDiagnosticsEvaluator>(source_, target_, !options_.unit_area);
+    if (bijective()) diagnose_q_ = std::make_unique<MapDiagnosticsEvaluator>(target_, source_, !options_.unit_area);
+  }
 }
 
 Matcher::~Matcher() = default;
@@ -53,11 +58,21 @@ void Matcher::Restore(const MatchState& state) {
   state_ = state;
 }
 
+void Matcher::SetLandmarkAnchors(const std::vector<std::pair<int, int>>& pairs) {
+  for (const auto& [s, t] : pairs)
+    if (s < 0 || s >= source_.num_vertices() || t < 0 || t >= target_.num_vertices())
+      throw InputError("landmark anchor (" + std::to_string(s) + ", " + std::to_string(t) + ") is outside the meshes");
+  landmarks_ = pairs;
+}
+
 // One deformation step of Algorithm 1 on `rest`, the other mesh being `other`: anchors = map·X_other
-// (P X̃ for the Y-step, Q X for the Ỹ-step), and the reverse term reverse_map·Y ≈ X_other.
+// (P X̃ for the Y-step, Q X for the Ỹ-step), the reverse term reverse_map·Y ≈ X_other, and the
+// optional fold penalty (normals of `other` where map sends each triangle) and landmark anchors
+// (landmarks: (vertex of rest, vertex of other) pairs).
 static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& other, const SurfaceMap& map,
-                         const SurfaceMap* reverse_map, const ElasticParams& elastic, double alpha_scale,
-                         double beta, double gamma, double eta) {
+                                const SurfaceMap* reverse_map, const ElasticParams& elastic, double alpha_scale,
+                                double beta, double gamma, double eta,
+                                const std::vector<std::pair<int, int>>& landmarks, double landmark_weight) {
   DeformationStep step;
   step.rest = &rest;
   step.elastic = elastic;
@@ -70,6 +85,15 @@ static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& ot
     step.reverse_map = reverse_map;
     step.reverse_targets = other.V();
     step.reverse_mass = other.vertex_mass();
+  }
+  if (elastic.fold_weight > 0.0) step.fold_normals = MappedTriangleNormals(rest, other, map);
+  if (landmark_weight > 0.0 && !landmarks.empty()) {
+    step.landmark_weight = landmark_weight;
+    step.landmark_positions.resize(static_cast<int>(landmarks.size()), 3);
+    for (size_t k = 0; k < landmarks.size(); ++k) {
+      step.landmark_vertices.push_back(landmarks[k].first);
+      step.landmark_positions.row(static_cast<int>(k)) = other.V().row(landmarks[k].second);
+    }
   }
   return step;
 }
@@ -84,12 +108,14 @@ IterationRecord Matcher::Weights(int iteration) const {
 
 DeformationStep Matcher::ForwardStep(const IterationRecord& w) const {
   return MakeStep(source_, target_, state_.P, bijective() ? &state_.Q : nullptr, options_.elastic,
-                  alpha_scale_source_, w.beta, w.gamma, w.eta);
+                  alpha_scale_source_, w.beta, w.gamma, w.eta, landmarks_, options_.landmark_weight * weight_scale_);
 }
 
 DeformationStep Matcher::BackwardStep(const IterationRecord& w) const {
-  return MakeStep(target_, source_, state_.Q, &state_.P, options_.elastic, alpha_scale_target_, w.beta,
-                  w.gamma, w.eta);
+  std::vector<std::pair<int, int>> reversed;
+  for (const auto& [s, t] : landmarks_) reversed.emplace_back(t, s);
+  return MakeStep(target_, source_, state_.Q, &state_.P, options_.elastic, alpha_scale_target_, w.beta, w.gamma,
+                  w.eta, reversed, options_.landmark_weight * weight_scale_);
 }
 
 void Matcher::EvaluateInto(IterationRecord* rec) const {
@@ -119,21 +145,38 @@ bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, 
   return report.success && std::isfinite(report.final.total);
 }
 
+int Matcher::ProjectP(double beta, double gamma) {
+  ProjectionStats stats;
+  if (bijective()) onto_target_->SetSecondary(state_.Ytilde);
+  state_.P = onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr, bijective() ? beta : 1.0, gamma,
+                                   &state_.P, options_.threads, &stats);
+  return stats.rows_changed_face;
+}
+
+int Matcher::ProjectQ(double beta, double gamma) {
+  ProjectionStats stats;
+  onto_source_->SetSecondary(state_.Y);
+  state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), beta, gamma, &state_.Q, options_.threads, &stats);
+  return stats.rows_changed_face;
+}
+
+void Matcher::ProjectFinal() {
+  const int k = std::max(0, state_.iteration - 1);  // the weights of the last iteration
+  const IterationRecord w = Weights(k);
+  ProjectP(w.beta, w.gamma);
+  if (bijective()) ProjectQ(w.beta, w.gamma);
+}
+
 IterationRecord Matcher::Iterate() {
   const int k = state_.iteration;
   IterationRecord rec = Weights(k);
   rec.iteration = k + 1;
-  const int threads = options_.threads;
-  ProjectionStats stats;
   bool all_steps_ok = true;
 
   // P-step: exact projection of (√β y_i, √γ x_i) onto the target embedded with (√β X̃, √γ Ỹ).
   auto t = std::chrono::steady_clock::now();
-  if (bijective()) onto_target_->SetSecondary(state_.Ytilde);
-  state_.P = onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr,
-                                   bijective() ? rec.beta : 1.0, rec.gamma, &state_.P, threads, &stats);
+  rec.p_changed = ProjectP(rec.beta, rec.gamma);
   rec.seconds_p = Seconds(t);
-  rec.p_changed = stats.rows_changed_face;
 
   // Y-step.
   all_steps_ok &= SolveInto(*forward_, ForwardStep(rec), &state_.Y, &state_.radius_forward,
@@ -142,11 +185,8 @@ IterationRecord Matcher::Iterate() {
   if (bijective()) {
     // Q-step, then Ỹ-step: the mirror images.
     t = std::chrono::steady_clock::now();
-    onto_source_->SetSecondary(state_.Y);
-    state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), rec.beta, rec.gamma, &state_.Q,
-                                     threads, &stats);
+    rec.q_changed = ProjectQ(rec.beta, rec.gamma);
     rec.seconds_q = Seconds(t);
-    rec.q_changed = stats.rows_changed_face;
     all_steps_ok &= SolveInto(*backward_, BackwardStep(rec), &state_.Ytilde, &state_.radius_backward,
                               &rec.ytilde_solver_iterations, &rec.seconds_ytilde, &rec.message);
   }
@@ -170,6 +210,10 @@ IterationRecord Matcher::Iterate() {
   }
   if (!rec.rejected) state_.last_energy = rec.total;
   state_.iteration = k + 1;
+  if (diagnose_p_ && (rec.iteration % options_.diagnostics_interval == 0 || Done())) {
+    rec.diagnostics = diagnose_p_->Evaluate(state_.P);
+    if (diagnose_q_) rec.diagnostics_reverse = diagnose_q_->Evaluate(state_.Q);
+  }
   return rec;
 }
 

@@ -14,8 +14,7 @@
 //   Energy energy(int e) const;                     bool operator()(const T* y /*3·kVertices*/, T*
 //   E)
 // From that, ElementEnergy gives value and gradient (Jets), AddFamilyBlocks the residual blocks.
-// A new term (e.g. a Dirichlet energy) is one more family here and one more entry in
-// StepTerms::ForEach (step_terms.h).
+// A new term is one more family here and one more entry in StepTerms::ForEach (step_terms.h).
 #pragma once
 
 #include <ceres/autodiff_cost_function.h>
@@ -28,6 +27,8 @@
 
 #include "libmatch/energy/bending.h"
 #include "libmatch/energy/deformation_step.h"
+#include "libmatch/energy/dirichlet.h"
+#include "libmatch/energy/fold_penalty.h"
 #include "libmatch/energy/membrane.h"
 #include "libmatch/energy/mismatch.h"
 #include "libmatch/energy/reversibility.h"
@@ -46,7 +47,11 @@ struct MembraneTerm {
       : elements(shell), params(elastic) {}
   const ShellElements* elements;
   ElasticParams params;  // weight params.alpha
-  int size() const { return params.alpha > 0.0 ? static_cast<int>(elements->triangles.size()) : 0; }
+  int size() const {
+    return params.alpha > 0.0 && params.model == DeformationModel::kElastic
+               ? static_cast<int>(elements->triangles.size())
+               : 0;
+  }
   std::array<int, 3> vertices(int e) const { return elements->triangles[e]; }
   MembraneResidual residual(int e) const {
     return MembraneResidual(elements->membrane[e], params.mu, params.lambda, params.epsilon,
@@ -67,7 +72,10 @@ struct BendingTerm {
 
   BendingTerm(const ShellElements* shell, const ElasticParams& elastic,
               const std::vector<char>* admissible = nullptr)
-      : elements(shell), model(elastic.bending), weight(elastic.eta), mask(admissible) {}
+      : elements(shell),
+        model(elastic.bending),
+        weight(elastic.model == DeformationModel::kElastic ? elastic.eta : 0.0),  // none in E_D
+        mask(admissible) {}
   const ShellElements* elements;
   BendingModel model;
   double weight;  // η
@@ -115,6 +123,56 @@ struct ReversibilityTerm {
   ReversibilityResidual residual(int e) const {
     return ReversibilityResidual(rows[e].bary, rows[e].target, rows[e].weight);
   }
+};
+
+// α E_D (dirichlet.h), the harmonic model's deformation energy: one element per triangle, in
+// place of the membrane (and without bending) when elastic.model is kHarmonic.
+struct DirichletTerm {
+  static constexpr int kVertices = 3;
+  static constexpr int kResiduals = DirichletResidual::kNumResiduals;
+  static constexpr bool kScalarForm = false;
+  static constexpr double StepEnergies::*kEnergy = &StepEnergies::membrane;
+
+  DirichletTerm(const ShellElements* shell, const ElasticParams& elastic)
+      : elements(shell),
+        weight(elastic.model == DeformationModel::kHarmonic ? elastic.alpha : 0.0) {}
+  const ShellElements* elements;
+  double weight;  // α, or 0 for the elastic model
+  int size() const { return weight > 0.0 ? static_cast<int>(elements->triangles.size()) : 0; }
+  std::array<int, 3> vertices(int e) const { return elements->triangles[e]; }
+  DirichletResidual residual(int e) const { return DirichletResidual(elements->membrane[e], weight); }
+};
+
+// The fold penalty (fold_penalty.h): one element per triangle when elastic.fold_weight > 0.
+struct FoldPenaltyTerm {
+  static constexpr int kVertices = 3;
+  static constexpr int kResiduals = 1;
+  static constexpr bool kScalarForm = false;
+  static constexpr double StepEnergies::*kEnergy = &StepEnergies::fold;
+
+  const ShellElements* elements = nullptr;
+  double weight = 0.0, margin = 0.0;
+  std::vector<Eigen::Vector3d> normals;  // #F: the other surface's normal where each triangle maps
+  int size() const { return static_cast<int>(normals.size()); }
+  std::array<int, 3> vertices(int e) const { return elements->triangles[e]; }
+  FoldPenaltyResidual residual(int e) const {
+    return FoldPenaltyResidual(elements->membrane[e].area, normals[e], margin, weight);
+  }
+};
+
+// Soft landmark anchors: one MismatchResidual per landmark.
+struct LandmarkTerm {
+  static constexpr int kVertices = 1;
+  static constexpr int kResiduals = 3;
+  static constexpr bool kScalarForm = false;
+  static constexpr double StepEnergies::*kEnergy = &StepEnergies::landmarks;
+
+  std::vector<int> landmark_vertices;  // empty when off
+  Vertices positions;                  // #L×3
+  double weight = 0.0;
+  int size() const { return static_cast<int>(landmark_vertices.size()); }
+  std::array<int, 1> vertices(int e) const { return {landmark_vertices[e]}; }
+  MismatchResidual residual(int e) const { return MismatchResidual(positions.row(e).transpose(), weight); }
 };
 
 // The family as it reads the admissible-edge mask `mask` (only bending reads one).

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -15,6 +16,8 @@ namespace {
 class DataLines {
  public:
   explicit DataLines(const std::string& path) : path_(path), in_(path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
     if (!in_) throw InputError(path + ": cannot open file");
   }
   bool Next(std::istringstream* line) {
@@ -22,6 +25,7 @@ class DataLines {
     while (std::getline(in_, text)) {
       ++line_no_;
       if (!text.empty() && text.back() == '\r') text.pop_back();
+      if (line_no_ == 1 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);  // UTF-8 BOM
       const size_t start = text.find_first_not_of(" \t");
       if (start == std::string::npos || text[start] == '#') continue;
       line->clear();
@@ -183,6 +187,18 @@ std::vector<std::pair<int, int>> ReadLandmarkPairs(const std::string& path, int 
   }
   if (pairs.empty()) throw InputError(path + ": no landmark pairs");
   return pairs;
+}
+
+SurfaceMap ReadAnyMap(const std::string& path, int source_vertices, int target_vertices,
+                      const Faces& target_faces, bool one_based) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open map file " + path);
+  std::string line;
+  while (std::getline(in, line) && line.empty()) {
+  }
+  if (line.find("libmatch surface map") != std::string::npos)
+    return ReadSurfaceMap(path, source_vertices, target_vertices, static_cast<int>(target_faces.rows()));
+  return SurfaceMap::FromVertexMap(ReadVertexMap(path, source_vertices, target_vertices, one_based), target_faces);
 }
 
 }  // namespace libmatch

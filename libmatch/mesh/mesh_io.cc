@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "libmatch/util/atomic_file.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 
 namespace libmatch {
 namespace {
@@ -31,6 +35,8 @@ class LineReader {
     if (!std::getline(in_, *line)) return false;
     ++line_no_;
     if (!line->empty() && line->back() == '\r') line->pop_back();
+    // A UTF-8 byte-order mark (some Windows editors write one) is not part of the first line.
+    if (line_no_ == 1 && line->compare(0, 3, "\xEF\xBB\xBF") == 0) line->erase(0, 3);
     return true;
   }
   // Next line that is neither empty nor a '#' comment.
@@ -56,10 +62,16 @@ class LineReader {
 
 struct FaceBuilder {
   std::vector<Eigen::Vector3i> faces;
-  bool triangulate;
+  bool triangulate = false;
+  bool keep_polygons = false;            // collect `polygons` as read instead of triangles
+  std::vector<std::vector<int>> polygons;
   // Adds polygon `poly`; returns an error message or "".
   std::string Add(const std::vector<int>& poly) {
     if (poly.size() < 3) return "face has " + std::to_string(poly.size()) + " corners (need 3)";
+    if (keep_polygons) {
+      polygons.push_back(poly);
+      return "";
+    }
     if (poly.size() > 3 && !triangulate)
       return "face has " + std::to_string(poly.size()) +
              " corners; only triangles are accepted (ask for triangulation explicitly to split polygons)";
@@ -84,22 +96,22 @@ MeshData Assemble(const std::vector<Eigen::Vector3d>& v, const std::vector<Eigen
   return m;
 }
 
-bool ParseDouble(const std::string& token, double* value) {
-  const char* s = token.c_str();
-  char* end = nullptr;
-  *value = std::strtod(s, &end);
-  return end != s && *end == '\0';
+bool ParseDouble(const std::string& token, double* value) { return TryParseDouble(token, value); }
+
+bool ParseInt(const std::string& token, long long* value) { return TryParseInteger(token, value); }
+
+std::string FormatNumber(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
 }
 
-bool ParseInt(const std::string& token, long* value) {
-  const char* s = token.c_str();
-  char* end = nullptr;
-  *value = std::strtol(s, &end, 10);
-  return end != s && *end == '\0';
-}
+// The largest element count a header may announce: beyond what an int index can address.
+constexpr long long kMaxCount = std::numeric_limits<int>::max();
 
 // ---------------------------------------------------------------- OFF
-MeshData ReadOff(std::istream& in, const std::string& path, const ReadOptions& options) {
+// Reads the vertices and hands every face to `faces`.
+std::vector<Eigen::Vector3d> ReadOff(std::istream& in, const std::string& path, FaceBuilder& faces) {
   LineReader reader(in, path);
   std::string line;
   if (!reader.NextContent(&line)) throw InputError(path + ": empty file");
@@ -108,16 +120,20 @@ MeshData ReadOff(std::istream& in, const std::string& path, const ReadOptions& o
   header >> magic;
   if (magic.size() < 3 || magic.substr(magic.size() - 3) != "OFF")
     reader.Fail("expected 'OFF' header, found '" + magic + "'");
-  long nv = -1, nf = -1;
-  if (!(header >> nv >> nf)) {
+  long long nv = -1, nf = -1;
+  std::string count_text[2];
+  if (!(header >> count_text[0] >> count_text[1])) {
     if (!reader.NextContent(&line)) reader.Fail("missing vertex/face counts");
     std::istringstream counts(line);
-    if (!(counts >> nv >> nf)) reader.Fail("cannot read vertex and face counts");
+    if (!(counts >> count_text[0] >> count_text[1])) reader.Fail("cannot read vertex and face counts");
   }
-  if (nv < 0 || nf < 0) reader.Fail("negative vertex or face count");
+  if (!ParseInt(count_text[0], &nv) || !ParseInt(count_text[1], &nf) || nv < 0 || nf < 0 || nv > kMaxCount ||
+      nf > kMaxCount)
+    reader.Fail("vertex and face counts must be integers in [0, " + std::to_string(kMaxCount) + "], got '" +
+                count_text[0] + "' and '" + count_text[1] + "'");
   std::vector<Eigen::Vector3d> v;
-  v.reserve(nv);
-  for (long i = 0; i < nv; ++i) {
+  v.reserve(static_cast<size_t>(std::min<long long>(nv, 1 << 20)));  // the file may be shorter than it says
+  for (long long i = 0; i < nv; ++i) {
     if (!reader.NextContent(&line))
       reader.Fail("file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
     std::istringstream s(line);
@@ -130,34 +146,44 @@ MeshData ReadOff(std::istream& in, const std::string& path, const ReadOptions& o
     CheckFinite(p, reader, static_cast<int>(i));
     v.push_back(p);
   }
-  FaceBuilder faces{{}, options.triangulate};
-  for (long i = 0; i < nf; ++i) {
+  // When the header's vertex count is too small, the first "face" is really a vertex.
+  const std::string header_hint = " (the header announces " + std::to_string(nv) + " vertices and " +
+                                  std::to_string(nf) + " faces; do the counts match the file?)";
+  for (long long i = 0; i < nf; ++i) {
     if (!reader.NextContent(&line))
       reader.Fail("file ends after " + std::to_string(i) + " of " + std::to_string(nf) + " faces");
     std::istringstream s(line);
-    long n;
-    if (!(s >> n)) reader.Fail("face " + std::to_string(i) + ": cannot read corner count");
+    std::string count;
+    long long n = 0;
+    s >> count;
+    if (!ParseInt(count, &n) || n < 0 || n > 1000000)
+      reader.Fail("face " + std::to_string(i) + ": '" + count + "' is not a corner count" + header_hint);
     std::vector<int> poly;
-    for (long k = 0; k < n; ++k) {
-      long id;
-      if (!(s >> id)) reader.Fail("face " + std::to_string(i) + ": expected " + std::to_string(n) + " vertex ids");
+    for (long long k = 0; k < n; ++k) {
+      std::string token;
+      long long id;
+      if (!(s >> token) || !ParseInt(token, &id))
+        reader.Fail("face " + std::to_string(i) + ": expected " + std::to_string(n) + " integer vertex ids" +
+                    header_hint);
       if (id < 0 || id >= nv)
         reader.Fail("face " + std::to_string(i) + ": vertex id " + std::to_string(id) +
                     " out of range [0, " + std::to_string(nv) + ")");
       poly.push_back(static_cast<int>(id));
     }
     const std::string error = faces.Add(poly);
-    if (!error.empty()) reader.Fail("face " + std::to_string(i) + ": " + error);
+    if (!error.empty()) reader.Fail("face " + std::to_string(i) + ": " + error + (n < 3 ? header_hint : ""));
   }
-  return Assemble(v, faces.faces, path);
+  if (reader.NextContent(&line))
+    reader.Fail("unexpected content after the last of the " + std::to_string(nf) + " faces" + header_hint);
+  return v;
 }
 
 // ---------------------------------------------------------------- OBJ
-MeshData ReadObj(std::istream& in, const std::string& path, const ReadOptions& options) {
+// Reads the vertices and hands every face to `faces`.
+std::vector<Eigen::Vector3d> ReadObj(std::istream& in, const std::string& path, FaceBuilder& faces) {
   LineReader reader(in, path);
   std::string line;
   std::vector<Eigen::Vector3d> v;
-  FaceBuilder faces{{}, options.triangulate};
   std::vector<std::pair<std::vector<long>, int>> pending;  // raw ids, line number
   while (reader.Next(&line)) {
     std::istringstream s(line);
@@ -175,12 +201,16 @@ MeshData ReadObj(std::istream& in, const std::string& path, const ReadOptions& o
       std::vector<int> poly;
       std::string corner;
       while (s >> corner) {
-        long id;
+        long long id;
         const std::string first = corner.substr(0, corner.find('/'));
         if (!ParseInt(first, &id) || id == 0) reader.Fail("bad face corner '" + corner + "'");
         // OBJ ids are 1-based; negative ids count back from the last vertex read so far.
-        const long zero_based = id > 0 ? id - 1 : static_cast<long>(v.size()) + id;
-        if (zero_based < 0 || zero_based >= static_cast<long>(v.size()))
+        const long long count = static_cast<long long>(v.size());
+        if (id < -count || id > count)
+          reader.Fail("face corner '" + corner + "' refers to vertex " + std::to_string(id) + " but only " +
+                      std::to_string(v.size()) + " vertices precede it");
+        const long long zero_based = id > 0 ? id - 1 : count + id;
+        if (zero_based < 0 || zero_based >= count)
           reader.Fail("face corner '" + corner + "' refers to vertex " + std::to_string(id) +
                       " but only " + std::to_string(v.size()) + " vertices precede it");
         poly.push_back(static_cast<int>(zero_based));
@@ -191,7 +221,7 @@ MeshData ReadObj(std::istream& in, const std::string& path, const ReadOptions& o
     // vt, vn, o, g, s, usemtl, mtllib, l: not needed for geometry.
   }
   if (reader.line() == 0) throw InputError(path + ": empty file");
-  return Assemble(v, faces.faces, path);
+  return v;
 }
 
 // ---------------------------------------------------------------- PLY
@@ -243,7 +273,8 @@ class PlyBinary {
   const std::string& path_;
 };
 
-MeshData ReadPly(std::istream& in, const std::string& path, const ReadOptions& options) {
+// Reads the vertices and hands every face to `faces`.
+std::vector<Eigen::Vector3d> ReadPly(std::istream& in, const std::string& path, FaceBuilder& faces) {
   LineReader reader(in, path);
   std::string line;
   if (!reader.Next(&line)) throw InputError(path + ": empty file");
@@ -268,7 +299,12 @@ MeshData ReadPly(std::istream& in, const std::string& path, const ReadOptions& o
       have_format = true;
     } else if (word == "element") {
       PlyElement e;
-      if (!(s >> e.name >> e.count) || e.count < 0) reader.Fail("malformed element line");
+      std::string count;
+      long long n = -1;
+      if (!(s >> e.name >> count) || !ParseInt(count, &n) || n < 0 || n > kMaxCount)
+        reader.Fail("malformed element line (expected 'element NAME COUNT', COUNT in [0, " +
+                    std::to_string(kMaxCount) + "])");
+      e.count = static_cast<long>(n);
       elements.push_back(e);
     } else if (word == "property") {
       if (elements.empty()) reader.Fail("property before any element");
@@ -286,7 +322,6 @@ MeshData ReadPly(std::istream& in, const std::string& path, const ReadOptions& o
   if (!have_format) reader.Fail("header has no format line");
 
   std::vector<Eigen::Vector3d> v;
-  FaceBuilder faces{{}, options.triangulate};
   PlyBinary binary(in, format == PlyFormat::kBinaryBig, path);
   long num_vertices = 0;
   for (const PlyElement& e : elements)
@@ -333,12 +368,13 @@ MeshData ReadPly(std::istream& in, const std::string& path, const ReadOptions& o
             if (static_cast<int>(k) == xyz[c]) p(c) = value;
         } else {
           const double n = read_value(prop.list_count_type);
-          if (n < 0 || n > 1e6) throw InputError(path + ": " + where + ": bad list length");
+          if (!(n >= 0 && n <= 1e6 && n == std::floor(n)))
+            throw InputError(path + ": " + where + ": bad list length");
           for (int c = 0; c < static_cast<int>(n); ++c) {
             const double id = read_value(prop.type);
             if (static_cast<int>(k) == face_list) {
-              if (id < 0 || id >= num_vertices)
-                throw InputError(path + ": " + where + ": vertex id " + std::to_string(static_cast<long>(id)) +
+              if (!(id >= 0 && id < num_vertices && id == std::floor(id)))
+                throw InputError(path + ": " + where + ": vertex id " + FormatNumber(id) +
                                  " out of range [0, " + std::to_string(num_vertices) + ")");
               poly.push_back(static_cast<int>(id));
             }
@@ -354,7 +390,7 @@ MeshData ReadPly(std::istream& in, const std::string& path, const ReadOptions& o
       }
     }
   }
-  return Assemble(v, faces.faces, path);
+  return v;
 }
 
 // ---------------------------------------------------------------- writers
@@ -405,16 +441,62 @@ void WritePly(std::ostream& out, const Vertices& V, const Faces& F, bool binary)
   for (int f = 0; f < F.rows(); ++f) out << "3 " << F(f, 0) << " " << F(f, 1) << " " << F(f, 2) << "\n";
 }
 
-}  // namespace
-
-MeshData ReadMesh(const std::string& path, const ReadOptions& options) {
+std::vector<Eigen::Vector3d> ReadAny(const std::string& path, FaceBuilder& faces) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   const std::string ext = Extension(path);
-  if (ext == "off") return ReadOff(in, path, options);
-  if (ext == "obj") return ReadObj(in, path, options);
-  if (ext == "ply") return ReadPly(in, path, options);
+  if (ext == "off") return ReadOff(in, path, faces);
+  if (ext == "obj") return ReadObj(in, path, faces);
+  if (ext == "ply") return ReadPly(in, path, faces);
   throw InputError(path + ": unknown mesh format '." + ext + "' (expected .off, .obj or .ply)");
+}
+
+}  // namespace
+
+MeshData ReadMesh(const std::string& path, const ReadOptions& options) {
+  FaceBuilder faces;
+  faces.triangulate = options.triangulate;
+  const std::vector<Eigen::Vector3d> v = ReadAny(path, faces);
+  return Assemble(v, faces.faces, path);
+}
+
+PolygonMeshData ReadPolygonMesh(const std::string& path) {
+  FaceBuilder faces;
+  faces.keep_polygons = true;
+  const std::vector<Eigen::Vector3d> v = ReadAny(path, faces);
+  if (v.empty()) throw InputError(path + ": file contains no vertices");
+  if (faces.polygons.empty()) throw InputError(path + ": file contains no faces");
+  PolygonMeshData m;
+  m.V.resize(static_cast<int>(v.size()), 3);
+  for (size_t i = 0; i < v.size(); ++i) m.V.row(i) = v[i].transpose();
+  m.faces = std::move(faces.polygons);
+  return m;
+}
+
+void WritePolygonMesh(const std::string& path, const Vertices& V, const std::vector<std::vector<int>>& faces) {
+  const std::string ext = Extension(path);
+  if (ext != "off" && ext != "obj")
+    throw InputError(path + ": polygon meshes are written as .off or .obj, not '." + ext + "'");
+  for (const std::vector<int>& face : faces)
+    for (int id : face)
+      if (id < 0 || id >= V.rows())
+        throw InputError(path + ": a face refers to vertex " + std::to_string(id) + " of " + std::to_string(V.rows()));
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    const bool off = ext == "off";
+    char buf[100];
+    if (off) out << "OFF\n" << V.rows() << " " << faces.size() << " 0\n";
+    for (int i = 0; i < V.rows(); ++i) {
+      std::snprintf(buf, sizeof buf, "%s%.17g %.17g %.17g\n", off ? "" : "v ", V(i, 0), V(i, 1), V(i, 2));
+      out << buf;
+    }
+    for (const std::vector<int>& face : faces) {
+      out << (off ? std::to_string(face.size()) : std::string("f"));
+      for (int id : face) out << " " << (off ? id : id + 1);
+      out << "\n";
+    }
+  });
 }
 
 void WriteMesh(const std::string& path, const Vertices& V, const Faces& F, bool binary_ply) {

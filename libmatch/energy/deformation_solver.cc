@@ -18,208 +18,25 @@
 #include "libmatch/util/parallel_for.h"
 
 namespace libmatch {
-namespace {
-
-// ---- The reusable problem's residuals: the formulas of bending.h, mismatch.h and
-// reversibility.h, with weights, anchors and rows read from the solver's storage. ----
-
-struct SharedBendingResidual {
-  BendingModel model;
-  const BendingRest* rest;
-  double unit_scale;          // √(2 l̂²/d̂)
-  const double* root_weight;  // √η
-  const char* admissible;
-  template <typename T>
-  bool operator()(const T* y0, const T* y1, const T* o0, const T* o1, T* r) const {
-    const double scale = unit_scale * *root_weight;
-    if (model == BendingModel::kDiscreteShells)
-      return bending_internal::DiscreteShellsResidual(*rest, scale, admissible, y0, y1, o0, o1, r);
-    return bending_internal::CosineResidual(*rest, scale, admissible, y0, y1, o0, o1, r);
-  }
-};
-
-struct SharedMismatchResidual {
-  const double* anchor;  // a_i
-  const double* scale;   // √(2 β m_i)
-  template <typename T>
-  bool operator()(const T* y, T* r) const {
-    MismatchResidual::Residual(anchor, *scale, y, r);
-    return true;
-  }
-};
-
-struct SharedRow {
-  std::array<int, 3> vertices;
-  double bary[3], target[3];
-  double scale;  // √(2 γ m̃_j)
-};
-
-struct SharedReversibilityResidual {
-  const SharedRow* row;
-  template <typename T>
-  bool operator()(const T* ya, const T* yb, const T* yc, T* r) const {
-    ReversibilityResidual::Residual(row->bary, row->target, row->scale, ya, yb, yc, r);
-    return true;
-  }
-};
-
-// The families of those residuals (element_terms.h), for AddElementBlock.
-struct SharedBendingTerm {
-  static constexpr int kVertices = 4, kResiduals = 1;
-  const ShellElements* elements;
-  BendingModel model;
-  const std::vector<double>* unit_scale;
-  const double* root_weight;
-  const std::vector<char>* mask;
-  int size() const { return static_cast<int>(elements->hinges.size()); }
-  std::array<int, 4> vertices(int e) const { return elements->hinges[e]; }
-  SharedBendingResidual residual(int e) const {
-    return {model, &elements->bending[e], (*unit_scale)[e], root_weight, &(*mask)[e]};
-  }
-};
-
-struct SharedMismatchTerm {
-  static constexpr int kVertices = 1, kResiduals = 3;
-  const Vertices* anchors;
-  const std::vector<double>* scale;
-  int size() const { return static_cast<int>(scale->size()); }
-  std::array<int, 1> vertices(int e) const { return {e}; }
-  SharedMismatchResidual residual(int e) const { return {anchors->data() + 3 * e, &(*scale)[e]}; }
-};
-
-struct SharedReversibilityTerm {
-  static constexpr int kVertices = 3, kResiduals = 3;
-  const std::vector<SharedRow>* rows;
-  int size() const { return static_cast<int>(rows->size()); }
-  std::array<int, 3> vertices(int e) const { return (*rows)[e].vertices; }
-  SharedReversibilityResidual residual(int e) const { return {&(*rows)[e]}; }
-};
-
-// Terms only the one-step form of LmProblem carries.
-bool NeedsTermTable(const DeformationStep& step) {
-  return step.elastic.model != DeformationModel::kElastic || step.elastic.fold_weight > 0.0 ||
-         (step.landmark_weight > 0.0 && !step.landmark_vertices.empty());
-}
-
-bool SameMaterial(const ElasticParams& a, const ElasticParams& b) {
-  return a.alpha == b.alpha && a.mu == b.mu && a.lambda == b.lambda && a.epsilon == b.epsilon &&
-         a.bending == b.bending;
-}
-
-}  // namespace
-
-// One ceres::Problem for every LM step of a mesh: the membrane blocks are fixed, the others read
-// the storage below, which Update overwrites (reverse blocks are replaced when the reverse map
-// moved to other faces). It is also the problem's evaluation callback that
-// refreshes the admissible mask at the start of every inner iteration.
+// The Levenberg–Marquardt problem of one step: every term of the step's term table (step_terms.h)
+// as residual blocks on y_. It is also the problem's evaluation callback that refreshes the
+// admissible mask at the start of every inner iteration. A problem built once per mesh, whose
+// blocks read weights and anchors from storage overwritten in place, was measured slower with
+// Ceres 2.1 (BENCHMARKS.md, "energy core"), so each step builds its blocks anew; the element table
+// they read is the solver's, built once.
 class DeformationSolver::LmProblem final : public ceres::EvaluationCallback {
  public:
-  LmProblem(const ShellElements& elements, const DeformationStep& step)
-      : elements_(elements),
-        elastic_(step.elastic),
+  LmProblem(std::shared_ptr<const ShellElements> elements, const DeformationStep& step, const Vertices& Y)
+      : elements_(*elements),
         bending_(step.elastic.eta > 0.0),
-        mismatch_(step.beta > 0.0),
-        num_rows_(step.gamma > 0.0 ? step.reverse_map->size() : 0),
-        y_(elements.num_vertices, 3),
-        mask_(elements.hinges.size(), 1) {
+        y_(Y),
+        mask_(AdmissibleHinges(elements_, Y.data())),
+        terms_(std::move(elements), step) {
     ceres::Problem::Options options;
-    options.enable_fast_removal =
-        num_rows_ > 0;                         // reverse rows are replaced when their face changes
     options.disable_all_safety_checks = true;  // blocks are built here, consistently
     options.evaluation_callback = this;
     problem_ = std::make_unique<ceres::Problem>(options);
-    double* y = y_.data();
-    y_.setZero();
-    if (elastic_.alpha > 0.0)
-      internal::AddFamilyBlocks(internal::MembraneTerm(&elements, elastic_), y, problem_.get());
-    if (bending_) {
-      for (const BendingRest& rest : elements.bending)
-        bending_unit_scale_.push_back(std::sqrt(2.0 * rest.length_sq_over_d));
-      internal::AddFamilyBlocks(SharedBendingTerm{&elements, elastic_.bending, &bending_unit_scale_,
-                                                  &bending_root_weight_, &mask_},
-                                y, problem_.get());
-    }
-    if (mismatch_) {
-      anchors_ = Vertices::Zero(elements.num_vertices, 3);
-      mismatch_scale_.assign(elements.num_vertices, 0.0);
-      internal::AddFamilyBlocks(SharedMismatchTerm{&anchors_, &mismatch_scale_}, y, problem_.get());
-    }
-    rows_.assign(num_rows_, SharedRow{{-1, -1, -1}, {0, 0, 0}, {0, 0, 0}, 0.0});
-    row_blocks_.assign(num_rows_, nullptr);  // added by the first Update
-  }
-
-  // Every term of `step` as blocks of its own term table (step_terms.h), for the terms the shared
-  // storage above does not hold (the harmonic model, the fold penalty, landmark anchors). Such a
-  // problem serves one step only (Fits is false).
-  LmProblem(std::shared_ptr<const ShellElements> shared, const DeformationStep& step)
-      : elements_(*shared),
-        elastic_(step.elastic),
-        bending_(step.elastic.eta > 0.0),
-        mismatch_(false),
-        num_rows_(0),
-        y_(shared->num_vertices, 3),
-        mask_(shared->hinges.size(), 1),
-        term_table_(std::make_unique<internal::StepTerms>(shared, step)) {
-    ceres::Problem::Options options;
-    options.disable_all_safety_checks = true;
-    options.evaluation_callback = this;
-    problem_ = std::make_unique<ceres::Problem>(options);
-    y_.setZero();
-    internal::AddResidualBlocks(*term_table_, y_.data(), &mask_, problem_.get());
-  }
-
-  // Whether this problem has the blocks `step` needs (otherwise build a new one).
-  bool Fits(const DeformationStep& step) const {
-    if (term_table_ != nullptr) return false;
-    return SameMaterial(elastic_, step.elastic) && bending_ == (step.elastic.eta > 0.0) &&
-           mismatch_ == (step.beta > 0.0) &&
-           num_rows_ == (step.gamma > 0.0 ? step.reverse_map->size() : 0);
-  }
-
-  // Overwrites the weights, anchors, reverse rows, the parameters (from Y) and the mask.
-  void Update(const DeformationStep& step, const Vertices& Y) {
-    std::copy(Y.data(), Y.data() + Y.size(), y_.data());
-    if (term_table_ != nullptr) {  // built for this very step: only Y and the mask are new
-      const std::vector<char> mask = AdmissibleHinges(elements_, y_.data());
-      std::copy(mask.begin(), mask.end(), mask_.begin());  // the blocks point into mask_
-      mask_changed_ = false;
-      return;
-    }
-    bending_root_weight_ = std::sqrt(step.elastic.eta);
-    if (mismatch_) {
-      std::copy(step.anchors.data(), step.anchors.data() + step.anchors.size(), anchors_.data());
-      const Eigen::VectorXd& mass = step.rest->vertex_mass();
-      for (int i = 0; i < elements_.num_vertices; ++i)
-        mismatch_scale_[i] = std::sqrt(2.0 * step.beta * mass(i));
-    }
-    // Reverse rows: values in place; if any row moved to another face, its block must change,
-    // and all reverse blocks are replaced (removed last-first, re-added in row order) so that the
-    // problem's block order is always that of a freshly built one — a run resumed from a
-    // checkpoint then repeats the uninterrupted run bit for bit.
-    const Faces& F = step.rest->F();
-    bool moved = false;
-    for (int j = 0; j < num_rows_; ++j) {
-      const SurfacePoint& q = (*step.reverse_map)[j];
-      SharedRow& row = rows_[j];
-      const std::array<int, 3> vertices = {F(q.face, 0), F(q.face, 1), F(q.face, 2)};
-      moved |= vertices != row.vertices;
-      row.vertices = vertices;
-      for (int k = 0; k < 3; ++k) {
-        row.bary[k] = q.bary[k];
-        row.target[k] = step.reverse_targets(j, k);
-      }
-      row.scale = std::sqrt(2.0 * step.gamma * step.reverse_mass(j));
-    }
-    if (moved) {
-      for (int j = num_rows_ - 1; j >= 0; --j)
-        if (row_blocks_[j] != nullptr) problem_->RemoveResidualBlock(row_blocks_[j]);
-      const SharedReversibilityTerm term{&rows_};
-      for (int j = 0; j < num_rows_; ++j)
-        row_blocks_[j] = internal::AddElementBlock(term, j, y_.data(), problem_.get());
-    }
-    const std::vector<char> mask = AdmissibleHinges(elements_, y_.data());
-    std::copy(mask.begin(), mask.end(), mask_.begin());  // the blocks point into mask_
-    mask_changed_ = false;
+    internal::AddResidualBlocks(terms_, y_.data(), &mask_, problem_.get());
   }
 
   // Ceres calls this with evaluate_jacobians at the start of every inner iteration (at the new
@@ -233,24 +50,16 @@ class DeformationSolver::LmProblem final : public ceres::EvaluationCallback {
   }
 
   ceres::Problem* problem() { return problem_.get(); }
-  Vertices& y() { return y_; }
+  const Vertices& y() const { return y_; }
   bool mask_changed() const { return mask_changed_; }
 
  private:
   const ShellElements& elements_;
-  const ElasticParams elastic_;
-  const bool bending_, mismatch_;
-  const int num_rows_;
+  const bool bending_;
   Vertices y_;  // the parameter blocks y_ + 3i
   std::vector<char> mask_, next_mask_;
   bool mask_changed_ = false;
-  std::vector<double> bending_unit_scale_;
-  double bending_root_weight_ = 0.0;
-  Vertices anchors_;
-  std::vector<double> mismatch_scale_;
-  std::vector<SharedRow> rows_;
-  std::vector<ceres::ResidualBlockId> row_blocks_;
-  std::unique_ptr<internal::StepTerms> term_table_;  // the one-step form only
+  const internal::StepTerms terms_;
   std::unique_ptr<ceres::Problem> problem_;  // last: destroyed first, its blocks read the above
 };
 
@@ -277,14 +86,9 @@ DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
   out.radius = options.initial_trust_region_radius;
   if (!(out.radius > 0.0) || !std::isfinite(out.radius))
     throw InputError("StepSolverOptions.initial_trust_region_radius must be finite and > 0");
-  if (lm_ == nullptr || !lm_->Fits(step)) {
-    lm_.reset();  // the old problem's blocks point into its own storage only
-    lm_ = NeedsTermTable(step) ? std::make_unique<LmProblem>(elements_, step)
-                               : std::make_unique<LmProblem>(*elements_, step);
-  }
-  lm_->Update(step, *work);
-  if (lm_->problem()->NumResidualBlocks() == 0 || options.lm_max_iterations == 0) {
-    out.message = lm_->problem()->NumResidualBlocks() == 0
+  LmProblem lm(elements_, step, *work);
+  if (lm.problem()->NumResidualBlocks() == 0 || options.lm_max_iterations == 0) {
+    out.message = lm.problem()->NumResidualBlocks() == 0
                       ? "no residual blocks (alpha = eta = beta = gamma = 0)"
                       : "no iterations allowed";
     return out;
@@ -308,14 +112,14 @@ DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
   solver_options.num_threads = ResolveThreads(options.threads);
   solver_options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
-  ceres::Solve(solver_options, lm_->problem(), &summary);
+  ceres::Solve(solver_options, lm.problem(), &summary);
   out.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
   out.message = summary.BriefReport();
   if (!summary.iterations.empty()) out.radius = summary.iterations.back().trust_region_radius;
   out.failed = summary.termination_type == ceres::USER_FAILURE ||
                (summary.termination_type == ceres::FAILURE && !summary.IsSolutionUsable());
-  out.mask_changed = lm_->mask_changed();
-  *work = lm_->y();
+  out.mask_changed = lm.mask_changed();
+  *work = lm.y();
   return out;
 }
 

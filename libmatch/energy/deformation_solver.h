@@ -2,13 +2,12 @@
 // EvaluateStep (deformation_step.h) for the alternating scheme, which solves a step of the same
 // mesh in every outer iteration with new weights, anchors and reverse map.
 //
-// Built once per mesh, it keeps the element table (shell_elements.h) and, for the
-// Levenberg–Marquardt path, one ceres::Problem whose residual blocks read η, β·m, the anchors
-// and the reverse rows from storage that each Solve overwrites; only reverse rows that moved to
-// another face get new blocks. The admissible-edge mask is held fixed during each inner
-// iteration and refreshed after it (paper §5.2): on the LM path at every Jacobian evaluation (the
-// start of an iteration) by a ceres::EvaluationCallback, on the L-BFGS path by ending the Ceres
-// solve when it changed and resuming with the new mask.
+// Built once per mesh, it keeps the element table (shell_elements.h); each step's weights, anchors
+// and reverse rows become that step's residual blocks (Levenberg–Marquardt) or gradient function
+// (L-BFGS). The admissible-edge mask is held fixed during each inner iteration and refreshed after
+// it (paper §5.2): on the LM path at every Jacobian evaluation (the start of an iteration) by a
+// ceres::EvaluationCallback, on the L-BFGS path by ending the Ceres solve when it changed and
+// resuming with the new mask.
 #pragma once
 
 #include <memory>
@@ -48,7 +47,6 @@ class DeformationSolver {
 
   const TriangleMesh& rest_;
   std::shared_ptr<const ShellElements> elements_;
-  std::unique_ptr<LmProblem> lm_;
 };
 
 }  // namespace libmatch

@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
       if (arg == "--help" || arg == "-h") {
-        std::puts("usage: deform-handles [MESH] [--lift H] [--out FILE]  (see the source for details)");
+        std::puts(
+            "usage: deform-handles [MESH] [--lift H] [--out FILE]  (see the source for details)");
         return kExitOk;
       } else if (arg == "--lift" && i + 1 < argc) {
         lift = ParseNumber(argv[++i], "--lift");
@@ -95,8 +96,10 @@ int main(int argc, char** argv) {
       const double l = (X.row(a) - X.row(b)).norm();
       strain = std::max(strain, std::abs((Y.row(a) - Y.row(b)).norm() - l) / l);
     }
-    std::printf("vertices %d faces %d handles %zu lift %.6g\n", n, rest.num_faces(), handles.size(), offset);
-    std::printf("termination %s iterations %zu\n", ceres::TerminationTypeToString(summary.termination_type),
+    std::printf("vertices %d faces %d handles %zu lift %.6g\n", n, rest.num_faces(), handles.size(),
+                offset);
+    std::printf("termination %s iterations %zu\n",
+                ceres::TerminationTypeToString(summary.termination_type),
                 summary.iterations.size() - 1);
     std::printf("initial_cost %.10g\nfinal_cost %.10g\n", summary.initial_cost, summary.final_cost);
     std::printf("max_handle_error %.6g\n", handle_error);

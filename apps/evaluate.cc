@@ -70,32 +70,46 @@ int main(int argc, char** argv) {
       if (arg == "--help" || arg == "-h") {
         std::fputs(kUsage, stdout);
         return kExitOk;
-      } else if (arg == "--source") source_path = value(i);
-      else if (arg == "--target") target_path = value(i);
-      else if (arg == "--map") map_path = value(i);
-      else if (arg == "--output") output = value(i);
-      else if (arg == "--reverse-map") reverse_path = value(i);
-      else if (arg == "--gt-v2v") v2v_path = value(i), gt_kind = "v2v";
-      else if (arg == "--gt-map") v2v_path = value(i), gt_kind = "map";
+      } else if (arg == "--source")
+        source_path = value(i);
+      else if (arg == "--target")
+        target_path = value(i);
+      else if (arg == "--map")
+        map_path = value(i);
+      else if (arg == "--output")
+        output = value(i);
+      else if (arg == "--reverse-map")
+        reverse_path = value(i);
+      else if (arg == "--gt-v2v")
+        v2v_path = value(i), gt_kind = "v2v";
+      else if (arg == "--gt-map")
+        v2v_path = value(i), gt_kind = "map";
       else if (arg == "--gt-vts" || arg == "--gt-landmarks") {
         gt_a = value(i);
         gt_b = value(i);
         gt_kind = arg == "--gt-vts" ? "vts" : "landmarks";
-      } else if (arg == "--gt-sym") sym_path = value(i);
+      } else if (arg == "--gt-sym")
+        sym_path = value(i);
       else if (arg == "--skip-landmarks")
         skip_landmarks = ParseInt(value(i), "--skip-landmarks", 0, std::numeric_limits<int>::max());
-      else if (arg == "--geodesic") geodesic = value(i);
-      else if (arg == "--threads") threads = ParseInt(value(i), "--threads", 1, kMaxThreads);
-      else if (arg == "--one-based") one_based = true;
-      else if (arg == "--pictures") pictures = true;
-      else throw InputError("unknown option " + arg);
+      else if (arg == "--geodesic")
+        geodesic = value(i);
+      else if (arg == "--threads")
+        threads = ParseInt(value(i), "--threads", 1, kMaxThreads);
+      else if (arg == "--one-based")
+        one_based = true;
+      else if (arg == "--pictures")
+        pictures = true;
+      else
+        throw InputError("unknown option " + arg);
     }
     if (source_path.empty() || target_path.empty() || map_path.empty() || output.empty())
       throw InputError("--source, --target, --map and --output are required");
 
     const TriangleMesh source = LoadMesh(source_path).mesh;
     const TriangleMesh target = LoadMesh(target_path).mesh;
-    const SurfaceMap P = ReadAnyMap(map_path, source.num_vertices(), target.num_vertices(), target.F(), one_based);
+    const SurfaceMap P =
+        ReadAnyMap(map_path, source.num_vertices(), target.num_vertices(), target.F(), one_based);
 
     if (!sym_path.empty() && gt_kind != "vts") throw InputError("--gt-sym goes with --gt-vts");
     GroundTruthFiles files;
@@ -105,25 +119,31 @@ int main(int argc, char** argv) {
     files.target_symmetric = sym_path;
     files.skip_landmarks = skip_landmarks;
     const std::optional<GroundTruth> gt = LoadGroundTruth(files, source, target);
-    if (gt && gt->has_symmetric()) std::printf("ground truth: %d pairs, with the mirrored ground truth\n", gt->size());
-    else if (gt) std::printf("ground truth: %d pairs\n", gt->size());
+    if (gt && gt->has_symmetric())
+      std::printf("ground truth: %d pairs, with the mirrored ground truth\n", gt->size());
+    else if (gt)
+      std::printf("ground truth: %d pairs\n", gt->size());
 
     std::optional<SurfaceMap> Q;
-    if (!reverse_path.empty()) Q = ReadAnyMap(reverse_path, target.num_vertices(), source.num_vertices(), source.F(), one_based);
+    if (!reverse_path.empty())
+      Q = ReadAnyMap(reverse_path, target.num_vertices(), source.num_vertices(), source.F(),
+                     one_based);
 
     EvaluationOptions options;
     options.geodesic.method = ParseGeodesicMethod(geodesic);
     options.geodesic.threads = threads;
-    const MapEvaluation e = EvaluateMap(source, target, P, gt ? &*gt : nullptr, Q ? &*Q : nullptr, options);
+    const MapEvaluation e =
+        EvaluateMap(source, target, P, gt ? &*gt : nullptr, Q ? &*Q : nullptr, options);
     WriteEvaluation(e, output);
     std::fputs(FormatEvaluation(e).c_str(), stdout);
 
     if (pictures) {
       const std::filesystem::path dir(output);
       const Eigen::MatrixX2d uv = PlanarProjectionUV(target.V());
-      WriteTexturedObj((dir / "texture.obj").string(), source.V(), source.F(), TransferUV(P, uv, target.F()),
-                       MakeCheckerTexture());
-      WriteColoredPly((dir / "normals.ply").string(), source.V(), source.F(), TransferNormalColors(P, target));
+      WriteTexturedObj((dir / "texture.obj").string(), source.V(), source.F(),
+                       TransferUV(P, uv, target.F()), MakeCheckerTexture());
+      WriteColoredPly((dir / "normals.ply").string(), source.V(), source.F(),
+                      TransferNormalColors(P, target));
       WritePanel((dir / "panel.png").string(), source, target, nullptr, P);
     }
     std::printf("wrote %s/summary.json\n", output.c_str());

@@ -46,20 +46,32 @@ int Run(int argc, char** argv) {
     if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
       return kExitOk;
-    } else if (arg == "--mesh") mesh_path = value();
-    else if (arg == "--center") center = ParseInt(value(), arg, 0);
-    else if (arg == "--radius") radius = ParseNumber(value(), arg);
-    else if (arg == "--relative-radius") relative = true;
-    else if (arg == "--output") output = value();
-    else if (arg == "--index-output") index_output = value();
-    else if (arg == "--map") map_path = value();
-    else if (arg == "--map-output") map_output = value();
-    else if (arg == "--map-target") map_target = value();
-    else if (arg == "--rotate") rotate = value();
-    else throw InputError("unknown argument '" + arg + "' (see extract-part --help)");
+    } else if (arg == "--mesh")
+      mesh_path = value();
+    else if (arg == "--center")
+      center = ParseInt(value(), arg, 0);
+    else if (arg == "--radius")
+      radius = ParseNumber(value(), arg);
+    else if (arg == "--relative-radius")
+      relative = true;
+    else if (arg == "--output")
+      output = value();
+    else if (arg == "--index-output")
+      index_output = value();
+    else if (arg == "--map")
+      map_path = value();
+    else if (arg == "--map-output")
+      map_output = value();
+    else if (arg == "--map-target")
+      map_target = value();
+    else if (arg == "--rotate")
+      rotate = value();
+    else
+      throw InputError("unknown argument '" + arg + "' (see extract-part --help)");
   }
   if (mesh_path.empty() || output.empty() || center < 0 || !(radius > 0))
-    throw InputError("--mesh, --output, --center and a positive --radius are required (see --help)");
+    throw InputError(
+        "--mesh, --output, --center and a positive --radius are required (see --help)");
   if (map_path.empty() != map_output.empty() || map_path.empty() != map_target.empty())
     throw InputError("--map, --map-target and --map-output go together");
 
@@ -70,39 +82,48 @@ int Run(int argc, char** argv) {
     if (colon == std::string::npos || (axis != "x" && axis != "y" && axis != "z"))
       throw InputError("--rotate expects AXIS:DEG with AXIS x, y or z, got '" + rotate + "'");
     const double degrees = ParseNumber(rotate.substr(colon + 1), "--rotate");
-    const Eigen::Vector3d direction = axis == "x" ? Eigen::Vector3d::UnitX()
-                                      : axis == "y" ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d direction = axis == "x"   ? Eigen::Vector3d::UnitX()
+                                      : axis == "y" ? Eigen::Vector3d::UnitY()
+                                                    : Eigen::Vector3d::UnitZ();
     rotation = Eigen::AngleAxisd(degrees * M_PI / 180.0, direction).toRotationMatrix();
   }
 
   const TriangleMesh mesh = LoadMesh(mesh_path).mesh;
   if (center >= mesh.num_vertices())
-    throw InputError(mesh_path + ": --center " + std::to_string(center) + " is not a vertex (the mesh has " +
-                     std::to_string(mesh.num_vertices()) + ")");
+    throw InputError(mesh_path + ": --center " + std::to_string(center) +
+                     " is not a vertex (the mesh has " + std::to_string(mesh.num_vertices()) + ")");
   if (relative) radius *= std::sqrt(mesh.total_area());
   const std::vector<char> selected = FacesWithinRadius(mesh, center, radius);
   if (std::find(selected.begin(), selected.end(), 1) == selected.end())
-    throw InputError(mesh_path + ": no face has its three vertices within " + std::to_string(radius) +
-                     " of vertex " + std::to_string(center) + " (along edges); use a larger --radius");
+    throw InputError(mesh_path + ": no face has its three vertices within " +
+                     std::to_string(radius) + " of vertex " + std::to_string(center) +
+                     " (along edges); use a larger --radius");
   const Submesh part = ExtractSubmesh(mesh, selected);
   // Rotated about its centroid on request; otherwise the positions stay bit-identical.
   const Eigen::RowVector3d centroid = part.mesh.V().colwise().mean();
-  const Vertices V = rotate.empty() ? part.mesh.V()
-                                    : Vertices(((part.mesh.V().rowwise() - centroid) * rotation.transpose()).rowwise() + centroid);
+  const Vertices V =
+      rotate.empty()
+          ? part.mesh.V()
+          : Vertices(((part.mesh.V().rowwise() - centroid) * rotation.transpose()).rowwise() +
+                     centroid);
 
   SurfaceMap restricted;
   TriangleMesh target;
   if (!map_path.empty()) {
     target = LoadMesh(map_target).mesh;
-    restricted = RestrictMap(ReadSurfaceMap(map_path, mesh.num_vertices(), target.num_vertices(), target.num_faces()), part);
+    restricted = RestrictMap(
+        ReadSurfaceMap(map_path, mesh.num_vertices(), target.num_vertices(), target.num_faces()),
+        part);
   }
   WriteMesh(output, V, part.mesh.F());
   if (!index_output.empty())
-    WriteVertexMap(index_output, Eigen::Map<const Eigen::VectorXi>(part.original_vertex.data(),
-                                                                   static_cast<Eigen::Index>(part.original_vertex.size())));
-  if (!map_path.empty()) WriteSurfaceMap(map_output, restricted, target.num_vertices(), target.num_faces());
-  std::printf("%s: %d of %d vertices, %d faces, %zu boundary loop(s), area %.4g of %.4g\n", output.c_str(),
-              part.mesh.num_vertices(), mesh.num_vertices(), part.mesh.num_faces(),
+    WriteVertexMap(index_output, Eigen::Map<const Eigen::VectorXi>(
+                                     part.original_vertex.data(),
+                                     static_cast<Eigen::Index>(part.original_vertex.size())));
+  if (!map_path.empty())
+    WriteSurfaceMap(map_output, restricted, target.num_vertices(), target.num_faces());
+  std::printf("%s: %d of %d vertices, %d faces, %zu boundary loop(s), area %.4g of %.4g\n",
+              output.c_str(), part.mesh.num_vertices(), mesh.num_vertices(), part.mesh.num_faces(),
               part.mesh.boundary_loops().size(), part.mesh.total_area(), mesh.total_area());
   return kExitOk;
 }

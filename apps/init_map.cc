@@ -43,12 +43,15 @@ const char* kUsage =
     "  --normalize-landmark-distances  each landmark's distances divided by their mean first\n"
     "  --landmark-positions W      ZoomOut also matches W x (positions after landmark Kabsch)\n"
     "  --pin-landmarks             landmark vertices map exactly onto their partners\n"
-    "  --landmark-guidance G       none (default) | moderate (3, 10, pins) | strong (10, 30, pins) |\n"
-    "                              select: all three, keeping the pair with the smallest round-trip\n"
+    "  --landmark-guidance G       none (default) | moderate (3, 10, pins) | strong (10, 30, pins) "
+    "|\n"
+    "                              select: all three, keeping the pair with the smallest "
+    "round-trip\n"
     "                              error (no ground truth used); as\n"
     "                              initial_map.spectral.landmark_guidance in configs\n"
     "  --select-guidance           the same as --landmark-guidance select\n"
-    "                              (SHREC'07: --landmark-distances 10 --normalize-landmark-distances\n"
+    "                              (SHREC'07: --landmark-distances 10 "
+    "--normalize-landmark-distances\n"
     "                               --landmark-positions 30 --pin-landmarks)\n"
     "Orbifold options (both meshes closed and genus 0; the first landmark pairs are the cones):\n"
     "  --orbifold 442|2222         (4,4,2): 3 cones c1, c2 (order 4), c3 (order 2; default);\n"
@@ -84,74 +87,103 @@ int Run(int argc, char** argv) {
     if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
       return kExitOk;
-    } else if (arg == "--source") source_path = value();
-    else if (arg == "--target") target_path = value();
-    else if (arg == "--method") method = value();
-    else if (arg == "--output") output = value();
-    else if (arg == "--reverse-output") reverse_output = value();
-    else if (arg == "--landmarks") landmark_files.pairs = value();
-    else if (arg == "--source-vts") landmark_files.source_vts = value();
-    else if (arg == "--target-vts") landmark_files.target_vts = value();
+    } else if (arg == "--source")
+      source_path = value();
+    else if (arg == "--target")
+      target_path = value();
+    else if (arg == "--method")
+      method = value();
+    else if (arg == "--output")
+      output = value();
+    else if (arg == "--reverse-output")
+      reverse_output = value();
+    else if (arg == "--landmarks")
+      landmark_files.pairs = value();
+    else if (arg == "--source-vts")
+      landmark_files.source_vts = value();
+    else if (arg == "--target-vts")
+      landmark_files.target_vts = value();
     else if (arg == "--landmark-lines")
-      landmark_files.lines = ParseIntList(value(), "--landmark-lines", 0, std::numeric_limits<int>::max());
+      landmark_files.lines =
+          ParseIntList(value(), "--landmark-lines", 0, std::numeric_limits<int>::max());
     else if (arg == "--vts-lines")
-      throw InputError("--vts-lines (1-based) was replaced by --landmark-lines, which is 0-based like "
-                       "initial_map.landmark_lines in configs: subtract 1 from each line");
-    else if (arg == "--fmap-size") spectral.num_eigs_fmap = ParseInt(value(), "--fmap-size", 2, kMaxBasis);
+      throw InputError(
+          "--vts-lines (1-based) was replaced by --landmark-lines, which is 0-based like "
+          "initial_map.landmark_lines in configs: subtract 1 from each line");
+    else if (arg == "--fmap-size")
+      spectral.num_eigs_fmap = ParseInt(value(), "--fmap-size", 2, kMaxBasis);
     else if (arg == "--zoomout") {
       const std::string v = value();
       const size_t colon = v.find(':');
       if (colon == std::string::npos) throw InputError("--zoomout expects K0:K1, got '" + v + "'");
       spectral.zoomout_start = ParseInt(v.substr(0, colon), "--zoomout K0", 1, kMaxBasis);
       spectral.zoomout_end = ParseInt(v.substr(colon + 1), "--zoomout K1", 1, kMaxBasis);
-    } else if (arg == "--zoomout-step") spectral.zoomout_step = ParseInt(value(), "--zoomout-step", 1, kMaxBasis);
-    else if (arg == "--no-zoomout") spectral.zoomout = false;
-    else if (arg == "--vertex-output") spectral.refine_to_surface_points = false;
+    } else if (arg == "--zoomout-step")
+      spectral.zoomout_step = ParseInt(value(), "--zoomout-step", 1, kMaxBasis);
+    else if (arg == "--no-zoomout")
+      spectral.zoomout = false;
+    else if (arg == "--vertex-output")
+      spectral.refine_to_surface_points = false;
     else if (arg == "--landmark-distances") {
       spectral.landmark_distance_weight = ParseNumber(value(), "--landmark-distances", 0);
       explicit_guidance_weights = true;
-    } else if (arg == "--normalize-landmark-distances") spectral.normalize_landmark_distances = true;
+    } else if (arg == "--normalize-landmark-distances")
+      spectral.normalize_landmark_distances = true;
     else if (arg == "--landmark-positions") {
       spectral.landmark_position_weight = ParseNumber(value(), "--landmark-positions", 0);
       explicit_guidance_weights = true;
-    } else if (arg == "--pin-landmarks") spectral.pin_landmarks = true;
+    } else if (arg == "--pin-landmarks")
+      spectral.pin_landmarks = true;
     else if (arg == "--landmark-guidance")
       guidance = ParseChoice(value(), "--landmark-guidance", LandmarkGuidanceChoices());
-    else if (arg == "--select-guidance") guidance = LandmarkGuidance::kSelect;
-    else if (arg == "--alignment") alignment = value();
-    else if (arg == "--orbifold") orbifold_type = ParseChoice(value(), "--orbifold", OrbifoldChoices());
-    else if (arg == "--hot-weights") hot_weights = ParseChoice(value(), "--hot-weights", TutteWeightChoices());
-    else if (arg == "--allow-reflection") nearest.icp.allow_reflection = true;
-    else throw InputError("unknown option '" + arg + "' (see --help)");
+    else if (arg == "--select-guidance")
+      guidance = LandmarkGuidance::kSelect;
+    else if (arg == "--alignment")
+      alignment = value();
+    else if (arg == "--orbifold")
+      orbifold_type = ParseChoice(value(), "--orbifold", OrbifoldChoices());
+    else if (arg == "--hot-weights")
+      hot_weights = ParseChoice(value(), "--hot-weights", TutteWeightChoices());
+    else if (arg == "--allow-reflection")
+      nearest.icp.allow_reflection = true;
+    else
+      throw InputError("unknown option '" + arg + "' (see --help)");
   }
   if (source_path.empty() || target_path.empty() || method.empty() || output.empty())
     throw InputError("--source, --target, --method and --output are required (see --help)");
   const InitMethod init_method = ParseChoice(method, "--method", InitMethodChoices());
   nearest.alignment = ParseChoice(alignment, "--alignment", AlignmentChoices());
-  if (spectral.zoomout_start > spectral.num_eigs_fmap || spectral.zoomout_end < spectral.zoomout_start)
+  if (spectral.zoomout_start > spectral.num_eigs_fmap ||
+      spectral.zoomout_end < spectral.zoomout_start)
     throw InputError("--zoomout K0:K1 needs K0 <= --fmap-size and K1 >= K0");
   if (guidance != LandmarkGuidance::kNone && explicit_guidance_weights)
-    throw InputError("--landmark-guidance chooses the guidance weights; do not combine it with "
-                     "--landmark-distances or --landmark-positions");
+    throw InputError(
+        "--landmark-guidance chooses the guidance weights; do not combine it with "
+        "--landmark-distances or --landmark-positions");
   // Refuse unwritable outputs before any work, and never write one of them without the other.
   CheckWritable(output);
   if (!reverse_output.empty()) CheckWritable(reverse_output);
-  if (!reverse_output.empty() && std::filesystem::absolute(reverse_output) == std::filesystem::absolute(output))
+  if (!reverse_output.empty() &&
+      std::filesystem::absolute(reverse_output) == std::filesystem::absolute(output))
     throw InputError("--output and --reverse-output name the same file");
 
   const TriangleMesh source = LoadMesh(source_path).mesh;
   const TriangleMesh target = LoadMesh(target_path).mesh;
-  const LandmarkPairs landmarks = ReadLandmarkFiles(landmark_files, source.num_vertices(), target.num_vertices());
-  if ((init_method == InitMethod::kSpectral || init_method == InitMethod::kHotOrSpectral) && landmarks.empty())
-    throw InputError("method '" + method + "' needs landmarks (--landmarks or --source-vts/--target-vts)");
+  const LandmarkPairs landmarks =
+      ReadLandmarkFiles(landmark_files, source.num_vertices(), target.num_vertices());
+  if ((init_method == InitMethod::kSpectral || init_method == InitMethod::kHotOrSpectral) &&
+      landmarks.empty())
+    throw InputError("method '" + method +
+                     "' needs landmarks (--landmarks or --source-vts/--target-vts)");
   const int num_cones = orbifold_type == OrbifoldType::k442 ? 3 : 4;
   if (init_method == InitMethod::kOrbifold && landmarks.size() < num_cones)
     throw InputError("method 'orbifold' needs " + std::to_string(num_cones) +
                      " landmark pairs (the cones; further pairs are ignored)");
 
   if (method == "hot" && landmarks.size() < 3)
-    throw InputError("method 'hot' needs at least 3 landmark pairs (all of them become cones), got " +
-                     std::to_string(landmarks.size()));
+    throw InputError(
+        "method 'hot' needs at least 3 landmark pairs (all of them become cones), got " +
+        std::to_string(landmarks.size()));
 
   InitOptions init;
   init.method = init_method;
@@ -167,41 +199,48 @@ int Run(int argc, char** argv) {
     // Called directly to report the alignment and a suspected mirror image.
     const NearestInitResult r = NearestInitialMaps(source, target, landmarks, nearest);
     maps = r.maps;
-    std::printf("alignment: %s, rms %.6g (unit-area units)%s\n", alignment.c_str(), r.alignment.rms_error,
-                r.alignment.reflection ? ", mirrored" : "");
+    std::printf("alignment: %s, rms %.6g (unit-area units)%s\n", alignment.c_str(),
+                r.alignment.rms_error, r.alignment.reflection ? ", mirrored" : "");
     if (nearest.alignment == RigidAlignmentMethod::kIcp) {
       std::printf("icp: best rotation rms %.6g, best reflection rms %.6g\n", r.icp.best_proper_rms,
                   r.icp.best_improper_rms);
       if (r.icp.mirror_suspected && !nearest.icp.allow_reflection)
-        std::fprintf(stderr, "warning: a reflection fits the target much better than any rotation; "
-                             "the source may be mirrored (try --allow-reflection)\n");
+        std::fprintf(stderr,
+                     "warning: a reflection fits the target much better than any rotation; "
+                     "the source may be mirrored (try --allow-reflection)\n");
     }
   } else if (guidance == LandmarkGuidance::kSelect && init.method == InitMethod::kSpectral) {
     const SpectralSelection sel =
         SelectSpectralInitialMaps(source, target, landmarks, DefaultGuidanceCandidates(spectral));
     for (size_t c = 0; c < sel.round_trips.size(); ++c)
-      std::printf("guidance %s: round trip %.6g%s\n", LandmarkGuidanceChoices()[c].name, sel.round_trips[c],
-                  static_cast<int>(c) == sel.chosen ? " (chosen)" : "");
+      std::printf("guidance %s: round trip %.6g%s\n", LandmarkGuidanceChoices()[c].name,
+                  sel.round_trips[c], static_cast<int>(c) == sel.chosen ? " (chosen)" : "");
     maps = sel.maps;
   } else if (init.method == InitMethod::kHotOrSpectral) {
     const HotOrSpectralSelection sel = SelectHotOrSpectral(source, target, landmarks, init);
     std::printf("hot: round trip %.6g%s\nspectral: round trip %.6g%s\n", sel.hot_round_trip,
-                sel.chose_hot ? " (chosen)" : "", sel.spectral_round_trip, sel.chose_hot ? "" : " (chosen)");
+                sel.chose_hot ? " (chosen)" : "", sel.spectral_round_trip,
+                sel.chose_hot ? "" : " (chosen)");
     if (!sel.hot_refusal.empty()) std::printf("hot refused: %s\n", sel.hot_refusal.c_str());
     maps = sel.maps;
   } else {
-    if (guidance == LandmarkGuidance::kModerate) init.spectral = DefaultGuidanceCandidates(spectral)[1];
-    if (guidance == LandmarkGuidance::kStrong) init.spectral = DefaultGuidanceCandidates(spectral)[2];
+    if (guidance == LandmarkGuidance::kModerate)
+      init.spectral = DefaultGuidanceCandidates(spectral)[1];
+    if (guidance == LandmarkGuidance::kStrong)
+      init.spectral = DefaultGuidanceCandidates(spectral)[2];
     maps = ComputeInitialMaps(source, target, landmarks, init);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Both maps are complete in temporaries before either final name appears.
   AtomicPath forward_file(output);
-  WriteSurfaceMap(forward_file.temporary(), maps.forward, target.num_vertices(), target.num_faces());
+  WriteSurfaceMap(forward_file.temporary(), maps.forward, target.num_vertices(),
+                  target.num_faces());
   std::optional<AtomicPath> backward_file;
   if (!reverse_output.empty()) {
     backward_file.emplace(reverse_output);
-    WriteSurfaceMap(backward_file->temporary(), maps.backward, source.num_vertices(), source.num_faces());
+    WriteSurfaceMap(backward_file->temporary(), maps.backward, source.num_vertices(),
+                    source.num_faces());
     backward_file->Commit();
   }
   forward_file.Commit();

@@ -18,7 +18,8 @@ namespace {
 const char* kUsage =
     "usage: interpolate --source S --deformed D --output DIR [--frames K] [--alpha A] [--eta E]\n"
     "                   [--bending cosine|discrete_shells] [--mu M] [--lambda L]\n"
-    "                   [--max-iterations N] [--cg N] [--threads N] [--pane-size PX] [--no-unit-area]\n"
+    "                   [--max-iterations N] [--cg N] [--threads N] [--pane-size PX] "
+    "[--no-unit-area]\n"
     "  S and D share connectivity (D: e.g. a match's deformed_source.obj or remeshed_target.obj).\n"
     "  Computes S = S_0, S_1, ..., S_{K+1} = D minimising (K+1) sum_k W_def(S_k, S_{k+1}),\n"
     "  W_def = alpha W_mem + eta W_bnd (the matcher's thin-shell energy), from the linear blend,\n"
@@ -53,26 +54,43 @@ int main(int argc, char** argv) {
       if (arg == "--help" || arg == "-h") {
         std::fputs(kUsage, stdout);
         return kExitOk;
-      } else if (arg == "--source") source_path = value(i);
-      else if (arg == "--deformed") deformed_path = value(i);
-      else if (arg == "--output") output = value(i);
-      else if (arg == "--frames") options.interior_frames = std::stoi(value(i));
-      else if (arg == "--alpha") options.elastic.alpha = std::stod(value(i));
-      else if (arg == "--eta") options.elastic.eta = std::stod(value(i));
-      else if (arg == "--mu") options.elastic.mu = std::stod(value(i));
-      else if (arg == "--lambda") options.elastic.lambda = std::stod(value(i));
-      else if (arg == "--bending") bending = value(i);
-      else if (arg == "--max-iterations") options.max_iterations = std::stoi(value(i));
-      else if (arg == "--threads") options.threads = std::stoi(value(i));
-      else if (arg == "--cg") options.max_linear_iterations = std::stoi(value(i));
-      else if (arg == "--pane-size") pane_size = std::stoi(value(i));
-      else if (arg == "--no-unit-area") options.unit_area = false;
-      else throw InputError("unknown option " + arg);
+      } else if (arg == "--source")
+        source_path = value(i);
+      else if (arg == "--deformed")
+        deformed_path = value(i);
+      else if (arg == "--output")
+        output = value(i);
+      else if (arg == "--frames")
+        options.interior_frames = std::stoi(value(i));
+      else if (arg == "--alpha")
+        options.elastic.alpha = std::stod(value(i));
+      else if (arg == "--eta")
+        options.elastic.eta = std::stod(value(i));
+      else if (arg == "--mu")
+        options.elastic.mu = std::stod(value(i));
+      else if (arg == "--lambda")
+        options.elastic.lambda = std::stod(value(i));
+      else if (arg == "--bending")
+        bending = value(i);
+      else if (arg == "--max-iterations")
+        options.max_iterations = std::stoi(value(i));
+      else if (arg == "--threads")
+        options.threads = std::stoi(value(i));
+      else if (arg == "--cg")
+        options.max_linear_iterations = std::stoi(value(i));
+      else if (arg == "--pane-size")
+        pane_size = std::stoi(value(i));
+      else if (arg == "--no-unit-area")
+        options.unit_area = false;
+      else
+        throw InputError("unknown option " + arg);
     }
     if (source_path.empty() || deformed_path.empty() || output.empty())
       throw InputError("--source, --deformed and --output are required");
-    if (bending == "discrete_shells") options.elastic.bending = BendingModel::kDiscreteShells;
-    else if (bending != "cosine") throw InputError("--bending must be cosine or discrete_shells, not " + bending);
+    if (bending == "discrete_shells")
+      options.elastic.bending = BendingModel::kDiscreteShells;
+    else if (bending != "cosine")
+      throw InputError("--bending must be cosine or discrete_shells, not " + bending);
     if (options.interior_frames < 1 || options.interior_frames > 998)
       throw InputError("--frames must be in [1, 998]");
     if (pane_size < 16) throw InputError("--pane-size must be at least 16");
@@ -83,8 +101,8 @@ int main(int argc, char** argv) {
       throw InputError(deformed_path + ": not the connectivity of " + source_path + " (" +
                        std::to_string(deformed.num_vertices()) + " vertices, " +
                        std::to_string(deformed.num_faces()) + " faces; the source has " +
-                       std::to_string(source.num_vertices()) + " and " + std::to_string(source.num_faces()) +
-                       ", or the faces differ)");
+                       std::to_string(source.num_vertices()) + " and " +
+                       std::to_string(source.num_faces()) + ", or the faces differ)");
 
     const ShellPath path = ComputeShellGeodesic(source, deformed.V(), options);
 
@@ -116,8 +134,10 @@ int main(int argc, char** argv) {
         .Field("converged", path.converged)
         .Field("solver_message", path.solver_message)
         .EndObject();
-    WriteFileAtomically(output + "/energies.json", [&](std::ostream& out) { out << j.str() << "\n"; });
-    std::printf("frames %d (frame_000.obj ... frame_%03d.obj) in %s\n", count, count - 1, output.c_str());
+    WriteFileAtomically(output + "/energies.json",
+                        [&](std::ostream& out) { out << j.str() << "\n"; });
+    std::printf("frames %d (frame_000.obj ... frame_%03d.obj) in %s\n", count, count - 1,
+                output.c_str());
     std::printf("path_energy %.10g\nlinear_blend_energy %.10g\nratio %.4g\n", path.energy,
                 path.linear_blend_energy, path.energy / path.linear_blend_energy);
     std::printf("iterations %d converged %s\n", path.iterations, path.converged ? "yes" : "no");

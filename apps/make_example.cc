@@ -19,18 +19,21 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::printf("usage: make-example [--base MESH] [--output DIR] [--edge L]\n"
-                  "Writes DIR/spot_deformed.obj (the deformed, remeshed base), DIR/ground_truth.txt\n"
-                  "(source -> target map) and DIR/ground_truth_reverse.txt. --edge: target edge length\n"
-                  "(default: 1.15 x the base's mean edge length after deformation).\n");
+      std::printf(
+          "usage: make-example [--base MESH] [--output DIR] [--edge L]\n"
+          "Writes DIR/spot_deformed.obj (the deformed, remeshed base), DIR/ground_truth.txt\n"
+          "(source -> target map) and DIR/ground_truth_reverse.txt. --edge: target edge length\n"
+          "(default: 1.15 x the base's mean edge length after deformation).\n");
       return kExitOk;
     }
     if (i + 1 >= argc) {
       std::fprintf(stderr, "make-example: %s needs a value\n", a.c_str());
       return kExitBadInput;
     }
-    if (a == "--base") base = argv[++i];
-    else if (a == "--output") out = argv[++i];
+    if (a == "--base")
+      base = argv[++i];
+    else if (a == "--output")
+      out = argv[++i];
     else if (a == "--edge") {
       try {
         edge = ParseNumber(argv[++i], "--edge", 0);
@@ -38,8 +41,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "make-example: %s\n", e.what());
         return kExitBadInput;
       }
-    }
-    else {
+    } else {
       std::fprintf(stderr, "make-example: unknown argument %s\n", a.c_str());
       return kExitBadInput;
     }
@@ -50,16 +52,20 @@ int main(int argc, char** argv) {
       const TriangleMesh deformed = mesh.WithVertices(ExampleDeformation(mesh.V()));
       double sum = 0;
       for (int e = 0; e < deformed.num_edges(); ++e)
-        sum += (deformed.V().row(deformed.edges()(e, 0)) - deformed.V().row(deformed.edges()(e, 1))).norm();
+        sum += (deformed.V().row(deformed.edges()(e, 0)) - deformed.V().row(deformed.edges()(e, 1)))
+                   .norm();
       edge = 1.15 * sum / deformed.num_edges();
     }
     const SyntheticPair pair = MakeDeformedRemeshedPair(mesh, ExampleDeformation, 0.0, edge, 0);
     WriteMesh(out + "/spot_deformed.obj", pair.target.V(), pair.target.F());
-    WriteSurfaceMap(out + "/ground_truth.txt", pair.ground_truth, pair.target.num_vertices(), pair.target.num_faces());
-    WriteSurfaceMap(out + "/ground_truth_reverse.txt", pair.ground_truth_reverse, pair.source.num_vertices(),
-                    pair.source.num_faces());
-    std::printf("target: %d vertices, %d faces (edge %.4f); wrote %s/{spot_deformed.obj,ground_truth*.txt}\n",
-                pair.target.num_vertices(), pair.target.num_faces(), edge, out.c_str());
+    WriteSurfaceMap(out + "/ground_truth.txt", pair.ground_truth, pair.target.num_vertices(),
+                    pair.target.num_faces());
+    WriteSurfaceMap(out + "/ground_truth_reverse.txt", pair.ground_truth_reverse,
+                    pair.source.num_vertices(), pair.source.num_faces());
+    std::printf(
+        "target: %d vertices, %d faces (edge %.4f); wrote "
+        "%s/{spot_deformed.obj,ground_truth*.txt}\n",
+        pair.target.num_vertices(), pair.target.num_faces(), edge, out.c_str());
     return kExitOk;
   } catch (const InputError& e) {
     std::fprintf(stderr, "make-example: error: %s\n", e.what());

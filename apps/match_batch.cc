@@ -1,5 +1,7 @@
-// match-batch --manifest FILE --data-root DIR [--output DIR] [--jobs N] [--shard i/N] [--only NAMES]
-//             [--limit N] [--collect-only] [--config FILE] [--set key.path=value ...] [--match PATH] [--quiet]
+// match-batch --manifest FILE --data-root DIR [--output DIR] [--jobs N] [--shard i/N] [--only
+// NAMES]
+//             [--limit N] [--collect-only] [--config FILE] [--set key.path=value ...] [--match
+//             PATH] [--quiet]
 // Runs the pairs of a dataset manifest with `match`, resumably and in parallel, and collects
 // every pair's summary into collected.csv / collected.md.
 #include <csignal>
@@ -20,34 +22,43 @@
 namespace {
 
 void PrintUsage(std::FILE* out) {
-  std::fprintf(out,
+  std::fprintf(
+      out,
       "usage: match-batch --manifest FILE --data-root DIR [--output DIR] [--jobs N] [--shard i/N]\n"
       "                   [--only NAME,...] [--limit N] [--collect-only] [--config FILE]\n"
       "                   [--set key.path=value ...] [--match PATH] [--quiet]\n"
       "\n"
       "Runs every pair of a dataset manifest (configs/manifests/*.yaml) with `match`, each in\n"
-      "OUTPUT/<pair name>/, and collects their summaries into OUTPUT/collected.csv and collected.md.\n"
+      "OUTPUT/<pair name>/, and collects their summaries into OUTPUT/collected.csv and "
+      "collected.md.\n"
       "\n"
       "  --manifest FILE   the pairs (YAML; see docs/batch.md); config paths are relative to it\n"
-      "  --data-root DIR   the manifest's mesh, landmark and ground-truth paths are relative to this\n"
+      "  --data-root DIR   the manifest's mesh, landmark and ground-truth paths are relative to "
+      "this\n"
       "  --output DIR      batch output (default out/batch/<manifest name>)\n"
       "  --jobs N          pairs run at the same time (default 1); with N > 1 each run gets\n"
       "                    threads = max(1, cores / N) unless --set threads=... is given\n"
-      "  --shard i/N       run only the pairs at manifest positions k with k mod N = i (i 0-based,\n"
-      "                    0 <= i < N): N machines or array tasks split a manifest without overlap\n"
+      "  --shard i/N       run only the pairs at manifest positions k with k mod N = i (i "
+      "0-based,\n"
+      "                    0 <= i < N): N machines or array tasks split a manifest without "
+      "overlap\n"
       "  --only NAMES      run only these pairs (comma-separated names; after --shard)\n"
       "  --limit N         run at most the first N pairs of the selection\n"
       "  --collect-only    run nothing: rebuild the collected tables from what is there\n"
-      "  --config FILE     every pair's config instead of the manifest's (e.g. configs/fast/shrec.yaml)\n"
+      "  --config FILE     every pair's config instead of the manifest's (e.g. "
+      "configs/fast/shrec.yaml)\n"
       "  --set K=V         override a config field for every pair (after the manifest's own)\n"
       "  --match PATH      the match program (default: `match` beside this program)\n"
       "  --quiet           no per-pair lines\n"
       "\n"
-      "Resumable: a pair whose directory has summary.json is skipped; an interrupted one resumes from\n"
-      "its checkpoint when its config is unchanged, and is wiped and rerun otherwise. SIGINT/SIGTERM\n"
+      "Resumable: a pair whose directory has summary.json is skipped; an interrupted one resumes "
+      "from\n"
+      "its checkpoint when its config is unchanged, and is wiped and rerun otherwise. "
+      "SIGINT/SIGTERM\n"
       "stop the running pairs (their checkpoints stay) and write the tables.\n"
       "\n"
-      "Exit codes: 0 every selected pair finished, 2 bad input, 3 some pair failed or is locked by\n"
+      "Exit codes: 0 every selected pair finished, 2 bad input, 3 some pair failed or is locked "
+      "by\n"
       "another match-batch, 128+signal when stopped by a signal.\n");
 }
 
@@ -118,13 +129,17 @@ int main(int argc, char** argv) {
         throw InputError("unknown argument '" + arg + "' (see match-batch --help)");
       }
     }
-    if (manifest_path.empty()) throw InputError("--manifest FILE is required (see match-batch --help)");
+    if (manifest_path.empty())
+      throw InputError("--manifest FILE is required (see match-batch --help)");
     if (!collect_only && options.data_root.empty())
-      throw InputError("--data-root DIR is required (the manifest's data paths are relative to it)");
+      throw InputError(
+          "--data-root DIR is required (the manifest's data paths are relative to it)");
     BatchManifest manifest = LoadBatchManifest(manifest_path);
     if (!config_override.empty()) {
-      if (!fs::is_regular_file(config_override)) throw InputError("--config " + config_override + ": no such file");
-      for (BatchPair& pair : manifest.pairs) pair.config = fs::absolute(config_override).lexically_normal().string();
+      if (!fs::is_regular_file(config_override))
+        throw InputError("--config " + config_override + ": no such file");
+      for (BatchPair& pair : manifest.pairs)
+        pair.config = fs::absolute(config_override).lexically_normal().string();
     }
     options.output_directory =
         output.empty() ? "out/batch/" + fs::path(manifest_path).stem().string() : output;
@@ -136,17 +151,20 @@ int main(int argc, char** argv) {
     if (!collect_only) {
       options.stop = StopOnSignals();
       const BatchRunResult r = RunBatch(manifest, options);
-      std::printf("%zu pair(s) selected: %d finished now, %d finished before, %d failed, %d busy%s\n",
-                  r.outcomes.size(), r.finished, r.skipped, r.failed, r.busy, r.stopped ? ", stopped" : "");
-      if (r.stopped) exit_code = 128 + (StopSignal() ? StopSignal() : SIGTERM);
-      else if (r.failed > 0 || r.busy > 0) exit_code = kExitSolveFailed;
+      std::printf(
+          "%zu pair(s) selected: %d finished now, %d finished before, %d failed, %d busy%s\n",
+          r.outcomes.size(), r.finished, r.skipped, r.failed, r.busy, r.stopped ? ", stopped" : "");
+      if (r.stopped)
+        exit_code = 128 + (StopSignal() ? StopSignal() : SIGTERM);
+      else if (r.failed > 0 || r.busy > 0)
+        exit_code = kExitSolveFailed;
     }
     const std::vector<CollectedPair> rows = CollectBatch(manifest, options.output_directory);
     WriteCollected(rows, options.output_directory, title);
     int finished = 0;
     for (const CollectedPair& row : rows) finished += row.status == "finished";
-    std::printf("collected %d of %zu pairs: %s/collected.csv, collected.md\n", finished, rows.size(),
-                options.output_directory.c_str());
+    std::printf("collected %d of %zu pairs: %s/collected.csv, collected.md\n", finished,
+                rows.size(), options.output_directory.c_str());
     return exit_code;
   } catch (const InputError& e) {
     std::fprintf(stderr, "match-batch: error: %s\n", e.what());

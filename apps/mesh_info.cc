@@ -13,7 +13,8 @@ namespace {
 
 const char* kUsage =
     "usage: mesh-info [--triangulate] FILE...\n"
-    "Validates each mesh (OFF, OBJ, PLY) and prints vertex/face/edge counts, connected components,\n"
+    "Validates each mesh (OFF, OBJ, PLY) and prints vertex/face/edge counts, connected "
+    "components,\n"
     "genus, boundary loops, total area, degenerate faces and every problem found.\n"
     "  --triangulate  accept polygons by splitting them into triangle fans\n"
     "Exit code: 0 when every file is a valid manifold triangle mesh, 2 otherwise.\n";
@@ -31,16 +32,18 @@ bool Report(const std::string& path, bool triangulate) {
     return false;
   }
   const MeshReport report = ValidateMesh(data.V, data.F);
-  std::printf("  vertices %ld  faces %ld\n", static_cast<long>(data.V.rows()), static_cast<long>(data.F.rows()));
+  std::printf("  vertices %ld  faces %ld\n", static_cast<long>(data.V.rows()),
+              static_cast<long>(data.F.rows()));
   for (const MeshProblem& p : report.problems)
-    std::printf("  %s: %s\n", p.severity == MeshProblem::Severity::kError ? "error" : "warning", p.message.c_str());
+    std::printf("  %s: %s\n", p.severity == MeshProblem::Severity::kError ? "error" : "warning",
+                p.message.c_str());
   if (!report.ok()) {
     std::printf("  INVALID\n");
     return false;
   }
   const TriangleMesh mesh(data.V, data.F);
-  std::printf("  edges %d  components %d  euler %d  genus %d  boundary_loops %zu\n", mesh.num_edges(),
-              mesh.num_components(), mesh.euler_characteristic(), mesh.genus(),
+  std::printf("  edges %d  components %d  euler %d  genus %d  boundary_loops %zu\n",
+              mesh.num_edges(), mesh.num_components(), mesh.euler_characteristic(), mesh.genus(),
               mesh.boundary_loops().size());
   std::printf("  total_area %.10g  bbox_diagonal %.10g  degenerate_faces %d\n", mesh.total_area(),
               mesh.bounding_box_diagonal(), report.zero_area_faces);
@@ -58,11 +61,13 @@ int main(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    if (!std::strcmp(argv[i], "--triangulate")) triangulate = true;
+    if (!std::strcmp(argv[i], "--triangulate"))
+      triangulate = true;
     else if (argv[i][0] == '-') {
       std::fprintf(stderr, "mesh-info: unknown option %s\n%s", argv[i], kUsage);
       return libmatch::kExitBadInput;
-    } else files.push_back(argv[i]);
+    } else
+      files.push_back(argv[i]);
   }
   if (files.empty()) {
     std::fputs(kUsage, stderr);

@@ -1,6 +1,7 @@
 // render: headless pictures of a mesh or of a map, straight to PNG (no display needed).
 //   render --mesh M --output OUT.png [--color grey|normals|texture]
-//   render --source S --target T --map P [--initial-map P0] --output OUT.png [--style texture|normals]
+//   render --source S --target T --map P [--initial-map P0] --output OUT.png [--style
+//   texture|normals]
 // Common: [--width W] [--height H] [--azimuth DEG] [--elevation DEG]
 #include <cstdio>
 #include <optional>
@@ -27,7 +28,8 @@ const char* kUsage =
     "usage: render --mesh M --output OUT.png [--color grey|normals|texture]\n"
     "       render --source S --target T --map P [--initial-map P0] --output OUT.png\n"
     "              [--style texture|normals]\n"
-    "  common: [--width W] [--height H] (per pane, 1 to 8192, default 512) [--azimuth DEG] [--elevation DEG]\n"
+    "  common: [--width W] [--height H] (per pane, 1 to 8192, default 512) [--azimuth DEG] "
+    "[--elevation DEG]\n"
     "  The view is chosen automatically (principal axis with the largest silhouette, one view for\n"
     "  source and target) unless --azimuth or --elevation fixes the camera.\n"
     "  The second form draws the panel 'target | initial map | result': the target with its\n"
@@ -53,21 +55,34 @@ int main(int argc, char** argv) {
       if (arg == "--help" || arg == "-h") {
         std::fputs(kUsage, stdout);
         return kExitOk;
-      } else if (arg == "--mesh") mesh_path = value(i);
-      else if (arg == "--source") source_path = value(i);
-      else if (arg == "--target") target_path = value(i);
-      else if (arg == "--map") map_path = value(i);
-      else if (arg == "--initial-map") initial_path = value(i);
-      else if (arg == "--output") output = value(i);
-      else if (arg == "--color") color = value(i);
-      else if (arg == "--style") style = value(i);
-      else if (arg == "--width") view.width = ParseInt(value(i), "--width", 1, kMaxPaneSide);
-      else if (arg == "--height") view.height = ParseInt(value(i), "--height", 1, kMaxPaneSide);
+      } else if (arg == "--mesh")
+        mesh_path = value(i);
+      else if (arg == "--source")
+        source_path = value(i);
+      else if (arg == "--target")
+        target_path = value(i);
+      else if (arg == "--map")
+        map_path = value(i);
+      else if (arg == "--initial-map")
+        initial_path = value(i);
+      else if (arg == "--output")
+        output = value(i);
+      else if (arg == "--color")
+        color = value(i);
+      else if (arg == "--style")
+        style = value(i);
+      else if (arg == "--width")
+        view.width = ParseInt(value(i), "--width", 1, kMaxPaneSide);
+      else if (arg == "--height")
+        view.height = ParseInt(value(i), "--height", 1, kMaxPaneSide);
       else if (arg == "--azimuth")
-        view.azimuth_deg = ParseNumber(value(i), "--azimuth", -kMaxAngle, kMaxAngle), fixed_view = true;
+        view.azimuth_deg = ParseNumber(value(i), "--azimuth", -kMaxAngle, kMaxAngle),
+        fixed_view = true;
       else if (arg == "--elevation")
-        view.elevation_deg = ParseNumber(value(i), "--elevation", -kMaxAngle, kMaxAngle), fixed_view = true;
-      else throw InputError("unknown option " + arg);
+        view.elevation_deg = ParseNumber(value(i), "--elevation", -kMaxAngle, kMaxAngle),
+        fixed_view = true;
+      else
+        throw InputError("unknown option " + arg);
     }
     if (output.empty()) throw InputError("--output is required");
     CheckWritable(output);
@@ -96,14 +111,19 @@ int main(int argc, char** argv) {
         throw InputError("give --mesh, or --source, --target and --map");
       const TriangleMesh source = LoadMesh(source_path).mesh;
       const TriangleMesh target = LoadMesh(target_path).mesh;
-      const SurfaceMap result = ReadAnyMap(map_path, source.num_vertices(), target.num_vertices(), target.F());
+      const SurfaceMap result =
+          ReadAnyMap(map_path, source.num_vertices(), target.num_vertices(), target.F());
       std::optional<SurfaceMap> initial;
-      if (!initial_path.empty()) initial = ReadAnyMap(initial_path, source.num_vertices(), target.num_vertices(), target.F());
+      if (!initial_path.empty())
+        initial =
+            ReadAnyMap(initial_path, source.num_vertices(), target.num_vertices(), target.F());
       PanelOptions options;
       options.view = view;
       options.automatic_view = !fixed_view;
-      if (style == "normals") options.style = PanelStyle::kNormals;
-      else if (style != "texture") throw InputError("--style must be texture or normals, not " + style);
+      if (style == "normals")
+        options.style = PanelStyle::kNormals;
+      else if (style != "texture")
+        throw InputError("--style must be texture or normals, not " + style);
       options.captions = {"target"};
       if (initial) options.captions.push_back("initial map");
       options.captions.push_back(initial ? "result" : "source through the map");

@@ -27,7 +27,8 @@ const char* kUsage =
     "Options (defaults): --mu 1 --lambda 1 --epsilon 1e-4 (log extension threshold on det G)\n"
     "  --alpha 20 --eta 0.01. The meshes are evaluated as given; --unit-area first scales each to\n"
     "  unit total area about its area-weighted centroid.\n"
-    "Exit code 0, or 2 on bad input (unreadable or invalid mesh, different connectivity, bad option).\n";
+    "Exit code 0, or 2 on bad input (unreadable or invalid mesh, different connectivity, bad "
+    "option).\n";
 
 }  // namespace
 
@@ -77,8 +78,8 @@ int main(int argc, char** argv) {
       throw InputError(files[1] + ": connectivity differs from " + files[0] + " (" +
                        std::to_string(deformed.V.rows()) + " vertices, " +
                        std::to_string(deformed.F.rows()) + " faces vs " +
-                       std::to_string(rest.num_vertices()) + ", " + std::to_string(rest.num_faces()) +
-                       "; faces must be listed identically)");
+                       std::to_string(rest.num_vertices()) + ", " +
+                       std::to_string(rest.num_faces()) + "; faces must be listed identically)");
     TriangleMesh X = rest;
     Vertices Y = deformed.V;
     if (unit_area) {

@@ -20,7 +20,8 @@ const char* kUsage =
     "                     --output-dir DIR\n"
     "  M: a polygon mesh (OBJ, OFF, PLY; triangles, quads or mixed) whose vertices lie on S (they\n"
     "  are snapped to their closest points). Each vertex is carried through the map P (S -> T: a\n"
-    "  libmatch surface map or a 0-based vertex map, e.g. a match's map.txt) onto T; the faces are\n"
+    "  libmatch surface map or a 0-based vertex map, e.g. a match's map.txt) onto T; the faces "
+    "are\n"
     "  kept. OUT: .obj or .off. With several targets (one source, a collection: consistent\n"
     "  remeshing), DIR/<target name>.obj per target. [--threads N]\n"
     "Exit code: 0 ok, 2 bad input.\n";
@@ -42,38 +43,56 @@ int main(int argc, char** argv) {
       if (arg == "--help" || arg == "-h") {
         std::fputs(kUsage, stdout);
         return kExitOk;
-      } else if (arg == "--source") source_path = value(i);
-      else if (arg == "--mesh") mesh_path = value(i);
-      else if (arg == "--target") targets.push_back(value(i));
-      else if (arg == "--map") maps.push_back(value(i));
-      else if (arg == "--output") output = value(i);
-      else if (arg == "--output-dir") output_dir = value(i);
-      else if (arg == "--threads") threads = std::stoi(value(i));
-      else throw InputError("unknown option " + arg);
+      } else if (arg == "--source")
+        source_path = value(i);
+      else if (arg == "--mesh")
+        mesh_path = value(i);
+      else if (arg == "--target")
+        targets.push_back(value(i));
+      else if (arg == "--map")
+        maps.push_back(value(i));
+      else if (arg == "--output")
+        output = value(i);
+      else if (arg == "--output-dir")
+        output_dir = value(i);
+      else if (arg == "--threads")
+        threads = std::stoi(value(i));
+      else
+        throw InputError("unknown option " + arg);
     }
     if (source_path.empty() || mesh_path.empty() || targets.empty())
       throw InputError("--source, --mesh and at least one --target with its --map are required");
     if (targets.size() != maps.size())
-      throw InputError(std::to_string(targets.size()) + " --target but " + std::to_string(maps.size()) + " --map");
-    if (output.empty() == output_dir.empty()) throw InputError("give either --output or --output-dir");
-    if (!output.empty() && targets.size() > 1) throw InputError("several targets need --output-dir");
+      throw InputError(std::to_string(targets.size()) + " --target but " +
+                       std::to_string(maps.size()) + " --map");
+    if (output.empty() == output_dir.empty())
+      throw InputError("give either --output or --output-dir");
+    if (!output.empty() && targets.size() > 1)
+      throw InputError("several targets need --output-dir");
 
     const TriangleMesh source = LoadMesh(source_path).mesh;
     const PolygonMeshData mesh = ReadPolygonMesh(mesh_path);
     const MeshTransfer transfer(source, mesh.V, threads);
-    std::printf("mesh %s: %d vertices, %zu faces; largest distance to the source %.3g (%.3g of its diagonal)\n",
-                mesh_path.c_str(), static_cast<int>(mesh.V.rows()), mesh.faces.size(), transfer.max_snap_distance(),
-                transfer.max_snap_distance() / source.bounding_box_diagonal());
+    std::printf(
+        "mesh %s: %d vertices, %zu faces; largest distance to the source %.3g (%.3g of its "
+        "diagonal)\n",
+        mesh_path.c_str(), static_cast<int>(mesh.V.rows()), mesh.faces.size(),
+        transfer.max_snap_distance(),
+        transfer.max_snap_distance() / source.bounding_box_diagonal());
 
     // Read and carry everything first, then write: a bad target writes nothing.
     std::vector<std::pair<std::string, Vertices>> results;
     std::set<std::string> names;
     for (size_t t = 0; t < targets.size(); ++t) {
       const TriangleMesh target = LoadMesh(targets[t]).mesh;
-      const SurfaceMap P = ReadAnyMap(maps[t], source.num_vertices(), target.num_vertices(), target.F());
+      const SurfaceMap P =
+          ReadAnyMap(maps[t], source.num_vertices(), target.num_vertices(), target.F());
       const std::string path =
-          !output.empty() ? output : output_dir + "/" + std::filesystem::path(targets[t]).stem().string() + ".obj";
-      if (!names.insert(path).second) throw InputError("two targets would both be written to " + path);
+          !output.empty()
+              ? output
+              : output_dir + "/" + std::filesystem::path(targets[t]).stem().string() + ".obj";
+      if (!names.insert(path).second)
+        throw InputError("two targets would both be written to " + path);
       results.emplace_back(path, transfer.Carry(P, target));
     }
     if (!output_dir.empty()) std::filesystem::create_directories(output_dir);

@@ -1,6 +1,8 @@
 // Per-element cost of the energy terms (value + derivatives) and of whole-mesh evaluation.
-//   build/bin/bench_energy_elements [--benchmark_repetitions=5 --benchmark_report_aggregates_only=true]
-// items_per_second = elements per second (triangles or hinges); the per-element time is its inverse.
+//   build/bin/bench_energy_elements [--benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true]
+// items_per_second = elements per second (triangles or hinges); the per-element time is its
+// inverse.
 #include <benchmark/benchmark.h>
 #include <ceres/ceres.h>
 
@@ -26,7 +28,8 @@ struct Setup {
     for (int i = 0; i < Y.rows(); ++i)
       for (int k = 0; k < 3; ++k) Y(i, k) += n(rng);
     for (int f = 0; f < mesh.num_faces(); ++f)
-      membrane.emplace_back(mesh.V().row(mesh.F()(f, 0)).transpose(), mesh.V().row(mesh.F()(f, 1)).transpose(),
+      membrane.emplace_back(mesh.V().row(mesh.F()(f, 0)).transpose(),
+                            mesh.V().row(mesh.F()(f, 1)).transpose(),
                             mesh.V().row(mesh.F()(f, 2)).transpose());
     for (const Hinge& h : mesh.hinges())
       bending.emplace_back(mesh.V().row(h.v0).transpose(), mesh.V().row(h.v1).transpose(),
@@ -72,7 +75,8 @@ void BM_MembraneResidualJacobian(benchmark::State& state) {
   double* jac[3] = {j[0], j[1], j[2]};
   for (auto _ : state) {
     for (int f = 0; f < s.mesh.num_faces(); ++f) {
-      const double* blocks[3] = {&s.Y(s.mesh.F()(f, 0), 0), &s.Y(s.mesh.F()(f, 1), 0), &s.Y(s.mesh.F()(f, 2), 0)};
+      const double* blocks[3] = {&s.Y(s.mesh.F()(f, 0), 0), &s.Y(s.mesh.F()(f, 1), 0),
+                                 &s.Y(s.mesh.F()(f, 2), 0)};
       costs[f]->Evaluate(blocks, residuals, jac);
     }
     benchmark::DoNotOptimize(residuals[0] + j[0][0]);
@@ -91,18 +95,21 @@ void BM_BendingResidualJacobian(benchmark::State& state) {
   const auto& hinges = s.mesh.hinges();
   for (auto _ : state) {
     for (size_t h = 0; h < hinges.size(); ++h) {
-      const double* blocks[4] = {&s.Y(hinges[h].v0, 0), &s.Y(hinges[h].v1, 0), &s.Y(hinges[h].opp0, 0),
-                                 &s.Y(hinges[h].opp1, 0)};
+      const double* blocks[4] = {&s.Y(hinges[h].v0, 0), &s.Y(hinges[h].v1, 0),
+                                 &s.Y(hinges[h].opp0, 0), &s.Y(hinges[h].opp1, 0)};
       costs[h]->Evaluate(blocks, &residual, jac);
     }
     benchmark::DoNotOptimize(residual + j[0][0]);
   }
   state.SetItemsProcessed(state.iterations() * hinges.size());
 }
-BENCHMARK_TEMPLATE(BM_BendingResidualJacobian, CosineBendingResidual)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_BendingResidualJacobian, DiscreteShellsBendingResidual)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_BendingResidualJacobian, CosineBendingResidual)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_BendingResidualJacobian, DiscreteShellsBendingResidual)
+    ->Unit(benchmark::kMillisecond);
 
-// The L-BFGS path's whole evaluation (W_def + mismatch), threads = range(0); items = triangles + hinges.
+// The L-BFGS path's whole evaluation (W_def + mismatch), threads = range(0); items = triangles +
+// hinges.
 void BM_StepGradientFunction(benchmark::State& state) {
   const Setup& s = Data();
   DeformationStep step;

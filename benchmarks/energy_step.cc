@@ -52,7 +52,8 @@ struct Run {
   bool success;
 };
 
-Run Solve(const DeformationStep& step, const Vertices& y0, const StepSolverOptions& options, int runs) {
+Run Solve(const DeformationStep& step, const Vertices& y0, const StepSolverOptions& options,
+          int runs) {
   std::vector<double> times;
   StepReport report;
   for (int r = 0; r < runs; ++r) {
@@ -72,8 +73,10 @@ int main(int argc, char** argv) {
   int runs = 3;
   std::vector<std::string> positional;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::atoi(argv[++i]);
-    else positional.push_back(argv[i]);
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
+      runs = std::atoi(argv[++i]);
+    else
+      positional.push_back(argv[i]);
   }
   if (positional.size() == 2) source = positional[0], target = positional[1];
   MeshData a, b;
@@ -81,7 +84,9 @@ int main(int argc, char** argv) {
     a = ReadMesh(source);
     b = ReadMesh(target);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_energy_step: %s (needs the shared FAUST_r data or two mesh paths)\n", e.what());
+    std::fprintf(stderr,
+                 "bench_energy_step: %s (needs the shared FAUST_r data or two mesh paths)\n",
+                 e.what());
     return 2;
   }
   const TriangleMesh x0(a.V, a.F), xt0(b.V, b.F);
@@ -96,7 +101,8 @@ int main(int argc, char** argv) {
 
   std::printf("source %s (%d vertices, %d faces), target %s (%d vertices)\n", source.c_str(),
               X.num_vertices(), X.num_faces(), target.c_str(), Xt.num_vertices());
-  std::printf("%-10s %-26s %6s %10s %16s %8s\n", "model", "solver", "iters", "median s", "energy", "ok");
+  std::printf("%-10s %-26s %6s %10s %16s %8s\n", "model", "solver", "iters", "median s", "energy",
+              "ok");
   for (bool bijective : {false, true}) {
     DeformationStep step;
     step.rest = &X;
@@ -127,8 +133,9 @@ int main(int argc, char** argv) {
       StepSolverOptions::LinearSolver solver;
     };
     double best_speedup = 0;
-    for (const Variant& v : {Variant{"LM Cholesky", StepSolverOptions::LinearSolver::kSparseCholesky},
-                             Variant{"LM CGNR(10)", StepSolverOptions::LinearSolver::kConjugateGradients}}) {
+    for (const Variant& v :
+         {Variant{"LM Cholesky", StepSolverOptions::LinearSolver::kSparseCholesky},
+          Variant{"LM CGNR(10)", StepSolverOptions::LinearSolver::kConjugateGradients}}) {
       StepSolverOptions lm;
       lm.path = SolverPath::kLevenbergMarquardt;
       lm.linear_solver = v.solver;
@@ -153,8 +160,9 @@ int main(int argc, char** argv) {
                     fixed.seconds, fixed.energy, fixed.success);
       }
     }
-    std::printf("%-10s speed-up of the faster LM variant vs 50 L-BFGS iterations, equal energy: %.1fx\n",
-                model, best_speedup);
+    std::printf(
+        "%-10s speed-up of the faster LM variant vs 50 L-BFGS iterations, equal energy: %.1fx\n",
+        model, best_speedup);
     // The other direction: how long L-BFGS needs for the energy of 3 LM (Cholesky) iterations.
     StepSolverOptions lm3;
     lm3.lm_max_iterations = 3;
@@ -166,9 +174,11 @@ int main(int argc, char** argv) {
       slow = Solve(step, Y0, lbfgs, 1);
       if (slow.energy <= target.energy) break;
     }
-    std::printf("%-10s %-26s %6d %10.3f %16.10g %8d  (target %.10g from LM Cholesky 3 it., %.3f s: %.1fx)\n",
-                model, "L-BFGS to LM 3-it. E", slow.iterations, slow.seconds, slow.energy,
-                slow.energy <= target.energy, target.energy, target.seconds, slow.seconds / target.seconds);
+    std::printf(
+        "%-10s %-26s %6d %10.3f %16.10g %8d  (target %.10g from LM Cholesky 3 it., %.3f s: "
+        "%.1fx)\n",
+        model, "L-BFGS to LM 3-it. E", slow.iterations, slow.seconds, slow.energy,
+        slow.energy <= target.energy, target.energy, target.seconds, slow.seconds / target.seconds);
 
     // Warm start, as in later outer iterations: from the (nearly) converged Y of this step, the
     // next step with β raised by 5% (the default schedule adds ≈ 1e3 per iteration at β ≈ 2e4).
@@ -180,21 +190,25 @@ int main(int argc, char** argv) {
       DeformationStep next = step;
       next.beta *= 1.05;
       const double e0 = EvaluateStep(next, warm).total;
-      std::printf("%-10s %-26s %6d %10s %16.10g %8s\n", model, "warm: initial (beta+5%)", 0, "-", e0, "-");
+      std::printf("%-10s %-26s %6d %10s %16.10g %8s\n", model, "warm: initial (beta+5%)", 0, "-",
+                  e0, "-");
       StepSolverOptions w_lbfgs;
       w_lbfgs.path = SolverPath::kLbfgs;
       const Run wl = Solve(next, warm, w_lbfgs, runs);
-      std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, "warm: L-BFGS (defaults)", wl.iterations, wl.seconds, wl.energy, wl.success);
+      std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, "warm: L-BFGS (defaults)",
+                  wl.iterations, wl.seconds, wl.energy, wl.success);
       for (int iterations : {1, 3}) {
         StepSolverOptions w_lm;
         w_lm.lm_max_iterations = iterations;
         const Run r = Solve(next, warm, w_lm, runs);
         const std::string name = "warm: LM Cholesky " + std::to_string(iterations) + " it.";
-        std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, name.c_str(), r.iterations, r.seconds, r.energy, r.success);
+        std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, name.c_str(), r.iterations,
+                    r.seconds, r.energy, r.success);
         w_lm.linear_solver = StepSolverOptions::LinearSolver::kConjugateGradients;
         const Run c = Solve(next, warm, w_lm, runs);
         const std::string cname = "warm: LM CGNR(10) " + std::to_string(iterations) + " it.";
-        std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, cname.c_str(), c.iterations, c.seconds, c.energy, c.success);
+        std::printf("%-10s %-26s %6d %10.3f %16.10g %8d\n", model, cname.c_str(), c.iterations,
+                    c.seconds, c.energy, c.success);
       }
     }
   }

@@ -25,7 +25,9 @@ namespace {
 using namespace libmatch;
 using Clock = std::chrono::steady_clock;
 
-double Seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double Seconds(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -73,8 +75,8 @@ void GeodesicRows(const std::string& name, const TriangleMesh& mesh, int repeats
   }
   mean_abs /= count;
   std::printf("| %-22s | %6d | %9.3f | %9.2f | %9.3f | %9.2e | %9.2e | %8.2f%% |\n", name.c_str(),
-              mesh.num_vertices(), heat_setup, 1e3 * Median(heat_times), Median(exact_times), mean_abs, max_abs,
-              100.0 * max_rel_far);
+              mesh.num_vertices(), heat_setup, 1e3 * Median(heat_times), Median(exact_times),
+              mean_abs, max_abs, 100.0 * max_rel_far);
 }
 
 }  // namespace
@@ -84,9 +86,12 @@ int main(int argc, char** argv) {
   const std::string data = LIBMATCH_SOURCE_DIR "/../shared/data";
   const bool have_data = std::filesystem::is_directory(data + "/faust_r");
 
-  std::printf("Geodesics: heat method (CGAL, intrinsic Delaunay) vs exact (CGAL shortest paths); deviation over\n"
-              "all vertices from %d exact sources, normalised by sqrt(area); far = exact distance > 0.1.\n\n",
-              3);
+  std::printf(
+      "Geodesics: heat method (CGAL, intrinsic Delaunay) vs exact (CGAL shortest paths); deviation "
+      "over\n"
+      "all vertices from %d exact sources, normalised by sqrt(area); far = exact distance > "
+      "0.1.\n\n",
+      3);
   std::printf("| %-22s | %6s | %9s | %9s | %9s | %9s | %9s | %9s |\n", "mesh", "#V", "heat pre s",
               "heat ms/src", "exact s/src", "mean|dev|", "max|dev|", "max rel far");
   std::printf("|%s|\n", std::string(110, '-').c_str());
@@ -112,16 +117,22 @@ int main(int argc, char** argv) {
   };
   {
     const TriangleMesh sphere = MakeIcosphere(5);
-    Eigen::VectorXi ids = Eigen::VectorXi::LinSpaced(sphere.num_vertices(), 0, sphere.num_vertices() - 1);
+    Eigen::VectorXi ids =
+        Eigen::VectorXi::LinSpaced(sphere.num_vertices(), 0, sphere.num_vertices() - 1);
     const SurfaceMap identity = SurfaceMap::FromVertexMap(ids, sphere.F());
-    row("distortion+curvature+flips, icosphere(5)", [&] { EvaluateMap(sphere, sphere, identity, nullptr, nullptr); });
+    row("distortion+curvature+flips, icosphere(5)",
+        [&] { EvaluateMap(sphere, sphere, identity, nullptr, nullptr); });
     PanelOptions panel;
-    row("texture panel 3x512x512, icosphere(5)", [&] { RenderMapPanel(sphere, sphere, &identity, identity, panel); });
+    row("texture panel 3x512x512, icosphere(5)",
+        [&] { RenderMapPanel(sphere, sphere, &identity, identity, panel); });
   }
   if (have_data) {
-    const std::vector<int> a = ReadFaustVts(data + "/faust_r/corres/tr_reg_000.vts", faust0.num_vertices());
-    const std::vector<int> b = ReadFaustVts(data + "/faust_r/corres/tr_reg_001.vts", faust1.num_vertices());
-    const std::vector<int> bs = ReadFaustVts(data + "/faust_r/corres/tr_reg_001.sym.vts", faust1.num_vertices());
+    const std::vector<int> a =
+        ReadFaustVts(data + "/faust_r/corres/tr_reg_000.vts", faust0.num_vertices());
+    const std::vector<int> b =
+        ReadFaustVts(data + "/faust_r/corres/tr_reg_001.vts", faust1.num_vertices());
+    const std::vector<int> bs =
+        ReadFaustVts(data + "/faust_r/corres/tr_reg_001.sym.vts", faust1.num_vertices());
     // A map built from the ground truth itself (first line of each source vertex; others → 0).
     std::vector<int> v2v(faust0.num_vertices(), -1);
     for (size_t k = 0; k < a.size(); ++k)
@@ -135,13 +146,15 @@ int main(int argc, char** argv) {
     EvaluationOptions heat;
     heat.geodesic.method = GeodesicMethod::kHeat;
     heat.geodesic.deviation_samples = 0;
-    row("FAUST 000->001 dense gt + sym (10000 pairs), heat", [&] { EvaluateMap(faust0, faust1, P, &gt, nullptr, heat); });
+    row("FAUST 000->001 dense gt + sym (10000 pairs), heat",
+        [&] { EvaluateMap(faust0, faust1, P, &gt, nullptr, heat); });
     GroundTruth sparse;
     sparse.source_vertices = ea.head(10);
     sparse.target_points.assign(gt.target_points.begin(), gt.target_points.begin() + 10);
     EvaluationOptions exact;
     exact.geodesic.method = GeodesicMethod::kExact;
-    row("FAUST 000->001 10 landmarks, exact", [&] { EvaluateMap(faust0, faust1, P, &sparse, nullptr, exact); });
+    row("FAUST 000->001 10 landmarks, exact",
+        [&] { EvaluateMap(faust0, faust1, P, &sparse, nullptr, exact); });
     // What the matcher pays per logged iteration (output.diagnostics_interval), after the
     // evaluator's one-off set-up (both meshes' curvatures).
     const MapDiagnosticsEvaluator diagnostics(faust0, faust1);

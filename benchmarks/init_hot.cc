@@ -34,25 +34,31 @@ int main(int argc, char** argv) {
   int repeat = 5;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
-    else files.push_back(argv[i]);
+    if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc)
+      repeat = std::max(1, std::atoi(argv[++i]));
+    else
+      files.push_back(argv[i]);
   }
   const std::string d = std::string(LIBMATCH_SOURCE_DIR) + "/../shared/data/faust_r/";
   if (files.empty())
     files = {d + "off/tr_reg_000.off", d + "off/tr_reg_010.off", d + "corres/tr_reg_000.vts",
              d + "corres/tr_reg_010.vts", "1,801,1601,2401,3201,4001,4801"};
   if (files.size() != 5) {
-    std::fprintf(stderr, "usage: bench_init_hot [--repeat N] [SOURCE.off TARGET.off SOURCE.vts TARGET.vts LINES]\n");
+    std::fprintf(
+        stderr,
+        "usage: bench_init_hot [--repeat N] [SOURCE.off TARGET.off SOURCE.vts TARGET.vts LINES]\n");
     return kExitBadInput;
   }
   try {
     const TriangleMesh source = LoadMesh(files[0]).mesh, target = LoadMesh(files[1]).mesh;
-    const std::vector<int> a = ReadVts(files[2], source.num_vertices()), b = ReadVts(files[3], target.num_vertices());
+    const std::vector<int> a = ReadVts(files[2], source.num_vertices()),
+                           b = ReadVts(files[3], target.num_vertices());
     LandmarkPairs landmarks;
     std::stringstream lines(files[4]);
     for (std::string item; std::getline(lines, item, ',');) {
       const int k = std::stoi(item) - 1;
-      if (k < 0 || k >= static_cast<int>(std::min(a.size(), b.size()))) throw InputError("line " + item + " outside the .vts files");
+      if (k < 0 || k >= static_cast<int>(std::min(a.size(), b.size())))
+        throw InputError("line " + item + " outside the .vts files");
       landmarks.pairs.emplace_back(a[k], b[k]);
     }
     std::vector<int> cs, ct;
@@ -76,15 +82,19 @@ int main(int argc, char** argv) {
       const SurfaceMap Q = ComposeHyperbolicEmbeddings(et, es, target.num_vertices());
       compose.push_back(Seconds(t2));
       auto t3 = std::chrono::steady_clock::now();
-      const InitialMaps maps = HotInitialMaps(source, target, landmarks);  // the library entry point
+      const InitialMaps maps =
+          HotInitialMaps(source, target, landmarks);  // the library entry point
       total.push_back(Seconds(t3));
       iterations_s = es.iterations, iterations_t = et.iterations;
     }
-    std::printf("| pair | #V | cones | Newton steps | embed source [s] | embed target [s] | compose both [s] | HotInitialMaps [s] |\n");
+    std::printf(
+        "| pair | #V | cones | Newton steps | embed source [s] | embed target [s] | compose both "
+        "[s] | HotInitialMaps [s] |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");
-    std::printf("| %s → %s | %d / %d | %d | %d / %d | %.2f | %.2f | %.2f | %.2f |\n", files[0].c_str(), files[1].c_str(),
-                source.num_vertices(), target.num_vertices(), landmarks.size(), iterations_s, iterations_t,
-                Median(embed_s), Median(embed_t), Median(compose), Median(total));
+    std::printf("| %s → %s | %d / %d | %d | %d / %d | %.2f | %.2f | %.2f | %.2f |\n",
+                files[0].c_str(), files[1].c_str(), source.num_vertices(), target.num_vertices(),
+                landmarks.size(), iterations_s, iterations_t, Median(embed_s), Median(embed_t),
+                Median(compose), Median(total));
     std::printf("(medians of %d runs)\n", repeat);
   } catch (const InputError& e) {
     std::fprintf(stderr, "bench_init_hot: %s\n", e.what());

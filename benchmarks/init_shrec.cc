@@ -1,6 +1,7 @@
 // Landmark-guided spectral initial maps on SHREC'07 (and a FAUST_r check): geodesic error of the
 // initial maps, both directions, for several settings of the landmark guidance, as Markdown.
-//   bench_init_shrec [--data DIR] [--faust] [--no-shrec] [--exact] [--class NAME ...] [--variant W:PIN[:NORM[:POS]] ...]
+//   bench_init_shrec [--data DIR] [--faust] [--no-shrec] [--exact] [--class NAME ...] [--variant
+//   W:PIN[:NORM[:POS]] ...]
 // W = SpectralInitOptions::landmark_distance_weight, PIN = 0|1 (pin_landmarks), optionally
 // W:PIN:NORM[:POS] with NORM = 0|1 (normalize_landmark_distances) and POS =
 // landmark_position_weight; default variants
@@ -88,12 +89,18 @@ int main(int argc, char** argv) {
   std::vector<std::string> only_classes;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--data" && i + 1 < argc) data = argv[++i];
-    else if (a == "--faust") faust = true;
-    else if (a == "--no-shrec") shrec = false;
-    else if (a == "--exact") g_exact = true;
-    else if (a == "--rms") g_print_rms = true;
-    else if (a == "--class" && i + 1 < argc) only_classes.push_back(argv[++i]);
+    if (a == "--data" && i + 1 < argc)
+      data = argv[++i];
+    else if (a == "--faust")
+      faust = true;
+    else if (a == "--no-shrec")
+      shrec = false;
+    else if (a == "--exact")
+      g_exact = true;
+    else if (a == "--rms")
+      g_print_rms = true;
+    else if (a == "--class" && i + 1 < argc)
+      only_classes.push_back(argv[++i]);
     else if (a == "--variant" && i + 1 < argc) {
       const std::string v = argv[++i];
       const size_t colon = v.find(':');
@@ -115,8 +122,9 @@ int main(int argc, char** argv) {
     std::printf("no benchmark data at %s\n", data.c_str());
     return 0;
   }
-  std::printf("| pair | variant | error fwd | error bwd | time [s] (both maps) | round trips |\n"
-              "|---|---|---|---|---|---|\n");
+  std::printf(
+      "| pair | variant | error fwd | error bwd | time [s] (both maps) | round trips |\n"
+      "|---|---|---|---|---|---|\n");
   const SpectralInitOptions base;
   if (shrec) {
     const std::string dir = data + "/shrec07";
@@ -137,7 +145,8 @@ int main(int argc, char** argv) {
       std::vector<std::unique_ptr<Shape>> shapes;
       std::vector<std::vector<int>> lms;
       for (int id : c.ids) {
-        auto s = std::make_unique<Shape>(Shape{LoadMesh(dir + "/meshes/" + std::to_string(id) + ".off").mesh, {}});
+        auto s = std::make_unique<Shape>(
+            Shape{LoadMesh(dir + "/meshes/" + std::to_string(id) + ".off").mesh, {}});
         s->spectral = PrepareSpectralShape(s->mesh, base);
         lms.push_back(ReadShrecLandmarks(dir + "/landmarks/" + std::to_string(id) + ".vts",
                                          s->mesh.num_vertices()));
@@ -153,8 +162,10 @@ int main(int argc, char** argv) {
           LandmarkPairs lm_TS;  // (target vertex, source vertex) for the forward map
           std::vector<int> eval_S, eval_T;
           for (size_t k = 0; k < lms[i].size(); ++k) {
-            if (static_cast<int>(k) < c.num_init) lm_TS.pairs.emplace_back(lms[j][k], lms[i][k]);
-            else eval_S.push_back(lms[i][k]), eval_T.push_back(lms[j][k]);
+            if (static_cast<int>(k) < c.num_init)
+              lm_TS.pairs.emplace_back(lms[j][k], lms[i][k]);
+            else
+              eval_S.push_back(lms[i][k]), eval_T.push_back(lms[j][k]);
           }
           const std::string label =
               c.name + " " + std::to_string(c.ids[i]) + "→" + std::to_string(c.ids[j]);
@@ -207,8 +218,8 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         const SurfaceMap P = SpectralMapBA(T, S, lm_TS, v.Options());
         const double t = Seconds(t0);
-        std::printf("| FAUST 000→%s | %s | %.4f | – | %.2f (one map) |\n", b.c_str(), v.Name().c_str(),
-                    GeodesicError(tgt, P, gs, gt), t);
+        std::printf("| FAUST 000→%s | %s | %.4f | – | %.2f (one map) |\n", b.c_str(),
+                    v.Name().c_str(), GeodesicError(tgt, P, gs, gt), t);
         std::fflush(stdout);
       }
     }

@@ -55,9 +55,8 @@ std::vector<Method> Methods() {
                  return SpectralInitialMaps(s, t, lm, SpectralInitOptions{});
                }});
   if (g_spectral_only) return m;
-  m.push_back({"orbifold (4,4,2), first 3 landmarks", [](auto& s, auto& t, auto& lm) {
-                 return OrbifoldInitialMaps(s, t, lm);
-               }});
+  m.push_back({"orbifold (4,4,2), first 3 landmarks",
+               [](auto& s, auto& t, auto& lm) { return OrbifoldInitialMaps(s, t, lm); }});
   m.push_back({"orbifold (2,2,2,2), first 4 landmarks", [](auto& s, auto& t, auto& lm) {
                  return OrbifoldInitialMaps(s, t, lm, OrbifoldType::k2222);
                }});
@@ -81,8 +80,8 @@ double Median(std::vector<double> v) {
 // optional mirrored target ids.
 void RunPair(const std::string& label, const TriangleMesh& src, const TriangleMesh& tgt,
              const LandmarkPairs& lm, const std::vector<int>& src_eval,
-             const std::vector<int>& tgt_eval, const std::vector<int>* tgt_eval_mirrored, int repeat,
-             std::vector<std::vector<double>>* errors) {
+             const std::vector<int>& tgt_eval, const std::vector<int>* tgt_eval_mirrored,
+             int repeat, std::vector<std::vector<double>>* errors) {
   const std::vector<Method> methods = Methods();
   for (size_t m = 0; m < methods.size(); ++m) {
     std::vector<double> times;
@@ -91,10 +90,12 @@ void RunPair(const std::string& label, const TriangleMesh& src, const TriangleMe
       for (int r = 0; r < repeat; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
         maps = methods[m].run(src, tgt, lm);
-        times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        times.push_back(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       }
     } catch (const InputError& e) {
-      std::printf("| %s | %s | refused: %s | | | |\n", label.c_str(), methods[m].name.c_str(), e.what());
+      std::printf("| %s | %s | refused: %s | | | |\n", label.c_str(), methods[m].name.c_str(),
+                  e.what());
       continue;
     }
     const double fwd = MeanError(maps.forward, tgt, src_eval, tgt_eval);
@@ -130,12 +131,18 @@ int main(int argc, char** argv) {
   std::vector<std::string> pairs;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--data" && i + 1 < argc) data = argv[++i];
-    else if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--faust-only") shrec = false;
-    else if (a == "--spectral-only") g_spectral_only = true;
-    else if (a == "--shrec-only") faust = false;
-    else pairs.push_back(a), shrec = false;
+    if (a == "--data" && i + 1 < argc)
+      data = argv[++i];
+    else if (a == "--repeat" && i + 1 < argc)
+      repeat = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--faust-only")
+      shrec = false;
+    else if (a == "--spectral-only")
+      g_spectral_only = true;
+    else if (a == "--shrec-only")
+      faust = false;
+    else
+      pairs.push_back(a), shrec = false;
   }
   if (!std::ifstream(data + "/README.md")) {
     std::printf("no benchmark data at %s\n", data.c_str());
@@ -153,7 +160,8 @@ int main(int argc, char** argv) {
       std::string a, b;
       while (in >> a >> b) {
         a = a.substr(7), b = b.substr(7);
-        if (std::ifstream(dir + "/off/tr_reg_" + a + ".off") && std::ifstream(dir + "/off/tr_reg_" + b + ".off"))
+        if (std::ifstream(dir + "/off/tr_reg_" + a + ".off") &&
+            std::ifstream(dir + "/off/tr_reg_" + b + ".off"))
           list.emplace_back(a, b);
       }
       for (int s = 0; s < 9; ++s) {
@@ -168,11 +176,13 @@ int main(int argc, char** argv) {
       const TriangleMesh tgt = LoadMesh(dir + "/off/tr_reg_" + b + ".off").mesh;
       const auto gs = ReadFaustVts(dir + "/corres/tr_reg_" + a + ".vts", src.num_vertices());
       const auto gt = ReadFaustVts(dir + "/corres/tr_reg_" + b + ".vts", tgt.num_vertices());
-      const auto gt_sym = ReadFaustVts(dir + "/corres/tr_reg_" + b + ".sym.vts", tgt.num_vertices());
+      const auto gt_sym =
+          ReadFaustVts(dir + "/corres/tr_reg_" + b + ".sym.vts", tgt.num_vertices());
       LandmarkPairs lm;
       for (int line = 0; line < 5000; line += 800) lm.pairs.emplace_back(gs[line], gt[line]);
       const bool same_subject = a.substr(0, 2) == b.substr(0, 2);
-      RunPair("FAUST " + a + "→" + b, src, tgt, lm, gs, gt, &gt_sym, repeat, same_subject ? &intra : &inter);
+      RunPair("FAUST " + a + "→" + b, src, tgt, lm, gs, gt, &gt_sym, repeat,
+              same_subject ? &intra : &inter);
     }
     PrintMeans("FAUST intra", intra);
     PrintMeans("FAUST inter", inter);
@@ -180,7 +190,10 @@ int main(int argc, char** argv) {
   if (shrec) {
     const std::string dir = data + "/shrec07";
     const std::vector<std::pair<std::string, std::vector<int>>> classes = {
-        {"glasses", {41, 42, 43}}, {"airplane", {61, 62, 63}}, {"teddy", {161, 162, 163}}, {"plier", {201, 202, 203}}};
+        {"glasses", {41, 42, 43}},
+        {"airplane", {61, 62, 63}},
+        {"teddy", {161, 162, 163}},
+        {"plier", {201, 202, 203}}};
     for (const auto& [name, ids] : classes) {
       std::vector<std::vector<double>> errors(Methods().size());
       for (size_t i = 0; i < ids.size(); ++i)
@@ -193,10 +206,13 @@ int main(int argc, char** argv) {
           LandmarkPairs lm;
           std::vector<int> es, et;
           for (size_t k = 0; k < std::min(ls.size(), lt.size()); ++k) {
-            if (k % 2 == 0) lm.pairs.emplace_back(ls[k], lt[k]);
-            else es.push_back(ls[k]), et.push_back(lt[k]);
+            if (k % 2 == 0)
+              lm.pairs.emplace_back(ls[k], lt[k]);
+            else
+              es.push_back(ls[k]), et.push_back(lt[k]);
           }
-          RunPair("SHREC " + name + " " + a + "→" + b, src, tgt, lm, es, et, nullptr, repeat, &errors);
+          RunPair("SHREC " + name + " " + a + "→" + b, src, tgt, lm, es, et, nullptr, repeat,
+                  &errors);
         }
       PrintMeans("SHREC " + name, errors);
     }

@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
   }
   const int wanted = std::atoi(argv[1]);
   const int iterations = argc > 2 ? std::atoi(argv[2]) : 5;
-  const TriangleMesh spot = LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj").mesh;
+  const TriangleMesh spot =
+      LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj").mesh;
   // Equilateral triangles: #V ≈ #F/2 = A / (√3/2 · L²).
   const double edge = std::sqrt(spot.total_area() / (std::sqrt(3.0) / 2.0 * wanted));
   const auto t0 = Clock::now();
@@ -43,18 +44,20 @@ int main(int argc, char** argv) {
   options.solver.lm_max_iterations = 2;
   Matcher matcher(source, target, options);
   // Initial maps: the nearest-point projections of the unit-area meshes.
-  matcher.Initialize(ProjectOnce(source.V(), target.V(), target.F()), ProjectOnce(target.V(), source.V(), source.F()));
+  matcher.Initialize(ProjectOnce(source.V(), target.V(), target.F()),
+                     ProjectOnce(target.V(), source.V(), source.F()));
   double p = 0, y = 0, q = 0, yt = 0;
   const auto t1 = Clock::now();
   for (int k = 0; k < iterations; ++k) {
     const IterationRecord r = matcher.Iterate();
     p += r.seconds_p, y += r.seconds_y, q += r.seconds_q, yt += r.seconds_ytilde;
   }
-  const double per_iteration = std::chrono::duration<double>(Clock::now() - t1).count() / iterations;
+  const double per_iteration =
+      std::chrono::duration<double>(Clock::now() - t1).count() / iterations;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  std::printf("| %d | %d | %.2f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f |\n", source.num_vertices(),
-              target.num_vertices(), setup, per_iteration, p / iterations, y / iterations, q / iterations,
-              yt / iterations, usage.ru_maxrss / 1024.0);
+  std::printf("| %d | %d | %.2f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f |\n",
+              source.num_vertices(), target.num_vertices(), setup, per_iteration, p / iterations,
+              y / iterations, q / iterations, yt / iterations, usage.ru_maxrss / 1024.0);
   return 0;
 }

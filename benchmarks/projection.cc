@@ -26,8 +26,8 @@ namespace libmatch {
 namespace {
 
 // $LIBMATCH_DATA if set (as for the tests), else ../shared/data beside the checkout.
-const std::string kData =
-    std::getenv("LIBMATCH_DATA") ? std::getenv("LIBMATCH_DATA") : LIBMATCH_SOURCE_DIR "/../shared/data";
+const std::string kData = std::getenv("LIBMATCH_DATA") ? std::getenv("LIBMATCH_DATA")
+                                                       : LIBMATCH_SOURCE_DIR "/../shared/data";
 
 bool ReadOff(const std::string& path, Vertices* V, Faces* F) {
   std::ifstream in(path);
@@ -81,7 +81,7 @@ struct Scene {
   std::string name;
   Vertices X, Xt, Y, Yt;  // source, target, deformed source, deformed target (normalised)
   Faces F, Ft;
-  SurfaceMap previous;    // the P-step map of the "previous iteration"
+  SurfaceMap previous;  // the P-step map of the "previous iteration"
 };
 
 Vertices Perturbed(const Vertices& V, double sigma, unsigned seed) {

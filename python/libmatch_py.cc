@@ -50,8 +50,8 @@ Eigen::MatrixXd ToMatrix(const py::handle& obj, const std::string& name, int col
   const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
   if (!a) throw InputError(name + " must be a numeric array");
   if (a.ndim() != 2 || (cols > 0 && a.shape(1) != cols))
-    throw InputError(name + " must be an n×" + (cols > 0 ? std::to_string(cols) : "k") + " array, got shape " +
-                     ShapeOf(a));
+    throw InputError(name + " must be an n×" + (cols > 0 ? std::to_string(cols) : "k") +
+                     " array, got shape " + ShapeOf(a));
   Eigen::MatrixXd M(a.shape(0), a.shape(1));
   for (py::ssize_t i = 0; i < a.shape(0); ++i)
     for (py::ssize_t j = 0; j < a.shape(1); ++j) M(i, j) = a.at(i, j);
@@ -59,7 +59,9 @@ Eigen::MatrixXd ToMatrix(const py::handle& obj, const std::string& name, int col
   return M;
 }
 
-Vertices ToVertices(const py::handle& obj, const std::string& name) { return ToMatrix(obj, name, 3); }
+Vertices ToVertices(const py::handle& obj, const std::string& name) {
+  return ToMatrix(obj, name, 3);
+}
 
 // An integer array (any integer dtype; floats are refused rather than truncated).
 py::array_t<long long> ToIntArray(const py::handle& obj, const std::string& name) {
@@ -72,14 +74,16 @@ py::array_t<long long> ToIntArray(const py::handle& obj, const std::string& name
 
 int CheckedIndex(long long v, long long bound, const std::string& name) {
   if (v < 0 || v >= bound)
-    throw InputError(name + ": index " + std::to_string(v) + " is outside [0, " + std::to_string(bound) + ")");
+    throw InputError(name + ": index " + std::to_string(v) + " is outside [0, " +
+                     std::to_string(bound) + ")");
   return static_cast<int>(v);
 }
 
 // F  #F×3 vertex ids in [0, num_vertices).
 Faces ToFaces(const py::handle& obj, const std::string& name, long long num_vertices) {
   const auto a = ToIntArray(obj, name);
-  if (a.ndim() != 2 || a.shape(1) != 3) throw InputError(name + " must be an n×3 array, got shape " + ShapeOf(a));
+  if (a.ndim() != 2 || a.shape(1) != 3)
+    throw InputError(name + " must be an n×3 array, got shape " + ShapeOf(a));
   Faces F(a.shape(0), 3);
   for (py::ssize_t i = 0; i < a.shape(0); ++i)
     for (int k = 0; k < 3; ++k) F(i, k) = CheckedIndex(a.at(i, k), num_vertices, name);
@@ -95,7 +99,8 @@ Eigen::VectorXi ToIndexVector(const py::handle& obj, const std::string& name, lo
   return v;
 }
 
-// Validated (as LoadMesh does for files): refuses what the method cannot take, warns about the rest.
+// Validated (as LoadMesh does for files): refuses what the method cannot take, warns about the
+// rest.
 TriangleMesh ToMesh(const py::handle& V_obj, const py::handle& F_obj, const std::string& name) {
   Vertices V = ToVertices(V_obj, name + " vertices");
   Faces F = ToFaces(F_obj, name + " faces", V.rows());
@@ -112,7 +117,8 @@ TriangleMesh ToMesh(const py::handle& V_obj, const py::handle& F_obj, const std:
 LandmarkPairs ToLandmarks(const py::handle& obj, int num_source, int num_target) {
   const auto a = ToIntArray(obj, "landmarks");
   if (a.ndim() != 2 || a.shape(1) != 2)
-    throw InputError("landmarks must be a k×2 array of (source vertex, target vertex), got shape " + ShapeOf(a));
+    throw InputError("landmarks must be a k×2 array of (source vertex, target vertex), got shape " +
+                     ShapeOf(a));
   LandmarkPairs lm;
   for (py::ssize_t i = 0; i < a.shape(0); ++i)
     lm.pairs.emplace_back(CheckedIndex(a.at(i, 0), num_source, "landmarks source vertex"),
@@ -123,7 +129,8 @@ LandmarkPairs ToLandmarks(const py::handle& obj, int num_source, int num_target)
 // A map that must have `rows` rows on a mesh with `num_faces` faces.
 void CheckMap(const SurfaceMap& map, int rows, int num_faces, const std::string& name) {
   if (map.size() != rows)
-    throw InputError(name + " has " + std::to_string(map.size()) + " rows, expected " + std::to_string(rows));
+    throw InputError(name + " has " + std::to_string(map.size()) + " rows, expected " +
+                     std::to_string(rows));
   try {
     map.Check(num_faces);
   } catch (const InputError& e) {
@@ -136,19 +143,22 @@ void CheckMap(const SurfaceMap& map, int rows, int num_faces, const std::string&
 py::dict EnergiesDict(const StepEnergies& e) {
   py::dict d;
   d["membrane"] = e.membrane, d["bending"] = e.bending, d["mismatch"] = e.mismatch;
-  d["reversibility"] = e.reversibility, d["total"] = e.total, d["admissible_edges"] = e.admissible_edges;
+  d["reversibility"] = e.reversibility, d["total"] = e.total,
+  d["admissible_edges"] = e.admissible_edges;
   return d;
 }
 
 // The fields of one record of log.json / summary.json.
 py::dict RecordDict(const IterationRecord& r) {
   py::dict d;
-  d["iteration"] = r.iteration, d["beta"] = r.beta, d["gamma"] = r.gamma, d["eta"] = r.eta, d["total"] = r.total;
+  d["iteration"] = r.iteration, d["beta"] = r.beta, d["gamma"] = r.gamma, d["eta"] = r.eta,
+  d["total"] = r.total;
   d["forward"] = EnergiesDict(r.forward), d["backward"] = EnergiesDict(r.backward);
   d["seconds_p"] = r.seconds_p, d["seconds_y"] = r.seconds_y;
   d["seconds_q"] = r.seconds_q, d["seconds_ytilde"] = r.seconds_ytilde;
   d["p_changed"] = r.p_changed, d["q_changed"] = r.q_changed;
-  d["y_solver_iterations"] = r.y_solver_iterations, d["ytilde_solver_iterations"] = r.ytilde_solver_iterations;
+  d["y_solver_iterations"] = r.y_solver_iterations,
+  d["ytilde_solver_iterations"] = r.ytilde_solver_iterations;
   d["rejected"] = r.rejected;
   if (!r.message.empty()) d["message"] = r.message;
   return d;
@@ -204,7 +214,9 @@ py::dict LogDict(const std::vector<IterationRecord>& log) {
   return d;
 }
 
-py::object ParseJson(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
+py::object ParseJson(const std::string& text) {
+  return py::module_::import("json").attr("loads")(text);
+}
 
 // The summary of an evaluation (the keys of evaluation/*/summary.json) plus its per-item arrays.
 py::dict EvaluationDict(const MapEvaluation& e) {
@@ -215,20 +227,24 @@ py::dict EvaluationDict(const MapEvaluation& e) {
   if (e.geodesic) {
     d["geodesic_source_vertices"] = e.geodesic->source_vertices;
     d["geodesic_errors"] = e.geodesic->errors;
-    if (e.geodesic->symmetric_errors.size()) d["geodesic_symmetric_errors"] = e.geodesic->symmetric_errors;
+    if (e.geodesic->symmetric_errors.size())
+      d["geodesic_symmetric_errors"] = e.geodesic->symmetric_errors;
   }
   return d;
 }
 
 // 0 = all cores (the geodesic solvers take an explicit worker count).
-int WorkerThreads(int threads) { return threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency()); }
+int WorkerThreads(int threads) {
+  return threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+}
 
 struct WorkingMeshes {
-  TriangleMesh source, target;           // working units (unit area unless partial matching)
+  TriangleMesh source, target;  // working units (unit area unless partial matching)
   Similarity to_unit_source, to_unit_target;
 };
 
-WorkingMeshes ToWorkingUnits(const TriangleMesh& source, const TriangleMesh& target, const MatchConfig& config) {
+WorkingMeshes ToWorkingUnits(const TriangleMesh& source, const TriangleMesh& target,
+                             const MatchConfig& config) {
   WorkingMeshes w;
   if (config.unit_area) {
     w.to_unit_source = UnitAreaSimilarity(source);
@@ -252,7 +268,8 @@ py::tuple ReadMeshArrays(const std::string& path, bool triangulate) {
   return py::make_tuple(data.V, data.F);
 }
 
-void WriteMeshArrays(const std::string& path, const py::handle& V_obj, const py::handle& F_obj, bool binary_ply) {
+void WriteMeshArrays(const std::string& path, const py::handle& V_obj, const py::handle& F_obj,
+                     bool binary_ply) {
   const Vertices V = ToVertices(V_obj, "V");
   const Faces F = ToFaces(F_obj, "F", V.rows());
   py::gil_scoped_release release;
@@ -266,16 +283,20 @@ SurfaceMap ReadMapFile(const std::string& path) {
   std::ifstream in(path);
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
-    if (std::sscanf(line.c_str(), " source_vertices %ld target_vertices %ld target_faces %ld", &n, &m, &f) != 3)
+    if (std::sscanf(line.c_str(), " source_vertices %ld target_vertices %ld target_faces %ld", &n,
+                    &m, &f) != 3)
       n = m = f = 0;
     break;
   }
-  const auto count = [](long v) { return static_cast<int>(std::clamp<long>(v, 0, std::numeric_limits<int>::max())); };
+  const auto count = [](long v) {
+    return static_cast<int>(std::clamp<long>(v, 0, std::numeric_limits<int>::max()));
+  };
   py::gil_scoped_release release;
   return ReadSurfaceMap(path, count(n), count(m), count(f));
 }
 
-void WriteMapFile(const std::string& path, const SurfaceMap& map, const py::handle& V_obj, const py::handle& F_obj) {
+void WriteMapFile(const std::string& path, const SurfaceMap& map, const py::handle& V_obj,
+                  const py::handle& F_obj) {
   const Vertices V = ToVertices(V_obj, "V");
   const Faces F = ToFaces(F_obj, "F", V.rows());
   map.Check(static_cast<int>(F.rows()));
@@ -284,10 +305,12 @@ void WriteMapFile(const std::string& path, const SurfaceMap& map, const py::hand
 }
 
 // The quantities of the shell-energy program, computed as it does.
-py::dict ShellEnergy(const py::handle& V_rest, const py::handle& F_obj, const py::handle& V_def, double mu,
-                     double lambda, double epsilon, double alpha, double eta, bool unit_area) {
+py::dict ShellEnergy(const py::handle& V_rest, const py::handle& F_obj, const py::handle& V_def,
+                     double mu, double lambda, double epsilon, double alpha, double eta,
+                     bool unit_area) {
   ElasticParams params;
-  params.mu = mu, params.lambda = lambda, params.epsilon = epsilon, params.alpha = alpha, params.eta = eta;
+  params.mu = mu, params.lambda = lambda, params.epsilon = epsilon, params.alpha = alpha,
+  params.eta = eta;
   params.Check();
   const TriangleMesh rest = ToMesh(V_rest, F_obj, "rest");
   Vertices Y = ToVertices(V_def, "V_def");
@@ -315,8 +338,9 @@ py::dict ShellEnergy(const py::handle& V_rest, const py::handle& F_obj, const py
   return d;
 }
 
-py::tuple InitMap(const py::handle& VS, const py::handle& FS, const py::handle& VT, const py::handle& FT,
-                  const MatchConfig& config, const py::object& landmarks_obj) {
+py::tuple InitMap(const py::handle& VS, const py::handle& FS, const py::handle& VT,
+                  const py::handle& FT, const MatchConfig& config,
+                  const py::object& landmarks_obj) {
   const TriangleMesh source_in = ToMesh(VS, FS, "source"), target_in = ToMesh(VT, FT, "target");
   std::optional<LandmarkPairs> landmarks;
   if (!landmarks_obj.is_none())
@@ -331,8 +355,9 @@ py::tuple InitMap(const py::handle& VS, const py::handle& FS, const py::handle& 
 
 // The whole of a `match` run in memory: the result arrays, the log and the summary (as a dict that
 // python/libmatch/__init__.py turns into a MatchResult).
-py::dict Match(const py::handle& VS, const py::handle& FS, const py::handle& VT, const py::handle& FT,
-               const MatchConfig& config, const py::object& landmarks_obj, const std::optional<SurfaceMap>& initial_P,
+py::dict Match(const py::handle& VS, const py::handle& FS, const py::handle& VT,
+               const py::handle& FT, const MatchConfig& config, const py::object& landmarks_obj,
+               const std::optional<SurfaceMap>& initial_P,
                const std::optional<SurfaceMap>& initial_Q, const py::object& progress) {
   const TriangleMesh source_in = ToMesh(VS, FS, "source"), target_in = ToMesh(VT, FT, "target");
   const int nv = source_in.num_vertices(), nt = target_in.num_vertices();
@@ -348,9 +373,12 @@ py::dict Match(const py::handle& VS, const py::handle& FS, const py::handle& VT,
   InitialMapPair initial;
   if (initial_P) {
     initial.P = *initial_P;
-    if (initial_Q) initial.Q = *initial_Q;
-    else if (bijective) initial.Q = ProjectOnce(w.target.V(), w.source.V(), w.source.F(), config.threads);
-    initial.description = std::string("P given") + (initial_Q ? ", Q given" : ", Q by nearest-point projection");
+    if (initial_Q)
+      initial.Q = *initial_Q;
+    else if (bijective)
+      initial.Q = ProjectOnce(w.target.V(), w.source.V(), w.source.F(), config.threads);
+    initial.description =
+        std::string("P given") + (initial_Q ? ", Q given" : ", Q by nearest-point projection");
   } else {
     initial = landmarks ? BuildInitialMaps(config, w.source, w.target, *landmarks)
                         : BuildInitialMaps(config, w.source, w.target);
@@ -379,8 +407,8 @@ py::dict Match(const py::handle& VS, const py::handle& FS, const py::handle& VT,
   eval_options.partial = !config.unit_area;
   const MapEvaluation initial_eval = EvaluateMap(w.source, w.target, initial.P, gt ? &*gt : nullptr,
                                                  bijective ? &initial.Q : nullptr, eval_options);
-  const MapEvaluation final_eval =
-      EvaluateMap(w.source, w.target, s.P, gt ? &*gt : nullptr, bijective ? &s.Q : nullptr, eval_options);
+  const MapEvaluation final_eval = EvaluateMap(w.source, w.target, s.P, gt ? &*gt : nullptr,
+                                               bijective ? &s.Q : nullptr, eval_options);
 
   py::gil_scoped_acquire acquire;
   py::dict summary;
@@ -396,7 +424,8 @@ py::dict Match(const py::handle& VS, const py::handle& FS, const py::handle& VT,
   evaluation["initial"] = EvaluationDict(initial_eval);
   evaluation["result"] = EvaluationDict(final_eval);
   summary["evaluation"] = evaluation;
-  summary["seconds_total"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary["seconds_total"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   py::dict r;
   r["P"] = s.P, r["initial_P"] = initial.P;
@@ -413,7 +442,8 @@ py::dict Match(const py::handle& VS, const py::handle& FS, const py::handle& VT,
 }
 
 // Ground truth for evaluate(): a SurfaceMap (dense), a vertex map (#V ids) or k×2 vertex pairs.
-GroundTruth ToGroundTruth(const py::handle& obj, const TriangleMesh& source, const TriangleMesh& target) {
+GroundTruth ToGroundTruth(const py::handle& obj, const TriangleMesh& source,
+                          const TriangleMesh& target) {
   if (py::isinstance<SurfaceMap>(obj)) {
     const SurfaceMap& map = obj.cast<const SurfaceMap&>();
     CheckMap(map, source.num_vertices(), target.num_faces(), "ground_truth");
@@ -426,19 +456,22 @@ GroundTruth ToGroundTruth(const py::handle& obj, const TriangleMesh& source, con
   if (a.ndim() == 1) {
     const Eigen::VectorXi v2v = ToIndexVector(a, "ground_truth", target.num_vertices());
     if (v2v.size() != source.num_vertices())
-      throw InputError("ground_truth has " + std::to_string(v2v.size()) + " entries, expected one per source vertex (" +
+      throw InputError("ground_truth has " + std::to_string(v2v.size()) +
+                       " entries, expected one per source vertex (" +
                        std::to_string(source.num_vertices()) + ")");
     return GroundTruthFromVertexMap(v2v, target.F());
   }
   const LandmarkPairs pairs = ToLandmarks(a, source.num_vertices(), target.num_vertices());
   Eigen::VectorXi from(pairs.size()), to(pairs.size());
-  for (int k = 0; k < pairs.size(); ++k) from(k) = pairs.pairs[k].first, to(k) = pairs.pairs[k].second;
+  for (int k = 0; k < pairs.size(); ++k)
+    from(k) = pairs.pairs[k].first, to(k) = pairs.pairs[k].second;
   return GroundTruthFromVertexPairs(from, to, target.F());
 }
 
-py::dict Evaluate(const py::handle& VS, const py::handle& FS, const py::handle& VT, const py::handle& FT,
-                  const SurfaceMap& P, const std::optional<SurfaceMap>& Q, const py::object& ground_truth,
-                  const std::string& geodesic, bool partial, int threads) {
+py::dict Evaluate(const py::handle& VS, const py::handle& FS, const py::handle& VT,
+                  const py::handle& FT, const SurfaceMap& P, const std::optional<SurfaceMap>& Q,
+                  const py::object& ground_truth, const std::string& geodesic, bool partial,
+                  int threads) {
   const TriangleMesh source = ToMesh(VS, FS, "source"), target = ToMesh(VT, FT, "target");
   CheckMap(P, source.num_vertices(), target.num_faces(), "P");
   if (Q) CheckMap(*Q, target.num_vertices(), source.num_faces(), "Q");
@@ -457,7 +490,8 @@ py::dict Evaluate(const py::handle& VS, const py::handle& FS, const py::handle& 
   return EvaluationDict(e);
 }
 
-SurfaceMap Project(const py::handle& points_obj, const py::handle& V_obj, const py::handle& F_obj, int threads) {
+SurfaceMap Project(const py::handle& points_obj, const py::handle& V_obj, const py::handle& F_obj,
+                   int threads) {
   const Vertices points = ToVertices(points_obj, "points");
   const Vertices V = ToVertices(V_obj, "V");
   const Faces F = ToFaces(F_obj, "F", V.rows());
@@ -508,33 +542,41 @@ Faces MapTargetFaces(const SurfaceMap& map, const py::handle& F_obj, long long n
 }  // namespace
 
 PYBIND11_MODULE(_libmatch, m) {
-  m.doc() = "libmatch: elastic correspondence between triangle meshes (C++ core; use the libmatch package)";
+  m.doc() =
+      "libmatch: elastic correspondence between triangle meshes (C++ core; use the libmatch "
+      "package)";
   m.attr("__version__") = LIBMATCH_VERSION;
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<SolveError>(m, "SolveError", PyExc_RuntimeError);
 
-  py::class_<SurfaceMap>(m, "SurfaceMap",
-                         "A map onto a triangle mesh: row i is the point barycentrics[i] of face faces[i].")
+  py::class_<SurfaceMap>(
+      m, "SurfaceMap",
+      "A map onto a triangle mesh: row i is the point barycentrics[i] of face faces[i].")
       .def(py::init(&MapFromArrays), py::arg("faces"), py::arg("barycentrics"),
            "faces: (n,) face ids; barycentrics: (n, 3), each row >= 0 and summing to 1.")
       .def_static(
           "from_vertex_map",
           [](const py::handle& v2v, const py::handle& F) {
             const Faces faces = ToFaces(F, "F", std::numeric_limits<int>::max());
-            return SurfaceMap::FromVertexMap(ToIndexVector(v2v, "vertex map", std::numeric_limits<int>::max()), faces);
+            return SurfaceMap::FromVertexMap(
+                ToIndexVector(v2v, "vertex map", std::numeric_limits<int>::max()), faces);
           },
-          py::arg("vertex_map"), py::arg("F"), "The map sending row i to vertex vertex_map[i] of the mesh with faces F.")
+          py::arg("vertex_map"), py::arg("F"),
+          "The map sending row i to vertex vertex_map[i] of the mesh with faces F.")
       .def_property_readonly("faces", &MapFaces, "(n,) face id of each row")
-      .def_property_readonly("barycentrics", &MapBarycentrics, "(n, 3) barycentric coordinates of each row")
+      .def_property_readonly("barycentrics", &MapBarycentrics,
+                             "(n, 3) barycentric coordinates of each row")
       .def("__len__", &SurfaceMap::size)
       .def(
           "points",
-          [](const SurfaceMap& map, const py::handle& V_obj, const py::handle& F_obj) -> Eigen::MatrixXd {
+          [](const SurfaceMap& map, const py::handle& V_obj,
+             const py::handle& F_obj) -> Eigen::MatrixXd {
             const Eigen::MatrixXd V = ToMatrix(V_obj, "V", 0);
             return map.Apply(V, MapTargetFaces(map, F_obj, V.rows()));
           },
           py::arg("V"), py::arg("F"),
-          "The mapped points (n, k): row i interpolates V (any per-vertex data, (#V, k)) on face faces[i] of F.")
+          "The mapped points (n, k): row i interpolates V (any per-vertex data, (#V, k)) on face "
+          "faces[i] of F.")
       .def(
           "to_vertex_map",
           [](const SurfaceMap& map, const py::handle& V_obj, const py::handle& F_obj) {
@@ -542,7 +584,8 @@ PYBIND11_MODULE(_libmatch, m) {
             map.Check(target.num_faces());
             return map.ToVertexMap(target);
           },
-          py::arg("V"), py::arg("F"), "(n,) for each row the corner of its face nearest to the mapped point.")
+          py::arg("V"), py::arg("F"),
+          "(n,) for each row the corner of its face nearest to the mapped point.")
       .def(
           "_sparse_triplets",
           [](const SurfaceMap& map, const py::handle& F_obj, long long num_vertices) {
@@ -551,15 +594,20 @@ PYBIND11_MODULE(_libmatch, m) {
             Eigen::VectorXd values(3 * map.size());
             for (int i = 0; i < map.size(); ++i)
               for (int k = 0; k < 3; ++k)
-                rows(3 * i + k) = i, cols(3 * i + k) = F(map[i].face, k), values(3 * i + k) = map[i].bary(k);
+                rows(3 * i + k) = i, cols(3 * i + k) = F(map[i].face, k),
+                             values(3 * i + k) = map[i].bary(k);
             return py::make_tuple(rows, cols, values);
           },
           py::arg("F"), py::arg("num_vertices"))
-      .def(py::pickle([](const SurfaceMap& map) { return py::make_tuple(MapFaces(map), MapBarycentrics(map)); },
-                      [](const py::tuple& t) { return MapFromArrays(t[0], t[1]); }))
-      .def("__repr__", [](const SurfaceMap& map) { return "<libmatch.SurfaceMap with " + std::to_string(map.size()) + " rows>"; });
+      .def(py::pickle(
+          [](const SurfaceMap& map) { return py::make_tuple(MapFaces(map), MapBarycentrics(map)); },
+          [](const py::tuple& t) { return MapFromArrays(t[0], t[1]); }))
+      .def("__repr__", [](const SurfaceMap& map) {
+        return "<libmatch.SurfaceMap with " + std::to_string(map.size()) + " rows>";
+      });
 
-  py::class_<MatchConfig>(m, "Config", "A validated match configuration (the YAML schema of `match --help`).")
+  py::class_<MatchConfig>(m, "Config",
+                          "A validated match configuration (the YAML schema of `match --help`).")
       .def_property_readonly("yaml", &ConfigToYaml, "Every field, defaults filled in, as YAML")
       .def_property_readonly("threads", [](const MatchConfig& c) { return c.threads; });
   m.def("_config_from_path", &LoadMatchConfig);
@@ -567,13 +615,15 @@ PYBIND11_MODULE(_libmatch, m) {
   m.def("config_reference", &ConfigReference, "Documentation of every configuration field.");
 
   m.def("read_mesh", &ReadMeshArrays, py::arg("path"), py::arg("triangulate") = false);
-  m.def("write_mesh", &WriteMeshArrays, py::arg("path"), py::arg("V"), py::arg("F"), py::arg("binary_ply") = false);
-  m.def("read_map", &ReadMapFile, py::arg("path"), "A libmatch surface map file (e.g. match's map.txt).");
+  m.def("write_mesh", &WriteMeshArrays, py::arg("path"), py::arg("V"), py::arg("F"),
+        py::arg("binary_ply") = false);
+  m.def("read_map", &ReadMapFile, py::arg("path"),
+        "A libmatch surface map file (e.g. match's map.txt).");
   m.def("write_map", &WriteMapFile, py::arg("path"), py::arg("map"), py::arg("V"), py::arg("F"),
         "Writes a map onto the mesh (V, F) as a libmatch surface map file (%.17g, atomically).");
-  m.def("shell_energy", &ShellEnergy, py::arg("V_rest"), py::arg("F"), py::arg("V_def"), py::arg("mu") = 1.0,
-        py::arg("lam") = 1.0, py::arg("epsilon") = 1e-4, py::arg("alpha") = 20.0, py::arg("eta") = 0.01,
-        py::arg("unit_area") = false);
+  m.def("shell_energy", &ShellEnergy, py::arg("V_rest"), py::arg("F"), py::arg("V_def"),
+        py::arg("mu") = 1.0, py::arg("lam") = 1.0, py::arg("epsilon") = 1e-4,
+        py::arg("alpha") = 20.0, py::arg("eta") = 0.01, py::arg("unit_area") = false);
   m.def("_init_map", &InitMap);
   m.def("_match", &Match);
   m.def("_evaluate", &Evaluate);

@@ -3,7 +3,7 @@
 # already installed are skipped, and apt-get runs only when something is missing.
 set -euo pipefail
 PACKAGES=(
-  cmake g++ make ccache pkg-config
+  cmake g++ make ccache pkg-config clang-format
   libeigen3-dev libceres-dev libsuitesparse-dev libgoogle-glog-dev
   libcgal-dev libgmp-dev libmpfr-dev
   libyaml-cpp-dev

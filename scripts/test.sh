@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# README command 2: install dependencies, build, run the whole test suite with ctest.
+# README command 2: install dependencies, check formatting, build, run the whole test suite with ctest.
 #   scripts/test.sh              Release build in build/, every test (CI)
 #   scripts/test.sh --sanitize   ASan+UBSan build of everything in build-sanitize/, every unit
 #                                test (slower: several times CI's time; see BENCHMARKS.md)
@@ -18,6 +18,7 @@ if [[ ${1-} == --sanitize ]]; then
   exit
 fi
 [[ $# -eq 0 ]] || { echo "usage: scripts/test.sh [--sanitize]" >&2; exit 2; }
+bash scripts/check-format.sh
 bash scripts/build.sh
 cd build
 ctest -j "${JOBS:-$(nproc)}" --output-on-failure --timeout 900

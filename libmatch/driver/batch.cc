@@ -33,7 +33,9 @@ constexpr const char* kBatchConfig = "batch_config.yaml";
 constexpr const char* kBatchStatus = "batch_status.json";
 constexpr const char* kMatchLog = "match.log";
 
-std::string Join(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
+std::string Join(const std::string& dir, const char* name) {
+  return (fs::path(dir) / name).string();
+}
 
 // The resolved config as `match` will write it, with the thread count made irrelevant.
 std::string ComparableConfig(MatchConfig c) {
@@ -113,11 +115,16 @@ struct Running {
 
 const char* PairActionName(PairAction action) {
   switch (action) {
-    case PairAction::kSkip: return "skip";
-    case PairAction::kResume: return "resume";
-    case PairAction::kRestart: return "restart";
-    case PairAction::kStart: return "start";
-    case PairAction::kBusy: return "busy";
+    case PairAction::kSkip:
+      return "skip";
+    case PairAction::kResume:
+      return "resume";
+    case PairAction::kRestart:
+      return "restart";
+    case PairAction::kStart:
+      return "start";
+    case PairAction::kBusy:
+      return "busy";
   }
   return "?";
 }
@@ -149,10 +156,11 @@ PairPlan PlanPair(int position, const MatchConfig& config) {
   if (fs::exists(summary)) {
     plan.action = PairAction::kSkip;
     const std::optional<MatchConfig> old = previous();
-    plan.reason = old && ComparableConfig(*old) != ComparableConfig(config)
-                      ? "finished, but with another configuration than the manifest's now (delete " + dir +
-                            " to rerun it)"
-                      : "finished earlier";
+    plan.reason =
+        old && ComparableConfig(*old) != ComparableConfig(config)
+            ? "finished, but with another configuration than the manifest's now (delete " + dir +
+                  " to rerun it)"
+            : "finished earlier";
     return plan;
   }
   if (fs::exists(checkpoint)) {
@@ -165,7 +173,8 @@ PairPlan PlanPair(int position, const MatchConfig& config) {
       return plan;
     }
     plan.action = PairAction::kRestart;
-    plan.reason = old ? "the configuration changed since its checkpoint" : "its checkpoint has no readable config.yaml";
+    plan.reason = old ? "the configuration changed since its checkpoint"
+                      : "its checkpoint has no readable config.yaml";
     return plan;
   }
   std::error_code ec;
@@ -189,11 +198,13 @@ std::vector<int> SelectPairs(const BatchManifest& manifest, const BatchOptions& 
     }
     std::vector<int> kept;
     for (const int k : positions)
-      if (std::find(options.only.begin(), options.only.end(), manifest.pairs[k].name) != options.only.end())
+      if (std::find(options.only.begin(), options.only.end(), manifest.pairs[k].name) !=
+          options.only.end())
         kept.push_back(k);
     positions = kept;
   }
-  if (options.limit >= 0 && static_cast<int>(positions.size()) > options.limit) positions.resize(options.limit);
+  if (options.limit >= 0 && static_cast<int>(positions.size()) > options.limit)
+    positions.resize(options.limit);
   return positions;
 }
 
@@ -203,7 +214,8 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
   if (!fs::is_directory(options.data_root))
     throw InputError("--data-root " + options.data_root + ": not a directory");
   if (::access(options.match_program.c_str(), X_OK) != 0)
-    throw InputError("the match program " + options.match_program + " is not executable (build it, or pass --match)");
+    throw InputError("the match program " + options.match_program +
+                     " is not executable (build it, or pass --match)");
   const int cores = options.cores > 0 ? options.cores : AvailableCores();
   const int threads_per_run = std::max(1, cores / options.jobs);
   std::FILE* log = options.log;
@@ -213,7 +225,8 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
   std::vector<MatchConfig> configs;
   for (const int k : selection) {
     const BatchPair& pair = manifest.pairs[k];
-    MatchConfig c = ResolveBatchPair(manifest, pair, options.data_root, options.output_directory, options.overrides);
+    MatchConfig c = ResolveBatchPair(manifest, pair, options.data_root, options.output_directory,
+                                     options.overrides);
     CheckPairFiles(manifest, pair, c);
     if (options.jobs > 1 && !SetsThreads(pair.overrides) && !SetsThreads(options.overrides))
       c.threads = c.solver.threads = threads_per_run;
@@ -229,7 +242,8 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
   const size_t total = selection.size();
   auto say = [&](size_t slot, const std::string& text) {
     if (log) {
-      std::fprintf(log, "[%zu/%zu] %s: %s\n", slot + 1, total, manifest.pairs[selection[slot]].name.c_str(), text.c_str());
+      std::fprintf(log, "[%zu/%zu] %s: %s\n", slot + 1, total,
+                   manifest.pairs[selection[slot]].name.c_str(), text.c_str());
       std::fflush(log);
     }
   };
@@ -275,8 +289,10 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
     const std::string log_file = Join(dir, kMatchLog);
     const int fd = ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (fd < 0) throw InputError(log_file + ": cannot open: " + std::strerror(errno));
-    const std::string header = "== match-batch " + std::string(PairActionName(plan.action)) + " " + Now() + "\n";
-    if (::write(fd, header.data(), header.size()) < 0) { /* the log header is a courtesy */ }
+    const std::string header =
+        "== match-batch " + std::string(PairActionName(plan.action)) + " " + Now() + "\n";
+    if (::write(fd, header.data(), header.size()) < 0) { /* the log header is a courtesy */
+    }
     std::vector<std::string> args = {options.match_program, "--config", config_file};
     if (plan.action == PairAction::kResume) args.push_back("--resume");
     std::vector<char*> argv;
@@ -289,17 +305,20 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
       ::dup2(fd, STDOUT_FILENO);
       ::dup2(fd, STDERR_FILENO);
       ::execv(argv[0], argv.data());
-      const std::string msg = "match-batch: cannot run " + args[0] + ": " + std::strerror(errno) + "\n";
-      if (::write(STDERR_FILENO, msg.data(), msg.size()) < 0) {}
+      const std::string msg =
+          "match-batch: cannot run " + args[0] + ": " + std::strerror(errno) + "\n";
+      if (::write(STDERR_FILENO, msg.data(), msg.size()) < 0) {
+      }
       ::_exit(127);
     }
     ::close(fd);
     running[pid] = Running{s, Clock::now()};
     result.outcomes[s].ran = true;
-    say(s, std::string(plan.action == PairAction::kResume ? "resuming (" + plan.reason + ")"
+    say(s, std::string(plan.action == PairAction::kResume    ? "resuming (" + plan.reason + ")"
                        : plan.action == PairAction::kRestart ? "restarting (" + plan.reason + ")"
-                                                              : "starting") +
-               ", " + (plan.config.threads > 0 ? std::to_string(plan.config.threads) : "all") + " threads, log " + log_file);
+                                                             : "starting") +
+               ", " + (plan.config.threads > 0 ? std::to_string(plan.config.threads) : "all") +
+               " threads, log " + log_file);
   };
 
   bool stopping = false;
@@ -307,7 +326,10 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
     if (!stopping && options.stop && *options.stop) {
       stopping = true;
       result.stopped = true;
-      if (log) std::fprintf(log, "stopping: terminating %zu running pair(s); they keep their checkpoints\n", running.size());
+      if (log)
+        std::fprintf(log,
+                     "stopping: terminating %zu running pair(s); they keep their checkpoints\n",
+                     running.size());
       for (const auto& [pid, r] : running) ::kill(pid, SIGTERM);
     }
     while (!stopping && running.size() < static_cast<size_t>(options.jobs) && !queue.empty()) {
@@ -344,10 +366,13 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
     const std::string& dir = plan.config.output_directory;
     const bool stop_seen = stopping || (options.stop && *options.stop);
     o.seconds += seconds;
-    o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? -WTERMSIG(status) : 1;
+    o.exit_code = WIFEXITED(status)     ? WEXITSTATUS(status)
+                  : WIFSIGNALED(status) ? -WTERMSIG(status)
+                                        : 1;
     if (o.exit_code == 0 && !fs::exists(Join(dir, OutputFiles::kSummary))) o.exit_code = 1;
     // A checkpoint the resumed run cannot use (damaged, another version): retry once from scratch.
-    if (o.exit_code == kExitBadInput && plan.action == PairAction::kResume && !retried[s] && !stop_seen) {
+    if (o.exit_code == kExitBadInput && plan.action == PairAction::kResume && !retried[s] &&
+        !stop_seen) {
       retried[s] = true;
       say(s, "resume refused (" + LastLine(Join(dir, kMatchLog)) + "); restarting from scratch");
       plans[s].action = PairAction::kRestart;
@@ -364,7 +389,8 @@ BatchRunResult RunBatch(const BatchManifest& manifest, const BatchOptions& optio
       say(s, std::string("stopped after ") + took + " (resumable)");
     } else {
       ++result.failed;
-      say(s, "FAILED (exit " + std::to_string(o.exit_code) + ") after " + took + ": " + LastLine(Join(dir, kMatchLog)));
+      say(s, "FAILED (exit " + std::to_string(o.exit_code) + ") after " + took + ": " +
+                 LastLine(Join(dir, kMatchLog)));
     }
     ::close(locks[s]);
     locks[s] = -1;

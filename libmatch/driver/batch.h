@@ -13,7 +13,8 @@
 //   checkpoint.txt + config.yaml equal to the pair's config → resumed (`match --resume`)
 //   anything else in the directory                          → wiped and run from the start
 // Configs are compared with the thread count left out: a resumed run keeps the thread count it
-// started with (the checkpoint is tied to the exact config), so changing --jobs never discards work.
+// started with (the checkpoint is tied to the exact config), so changing --jobs never discards
+// work.
 #pragma once
 
 #include <csignal>

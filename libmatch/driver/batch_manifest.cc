@@ -15,7 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-[[noreturn]] void Fail(const std::string& file, const YAML::Node& node, const std::string& message) {
+[[noreturn]] void Fail(const std::string& file, const YAML::Node& node,
+                       const std::string& message) {
   throw InputError(file + ":" + std::to_string(node.Mark().line + 1) + ": " + message);
 }
 
@@ -38,7 +39,8 @@ void CheckKeys(const std::string& file, const YAML::Node& node, const std::strin
 }
 
 // "set:" as a mapping {key.path: value} or a list of "key.path=value" strings.
-std::vector<std::string> ReadOverrides(const std::string& file, const YAML::Node& node, const std::string& what) {
+std::vector<std::string> ReadOverrides(const std::string& file, const YAML::Node& node,
+                                       const std::string& what) {
   std::vector<std::string> out;
   if (!node.IsDefined() || node.IsNull()) return out;
   if (node.IsMap()) {
@@ -63,7 +65,9 @@ std::vector<std::string> ReadOverrides(const std::string& file, const YAML::Node
 bool ValidName(const std::string& name) {
   if (name.empty() || name.front() == '.') return false;
   for (const char c : name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '+' || c == '-')) return false;
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '+' ||
+          c == '-'))
+      return false;
   return true;
 }
 
@@ -85,10 +89,16 @@ std::string Where(const BatchManifest& m, const BatchPair& p) {
 }  // namespace
 
 const std::vector<std::string>& BatchDataFields() {
-  static const std::vector<std::string> fields = {
-      "source", "target", "initial_map.file", "initial_map.reverse_file", "initial_map.landmarks",
-      "initial_map.source_landmarks", "initial_map.target_landmarks", "ground_truth.source",
-      "ground_truth.target", "ground_truth.target_symmetric"};
+  static const std::vector<std::string> fields = {"source",
+                                                  "target",
+                                                  "initial_map.file",
+                                                  "initial_map.reverse_file",
+                                                  "initial_map.landmarks",
+                                                  "initial_map.source_landmarks",
+                                                  "initial_map.target_landmarks",
+                                                  "ground_truth.source",
+                                                  "ground_truth.target",
+                                                  "ground_truth.target_symmetric"};
   return fields;
 }
 
@@ -112,9 +122,11 @@ BatchManifest ReadBatchManifest(const std::string& path) {
   } catch (const YAML::BadFile&) {
     throw InputError(path + ": cannot open manifest");
   } catch (const YAML::ParserException& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) +
+                     ": YAML syntax error: " + e.msg);
   }
-  if (!root || !root.IsMap()) throw InputError(path + ": a manifest is a mapping with a 'pairs' list");
+  if (!root || !root.IsMap())
+    throw InputError(path + ": a manifest is a mapping with a 'pairs' list");
   CheckKeys(path, root, "", {"description", "config", "set", "pairs"}, "");
 
   BatchManifest m;
@@ -126,7 +138,8 @@ BatchManifest ReadBatchManifest(const std::string& path) {
   const std::vector<std::string> default_overrides = ReadOverrides(path, root["set"], "set");
   const YAML::Node pairs = root["pairs"];
   if (!pairs) throw InputError(path + ": 'pairs' (the list of mesh pairs) is missing");
-  if (!pairs.IsSequence() || pairs.size() == 0) Fail(path, pairs, "'pairs' must be a non-empty list");
+  if (!pairs.IsSequence() || pairs.size() == 0)
+    Fail(path, pairs, "'pairs' must be a non-empty list");
 
   std::map<std::string, int> seen;  // name -> line
   const std::set<std::string> data_sections = {"initial_map", "ground_truth"};
@@ -140,7 +153,9 @@ BatchManifest ReadBatchManifest(const std::string& path) {
     BatchPair p;
     p.line = node.Mark().line + 1;
     for (const char* key : {"source", "target"}) {
-      if (!node[key]) Fail(path, node, where + ": '" + key + "' (a mesh path relative to the data root) is required");
+      if (!node[key])
+        Fail(path, node,
+             where + ": '" + key + "' (a mesh path relative to the data root) is required");
       p.files.emplace_back(key, ReadString(path, node[key], where + "." + key));
     }
     for (const std::string& section : data_sections) {
@@ -150,7 +165,8 @@ BatchManifest ReadBatchManifest(const std::string& path) {
       std::set<std::string> allowed;
       for (const std::string& field : BatchDataFields())
         if (field.rfind(section + ".", 0) == 0) allowed.insert(field.substr(section.size() + 1));
-      CheckKeys(path, s, where + "." + section + ".", allowed, " (data files only; other settings go in 'set')");
+      CheckKeys(path, s, where + "." + section + ".", allowed,
+                " (data files only; other settings go in 'set')");
       for (const auto& kv : s) {
         const std::string field = section + "." + kv.first.as<std::string>();
         p.files.emplace_back(field, ReadString(path, kv.second, where + "." + field));
@@ -159,25 +175,33 @@ BatchManifest ReadBatchManifest(const std::string& path) {
     std::string config = default_config;
     if (node["config"]) config = ReadString(path, node["config"], where + ".config");
     if (config.empty())
-      Fail(path, node, where + ": no config (give 'config' at the top of the manifest or in the pair)");
+      Fail(path, node,
+           where + ": no config (give 'config' at the top of the manifest or in the pair)");
     p.config = fs::path(config).is_absolute() ? config : Absolute(base / config);
     if (node["name"]) {
       p.name = ReadString(path, node["name"], where + ".name");
     } else {
-      p.name = fs::path(p.files[0].second).stem().string() + "-" + fs::path(p.files[1].second).stem().string();
+      p.name = fs::path(p.files[0].second).stem().string() + "-" +
+               fs::path(p.files[1].second).stem().string();
     }
     if (!ValidName(p.name))
       Fail(path, node["name"] ? node["name"] : node,
-           where + ": name '" + p.name + "' must be letters, digits, '.', '_', '+', '-' and not start with '.'");
+           where + ": name '" + p.name +
+               "' must be letters, digits, '.', '_', '+', '-' and not start with '.'");
     if (node["group"]) {
       p.group = ReadString(path, node["group"], where + ".group");
-      if (!ValidName(p.group)) Fail(path, node["group"], where + ": group '" + p.group + "' must be letters, digits, '.', '_', '+', '-'");
+      if (!ValidName(p.group))
+        Fail(path, node["group"],
+             where + ": group '" + p.group + "' must be letters, digits, '.', '_', '+', '-'");
     }
     const auto [it, inserted] = seen.emplace(p.name, p.line);
     if (!inserted)
-      Fail(path, node, where + ": name '" + p.name + "' already used by the pair on line " + std::to_string(it->second));
+      Fail(path, node,
+           where + ": name '" + p.name + "' already used by the pair on line " +
+               std::to_string(it->second));
     p.overrides = default_overrides;
-    for (std::string& o : ReadOverrides(path, node["set"], where + ".set")) p.overrides.push_back(std::move(o));
+    for (std::string& o : ReadOverrides(path, node["set"], where + ".set"))
+      p.overrides.push_back(std::move(o));
     m.pairs.push_back(std::move(p));
   }
   return m;
@@ -193,13 +217,15 @@ Shard ParseShard(const std::string& text) {
     size_t used_i = 0, used_n = 0;
     s.index = std::stoi(text.substr(0, slash), &used_i);
     s.count = std::stoi(text.substr(slash + 1), &used_n);
-    if (used_i != slash || used_n != text.size() - slash - 1) throw std::invalid_argument("trailing text");
+    if (used_i != slash || used_n != text.size() - slash - 1)
+      throw std::invalid_argument("trailing text");
   } catch (const std::exception&) {
     throw InputError("--shard '" + text + "': expected i/N with integers, e.g. 0/4");
   }
   if (s.count < 1) throw InputError("--shard '" + text + "': N must be ≥ 1");
   if (s.index < 0 || s.index >= s.count)
-    throw InputError("--shard '" + text + "': i is 0-based and must satisfy 0 ≤ i < N = " + std::to_string(s.count));
+    throw InputError("--shard '" + text +
+                     "': i is 0-based and must satisfy 0 ≤ i < N = " + std::to_string(s.count));
   return s;
 }
 
@@ -209,13 +235,15 @@ std::vector<int> ShardPositions(int num_pairs, const Shard& shard) {
   return positions;
 }
 
-MatchConfig ResolveBatchPair(const BatchManifest& manifest, const BatchPair& pair, const std::string& data_root,
-                             const std::string& output_root, const std::vector<std::string>& extra_overrides) {
+MatchConfig ResolveBatchPair(const BatchManifest& manifest, const BatchPair& pair,
+                             const std::string& data_root, const std::string& output_root,
+                             const std::vector<std::string>& extra_overrides) {
   std::vector<std::string> overrides = pair.overrides;
   for (const std::string& field : BatchDataFields()) {
     std::string value;
     for (const auto& [key, file] : pair.files)
-      if (key == field) value = fs::path(file).is_absolute() ? file : Absolute(fs::path(data_root) / file);
+      if (key == field)
+        value = fs::path(file).is_absolute() ? file : Absolute(fs::path(data_root) / file);
     overrides.push_back(field + "=" + Quoted(value));
   }
   overrides.insert(overrides.end(), extra_overrides.begin(), extra_overrides.end());

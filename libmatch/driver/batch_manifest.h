@@ -3,17 +3,18 @@
 //
 // Manifest (YAML; unknown keys are errors naming the key, the file and the line):
 //   description: free text                       (optional)
-//   config: ../faust_inter.yaml                  default config of every pair, relative to the manifest
-//   set: {iterations.max: 300}                   default overrides (a mapping, or a list of "key=value")
-//   pairs:
-//     - name: 000-010                            output sub-directory (default: <source stem>-<target stem>)
+//   config: ../faust_inter.yaml                  default config of every pair, relative to the
+//   manifest set: {iterations.max: 300}                   default overrides (a mapping, or a list
+//   of "key=value") pairs:
+//     - name: 000-010                            output sub-directory (default: <source
+//     stem>-<target stem>)
 //       group: inter                             class label for per-class sums (optional)
 //       config: ...                              this pair's config (optional)
 //       source: faust_r/off/tr_reg_000.off       data files: relative to the data root
 //       target: faust_r/off/tr_reg_010.off
-//       initial_map: {source_landmarks: ..., target_landmarks: ...}   (also file, reverse_file, landmarks)
-//       ground_truth: {source: ..., target: ..., target_symmetric: ...}
-//       set: {energy.eta: 0.01}                  this pair's overrides
+//       initial_map: {source_landmarks: ..., target_landmarks: ...}   (also file, reverse_file,
+//       landmarks) ground_truth: {source: ..., target: ..., target_symmetric: ...} set:
+//       {energy.eta: 0.01}                  this pair's overrides
 //
 // The manifest names the data, the config the parameters: every data-file field of the config
 // (source, target, initial_map.{file, reverse_file, landmarks, source_landmarks, target_landmarks},
@@ -68,10 +69,13 @@ std::vector<int> ShardPositions(int num_pairs, const Shard& shard);
 // absent ones cleared), then `extra_overrides` (the command line's --set, applied last). The
 // output directory is `output_root`/name. Every path is absolute. Throws InputError prefixed with
 // the manifest file, line and pair name.
-MatchConfig ResolveBatchPair(const BatchManifest& manifest, const BatchPair& pair, const std::string& data_root,
-                             const std::string& output_root, const std::vector<std::string>& extra_overrides = {});
+MatchConfig ResolveBatchPair(const BatchManifest& manifest, const BatchPair& pair,
+                             const std::string& data_root, const std::string& output_root,
+                             const std::vector<std::string>& extra_overrides = {});
 
-// Throws InputError (manifest, line, pair, field, path) when a data file the config names is missing.
-void CheckPairFiles(const BatchManifest& manifest, const BatchPair& pair, const MatchConfig& config);
+// Throws InputError (manifest, line, pair, field, path) when a data file the config names is
+// missing.
+void CheckPairFiles(const BatchManifest& manifest, const BatchPair& pair,
+                    const MatchConfig& config);
 
 }  // namespace libmatch

@@ -130,7 +130,8 @@ CollectedPair ReadSummaryJson(const std::string& path) {
   return r;
 }
 
-std::vector<CollectedPair> CollectBatch(const BatchManifest& manifest, const std::string& output_directory) {
+std::vector<CollectedPair> CollectBatch(const BatchManifest& manifest,
+                                        const std::string& output_directory) {
   std::vector<CollectedPair> rows;
   for (const BatchPair& pair : manifest.pairs) {
     const fs::path dir = fs::path(output_directory) / pair.name;
@@ -175,23 +176,26 @@ std::vector<CollectedPair> CollectBatch(const BatchManifest& manifest, const std
 
 std::string CollectedCsv(const std::vector<CollectedPair>& rows) {
   std::string out =
-      "name,group,status,model,solver,source_vertices,target_vertices,iterations,stop_reason,seconds_total,"
+      "name,group,status,model,solver,source_vertices,target_vertices,iterations,stop_reason,"
+      "seconds_total,"
       "seconds_matching";
   for (const char* stage : {"initial", "result"})
-    for (const char* field : {"geodesic_mean", "geodesic_median", "geodesic_auc", "geodesic_mean_symmetric",
-                              "conformal_mean", "conformal_median", "area_mean", "area_median",
-                              "mean_curvature_error", "flipped_triangles"})
+    for (const char* field :
+         {"geodesic_mean", "geodesic_median", "geodesic_auc", "geodesic_mean_symmetric",
+          "conformal_mean", "conformal_median", "area_mean", "area_median", "mean_curvature_error",
+          "flipped_triangles"})
       out += std::string(",") + stage + "_" + field;
   out += "\n";
   for (const CollectedPair& r : rows) {
-    out += CsvText(r.name) + "," + CsvText(r.group) + "," + CsvText(r.status) + "," + CsvText(r.model) + "," +
-           CsvText(r.solver) + "," + Csv(r.source_vertices) + "," + Csv(r.target_vertices) + "," +
-           Csv(r.iterations) + "," + CsvText(r.stop_reason) + "," + Csv(r.seconds_total) + "," +
-           Csv(r.seconds_matching);
+    out += CsvText(r.name) + "," + CsvText(r.group) + "," + CsvText(r.status) + "," +
+           CsvText(r.model) + "," + CsvText(r.solver) + "," + Csv(r.source_vertices) + "," +
+           Csv(r.target_vertices) + "," + Csv(r.iterations) + "," + CsvText(r.stop_reason) + "," +
+           Csv(r.seconds_total) + "," + Csv(r.seconds_matching);
     for (const CollectedMeasures* m : {&r.initial, &r.result})
-      out += "," + Csv(m->geodesic_mean) + "," + Csv(m->geodesic_median) + "," + Csv(m->geodesic_auc) + "," +
-             Csv(m->geodesic_mean_symmetric) + "," + Csv(m->conformal_mean) + "," + Csv(m->conformal_median) +
-             "," + Csv(m->area_mean) + "," + Csv(m->area_median) + "," + Csv(m->mean_curvature_error) + "," +
+      out += "," + Csv(m->geodesic_mean) + "," + Csv(m->geodesic_median) + "," +
+             Csv(m->geodesic_auc) + "," + Csv(m->geodesic_mean_symmetric) + "," +
+             Csv(m->conformal_mean) + "," + Csv(m->conformal_median) + "," + Csv(m->area_mean) +
+             "," + Csv(m->area_median) + "," + Csv(m->mean_curvature_error) + "," +
              Csv(m->flipped_triangles);
     out += "\n";
   }
@@ -201,16 +205,20 @@ std::string CollectedCsv(const std::vector<CollectedPair>& rows) {
 std::string CollectedMarkdown(const std::vector<CollectedPair>& rows, const std::string& title) {
   int finished = 0;
   for (const CollectedPair& r : rows) finished += r.status == "finished";
-  std::string out = "# " + title + "\n\n" + std::to_string(finished) + " of " + std::to_string(rows.size()) +
-                    " pairs finished. Cells are initial map → result; geodesic error is normalised by "
-                    "√(target area).\n\n";
-  out += "| pair | group | status | model | solver | iterations | time s | geodesic mean | geodesic median | "
-         "AUC | conformal mean | area mean | curvature error |\n";
+  std::string out =
+      "# " + title + "\n\n" + std::to_string(finished) + " of " + std::to_string(rows.size()) +
+      " pairs finished. Cells are initial map → result; geodesic error is normalised by "
+      "√(target area).\n\n";
+  out +=
+      "| pair | group | status | model | solver | iterations | time s | geodesic mean | geodesic "
+      "median | "
+      "AUC | conformal mean | area mean | curvature error |\n";
   out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CollectedPair& r : rows) {
     out += "| " + r.name + " | " + (r.group.empty() ? "–" : r.group) + " | " + r.status + " | " +
            (r.model.empty() ? "–" : r.model) + " | " + (r.solver.empty() ? "–" : r.solver) + " | " +
-           (r.iterations ? std::to_string(*r.iterations) : "–") + " | " + Md(r.seconds_total, "%.1f") + " | " +
+           (r.iterations ? std::to_string(*r.iterations) : "–") + " | " +
+           Md(r.seconds_total, "%.1f") + " | " +
            Arrow(r.initial.geodesic_mean, r.result.geodesic_mean) + " | " +
            Arrow(r.initial.geodesic_median, r.result.geodesic_median) + " | " +
            Arrow(r.initial.geodesic_auc, r.result.geodesic_auc) + " | " +
@@ -229,24 +237,33 @@ std::string CollectedMarkdown(const std::vector<CollectedPair>& rows, const std:
     if (r.status == "finished") members[r.group].push_back(&r);
   }
   if (!groups.empty()) {
-    out += "\nPer group, over its finished pairs: means over pairs, the mean curvature error ‖PH̃ − H‖_X summed "
-           "over the group (paper Table 1), total time.\n\n";
-    out += "| group | finished | geodesic mean | AUC | conformal mean | area mean | Σ curvature error | time s |\n";
+    out +=
+        "\nPer group, over its finished pairs: means over pairs, the mean curvature error ‖PH̃ − "
+        "H‖_X summed "
+        "over the group (paper Table 1), total time.\n\n";
+    out +=
+        "| group | finished | geodesic mean | AUC | conformal mean | area mean | Σ curvature error "
+        "| time s |\n";
     out += "|---|---|---|---|---|---|---|---|\n";
     for (const std::string& g : groups) {
       const std::vector<const CollectedPair*>& m = members[g];
       out += "| " + g + " | " + std::to_string(m.size()) + "/" + std::to_string(sizes[g]) + " | " +
              Arrow(MeanOf(m, [](const CollectedPair& r) { return r.initial.geodesic_mean; }),
-                   MeanOf(m, [](const CollectedPair& r) { return r.result.geodesic_mean; })) + " | " +
+                   MeanOf(m, [](const CollectedPair& r) { return r.result.geodesic_mean; })) +
+             " | " +
              Arrow(MeanOf(m, [](const CollectedPair& r) { return r.initial.geodesic_auc; }),
-                   MeanOf(m, [](const CollectedPair& r) { return r.result.geodesic_auc; })) + " | " +
+                   MeanOf(m, [](const CollectedPair& r) { return r.result.geodesic_auc; })) +
+             " | " +
              Arrow(MeanOf(m, [](const CollectedPair& r) { return r.initial.conformal_mean; }),
-                   MeanOf(m, [](const CollectedPair& r) { return r.result.conformal_mean; })) + " | " +
+                   MeanOf(m, [](const CollectedPair& r) { return r.result.conformal_mean; })) +
+             " | " +
              Arrow(MeanOf(m, [](const CollectedPair& r) { return r.initial.area_mean; }),
-                   MeanOf(m, [](const CollectedPair& r) { return r.result.area_mean; })) + " | " +
+                   MeanOf(m, [](const CollectedPair& r) { return r.result.area_mean; })) +
+             " | " +
              Arrow(SumOf(m, [](const CollectedPair& r) { return r.initial.mean_curvature_error; }),
-                   SumOf(m, [](const CollectedPair& r) { return r.result.mean_curvature_error; })) + " | " +
-             Md(SumOf(m, [](const CollectedPair& r) { return r.seconds_total; }), "%.1f") + " |\n";
+                   SumOf(m, [](const CollectedPair& r) { return r.result.mean_curvature_error; })) +
+             " | " + Md(SumOf(m, [](const CollectedPair& r) { return r.seconds_total; }), "%.1f") +
+             " |\n";
     }
   }
   return out;
@@ -256,8 +273,10 @@ void WriteCollected(const std::vector<CollectedPair>& rows, const std::string& o
                     const std::string& title) {
   fs::create_directories(output_directory);
   const std::string csv = CollectedCsv(rows), md = CollectedMarkdown(rows, title);
-  WriteFileAtomically((fs::path(output_directory) / "collected.csv").string(), [&](std::ostream& o) { o << csv; });
-  WriteFileAtomically((fs::path(output_directory) / "collected.md").string(), [&](std::ostream& o) { o << md; });
+  WriteFileAtomically((fs::path(output_directory) / "collected.csv").string(),
+                      [&](std::ostream& o) { o << csv; });
+  WriteFileAtomically((fs::path(output_directory) / "collected.md").string(),
+                      [&](std::ostream& o) { o << md; });
 }
 
 }  // namespace libmatch

@@ -20,8 +20,8 @@ struct CollectedMeasures {
 
 struct CollectedPair {
   std::string name, group;
-  // finished | failed (exit N) | interrupted (a checkpoint, no summary) | incomplete (no checkpoint)
-  // | not run | unreadable (summary.json cannot be parsed)
+  // finished | failed (exit N) | interrupted (a checkpoint, no summary) | incomplete (no
+  // checkpoint) | not run | unreadable (summary.json cannot be parsed)
   std::string status;
   std::string model, solver;  // from the pair's config.yaml (what actually ran), when present
   std::optional<int> source_vertices, target_vertices, iterations;
@@ -31,7 +31,8 @@ struct CollectedPair {
 };
 
 // One row per pair of the manifest, in manifest order, read from output_directory/<name>/.
-std::vector<CollectedPair> CollectBatch(const BatchManifest& manifest, const std::string& output_directory);
+std::vector<CollectedPair> CollectBatch(const BatchManifest& manifest,
+                                        const std::string& output_directory);
 
 // One row from a summary.json (status "finished"); throws InputError when it cannot be parsed.
 CollectedPair ReadSummaryJson(const std::string& path);

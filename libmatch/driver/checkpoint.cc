@@ -24,7 +24,8 @@ void WriteMap(std::ostream& out, const char* name, const SurfaceMap& map) {
   out << name << " " << map.size() << "\n";
   char buf[128];
   for (const SurfacePoint& p : map.points()) {
-    std::snprintf(buf, sizeof buf, "%d %.17g %.17g %.17g\n", p.face, p.bary(0), p.bary(1), p.bary(2));
+    std::snprintf(buf, sizeof buf, "%d %.17g %.17g %.17g\n", p.face, p.bary(0), p.bary(1),
+                  p.bary(2));
     out << buf;
   }
 }
@@ -48,7 +49,8 @@ class Parser {
   }
   Vertices ReadVertices(const std::string& name, int expected) {
     const int n = Field<int>(name);
-    if (n != expected) Fail(name + " has " + std::to_string(n) + " rows, expected " + std::to_string(expected));
+    if (n != expected)
+      Fail(name + " has " + std::to_string(n) + " rows, expected " + std::to_string(expected));
     Vertices V(n, 3);
     for (int i = 0; i < n; ++i)
       if (!(in_ >> V(i, 0) >> V(i, 1) >> V(i, 2))) Fail("truncated " + name);
@@ -58,14 +60,16 @@ class Parser {
   // Rows on the `faces` faces of the other mesh, as ReadSurfaceMap checks them.
   SurfaceMap ReadMap(const std::string& name, int expected, int faces) {
     const int n = Field<int>(name);
-    if (n != expected) Fail(name + " has " + std::to_string(n) + " rows, expected " + std::to_string(expected));
+    if (n != expected)
+      Fail(name + " has " + std::to_string(n) + " rows, expected " + std::to_string(expected));
     std::vector<SurfacePoint> points(n);
     for (int i = 0; i < n; ++i) {
       SurfacePoint& p = points[i];
       if (!(in_ >> p.face >> p.bary(0) >> p.bary(1) >> p.bary(2))) Fail("truncated " + name);
       if (p.face < 0 || p.face >= faces || !p.bary.allFinite() || p.bary.minCoeff() < -1e-9 ||
           std::abs(p.bary.sum() - 1) > 1e-6)
-        Fail(name + " row " + std::to_string(i) + " is not a point of a face in [0, " + std::to_string(faces) + ")");
+        Fail(name + " row " + std::to_string(i) + " is not a point of a face in [0, " +
+             std::to_string(faces) + ")");
     }
     return SurfaceMap(std::move(points));
   }
@@ -73,7 +77,9 @@ class Parser {
     std::string rest;
     if (in_ >> rest) Fail("unexpected '" + rest + "' after the last row");
   }
-  [[noreturn]] void Fail(const std::string& what) { throw InputError(path_ + ": bad checkpoint: " + what); }
+  [[noreturn]] void Fail(const std::string& what) {
+    throw InputError(path_ + ": bad checkpoint: " + what);
+  }
 
  private:
   std::string path_;
@@ -120,7 +126,8 @@ MatchState LoadCheckpoint(const std::string& path, uint64_t config_fingerprint, 
   s.failed_step_streak = p.Field<int>("failed_step_streak");
   s.radius_forward = p.Field<double>("trust_region_radii");
   s.radius_backward = p.Number("trust_region_radii");
-  if (s.iteration < 0 || s.small_decrease_streak < 0 || s.failed_step_streak < 0 || !std::isfinite(s.last_energy) ||
+  if (s.iteration < 0 || s.small_decrease_streak < 0 || s.failed_step_streak < 0 ||
+      !std::isfinite(s.last_energy) ||
       !(s.radius_forward >= 0 && s.radius_backward >= 0 && std::isfinite(s.radius_forward) &&
         std::isfinite(s.radius_backward)))
     p.Fail("negative counters, or a non-finite energy or radius");

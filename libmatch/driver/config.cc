@@ -1,5 +1,4 @@
 #include "libmatch/driver/config.h"
-#include "libmatch/driver/config_inputs.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "libmatch/driver/config_inputs.h"
 #include "libmatch/init/init_choices.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parse.h"
@@ -32,13 +32,16 @@ class Origin {
       : file_(std::move(file)), overrides_(std::move(overrides)) {}
 
   // "KEY why", at the key's origin.
-  [[noreturn]] void Fail(const std::string& key, const YAML::Node& node, const std::string& why) const {
+  [[noreturn]] void Fail(const std::string& key, const YAML::Node& node,
+                         const std::string& why) const {
     Throw(key, node, key + " " + why);
   }
-  [[noreturn]] void Throw(const std::string& key, const YAML::Node& node, const std::string& message) const {
+  [[noreturn]] void Throw(const std::string& key, const YAML::Node& node,
+                          const std::string& message) const {
     // The key, a section holding it, or a section an override created on its way to a deeper key.
     for (const auto& [k, assignment] : overrides_)
-      if (k == key || key.rfind(k + ".", 0) == 0 || (k.rfind(key + ".", 0) == 0 && node.Mark().is_null()))
+      if (k == key || key.rfind(k + ".", 0) == 0 ||
+          (k.rfind(key + ".", 0) == 0 && node.Mark().is_null()))
         throw InputError("--set " + assignment + ": " + message);
     throw InputError(file_ + ":" + std::to_string(node.Mark().line + 1) + ": " + message);
   }
@@ -57,11 +60,11 @@ struct Field {
   std::string doc;
   std::function<void(const YAML::Node&, MatchConfig&, const Origin&)> read;
   std::function<YAML::Node(const MatchConfig&)> write;  // an undefined node: nothing to write
-  bool is_section_value = false;                         // the value is a mapping (schedules)
+  bool is_section_value = false;                        // the value is a mapping (schedules)
 };
 
 // Field accessors are written `[](MatchConfig& c) -> T& { return c.member; }`.
-#define LIBMATCH_FIELD(member) [](MatchConfig & c) -> decltype(auto) { return (c.member); }
+#define LIBMATCH_FIELD(member) [](MatchConfig& c) -> decltype(auto) { return (c.member); }
 
 std::string Text(const YAML::Node& n, const std::string& key, const Origin& origin) {
   if (!n.IsScalar()) origin.Fail(key, n, "must be a single value");
@@ -90,10 +93,12 @@ Field IntField(std::string key, Get get, long long min, long long max, std::stri
     long long v = 0;
     const std::string text = Text(n, key, o);
     if (!TryParseInteger(text, &v) || v < min || v > max)
-      o.Fail(key, n, "must be an integer " +
-                         (max == kIntMax ? "≥ " + std::to_string(min)
-                                         : "in [" + std::to_string(min) + ", " + std::to_string(max) + "]") +
-                         ", got '" + text + "'");
+      o.Fail(
+          key, n,
+          "must be an integer " +
+              (max == kIntMax ? "≥ " + std::to_string(min)
+                              : "in [" + std::to_string(min) + ", " + std::to_string(max) + "]") +
+              ", got '" + text + "'");
     get(c) = static_cast<int>(v);
   };
   f.write = [get](const MatchConfig& c) { return YAML::Node(get(const_cast<MatchConfig&>(c))); };
@@ -120,7 +125,9 @@ Field NumberField(std::string key, Get get, double min, bool exclusive, std::str
 template <typename Get>
 Field TextField(std::string key, Get get, std::string doc) {
   Field f{key, std::move(doc), {}, {}};
-  f.read = [key, get](const YAML::Node& n, MatchConfig& c, const Origin& o) { get(c) = Text(n, key, o); };
+  f.read = [key, get](const YAML::Node& n, MatchConfig& c, const Origin& o) {
+    get(c) = Text(n, key, o);
+  };
   f.write = [get](const MatchConfig& c) { return YAML::Node(get(const_cast<MatchConfig&>(c))); };
   return f;
 }
@@ -133,7 +140,8 @@ std::string ChoiceText(const std::vector<std::string>& names) {
 
 // A string field limited to `choices` (kept as text in MatchConfig).
 template <typename Get>
-Field NameField(std::string key, Get get, std::function<std::vector<std::string>()> choices, std::string doc) {
+Field NameField(std::string key, Get get, std::function<std::vector<std::string>()> choices,
+                std::string doc) {
   Field f{key, std::move(doc), {}, {}};
   f.read = [key, get, choices](const YAML::Node& n, MatchConfig& c, const Origin& o) {
     const std::string text = Text(n, key, o);
@@ -182,8 +190,9 @@ Field IntListField(std::string key, Get get, int min, std::string doc) {
     for (const YAML::Node& item : n) {
       long long v = 0;
       if (!item.IsScalar() || !TryParseInteger(item.Scalar(), &v) || v < min || v > kIntMax)
-        o.Fail(key, item, "must be a list of integers ≥ " + std::to_string(min) + ", got '" +
-                              (item.IsScalar() ? item.Scalar() : std::string("(not a value)")) + "'");
+        o.Fail(key, item,
+               "must be a list of integers ≥ " + std::to_string(min) + ", got '" +
+                   (item.IsScalar() ? item.Scalar() : std::string("(not a value)")) + "'");
       list.push_back(static_cast<int>(v));
     }
   };
@@ -220,7 +229,8 @@ Field ScheduleField(std::string key, Get get, bool* (*present)(MatchConfig&), st
                            : std::set<std::string>{"kind", "start", "end", "iterations"};
     for (const auto& kv : n) {
       const std::string sub = key + "." + kv.first.Scalar();
-      if (!keys.count(kv.first.Scalar())) o.Fail(sub, kv.first, "is not a field of a " + kind + " schedule");
+      if (!keys.count(kv.first.Scalar()))
+        o.Fail(sub, kv.first, "is not a field of a " + kind + " schedule");
     }
     auto number = [&](const char* name, double* value) {
       const YAML::Node v = n[name];
@@ -236,7 +246,8 @@ Field ScheduleField(std::string key, Get get, bool* (*present)(MatchConfig&), st
       return;
     }
     if (kind != "linear" && kind != "geometric")
-      o.Fail(key + ".kind", n["kind"], "must be one of " + ChoiceList(ScheduleKinds(), ", ") + ", got '" + kind + "'");
+      o.Fail(key + ".kind", n["kind"],
+             "must be one of " + ChoiceList(ScheduleKinds(), ", ") + ", got '" + kind + "'");
     s.kind = kind == "linear" ? Schedule::Kind::kLinear : Schedule::Kind::kGeometric;
     number("start", &s.start);
     number("end", &s.end);
@@ -288,13 +299,13 @@ const std::vector<Choice<MatchModel>>& ModelChoices() {
   return c;
 }
 const std::vector<Choice<BendingModel>>& BendingChoices() {
-  static const std::vector<Choice<BendingModel>> c = {{"cosine", BendingModel::kCosine},
-                                                      {"discrete_shells", BendingModel::kDiscreteShells}};
+  static const std::vector<Choice<BendingModel>> c = {
+      {"cosine", BendingModel::kCosine}, {"discrete_shells", BendingModel::kDiscreteShells}};
   return c;
 }
 const std::vector<Choice<DeformationModel>>& DeformationModelChoices() {
-  static const std::vector<Choice<DeformationModel>> c = {{"elastic", DeformationModel::kElastic},
-                                                          {"harmonic", DeformationModel::kHarmonic}};
+  static const std::vector<Choice<DeformationModel>> c = {
+      {"elastic", DeformationModel::kElastic}, {"harmonic", DeformationModel::kHarmonic}};
   return c;
 }
 const std::vector<Choice<SolverPath>>& SolverPathChoices() {
@@ -327,62 +338,75 @@ const std::vector<Field>& Fields() {
       TextField("target", LIBMATCH_FIELD(target), "the target mesh (OFF, OBJ, PLY); required"),
       EnumField("model", LIBMATCH_FIELD(model), ModelChoices(),
                 "the bijective model (paper eq. 6) or the injective one (eq. 4)"),
-      BoolField("unit_area", LIBMATCH_FIELD(unit_area),
-                "true: scale both meshes to unit area (paper §5.2); false: partial matching, alpha/s, "
-                "beta and gamma/(s·s̃) (paper §6.2)"),
-      NameField("initial_map.method", LIBMATCH_FIELD(initial_map.method), InitialMapMethods,
-                "P read from initial_map.file (a libmatch map, or a vertex map: one target id per "
-                "line), or built: nearest point after initial_map.align, spectral (functional map + "
-                "ZoomOut, needs landmarks), orbifold (orbifold Tutte, 3 or 4 landmark cones, closed "
-                "genus-0 meshes), hot (hyperbolic orbifold Tutte, every landmark a cone, at least 3, "
-                "closed genus-0 meshes), hot_or_spectral (both, keeping the smaller round-trip error)"),
-      TextField("initial_map.file", LIBMATCH_FIELD(initial_map.file), "P for map_file or vertex_map"),
+      BoolField(
+          "unit_area", LIBMATCH_FIELD(unit_area),
+          "true: scale both meshes to unit area (paper §5.2); false: partial matching, alpha/s, "
+          "beta and gamma/(s·s̃) (paper §6.2)"),
+      NameField(
+          "initial_map.method", LIBMATCH_FIELD(initial_map.method), InitialMapMethods,
+          "P read from initial_map.file (a libmatch map, or a vertex map: one target id per "
+          "line), or built: nearest point after initial_map.align, spectral (functional map + "
+          "ZoomOut, needs landmarks), orbifold (orbifold Tutte, 3 or 4 landmark cones, closed "
+          "genus-0 meshes), hot (hyperbolic orbifold Tutte, every landmark a cone, at least 3, "
+          "closed genus-0 meshes), hot_or_spectral (both, keeping the smaller round-trip error)"),
+      TextField("initial_map.file", LIBMATCH_FIELD(initial_map.file),
+                "P for map_file or vertex_map"),
       TextField("initial_map.reverse_file", LIBMATCH_FIELD(initial_map.reverse_file),
                 "Q for map_file (empty: nearest-point projection of the target)"),
-      BoolField("initial_map.one_based", LIBMATCH_FIELD(initial_map.one_based), "vertex_map ids are 1-based"),
-      NameField("initial_map.align", LIBMATCH_FIELD(initial_map.align),
-                [] { return Names(AlignmentChoices()); }, "rigid alignment of the source before nearest-point"),
+      BoolField("initial_map.one_based", LIBMATCH_FIELD(initial_map.one_based),
+                "vertex_map ids are 1-based"),
+      NameField(
+          "initial_map.align", LIBMATCH_FIELD(initial_map.align),
+          [] { return Names(AlignmentChoices()); },
+          "rigid alignment of the source before nearest-point"),
       BoolField("initial_map.allow_reflection", LIBMATCH_FIELD(initial_map.allow_reflection),
                 "may that alignment mirror the source"),
-      NameField("initial_map.orbifold", LIBMATCH_FIELD(initial_map.orbifold), [] { return Names(OrbifoldChoices()); },
-                "3 cones (4,4,2) or 4 cones (2,2,2,2)"),
+      NameField(
+          "initial_map.orbifold", LIBMATCH_FIELD(initial_map.orbifold),
+          [] { return Names(OrbifoldChoices()); }, "3 cones (4,4,2) or 4 cones (2,2,2,2)"),
       TextField("initial_map.landmarks", LIBMATCH_FIELD(initial_map.landmarks),
                 "landmark pairs file (\"source_vertex target_vertex\" per line, 0-based ids)"),
-      TextField("initial_map.source_landmarks", LIBMATCH_FIELD(initial_map.source_landmarks),
-                "with target_landmarks: two .vts files (SHREC'07 or FAUST_r) whose line k correspond"),
+      TextField(
+          "initial_map.source_landmarks", LIBMATCH_FIELD(initial_map.source_landmarks),
+          "with target_landmarks: two .vts files (SHREC'07 or FAUST_r) whose line k correspond"),
       TextField("initial_map.target_landmarks", LIBMATCH_FIELD(initial_map.target_landmarks),
                 "see source_landmarks"),
       IntListField("initial_map.landmark_lines", LIBMATCH_FIELD(initial_map.landmark_lines), 0,
                    "which .vts lines to use, 0-based (the first landmark is line 0; init-map "
                    "--landmark-lines alike); empty: all"),
-      IntField("initial_map.spectral.fmap_size", LIBMATCH_FIELD(initial_map.spectral.num_eigs_fmap), 2, 100000,
-               "size of the fitted functional map"),
+      IntField("initial_map.spectral.fmap_size", LIBMATCH_FIELD(initial_map.spectral.num_eigs_fmap),
+               2, 100000, "size of the fitted functional map"),
       BoolField("initial_map.spectral.zoomout", LIBMATCH_FIELD(initial_map.spectral.zoomout),
                 "refine it with ZoomOut"),
-      IntField("initial_map.spectral.zoomout_start", LIBMATCH_FIELD(initial_map.spectral.zoomout_start), 1, 100000,
+      IntField("initial_map.spectral.zoomout_start",
+               LIBMATCH_FIELD(initial_map.spectral.zoomout_start), 1, 100000,
                "ZoomOut's first basis size (≤ fmap_size)"),
-      IntField("initial_map.spectral.zoomout_end", LIBMATCH_FIELD(initial_map.spectral.zoomout_end), 1, 100000,
-               "ZoomOut's last basis size (≥ zoomout_start)"),
-      IntField("initial_map.spectral.zoomout_step", LIBMATCH_FIELD(initial_map.spectral.zoomout_step), 1, 100000,
+      IntField("initial_map.spectral.zoomout_end", LIBMATCH_FIELD(initial_map.spectral.zoomout_end),
+               1, 100000, "ZoomOut's last basis size (≥ zoomout_start)"),
+      IntField("initial_map.spectral.zoomout_step",
+               LIBMATCH_FIELD(initial_map.spectral.zoomout_step), 1, 100000,
                "basis growth per ZoomOut iteration"),
-      NameField("initial_map.spectral.landmark_guidance", LIBMATCH_FIELD(initial_map.landmark_guidance),
-                [] { return Names(LandmarkGuidanceChoices()); },
-                "moderate and strong: ZoomOut also matches landmark distances and landmark-aligned "
-                "positions and pins the landmarks (docs/init.md); select: all three, keeping the maps "
-                "with the smallest round-trip error (no ground truth used); init-map "
-                "--landmark-guidance alike"),
+      NameField(
+          "initial_map.spectral.landmark_guidance", LIBMATCH_FIELD(initial_map.landmark_guidance),
+          [] { return Names(LandmarkGuidanceChoices()); },
+          "moderate and strong: ZoomOut also matches landmark distances and landmark-aligned "
+          "positions and pins the landmarks (docs/init.md); select: all three, keeping the maps "
+          "with the smallest round-trip error (no ground truth used); init-map "
+          "--landmark-guidance alike"),
       NumberField("energy.alpha", LIBMATCH_FIELD(elastic.alpha), 0, false, "membrane weight"),
       NumberField("energy.eta", LIBMATCH_FIELD(elastic.eta), 0, false, "bending weight"),
       NumberField("energy.mu", LIBMATCH_FIELD(elastic.mu), 0, false, "Lamé coefficient mu"),
-      NumberField("energy.lambda", LIBMATCH_FIELD(elastic.lambda), 0, false, "Lamé coefficient lambda"),
+      NumberField("energy.lambda", LIBMATCH_FIELD(elastic.lambda), 0, false,
+                  "Lamé coefficient lambda"),
       NumberField("energy.epsilon", LIBMATCH_FIELD(elastic.epsilon), 0, true,
                   "det G below which -log continues linearly"),
       EnumField("energy.bending", LIBMATCH_FIELD(elastic.bending), BendingChoices(),
                 "the cosine bending energy (eq. 9) or discrete shells (eq. 8)"),
-      EnumField("energy.model", LIBMATCH_FIELD(elastic.model), DeformationModelChoices(),
-                "elastic: W_def, the thin shell; harmonic: alpha times the Dirichlet energy in place "
-                "of W_def, no bending (the RHM-style baseline, same mismatch, reversibility, "
-                "projection and schedules)"),
+      EnumField(
+          "energy.model", LIBMATCH_FIELD(elastic.model), DeformationModelChoices(),
+          "elastic: W_def, the thin shell; harmonic: alpha times the Dirichlet energy in place "
+          "of W_def, no bending (the RHM-style baseline, same mismatch, reversibility, "
+          "projection and schedules)"),
       NumberField("energy.fold_weight", LIBMATCH_FIELD(elastic.fold_weight), 0, false,
                   "weight of the fold penalty on deformed triangles whose normal opposes the other "
                   "surface's normal where they map (0 = off)"),
@@ -392,14 +416,16 @@ const std::vector<Field>& Fields() {
                   "soft landmark anchors during refinement: the initial_map landmarks pull the "
                   "deformed meshes with this weight, unit-area units (0 = off)"),
       ScheduleField("schedule.beta", LIBMATCH_FIELD(beta), nullptr, "mismatch weight schedule"),
-      ScheduleField("schedule.gamma", LIBMATCH_FIELD(gamma), nullptr, "reversibility weight schedule"),
+      ScheduleField("schedule.gamma", LIBMATCH_FIELD(gamma), nullptr,
+                    "reversibility weight schedule"),
       ScheduleField("schedule.eta", LIBMATCH_FIELD(eta), EtaScheduled,
                     "bending weight schedule (absent: constant energy.eta)"),
       IntField("iterations.max", LIBMATCH_FIELD(max_iterations), 0, kIntMax, "outer iterations K"),
       NumberField("iterations.relative_tolerance", LIBMATCH_FIELD(relative_tolerance), 0, false,
                   "stop when the relative energy decrease stays below this for iterations.patience "
                   "outer iterations, once all schedules are at their final value"),
-      IntField("iterations.patience", LIBMATCH_FIELD(patience), 1, kIntMax, "see relative_tolerance"),
+      IntField("iterations.patience", LIBMATCH_FIELD(patience), 1, kIntMax,
+               "see relative_tolerance"),
       IntField("iterations.max_failed_steps", LIBMATCH_FIELD(max_failed_steps), 1, kIntMax,
                "consecutive rejected steps before the run fails (exit code 3)"),
       BoolField("iterations.final_projection", LIBMATCH_FIELD(final_projection),
@@ -411,14 +437,16 @@ const std::vector<Field>& Fields() {
                "inner L-BFGS iterations per step"),
       IntField("solver.lm_max_iterations", LIBMATCH_FIELD(solver.lm_max_iterations), 1, kIntMax,
                "inner LM iterations per step"),
-      EnumField("solver.linear_solver", LIBMATCH_FIELD(solver.linear_solver), LinearSolverChoices(),
-                "LM's linear solver: sparse Cholesky of JᵀJ (SuiteSparse) or conjugate gradients on "
-                "the normal equations"),
-      IntField("solver.max_linear_iterations", LIBMATCH_FIELD(solver.max_linear_iterations), 1, kIntMax,
-               "cg iterations per LM iteration"),
-      NumberField("solver.initial_trust_region_radius", LIBMATCH_FIELD(solver.initial_trust_region_radius), 0,
-                  true, "LM's trust-region radius for the first step of a run; later steps start "
-                        "from the radius the previous one ended with"),
+      EnumField(
+          "solver.linear_solver", LIBMATCH_FIELD(solver.linear_solver), LinearSolverChoices(),
+          "LM's linear solver: sparse Cholesky of JᵀJ (SuiteSparse) or conjugate gradients on "
+          "the normal equations"),
+      IntField("solver.max_linear_iterations", LIBMATCH_FIELD(solver.max_linear_iterations), 1,
+               kIntMax, "cg iterations per LM iteration"),
+      NumberField("solver.initial_trust_region_radius",
+                  LIBMATCH_FIELD(solver.initial_trust_region_radius), 0, true,
+                  "LM's trust-region radius for the first step of a run; later steps start "
+                  "from the radius the previous one ended with"),
       NumberField("solver.gradient_tolerance", LIBMATCH_FIELD(solver.gradient_tolerance), 0, false,
                   "inner solver gradient tolerance"),
       NumberField("solver.function_tolerance", LIBMATCH_FIELD(solver.function_tolerance), 0, false,
@@ -432,33 +460,41 @@ const std::vector<Field>& Fields() {
       IntField("output.diagnostics_interval", LIBMATCH_FIELD(diagnostics_interval), 0, kIntMax,
                "outer iterations between map diagnostics in log.csv (curvature error, flipped "
                "triangles, area distortion of P and Q; also after the last iteration), 0 = never"),
-      BoolField("output.panel", LIBMATCH_FIELD(write_panel),
-                "write the pictures: panel.png (target | initial | result), the source textured "
-                "through the map (source_textured.obj + .mtl + PNG) and the target's normals carried "
-                "to the source (source_normals.ply)"),
+      BoolField(
+          "output.panel", LIBMATCH_FIELD(write_panel),
+          "write the pictures: panel.png (target | initial | result), the source textured "
+          "through the map (source_textured.obj + .mtl + PNG) and the target's normals carried "
+          "to the source (source_normals.ply)"),
       BoolField("output.progress", LIBMATCH_FIELD(progress), "print per-iteration progress"),
-      NameField("ground_truth.type", LIBMATCH_FIELD(ground_truth.type),
-                [] { return std::vector<std::string>{"none", "vts", "landmarks", "v2v", "map"}; },
-                "vts (FAUST_r, 1-based ids, line k <-> line k), landmarks (SHREC'07 \"vid x y z\", "
-                "0-based), v2v (one 0-based target vertex per source vertex), map (a libmatch "
-                "surface map file)"),
-      TextField("ground_truth.source", LIBMATCH_FIELD(ground_truth.source), "the source's ground-truth file"),
+      NameField(
+          "ground_truth.type", LIBMATCH_FIELD(ground_truth.type),
+          [] {
+            return std::vector<std::string>{"none", "vts", "landmarks", "v2v", "map"};
+          },
+          "vts (FAUST_r, 1-based ids, line k <-> line k), landmarks (SHREC'07 \"vid x y z\", "
+          "0-based), v2v (one 0-based target vertex per source vertex), map (a libmatch "
+          "surface map file)"),
+      TextField("ground_truth.source", LIBMATCH_FIELD(ground_truth.source),
+                "the source's ground-truth file"),
       TextField("ground_truth.target", LIBMATCH_FIELD(ground_truth.target),
                 "the target's ground-truth file (vts, landmarks)"),
       TextField("ground_truth.target_symmetric", LIBMATCH_FIELD(ground_truth.target_symmetric),
                 "FAUST .sym.vts of the target, to detect left/right flips"),
       BoolField("ground_truth.find_symmetric", LIBMATCH_FIELD(ground_truth.find_symmetric),
                 "vts: use TARGET.sym.vts beside TARGET.vts when present"),
-      IntField("ground_truth.skip_landmarks", LIBMATCH_FIELD(ground_truth.skip_landmarks), 0, kIntMax,
+      IntField("ground_truth.skip_landmarks", LIBMATCH_FIELD(ground_truth.skip_landmarks), 0,
+               kIntMax,
                "landmarks: the first lines left out of the error (they fed the initializer)"),
-      WhenMultiscale(IntListField("multiscale.levels", LIBMATCH_FIELD(multiscale.levels), 4,
-                   "vertex counts of coarser levels, coarsest first, e.g. [2000, 10000] (empty: one "
-                   "level); levels are edge-collapse simplifications keeping landmark vertices, the "
-                   "full meshes are always the last level (docs/multiscale.md)")),
-      WhenMultiscale(IntListField("multiscale.iterations", LIBMATCH_FIELD(multiscale.iterations), 1,
-                   "outer iterations per level, full meshes last (empty: 40 at the coarsest level, 15 "
-                   "at each later one); the coarsest level runs the schedules compressed into its "
-                   "first 2/3, later levels run at their final values")),
+      WhenMultiscale(IntListField(
+          "multiscale.levels", LIBMATCH_FIELD(multiscale.levels), 4,
+          "vertex counts of coarser levels, coarsest first, e.g. [2000, 10000] (empty: one "
+          "level); levels are edge-collapse simplifications keeping landmark vertices, the "
+          "full meshes are always the last level (docs/multiscale.md)")),
+      WhenMultiscale(IntListField(
+          "multiscale.iterations", LIBMATCH_FIELD(multiscale.iterations), 1,
+          "outer iterations per level, full meshes last (empty: 40 at the coarsest level, 15 "
+          "at each later one); the coarsest level runs the schedules compressed into its "
+          "first 2/3, later levels run at their final values")),
   };
   return fields;
 }
@@ -466,14 +502,27 @@ const std::vector<Field>& Fields() {
 #undef LIBMATCH_FIELD
 
 // The config fields that name files (resolved against the config file's directory), and their keys.
-const char* const kPathKeys[] = {"source", "target", "initial_map.file", "initial_map.reverse_file",
-                                 "initial_map.landmarks", "initial_map.source_landmarks",
-                                 "initial_map.target_landmarks", "ground_truth.source", "ground_truth.target",
+const char* const kPathKeys[] = {"source",
+                                 "target",
+                                 "initial_map.file",
+                                 "initial_map.reverse_file",
+                                 "initial_map.landmarks",
+                                 "initial_map.source_landmarks",
+                                 "initial_map.target_landmarks",
+                                 "ground_truth.source",
+                                 "ground_truth.target",
                                  "ground_truth.target_symmetric"};
 std::vector<std::string*> PathFields(MatchConfig& c) {
-  return {&c.source, &c.target, &c.initial_map.file, &c.initial_map.reverse_file, &c.initial_map.landmarks,
-          &c.initial_map.source_landmarks, &c.initial_map.target_landmarks, &c.ground_truth.source,
-          &c.ground_truth.target, &c.ground_truth.target_symmetric};
+  return {&c.source,
+          &c.target,
+          &c.initial_map.file,
+          &c.initial_map.reverse_file,
+          &c.initial_map.landmarks,
+          &c.initial_map.source_landmarks,
+          &c.initial_map.target_landmarks,
+          &c.ground_truth.source,
+          &c.ground_truth.target,
+          &c.ground_truth.target_symmetric};
 }
 
 std::vector<std::string> SplitKey(const std::string& key) {
@@ -517,12 +566,15 @@ void Walk(const YAML::Node& node, const std::string& prefix, const Origin& origi
           const std::function<void(const Field&, const YAML::Node&)>& visit) {
   std::map<std::string, int> seen;  // key -> line
   for (const auto& kv : node) {
-    if (!kv.first.IsScalar()) origin.Fail(prefix.empty() ? "the document" : prefix, kv.first, "has a key that is not a name");
+    if (!kv.first.IsScalar())
+      origin.Fail(prefix.empty() ? "the document" : prefix, kv.first,
+                  "has a key that is not a name");
     const std::string key = kv.first.Scalar();
     const std::string name = prefix.empty() ? key : prefix + "." + key;
     const auto [it, inserted] = seen.emplace(key, kv.first.Mark().line + 1);
     if (!inserted)
-      origin.Fail(name, kv.first, "is given twice (first on line " + std::to_string(it->second) + ")");
+      origin.Fail(name, kv.first,
+                  "is given twice (first on line " + std::to_string(it->second) + ")");
     const Field* field = nullptr;
     bool section = false;
     for (const Field& f : Fields()) {
@@ -536,7 +588,8 @@ void Walk(const YAML::Node& node, const std::string& prefix, const Origin& origi
       if (!kv.second.IsMap()) origin.Fail(name, kv.second, "is a section and must be a mapping");
       Walk(kv.second, name, origin, visit);
     } else {
-      origin.Throw(name, kv.first, "unknown key '" + name + "' (see `match --help` for the fields)");
+      origin.Throw(name, kv.first,
+                   "unknown key '" + name + "' (see `match --help` for the fields)");
     }
   }
 }
@@ -565,7 +618,8 @@ std::string DefaultText(const Field& f) {
   if (!n.IsDefined()) return "";
   if (n.IsScalar()) return n.Scalar().empty() ? "" : " (default " + Short(n.Scalar()) + ")";
   if (n.IsMap()) {
-    if (n["value"]) return " (default " + n["kind"].Scalar() + " " + Short(n["value"].Scalar()) + ")";
+    if (n["value"])
+      return " (default " + n["kind"].Scalar() + " " + Short(n["value"].Scalar()) + ")";
     return " (default " + n["kind"].Scalar() + " " + Short(n["start"].Scalar()) + " -> " +
            Short(n["end"].Scalar()) + " over " + n["iterations"].Scalar() + " iterations)";
   }
@@ -588,7 +642,8 @@ std::vector<std::string> Wrap(const std::string& text, size_t width) {
   return lines;
 }
 
-// The config in `root`, read from `path` (named in messages); relative paths resolve against `base`.
+// The config in `root`, read from `path` (named in messages); relative paths resolve against
+// `base`.
 MatchConfig ReadMatchConfig(YAML::Node root, const std::string& path, const fs::path& base,
                             const std::vector<std::string>& overrides) {
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
@@ -605,13 +660,16 @@ MatchConfig ReadMatchConfig(YAML::Node root, const std::string& path, const fs::
 
   const SpectralInitOptions& so = c.initial_map.spectral;
   if (so.zoomout_start > so.num_eigs_fmap || so.zoomout_end < so.zoomout_start)
-    throw InputError(path + ": initial_map.spectral needs zoomout_start <= fmap_size and zoomout_end >= "
+    throw InputError(path +
+                     ": initial_map.spectral needs zoomout_start <= fmap_size and zoomout_end >= "
                      "zoomout_start");
   for (size_t l = 0; l < c.multiscale.levels.size(); ++l)
     if (l > 0 && c.multiscale.levels[l] <= c.multiscale.levels[l - 1])
       throw InputError(path + ": multiscale.levels must be increasing vertex counts, each ≥ 4");
-  if (!c.multiscale.iterations.empty() && c.multiscale.iterations.size() != c.multiscale.levels.size() + 1)
-    throw InputError(path + ": multiscale.iterations needs one entry per level, the full meshes last (" +
+  if (!c.multiscale.iterations.empty() &&
+      c.multiscale.iterations.size() != c.multiscale.levels.size() + 1)
+    throw InputError(path +
+                     ": multiscale.iterations needs one entry per level, the full meshes last (" +
                      std::to_string(c.multiscale.levels.size() + 1) + " entries)");
   try {
     c.elastic.Check();
@@ -626,8 +684,10 @@ MatchConfig ReadMatchConfig(YAML::Node root, const std::string& path, const fs::
   if (c.target.empty()) throw InputError(path + ": 'target' (the target mesh) is required");
   if (c.output_directory.empty()) c.output_directory = "out/" + fs::path(path).stem().string();
   c.output_directory = Absolute(fs::current_path(), c.output_directory);
-  if ((c.initial_map.method == "map_file" || c.initial_map.method == "vertex_map") && c.initial_map.file.empty())
-    throw InputError(path + ": initial_map.method '" + c.initial_map.method + "' needs initial_map.file");
+  if ((c.initial_map.method == "map_file" || c.initial_map.method == "vertex_map") &&
+      c.initial_map.file.empty())
+    throw InputError(path + ": initial_map.method '" + c.initial_map.method +
+                     "' needs initial_map.file");
   return c;
 }
 
@@ -656,18 +716,21 @@ MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::stri
   } catch (const YAML::BadFile&) {
     throw InputError(path + ": cannot open config file");
   } catch (const YAML::ParserException& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) +
+                     ": YAML syntax error: " + e.msg);
   }
   return ReadMatchConfigChecked(root, path, fs::path(path).parent_path(), overrides);
 }
 
 MatchConfig LoadMatchConfigFromText(const std::string& yaml, const std::string& name,
-                                    const std::string& base_directory, const std::vector<std::string>& overrides) {
+                                    const std::string& base_directory,
+                                    const std::vector<std::string>& overrides) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
   } catch (const YAML::ParserException& e) {
-    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw InputError(name + ":" + std::to_string(e.mark.line + 1) +
+                     ": YAML syntax error: " + e.msg);
   }
   return ReadMatchConfigChecked(root, name, base_directory, overrides);
 }
@@ -702,7 +765,8 @@ std::string ConfigToYaml(const MatchConfig& c) {
 std::string ConfigReference() {
   std::string out =
       "Configuration fields (YAML; every field optional except source and target; paths are\n"
-      "relative to the config file; unknown or repeated keys are errors; numbers are range checked):\n";
+      "relative to the config file; unknown or repeated keys are errors; numbers are range "
+      "checked):\n";
   constexpr size_t kKeyColumn = 30, kWidth = 100;
   for (const Field& f : Fields()) {
     std::string line = "  " + f.key;

@@ -1,5 +1,6 @@
 // The matcher's configuration: every field with a default, read from YAML (yaml-cpp stays inside
-// the driver's .cc files). Unknown keys and wrong types are errors naming the key, the file and the line.
+// the driver's .cc files). Unknown keys and wrong types are errors naming the key, the file and the
+// line.
 #pragma once
 
 #include <string>
@@ -20,12 +21,13 @@ struct InitialMapConfig {
   // vertex_map: P from a vertex-to-vertex `file` (`one_based` for MATLAB-style ids);
   // spectral:   functional map + ZoomOut from landmarks (libmatch/init/spectral_init.h);
   // orbifold:   orbifold Tutte embeddings with 3 or 4 landmark cones (genus-0 closed meshes).
-  // hot:        hyperbolic orbifold Tutte embeddings, every landmark a cone (n >= 3; genus-0 closed).
-  // hot_or_spectral: hot and spectral, keeping the pair of maps with the smaller round-trip error.
+  // hot:        hyperbolic orbifold Tutte embeddings, every landmark a cone (n >= 3; genus-0
+  // closed). hot_or_spectral: hot and spectral, keeping the pair of maps with the smaller
+  // round-trip error.
   std::string method = "nearest";
   std::string file, reverse_file;
   bool one_based = false;
-  std::string align = "none";  // none | icp | landmarks | landmarks+icp (before nearest-point)
+  std::string align = "none";     // none | icp | landmarks | landmarks+icp (before nearest-point)
   bool allow_reflection = false;  // may the rigid alignment mirror the source?
   std::string orbifold = "442";   // orbifold type: 442 (3 cones) | 2222 (4 cones)
   // Landmarks: a pairs file, or two .vts files whose line k correspond.
@@ -38,15 +40,16 @@ struct InitialMapConfig {
   std::string landmark_guidance = "none";
 };
 
-
 // Coarse-to-fine matching (libmatch/multiscale): match on simplified meshes first, then prolong.
 struct MultiscaleConfig {
-  std::vector<int> levels;      // vertex counts of the coarser levels, coarsest first (empty: one level)
-  std::vector<int> iterations;  // outer iterations per level, full meshes last (empty: 40, then 15 each)
+  std::vector<int>
+      levels;  // vertex counts of the coarser levels, coarsest first (empty: one level)
+  std::vector<int>
+      iterations;  // outer iterations per level, full meshes last (empty: 40, then 15 each)
 };
 
 struct MatchConfig {
-  std::string config_path;  // the file this was read from ("" for defaults)
+  std::string config_path;     // the file this was read from ("" for defaults)
   std::string source, target;  // mesh paths (resolved against the config file's directory)
   MatchModel model = MatchModel::kBijective;
   // Scale both meshes to unit area (paper §5.2). false: partial matching — no scaling, α is divided
@@ -55,7 +58,8 @@ struct MatchConfig {
   InitialMapConfig initial_map;
   ElasticParams elastic;
   // Soft landmark anchors during refinement (energy.landmark_weight; 0 = off): the configured
-  // initial_map landmarks pull the deformed meshes, weight · Σ_k |y_{s_k} − x̃_{t_k}|² (working units).
+  // initial_map landmarks pull the deformed meshes, weight · Σ_k |y_{s_k} − x̃_{t_k}|² (working
+  // units).
   double landmark_weight = 0.0;
   Schedule beta = Schedule::Linear(1e3, 2e5, 200);
   Schedule gamma = Schedule::Constant(2e4);  // reversibility weight (bijective model)
@@ -71,7 +75,7 @@ struct MatchConfig {
   bool final_projection = false;
   int max_failed_steps = 5;  // consecutive rejected steps before the run is declared failed
   StepSolverOptions solver;
-  int threads = 0;  // 0 = all cores; used by projection and solver evaluation
+  int threads = 0;               // 0 = all cores; used by projection and solver evaluation
   std::string output_directory;  // default: out/<config file stem>
   int checkpoint_interval = 25;  // outer iterations between checkpoints (0 = never)
   int diagnostics_interval = 5;  // outer iterations between map diagnostics in the log (0 = never)
@@ -83,7 +87,8 @@ struct MatchConfig {
 
 // Reads `path`, applies `overrides` ("key.path=value", YAML scalars or flow sequences), resolves
 // relative mesh and map paths against the directory of `path`, and checks every field.
-MatchConfig LoadMatchConfig(const std::string& path, const std::vector<std::string>& overrides = {});
+MatchConfig LoadMatchConfig(const std::string& path,
+                            const std::vector<std::string>& overrides = {});
 
 // The same from YAML text in memory (e.g. the Python module's dicts): `name` stands for the file
 // in messages and config_path, and relative paths resolve against `base_directory`.

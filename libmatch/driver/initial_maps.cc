@@ -32,7 +32,8 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
                                 const TriangleMesh& target) {
   if (config.initial_map.method == "map_file" || config.initial_map.method == "vertex_map")
     return BuildInitialMaps(config, source, target, LandmarkPairs());
-  return BuildInitialMaps(config, source, target, ConfiguredLandmarks(config.initial_map, source, target));
+  return BuildInitialMaps(config, source, target,
+                          ConfiguredLandmarks(config.initial_map, source, target));
 }
 
 InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& source,
@@ -41,16 +42,19 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
   const int threads = config.threads;
   InitialMapPair maps;
   if (c.method == "map_file") {
-    maps.P = ReadSurfaceMap(c.file, source.num_vertices(), target.num_vertices(), target.num_faces());
-    maps.Q = c.reverse_file.empty()
-                 ? ProjectOnce(target.V(), source.V(), source.F(), threads)
-                 : ReadSurfaceMap(c.reverse_file, target.num_vertices(), source.num_vertices(), source.num_faces());
-    maps.description = "P from " + c.file +
-                       (c.reverse_file.empty() ? ", Q by nearest-point projection" : ", Q from " + c.reverse_file);
+    maps.P =
+        ReadSurfaceMap(c.file, source.num_vertices(), target.num_vertices(), target.num_faces());
+    maps.Q = c.reverse_file.empty() ? ProjectOnce(target.V(), source.V(), source.F(), threads)
+                                    : ReadSurfaceMap(c.reverse_file, target.num_vertices(),
+                                                     source.num_vertices(), source.num_faces());
+    maps.description =
+        "P from " + c.file +
+        (c.reverse_file.empty() ? ", Q by nearest-point projection" : ", Q from " + c.reverse_file);
     return maps;
   }
   if (c.method == "vertex_map") {
-    const Eigen::VectorXi v2v = ReadVertexMap(c.file, source.num_vertices(), target.num_vertices(), c.one_based);
+    const Eigen::VectorXi v2v =
+        ReadVertexMap(c.file, source.num_vertices(), target.num_vertices(), c.one_based);
     maps.P = SurfaceMap::FromVertexMap(v2v, target.F());
     maps.Q = ProjectOnce(target.V(), source.V(), source.F(), threads);
     maps.description = "P from vertex map " + c.file + ", Q by nearest-point projection";
@@ -65,24 +69,28 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
   options.nearest.icp.allow_reflection = c.allow_reflection;
   options.nearest.normalize_area = false;  // the driver has already normalised both meshes
   options.orbifold = ParseChoice(c.orbifold, "initial_map.orbifold", OrbifoldChoices());
-  const LandmarkGuidance guidance_choice =
-      ParseChoice(c.landmark_guidance, "initial_map.spectral.landmark_guidance", LandmarkGuidanceChoices());
+  const LandmarkGuidance guidance_choice = ParseChoice(
+      c.landmark_guidance, "initial_map.spectral.landmark_guidance", LandmarkGuidanceChoices());
   const std::vector<SpectralInitOptions> guided = DefaultGuidanceCandidates(c.spectral);
   std::string guidance;
   InitialMaps built;
   if (options.method == InitMethod::kSpectral && guidance_choice == LandmarkGuidance::kSelect) {
-    const SpectralSelection selection = SelectSpectralInitialMaps(source, target, landmarks, guided);
+    const SpectralSelection selection =
+        SelectSpectralInitialMaps(source, target, landmarks, guided);
     char text[160];
-    std::snprintf(text, sizeof text, ", landmark guidance selected: %s (round trips %.4g / %.4g / %.4g)",
-                  LandmarkGuidanceChoices()[selection.chosen].name, selection.round_trips[0], selection.round_trips[1],
-                  selection.round_trips[2]);
+    std::snprintf(text, sizeof text,
+                  ", landmark guidance selected: %s (round trips %.4g / %.4g / %.4g)",
+                  LandmarkGuidanceChoices()[selection.chosen].name, selection.round_trips[0],
+                  selection.round_trips[1], selection.round_trips[2]);
     guidance = text;
     built = selection.maps;
   } else if (options.method == InitMethod::kHotOrSpectral) {
-    const HotOrSpectralSelection selection = SelectHotOrSpectral(source, target, landmarks, options);
+    const HotOrSpectralSelection selection =
+        SelectHotOrSpectral(source, target, landmarks, options);
     char text[200];
     std::snprintf(text, sizeof text, ", selected: %s (round trips hot %.4g, spectral %.4g)",
-                  selection.chose_hot ? "hot" : "spectral", selection.hot_round_trip, selection.spectral_round_trip);
+                  selection.chose_hot ? "hot" : "spectral", selection.hot_round_trip,
+                  selection.spectral_round_trip);
     guidance = text;
     if (!selection.hot_refusal.empty()) guidance += "; hot refused: " + selection.hot_refusal;
     built = selection.maps;
@@ -97,7 +105,8 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
   maps.Q = built.backward;
   maps.description = c.method + " initial maps" + guidance;
   if (c.method == "nearest") maps.description += " (alignment: " + c.align + ")";
-  if (!landmarks.empty()) maps.description += " from " + std::to_string(landmarks.size()) + " landmarks";
+  if (!landmarks.empty())
+    maps.description += " from " + std::to_string(landmarks.size()) + " landmarks";
   return maps;
 }
 

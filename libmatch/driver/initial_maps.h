@@ -10,8 +10,8 @@
 namespace libmatch {
 
 struct InitialMapPair {
-  SurfaceMap P;  // #V rows on target faces
-  SurfaceMap Q;  // #Ṽ rows on source faces
+  SurfaceMap P;             // #V rows on target faces
+  SurfaceMap Q;             // #Ṽ rows on source faces
   std::string description;  // how they were made, for the log
 };
 

@@ -6,7 +6,8 @@ namespace libmatch {
 namespace {
 
 Schedule Compressed(Schedule s, int iterations) {
-  if (s.kind != Schedule::Kind::kConstant) s.ramp_iterations = std::min(s.ramp_iterations, std::max(2, 2 * iterations / 3));
+  if (s.kind != Schedule::Kind::kConstant)
+    s.ramp_iterations = std::min(s.ramp_iterations, std::max(2, 2 * iterations / 3));
   return s;
 }
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -39,7 +39,9 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string Join(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
+std::string Join(const std::string& dir, const char* name) {
+  return (fs::path(dir) / name).string();
+}
 
 // One line per iteration; on a terminal the line is rewritten in place.
 class Progress {
@@ -51,7 +53,9 @@ class Progress {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
     const int done = r.iteration - done_before;
     const double eta = done > 0 ? elapsed / done * (max_ - r.iteration) : 0.0;
-    std::fprintf(out_, "%siter %4d/%d  E %.6e  beta %.3g  P-changed %5d  Q-changed %5d  %5.2f s/it  ETA ≤ %.0f s%s%s",
+    std::fprintf(out_,
+                 "%siter %4d/%d  E %.6e  beta %.3g  P-changed %5d  Q-changed %5d  %5.2f s/it  ETA "
+                 "≤ %.0f s%s%s",
                  tty_ ? "\r" : "", r.iteration, max_, r.total, r.beta, r.p_changed, r.q_changed,
                  done > 0 ? elapsed / done : 0.0, eta, r.rejected ? "  [step rejected]" : "",
                  tty_ ? "\033[K" : "\n");
@@ -79,21 +83,27 @@ void AddEnergies(JsonWriter& j, const char* key, const StepEnergies& e) {
 void AddRecord(JsonWriter& j, const IterationRecord& r, int level = -1) {
   j.BeginObject();
   if (level >= 0) j.Field("level", level);
-  j.Field("iteration", r.iteration).Field("beta", r.beta).Field("gamma", r.gamma).Field("eta", r.eta);
+  j.Field("iteration", r.iteration)
+      .Field("beta", r.beta)
+      .Field("gamma", r.gamma)
+      .Field("eta", r.eta);
   j.Field("total", r.total);
   AddEnergies(j, "forward", r.forward);
   AddEnergies(j, "backward", r.backward);
   j.Field("seconds_p", r.seconds_p).Field("seconds_y", r.seconds_y);
   j.Field("seconds_q", r.seconds_q).Field("seconds_ytilde", r.seconds_ytilde);
   j.Field("p_changed", r.p_changed).Field("q_changed", r.q_changed);
-  j.Field("y_solver_iterations", r.y_solver_iterations).Field("ytilde_solver_iterations", r.ytilde_solver_iterations);
+  j.Field("y_solver_iterations", r.y_solver_iterations)
+      .Field("ytilde_solver_iterations", r.ytilde_solver_iterations);
   j.Field("rejected", r.rejected);
   if (!r.message.empty()) j.Field("message", r.message);
-  for (const auto& [key, d] : {std::pair{"diagnostics", &r.diagnostics}, std::pair{"diagnostics_rev", &r.diagnostics_reverse}})
+  for (const auto& [key, d] : {std::pair{"diagnostics", &r.diagnostics},
+                               std::pair{"diagnostics_rev", &r.diagnostics_reverse}})
     if (*d) {
       j.Key(key).BeginObject();
       j.Field("curvature_error", (*d)->curvature_error).Field("flipped", (*d)->flipped_triangles);
-      j.Field("degenerate", (*d)->degenerate_triangles).Field("area_distortion", (*d)->area_distortion_mean);
+      j.Field("degenerate", (*d)->degenerate_triangles)
+          .Field("area_distortion", (*d)->area_distortion_mean);
       j.EndObject();
     }
   j.EndObject();
@@ -101,7 +111,8 @@ void AddRecord(JsonWriter& j, const IterationRecord& r, int level = -1) {
 
 // The diagnostics columns of log.csv: empty on iterations without diagnostics.
 constexpr const char* kDiagnosticsColumns =
-    "curvature_error,flipped,degenerate,area_distortion,curvature_error_rev,flipped_rev,degenerate_rev,area_distortion_rev";
+    "curvature_error,flipped,degenerate,area_distortion,curvature_error_rev,flipped_rev,degenerate_"
+    "rev,area_distortion_rev";
 
 std::string DiagnosticsCells(const std::optional<MapDiagnostics>& d) {
   if (!d) return ",,,";
@@ -112,7 +123,8 @@ std::string DiagnosticsCells(const std::optional<MapDiagnostics>& d) {
 }
 
 // Inverse of DiagnosticsCells on the four cells from cells[first] (absent when empty).
-std::optional<MapDiagnostics> ParseDiagnostics(const std::vector<std::string>& cells, size_t first) {
+std::optional<MapDiagnostics> ParseDiagnostics(const std::vector<std::string>& cells,
+                                               size_t first) {
   if (cells.size() < first + 4 || cells[first].empty()) return std::nullopt;
   MapDiagnostics d;
   d.curvature_error = std::stod(cells[first]);
@@ -122,7 +134,8 @@ std::optional<MapDiagnostics> ParseDiagnostics(const std::vector<std::string>& c
   return d;
 }
 
-// The iteration log: one record per outer iteration and the level it ran at (0 for single-level runs).
+// The iteration log: one record per outer iteration and the level it ran at (0 for single-level
+// runs).
 struct RunLog {
   std::vector<IterationRecord> records;
   std::vector<int> levels;
@@ -136,22 +149,26 @@ void WriteLogs(const std::string& dir, const RunLog& run_log) {
   const std::vector<IterationRecord>& log = run_log.records;
   WriteFileAtomically(Join(dir, OutputFiles::kLogCsv), [&](std::ostream& out) {
     out << "iteration,beta,gamma,eta,total,membrane,bending,mismatch,reversibility,"
-           "membrane_rev,bending_rev,mismatch_rev,reversibility_rev,admissible_edges,admissible_edges_rev,"
-           "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_iterations,rejected,level,"
+           "membrane_rev,bending_rev,mismatch_rev,reversibility_rev,admissible_edges,admissible_"
+           "edges_rev,"
+           "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_"
+           "iterations,rejected,level,"
         << kDiagnosticsColumns << "\n";
     char buf[1024];
     for (size_t i = 0; i < log.size(); ++i) {
       const IterationRecord& r = log[i];
-      std::snprintf(buf, sizeof buf,
-                    "%d,%.10g,%.10g,%.10g,%.12g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d,"
-                    "%.6f,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d,%d,",
-                    r.iteration, r.beta, r.gamma, r.eta, r.total, r.forward.membrane, r.forward.bending,
-                    r.forward.mismatch, r.forward.reversibility, r.backward.membrane, r.backward.bending,
-                    r.backward.mismatch, r.backward.reversibility, r.forward.admissible_edges,
-                    r.backward.admissible_edges, r.seconds_p, r.seconds_y, r.seconds_q, r.seconds_ytilde,
-                    r.p_changed, r.q_changed, r.y_solver_iterations, r.ytilde_solver_iterations, r.rejected ? 1 : 0,
-                    run_log.levels[i]);
-      out << buf << DiagnosticsCells(r.diagnostics) << "," << DiagnosticsCells(r.diagnostics_reverse) << "\n";
+      std::snprintf(
+          buf, sizeof buf,
+          "%d,%.10g,%.10g,%.10g,%.12g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d,"
+          "%.6f,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d,%d,",
+          r.iteration, r.beta, r.gamma, r.eta, r.total, r.forward.membrane, r.forward.bending,
+          r.forward.mismatch, r.forward.reversibility, r.backward.membrane, r.backward.bending,
+          r.backward.mismatch, r.backward.reversibility, r.forward.admissible_edges,
+          r.backward.admissible_edges, r.seconds_p, r.seconds_y, r.seconds_q, r.seconds_ytilde,
+          r.p_changed, r.q_changed, r.y_solver_iterations, r.ytilde_solver_iterations,
+          r.rejected ? 1 : 0, run_log.levels[i]);
+      out << buf << DiagnosticsCells(r.diagnostics) << ","
+          << DiagnosticsCells(r.diagnostics_reverse) << "\n";
     }
   });
   JsonWriter j;
@@ -171,13 +188,15 @@ std::vector<IterationRecord> ReadLogCsv(const std::string& path, int up_to_itera
     IterationRecord r;
     int rejected = 0;
     if (std::sscanf(line.c_str(),
-                    "%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%d,%d,%lf,%lf,%lf,%lf,%d,%d,%d,%d,%d",
-                    &r.iteration, &r.beta, &r.gamma, &r.eta, &r.total, &r.forward.membrane, &r.forward.bending,
-                    &r.forward.mismatch, &r.forward.reversibility, &r.backward.membrane, &r.backward.bending,
-                    &r.backward.mismatch, &r.backward.reversibility, &r.forward.admissible_edges,
-                    &r.backward.admissible_edges, &r.seconds_p, &r.seconds_y, &r.seconds_q, &r.seconds_ytilde,
-                    &r.p_changed, &r.q_changed, &r.y_solver_iterations, &r.ytilde_solver_iterations,
-                    &rejected) != 24)
+                    "%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%d,%d,%lf,%lf,%lf,%lf,%d,%"
+                    "d,%d,%d,%d",
+                    &r.iteration, &r.beta, &r.gamma, &r.eta, &r.total, &r.forward.membrane,
+                    &r.forward.bending, &r.forward.mismatch, &r.forward.reversibility,
+                    &r.backward.membrane, &r.backward.bending, &r.backward.mismatch,
+                    &r.backward.reversibility, &r.forward.admissible_edges,
+                    &r.backward.admissible_edges, &r.seconds_p, &r.seconds_y, &r.seconds_q,
+                    &r.seconds_ytilde, &r.p_changed, &r.q_changed, &r.y_solver_iterations,
+                    &r.ytilde_solver_iterations, &rejected) != 24)
       break;
     r.rejected = rejected != 0;
     std::vector<std::string> cells;
@@ -191,9 +210,11 @@ std::vector<IterationRecord> ReadLogCsv(const std::string& path, int up_to_itera
   return log;
 }
 
-// Refuses a run whose outputs would overwrite one of its inputs (e.g. source = OUT/deformed_source.obj).
+// Refuses a run whose outputs would overwrite one of its inputs (e.g. source =
+// OUT/deformed_source.obj).
 void CheckOutputsSpareInputs(const MatchConfig& c) {
-  if (c.output_directory.empty()) throw InputError("the output directory is empty (--output or output.directory)");
+  if (c.output_directory.empty())
+    throw InputError("the output directory is empty (--output or output.directory)");
   std::error_code ec;
   if (fs::exists(c.output_directory, ec) && !fs::is_directory(c.output_directory, ec))
     throw InputError(c.output_directory + ": the output directory is a file");
@@ -223,13 +244,14 @@ struct Totals {
 // (options.stop_after, counted in *run_here) is spent. Each record is renumbered by `offset` (the
 // iterations of earlier levels), logged with its level, and passed to after_iteration with whether
 // the loop stops after it.
-void IterateLevel(Matcher& matcher, int level, int offset, int max_iterations, const RunOptions& options,
-                  int* run_here, RunLog* log,
+void IterateLevel(Matcher& matcher, int level, int offset, int max_iterations,
+                  const RunOptions& options, int* run_here, RunLog* log,
                   const std::function<void(const IterationRecord&, bool)>& after_iteration = {}) {
   Progress progress(options.progress, offset + max_iterations);
   const int done_before = offset + matcher.state().iteration;
   auto stop_requested = [&] { return options.stop && *options.stop; };
-  while (!matcher.Done() && (options.stop_after < 0 || *run_here < options.stop_after) && !stop_requested()) {
+  while (!matcher.Done() && (options.stop_after < 0 || *run_here < options.stop_after) &&
+         !stop_requested()) {
     IterationRecord rec = matcher.Iterate();
     rec.iteration += offset;
     ++*run_here;
@@ -244,9 +266,10 @@ void IterateLevel(Matcher& matcher, int level, int offset, int max_iterations, c
 struct LevelSummary {
   int level = 0, source_vertices = 0, target_vertices = 0, iterations = 0;
   std::string stop_reason;
-  double seconds_setup = 0;  // simplification (level 0: of every level) or prolongation onto this level
-  double seconds = 0;        // the iterations at this level
-  double final_total = 0;    // total energy after the level's last iteration
+  double seconds_setup =
+      0;               // simplification (level 0: of every level) or prolongation onto this level
+  double seconds = 0;  // the iterations at this level
+  double final_total = 0;  // total energy after the level's last iteration
 };
 
 struct MultiscaleOutcome {
@@ -258,8 +281,9 @@ struct MultiscaleOutcome {
 // The coarse-to-fine run (config.multiscale): simplify both meshes keeping the landmark vertices,
 // restrict the initial maps to the coarsest level, then at each level iterate with LevelConfig and
 // prolong Y, Ỹ, P, Q to the next. (Soft landmark anchors act at single-level runs only.)
-MultiscaleOutcome RunLevels(const MatchConfig& config, const TriangleMesh& source, const TriangleMesh& target,
-                            const InitialMapPair& initial, const RunOptions& options, RunLog* log,
+MultiscaleOutcome RunLevels(const MatchConfig& config, const TriangleMesh& source,
+                            const TriangleMesh& target, const InitialMapPair& initial,
+                            const RunOptions& options, RunLog* log,
                             std::vector<LevelSummary>* levels) {
   const bool bijective = config.model == MatchModel::kBijective;
   const int threads = config.threads;
@@ -273,7 +297,9 @@ MultiscaleOutcome RunLevels(const MatchConfig& config, const TriangleMesh& sourc
   const MeshHierarchy targets(target, config.multiscale.levels, keep_target, threads);
   MatchState state;
   state.P = RestrictMap(sources.coarse(0).full_vertex, target, targets.mesh(0), initial.P, threads);
-  if (bijective) state.Q = RestrictMap(targets.coarse(0).full_vertex, source, sources.mesh(0), initial.Q, threads);
+  if (bijective)
+    state.Q =
+        RestrictMap(targets.coarse(0).full_vertex, source, sources.mesh(0), initial.Q, threads);
 
   MultiscaleOutcome outcome;
   int run_here = 0;
@@ -291,11 +317,11 @@ MultiscaleOutcome RunLevels(const MatchConfig& config, const TriangleMesh& sourc
       matcher.Restore(state);
     level.seconds_setup = std::chrono::duration<double>(Clock::now() - t).count();
     if (options.progress)
-      std::fprintf(options.progress, "level %d: %d × %d vertices, at most %d iterations\n", l, level.source_vertices,
-                   level.target_vertices, level_options.max_iterations);
+      std::fprintf(options.progress, "level %d: %d × %d vertices, at most %d iterations\n", l,
+                   level.source_vertices, level.target_vertices, level_options.max_iterations);
     t = Clock::now();
-    IterateLevel(matcher, l, static_cast<int>(log->records.size()), level_options.max_iterations, options, &run_here,
-                 log);
+    IterateLevel(matcher, l, static_cast<int>(log->records.size()), level_options.max_iterations,
+                 options, &run_here, log);
     level.seconds = std::chrono::duration<double>(Clock::now() - t).count();
     level.iterations = matcher.state().iteration;
     level.final_total = log->records.empty() ? 0.0 : log->records.back().total;
@@ -348,11 +374,26 @@ MatcherOptions ToMatcherOptions(const MatchConfig& config) {
 }
 
 const std::vector<const char*>& OutputFiles::All() {
-  static const std::vector<const char*> names = {
-      kMap, kMapReverse, kInitialMap, kInitialMapReverse, kDeformedSource, kDeformedTarget, kRemeshedTarget,
-      kConfig, kLogCsv, kLogJson, kSummary, kCheckpoint, kPanel, kTexturedTarget, "target_textured.mtl",
-      "target_textured_texture.png", kTexturedSource, "source_textured.mtl", "source_textured_texture.png",
-      kNormalsSource};
+  static const std::vector<const char*> names = {kMap,
+                                                 kMapReverse,
+                                                 kInitialMap,
+                                                 kInitialMapReverse,
+                                                 kDeformedSource,
+                                                 kDeformedTarget,
+                                                 kRemeshedTarget,
+                                                 kConfig,
+                                                 kLogCsv,
+                                                 kLogJson,
+                                                 kSummary,
+                                                 kCheckpoint,
+                                                 kPanel,
+                                                 kTexturedTarget,
+                                                 "target_textured.mtl",
+                                                 "target_textured_texture.png",
+                                                 kTexturedSource,
+                                                 "source_textured.mtl",
+                                                 "source_textured_texture.png",
+                                                 kNormalsSource};
   return names;
 }
 
@@ -375,13 +416,17 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   const LoadedMesh source_in = LoadMesh(config.source);
   const LoadedMesh target_in = LoadMesh(config.target);
   const bool bijective = config.model == MatchModel::kBijective;
-  const Similarity to_unit_source = config.unit_area ? UnitAreaSimilarity(source_in.mesh) : Similarity();
-  const Similarity to_unit_target = config.unit_area ? UnitAreaSimilarity(target_in.mesh) : Similarity();
+  const Similarity to_unit_source =
+      config.unit_area ? UnitAreaSimilarity(source_in.mesh) : Similarity();
+  const Similarity to_unit_target =
+      config.unit_area ? UnitAreaSimilarity(target_in.mesh) : Similarity();
   const TriangleMesh source = source_in.mesh.WithVertices(to_unit_source.Apply(source_in.mesh.V()));
   const TriangleMesh target = target_in.mesh.WithVertices(to_unit_target.Apply(target_in.mesh.V()));
   if (options.progress)
-    for (const auto& [name, mesh] : {std::pair{"source", &source_in}, std::pair{"target", &target_in}})
-      for (const std::string& w : mesh->warnings) std::fprintf(options.progress, "warning: %s mesh: %s\n", name, w.c_str());
+    for (const auto& [name, mesh] :
+         {std::pair{"source", &source_in}, std::pair{"target", &target_in}})
+      for (const std::string& w : mesh->warnings)
+        std::fprintf(options.progress, "warning: %s mesh: %s\n", name, w.c_str());
 
   // Every input is read and checked before anything in the output directory is touched: a
   // refused run leaves an earlier result there as it was.
@@ -399,21 +444,25 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
     });
   }
   matcher.Initialize(initial.P, initial.Q);
-  if (config.landmark_weight > 0.0) matcher.SetLandmarkAnchors(ConfiguredLandmarks(config.initial_map, source, target).pairs);
+  if (config.landmark_weight > 0.0)
+    matcher.SetLandmarkAnchors(ConfiguredLandmarks(config.initial_map, source, target).pairs);
   summary.initial = matcher.EvaluateCurrent();
   const std::string checkpoint = Join(dir, OutputFiles::kCheckpoint);
   if (options.resume) {
     if (!fs::exists(checkpoint))
-      throw InputError("--resume: there is no checkpoint " + checkpoint + " (run without --resume to start)");
-    matcher.Restore(LoadCheckpoint(checkpoint, fingerprint, source.num_vertices(), source.num_faces(),
-                                   bijective ? target.num_vertices() : 0, target.num_faces()));
+      throw InputError("--resume: there is no checkpoint " + checkpoint +
+                       " (run without --resume to start)");
+    matcher.Restore(LoadCheckpoint(checkpoint, fingerprint, source.num_vertices(),
+                                   source.num_faces(), bijective ? target.num_vertices() : 0,
+                                   target.num_faces()));
   }
 
   RunLog log;
   std::vector<LevelSummary> levels;
   fs::create_directories(dir);
   if (options.resume) {
-    for (const IterationRecord& r : ReadLogCsv(Join(dir, OutputFiles::kLogCsv), matcher.state().iteration))
+    for (const IterationRecord& r :
+         ReadLogCsv(Join(dir, OutputFiles::kLogCsv), matcher.state().iteration))
       log.Add(r, 0);
     if (options.progress)
       std::fprintf(options.progress, "resuming from %s at iteration %d\n", checkpoint.c_str(),
@@ -421,21 +470,26 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   } else {
     RemoveEarlierResults(dir);  // the directory then holds this run only, even if it fails
     if (options.progress)
-      std::fprintf(options.progress, "%s → %s (%s model, %d × %d vertices, %zu coarser levels); initial map: %s; E0 = %.6e\n",
-                   config.source.c_str(), config.target.c_str(), bijective ? "bijective" : "injective",
-                   source.num_vertices(), target.num_vertices(), config.multiscale.levels.size(),
-                   initial.description.c_str(), summary.initial.total);
+      std::fprintf(
+          options.progress,
+          "%s → %s (%s model, %d × %d vertices, %zu coarser levels); initial map: %s; E0 = %.6e\n",
+          config.source.c_str(), config.target.c_str(), bijective ? "bijective" : "injective",
+          source.num_vertices(), target.num_vertices(), config.multiscale.levels.size(),
+          initial.description.c_str(), summary.initial.total);
   }
   WriteFileAtomically(Join(dir, OutputFiles::kConfig), [&](std::ostream& out) { out << resolved; });
-  WriteSurfaceMap(Join(dir, OutputFiles::kInitialMap), initial.P, target.num_vertices(), target.num_faces());
+  WriteSurfaceMap(Join(dir, OutputFiles::kInitialMap), initial.P, target.num_vertices(),
+                  target.num_faces());
   if (bijective)
-    WriteSurfaceMap(Join(dir, OutputFiles::kInitialMapReverse), initial.Q, source.num_vertices(), source.num_faces());
+    WriteSurfaceMap(Join(dir, OutputFiles::kInitialMapReverse), initial.Q, source.num_vertices(),
+                    source.num_faces());
 
   const int first_iteration = matcher.state().iteration;
   int run_here = 0;
   MatchState result;
   if (multiscale) {
-    const MultiscaleOutcome outcome = RunLevels(config, source, target, initial, options, &log, &levels);
+    const MultiscaleOutcome outcome =
+        RunLevels(config, source, target, initial, options, &log, &levels);
     result = outcome.state;
     summary.finished = outcome.finished;
     summary.stop_reason = outcome.stop_reason;
@@ -443,7 +497,8 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   } else {
     IterateLevel(matcher, 0, 0, config.max_iterations, options, &run_here, &log,
                  [&](const IterationRecord& rec, bool stopping) {
-                   if (config.checkpoint_interval > 0 && (rec.iteration % config.checkpoint_interval == 0 || stopping)) {
+                   if (config.checkpoint_interval > 0 &&
+                       (rec.iteration % config.checkpoint_interval == 0 || stopping)) {
                      SaveCheckpoint(checkpoint, matcher.state(), fingerprint);
                      WriteLogs(dir, log);
                    }
@@ -452,7 +507,8 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
     summary.finished = matcher.Done();
     summary.stop_reason = summary.finished ? matcher.StopReason() : "stopped on request";
     if (!summary.finished && config.checkpoint_interval > 0 && run_here == 0 && !options.resume)
-      SaveCheckpoint(checkpoint, matcher.state(), fingerprint);  // stopped before the first iteration
+      SaveCheckpoint(checkpoint, matcher.state(),
+                     fingerprint);  // stopped before the first iteration
     if (summary.finished && config.final_projection) matcher.ProjectFinal();
     result = matcher.state();
   }
@@ -464,10 +520,13 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   const MatchState& s = result;
   WriteSurfaceMap(Join(dir, OutputFiles::kMap), s.P, target.num_vertices(), target.num_faces());
   WriteMesh(Join(dir, OutputFiles::kDeformedSource), to_unit_target.Inverse(s.Y), source.F());
-  WriteMesh(Join(dir, OutputFiles::kRemeshedTarget), s.P.Apply(target_in.mesh.V(), target.F()), source.F());
+  WriteMesh(Join(dir, OutputFiles::kRemeshedTarget), s.P.Apply(target_in.mesh.V(), target.F()),
+            source.F());
   if (bijective) {
-    WriteSurfaceMap(Join(dir, OutputFiles::kMapReverse), s.Q, source.num_vertices(), source.num_faces());
-    WriteMesh(Join(dir, OutputFiles::kDeformedTarget), to_unit_source.Inverse(s.Ytilde), target.F());
+    WriteSurfaceMap(Join(dir, OutputFiles::kMapReverse), s.Q, source.num_vertices(),
+                    source.num_faces());
+    WriteMesh(Join(dir, OutputFiles::kDeformedTarget), to_unit_source.Inverse(s.Ytilde),
+              target.F());
   }
   const double seconds_matching = std::chrono::duration<double>(Clock::now() - start).count();
 
@@ -475,12 +534,13 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   EvaluationOptions eval_options;
   eval_options.geodesic.threads = config.threads;  // 0 = all cores, as everywhere
   eval_options.partial = !config.unit_area;
-  const MapEvaluation initial_eval =
-      EvaluateMap(source, target, initial.P, gt ? &*gt : nullptr, bijective ? &initial.Q : nullptr, eval_options);
-  const MapEvaluation final_eval =
-      EvaluateMap(source, target, s.P, gt ? &*gt : nullptr, bijective ? &s.Q : nullptr, eval_options);
+  const MapEvaluation initial_eval = EvaluateMap(source, target, initial.P, gt ? &*gt : nullptr,
+                                                 bijective ? &initial.Q : nullptr, eval_options);
+  const MapEvaluation final_eval = EvaluateMap(source, target, s.P, gt ? &*gt : nullptr,
+                                               bijective ? &s.Q : nullptr, eval_options);
   WriteEvaluations({{"initial", initial_eval}, {"result", final_eval}}, Join(dir, "evaluation"));
-  if (options.progress) std::fprintf(options.progress, "result: %s\n", FormatEvaluation(final_eval).c_str());
+  if (options.progress)
+    std::fprintf(options.progress, "result: %s\n", FormatEvaluation(final_eval).c_str());
 
   // Pictures: the panel target | initial | result, the texture and the normals carried through P.
   if (config.write_panel) {
@@ -492,11 +552,14 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
       return std::string(text);
     };
     PanelOptions panel;
-    panel.captions = {"target", caption("initial map", initial_eval), caption("result", final_eval)};
-    WritePanel(Join(dir, OutputFiles::kPanel), source_in.mesh, target_in.mesh, &initial.P, s.P, panel);
+    panel.captions = {"target", caption("initial map", initial_eval),
+                      caption("result", final_eval)};
+    WritePanel(Join(dir, OutputFiles::kPanel), source_in.mesh, target_in.mesh, &initial.P, s.P,
+               panel);
     const Eigen::MatrixX2d target_uv = PlanarProjectionUV(target_in.mesh.V());
     const Image texture = MakeCheckerTexture(1024, DefaultCheckerCells(target.num_vertices()));
-    WriteTexturedObj(Join(dir, OutputFiles::kTexturedTarget), target_in.mesh.V(), target.F(), target_uv, texture);
+    WriteTexturedObj(Join(dir, OutputFiles::kTexturedTarget), target_in.mesh.V(), target.F(),
+                     target_uv, texture);
     WriteTexturedObj(Join(dir, OutputFiles::kTexturedSource), source_in.mesh.V(), source.F(),
                      TransferUV(s.P, target_uv, target.F()), texture);
     WriteColoredPly(Join(dir, OutputFiles::kNormalsSource), source_in.mesh.V(), source.F(),
@@ -529,9 +592,13 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
     j.Key("levels").BeginArray();
     for (const LevelSummary& l : levels) {
       j.BeginObject();
-      j.Field("level", l.level).Field("source_vertices", l.source_vertices).Field("target_vertices", l.target_vertices);
+      j.Field("level", l.level)
+          .Field("source_vertices", l.source_vertices)
+          .Field("target_vertices", l.target_vertices);
       j.Field("iterations", l.iterations).Field("stop_reason", l.stop_reason);
-      j.Field("seconds_setup", l.seconds_setup).Field("seconds", l.seconds).Field("final_total", l.final_total);
+      j.Field("seconds_setup", l.seconds_setup)
+          .Field("seconds", l.seconds)
+          .Field("final_total", l.final_total);
       j.EndObject();
     }
     j.EndArray();

@@ -14,8 +14,8 @@
 namespace libmatch {
 
 struct RunOptions {
-  bool resume = false;            // continue from <output>/checkpoint.txt (an InputError when absent)
-  std::FILE* progress = stderr;   // progress lines (an updating line when a terminal); null: quiet
+  bool resume = false;  // continue from <output>/checkpoint.txt (an InputError when absent)
+  std::FILE* progress = stderr;  // progress lines (an updating line when a terminal); null: quiet
   // Stop after this many outer iterations of this invocation (simulates a killed run in tests;
   // -1 = no limit). The checkpoint is written before stopping.
   int stop_after = -1;
@@ -48,18 +48,18 @@ struct OutputFiles {
   static constexpr const char* kMapReverse = "map_reverse.txt";
   static constexpr const char* kInitialMap = "initial_map.txt";
   static constexpr const char* kInitialMapReverse = "initial_map_reverse.txt";
-  static constexpr const char* kDeformedSource = "deformed_source.obj";   // Y, target units
-  static constexpr const char* kDeformedTarget = "deformed_target.obj";   // Ỹ, source units
-  static constexpr const char* kRemeshedTarget = "remeshed_target.obj";   // P X̃ on the source mesh
-  static constexpr const char* kConfig = "config.yaml";                   // resolved config
+  static constexpr const char* kDeformedSource = "deformed_source.obj";  // Y, target units
+  static constexpr const char* kDeformedTarget = "deformed_target.obj";  // Ỹ, source units
+  static constexpr const char* kRemeshedTarget = "remeshed_target.obj";  // P X̃ on the source mesh
+  static constexpr const char* kConfig = "config.yaml";                  // resolved config
   static constexpr const char* kLogCsv = "log.csv";
   static constexpr const char* kLogJson = "log.json";
   static constexpr const char* kSummary = "summary.json";
   static constexpr const char* kCheckpoint = "checkpoint.txt";
-  static constexpr const char* kPanel = "panel.png";                       // target | initial | result
-  static constexpr const char* kTexturedTarget = "target_textured.obj";    // + .mtl + _texture.png
-  static constexpr const char* kTexturedSource = "source_textured.obj";    // UVs carried through P
-  static constexpr const char* kNormalsSource = "source_normals.ply";      // target normals via P
+  static constexpr const char* kPanel = "panel.png";  // target | initial | result
+  static constexpr const char* kTexturedTarget = "target_textured.obj";  // + .mtl + _texture.png
+  static constexpr const char* kTexturedSource = "source_textured.obj";  // UVs carried through P
+  static constexpr const char* kNormalsSource = "source_normals.ply";    // target normals via P
   // evaluation/{initial,result}/summary.json + CSV curves, evaluation/comparison.csv
 
   // Every file name above, with the .mtl and texture images of the textured OBJs.

@@ -17,7 +17,8 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 }  // namespace
 
-Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target, const MatcherOptions& options)
+Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
+                 const MatcherOptions& options)
     : source_(source), target_(target), options_(options) {
   if (!options_.unit_area) {
     // Partial matching (paper §6.2): no rescaling, so the weights absorb the areas instead.
@@ -33,7 +34,9 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target, const M
   }
   if (options_.diagnostics_interval > 0) {
     diagnose_p_ = std::make_unique<MapDiagnosticsEvaluator>(source_, target_, !options_.unit_area);
-    if (bijective()) diagnose_q_ = std::make_unique<MapDiagnosticsEvaluator>(target_, source_, !options_.unit_area);
+    if (bijective())
+      diagnose_q_ =
+          std::make_unique<MapDiagnosticsEvaluator>(target_, source_, !options_.unit_area);
   }
 }
 
@@ -53,7 +56,8 @@ void Matcher::Initialize(const SurfaceMap& P, const SurfaceMap& Q) {
 
 void Matcher::Restore(const MatchState& state) {
   if (state.Y.rows() != source_.num_vertices() || state.P.size() != source_.num_vertices() ||
-      (bijective() && (state.Ytilde.rows() != target_.num_vertices() || state.Q.size() != target_.num_vertices())))
+      (bijective() &&
+       (state.Ytilde.rows() != target_.num_vertices() || state.Q.size() != target_.num_vertices())))
     throw InputError("checkpoint does not match the meshes of this run");
   state_ = state;
 }
@@ -61,18 +65,21 @@ void Matcher::Restore(const MatchState& state) {
 void Matcher::SetLandmarkAnchors(const std::vector<std::pair<int, int>>& pairs) {
   for (const auto& [s, t] : pairs)
     if (s < 0 || s >= source_.num_vertices() || t < 0 || t >= target_.num_vertices())
-      throw InputError("landmark anchor (" + std::to_string(s) + ", " + std::to_string(t) + ") is outside the meshes");
+      throw InputError("landmark anchor (" + std::to_string(s) + ", " + std::to_string(t) +
+                       ") is outside the meshes");
   landmarks_ = pairs;
 }
 
-// One deformation step of Algorithm 1 on `rest`, the other mesh being `other`: anchors = map·X_other
-// (P X̃ for the Y-step, Q X for the Ỹ-step), the reverse term reverse_map·Y ≈ X_other, and the
-// optional fold penalty (normals of `other` where map sends each triangle) and landmark anchors
-// (landmarks: (vertex of rest, vertex of other) pairs).
-static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& other, const SurfaceMap& map,
-                                const SurfaceMap* reverse_map, const ElasticParams& elastic, double alpha_scale,
-                                double beta, double gamma, double eta,
-                                const std::vector<std::pair<int, int>>& landmarks, double landmark_weight) {
+// One deformation step of Algorithm 1 on `rest`, the other mesh being `other`: anchors =
+// map·X_other (P X̃ for the Y-step, Q X for the Ỹ-step), the reverse term reverse_map·Y ≈ X_other,
+// and the optional fold penalty (normals of `other` where map sends each triangle) and landmark
+// anchors (landmarks: (vertex of rest, vertex of other) pairs).
+static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& other,
+                                const SurfaceMap& map, const SurfaceMap* reverse_map,
+                                const ElasticParams& elastic, double alpha_scale, double beta,
+                                double gamma, double eta,
+                                const std::vector<std::pair<int, int>>& landmarks,
+                                double landmark_weight) {
   DeformationStep step;
   step.rest = &rest;
   step.elastic = elastic;
@@ -108,14 +115,15 @@ IterationRecord Matcher::Weights(int iteration) const {
 
 DeformationStep Matcher::ForwardStep(const IterationRecord& w) const {
   return MakeStep(source_, target_, state_.P, bijective() ? &state_.Q : nullptr, options_.elastic,
-                  alpha_scale_source_, w.beta, w.gamma, w.eta, landmarks_, options_.landmark_weight * weight_scale_);
+                  alpha_scale_source_, w.beta, w.gamma, w.eta, landmarks_,
+                  options_.landmark_weight * weight_scale_);
 }
 
 DeformationStep Matcher::BackwardStep(const IterationRecord& w) const {
   std::vector<std::pair<int, int>> reversed;
   for (const auto& [s, t] : landmarks_) reversed.emplace_back(t, s);
-  return MakeStep(target_, source_, state_.Q, &state_.P, options_.elastic, alpha_scale_target_, w.beta, w.gamma,
-                  w.eta, reversed, options_.landmark_weight * weight_scale_);
+  return MakeStep(target_, source_, state_.Q, &state_.P, options_.elastic, alpha_scale_target_,
+                  w.beta, w.gamma, w.eta, reversed, options_.landmark_weight * weight_scale_);
 }
 
 void Matcher::EvaluateInto(IterationRecord* rec) const {
@@ -127,8 +135,8 @@ void Matcher::EvaluateInto(IterationRecord* rec) const {
   }
 }
 
-bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y, double* radius,
-                        int* iterations, double* seconds, std::string* message) {
+bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y,
+                        double* radius, int* iterations, double* seconds, std::string* message) {
   const auto start = std::chrono::steady_clock::now();
   StepSolverOptions options = options_.solver;
   if (*radius > 0) options.initial_trust_region_radius = *radius;
@@ -148,15 +156,17 @@ bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, 
 int Matcher::ProjectP(double beta, double gamma) {
   ProjectionStats stats;
   if (bijective()) onto_target_->SetSecondary(state_.Ytilde);
-  state_.P = onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr, bijective() ? beta : 1.0, gamma,
-                                   &state_.P, options_.threads, &stats);
+  state_.P =
+      onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr,
+                            bijective() ? beta : 1.0, gamma, &state_.P, options_.threads, &stats);
   return stats.rows_changed_face;
 }
 
 int Matcher::ProjectQ(double beta, double gamma) {
   ProjectionStats stats;
   onto_source_->SetSecondary(state_.Y);
-  state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), beta, gamma, &state_.Q, options_.threads, &stats);
+  state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), beta, gamma, &state_.Q,
+                                   options_.threads, &stats);
   return stats.rows_changed_face;
 }
 
@@ -187,8 +197,9 @@ IterationRecord Matcher::Iterate() {
     t = std::chrono::steady_clock::now();
     rec.q_changed = ProjectQ(rec.beta, rec.gamma);
     rec.seconds_q = Seconds(t);
-    all_steps_ok &= SolveInto(*backward_, BackwardStep(rec), &state_.Ytilde, &state_.radius_backward,
-                              &rec.ytilde_solver_iterations, &rec.seconds_ytilde, &rec.message);
+    all_steps_ok &=
+        SolveInto(*backward_, BackwardStep(rec), &state_.Ytilde, &state_.radius_backward,
+                  &rec.ytilde_solver_iterations, &rec.seconds_ytilde, &rec.message);
   }
 
   // Energies of the final state of this iteration, all terms with the same P, Q, Y, Ỹ.
@@ -202,11 +213,14 @@ IterationRecord Matcher::Iterate() {
 
   // Stopping rule: relative decrease below tolerance for `patience` iterations, counted only once
   // the schedules have stopped moving the energy landscape.
-  const bool schedules_final =
-      options_.beta.Finished(k) && (!bijective() || options_.gamma.Finished(k)) && options_.eta.Finished(k);
+  const bool schedules_final = options_.beta.Finished(k) &&
+                               (!bijective() || options_.gamma.Finished(k)) &&
+                               options_.eta.Finished(k);
   if (k > 0 && schedules_final && !rec.rejected) {
-    const double decrease = (state_.last_energy - rec.total) / std::max(std::abs(state_.last_energy), 1e-300);
-    state_.small_decrease_streak = decrease < options_.relative_tolerance ? state_.small_decrease_streak + 1 : 0;
+    const double decrease =
+        (state_.last_energy - rec.total) / std::max(std::abs(state_.last_energy), 1e-300);
+    state_.small_decrease_streak =
+        decrease < options_.relative_tolerance ? state_.small_decrease_streak + 1 : 0;
   }
   if (!rec.rejected) state_.last_energy = rec.total;
   state_.iteration = k + 1;
@@ -218,19 +232,22 @@ IterationRecord Matcher::Iterate() {
 }
 
 bool Matcher::Done() const {
-  return state_.iteration >= options_.max_iterations || state_.small_decrease_streak >= options_.patience;
+  return state_.iteration >= options_.max_iterations ||
+         state_.small_decrease_streak >= options_.patience;
 }
 
 std::string Matcher::StopReason() const {
   if (state_.small_decrease_streak >= options_.patience)
-    return "converged: relative energy decrease below " + std::to_string(options_.relative_tolerance) +
-           " for " + std::to_string(options_.patience) + " iterations";
+    return "converged: relative energy decrease below " +
+           std::to_string(options_.relative_tolerance) + " for " +
+           std::to_string(options_.patience) + " iterations";
   if (state_.iteration >= options_.max_iterations)
     return "reached the iteration limit (" + std::to_string(options_.max_iterations) + ")";
   return "running";
 }
 
-void Matcher::Run(const std::function<void(const IterationRecord&, const MatchState&)>& on_iteration) {
+void Matcher::Run(
+    const std::function<void(const IterationRecord&, const MatchState&)>& on_iteration) {
   while (!Done()) {
     const IterationRecord rec = Iterate();
     if (on_iteration) on_iteration(rec, state_);
@@ -244,6 +261,8 @@ IterationRecord Matcher::EvaluateCurrent() const {
   return rec;
 }
 
-void Matcher::SetStepObserver(std::function<void(StepReport*)> observer) { step_observer_ = std::move(observer); }
+void Matcher::SetStepObserver(std::function<void(StepReport*)> observer) {
+  step_observer_ = std::move(observer);
+}
 
 }  // namespace libmatch

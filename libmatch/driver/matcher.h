@@ -48,9 +48,9 @@ struct MatcherOptions {
   // consecutive outer iterations once every schedule has reached its final value.
   double relative_tolerance = 1e-5;
   int patience = 3;
-  int max_failed_steps = 5;   // consecutive rejected iterations before SolveError
-  StepSolverOptions solver;   // path (L-BFGS / LM), linear solver, iteration caps, threads
-  int threads = 0;            // projections; 0 = all cores
+  int max_failed_steps = 5;  // consecutive rejected iterations before SolveError
+  StepSolverOptions solver;  // path (L-BFGS / LM), linear solver, iteration caps, threads
+  int threads = 0;           // projections; 0 = all cores
   // Map diagnostics (curvature error, flips, area distortion) every this many iterations and at
   // the last one; 0 = never.
   int diagnostics_interval = 5;
@@ -60,12 +60,12 @@ struct MatcherOptions {
 
 // Everything that determines the rest of a run: saving and restoring it resumes exactly.
 struct MatchState {
-  int iteration = 0;      // outer iterations completed
-  Vertices Y;             // #V×3 deformed source
-  Vertices Ytilde;        // #Ṽ×3 deformed target (bijective model; empty for injective)
-  SurfaceMap P;           // #V rows on target faces
-  SurfaceMap Q;           // #Ṽ rows on source faces (bijective model)
-  double last_energy = 0; // total energy after the last completed iteration (0 before the first)
+  int iteration = 0;       // outer iterations completed
+  Vertices Y;              // #V×3 deformed source
+  Vertices Ytilde;         // #Ṽ×3 deformed target (bijective model; empty for injective)
+  SurfaceMap P;            // #V rows on target faces
+  SurfaceMap Q;            // #Ṽ rows on source faces (bijective model)
+  double last_energy = 0;  // total energy after the last completed iteration (0 before the first)
   int small_decrease_streak = 0;
   int failed_step_streak = 0;
   // LM trust-region radii at the end of the last Y- and Ỹ-steps (0: not yet solved). Each step
@@ -77,14 +77,14 @@ struct MatchState {
 struct IterationRecord {
   int iteration = 0;  // 1-based
   double beta = 0, gamma = 0, eta = 0;
-  StepEnergies forward;   // Y-step terms: W_def(X,Y), β‖PX̃−Y‖², γ‖QY−X̃‖²
+  StepEnergies forward;  // Y-step terms: W_def(X,Y), β‖PX̃−Y‖², γ‖QY−X̃‖²
   StepEnergies backward;  // Ỹ-step terms: W_def(X̃,Ỹ), β‖QX−Ỹ‖², γ‖PỸ−X‖² (bijective)
-  double total = 0;       // E_inj or E_bij after the iteration
+  double total = 0;  // E_inj or E_bij after the iteration
   double seconds_p = 0, seconds_y = 0, seconds_q = 0, seconds_ytilde = 0;
   int p_changed = 0, q_changed = 0;  // rows whose face changed in the projection
   int y_solver_iterations = 0, ytilde_solver_iterations = 0;
-  bool rejected = false;      // a deformation step failed; its previous value was kept
-  std::string message;        // the failure message when rejected
+  bool rejected = false;  // a deformation step failed; its previous value was kept
+  std::string message;    // the failure message when rejected
   // Curvature error, flips and area distortion of P (and Q) after this iteration: every
   // options.diagnostics_interval iterations and at the last one (absent otherwise).
   std::optional<MapDiagnostics> diagnostics, diagnostics_reverse;
@@ -134,15 +134,15 @@ class Matcher {
   void EvaluateInto(IterationRecord* rec) const;  // rec->forward/backward/total at the state
   int ProjectP(double beta, double gamma);        // P-step; returns the rows whose face changed
   int ProjectQ(double beta, double gamma);        // Q-step (bijective model)
-  bool SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y, double* radius,
-                 int* iterations, double* seconds, std::string* message);
+  bool SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y,
+                 double* radius, int* iterations, double* seconds, std::string* message);
 
   const TriangleMesh& source_;
   const TriangleMesh& target_;
   MatcherOptions options_;
   double alpha_scale_source_ = 1, alpha_scale_target_ = 1, weight_scale_ = 1;  // partial matching
-  std::unique_ptr<Projector> onto_target_;  // faces of X̃, primary X̃, secondary Ỹ
-  std::unique_ptr<Projector> onto_source_;  // faces of X, primary X, secondary Y
+  std::unique_ptr<Projector> onto_target_;       // faces of X̃, primary X̃, secondary Ỹ
+  std::unique_ptr<Projector> onto_source_;       // faces of X, primary X, secondary Y
   std::unique_ptr<DeformationSolver> forward_;   // Y-steps (rest X)
   std::unique_ptr<DeformationSolver> backward_;  // Ỹ-steps (rest X̃), bijective model
   std::unique_ptr<MapDiagnosticsEvaluator> diagnose_p_, diagnose_q_;  // when diagnostics are on

@@ -6,8 +6,8 @@ namespace libmatch {
 struct Schedule {
   enum class Kind { kConstant, kLinear, kGeometric };
   Kind kind = Kind::kConstant;
-  double start = 0.0;   // value at iteration 0
-  double end = 0.0;     // value from iteration `ramp_iterations` on
+  double start = 0.0;  // value at iteration 0
+  double end = 0.0;    // value from iteration `ramp_iterations` on
   int ramp_iterations = 0;
 
   static Schedule Constant(double value) { return {Kind::kConstant, value, value, 0}; }

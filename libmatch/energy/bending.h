@@ -3,8 +3,8 @@
 // Hinge vertices (libmatch::Hinge): the edge v0→v1, opp0 completing face t = (v0, v1, opp0) and
 // opp1 completing t′ = (v1, v0, opp1). Normals n_t = (y1 − y0) × (o0 − y0),
 // n_t′ = (y0 − y1) × (o1 − y1): consistently oriented for a consistently oriented mesh.
-//   cosine (eq. 9):          term = weight · (cos θ̂ − cos θ)² l̂²/d̂,  cos θ = ⟨n_t, n_t′⟩/(|n_t||n_t′|)
-//   Discrete Shells (eq. 8): term = weight · (θ̂ − θ)² l̂²/d̂,
+//   cosine (eq. 9):          term = weight · (cos θ̂ − cos θ)² l̂²/d̂,  cos θ = ⟨n_t,
+//   n_t′⟩/(|n_t||n_t′|) Discrete Shells (eq. 8): term = weight · (θ̂ − θ)² l̂²/d̂,
 //                            θ = atan2(⟨n_t × n_t′, ê⟩, ⟨n_t, n_t′⟩) the signed dihedral angle
 // with l̂ the rest edge length and d̂ = (â_t + â_t′)/3. One residual r, ½ r² = term.
 //
@@ -128,7 +128,9 @@ inline double BendingScale(const BendingRest& rest, double weight) {
 class CosineBendingResidual {
  public:
   CosineBendingResidual(const BendingRest& rest, double weight, const char* admissible = nullptr)
-      : rest_(rest), scale_(bending_internal::BendingScale(rest, weight)), admissible_(admissible) {}
+      : rest_(rest),
+        scale_(bending_internal::BendingScale(rest, weight)),
+        admissible_(admissible) {}
 
   template <typename T>
   bool operator()(const T* y0, const T* y1, const T* o0, const T* o1, T* residual) const {
@@ -150,8 +152,11 @@ class CosineBendingResidual {
 // Discrete Shells bending (eq. 8): same blocks; jumps by 2π·scale when θ passes ±π.
 class DiscreteShellsBendingResidual {
  public:
-  DiscreteShellsBendingResidual(const BendingRest& rest, double weight, const char* admissible = nullptr)
-      : rest_(rest), scale_(bending_internal::BendingScale(rest, weight)), admissible_(admissible) {}
+  DiscreteShellsBendingResidual(const BendingRest& rest, double weight,
+                                const char* admissible = nullptr)
+      : rest_(rest),
+        scale_(bending_internal::BendingScale(rest, weight)),
+        admissible_(admissible) {}
 
   template <typename T>
   bool operator()(const T* y0, const T* y1, const T* o0, const T* o1, T* residual) const {
@@ -176,7 +181,9 @@ class BendingResidual {
  public:
   BendingResidual(BendingModel model, const BendingRest& rest, double weight,
                   const char* admissible = nullptr)
-      : model_(model), rest_(rest), scale_(bending_internal::BendingScale(rest, weight)),
+      : model_(model),
+        rest_(rest),
+        scale_(bending_internal::BendingScale(rest, weight)),
         admissible_(admissible) {}
 
   template <typename T>

@@ -12,8 +12,8 @@ namespace {
 
 void CheckDeformed(const TriangleMesh& rest, const Vertices& Y) {
   if (Y.rows() != rest.num_vertices())
-    throw InputError("deformed positions have " + std::to_string(Y.rows()) + " vertices, the rest mesh " +
-                     std::to_string(rest.num_vertices()));
+    throw InputError("deformed positions have " + std::to_string(Y.rows()) +
+                     " vertices, the rest mesh " + std::to_string(rest.num_vertices()));
   for (int i = 0; i < Y.rows(); ++i)
     if (!Y.row(i).allFinite())
       throw InputError("deformed vertex " + std::to_string(i) + " is not finite");

@@ -10,10 +10,10 @@
 namespace libmatch {
 
 struct DeformationEnergies {
-  double membrane = 0;      // W_mem = Σ_t â_t W(G_t), unweighted
-  double bending = 0;       // W_bnd of params.bending over admissible hinges, unweighted
-  double total = 0;         // W_def = alpha·membrane + eta·bending
-  int admissible_edges = 0; // hinges whose two deformed triangles are non-degenerate
+  double membrane = 0;       // W_mem = Σ_t â_t W(G_t), unweighted
+  double bending = 0;        // W_bnd of params.bending over admissible hinges, unweighted
+  double total = 0;          // W_def = alpha·membrane + eta·bending
+  int admissible_edges = 0;  // hinges whose two deformed triangles are non-degenerate
 };
 
 // rest: X (#V vertices, every rest triangle of positive area); Y: #V×3 deformed positions.

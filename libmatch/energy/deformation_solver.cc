@@ -26,7 +26,8 @@ namespace libmatch {
 // they read is the solver's, built once.
 class DeformationSolver::LmProblem final : public ceres::EvaluationCallback {
  public:
-  LmProblem(std::shared_ptr<const ShellElements> elements, const DeformationStep& step, const Vertices& Y)
+  LmProblem(std::shared_ptr<const ShellElements> elements, const DeformationStep& step,
+            const Vertices& Y)
       : elements_(*elements),
         bending_(step.elastic.eta > 0.0),
         y_(Y),

@@ -41,7 +41,8 @@ void DeformationStep::Check() const {
     throw InputError("DeformationStep.gamma must be finite and >= 0, got " + std::to_string(gamma));
   if (beta > 0.0) RequireShape(anchors, n, "DeformationStep.anchors");
   if (gamma > 0.0) {
-    if (reverse_map == nullptr) throw InputError("DeformationStep.reverse_map is null but gamma > 0");
+    if (reverse_map == nullptr)
+      throw InputError("DeformationStep.reverse_map is null but gamma > 0");
     const int m = reverse_map->size();
     RequireShape(reverse_targets, m, "DeformationStep.reverse_targets");
     if (reverse_mass.size() != m)
@@ -66,11 +67,12 @@ void DeformationStep::Check() const {
   if (!std::isfinite(landmark_weight) || landmark_weight < 0.0)
     throw InputError("DeformationStep.landmark_weight must be finite and >= 0");
   if (landmark_weight > 0.0) {
-    RequireShape(landmark_positions, static_cast<int>(landmark_vertices.size()), "DeformationStep.landmark_positions");
+    RequireShape(landmark_positions, static_cast<int>(landmark_vertices.size()),
+                 "DeformationStep.landmark_positions");
     for (int v : landmark_vertices)
       if (v < 0 || v >= n)
-        throw InputError("DeformationStep.landmark_vertices: vertex " + std::to_string(v) + " is outside [0, " +
-                         std::to_string(n) + ")");
+        throw InputError("DeformationStep.landmark_vertices: vertex " + std::to_string(v) +
+                         " is outside [0, " + std::to_string(n) + ")");
   }
 }
 

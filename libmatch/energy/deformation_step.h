@@ -16,9 +16,9 @@
 //    mismatch.h, reversibility.h) of a ceres::Problem with one 3-vector block per vertex, solved by
 //    Levenberg–Marquardt (sparse Cholesky or CGNR). Warm-started from *Y.
 // The admissible-edge mask (bending.h) is held fixed during each inner iteration of either solver
-// and refreshed after it (paper §5.2), so the energy a solver sees is continuous within an iteration.
-// SolveStep builds everything for one call; DeformationSolver (deformation_solver.h) keeps it
-// across the steps of a run.
+// and refreshed after it (paper §5.2), so the energy a solver sees is continuous within an
+// iteration. SolveStep builds everything for one call; DeformationSolver (deformation_solver.h)
+// keeps it across the steps of a run.
 #pragma once
 
 #include <Eigen/Core>
@@ -35,12 +35,12 @@ struct DeformationStep {
   const TriangleMesh* rest = nullptr;  // X: rest shape (connectivity + rest data)
   ElasticParams elastic;
   double beta = 0.0;
-  Vertices anchors;                    // #V×3: P X̃ (mass weights: rest->vertex_mass())
-  double gamma = 0.0;                  // 0 → injective model, reverse term absent
+  Vertices anchors;                         // #V×3: P X̃ (mass weights: rest->vertex_mass())
+  double gamma = 0.0;                       // 0 → injective model, reverse term absent
   const SurfaceMap* reverse_map = nullptr;  // Q: one SurfacePoint per vertex of the other mesh,
                                             //    faces of rest->F()
-  Vertices reverse_targets;            // #Ṽ×3: X̃ (what Q Y should equal)
-  Eigen::VectorXd reverse_mass;        // #Ṽ: lumped mass of the other mesh (M_X̃)
+  Vertices reverse_targets;                 // #Ṽ×3: X̃ (what Q Y should equal)
+  Eigen::VectorXd reverse_mass;             // #Ṽ: lumped mass of the other mesh (M_X̃)
   // Fold penalty (elastic.fold_weight > 0): the other surface's unit normal where each rest
   // triangle is mapped (#F×3, eval/distortion.h MappedTriangleNormals).
   Eigen::MatrixX3d fold_normals;
@@ -57,7 +57,8 @@ struct DeformationStep {
 
 struct StepEnergies {  // each term already multiplied by its weight; total = sum
   // membrane: α W_mem, or α E_D for the harmonic model; fold, landmarks: the optional terms.
-  double membrane = 0, bending = 0, mismatch = 0, reversibility = 0, fold = 0, landmarks = 0, total = 0;
+  double membrane = 0, bending = 0, mismatch = 0, reversibility = 0, fold = 0, landmarks = 0,
+         total = 0;
   int admissible_edges = 0;
 };
 
@@ -84,8 +85,8 @@ struct StepSolverOptions {
   // (the outer loop's own stopping test is relative decrease ~1e-6), so it only cuts idle
   // iterations near convergence.
   double function_tolerance = 1e-9;
-  int threads = 0;                   // 0 = all cores (util/parallel_for.h)
-  int lbfgs_rank = 20;               // L-BFGS memory (Ceres' default)
+  int threads = 0;      // 0 = all cores (util/parallel_for.h)
+  int lbfgs_rank = 20;  // L-BFGS memory (Ceres' default)
   // LM's linear solver: exact sparse Cholesky of JᵀJ (SPARSE_NORMAL_CHOLESKY, SuiteSparse), or
   // inexact steps by Jacobi-preconditioned conjugate gradients on the normal equations (CGNR),
   // capped at max_linear_iterations — cheaper per iteration, less decrease per iteration

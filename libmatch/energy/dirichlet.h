@@ -30,7 +30,9 @@ class DirichletResidual {
 
   // rest: the rest triangle (its L⁻¹ factor and area); weight: the term's weight.
   DirichletResidual(const MembraneRest& rest, double weight)
-      : linv11_(rest.linv11), linv21_(rest.linv21), linv22_(rest.linv22),
+      : linv11_(rest.linv11),
+        linv21_(rest.linv21),
+        linv22_(rest.linv22),
         scale_(std::sqrt(weight * rest.area)) {}
 
   template <typename T>

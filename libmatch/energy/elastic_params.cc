@@ -23,7 +23,8 @@ void ElasticParams::Check() const {
   RequireNonNegative(lambda, "lambda");
   RequireNonNegative(fold_weight, "fold_weight");
   if (!std::isfinite(fold_margin) || fold_margin > 1.0)
-    throw InputError("ElasticParams.fold_margin must be finite and <= 1, got " + std::to_string(fold_margin));
+    throw InputError("ElasticParams.fold_margin must be finite and <= 1, got " +
+                     std::to_string(fold_margin));
   if (mu == 0.0 && lambda == 0.0) throw InputError("ElasticParams: mu and lambda are both 0");
   if (!(epsilon > 0.0 && epsilon < std::exp(-1.0)))
     throw InputError("ElasticParams.epsilon must lie in (0, 1/e), got " + std::to_string(epsilon));

@@ -4,7 +4,7 @@
 namespace libmatch {
 
 enum class BendingModel {
-  kCosine,          // eq. 9: (cos θ̂ − cos θ)² l̂²/d̂ — periodic, robust to degenerate states (default)
+  kCosine,  // eq. 9: (cos θ̂ − cos θ)² l̂²/d̂ — periodic, robust to degenerate states (default)
   kDiscreteShells,  // eq. 8: (θ̂ − θ)² l̂²/d̂ with the signed dihedral angle (for comparison)
 };
 

@@ -140,7 +140,9 @@ struct DirichletTerm {
   double weight;  // α, or 0 for the elastic model
   int size() const { return weight > 0.0 ? static_cast<int>(elements->triangles.size()) : 0; }
   std::array<int, 3> vertices(int e) const { return elements->triangles[e]; }
-  DirichletResidual residual(int e) const { return DirichletResidual(elements->membrane[e], weight); }
+  DirichletResidual residual(int e) const {
+    return DirichletResidual(elements->membrane[e], weight);
+  }
 };
 
 // The fold penalty (fold_penalty.h): one element per triangle when elastic.fold_weight > 0.
@@ -172,7 +174,9 @@ struct LandmarkTerm {
   double weight = 0.0;
   int size() const { return static_cast<int>(landmark_vertices.size()); }
   std::array<int, 1> vertices(int e) const { return {landmark_vertices[e]}; }
-  MismatchResidual residual(int e) const { return MismatchResidual(positions.row(e).transpose(), weight); }
+  MismatchResidual residual(int e) const {
+    return MismatchResidual(positions.row(e).transpose(), weight);
+  }
 };
 
 // The family as it reads the admissible-edge mask `mask` (only bending reads one).

@@ -21,7 +21,8 @@ namespace libmatch {
 class FoldPenaltyResidual {
  public:
   // rest_area: â; target_normal: ñ (unit); margin: the signed area ratio below which the term acts.
-  FoldPenaltyResidual(double rest_area, const Eigen::Vector3d& target_normal, double margin, double weight)
+  FoldPenaltyResidual(double rest_area, const Eigen::Vector3d& target_normal, double margin,
+                      double weight)
       : normal_(target_normal / (2.0 * rest_area)),
         margin_(margin),
         scale_(std::sqrt(2.0 * weight * rest_area)) {}
@@ -39,8 +40,8 @@ class FoldPenaltyResidual {
   }
 
   // Residual block on the triangle's three vertices (3 parameters each), 1 residual.
-  static ceres::CostFunction* Create(double rest_area, const Eigen::Vector3d& target_normal, double margin,
-                                     double weight) {
+  static ceres::CostFunction* Create(double rest_area, const Eigen::Vector3d& target_normal,
+                                     double margin, double weight) {
     return new ceres::AutoDiffCostFunction<FoldPenaltyResidual, 1, 3, 3, 3>(
         new FoldPenaltyResidual(rest_area, target_normal, margin, weight));
   }

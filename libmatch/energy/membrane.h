@@ -31,10 +31,10 @@ namespace libmatch {
 // Rest data shared by both forms; throws InputError for a rest triangle of zero area.
 struct MembraneRest {
   MembraneRest(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, const Eigen::Vector3d& x2);
-  double area;                        // â
-  double ginv11, ginv12, ginv22;      // ĝ⁻¹ (symmetric)
-  double det_ginv;                    // 1 / det ĝ
-  double linv11, linv21, linv22;      // L⁻¹, lower triangular, ĝ = L Lᵀ
+  double area;                    // â
+  double ginv11, ginv12, ginv22;  // ĝ⁻¹ (symmetric)
+  double det_ginv;                // 1 / det ĝ
+  double linv11, linv21, linv22;  // L⁻¹, lower triangular, ĝ = L Lᵀ
 };
 
 namespace membrane_internal {
@@ -61,7 +61,7 @@ T SignedRootPhi(const T& u) {
   using std::sqrt;
   if (abs(u) < 1e-2) {
     // φ(1+u)/u² = Σ_{k≥0} (−1)^k u^k/(k+2); terms to u⁸ leave a relative error < 1e-17.
-    T h = T(1.0 / 10.0);  // k = 8
+    T h = T(1.0 / 10.0);                                                           // k = 8
     for (int k = 7; k >= 0; --k) h = u * h + (k % 2 == 0 ? 1.0 : -1.0) / (k + 2);  // Horner
     return u * sqrt(h);
   }

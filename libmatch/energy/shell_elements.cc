@@ -38,7 +38,8 @@ void AddShellEnergy(ceres::Problem* problem, const ShellElements& elements,
                      " entries, expected one per hinge (" + std::to_string(elements.hinges.size()) +
                      ")");
   internal::AddFamilyBlocks(internal::MembraneTerm(&elements, params), y, problem);
-  internal::AddFamilyBlocks(internal::DirichletTerm(&elements, params), y, problem);  // harmonic model
+  internal::AddFamilyBlocks(internal::DirichletTerm(&elements, params), y,
+                            problem);  // harmonic model
   internal::AddFamilyBlocks(internal::BendingTerm(&elements, params, admissible), y, problem);
 }
 

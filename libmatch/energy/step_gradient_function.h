@@ -8,10 +8,10 @@
 // energies are added in chunk order. The result is therefore bit-identical for any thread count.
 #pragma once
 
+#include <ceres/first_order_function.h>
+
 #include <memory>
 #include <vector>
-
-#include <ceres/first_order_function.h>
 
 #include "libmatch/energy/deformation_step.h"
 

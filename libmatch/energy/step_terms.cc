@@ -51,7 +51,8 @@ void StepTerms::SetCoupling(const DeformationStep& step) {
   }
   fold.normals.clear();
   if (step.elastic.fold_weight > 0.0)
-    for (int f = 0; f < step.fold_normals.rows(); ++f) fold.normals.push_back(step.fold_normals.row(f).transpose());
+    for (int f = 0; f < step.fold_normals.rows(); ++f)
+      fold.normals.push_back(step.fold_normals.row(f).transpose());
   landmarks.landmark_vertices.clear();
   landmarks.positions.resize(0, 3);
   if (step.landmark_weight > 0.0) {
@@ -64,9 +65,11 @@ void StepTerms::SetCoupling(const DeformationStep& step) {
 StepEnergies EvaluateTerms(const StepTerms& terms, const double* y) {
   StepEnergies out;
   terms.ForEach([&](const auto& family) {
-    out.*family.kEnergy += FamilyEnergy(WithMask(family, nullptr), y);  // membrane and dirichlet share a slot
+    out.*family.kEnergy +=
+        FamilyEnergy(WithMask(family, nullptr), y);  // membrane and dirichlet share a slot
   });
-  out.total = out.membrane + out.bending + out.mismatch + out.reversibility + out.fold + out.landmarks;
+  out.total =
+      out.membrane + out.bending + out.mismatch + out.reversibility + out.fold + out.landmarks;
   for (char admissible : AdmissibleHinges(*terms.elements, y)) out.admissible_edges += admissible;
   return out;
 }

@@ -42,11 +42,11 @@ struct StepTerms {
   int num_vertices = 0;
   MembraneTerm membrane;    // elastic model
   DirichletTerm dirichlet;  // harmonic model, in place of membrane and bending
-  BendingTerm bending;  // mask null; solvers apply theirs with WithMask
+  BendingTerm bending;      // mask null; solvers apply theirs with WithMask
   MismatchTerm mismatch;
   ReversibilityTerm reversibility;
-  FoldPenaltyTerm fold;     // optional (elastic.fold_weight > 0)
-  LandmarkTerm landmarks;   // optional (landmark_weight > 0)
+  FoldPenaltyTerm fold;    // optional (elastic.fold_weight > 0)
+  LandmarkTerm landmarks;  // optional (landmark_weight > 0)
 };
 
 // Throws InputError unless Y has `rows` rows, all finite (`name` names it in the message).

@@ -48,7 +48,8 @@ Eigen::VectorXd MeanCurvature(const TriangleMesh& mesh) {
       const Eigen::Vector3d to_j = x[k] - x[(k + 1) % 3], to_l = x[k] - x[(k + 2) % 3];
       K.row(i) += 0.5 * (cot[(k + 2) % 3] * to_j + cot[(k + 1) % 3] * to_l).transpose();
       if (!any_obtuse)
-        mixed_area(i) += (to_j.squaredNorm() * cot[(k + 2) % 3] + to_l.squaredNorm() * cot[(k + 1) % 3]) / 8.0;
+        mixed_area(i) +=
+            (to_j.squaredNorm() * cot[(k + 2) % 3] + to_l.squaredNorm() * cot[(k + 1) % 3]) / 8.0;
       else
         mixed_area(i) += double_area / 2.0 * (obtuse[k] ? 0.5 : 0.25);
     }
@@ -75,11 +76,12 @@ Eigen::VectorXd MeanCurvature(const TriangleMesh& mesh) {
   return H;
 }
 
-double MeanCurvatureError(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap& P,
-                          bool common_scale) {
+double MeanCurvatureError(const TriangleMesh& source, const TriangleMesh& target,
+                          const SurfaceMap& P, bool common_scale) {
   if (P.size() != source.num_vertices())
     throw InputError("mean curvature error: map has " + std::to_string(P.size()) +
-                     " rows but the source has " + std::to_string(source.num_vertices()) + " vertices");
+                     " rows but the source has " + std::to_string(source.num_vertices()) +
+                     " vertices");
   P.Check(target.num_faces(), 1e-6);
   if (!(source.total_area() > 0.0) || !(target.total_area() > 0.0))
     throw InputError("mean curvature error: a mesh has zero area");

@@ -19,7 +19,8 @@ namespace libmatch {
 // Mean curvature per vertex (#V), in 1/length units of the mesh.
 Eigen::VectorXd MeanCurvature(const TriangleMesh& mesh);
 
-// Unit area-weighted vertex normals (#V×3) of positions V with faces F (0 rows for isolated vertices).
+// Unit area-weighted vertex normals (#V×3) of positions V with faces F (0 rows for isolated
+// vertices).
 Eigen::MatrixX3d VertexNormals(const Vertices& V, const Faces& F);
 
 // ‖P H̃ − H‖_X = sqrt(Σ_i m_i ((P H̃)_i − H_i)²) with H, H̃ the mean curvatures of source and
@@ -27,7 +28,7 @@ Eigen::MatrixX3d VertexNormals(const Vertices& V, const Faces& F);
 // (so the value is dimensionless and comparable across pairs). P: #V rows on the target.
 // common_scale (partial matching, where the source is a part of the target): both meshes keep
 // their relative size and are scaled together by the target's area.
-double MeanCurvatureError(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap& P,
-                          bool common_scale = false);
+double MeanCurvatureError(const TriangleMesh& source, const TriangleMesh& target,
+                          const SurfaceMap& P, bool common_scale = false);
 
 }  // namespace libmatch

@@ -4,9 +4,9 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "libmatch/eval/curvature.h"
 #include "libmatch/eval/ground_truth.h"
@@ -22,7 +22,8 @@ void CheckShapes(const Vertices& X, const Vertices& Y, const Faces& F, const cha
     throw InputError(std::string(what) + ": " + std::to_string(X.rows()) + " rest vertices but " +
                      std::to_string(Y.rows()) + " mapped vertices");
   if (F.size() > 0 && (F.minCoeff() < 0 || F.maxCoeff() >= X.rows()))
-    throw InputError(std::string(what) + ": a face index is outside [0, " + std::to_string(X.rows()) + ")");
+    throw InputError(std::string(what) + ": a face index is outside [0, " +
+                     std::to_string(X.rows()) + ")");
 }
 
 // First fundamental form [E1 E2]ᵀ[E1 E2] of triangle f on positions P.
@@ -88,8 +89,9 @@ Eigen::VectorXd AreaDistortion(const Vertices& X, const Vertices& Y, const Faces
 Eigen::MatrixX3d MappedTriangleNormals(const TriangleMesh& source, const TriangleMesh& target,
                                        const SurfaceMap& P) {
   if (P.size() != source.num_vertices())
-    throw InputError("orientation check: map has " + std::to_string(P.size()) + " rows but the source has " +
-                     std::to_string(source.num_vertices()) + " vertices");
+    throw InputError("orientation check: map has " + std::to_string(P.size()) +
+                     " rows but the source has " + std::to_string(source.num_vertices()) +
+                     " vertices");
   P.Check(target.num_faces(), 1e-6);
   const Faces& F = source.F();
   const Faces& TF = target.F();

@@ -27,7 +27,7 @@ Eigen::VectorXd AreaDistortion(const Vertices& X, const Vertices& Y, const Faces
 struct OrientationCheck {
   Eigen::VectorXi flipped;  // #F source faces: 1 when the mapped triangle is inverted
   int num_flipped = 0;
-  int num_degenerate = 0;   // mapped triangles too small to have an orientation
+  int num_degenerate = 0;  // mapped triangles too small to have an orientation
 };
 
 // The unit normal of the target where each source triangle is mapped (#F(source)×3): the normal
@@ -38,8 +38,8 @@ Eigen::MatrixX3d MappedTriangleNormals(const TriangleMesh& source, const Triangl
                                        const SurfaceMap& P);
 
 // A mapped triangle (P's images of the three corners of source face t) is flipped when its normal
-// points against the target surface there (MappedTriangleNormals). Degenerate mapped triangles (area below
-// degenerate_ratio × the rest area) count as degenerate, not flipped.
+// points against the target surface there (MappedTriangleNormals). Degenerate mapped triangles
+// (area below degenerate_ratio × the rest area) count as degenerate, not flipped.
 OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh& target,
                                   const SurfaceMap& P, double degenerate_ratio = 1e-12);
 

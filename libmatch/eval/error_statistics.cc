@@ -20,7 +20,8 @@ double SortedQuantile(const Eigen::VectorXd& sorted, double q) {
   return (1.0 - t) * sorted(lower) + t * sorted(upper);
 }
 
-ErrorStatistics SummarizeErrors(const Eigen::VectorXd& errors, double curve_max, int curve_samples) {
+ErrorStatistics SummarizeErrors(const Eigen::VectorXd& errors, double curve_max,
+                                int curve_samples) {
   if (curve_samples < 2) throw InputError("error statistics: need at least 2 curve samples");
   if (!(curve_max > 0.0)) throw InputError("error statistics: curve maximum must be positive");
   ErrorStatistics s;
@@ -49,7 +50,8 @@ ErrorStatistics SummarizeErrors(const Eigen::VectorXd& errors, double curve_max,
   s.curve.fraction.resize(curve_samples);
   for (int k = 0; k < curve_samples; ++k) {
     const double x = s.curve.thresholds(k);
-    const auto below = std::upper_bound(sorted.data(), sorted.data() + sorted.size(), x) - sorted.data();
+    const auto below =
+        std::upper_bound(sorted.data(), sorted.data() + sorted.size(), x) - sorted.data();
     s.curve.fraction(k) = s.count > 0 ? static_cast<double>(below) / s.count : 0.0;
   }
   // Trapezoidal rule on the sampled curve.

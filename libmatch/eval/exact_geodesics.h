@@ -40,6 +40,7 @@ class ExactGeodesics {
 };
 
 // One-off: the exact geodesic distance between two surface points of `mesh`.
-double ExactGeodesicDistance(const TriangleMesh& mesh, const SurfacePoint& a, const SurfacePoint& b);
+double ExactGeodesicDistance(const TriangleMesh& mesh, const SurfacePoint& a,
+                             const SurfacePoint& b);
 
 }  // namespace libmatch

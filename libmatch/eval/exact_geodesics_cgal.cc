@@ -1,5 +1,3 @@
-#include "libmatch/eval/exact_geodesics.h"
-
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
@@ -8,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "libmatch/eval/exact_geodesics.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -69,8 +68,10 @@ struct ExactGeodesics::Impl {
   }
 };
 
-ExactGeodesics::ExactGeodesics(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>(mesh.V(), mesh.F())) {}
-ExactGeodesics::ExactGeodesics(const Vertices& V, const Faces& F) : impl_(std::make_unique<Impl>(V, F)) {}
+ExactGeodesics::ExactGeodesics(const TriangleMesh& mesh)
+    : impl_(std::make_unique<Impl>(mesh.V(), mesh.F())) {}
+ExactGeodesics::ExactGeodesics(const Vertices& V, const Faces& F)
+    : impl_(std::make_unique<Impl>(V, F)) {}
 ExactGeodesics::~ExactGeodesics() = default;
 
 Eigen::VectorXd ExactGeodesics::Distances(const SurfacePoint& source,
@@ -98,7 +99,8 @@ Eigen::VectorXd ExactGeodesics::VertexDistances(const SurfacePoint& source) {
   return d;
 }
 
-double ExactGeodesicDistance(const TriangleMesh& mesh, const SurfacePoint& a, const SurfacePoint& b) {
+double ExactGeodesicDistance(const TriangleMesh& mesh, const SurfacePoint& a,
+                             const SurfacePoint& b) {
   ExactGeodesics geodesics(mesh);
   return geodesics.Distances(a, {b})(0);
 }

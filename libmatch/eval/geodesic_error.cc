@@ -36,8 +36,9 @@ std::vector<std::vector<int>> GroupByTarget(const std::vector<SurfacePoint>& to,
 }
 
 template <typename Solver>
-void SolveGroup(Solver& solver, const std::vector<int>& group, const std::vector<SurfacePoint>& from,
-                const std::vector<SurfacePoint>& to, Eigen::VectorXd& out) {
+void SolveGroup(Solver& solver, const std::vector<int>& group,
+                const std::vector<SurfacePoint>& from, const std::vector<SurfacePoint>& to,
+                Eigen::VectorXd& out) {
   std::vector<SurfacePoint> queries;
   queries.reserve(group.size());
   for (int k : group) queries.push_back(from[k]);
@@ -50,9 +51,10 @@ void SolveGroup(Solver& solver, const std::vector<int>& group, const std::vector
 // of `out`, so the result does not depend on the schedule.
 template <typename Solver>
 void SolveAllGroups(const TriangleMesh& mesh, const std::vector<std::vector<int>>& groups,
-                    const std::vector<SurfacePoint>& from, const std::vector<SurfacePoint>& to, int threads,
-                    Eigen::VectorXd& out) {
-  const int workers = std::max(1, std::min<int>(ResolveThreads(threads), static_cast<int>(groups.size())));
+                    const std::vector<SurfacePoint>& from, const std::vector<SurfacePoint>& to,
+                    int threads, Eigen::VectorXd& out) {
+  const int workers =
+      std::max(1, std::min<int>(ResolveThreads(threads), static_cast<int>(groups.size())));
   std::atomic<size_t> next{0};
   ParallelFor(workers, workers, [&](int) {
     Solver solver(mesh);
@@ -72,13 +74,15 @@ void SolveAllGroups(const TriangleMesh& mesh, const std::vector<std::vector<int>
 // R = min(max_radius, 1.5 × largest such distance). A geodesic of length ≤ R stays in B(g, R)
 // (Euclidean ≤ geodesic), hence in the patch, so a patch distance ≤ R is the exact distance.
 // Returns the number of pairs replaced.
-int RefineGroupLocally(const TriangleMesh& mesh, const Eigen::VectorXd& longest_edge, const std::vector<int>& group,
-                       const std::vector<SurfacePoint>& from, const std::vector<SurfacePoint>& to,
-                       double max_radius, Eigen::VectorXd& distances) {
+int RefineGroupLocally(const TriangleMesh& mesh, const Eigen::VectorXd& longest_edge,
+                       const std::vector<int>& group, const std::vector<SurfacePoint>& from,
+                       const std::vector<SurfacePoint>& to, double max_radius,
+                       Eigen::VectorXd& distances) {
   std::vector<int> candidates;
   double largest = 0.0;
   for (int k : group)
-    if (distances(k) <= max_radius) candidates.push_back(k), largest = std::max(largest, distances(k));
+    if (distances(k) <= max_radius)
+      candidates.push_back(k), largest = std::max(largest, distances(k));
   if (candidates.empty()) return 0;
   const double radius = std::min(max_radius, 1.5 * largest + 1e-12);
   const Vertices& V = mesh.V();
@@ -133,9 +137,12 @@ int RefineGroupLocally(const TriangleMesh& mesh, const Eigen::VectorXd& longest_
 
 const char* GeodesicMethodName(GeodesicMethod method) {
   switch (method) {
-    case GeodesicMethod::kExact: return "exact";
-    case GeodesicMethod::kHeat: return "heat";
-    case GeodesicMethod::kAuto: return "auto";
+    case GeodesicMethod::kExact:
+      return "exact";
+    case GeodesicMethod::kHeat:
+      return "heat";
+    case GeodesicMethod::kAuto:
+      return "auto";
   }
   return "?";
 }
@@ -147,11 +154,13 @@ GeodesicMethod ParseGeodesicMethod(const std::string& name) {
   throw InputError("unknown geodesic method '" + name + "' (expected exact, heat or auto)");
 }
 
-Eigen::VectorXd PairedGeodesicDistances(const TriangleMesh& mesh, const std::vector<SurfacePoint>& from,
-                                        const std::vector<SurfacePoint>& to, GeodesicMethod method, int threads) {
+Eigen::VectorXd PairedGeodesicDistances(const TriangleMesh& mesh,
+                                        const std::vector<SurfacePoint>& from,
+                                        const std::vector<SurfacePoint>& to, GeodesicMethod method,
+                                        int threads) {
   if (from.size() != to.size())
-    throw InputError("paired geodesic distances: " + std::to_string(from.size()) + " start points but " +
-                     std::to_string(to.size()) + " end points");
+    throw InputError("paired geodesic distances: " + std::to_string(from.size()) +
+                     " start points but " + std::to_string(to.size()) + " end points");
   SurfaceMap(from).Check(mesh.num_faces(), 1e-6);
   SurfaceMap(to).Check(mesh.num_faces(), 1e-6);
   Eigen::VectorXd out(from.size());
@@ -167,7 +176,8 @@ Eigen::VectorXd PairedGeodesicDistances(const TriangleMesh& mesh, const std::vec
 }
 
 GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const SurfaceMap& P,
-                                         const GroundTruth& gt, const GeodesicErrorOptions& options) {
+                                         const GroundTruth& gt,
+                                         const GeodesicErrorOptions& options) {
   gt.Check(P.size(), target.num_faces());
   P.Check(target.num_faces(), 1e-6);
   if (!(target.total_area() > 0.0)) throw InputError("geodesic error: target has zero area");
@@ -202,12 +212,14 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
       const Vertices& V = target.V();
       const Faces& F = target.F();
       for (int f = 0; f < F.rows(); ++f)
-        longest_edge(f) = std::max({(V.row(F(f, 0)) - V.row(F(f, 1))).norm(), (V.row(F(f, 1)) - V.row(F(f, 2))).norm(),
+        longest_edge(f) = std::max({(V.row(F(f, 0)) - V.row(F(f, 1))).norm(),
+                                    (V.row(F(f, 1)) - V.row(F(f, 2))).norm(),
                                     (V.row(F(f, 2)) - V.row(F(f, 0))).norm()});
       std::atomic<int> replaced{0};
       const double radius = options.local_exact_radius / normaliser;
       ParallelFor(static_cast<int>(groups.size()), options.threads, [&](int g) {
-        replaced += RefineGroupLocally(target, longest_edge, groups[g], from, to, radius, distances);
+        replaced +=
+            RefineGroupLocally(target, longest_edge, groups[g], from, to, radius, distances);
       });
       result.locally_exact_pairs = replaced;
     }
@@ -216,8 +228,9 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
       HeatGeodesics heat(target);
       ExactGeodesics exact(target);
       const std::vector<SurfacePoint> vertices =
-          SurfaceMap::FromVertexMap(Eigen::VectorXi::LinSpaced(target.num_vertices(), 0, target.num_vertices() - 1),
-                                    target.F())
+          SurfaceMap::FromVertexMap(
+              Eigen::VectorXi::LinSpaced(target.num_vertices(), 0, target.num_vertices() - 1),
+              target.F())
               .points();
       HeatDeviation& dev = result.heat_deviation;
       double sum = 0.0, field_sum = 0.0;
@@ -251,8 +264,8 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
   for (int k = 0; k < distances.size(); ++k)
     if (std::isnan(distances(k)))
       throw SolveError(std::string("geodesic error: the ") + GeodesicMethodName(method) +
-                       " solver returned NaN for ground-truth pair " + std::to_string(k % gt.size()) +
-                       " (degenerate target mesh?)");
+                       " solver returned NaN for ground-truth pair " +
+                       std::to_string(k % gt.size()) + " (degenerate target mesh?)");
   // The heat method can return tiny negative values next to the source.
   distances = distances.cwiseMax(0.0) * normaliser;
 

@@ -15,7 +15,8 @@
 namespace libmatch {
 
 enum class GeodesicMethod {
-  kExact,  // CGAL Surface_mesh_shortest_path: exact, one sequence tree per distinct ground-truth point
+  kExact,  // CGAL Surface_mesh_shortest_path: exact, one sequence tree per distinct ground-truth
+           // point
   kHeat,   // CGAL heat method, far cheaper per distinct point, + exact local patches for short
            // distances (GeodesicErrorOptions::local_exact_radius); long distances approximate
   kAuto,   // exact up to GeodesicErrorOptions::max_exact_sources distinct points, heat beyond
@@ -45,7 +46,8 @@ struct GeodesicErrorOptions {
 
 // Geodesic distances d(from_k, to_k) on `mesh` for k = 0 … #pairs−1; one geodesic solve per
 // distinct `to` point, spread over `threads` workers. method must be kExact or kHeat.
-Eigen::VectorXd PairedGeodesicDistances(const TriangleMesh& mesh, const std::vector<SurfacePoint>& from,
+Eigen::VectorXd PairedGeodesicDistances(const TriangleMesh& mesh,
+                                        const std::vector<SurfacePoint>& from,
                                         const std::vector<SurfacePoint>& to, GeodesicMethod method,
                                         int threads = 1);
 
@@ -69,13 +71,14 @@ struct GeodesicErrorResult {
   ErrorStatistics stats;             // of `errors`
   double mean_symmetric = 0.0;       // mean of symmetric_errors (when given)
   GeodesicMethod method_used = GeodesicMethod::kExact;
-  HeatDeviation heat_deviation;      // filled when method_used == kHeat
-  int locally_exact_pairs = 0;       // heat: pairs recomputed exactly on a patch (see options)
+  HeatDeviation heat_deviation;  // filled when method_used == kHeat
+  int locally_exact_pairs = 0;   // heat: pairs recomputed exactly on a patch (see options)
 };
 
 // P: one target SurfacePoint per source vertex (#V rows). Throws InputError on mismatched inputs,
 // SolveError if a geodesic solver returns NaN (never passed on).
 GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const SurfaceMap& P,
-                                         const GroundTruth& gt, const GeodesicErrorOptions& options = {});
+                                         const GroundTruth& gt,
+                                         const GeodesicErrorOptions& options = {});
 
 }  // namespace libmatch

@@ -27,7 +27,7 @@ struct GroundTruthFiles {
 
 // std::nullopt for type "none". Throws InputError naming the file on any mismatch (ids out of
 // range, different line counts, nothing left after skipping, unknown type).
-std::optional<GroundTruth> LoadGroundTruth(const GroundTruthFiles& files, const TriangleMesh& source,
-                                           const TriangleMesh& target);
+std::optional<GroundTruth> LoadGroundTruth(const GroundTruthFiles& files,
+                                           const TriangleMesh& source, const TriangleMesh& target);
 
 }  // namespace libmatch

@@ -1,6 +1,7 @@
 // Approximate geodesic distances by the heat method (Crane, Weischedel, Wardetzky 2013; CGAL
 // Heat_method_3 on an intrinsic Delaunay triangulation of the mesh). One sparse factorisation is
-// done in the constructor; each source then costs two back-substitutions (a few ms on 10K vertices).
+// done in the constructor; each source then costs two back-substitutions (a few ms on 10K
+// vertices).
 //
 // The heat method needs vertex sources. A source in the interior of a face is handled by the
 // corner rule d(p, q) ≈ min_k (|p − c_k| + d(c_k, q)) over the face's corners c_k (exact when the

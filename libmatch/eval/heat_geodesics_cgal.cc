@@ -21,7 +21,8 @@ using Kernel = CGAL::Simple_cartesian<double>;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using VertexIndex = Mesh::Vertex_index;
 using HeatIdt =
-    CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh, CGAL::Heat_method_3::Intrinsic_Delaunay>;
+    CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh,
+                                                           CGAL::Heat_method_3::Intrinsic_Delaunay>;
 using HeatDirect =
     CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh, CGAL::Heat_method_3::Direct>;
 
@@ -63,7 +64,8 @@ HeatGeodesics::~HeatGeodesics() = default;
 
 Eigen::VectorXd HeatGeodesics::VertexDistances(int source) {
   if (source < 0 || source >= V_.rows())
-    throw InputError("heat geodesics: source vertex " + std::to_string(source) + " is out of range");
+    throw InputError("heat geodesics: source vertex " + std::to_string(source) +
+                     " is out of range");
   if (impl_->idt)
     impl_->Solve(*impl_->idt, source);
   else
@@ -76,7 +78,8 @@ Eigen::VectorXd HeatGeodesics::VertexDistances(int source) {
 Eigen::VectorXd HeatGeodesics::Distances(const SurfacePoint& source,
                                          const std::vector<SurfacePoint>& targets) {
   if (source.face < 0 || source.face >= F_.rows())
-    throw InputError("heat geodesics: source face " + std::to_string(source.face) + " is out of range");
+    throw InputError("heat geodesics: source face " + std::to_string(source.face) +
+                     " is out of range");
   for (const SurfacePoint& t : targets)
     if (t.face < 0 || t.face >= F_.rows())
       throw InputError("heat geodesics: query face " + std::to_string(t.face) + " is out of range");
@@ -103,8 +106,7 @@ Eigen::VectorXd HeatGeodesics::Distances(const SurfacePoint& source,
   }
   // A target in the source's own face is reached in a straight line.
   for (size_t j = 0; j < targets.size(); ++j)
-    if (targets[j].face == source.face)
-      out(j) = (targets[j].Evaluate(V_, F_) - p).norm();
+    if (targets[j].face == source.face) out(j) = (targets[j].Evaluate(V_, F_) - p).norm();
   return out;
 }
 

@@ -9,8 +9,8 @@
 
 namespace libmatch {
 
-MapDiagnosticsEvaluator::MapDiagnosticsEvaluator(const TriangleMesh& source, const TriangleMesh& target,
-                                                 bool common_scale)
+MapDiagnosticsEvaluator::MapDiagnosticsEvaluator(const TriangleMesh& source,
+                                                 const TriangleMesh& target, bool common_scale)
     : source_(source), target_(target), common_scale_(common_scale) {
   if (!(source.total_area() > 0.0) || !(target.total_area() > 0.0))
     throw InputError("map diagnostics: a mesh has zero area");
@@ -22,21 +22,23 @@ MapDiagnosticsEvaluator::MapDiagnosticsEvaluator(const TriangleMesh& source, con
 
 MapDiagnostics MapDiagnosticsEvaluator::Evaluate(const SurfaceMap& P) const {
   if (P.size() != source_.num_vertices())
-    throw InputError("map diagnostics: the map has " + std::to_string(P.size()) + " rows but the source has " +
-                     std::to_string(source_.num_vertices()) + " vertices");
+    throw InputError("map diagnostics: the map has " + std::to_string(P.size()) +
+                     " rows but the source has " + std::to_string(source_.num_vertices()) +
+                     " vertices");
   P.Check(target_.num_faces(), 1e-6);
   MapDiagnostics d;
   const Eigen::VectorXd pulled = P.Apply(target_curvature_, target_.F()).col(0);
   const Eigen::VectorXd mass = source_.vertex_mass() / source_.total_area();
-  d.curvature_error = std::sqrt((mass.array() * (pulled - source_curvature_).array().square()).sum());
+  d.curvature_error =
+      std::sqrt((mass.array() * (pulled - source_curvature_).array().square()).sum());
 
   const OrientationCheck orientation = CheckOrientation(source_, target_, P);
   d.flipped_triangles = orientation.num_flipped;
   d.degenerate_triangles = orientation.num_degenerate;
 
-  const Eigen::VectorXd area = AreaDistortion(source_.V(), P.Apply(target_.V(), target_.F()), source_.F(),
-                                              common_scale_ ? target_.total_area() : source_.total_area(),
-                                              target_.total_area());
+  const Eigen::VectorXd area = AreaDistortion(
+      source_.V(), P.Apply(target_.V(), target_.F()), source_.F(),
+      common_scale_ ? target_.total_area() : source_.total_area(), target_.total_area());
   double sum = 0.0;
   int finite = 0;
   for (int f = 0; f < area.size(); ++f)

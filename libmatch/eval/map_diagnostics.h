@@ -25,7 +25,8 @@ struct MapDiagnostics {
 // meshes keep their relative size (as EvaluationOptions::partial).
 class MapDiagnosticsEvaluator {
  public:
-  MapDiagnosticsEvaluator(const TriangleMesh& source, const TriangleMesh& target, bool common_scale = false);
+  MapDiagnosticsEvaluator(const TriangleMesh& source, const TriangleMesh& target,
+                          bool common_scale = false);
   // P: #V(source) rows on target faces. Throws InputError if P does not fit the meshes.
   MapDiagnostics Evaluate(const SurfaceMap& P) const;
 

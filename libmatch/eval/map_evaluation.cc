@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "libmatch/eval/output_file.h"
 #include "libmatch/eval/curvature.h"
+#include "libmatch/eval/output_file.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -36,7 +36,8 @@ std::string StatsJson(const ErrorStatistics& s, const std::string& indent) {
       << indent << "  \"p90\": " << Number(s.p90) << ",\n"
       << indent << "  \"max\": " << Number(s.max) << ",\n"
       << indent << "  \"auc\": " << Number(s.auc) << ",\n"
-      << indent << "  \"curve_max\": " << Number(s.curve.thresholds.size() ? s.curve.thresholds.maxCoeff() : 0.0);
+      << indent << "  \"curve_max\": "
+      << Number(s.curve.thresholds.size() ? s.curve.thresholds.maxCoeff() : 0.0);
   return out.str();
 }
 
@@ -49,11 +50,13 @@ std::string CurveCsv(const CumulativeCurve& c) {
 
 }  // namespace
 
-MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap& P,
-                          const GroundTruth* gt, const SurfaceMap* Q, const EvaluationOptions& options) {
+MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target,
+                          const SurfaceMap& P, const GroundTruth* gt, const SurfaceMap* Q,
+                          const EvaluationOptions& options) {
   if (P.size() != source.num_vertices())
     throw InputError("evaluate map: the map has " + std::to_string(P.size()) +
-                     " rows but the source has " + std::to_string(source.num_vertices()) + " vertices");
+                     " rows but the source has " + std::to_string(source.num_vertices()) +
+                     " vertices");
   P.Check(target.num_faces(), 1e-6);
   MapEvaluation e;
   e.source_vertices = source.num_vertices();
@@ -66,16 +69,18 @@ MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target
   const Vertices Y = P.Apply(target.V(), target.F());
   e.conformal_per_face = ConformalDistortion(source.V(), Y, source.F(), options.degenerate_ratio);
   e.area_per_face = AreaDistortion(source.V(), Y, source.F(),
-                                   options.partial ? target.total_area() : source.total_area(), target.total_area(),
-                                   options.degenerate_ratio);
-  e.conformal = SummarizeErrors(e.conformal_per_face, options.conformal_curve_max, options.curve_samples);
+                                   options.partial ? target.total_area() : source.total_area(),
+                                   target.total_area(), options.degenerate_ratio);
+  e.conformal =
+      SummarizeErrors(e.conformal_per_face, options.conformal_curve_max, options.curve_samples);
   e.area = SummarizeErrors(e.area_per_face, options.area_curve_max, options.curve_samples);
 
-  e.mean_curvature_source =
-      MeanCurvature(source) * std::sqrt(options.partial ? target.total_area() : source.total_area());
+  e.mean_curvature_source = MeanCurvature(source) *
+                            std::sqrt(options.partial ? target.total_area() : source.total_area());
   e.mean_curvature_error = MeanCurvatureError(source, target, P, options.partial);
 
-  const OrientationCheck orientation = CheckOrientation(source, target, P, options.degenerate_ratio);
+  const OrientationCheck orientation =
+      CheckOrientation(source, target, P, options.degenerate_ratio);
   e.flipped_triangles = orientation.num_flipped;
   e.degenerate_triangles = orientation.num_degenerate;
 
@@ -86,14 +91,17 @@ MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target
 std::string EvaluationSummaryJson(const MapEvaluation& e) {
   std::ostringstream out;
   out << "{\n";
-  out << "  \"source\": {\"vertices\": " << e.source_vertices << ", \"faces\": " << e.source_faces << "},\n";
-  out << "  \"target\": {\"vertices\": " << e.target_vertices << ", \"faces\": " << e.target_faces << "},\n";
+  out << "  \"source\": {\"vertices\": " << e.source_vertices << ", \"faces\": " << e.source_faces
+      << "},\n";
+  out << "  \"target\": {\"vertices\": " << e.target_vertices << ", \"faces\": " << e.target_faces
+      << "},\n";
   if (e.geodesic) {
     const GeodesicErrorResult& g = *e.geodesic;
     out << "  \"geodesic_error\": " << StatsJson(g.stats, "  ") << ",\n";
     out << "    \"normalisation\": \"geodesic distance / sqrt(target area)\",\n";
     out << "    \"method\": \"" << GeodesicMethodName(g.method_used) << "\",\n";
-    out << "    \"mean_symmetric\": " << (g.symmetric_errors.size() ? Number(g.mean_symmetric) : "null");
+    out << "    \"mean_symmetric\": "
+        << (g.symmetric_errors.size() ? Number(g.mean_symmetric) : "null");
     if (g.method_used == GeodesicMethod::kHeat)
       out << ",\n    \"locally_exact_pairs\": " << g.locally_exact_pairs
           << ",\n    \"heat_deviation\": {\"sampled_sources\": " << g.heat_deviation.sampled_sources
@@ -110,7 +118,8 @@ std::string EvaluationSummaryJson(const MapEvaluation& e) {
   out << "  \"flipped_triangles\": " << e.flipped_triangles << ",\n";
   out << "  \"degenerate_triangles\": " << e.degenerate_triangles;
   if (e.reversibility)
-    out << ",\n  \"reversibility\": {\"target_round_trip\": " << Number(e.reversibility->target_round_trip)
+    out << ",\n  \"reversibility\": {\"target_round_trip\": "
+        << Number(e.reversibility->target_round_trip)
         << ", \"source_round_trip\": " << Number(e.reversibility->source_round_trip) << "}";
   out << "\n}\n";
   return out.str();
@@ -136,29 +145,37 @@ void WriteEvaluation(const MapEvaluation& e, const std::string& dir) {
   WriteOutputFile((d / "area_distortion_curve.csv").string(), CurveCsv(e.area.curve));
   std::string faces = "face,conformal,area\n";
   for (int f = 0; f < e.conformal_per_face.size(); ++f)
-    faces += std::to_string(f) + "," + CsvNumber(e.conformal_per_face(f)) + "," + CsvNumber(e.area_per_face(f)) + "\n";
+    faces += std::to_string(f) + "," + CsvNumber(e.conformal_per_face(f)) + "," +
+             CsvNumber(e.area_per_face(f)) + "\n";
   WriteOutputFile((d / "face_distortion.csv").string(), faces);
 }
 
-void WriteEvaluations(const std::vector<std::pair<std::string, MapEvaluation>>& labelled, const std::string& dir) {
+void WriteEvaluations(const std::vector<std::pair<std::string, MapEvaluation>>& labelled,
+                      const std::string& dir) {
   namespace fs = std::filesystem;
   std::string table =
       "label,geodesic_mean,geodesic_median,geodesic_p90,geodesic_auc,geodesic_mean_symmetric,"
-      "conformal_mean,conformal_median,area_mean,area_median,mean_curvature_error,flipped_triangles,"
+      "conformal_mean,conformal_median,area_mean,area_median,mean_curvature_error,flipped_"
+      "triangles,"
       "target_round_trip,source_round_trip\n";
-  auto cell = [](bool present, double x) { return present ? "," + CsvNumber(x) : std::string(","); };
+  auto cell = [](bool present, double x) {
+    return present ? "," + CsvNumber(x) : std::string(",");
+  };
   for (const auto& [label, e] : labelled) {
     if (label.empty() || label.find_first_of("/, \t\n") != std::string::npos)
-      throw InputError("evaluation label '" + label + "' must be non-empty without '/', ',' or spaces");
+      throw InputError("evaluation label '" + label +
+                       "' must be non-empty without '/', ',' or spaces");
     WriteEvaluation(e, (fs::path(dir) / label).string());
     const bool g = e.geodesic.has_value(), r = e.reversibility.has_value();
-    table += label + cell(g, g ? e.geodesic->stats.mean : 0) + cell(g, g ? e.geodesic->stats.median : 0) +
-             cell(g, g ? e.geodesic->stats.p90 : 0) + cell(g, g ? e.geodesic->stats.auc : 0) +
-             cell(g && e.geodesic->symmetric_errors.size() > 0, g ? e.geodesic->mean_symmetric : 0) +
-             cell(true, e.conformal.mean) + cell(true, e.conformal.median) + cell(true, e.area.mean) +
-             cell(true, e.area.median) + cell(true, e.mean_curvature_error) + "," +
-             std::to_string(e.flipped_triangles) + cell(r, r ? e.reversibility->target_round_trip : 0) +
-             cell(r, r ? e.reversibility->source_round_trip : 0) + "\n";
+    table +=
+        label + cell(g, g ? e.geodesic->stats.mean : 0) +
+        cell(g, g ? e.geodesic->stats.median : 0) + cell(g, g ? e.geodesic->stats.p90 : 0) +
+        cell(g, g ? e.geodesic->stats.auc : 0) +
+        cell(g && e.geodesic->symmetric_errors.size() > 0, g ? e.geodesic->mean_symmetric : 0) +
+        cell(true, e.conformal.mean) + cell(true, e.conformal.median) + cell(true, e.area.mean) +
+        cell(true, e.area.median) + cell(true, e.mean_curvature_error) + "," +
+        std::to_string(e.flipped_triangles) + cell(r, r ? e.reversibility->target_round_trip : 0) +
+        cell(r, r ? e.reversibility->source_round_trip : 0) + "\n";
   }
   WriteOutputFile((fs::path(dir) / "comparison.csv").string(), table);
 }
@@ -174,29 +191,35 @@ std::string FormatEvaluation(const MapEvaluation& e) {
                   g.stats.p90, g.stats.auc);
     out << line;
     if (g.symmetric_errors.size()) {
-      std::snprintf(line, sizeof line, "  against the symmetric ground truth: mean %.4f\n", g.mean_symmetric);
+      std::snprintf(line, sizeof line, "  against the symmetric ground truth: mean %.4f\n",
+                    g.mean_symmetric);
       out << line;
     }
     if (g.method_used == GeodesicMethod::kHeat) {
-      std::snprintf(line, sizeof line,
-                    "  %d of %d distances recomputed exactly on local patches; check against exact on %d "
-                    "sources: reported pairs (%d) mean |diff| %.2e max %.2e, raw heat field mean %.2e max %.2e "
-                    "(normalised)\n",
-                    g.locally_exact_pairs, static_cast<int>(g.errors.size() + g.symmetric_errors.size()),
-                    g.heat_deviation.sampled_sources, g.heat_deviation.sampled_pairs, g.heat_deviation.mean_abs,
-                    g.heat_deviation.max_abs, g.heat_deviation.field_mean_abs, g.heat_deviation.field_max_abs);
+      std::snprintf(
+          line, sizeof line,
+          "  %d of %d distances recomputed exactly on local patches; check against exact on %d "
+          "sources: reported pairs (%d) mean |diff| %.2e max %.2e, raw heat field mean %.2e max "
+          "%.2e "
+          "(normalised)\n",
+          g.locally_exact_pairs, static_cast<int>(g.errors.size() + g.symmetric_errors.size()),
+          g.heat_deviation.sampled_sources, g.heat_deviation.sampled_pairs,
+          g.heat_deviation.mean_abs, g.heat_deviation.max_abs, g.heat_deviation.field_mean_abs,
+          g.heat_deviation.field_max_abs);
       out << line;
     }
   }
-  std::snprintf(line, sizeof line, "conformal distortion: mean %.4f  median %.4f  (%d degenerate)\n",
-                e.conformal.mean, e.conformal.median, e.conformal.num_infinite);
+  std::snprintf(line, sizeof line,
+                "conformal distortion: mean %.4f  median %.4f  (%d degenerate)\n", e.conformal.mean,
+                e.conformal.median, e.conformal.num_infinite);
   out << line;
-  std::snprintf(line, sizeof line, "area distortion:      mean %.4f  median %.4f\n", e.area.mean, e.area.median);
+  std::snprintf(line, sizeof line, "area distortion:      mean %.4f  median %.4f\n", e.area.mean,
+                e.area.median);
   out << line;
   std::snprintf(line, sizeof line, "mean curvature error: %.4f\n", e.mean_curvature_error);
   out << line;
-  std::snprintf(line, sizeof line, "flipped triangles:    %d of %d  (%d degenerate)\n", e.flipped_triangles,
-                e.source_faces, e.degenerate_triangles);
+  std::snprintf(line, sizeof line, "flipped triangles:    %d of %d  (%d degenerate)\n",
+                e.flipped_triangles, e.source_faces, e.degenerate_triangles);
   out << line;
   if (e.reversibility) {
     std::snprintf(line, sizeof line, "reversibility:        |QPX~ - X~| %.4g  |PQX - X| %.4g\n",

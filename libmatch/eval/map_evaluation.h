@@ -29,7 +29,7 @@ struct EvaluationOptions {
   double conformal_curve_max = 1.0;  // cumulative curves of the distortions on [0, max]
   double area_curve_max = 1.0;
   int curve_samples = 101;
-  double degenerate_ratio = 1e-12;   // mapped/rest area below which a triangle is degenerate
+  double degenerate_ratio = 1e-12;  // mapped/rest area below which a triangle is degenerate
   // Partial matching (the source is a part of the target, config unit_area: false): the meshes
   // keep their relative size, so area distortion and curvature compare them in common units
   // (both scaled by the target's area) instead of each at unit area.
@@ -58,8 +58,8 @@ struct MapEvaluation {
 // P: #V rows on the target. gt: optional ground truth (source vertex → target point). Q: optional
 // reverse map target → source (#Ṽ rows), for the reversibility measures. Throws InputError on
 // inconsistent inputs; never returns NaN in a field (+∞ only where documented).
-MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap& P,
-                          const GroundTruth* gt, const SurfaceMap* Q,
+MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target,
+                          const SurfaceMap& P, const GroundTruth* gt, const SurfaceMap* Q,
                           const EvaluationOptions& options = {});
 
 // The summary as JSON text (keys: geodesic_error {mean, median, p90, max, auc, count,
@@ -82,7 +82,8 @@ void WriteEvaluation(const MapEvaluation& evaluation, const std::string& dir);
 // headline numbers (label, geodesic mean/median/p90/auc, mean_symmetric, conformal mean/median,
 // area mean/median, mean_curvature_error, flipped_triangles, the two round trips; empty when not
 // measured). Labels must be non-empty and contain no '/', ',' or whitespace.
-void WriteEvaluations(const std::vector<std::pair<std::string, MapEvaluation>>& labelled, const std::string& dir);
+void WriteEvaluations(const std::vector<std::pair<std::string, MapEvaluation>>& labelled,
+                      const std::string& dir);
 
 // A short human-readable multi-line summary (for programs' standard output).
 std::string FormatEvaluation(const MapEvaluation& evaluation);

@@ -12,7 +12,8 @@ namespace {
 
 // Shortest edge path from `from` to `to` avoiding `blocked` vertices (Dijkstra on edge lengths).
 std::vector<int> ShortestPath(const TriangleMesh& mesh, const std::vector<std::vector<int>>& nbrs,
-                              int from, int to, const std::vector<char>& blocked, const std::string& what) {
+                              int from, int to, const std::vector<char>& blocked,
+                              const std::string& what) {
   const int n = mesh.num_vertices();
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
   std::vector<int> prev(n, -1);
@@ -32,8 +33,8 @@ std::vector<int> ShortestPath(const TriangleMesh& mesh, const std::vector<std::v
     }
   }
   if (prev[to] < 0 && to != from)
-    throw InputError(what + ": no cut path between cone vertices " + std::to_string(from) + " and " +
-                     std::to_string(to));
+    throw InputError(what + ": no cut path between cone vertices " + std::to_string(from) +
+                     " and " + std::to_string(to));
   std::vector<int> path;
   for (int v = to; v != -1; v = prev[v]) path.push_back(v);
   std::reverse(path.begin(), path.end());
@@ -46,8 +47,8 @@ void CheckClosedGenusZero(const TriangleMesh& mesh, const std::string& what) {
   if (mesh.num_components() != 1 || !mesh.boundary_loops().empty() || mesh.genus() != 0)
     throw InputError(what + ": needs a closed, connected genus-0 mesh (this one has " +
                      std::to_string(mesh.num_components()) + " component(s), genus " +
-                     std::to_string(mesh.genus()) + ", " + std::to_string(mesh.boundary_loops().size()) +
-                     " boundary loop(s))");
+                     std::to_string(mesh.genus()) + ", " +
+                     std::to_string(mesh.boundary_loops().size()) + " boundary loop(s))");
 }
 
 void CheckCones(const TriangleMesh& mesh, const std::vector<int>& cones, bool forbid_adjacent,
@@ -56,24 +57,28 @@ void CheckCones(const TriangleMesh& mesh, const std::vector<int>& cones, bool fo
   std::vector<int> cone_index(n, -1);
   for (size_t k = 0; k < cones.size(); ++k) {
     if (cones[k] < 0 || cones[k] >= n)
-      throw InputError(what + ": cone " + std::to_string(k) + " (vertex " + std::to_string(cones[k]) +
-                       ") is outside the mesh");
+      throw InputError(what + ": cone " + std::to_string(k) + " (vertex " +
+                       std::to_string(cones[k]) + ") is outside the mesh");
     if (cone_index[cones[k]] >= 0)
-      throw InputError(what + ": cones " + std::to_string(cone_index[cones[k]]) + " and " + std::to_string(k) +
-                       " are the same vertex " + std::to_string(cones[k]) + "; the cones must be distinct");
+      throw InputError(what + ": cones " + std::to_string(cone_index[cones[k]]) + " and " +
+                       std::to_string(k) + " are the same vertex " + std::to_string(cones[k]) +
+                       "; the cones must be distinct");
     cone_index[cones[k]] = static_cast<int>(k);
   }
   if (!forbid_adjacent) return;
   for (int e = 0; e < mesh.num_edges(); ++e) {
     const int a = cone_index[mesh.edges()(e, 0)], b = cone_index[mesh.edges()(e, 1)];
     if (a >= 0 && b >= 0)
-      throw InputError(what + ": cones " + std::to_string(std::min(a, b)) + " and " + std::to_string(std::max(a, b)) +
-                       " (vertices " + std::to_string(cones[std::min(a, b)]) + ", " +
-                       std::to_string(cones[std::max(a, b)]) + ") are adjacent; cones must be at least two edges apart");
+      throw InputError(what + ": cones " + std::to_string(std::min(a, b)) + " and " +
+                       std::to_string(std::max(a, b)) + " (vertices " +
+                       std::to_string(cones[std::min(a, b)]) + ", " +
+                       std::to_string(cones[std::max(a, b)]) +
+                       ") are adjacent; cones must be at least two edges apart");
   }
 }
 
-ConeCut CutThroughCones(const TriangleMesh& mesh, const std::vector<int>& cones, const std::string& what) {
+ConeCut CutThroughCones(const TriangleMesh& mesh, const std::vector<int>& cones,
+                        const std::string& what) {
   const int n = mesh.num_vertices();
   const int m = static_cast<int>(cones.size());
   const Faces& F = mesh.F();
@@ -90,7 +95,8 @@ ConeCut CutThroughCones(const TriangleMesh& mesh, const std::vector<int>& cones,
     std::fill(blocked.begin(), blocked.end(), 0);
     for (int v : cut.path) blocked[v] = 1;
     for (int l = s + 2; l < m; ++l) blocked[cones[l]] = 1;
-    const std::vector<int> leg = ShortestPath(mesh, nbrs, cut.path.back(), cones[s + 1], blocked, what);
+    const std::vector<int> leg =
+        ShortestPath(mesh, nbrs, cut.path.back(), cones[s + 1], blocked, what);
     cut.path.insert(cut.path.end(), leg.begin() + 1, leg.end());
     cut.cone_path_index.push_back(static_cast<int>(cut.path.size()) - 1);
   }

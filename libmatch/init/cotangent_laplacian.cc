@@ -1,7 +1,6 @@
 #include "libmatch/init/cotangent_laplacian.h"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>

@@ -1,7 +1,6 @@
 #include "libmatch/init/functional_map.h"
 
 #include <Eigen/Cholesky>
-
 #include <string>
 
 #include "libmatch/util/error.h"
@@ -35,7 +34,8 @@ FunctionalMapInputs PrepareFunctionalMapInputs(const LaplaceSpectrum& spectrum,
                      std::to_string(spectrum.size()) + " eigenpairs)");
   if (D.rows() != spectrum.eigenvectors.rows())
     throw InputError("functional map: descriptors have " + std::to_string(D.rows()) +
-                     " rows, the mesh " + std::to_string(spectrum.eigenvectors.rows()) + " vertices");
+                     " rows, the mesh " + std::to_string(spectrum.eigenvectors.rows()) +
+                     " vertices");
   FunctionalMapInputs in;
   in.spectrum = &spectrum;
   in.k = k;
@@ -114,7 +114,8 @@ Eigen::MatrixXd FitFunctionalMap(const FunctionalMapInputs& in_A, const Function
   const double ev_norm = ev_sqdiff.norm();
   if (ev_norm > 0.0) ev_sqdiff /= ev_norm;
   for (int q = 0; q < k_A; ++q)
-    for (int p = 0; p < k_B; ++p) H(idx(p, q), idx(p, q)) += options.laplacian_weight * ev_sqdiff(p, q);
+    for (int p = 0; p < k_B; ++p)
+      H(idx(p, q), idx(p, q)) += options.laplacian_weight * ev_sqdiff(p, q);
 
   // A tiny ridge keeps the system definite when descriptors leave directions undetermined.
   H.diagonal().array() += 1e-12 * std::max(1.0, H.diagonal().maxCoeff());

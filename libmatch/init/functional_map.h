@@ -10,8 +10,8 @@
 namespace libmatch {
 
 struct FunctionalMapOptions {
-  double descriptor_weight = 1.0;      // ½‖C a − b‖²_F, a = Φ_AᵀM_A D_A, b = Φ_BᵀM_B D_B
-  double laplacian_weight = 1e-2;      // ½ Σ C_pq² (λ^A_q − λ^B_p)² / ‖(λ^A_q − λ^B_p)²‖_F
+  double descriptor_weight = 1.0;  // ½‖C a − b‖²_F, a = Φ_AᵀM_A D_A, b = Φ_BᵀM_B D_B
+  double laplacian_weight = 1e-2;  // ½ Σ C_pq² (λ^A_q − λ^B_p)² / ‖(λ^A_q − λ^B_p)²‖_F
   double commutativity_weight = 1e-1;  // ½ Σ_i ‖C O^A_i − O^B_i C‖²_F, O_i = ΦᵀM diag(d_i) Φ
 };
 
@@ -21,7 +21,7 @@ struct FunctionalMapInputs {
   const LaplaceSpectrum* spectrum = nullptr;
   int k = 0;
   Eigen::MatrixXd coefficients;  // k×d, Φᵀ M D
-  Eigen::MatrixXd operators;     // k²×d, column i = O_i = Φᵀ M diag(d_i) Φ flattened column-major
+  Eigen::MatrixXd operators;  // k²×d, column i = O_i = Φᵀ M diag(d_i) Φ flattened column-major
 };
 // spectrum must outlive the result. D #V×d descriptor columns.
 FunctionalMapInputs PrepareFunctionalMapInputs(const LaplaceSpectrum& spectrum,

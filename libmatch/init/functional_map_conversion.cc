@@ -22,7 +22,8 @@ void CheckShapes(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
 
 }  // namespace
 
-Eigen::VectorXi VertexMapFromFunctionalMap(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
+Eigen::VectorXi VertexMapFromFunctionalMap(const Eigen::MatrixXd& C_AB,
+                                           const Eigen::MatrixXd& Phi_A,
                                            const Eigen::MatrixXd& Phi_B) {
   CheckShapes(C_AB, Phi_A, Phi_B);
   return NearestRowIndices(Phi_A * C_AB.transpose(), Phi_B);
@@ -112,7 +113,8 @@ Eigen::MatrixXd FunctionalMapFromVertexMap(const Eigen::VectorXi& T_BA, const La
   if (k_A > A.size() || k_B > B.size())
     throw InputError("functional map from vertex map: requested size exceeds the spectra");
   Eigen::MatrixXd pulled(T_BA.size(), k_A);
-  for (Eigen::Index y = 0; y < T_BA.size(); ++y) pulled.row(y) = A.eigenvectors.row(T_BA(y)).head(k_A);
+  for (Eigen::Index y = 0; y < T_BA.size(); ++y)
+    pulled.row(y) = A.eigenvectors.row(T_BA(y)).head(k_A);
   return B.eigenvectors.leftCols(k_B).transpose() * B.mass.asDiagonal() * pulled;
 }
 

@@ -13,7 +13,8 @@ namespace libmatch {
 
 // Phi_A #V_A×k_A, Phi_B #V_B×k_B (leading eigenvectors), C_AB k_B×k_A.
 // Returns #V_B vertex ids of A.
-Eigen::VectorXi VertexMapFromFunctionalMap(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
+Eigen::VectorXi VertexMapFromFunctionalMap(const Eigen::MatrixXd& C_AB,
+                                           const Eigen::MatrixXd& Phi_A,
                                            const Eigen::MatrixXd& Phi_B);
 
 // As above, then each vertex y of B is refined from its nearest vertex of A to the nearest point of

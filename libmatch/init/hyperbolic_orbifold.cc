@@ -3,7 +3,6 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -28,7 +27,9 @@ Eigen::Matrix3d ReflectionThrough(const Eigen::Vector3d& a, const Eigen::Vector3
 }
 
 // The inverse of a Lorentz matrix: J Λᵀ J.
-Eigen::Matrix3d LorentzInverse(const Eigen::Matrix3d& L) { return kMinkowski * L.transpose() * kMinkowski; }
+Eigen::Matrix3d LorentzInverse(const Eigen::Matrix3d& L) {
+  return kMinkowski * L.transpose() * kMinkowski;
+}
 
 // Back onto the hyperboloid (X timelike, future).
 bool Normalize(Eigen::Vector3d* x) {
@@ -62,7 +63,8 @@ Eigen::MatrixX3d FaceEdgeWeights(const TriangleMesh& mesh, const HyperbolicTutte
     for (int f = 0; f < F.rows(); ++f) {
       Eigen::Vector3d half_tan;
       for (int k = 0; k < 3; ++k) {
-        const Eigen::RowVector3d a = V.row(F(f, (k + 1) % 3)) - V.row(F(f, k)), b = V.row(F(f, (k + 2) % 3)) - V.row(F(f, k));
+        const Eigen::RowVector3d a = V.row(F(f, (k + 1) % 3)) - V.row(F(f, k)),
+                                 b = V.row(F(f, (k + 2) % 3)) - V.row(F(f, k));
         const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
         half_tan(k) = std::max(std::tan(0.5 * angle), 1e-12);
       }
@@ -103,7 +105,7 @@ Eigen::MatrixX3d InitialEmbedding(const ConeCut& cut, const std::vector<int>& co
       fixed[v] = 1;
       if (cut.copy_of[v] >= 0) {
         Eigen::Vector3d image = orbifold.gluings[s] * X.row(v).transpose();
-        if (i == begin) image = orbifold.cone_copy(s);    // an interior cone's copy is pinned
+        if (i == begin) image = orbifold.cone_copy(s);  // an interior cone's copy is pinned
         if (i == end) image = orbifold.cone_copy(s + 1);
         X.row(cut.copy_of[v]) = image.transpose();
         fixed[cut.copy_of[v]] = 1;
@@ -124,14 +126,17 @@ Eigen::MatrixX3d InitialEmbedding(const ConeCut& cut, const std::vector<int>& co
       for (const auto& [a, b] : {std::pair<int, int>{I, J}, std::pair<int, int>{J, I}}) {
         if (unknown[a] < 0) continue;
         T.emplace_back(unknown[a], unknown[a], w(f, k));
-        if (unknown[b] >= 0) T.emplace_back(unknown[a], unknown[b], -w(f, k));
-        else rhs.row(unknown[a]) += w(f, k) * klein(X.row(b).transpose()).transpose();
+        if (unknown[b] >= 0)
+          T.emplace_back(unknown[a], unknown[b], -w(f, k));
+        else
+          rhs.row(unknown[a]) += w(f, k) * klein(X.row(b).transpose()).transpose();
       }
     }
   Eigen::SparseMatrix<double> A(num_unknowns, num_unknowns);
   A.setFromTriplets(T.begin(), T.end());
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
-  if (ldlt.info() != Eigen::Success) throw SolveError("hot: factorisation of the starting Tutte system failed");
+  if (ldlt.info() != Eigen::Success)
+    throw SolveError("hot: factorisation of the starting Tutte system failed");
   const Eigen::MatrixX2d k = ldlt.solve(rhs);
   if (!k.allFinite()) throw SolveError("hot: the starting Tutte system has no finite solution");
   for (int a = 0; a < N; ++a)
@@ -150,7 +155,9 @@ double HyperbolicDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }
 
 HyperbolicOrbifold MakeHyperbolicOrbifold(int n) {
-  if (n < 3) throw InputError("hot: a hyperbolic orbifold of the sphere needs at least 3 cones, got " + std::to_string(n));
+  if (n < 3)
+    throw InputError("hot: a hyperbolic orbifold of the sphere needs at least 3 cones, got " +
+                     std::to_string(n));
   HyperbolicOrbifold o;
   o.num_cones = n;
   o.cone_order = ConeOrderFor(n);
@@ -173,13 +180,15 @@ HyperbolicOrbifold MakeHyperbolicOrbifold(int n) {
   }
   o.corners = polygon;
   for (int k = n - 2; k >= 1; --k) o.corners.push_back(sigma * polygon[k]);
-  for (int s = 0; s + 1 < n; ++s) o.gluings.push_back(sigma * ReflectionThrough(polygon[s], polygon[s + 1]));
+  for (int s = 0; s + 1 < n; ++s)
+    o.gluings.push_back(sigma * ReflectionThrough(polygon[s], polygon[s + 1]));
   return o;
 }
 
 std::vector<Eigen::Matrix3d> NeighbourTiles(const HyperbolicOrbifold& o) {
   std::vector<Eigen::Matrix3d> generators;
-  for (const Eigen::Matrix3d& g : o.gluings) generators.push_back(g), generators.push_back(LorentzInverse(g));
+  for (const Eigen::Matrix3d& g : o.gluings)
+    generators.push_back(g), generators.push_back(LorentzInverse(g));
   auto touches = [&](const Eigen::Matrix3d& h) {
     for (const Eigen::Vector3d& c : o.corners)
       for (const Eigen::Vector3d& d : o.corners)
@@ -211,7 +220,8 @@ Eigen::MatrixX2d HyperbolicEmbedding::Klein() const {
   return k;
 }
 
-HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh, const std::vector<int>& cones,
+HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh,
+                                             const std::vector<int>& cones,
                                              const HyperbolicTutteOptions& options) {
   const int m = static_cast<int>(cones.size());
   if (m < 3) throw InputError("hot: needs at least 3 cones, got " + std::to_string(m));
@@ -234,7 +244,8 @@ HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh, const std
   // Gluing of each cut vertex: g_s for the copies on segment s, identity for the others.
   std::vector<Eigen::Matrix3d> gluing(N, Eigen::Matrix3d::Identity());
   for (int v = 0; v < n; ++v)
-    if (cut.copy_of[v] >= 0 && cut.segment_of[v] >= 0) gluing[cut.copy_of[v]] = orbifold.gluings[cut.segment_of[v]];
+    if (cut.copy_of[v] >= 0 && cut.segment_of[v] >= 0)
+      gluing[cut.copy_of[v]] = orbifold.gluings[cut.segment_of[v]];
   // Unknowns: a tangent step δ ∈ R² per free input vertex (its copy moves with it).
   std::vector<int> unknown(n, -1);
   int num_unknowns = 0;
@@ -261,7 +272,8 @@ HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh, const std
   for (int it = 0; it < options.max_iterations && num_unknowns > 0; ++it) {
     for (int v = 0; v < n; ++v) {
       const Eigen::Vector3d x = X.row(v).transpose();
-      Eigen::Vector3d b1 = Eigen::Vector3d::UnitY() + x(1) * x;  // projections of e1, e2 (⟨e, x⟩ = x_e)
+      Eigen::Vector3d b1 =
+          Eigen::Vector3d::UnitY() + x(1) * x;  // projections of e1, e2 (⟨e, x⟩ = x_e)
       b1 /= std::sqrt(MinkowskiDot(b1, b1));
       Eigen::Vector3d b2 = Eigen::Vector3d::UnitZ() + x(2) * x;
       b2 -= MinkowskiDot(b2, b1) * b1;
@@ -296,9 +308,11 @@ HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh, const std
     A.setFromTriplets(T.begin(), T.end());
     if (it == 0) ldlt.analyzePattern(A);
     ldlt.factorize(A);
-    if (ldlt.info() != Eigen::Success) throw SolveError("hot: factorisation of the hyperbolic Tutte system failed");
+    if (ldlt.info() != Eigen::Success)
+      throw SolveError("hot: factorisation of the hyperbolic Tutte system failed");
     const Eigen::VectorXd delta = ldlt.solve(rhs);
-    if (!delta.allFinite()) throw SolveError("hot: the hyperbolic Tutte system has no finite solution");
+    if (!delta.allFinite())
+      throw SolveError("hot: the hyperbolic Tutte system has no finite solution");
     // Move along the geodesics: X ← cosh|t| X + sinh|t| t/|t|, t = B δ.
     out.last_step = 0.0;
     for (int v = 0; v < n; ++v) {
@@ -307,8 +321,10 @@ HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh, const std
       const double len = dv.norm();
       out.last_step = std::max(out.last_step, len);
       if (len == 0.0) continue;
-      Eigen::Vector3d x = std::cosh(len) * X.row(v).transpose() + std::sinh(len) / len * (B[v] * dv);
-      if (!Normalize(&x)) throw SolveError("hot: an iterate left the hyperboloid (vertex " + std::to_string(v) + ")");
+      Eigen::Vector3d x =
+          std::cosh(len) * X.row(v).transpose() + std::sinh(len) / len * (B[v] * dv);
+      if (!Normalize(&x))
+        throw SolveError("hot: an iterate left the hyperboloid (vertex " + std::to_string(v) + ")");
       X.row(v) = x.transpose();
     }
     for (int I = n; I < N; ++I)
@@ -324,7 +340,8 @@ Eigen::VectorXd HyperbolicSignedAreas(const HyperbolicEmbedding& e) {
   const Eigen::MatrixX2d k = e.Klein();
   Eigen::VectorXd areas(e.cut_faces.rows());
   for (int f = 0; f < e.cut_faces.rows(); ++f) {
-    const Eigen::RowVector2d a = k.row(e.cut_faces(f, 0)), b = k.row(e.cut_faces(f, 1)), c = k.row(e.cut_faces(f, 2));
+    const Eigen::RowVector2d a = k.row(e.cut_faces(f, 0)), b = k.row(e.cut_faces(f, 1)),
+                             c = k.row(e.cut_faces(f, 2));
     areas(f) = 0.5 * ((b - a)(0) * (c - a)(1) - (b - a)(1) * (c - a)(0));
   }
   return areas;
@@ -332,7 +349,8 @@ Eigen::VectorXd HyperbolicSignedAreas(const HyperbolicEmbedding& e) {
 
 SurfaceMap ComposeHyperbolicEmbeddings(const HyperbolicEmbedding& A, const HyperbolicEmbedding& B,
                                        int num_vertices_A, int* located_outside) {
-  if (A.cones.size() != B.cones.size()) throw InputError("hot: the two embeddings have different numbers of cones");
+  if (A.cones.size() != B.cones.size())
+    throw InputError("hot: the two embeddings have different numbers of cones");
   const HyperbolicOrbifold orbifold = MakeHyperbolicOrbifold(static_cast<int>(A.cones.size()));
   const std::vector<Eigen::Matrix3d> tiles = NeighbourTiles(orbifold);
   const int nf = static_cast<int>(B.cut_faces.rows());
@@ -345,7 +363,8 @@ SurfaceMap ComposeHyperbolicEmbeddings(const HyperbolicEmbedding& A, const Hyper
   }
   // Uniform grid over the Klein disk image of B (triangles are straight there).
   const Eigen::MatrixX2d K = B.Klein();
-  const Eigen::Vector2d lo = K.colwise().minCoeff().transpose(), hi = K.colwise().maxCoeff().transpose();
+  const Eigen::Vector2d lo = K.colwise().minCoeff().transpose(),
+                        hi = K.colwise().maxCoeff().transpose();
   const int g = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(nf)) / 1.5));
   const Eigen::Vector2d cell_size = (hi - lo) / g;
   auto cell = [&](double x, int axis) {
@@ -361,7 +380,8 @@ SurfaceMap ComposeHyperbolicEmbeddings(const HyperbolicEmbedding& A, const Hyper
     for (int i = cell(flo(0), 0); i <= cell(fhi(0), 0); ++i)
       for (int j = cell(flo(1), 1); j <= cell(fhi(1), 1); ++j) cells[i * g + j].push_back(f);
   }
-  // Best triangle of B for hyperboloid point y: the largest smallest Klein barycentric (≥ 0 inside).
+  // Best triangle of B for hyperboloid point y: the largest smallest Klein barycentric (≥ 0
+  // inside).
   auto locate = [&](const Eigen::Vector3d& y, double* best, SurfacePoint* point) {
     const Eigen::Vector2d q = y.tail<2>() / y(0);
     if ((q.array() < lo.array() - 1e-9).any() || (q.array() > hi.array() + 1e-9).any()) return;
@@ -415,7 +435,8 @@ std::vector<int> ConeCutOrder(const TriangleMesh& mesh, const std::vector<int>& 
   if (n <= 12) {
     // Held–Karp over subsets containing cone 0.
     const int full = 1 << n;
-    std::vector<double> cost(static_cast<size_t>(full) * n, std::numeric_limits<double>::infinity());
+    std::vector<double> cost(static_cast<size_t>(full) * n,
+                             std::numeric_limits<double>::infinity());
     std::vector<int> parent(static_cast<size_t>(full) * n, -1);
     cost[1 * n + 0] = 0.0;
     for (int set = 1; set < full; set += 2)
@@ -430,7 +451,8 @@ std::vector<int> ConeCutOrder(const TriangleMesh& mesh, const std::vector<int>& 
       }
     int last = 1, set = full - 1;
     for (int k = 1; k < n; ++k)
-      if (cost[static_cast<size_t>(set) * n + k] + D(k, 0) < cost[static_cast<size_t>(set) * n + last] + D(last, 0))
+      if (cost[static_cast<size_t>(set) * n + k] + D(k, 0) <
+          cost[static_cast<size_t>(set) * n + last] + D(last, 0))
         last = k;
     while (last >= 0) {
       tour.push_back(last);
@@ -466,14 +488,17 @@ std::vector<int> ConeCutOrder(const TriangleMesh& mesh, const std::vector<int>& 
 InitialMaps HotInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
                            const LandmarkPairs& landmarks, const HotInitOptions& options) {
   if (landmarks.size() < 3)
-    throw InputError("hot: needs at least 3 landmark pairs (the cones), got " + std::to_string(landmarks.size()));
+    throw InputError("hot: needs at least 3 landmark pairs (the cones), got " +
+                     std::to_string(landmarks.size()));
   CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
   CheckClosedGenusZero(source, "hot: " + options.source_name);
   CheckClosedGenusZero(target, "hot: " + options.target_name);
   std::vector<int> cs, ct;
   for (const auto& [a, b] : landmarks.pairs) cs.push_back(a), ct.push_back(b);
-  CheckCones(source, cs, /*forbid_adjacent=*/true, "hot: " + options.source_name + " landmarks (cone k = landmark pair k)");
-  CheckCones(target, ct, /*forbid_adjacent=*/true, "hot: " + options.target_name + " landmarks (cone k = landmark pair k)");
+  CheckCones(source, cs, /*forbid_adjacent=*/true,
+             "hot: " + options.source_name + " landmarks (cone k = landmark pair k)");
+  CheckCones(target, ct, /*forbid_adjacent=*/true,
+             "hot: " + options.target_name + " landmarks (cone k = landmark pair k)");
   const std::vector<int> order = ConeCutOrder(source, cs);
   std::vector<int> os, ot;
   for (int k : order) os.push_back(cs[k]), ot.push_back(ct[k]);
@@ -486,4 +511,3 @@ InitialMaps HotInitialMaps(const TriangleMesh& source, const TriangleMesh& targe
 }
 
 }  // namespace libmatch
-

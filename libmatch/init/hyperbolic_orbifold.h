@@ -7,7 +7,8 @@
 // Cut along c1 → c2 → … → cn it unfolds into the (2n−2)-gon Π = P ∪ σP (P the n-gon, σ the
 // reflection in its side cn c1): counter-clockwise v1 … vn, then σv_{n−1} … σv2. The copy of
 // side s (v_s v_{s+1}) is glued to it by g_s = σ ∘ ρ_s (ρ_s the reflection in that side), an
-// orientation-preserving isometry; the g_s generate a discrete group tiling the hyperbolic plane by Π.
+// orientation-preserving isometry; the g_s generate a discrete group tiling the hyperbolic plane by
+// Π.
 //
 // The embedding: the mesh is cut through the cones (cone_cut.h), cones and their copies are pinned
 // at the vertices of Π, every other vertex is the weighted hyperbolic centroid of its neighbours
@@ -38,9 +39,10 @@ namespace libmatch {
 // The cut-open orbifold Π for n cones (n ≥ 3).
 struct HyperbolicOrbifold {
   int num_cones = 0;
-  int cone_order = 2;                   // p: every cone angle is 2π/p
+  int cone_order = 2;                    // p: every cone angle is 2π/p
   std::vector<Eigen::Vector3d> corners;  // 2n−2 hyperboloid points: v1 … vn, then σv_{n−1} … σv2
-  std::vector<Eigen::Matrix3d> gluings;  // n−1 Lorentz matrices g_s: copy = g_s · original on side s
+  std::vector<Eigen::Matrix3d>
+      gluings;  // n−1 Lorentz matrices g_s: copy = g_s · original on side s
   // Position of cone s (0-based, cut order) on the original side, and of its copy.
   const Eigen::Vector3d& cone(int s) const { return corners[s]; }
   const Eigen::Vector3d& cone_copy(int s) const { return corners[2 * num_cones - 2 - s]; }
@@ -64,8 +66,8 @@ enum class TutteWeights { kCotangent, kMeanValue, kUniform };
 struct HyperbolicTutteOptions {
   TutteWeights weights = TutteWeights::kMeanValue;
   int max_iterations = 40;
-  double tolerance = 1e-9;      // stop when no vertex moved farther (hyperbolic distance)
-  double min_weight = 1e-2;     // cotangent edge weights below this are raised to it (positivity)
+  double tolerance = 1e-9;   // stop when no vertex moved farther (hyperbolic distance)
+  double min_weight = 1e-2;  // cotangent edge weights below this are raised to it (positivity)
 };
 
 struct HyperbolicEmbedding {
@@ -83,7 +85,8 @@ struct HyperbolicEmbedding {
 
 // Throws InputError unless the mesh is closed, connected, genus 0 and the cones (in the cut order
 // used) are n ≥ 3 distinct, pairwise non-adjacent vertices; SolveError if a solve fails.
-HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh, const std::vector<int>& cones,
+HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh,
+                                             const std::vector<int>& cones,
                                              const HyperbolicTutteOptions& options = {});
 
 // Signed areas of the embedded triangles in the Klein model, where geodesic triangles are

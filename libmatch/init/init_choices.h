@@ -14,10 +14,13 @@ namespace libmatch {
 // select (all three, keeping the maps with the smallest round-trip error).
 enum class LandmarkGuidance { kNone, kModerate, kStrong, kSelect };
 
-const std::vector<Choice<InitMethod>>& InitMethodChoices();  // nearest | spectral | orbifold | hot | hot_or_spectral
-const std::vector<Choice<RigidAlignmentMethod>>& AlignmentChoices();  // none | icp | landmarks | landmarks+icp
-const std::vector<Choice<OrbifoldType>>& OrbifoldChoices();          // 442 | 2222
+const std::vector<Choice<InitMethod>>&
+InitMethodChoices();  // nearest | spectral | orbifold | hot | hot_or_spectral
+const std::vector<Choice<RigidAlignmentMethod>>&
+AlignmentChoices();  // none | icp | landmarks | landmarks+icp
+const std::vector<Choice<OrbifoldType>>& OrbifoldChoices();  // 442 | 2222
 const std::vector<Choice<LandmarkGuidance>>& LandmarkGuidanceChoices();
-const std::vector<Choice<TutteWeights>>& TutteWeightChoices();        // HOT: mean-value | cotangent | uniform
+const std::vector<Choice<TutteWeights>>&
+TutteWeightChoices();  // HOT: mean-value | cotangent | uniform
 
 }  // namespace libmatch

@@ -16,7 +16,8 @@ InitMethod ParseInitMethod(const std::string& name) {
 const char* InitMethodName(InitMethod method) { return ChoiceName(method, InitMethodChoices()); }
 
 HotOrSpectralSelection SelectHotOrSpectral(const TriangleMesh& source, const TriangleMesh& target,
-                                           const LandmarkPairs& landmarks, const InitOptions& options) {
+                                           const LandmarkPairs& landmarks,
+                                           const InitOptions& options) {
   CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
   HotOrSpectralSelection out;
   auto round_trip = [&](const InitialMaps& maps) {

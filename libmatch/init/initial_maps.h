@@ -14,7 +14,8 @@ namespace libmatch {
 
 enum class InitMethod { kSpectral, kNearest, kOrbifold, kHot, kHotOrSpectral };
 
-// "spectral", "nearest", "orbifold", "hot", "hot_or_spectral"; anything else throws InputError listing the choices.
+// "spectral", "nearest", "orbifold", "hot", "hot_or_spectral"; anything else throws InputError
+// listing the choices.
 InitMethod ParseInitMethod(const std::string& name);
 const char* InitMethodName(InitMethod method);
 
@@ -27,22 +28,23 @@ struct InitOptions {
 };
 
 // P (per source vertex) and Q (per target vertex) by the chosen method. Spectral needs ≥ 1
-// landmark pair, orbifold 3 or 4 (its cones), hot ≥ 3 (all are cones), nearest none unless its alignment uses them.
-// hot_or_spectral: both HOT and spectral maps (options.spectral), keeping the pair with the smaller
-// round-trip error ‖QPX̃ − X̃‖ + ‖PQX − X‖ (ComputeReversibility, a criterion of the inputs only).
-// HOT's P and Q are inverse to each other except where the embedding crushed a part without a
-// cone below round-off (then that part maps to the wrong place), so its round trip measures
-// exactly its typical failure. HOT is skipped (spectral kept) when it refuses the meshes
+// landmark pair, orbifold 3 or 4 (its cones), hot ≥ 3 (all are cones), nearest none unless its
+// alignment uses them. hot_or_spectral: both HOT and spectral maps (options.spectral), keeping the
+// pair with the smaller round-trip error ‖QPX̃ − X̃‖ + ‖PQX − X‖ (ComputeReversibility, a criterion
+// of the inputs only). HOT's P and Q are inverse to each other except where the embedding crushed a
+// part without a cone below round-off (then that part maps to the wrong place), so its round trip
+// measures exactly its typical failure. HOT is skipped (spectral kept) when it refuses the meshes
 // (not closed genus 0, or cones adjacent); `hot_refusal` says why.
 struct HotOrSpectralSelection {
   InitialMaps maps;
   bool chose_hot = false;
-  double hot_round_trip = 0.0;       // +∞ when HOT refused the input
+  double hot_round_trip = 0.0;  // +∞ when HOT refused the input
   double spectral_round_trip = 0.0;
   std::string hot_refusal;
 };
 HotOrSpectralSelection SelectHotOrSpectral(const TriangleMesh& source, const TriangleMesh& target,
-                                           const LandmarkPairs& landmarks, const InitOptions& options = {});
+                                           const LandmarkPairs& landmarks,
+                                           const InitOptions& options = {});
 
 InitialMaps ComputeInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
                                const LandmarkPairs& landmarks, const InitOptions& options = {});

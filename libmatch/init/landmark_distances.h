@@ -15,7 +15,8 @@ namespace libmatch {
 // distance to landmarks[l] (an upper bound of the geodesic distance, within a few per cent on
 // regular meshes). Vertices not connected to a landmark get +∞ in its column.
 // Throws InputError on a landmark id outside [0, #V) or a face index out of range.
-// The distances are EdgePathDistances (libmatch/mesh/edge_path_distances.h); this is their use here.
+// The distances are EdgePathDistances (libmatch/mesh/edge_path_distances.h); this is their use
+// here.
 Eigen::MatrixXd LandmarkEdgeDistances(const Vertices& V, const Faces& F,
                                       const std::vector<int>& landmarks);
 

@@ -16,8 +16,9 @@ struct LandmarkPairs {
   LandmarkPairs Reversed() const;
 };
 
-// Throws InputError naming the offending pair unless every source id is in [0, num_source_vertices),
-// every target id in [0, num_target_vertices), and no source or target vertex is used twice.
+// Throws InputError naming the offending pair unless every source id is in [0,
+// num_source_vertices), every target id in [0, num_target_vertices), and no source or target vertex
+// is used twice.
 void CheckLandmarks(const LandmarkPairs& landmarks, int num_source_vertices,
                     int num_target_vertices);
 

@@ -1,9 +1,9 @@
 #include "libmatch/init/laplace_spectrum.h"
 
-#include <Eigen/SparseCholesky>
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <string>
 

@@ -35,8 +35,9 @@ NearestInitResult NearestInitialMaps(const TriangleMesh& source, const TriangleM
       result.alignment = AlignIcp(S, T, options.icp, &result.icp);
       break;
     case RigidAlignmentMethod::kLandmarksThenIcp:
-      result.alignment = RefineIcp(
-          S, T, AlignByLandmarks(S.V(), T.V(), landmarks, options.icp.allow_reflection), options.icp);
+      result.alignment =
+          RefineIcp(S, T, AlignByLandmarks(S.V(), T.V(), landmarks, options.icp.allow_reflection),
+                    options.icp);
       break;
   }
   const Vertices aligned_source = result.alignment.Apply(S.V());

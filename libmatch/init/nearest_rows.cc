@@ -1,8 +1,7 @@
 #include "libmatch/init/nearest_rows.h"
 
-#include <nanoflann.hpp>
-
 #include <algorithm>
+#include <nanoflann.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,7 +17,8 @@ constexpr int kRowChunk = 256;  // queries per task
 }  // namespace
 
 struct NearestRows::Tree {
-  using Adaptor = nanoflann::KDTreeEigenMatrixAdaptor<Eigen::MatrixXd, -1, nanoflann::metric_L2, true>;
+  using Adaptor =
+      nanoflann::KDTreeEigenMatrixAdaptor<Eigen::MatrixXd, -1, nanoflann::metric_L2, true>;
   explicit Tree(const Eigen::MatrixXd& points)
       : adaptor(static_cast<Adaptor::Dimension>(points.cols()), std::cref(points), 16) {}
   Adaptor adaptor;
@@ -47,7 +47,8 @@ Eigen::VectorXi NearestRows::Query(const Eigen::MatrixXd& queries) const {
   Eigen::VectorXi out(Q.rows());
   const int n = static_cast<int>(Q.rows());
   ParallelFor((n + kRowChunk - 1) / kRowChunk, 0, [&](int c) {
-    for (int i = c * kRowChunk; i < std::min(n, (c + 1) * kRowChunk); ++i) out(i) = Query(Q.row(i).data());
+    for (int i = c * kRowChunk; i < std::min(n, (c + 1) * kRowChunk); ++i)
+      out(i) = Query(Q.row(i).data());
   });
   return out;
 }
@@ -62,8 +63,8 @@ std::vector<std::vector<int>> VertexNeighbours(const Faces& F, int num_vertices)
     for (int k = 0; k < 3; ++k) {
       const int a = F(f, k), b = F(f, (k + 1) % 3);
       if (a < 0 || a >= num_vertices || b < 0 || b >= num_vertices)
-        throw InputError("vertex neighbours: face " + std::to_string(f) + " has a vertex outside [0, " +
-                         std::to_string(num_vertices) + ")");
+        throw InputError("vertex neighbours: face " + std::to_string(f) +
+                         " has a vertex outside [0, " + std::to_string(num_vertices) + ")");
       out[a].push_back(b);
       out[b].push_back(a);
     }

@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SparseLU>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -19,11 +18,11 @@ namespace {
 // that takes a point of the left side of cut segment s (between cut[s] and cut[s+1]) to its twin
 // on the right side. The tile has area 1 in both layouts.
 struct OrbifoldGluing {
-  std::vector<int> cut;                    // cone indices in cut order
-  std::vector<Eigen::Vector2d> position;   // per cut position: the cone (left side)
-  std::vector<Eigen::Vector2d> copy;       // per interior cut position: the cone's copy
-  std::vector<Eigen::Matrix2d> R;          // per segment
-  std::vector<Eigen::Vector2d> t;          // per segment
+  std::vector<int> cut;                   // cone indices in cut order
+  std::vector<Eigen::Vector2d> position;  // per cut position: the cone (left side)
+  std::vector<Eigen::Vector2d> copy;      // per interior cut position: the cone's copy
+  std::vector<Eigen::Matrix2d> R;         // per segment
+  std::vector<Eigen::Vector2d> t;         // per segment
   explicit OrbifoldGluing(OrbifoldType type) {
     const Eigen::Matrix2d quarter = (Eigen::Matrix2d() << 0, -1, 1, 0).finished();  // +90°
     auto about = [this](const Eigen::Matrix2d& rotation, const Eigen::Vector2d& pivot) {
@@ -59,8 +58,9 @@ OrbifoldEmbedding OrbifoldTutteEmbedding(const TriangleMesh& mesh, const std::ve
   const OrbifoldGluing glue(type);
   const int m = static_cast<int>(glue.cut.size());
   if (static_cast<int>(cones.size()) != m)
-    throw InputError("orbifold: type " + std::string(type == OrbifoldType::k442 ? "(4,4,2)" : "(2,2,2,2)") +
-                     " needs " + std::to_string(m) + " cones, got " + std::to_string(cones.size()));
+    throw InputError("orbifold: type " +
+                     std::string(type == OrbifoldType::k442 ? "(4,4,2)" : "(2,2,2,2)") + " needs " +
+                     std::to_string(m) + " cones, got " + std::to_string(cones.size()));
   CheckClosedGenusZero(mesh, "orbifold");
   CheckCones(mesh, cones, /*forbid_adjacent=*/false, "orbifold");
   const Faces& F = mesh.F();
@@ -153,7 +153,8 @@ OrbifoldEmbedding OrbifoldTutteEmbedding(const TriangleMesh& mesh, const std::ve
   A.setFromTriplets(T.begin(), T.end());
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
   lu.compute(A);
-  if (lu.info() != Eigen::Success) throw SolveError("orbifold: factorisation of the Tutte system failed");
+  if (lu.info() != Eigen::Success)
+    throw SolveError("orbifold: factorisation of the Tutte system failed");
   const Eigen::VectorXd u = lu.solve(rhs);
   if (lu.info() != Eigen::Success || !u.allFinite())
     throw SolveError("orbifold: the Tutte system has no finite solution");
@@ -188,7 +189,8 @@ std::vector<PlaneIsometry> OrbifoldGroupElements(OrbifoldType type, int max_leng
   std::vector<PlaneIsometry> out(1);  // identity
   auto known = [&](const PlaneIsometry& h) {
     for (const auto& e : out)
-      if ((e.R - h.R).cwiseAbs().maxCoeff() < 1e-9 && (e.t - h.t).cwiseAbs().maxCoeff() < 1e-9) return true;
+      if ((e.R - h.R).cwiseAbs().maxCoeff() < 1e-9 && (e.t - h.t).cwiseAbs().maxCoeff() < 1e-9)
+        return true;
     return false;
   };
   size_t begin = 0;
@@ -238,7 +240,8 @@ SurfaceMap ComposeOrbifoldEmbeddings(const OrbifoldEmbedding& A, const OrbifoldE
     if (q(0) < -0.5 || q(0) > 1.5 || q(1) < -0.5 || q(1) > 1.5) return best;  // far from the tile
     for (int radius = 0; radius <= 1 && best < -1e-12; ++radius)
       for (int i = std::max(0, cell(q(0)) - radius); i <= std::min(g - 1, cell(q(0)) + radius); ++i)
-        for (int j = std::max(0, cell(q(1)) - radius); j <= std::min(g - 1, cell(q(1)) + radius); ++j)
+        for (int j = std::max(0, cell(q(1)) - radius); j <= std::min(g - 1, cell(q(1)) + radius);
+             ++j)
           for (int f : cells[i * g + j]) {
             const Eigen::Vector3d w = bary(f, q);
             if (w.allFinite() && w.minCoeff() > best) {
@@ -261,7 +264,8 @@ SurfaceMap ComposeOrbifoldEmbeddings(const OrbifoldEmbedding& A, const OrbifoldE
       if (score > best) best = score, points[v] = candidate;
       if (best >= -1e-12) break;  // inside a triangle: done
     }
-    if (points[v].face < 0) throw SolveError("orbifold: could not locate vertex " + std::to_string(v));
+    if (points[v].face < 0)
+      throw SolveError("orbifold: could not locate vertex " + std::to_string(v));
     // Clamp round-off outside the found triangle back onto it.
     const Eigen::Vector3d w = points[v].bary.cwiseMax(0.0);
     points[v].bary = w / w.sum();
@@ -277,7 +281,8 @@ InitialMaps OrbifoldInitialMaps(const TriangleMesh& source, const TriangleMesh& 
                      std::to_string(landmarks.size()));
   CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
   std::vector<int> cs, ct;
-  for (int k = 0; k < m; ++k) cs.push_back(landmarks.pairs[k].first), ct.push_back(landmarks.pairs[k].second);
+  for (int k = 0; k < m; ++k)
+    cs.push_back(landmarks.pairs[k].first), ct.push_back(landmarks.pairs[k].second);
   const OrbifoldEmbedding es = OrbifoldTutteEmbedding(source, cs, type);
   const OrbifoldEmbedding et = OrbifoldTutteEmbedding(target, ct, type);
   InitialMaps maps;

@@ -30,12 +30,13 @@ namespace libmatch {
 enum class OrbifoldType { k442, k2222 };
 
 struct OrbifoldEmbedding {
-  Eigen::MatrixX2d uv;               // #V_cut×2 plane positions of the cut mesh's vertices
-  Faces cut_faces;                   // #F×3, face f of the input with its vertices in the cut mesh
-  Eigen::VectorXi original_vertex;   // #V_cut: input vertex of each cut-mesh vertex (first #V: itself)
-  std::vector<int> cones;            // input vertex ids, in the order given
+  Eigen::MatrixX2d uv;  // #V_cut×2 plane positions of the cut mesh's vertices
+  Faces cut_faces;      // #F×3, face f of the input with its vertices in the cut mesh
+  Eigen::VectorXi
+      original_vertex;     // #V_cut: input vertex of each cut-mesh vertex (first #V: itself)
+  std::vector<int> cones;  // input vertex ids, in the order given
   OrbifoldType type = OrbifoldType::k442;
-  std::vector<int> cut_path;         // input vertex ids along the cut
+  std::vector<int> cut_path;  // input vertex ids along the cut
 };
 
 // Throws InputError unless mesh is closed, connected, genus 0, and the cones are 3 (type k442) or
@@ -59,9 +60,9 @@ struct PlaneIsometry {
 // sides), so a point of one embedding is found in another after one of these moves.
 std::vector<PlaneIsometry> OrbifoldGroupElements(OrbifoldType type, int max_length);
 
-// The map from mesh A to mesh B through the flat orbifold: each vertex of A goes to the point of B with
-// the same orbifold position (its plane position moved into B's tile by a group element).
-// One SurfacePoint on B per vertex of A.
+// The map from mesh A to mesh B through the flat orbifold: each vertex of A goes to the point of B
+// with the same orbifold position (its plane position moved into B's tile by a group element). One
+// SurfacePoint on B per vertex of A.
 SurfaceMap ComposeOrbifoldEmbeddings(const OrbifoldEmbedding& A, const OrbifoldEmbedding& B,
                                      int num_vertices_A);
 

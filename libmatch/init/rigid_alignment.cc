@@ -2,13 +2,12 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
-
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "libmatch/projection/projector.h"
 #include "libmatch/init/nearest_rows.h"
+#include "libmatch/projection/projector.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -100,7 +99,8 @@ RigidTransform Icp(const Vertices& source_V, const Eigen::VectorXd& weights,
       next.reflection = true;
     }
     T = next;
-    if (std::abs(previous - T.rms_error) <= options.relative_tolerance * std::max(T.rms_error, 1e-300))
+    if (std::abs(previous - T.rms_error) <=
+        options.relative_tolerance * std::max(T.rms_error, 1e-300))
       break;
     previous = T.rms_error;
   }
@@ -162,7 +162,8 @@ RigidTransform AlignIcp(const TriangleMesh& source, const TriangleMesh& target,
     const RigidTransform fit = Icp(sample, sample_mass, tree, nullptr, start, options,
                                    options.max_iterations, &local.iterations);
     if (fit.reflection) {
-      if (fit.rms_error < local.best_improper_rms) local.best_improper_rms = fit.rms_error, best_improper = fit;
+      if (fit.rms_error < local.best_improper_rms)
+        local.best_improper_rms = fit.rms_error, best_improper = fit;
     } else if (fit.rms_error < local.best_proper_rms) {
       local.best_proper_rms = fit.rms_error, best_proper = fit;
     }
@@ -176,7 +177,8 @@ RigidTransform AlignIcp(const TriangleMesh& source, const TriangleMesh& target,
   local.best_improper_rms = best_improper.rms_error;
   local.mirror_suspected = local.best_proper_rms > options.mirror_ratio * local.best_improper_rms;
   if (report) *report = local;
-  if (options.allow_reflection && local.best_improper_rms < local.best_proper_rms) return best_improper;
+  if (options.allow_reflection && local.best_improper_rms < local.best_proper_rms)
+    return best_improper;
   return best_proper;
 }
 

@@ -32,9 +32,10 @@ RigidTransform AlignByLandmarks(const Vertices& source_V, const Vertices& target
                                 const LandmarkPairs& landmarks, bool allow_reflection = false);
 
 struct IcpOptions {
-  int max_iterations = 60;      // vertex-to-nearest-vertex iterations per start
-  int surface_iterations = 5;   // then vertex-to-closest-surface-point iterations for the winners
-  int max_start_points = 1000;  // the 8 starts use at most this many source vertices (even subsample)
+  int max_iterations = 60;     // vertex-to-nearest-vertex iterations per start
+  int surface_iterations = 5;  // then vertex-to-closest-surface-point iterations for the winners
+  int max_start_points =
+      1000;  // the 8 starts use at most this many source vertices (even subsample)
   double relative_tolerance = 1e-7;  // stop when the RMS error changes by less than this fraction
   bool allow_reflection = false;     // may the result mirror the source?
   // A proper fit whose error exceeds mirror_ratio × the best mirrored fit's error marks the

@@ -10,7 +10,7 @@
 namespace libmatch {
 
 struct WaveKernelOptions {
-  int num_energies = 100;  // log-energies e_j evenly spaced over [log λ_1, log λ_max]
+  int num_energies = 100;     // log-energies e_j evenly spaced over [log λ_1, log λ_max]
   double sigma_factor = 7.0;  // band width σ = sigma_factor · (spacing of the e_j)
   int stride = 1;  // evaluate only every stride-th energy (e_0, e_stride, …); σ is unchanged
 };

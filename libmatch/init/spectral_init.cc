@@ -8,9 +8,9 @@
 #include "libmatch/eval/reversibility.h"
 #include "libmatch/init/functional_map_conversion.h"
 #include "libmatch/init/landmark_distances.h"
-#include "libmatch/init/spectral_descriptors.h"
 #include "libmatch/init/nearest_rows.h"
 #include "libmatch/init/rigid_alignment.h"
+#include "libmatch/init/spectral_descriptors.h"
 #include "libmatch/init/zoomout.h"
 #include "libmatch/util/error.h"
 
@@ -25,8 +25,9 @@ void CheckOptions(const SpectralInitOptions& o) {
   if (o.num_eigs_fmap < 2) throw InputError("spectral init: num_eigs_fmap must be at least 2");
   if (o.zoomout && (o.zoomout_start < 1 || o.zoomout_start > o.num_eigs_fmap ||
                     o.zoomout_end < o.zoomout_start || o.zoomout_step < 1))
-    throw InputError("spectral init: need 1 <= zoomout_start <= num_eigs_fmap, zoomout_start <= "
-                     "zoomout_end and zoomout_step >= 1");
+    throw InputError(
+        "spectral init: need 1 <= zoomout_start <= num_eigs_fmap, zoomout_start <= "
+        "zoomout_end and zoomout_step >= 1");
   if (o.num_wks_energies < 1 || o.descriptor_stride < 1)
     throw InputError("spectral init: num_wks_energies and descriptor_stride must be positive");
   if (!(o.landmark_distance_weight >= 0.0) || !std::isfinite(o.landmark_distance_weight))
@@ -50,8 +51,9 @@ Eigen::MatrixXd DistanceFeatures(const SpectralShape& shape, const std::vector<i
                                  const SpectralInitOptions& o) {
   Eigen::MatrixXd D = LandmarkEdgeDistances(shape.V, shape.F, landmarks);
   if (!D.allFinite())
-    throw InputError("spectral init: landmark distances need every vertex connected to every "
-                     "landmark (the mesh has several components)");
+    throw InputError(
+        "spectral init: landmark distances need every vertex connected to every "
+        "landmark (the mesh has several components)");
   if (o.normalize_landmark_distances) {
     const Eigen::VectorXd& mass = shape.spectrum.mass;
     for (Eigen::Index l = 0; l < D.cols(); ++l) {
@@ -143,10 +145,9 @@ SurfaceMap MapBA(const SpectralShape& A, const SpectralShape& B, const Functiona
   const ZoomOutResult zoom =
       ZoomOut(C_AB.topLeftCorner(k0, k0), A.spectrum, B.spectrum, zo, &A.neighbours, &guidance);
   if (!o.refine_to_surface_points) return SurfaceMap::FromVertexMap(zoom.map_BA, A.F);
-  SurfaceMap map =
-      RefineVertexMapToSurfacePoints(zoom.C_AB, A.spectrum.eigenvectors.leftCols(o.zoomout_end),
-                                     B.spectrum.eigenvectors.leftCols(o.zoomout_end), A.F,
-                                     zoom.map_BA);
+  SurfaceMap map = RefineVertexMapToSurfacePoints(
+      zoom.C_AB, A.spectrum.eigenvectors.leftCols(o.zoomout_end),
+      B.spectrum.eigenvectors.leftCols(o.zoomout_end), A.F, zoom.map_BA);
   // The refinement may slide a pinned vertex into a neighbouring triangle: put it back.
   if (o.pin_landmarks)
     for (size_t l = 0; l < ids.A.size(); ++l) map[ids.B[l]] = PointAtVertex(A.F, ids.A[l]);
@@ -170,7 +171,8 @@ SpectralShape PrepareSpectralShape(const TriangleMesh& mesh, const SpectralInitO
                      " vertices is too small for " + std::to_string(k) + " eigenpairs");
   const Similarity unit = UnitAreaSimilarity(mesh);
   SpectralShape shape;
-  shape.spectrum = ComputeLaplaceSpectrum(mesh.WithVertices(unit.Apply(mesh.V())), k, options.spectrum);
+  shape.spectrum =
+      ComputeLaplaceSpectrum(mesh.WithVertices(unit.Apply(mesh.V())), k, options.spectrum);
   shape.V = unit.Apply(mesh.V());
   shape.F = mesh.F();
   shape.neighbours = VertexNeighbours(mesh.F(), mesh.num_vertices());
@@ -194,7 +196,8 @@ SurfaceMap SpectralMapBA(const SpectralShape& A, const SpectralShape& B,
 }
 
 InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
-                                const LandmarkPairs& landmarks, const SpectralInitOptions& options) {
+                                const LandmarkPairs& landmarks,
+                                const SpectralInitOptions& options) {
   CheckOptions(options);
   if (landmarks.empty()) throw InputError("spectral init: at least one landmark pair is needed");
   CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
@@ -239,7 +242,8 @@ SpectralSelection SelectSpectralInitialMaps(const TriangleMesh& source, const Tr
     maps.backward = SpectralMapBA(S, T, landmarks, candidates[c]);
     const Reversibility r = ComputeReversibility(source, target, maps.forward, maps.backward);
     const double round_trip = r.source_round_trip + r.target_round_trip;
-    if (!std::isfinite(round_trip)) throw SolveError("spectral init: round-trip error is not finite");
+    if (!std::isfinite(round_trip))
+      throw SolveError("spectral init: round-trip error is not finite");
     selection.round_trips.push_back(round_trip);
     if (c == 0 || round_trip < selection.round_trips[selection.chosen]) {
       selection.chosen = static_cast<int>(c);

@@ -14,10 +14,10 @@
 namespace libmatch {
 
 struct SpectralInitOptions {
-  int num_eigs_fmap = 35;      // size of the fitted functional map
-  bool zoomout = true;         // false: convert the fitted map directly (no refinement)
-  int zoomout_start = 20;      // ZoomOut starts from the leading block of the fitted map
-  int zoomout_end = 150;       // and grows the basis to this size (150, step 2: BENCHMARKS.md)
+  int num_eigs_fmap = 35;  // size of the fitted functional map
+  bool zoomout = true;     // false: convert the fitted map directly (no refinement)
+  int zoomout_start = 20;  // ZoomOut starts from the leading block of the fitted map
+  int zoomout_end = 150;   // and grows the basis to this size (150, step 2: BENCHMARKS.md)
   int zoomout_step = 2;
   int num_wks_energies = 100;  // energies of the WKS and of each landmark's wave kernel map
   int descriptor_stride = 5;   // keep every n-th energy as a descriptor (fewer, less redundant)
@@ -63,8 +63,8 @@ InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& 
 // (ComputeReversibility, unit-area norms). A pair of maps that is wrong on a symmetric or
 // misaligned part rarely stays consistent in both directions.
 struct SpectralSelection {
-  InitialMaps maps;                // the chosen candidate's maps
-  int chosen = 0;                  // its index in `candidates`
+  InitialMaps maps;                 // the chosen candidate's maps
+  int chosen = 0;                   // its index in `candidates`
   std::vector<double> round_trips;  // one per candidate
 };
 // candidates: at least one; they must need the same number of eigenpairs (the spectra are computed
@@ -87,11 +87,13 @@ struct SpectralShape {
   Faces F;
   std::vector<std::vector<int>> neighbours;
 };
-SpectralShape PrepareSpectralShape(const TriangleMesh& mesh, const SpectralInitOptions& options = {});
+SpectralShape PrepareSpectralShape(const TriangleMesh& mesh,
+                                   const SpectralInitOptions& options = {});
 
 // The map from shape B to shape A: one SurfacePoint on A per vertex of B. landmarks_AB pairs
 // (vertex of A, vertex of B).
 SurfaceMap SpectralMapBA(const SpectralShape& A, const SpectralShape& B,
-                         const LandmarkPairs& landmarks_AB, const SpectralInitOptions& options = {});
+                         const LandmarkPairs& landmarks_AB,
+                         const SpectralInitOptions& options = {});
 
 }  // namespace libmatch

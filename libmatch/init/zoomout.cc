@@ -14,10 +14,10 @@ void CheckGuidance(const ZoomOutGuidance& g, Eigen::Index num_A, Eigen::Index nu
   const bool has_features = g.features_A.size() > 0 || g.features_B.size() > 0;
   if (has_features && (g.features_A.rows() != num_A || g.features_B.rows() != num_B ||
                        g.features_A.cols() != g.features_B.cols()))
-    throw InputError("ZoomOut: guidance features must be #V_A×m and #V_B×m (got " +
-                     std::to_string(g.features_A.rows()) + "×" + std::to_string(g.features_A.cols()) +
-                     " and " + std::to_string(g.features_B.rows()) + "×" +
-                     std::to_string(g.features_B.cols()) + ")");
+    throw InputError(
+        "ZoomOut: guidance features must be #V_A×m and #V_B×m (got " +
+        std::to_string(g.features_A.rows()) + "×" + std::to_string(g.features_A.cols()) + " and " +
+        std::to_string(g.features_B.rows()) + "×" + std::to_string(g.features_B.cols()) + ")");
   if (has_features && (!g.features_A.allFinite() || !g.features_B.allFinite()))
     throw InputError("ZoomOut: guidance features must be finite");
   for (const auto& [a, b] : g.pinned)
@@ -41,7 +41,8 @@ ZoomOutResult ZoomOut(const Eigen::MatrixXd& C0_AB, const LaplaceSpectrum& A,
                       const std::vector<std::vector<int>>* neighbours_A,
                       const ZoomOutGuidance* guidance) {
   if (!options.exact_nearest &&
-      (neighbours_A == nullptr || static_cast<Eigen::Index>(neighbours_A->size()) != A.eigenvectors.rows()))
+      (neighbours_A == nullptr ||
+       static_cast<Eigen::Index>(neighbours_A->size()) != A.eigenvectors.rows()))
     throw InputError("ZoomOut: graph-descent conversion needs the vertex neighbours of mesh A");
   const int k0 = static_cast<int>(C0_AB.rows());
   if (C0_AB.cols() != k0) throw InputError("ZoomOut: the initial functional map must be square");
@@ -62,8 +63,8 @@ ZoomOutResult ZoomOut(const Eigen::MatrixXd& C0_AB, const LaplaceSpectrum& A,
       result.map_BA = VertexMapFromFunctionalMap(result.C_AB, A.eigenvectors.leftCols(k),
                                                  B.eigenvectors.leftCols(k));
     } else {
-      const Eigen::MatrixXd points = Beside(A.eigenvectors.leftCols(k) * result.C_AB.transpose(),
-                                            g.features_A);
+      const Eigen::MatrixXd points =
+          Beside(A.eigenvectors.leftCols(k) * result.C_AB.transpose(), g.features_A);
       const Eigen::MatrixXd queries = Beside(B.eigenvectors.leftCols(k), g.features_B);
       if (options.exact_nearest || k == k0)
         result.map_BA = NearestRowIndices(points, queries);

@@ -26,14 +26,14 @@ struct ZoomOutOptions {
 // landmarks) pull every vertex towards the right side of a symmetric shape; then each pinned pair
 // (vertex a of A, vertex b of B) is set to b ↦ a. The induced functional maps follow.
 struct ZoomOutGuidance {
-  Eigen::MatrixXd features_A;  // #V_A×m, or empty (no extra coordinates)
-  Eigen::MatrixXd features_B;  // #V_B×m, the same m columns in the same order
+  Eigen::MatrixXd features_A;               // #V_A×m, or empty (no extra coordinates)
+  Eigen::MatrixXd features_B;               // #V_B×m, the same m columns in the same order
   std::vector<std::pair<int, int>> pinned;  // (vertex of A, vertex of B)
 };
 
 struct ZoomOutResult {
-  Eigen::MatrixXd C_AB;      // k_end×k_end refined functional map A → B
-  Eigen::VectorXi map_BA;    // #V_B vertex ids of A from the last iteration
+  Eigen::MatrixXd C_AB;    // k_end×k_end refined functional map A → B
+  Eigen::VectorXi map_BA;  // #V_B vertex ids of A from the last iteration
 };
 
 // C0_AB  k×k square initial map (k ≤ k_end). A and B hold at least k_end eigenpairs.

@@ -10,19 +10,21 @@
 
 namespace libmatch {
 
-Eigen::MatrixXd EdgePathDistances(const Vertices& V, const Faces& F, const std::vector<int>& sources) {
+Eigen::MatrixXd EdgePathDistances(const Vertices& V, const Faces& F,
+                                  const std::vector<int>& sources) {
   const int n = static_cast<int>(V.rows());
   for (int s : sources)
     if (s < 0 || s >= n)
-      throw InputError("edge-path distances: vertex " + std::to_string(s) + " outside [0, " + std::to_string(n) + ")");
+      throw InputError("edge-path distances: vertex " + std::to_string(s) + " outside [0, " +
+                       std::to_string(n) + ")");
   // Each face lists its three edges; an interior edge appears twice, which Dijkstra does not mind.
   std::vector<std::vector<std::pair<int, double>>> adjacent(n);
   for (int f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = F(f, k), b = F(f, (k + 1) % 3);
       if (a < 0 || a >= n || b < 0 || b >= n)
-        throw InputError("edge-path distances: face " + std::to_string(f) + " references a vertex outside [0, " +
-                         std::to_string(n) + ")");
+        throw InputError("edge-path distances: face " + std::to_string(f) +
+                         " references a vertex outside [0, " + std::to_string(n) + ")");
       const double length = (V.row(a) - V.row(b)).norm();
       adjacent[a].emplace_back(b, length);
       adjacent[b].emplace_back(a, length);

@@ -13,6 +13,7 @@ namespace libmatch {
 // V #V×3 positions, F #F×3 faces, sources: S vertex ids. Returns #V×S: column s holds the
 // edge-path distance of every vertex to sources[s], +∞ where unreachable. Throws InputError on a
 // source id outside [0, #V).
-Eigen::MatrixXd EdgePathDistances(const Vertices& V, const Faces& F, const std::vector<int>& sources);
+Eigen::MatrixXd EdgePathDistances(const Vertices& V, const Faces& F,
+                                  const std::vector<int>& sources);
 
 }  // namespace libmatch

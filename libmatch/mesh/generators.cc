@@ -9,9 +9,9 @@ namespace libmatch {
 
 TriangleMesh MakeIcosphere(int subdivisions, double radius) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0},   {-1, -t, 0}, {1, -t, 0},
-                                    {0, -1, t}, {0, 1, t},   {0, -1, -t}, {0, 1, -t},
-                                    {t, 0, -1}, {t, 0, 1},   {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                                    {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                                    {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
   std::vector<Eigen::Vector3i> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                                     {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
                                     {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
@@ -66,8 +66,7 @@ TriangleMesh MakeGrid(int nx, int ny, double width, double height) {
   Vertices V((nx + 1) * (ny + 1), 3);
   Faces F(2 * nx * ny, 3);
   for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i)
-      V.row(j * (nx + 1) + i) << width * i / nx, height * j / ny, 0.0;
+    for (int i = 0; i <= nx; ++i) V.row(j * (nx + 1) + i) << width * i / nx, height * j / ny, 0.0;
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const int a = j * (nx + 1) + i, b = a + 1, c = a + nx + 1, d = c + 1;

@@ -14,5 +14,4 @@ TriangleMesh MakeTorus(int n, int m, double R = 1.0, double r = 0.35);
 // Flat grid [0,width]×[0,height] in the z = 0 plane with (nx+1)×(ny+1) vertices, normals +z.
 TriangleMesh MakeGrid(int nx, int ny, double width = 1.0, double height = 1.0);
 
-
 }  // namespace libmatch

@@ -17,7 +17,8 @@ class DataLines {
  public:
   explicit DataLines(const std::string& path) : path_(path), in_(path) {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
+    if (std::filesystem::is_directory(path, ec))
+      throw InputError(path + ": is a directory, not a file");
     if (!in_) throw InputError(path + ": cannot open file");
   }
   bool Next(std::istringstream* line) {
@@ -66,7 +67,8 @@ void WriteSurfaceMap(const std::string& path, const SurfaceMap& map, int target_
         << " target_faces " << target_faces << "\n";
     char buf[128];
     for (const SurfacePoint& p : map.points()) {
-      std::snprintf(buf, sizeof buf, "%d %.17g %.17g %.17g\n", p.face, p.bary(0), p.bary(1), p.bary(2));
+      std::snprintf(buf, sizeof buf, "%d %.17g %.17g %.17g\n", p.face, p.bary(0), p.bary(1),
+                    p.bary(2));
       out << buf;
     }
   });
@@ -90,21 +92,25 @@ SurfaceMap ReadSurfaceMap(const std::string& path, int source_vertices, int targ
   std::vector<SurfacePoint> points;
   points.reserve(n);
   while (lines.Next(&s)) {
-    if (static_cast<long>(points.size()) == n) lines.Fail("more rows than source_vertices " + std::to_string(n));
+    if (static_cast<long>(points.size()) == n)
+      lines.Fail("more rows than source_vertices " + std::to_string(n));
     SurfacePoint p;
     long face;
     if (!(s >> face >> p.bary(0) >> p.bary(1) >> p.bary(2)) || !AtEnd(s))
       lines.Fail("expected 'face b0 b1 b2'");
     CheckVertexId(lines, face, target_faces, "face");
-    if (!p.bary.allFinite() || p.bary.minCoeff() < -1e-9) lines.Fail("barycentric coordinates must be finite and ≥ 0");
+    if (!p.bary.allFinite() || p.bary.minCoeff() < -1e-9)
+      lines.Fail("barycentric coordinates must be finite and ≥ 0");
     const double sum = p.bary.sum();
-    if (std::abs(sum - 1.0) > 1e-6) lines.Fail("barycentric coordinates sum to " + std::to_string(sum) + ", not 1");
+    if (std::abs(sum - 1.0) > 1e-6)
+      lines.Fail("barycentric coordinates sum to " + std::to_string(sum) + ", not 1");
     p.face = static_cast<int>(face);
     p.bary = p.bary.cwiseMax(0.0);  // round-off negatives (≥ −1e-9) become 0; values kept otherwise
     points.push_back(p);
   }
   if (static_cast<long>(points.size()) != n)
-    throw InputError(path + ": has " + std::to_string(points.size()) + " rows, expected " + std::to_string(n));
+    throw InputError(path + ": has " + std::to_string(points.size()) + " rows, expected " +
+                     std::to_string(n));
   return SurfaceMap(std::move(points));
 }
 
@@ -117,7 +123,8 @@ Eigen::VectorXi ReadVertexMap(const std::string& path, int expected_rows, int ta
     long id;
     if (!(s >> id) || !AtEnd(s)) lines.Fail("expected one vertex id per line");
     if (one_based) --id;
-    CheckVertexId(lines, id, target_vertices, one_based ? "vertex id (1-based, minus 1)" : "vertex id");
+    CheckVertexId(lines, id, target_vertices,
+                  one_based ? "vertex id (1-based, minus 1)" : "vertex id");
     ids.push_back(static_cast<int>(id));
   }
   if (static_cast<int>(ids.size()) != expected_rows)
@@ -197,8 +204,10 @@ SurfaceMap ReadAnyMap(const std::string& path, int source_vertices, int target_v
   while (std::getline(in, line) && line.empty()) {
   }
   if (line.find("libmatch surface map") != std::string::npos)
-    return ReadSurfaceMap(path, source_vertices, target_vertices, static_cast<int>(target_faces.rows()));
-  return SurfaceMap::FromVertexMap(ReadVertexMap(path, source_vertices, target_vertices, one_based), target_faces);
+    return ReadSurfaceMap(path, source_vertices, target_vertices,
+                          static_cast<int>(target_faces.rows()));
+  return SurfaceMap::FromVertexMap(ReadVertexMap(path, source_vertices, target_vertices, one_based),
+                                   target_faces);
 }
 
 }  // namespace libmatch

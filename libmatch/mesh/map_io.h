@@ -1,6 +1,7 @@
 // Correspondence files (DESIGN §2):
 //  - surface map:   "# libmatch surface map" header, a counts line
-//                   "source_vertices N target_vertices M target_faces K", then N rows "face b0 b1 b2"
+//                   "source_vertices N target_vertices M target_faces K", then N rows "face b0 b1
+//                   b2"
 //  - vertex map:    one target vertex id per line (0-based; one-based on request)
 //  - landmarks:     SHREC'07/BIM ".vts" ("vid x y z", 0-based), FAUST_r ".vts" (one 1-based id per
 //                   line), and plain pairs "source_vertex target_vertex" (0-based, '#' comments).

@@ -63,7 +63,7 @@ class LineReader {
 struct FaceBuilder {
   std::vector<Eigen::Vector3i> faces;
   bool triangulate = false;
-  bool keep_polygons = false;            // collect `polygons` as read instead of triangles
+  bool keep_polygons = false;  // collect `polygons` as read instead of triangles
   std::vector<std::vector<int>> polygons;
   // Adds polygon `poly`; returns an error message or "".
   std::string Add(const std::vector<int>& poly) {
@@ -74,14 +74,16 @@ struct FaceBuilder {
     }
     if (poly.size() > 3 && !triangulate)
       return "face has " + std::to_string(poly.size()) +
-             " corners; only triangles are accepted (ask for triangulation explicitly to split polygons)";
+             " corners; only triangles are accepted (ask for triangulation explicitly to split "
+             "polygons)";
     for (size_t k = 1; k + 1 < poly.size(); ++k) faces.emplace_back(poly[0], poly[k], poly[k + 1]);
     return "";
   }
 };
 
 void CheckFinite(const Eigen::Vector3d& p, const LineReader& reader, int index) {
-  if (!p.allFinite()) reader.Fail("vertex " + std::to_string(index) + " has a NaN or infinite coordinate");
+  if (!p.allFinite())
+    reader.Fail("vertex " + std::to_string(index) + " has a NaN or infinite coordinate");
 }
 
 MeshData Assemble(const std::vector<Eigen::Vector3d>& v, const std::vector<Eigen::Vector3i>& f,
@@ -111,7 +113,8 @@ constexpr long long kMaxCount = std::numeric_limits<int>::max();
 
 // ---------------------------------------------------------------- OFF
 // Reads the vertices and hands every face to `faces`.
-std::vector<Eigen::Vector3d> ReadOff(std::istream& in, const std::string& path, FaceBuilder& faces) {
+std::vector<Eigen::Vector3d> ReadOff(std::istream& in, const std::string& path,
+                                     FaceBuilder& faces) {
   LineReader reader(in, path);
   std::string line;
   if (!reader.NextContent(&line)) throw InputError(path + ": empty file");
@@ -125,21 +128,25 @@ std::vector<Eigen::Vector3d> ReadOff(std::istream& in, const std::string& path, 
   if (!(header >> count_text[0] >> count_text[1])) {
     if (!reader.NextContent(&line)) reader.Fail("missing vertex/face counts");
     std::istringstream counts(line);
-    if (!(counts >> count_text[0] >> count_text[1])) reader.Fail("cannot read vertex and face counts");
+    if (!(counts >> count_text[0] >> count_text[1]))
+      reader.Fail("cannot read vertex and face counts");
   }
-  if (!ParseInt(count_text[0], &nv) || !ParseInt(count_text[1], &nf) || nv < 0 || nf < 0 || nv > kMaxCount ||
-      nf > kMaxCount)
-    reader.Fail("vertex and face counts must be integers in [0, " + std::to_string(kMaxCount) + "], got '" +
-                count_text[0] + "' and '" + count_text[1] + "'");
+  if (!ParseInt(count_text[0], &nv) || !ParseInt(count_text[1], &nf) || nv < 0 || nf < 0 ||
+      nv > kMaxCount || nf > kMaxCount)
+    reader.Fail("vertex and face counts must be integers in [0, " + std::to_string(kMaxCount) +
+                "], got '" + count_text[0] + "' and '" + count_text[1] + "'");
   std::vector<Eigen::Vector3d> v;
-  v.reserve(static_cast<size_t>(std::min<long long>(nv, 1 << 20)));  // the file may be shorter than it says
+  v.reserve(static_cast<size_t>(
+      std::min<long long>(nv, 1 << 20)));  // the file may be shorter than it says
   for (long long i = 0; i < nv; ++i) {
     if (!reader.NextContent(&line))
-      reader.Fail("file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+      reader.Fail("file ends after " + std::to_string(i) + " of " + std::to_string(nv) +
+                  " vertices");
     std::istringstream s(line);
     std::string tok[3];
     Eigen::Vector3d p;
-    if (!(s >> tok[0] >> tok[1] >> tok[2])) reader.Fail("vertex " + std::to_string(i) + ": need 3 coordinates");
+    if (!(s >> tok[0] >> tok[1] >> tok[2]))
+      reader.Fail("vertex " + std::to_string(i) + ": need 3 coordinates");
     for (int k = 0; k < 3; ++k)
       if (!ParseDouble(tok[k], &p(k)))
         reader.Fail("vertex " + std::to_string(i) + ": '" + tok[k] + "' is not a number");
@@ -147,8 +154,9 @@ std::vector<Eigen::Vector3d> ReadOff(std::istream& in, const std::string& path, 
     v.push_back(p);
   }
   // When the header's vertex count is too small, the first "face" is really a vertex.
-  const std::string header_hint = " (the header announces " + std::to_string(nv) + " vertices and " +
-                                  std::to_string(nf) + " faces; do the counts match the file?)";
+  const std::string header_hint = " (the header announces " + std::to_string(nv) +
+                                  " vertices and " + std::to_string(nf) +
+                                  " faces; do the counts match the file?)";
   for (long long i = 0; i < nf; ++i) {
     if (!reader.NextContent(&line))
       reader.Fail("file ends after " + std::to_string(i) + " of " + std::to_string(nf) + " faces");
@@ -157,30 +165,34 @@ std::vector<Eigen::Vector3d> ReadOff(std::istream& in, const std::string& path, 
     long long n = 0;
     s >> count;
     if (!ParseInt(count, &n) || n < 0 || n > 1000000)
-      reader.Fail("face " + std::to_string(i) + ": '" + count + "' is not a corner count" + header_hint);
+      reader.Fail("face " + std::to_string(i) + ": '" + count + "' is not a corner count" +
+                  header_hint);
     std::vector<int> poly;
     for (long long k = 0; k < n; ++k) {
       std::string token;
       long long id;
       if (!(s >> token) || !ParseInt(token, &id))
-        reader.Fail("face " + std::to_string(i) + ": expected " + std::to_string(n) + " integer vertex ids" +
-                    header_hint);
+        reader.Fail("face " + std::to_string(i) + ": expected " + std::to_string(n) +
+                    " integer vertex ids" + header_hint);
       if (id < 0 || id >= nv)
         reader.Fail("face " + std::to_string(i) + ": vertex id " + std::to_string(id) +
                     " out of range [0, " + std::to_string(nv) + ")");
       poly.push_back(static_cast<int>(id));
     }
     const std::string error = faces.Add(poly);
-    if (!error.empty()) reader.Fail("face " + std::to_string(i) + ": " + error + (n < 3 ? header_hint : ""));
+    if (!error.empty())
+      reader.Fail("face " + std::to_string(i) + ": " + error + (n < 3 ? header_hint : ""));
   }
   if (reader.NextContent(&line))
-    reader.Fail("unexpected content after the last of the " + std::to_string(nf) + " faces" + header_hint);
+    reader.Fail("unexpected content after the last of the " + std::to_string(nf) + " faces" +
+                header_hint);
   return v;
 }
 
 // ---------------------------------------------------------------- OBJ
 // Reads the vertices and hands every face to `faces`.
-std::vector<Eigen::Vector3d> ReadObj(std::istream& in, const std::string& path, FaceBuilder& faces) {
+std::vector<Eigen::Vector3d> ReadObj(std::istream& in, const std::string& path,
+                                     FaceBuilder& faces) {
   LineReader reader(in, path);
   std::string line;
   std::vector<Eigen::Vector3d> v;
@@ -207,8 +219,8 @@ std::vector<Eigen::Vector3d> ReadObj(std::istream& in, const std::string& path, 
         // OBJ ids are 1-based; negative ids count back from the last vertex read so far.
         const long long count = static_cast<long long>(v.size());
         if (id < -count || id > count)
-          reader.Fail("face corner '" + corner + "' refers to vertex " + std::to_string(id) + " but only " +
-                      std::to_string(v.size()) + " vertices precede it");
+          reader.Fail("face corner '" + corner + "' refers to vertex " + std::to_string(id) +
+                      " but only " + std::to_string(v.size()) + " vertices precede it");
         const long long zero_based = id > 0 ? id - 1 : count + id;
         if (zero_based < 0 || zero_based >= count)
           reader.Fail("face corner '" + corner + "' refers to vertex " + std::to_string(id) +
@@ -239,14 +251,16 @@ struct PlyElement {
 int PlyTypeSize(const std::string& t) {
   if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
   if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
+  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32")
+    return 4;
   if (t == "double" || t == "float64") return 8;
   return 0;
 }
 
 class PlyBinary {
  public:
-  PlyBinary(std::istream& in, bool big, const std::string& path) : in_(in), big_(big), path_(path) {}
+  PlyBinary(std::istream& in, bool big, const std::string& path)
+      : in_(in), big_(big), path_(path) {}
   double Read(const std::string& type, const std::string& where) {
     const int size = PlyTypeSize(type);
     unsigned char buf[8];
@@ -257,11 +271,31 @@ class PlyBinary {
     if (big_ == host_little) std::reverse(buf, buf + size);
     if (type == "char" || type == "int8") return *reinterpret_cast<int8_t*>(buf);
     if (type == "uchar" || type == "uint8") return *reinterpret_cast<uint8_t*>(buf);
-    if (type == "short" || type == "int16") { int16_t x; std::memcpy(&x, buf, 2); return x; }
-    if (type == "ushort" || type == "uint16") { uint16_t x; std::memcpy(&x, buf, 2); return x; }
-    if (type == "int" || type == "int32") { int32_t x; std::memcpy(&x, buf, 4); return x; }
-    if (type == "uint" || type == "uint32") { uint32_t x; std::memcpy(&x, buf, 4); return x; }
-    if (type == "float" || type == "float32") { float x; std::memcpy(&x, buf, 4); return x; }
+    if (type == "short" || type == "int16") {
+      int16_t x;
+      std::memcpy(&x, buf, 2);
+      return x;
+    }
+    if (type == "ushort" || type == "uint16") {
+      uint16_t x;
+      std::memcpy(&x, buf, 2);
+      return x;
+    }
+    if (type == "int" || type == "int32") {
+      int32_t x;
+      std::memcpy(&x, buf, 4);
+      return x;
+    }
+    if (type == "uint" || type == "uint32") {
+      uint32_t x;
+      std::memcpy(&x, buf, 4);
+      return x;
+    }
+    if (type == "float" || type == "float32") {
+      float x;
+      std::memcpy(&x, buf, 4);
+      return x;
+    }
     double x;
     std::memcpy(&x, buf, 8);
     return x;
@@ -274,7 +308,8 @@ class PlyBinary {
 };
 
 // Reads the vertices and hands every face to `faces`.
-std::vector<Eigen::Vector3d> ReadPly(std::istream& in, const std::string& path, FaceBuilder& faces) {
+std::vector<Eigen::Vector3d> ReadPly(std::istream& in, const std::string& path,
+                                     FaceBuilder& faces) {
   LineReader reader(in, path);
   std::string line;
   if (!reader.Next(&line)) throw InputError(path + ": empty file");
@@ -292,10 +327,14 @@ std::vector<Eigen::Vector3d> ReadPly(std::istream& in, const std::string& path, 
     if (word == "format") {
       std::string f;
       s >> f;
-      if (f == "ascii") format = PlyFormat::kAscii;
-      else if (f == "binary_little_endian") format = PlyFormat::kBinaryLittle;
-      else if (f == "binary_big_endian") format = PlyFormat::kBinaryBig;
-      else reader.Fail("unknown PLY format '" + f + "'");
+      if (f == "ascii")
+        format = PlyFormat::kAscii;
+      else if (f == "binary_little_endian")
+        format = PlyFormat::kBinaryLittle;
+      else if (f == "binary_big_endian")
+        format = PlyFormat::kBinaryBig;
+      else
+        reader.Fail("unknown PLY format '" + f + "'");
       have_format = true;
     } else if (word == "element") {
       PlyElement e;
@@ -312,7 +351,8 @@ std::vector<Eigen::Vector3d> ReadPly(std::istream& in, const std::string& path, 
       s >> p.type;
       if (p.type == "list") s >> p.list_count_type >> p.type;
       s >> p.name;
-      if (PlyTypeSize(p.type) == 0 || (!p.list_count_type.empty() && PlyTypeSize(p.list_count_type) == 0))
+      if (PlyTypeSize(p.type) == 0 ||
+          (!p.list_count_type.empty() && PlyTypeSize(p.list_count_type) == 0))
         reader.Fail("unknown property type in '" + line + "'");
       elements.back().properties.push_back(p);
     } else {
@@ -335,7 +375,8 @@ std::vector<Eigen::Vector3d> ReadPly(std::istream& in, const std::string& path, 
       if (n == "x") xyz[0] = static_cast<int>(k);
       if (n == "y") xyz[1] = static_cast<int>(k);
       if (n == "z") xyz[2] = static_cast<int>(k);
-      if ((n == "vertex_indices" || n == "vertex_index") && !e.properties[k].list_count_type.empty())
+      if ((n == "vertex_indices" || n == "vertex_index") &&
+          !e.properties[k].list_count_type.empty())
         face_list = static_cast<int>(k);
     }
     if (e.name == "vertex" && (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0))
@@ -382,7 +423,8 @@ std::vector<Eigen::Vector3d> ReadPly(std::istream& in, const std::string& path, 
         }
       }
       if (e.name == "vertex") {
-        if (!p.allFinite()) throw InputError(path + ": " + where + " has a NaN or infinite coordinate");
+        if (!p.allFinite())
+          throw InputError(path + ": " + where + " has a NaN or infinite coordinate");
         v.push_back(p);
       } else if (e.name == "face") {
         const std::string error = faces.Add(poly);
@@ -401,7 +443,8 @@ void WriteOff(std::ostream& out, const Vertices& V, const Faces& F) {
     std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", V(i, 0), V(i, 1), V(i, 2));
     out << buf;
   }
-  for (int f = 0; f < F.rows(); ++f) out << "3 " << F(f, 0) << " " << F(f, 1) << " " << F(f, 2) << "\n";
+  for (int f = 0; f < F.rows(); ++f)
+    out << "3 " << F(f, 0) << " " << F(f, 1) << " " << F(f, 2) << "\n";
 }
 
 void WriteObj(std::ostream& out, const Vertices& V, const Faces& F) {
@@ -417,7 +460,8 @@ void WriteObj(std::ostream& out, const Vertices& V, const Faces& F) {
 void WritePly(std::ostream& out, const Vertices& V, const Faces& F, bool binary) {
   out << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\n"
       << "comment written by libmatch\n"
-      << "element vertex " << V.rows() << "\nproperty double x\nproperty double y\nproperty double z\n"
+      << "element vertex " << V.rows()
+      << "\nproperty double x\nproperty double y\nproperty double z\n"
       << "element face " << F.rows() << "\nproperty list uchar int vertex_indices\nend_header\n";
   if (binary) {
     // Assumes a little-endian host (x86, ARM): written as stored.
@@ -438,12 +482,14 @@ void WritePly(std::ostream& out, const Vertices& V, const Faces& F, bool binary)
     std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", V(i, 0), V(i, 1), V(i, 2));
     out << buf;
   }
-  for (int f = 0; f < F.rows(); ++f) out << "3 " << F(f, 0) << " " << F(f, 1) << " " << F(f, 2) << "\n";
+  for (int f = 0; f < F.rows(); ++f)
+    out << "3 " << F(f, 0) << " " << F(f, 1) << " " << F(f, 2) << "\n";
 }
 
 std::vector<Eigen::Vector3d> ReadAny(const std::string& path, FaceBuilder& faces) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a directory, not a mesh file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   const std::string ext = Extension(path);
@@ -475,20 +521,23 @@ PolygonMeshData ReadPolygonMesh(const std::string& path) {
   return m;
 }
 
-void WritePolygonMesh(const std::string& path, const Vertices& V, const std::vector<std::vector<int>>& faces) {
+void WritePolygonMesh(const std::string& path, const Vertices& V,
+                      const std::vector<std::vector<int>>& faces) {
   const std::string ext = Extension(path);
   if (ext != "off" && ext != "obj")
     throw InputError(path + ": polygon meshes are written as .off or .obj, not '." + ext + "'");
   for (const std::vector<int>& face : faces)
     for (int id : face)
       if (id < 0 || id >= V.rows())
-        throw InputError(path + ": a face refers to vertex " + std::to_string(id) + " of " + std::to_string(V.rows()));
+        throw InputError(path + ": a face refers to vertex " + std::to_string(id) + " of " +
+                         std::to_string(V.rows()));
   WriteFileAtomically(path, [&](std::ostream& out) {
     const bool off = ext == "off";
     char buf[100];
     if (off) out << "OFF\n" << V.rows() << " " << faces.size() << " 0\n";
     for (int i = 0; i < V.rows(); ++i) {
-      std::snprintf(buf, sizeof buf, "%s%.17g %.17g %.17g\n", off ? "" : "v ", V(i, 0), V(i, 1), V(i, 2));
+      std::snprintf(buf, sizeof buf, "%s%.17g %.17g %.17g\n", off ? "" : "v ", V(i, 0), V(i, 1),
+                    V(i, 2));
       out << buf;
     }
     for (const std::vector<int>& face : faces) {
@@ -506,9 +555,12 @@ void WriteMesh(const std::string& path, const Vertices& V, const Faces& F, bool 
   WriteFileAtomically(
       path,
       [&](std::ostream& out) {
-        if (ext == "off") WriteOff(out, V, F);
-        else if (ext == "obj") WriteObj(out, V, F);
-        else WritePly(out, V, F, binary_ply);
+        if (ext == "off")
+          WriteOff(out, V, F);
+        else if (ext == "obj")
+          WriteObj(out, V, F);
+        else
+          WritePly(out, V, F, binary_ply);
       },
       /*binary=*/true);
 }

@@ -24,8 +24,8 @@ struct ReadOptions {
 };
 
 // Throws InputError "PATH:LINE: what" (or "PATH: element N: what" for binary PLY) on any
-// syntax problem: unknown format, truncated or empty file, non-numeric values, indices out of range,
-// non-triangle faces (unless options.triangulate), NaN/Inf coordinates.
+// syntax problem: unknown format, truncated or empty file, non-numeric values, indices out of
+// range, non-triangle faces (unless options.triangulate), NaN/Inf coordinates.
 MeshData ReadMesh(const std::string& path, const ReadOptions& options = {});
 
 // A polygon mesh as read: faces of any size ≥ 3 (triangles, quads, mixed), never split.
@@ -39,7 +39,8 @@ PolygonMeshData ReadPolygonMesh(const std::string& path);
 
 // Writes .off or .obj (by extension) with round-trip precision, atomically. Throws InputError on
 // another extension or a face id outside [0, #V).
-void WritePolygonMesh(const std::string& path, const Vertices& V, const std::vector<std::vector<int>>& faces);
+void WritePolygonMesh(const std::string& path, const Vertices& V,
+                      const std::vector<std::vector<int>>& faces);
 
 // Writes by extension (.off, .obj, .ply — ASCII; .ply binary little-endian when `binary_ply`), with
 // round-trip precision, atomically (temporary file, then rename).

@@ -33,7 +33,10 @@ std::string MeshReport::Summary(bool errors_only, int max_items) const {
   int shown = 0, hidden = 0;
   for (const MeshProblem& p : problems) {
     if (errors_only && p.severity != MeshProblem::Severity::kError) continue;
-    if (shown == max_items) { ++hidden; continue; }
+    if (shown == max_items) {
+      ++hidden;
+      continue;
+    }
     if (!out.empty()) out += "; ";
     out += p.message;
     ++shown;
@@ -44,7 +47,9 @@ std::string MeshReport::Summary(bool errors_only, int max_items) const {
 
 MeshReport ValidateMesh(const Vertices& V, const Faces& F) {
   MeshReport report;
-  auto error = [&](std::string m) { report.problems.push_back({MeshProblem::Severity::kError, std::move(m)}); };
+  auto error = [&](std::string m) {
+    report.problems.push_back({MeshProblem::Severity::kError, std::move(m)});
+  };
   const int nv = static_cast<int>(V.rows()), nf = static_cast<int>(F.rows());
   if (nv == 0) error("mesh has no vertices");
   if (nf == 0) error("mesh has no faces");
@@ -103,7 +108,8 @@ MeshReport ValidateMesh(const Vertices& V, const Faces& F) {
         error("faces " + std::to_string(faces[0].first) + " and " + std::to_string(faces[1].first) +
               " have inconsistent orientation across edge " + Edge(key.first, key.second));
       for (int v : {key.first, key.second}) {
-        const int a = Root(parent, corner(faces[0].first, v)), b = Root(parent, corner(faces[1].first, v));
+        const int a = Root(parent, corner(faces[0].first, v)),
+                  b = Root(parent, corner(faces[1].first, v));
         if (a != b) parent[a] = b;
       }
     }
@@ -119,8 +125,8 @@ MeshReport ValidateMesh(const Vertices& V, const Faces& F) {
     std::sort(roots[v].begin(), roots[v].end());
     const auto fans = std::unique(roots[v].begin(), roots[v].end()) - roots[v].begin();
     if (fans > 1)
-      error("non-manifold vertex " + std::to_string(v) + ": its faces form " + std::to_string(fans) +
-            " separate fans");
+      error("non-manifold vertex " + std::to_string(v) + ": its faces form " +
+            std::to_string(fans) + " separate fans");
   }
   if (!report.unreferenced_vertices.empty()) {
     std::string ids;
@@ -128,7 +134,8 @@ MeshReport ValidateMesh(const Vertices& V, const Faces& F) {
       ids += (i ? ", " : "") + std::to_string(report.unreferenced_vertices[i]);
     if (report.unreferenced_vertices.size() > 5) ids += ", …";
     error(std::to_string(report.unreferenced_vertices.size()) +
-          " unreferenced vertices (used by no face: " + ids + "); remove them explicitly to proceed");
+          " unreferenced vertices (used by no face: " + ids +
+          "); remove them explicitly to proceed");
   }
 
   // Zero-area faces are refused by every program: the membrane energy divides by the rest area,
@@ -146,7 +153,8 @@ MeshReport ValidateMesh(const Vertices& V, const Faces& F) {
   if (report.zero_area_faces)
     error(std::to_string(report.zero_area_faces) + " zero-area faces (" + ids +
           (report.zero_area_faces > 5 ? ", …" : "") +
-          "): the elastic energy is undefined on them; collapse them (e.g. in MeshLab) before matching");
+          "): the elastic energy is undefined on them; collapse them (e.g. in MeshLab) before "
+          "matching");
   return report;
 }
 
@@ -171,7 +179,8 @@ LoadedMesh LoadMesh(const std::string& path, const LoadOptions& options) {
         out.original_vertex.push_back(v);
       }
     Vertices V(out.original_vertex.size(), 3);
-    for (size_t i = 0; i < out.original_vertex.size(); ++i) V.row(i) = data.V.row(out.original_vertex[i]);
+    for (size_t i = 0; i < out.original_vertex.size(); ++i)
+      V.row(i) = data.V.row(out.original_vertex[i]);
     for (int f = 0; f < data.F.rows(); ++f)
       for (int k = 0; k < 3; ++k) data.F(f, k) = new_id[data.F(f, k)];
     out.warnings.push_back("removed " + std::to_string(report.unreferenced_vertices.size()) +

@@ -94,7 +94,8 @@ Submesh ExtractSubmesh(const TriangleMesh& mesh, const std::vector<char>& keep_f
       }
   }
   Vertices V(part.original_vertex.size(), 3);
-  for (size_t i = 0; i < part.original_vertex.size(); ++i) V.row(i) = mesh.V().row(part.original_vertex[i]);
+  for (size_t i = 0; i < part.original_vertex.size(); ++i)
+    V.row(i) = mesh.V().row(part.original_vertex[i]);
   Faces Fp(part.original_face.size(), 3);
   for (size_t i = 0; i < part.original_face.size(); ++i)
     for (int k = 0; k < 3; ++k) Fp(i, k) = new_index[F(part.original_face[i], k)];

@@ -76,7 +76,8 @@ void SurfaceMap::Check(int num_target_faces, double tolerance) const {
                        std::to_string(num_target_faces) + ")");
     if (!p.bary.allFinite()) throw InputError(row + "barycentric coordinates are not finite");
     if (p.bary.minCoeff() < -tolerance)
-      throw InputError(row + "negative barycentric coordinate " + std::to_string(p.bary.minCoeff()));
+      throw InputError(row + "negative barycentric coordinate " +
+                       std::to_string(p.bary.minCoeff()));
     if (std::abs(p.bary.sum() - 1.0) > tolerance)
       throw InputError(row + "barycentric coordinates sum to " + std::to_string(p.bary.sum()) +
                        ", not 1");

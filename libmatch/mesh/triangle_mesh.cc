@@ -68,8 +68,9 @@ void TriangleMesh::ComputeTopology() {
       hinges_.push_back({h0.from, h0.to, h0.opposite, h1.opposite, h0.face, h1.face});
     } else if (count == 2) {
       throw InputError("faces " + std::to_string(half[i].face) + " and " +
-                       std::to_string(half[i + 1].face) + " are inconsistently oriented across edge (" +
-                       std::to_string(half[i].lo) + ", " + std::to_string(half[i].hi) + ")");
+                       std::to_string(half[i + 1].face) +
+                       " are inconsistently oriented across edge (" + std::to_string(half[i].lo) +
+                       ", " + std::to_string(half[i].hi) + ")");
     } else {
       throw InputError("non-manifold edge (" + std::to_string(half[i].lo) + ", " +
                        std::to_string(half[i].hi) + ") is shared by " + std::to_string(count) +
@@ -96,7 +97,10 @@ void TriangleMesh::ComputeTopology() {
       int next = -1;
       auto range = next_edge.equal_range(boundary_edges_(e, 1));
       for (auto it = range.first; it != range.second; ++it)
-        if (!used[it->second]) { next = it->second; break; }
+        if (!used[it->second]) {
+          next = it->second;
+          break;
+        }
       e = next;
     }
     boundary_loops_.push_back(std::move(loop));
@@ -123,7 +127,8 @@ void TriangleMesh::ComputeGeometry() {
     const Eigen::Vector3d n = (b - a).cross(c - a);
     const double norm = n.norm();
     face_areas_(f) = 0.5 * norm;
-    face_normals_.row(f) = norm > 0 ? Eigen::RowVector3d((n / norm).transpose()) : Eigen::RowVector3d::Zero();
+    face_normals_.row(f) =
+        norm > 0 ? Eigen::RowVector3d((n / norm).transpose()) : Eigen::RowVector3d::Zero();
   }
   total_area_ = face_areas_.sum();
   vertex_mass_ = LumpedMass(V_, F_);
@@ -163,8 +168,10 @@ Similarity UnitAreaSimilarity(const TriangleMesh& mesh) {
   Similarity s;
   Eigen::RowVector3d c = Eigen::RowVector3d::Zero();
   for (int f = 0; f < mesh.num_faces(); ++f) {
-    const Eigen::RowVector3d centroid = (mesh.V().row(mesh.F()(f, 0)) + mesh.V().row(mesh.F()(f, 1)) +
-                                         mesh.V().row(mesh.F()(f, 2))) / 3.0;
+    const Eigen::RowVector3d centroid =
+        (mesh.V().row(mesh.F()(f, 0)) + mesh.V().row(mesh.F()(f, 1)) +
+         mesh.V().row(mesh.F()(f, 2))) /
+        3.0;
     c += mesh.face_areas()(f) * centroid;
   }
   s.center = c / area;

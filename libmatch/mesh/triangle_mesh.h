@@ -14,7 +14,8 @@ using Vertices = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;  // 
 using Faces = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;        // #F×3
 
 // An interior edge shared by two faces, oriented so that face0 = (v0, v1, opp0) and
-// face1 = (v1, v0, opp1) as cyclic orders (both counter-clockwise for a consistently oriented mesh).
+// face1 = (v1, v0, opp1) as cyclic orders (both counter-clockwise for a consistently oriented
+// mesh).
 struct Hinge {
   int v0, v1;      // the shared edge
   int opp0, opp1;  // vertex opposite the edge in face0 / face1
@@ -37,13 +38,15 @@ class TriangleMesh {
   int num_faces() const { return static_cast<int>(F_.rows()); }
   int num_edges() const { return static_cast<int>(edges_.rows()); }
 
-  const Eigen::MatrixX2i& edges() const { return edges_; }          // #E×2, v0 < v1
-  const std::vector<Hinge>& hinges() const { return hinges_; }     // interior edges
+  const Eigen::MatrixX2i& edges() const { return edges_; }                    // #E×2, v0 < v1
+  const std::vector<Hinge>& hinges() const { return hinges_; }                // interior edges
   const Eigen::MatrixX2i& boundary_edges() const { return boundary_edges_; }  // #B×2, face order
   const std::vector<std::vector<int>>& boundary_loops() const { return boundary_loops_; }
-  const Eigen::VectorXd& face_areas() const { return face_areas_; }      // #F
-  const Eigen::MatrixX3d& face_normals() const { return face_normals_; }  // #F×3, unit (0 if degenerate)
-  const Eigen::VectorXd& vertex_mass() const { return vertex_mass_; }    // #V, ⅓ incident areas
+  const Eigen::VectorXd& face_areas() const { return face_areas_; }  // #F
+  const Eigen::MatrixX3d& face_normals() const {
+    return face_normals_;
+  }  // #F×3, unit (0 if degenerate)
+  const Eigen::VectorXd& vertex_mass() const { return vertex_mass_; }  // #V, ⅓ incident areas
   double total_area() const { return total_area_; }
 
   int euler_characteristic() const { return num_vertices() - num_edges() + num_faces(); }

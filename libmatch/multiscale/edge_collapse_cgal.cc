@@ -54,7 +54,8 @@ class VertexCountStop {
 };
 
 // Tracks which input vertex each surviving vertex sits on, and which vertices are kept: the
-// survivor of a collapse inherits the origin (and the keep flag) of the endpoint whose position it took.
+// survivor of a collapse inherits the origin (and the keep flag) of the endpoint whose position it
+// took.
 struct OriginVisitor : SMS::Edge_collapse_visitor_base<Mesh> {
   std::vector<int>* origin;
   std::vector<char>* keep;
@@ -70,14 +71,17 @@ struct OriginVisitor : SMS::Edge_collapse_visitor_base<Mesh> {
 
 }  // namespace
 
-CollapsedMesh CollapseEdges(const Vertices& V, const Faces& F, int target_vertices, const std::vector<int>& keep) {
+CollapsedMesh CollapseEdges(const Vertices& V, const Faces& F, int target_vertices,
+                            const std::vector<int>& keep) {
   if (target_vertices < 3) throw InputError("simplification needs a target of at least 3 vertices");
   Mesh mesh;
   std::vector<VertexIndex> vertex(V.rows());
-  for (int i = 0; i < V.rows(); ++i) vertex[i] = mesh.add_vertex(Kernel::Point_3(V(i, 0), V(i, 1), V(i, 2)));
+  for (int i = 0; i < V.rows(); ++i)
+    vertex[i] = mesh.add_vertex(Kernel::Point_3(V(i, 0), V(i, 1), V(i, 2)));
   for (int f = 0; f < F.rows(); ++f)
     if (mesh.add_face(vertex[F(f, 0)], vertex[F(f, 1)], vertex[F(f, 2)]) == Mesh::null_face())
-      throw InputError("simplification: face " + std::to_string(f) + " cannot be added (non-manifold input)");
+      throw InputError("simplification: face " + std::to_string(f) +
+                       " cannot be added (non-manifold input)");
   std::vector<char> kept(V.rows(), 0);
   for (int k : keep) {
     if (k < 0 || k >= V.rows())
@@ -115,7 +119,8 @@ CollapsedMesh CollapseEdges(const Vertices& V, const Faces& F, int target_vertic
   int f = 0;
   for (Mesh::Face_index face : mesh.faces()) {
     int k = 0;
-    for (VertexIndex v : vertices_around_face(mesh.halfedge(face), mesh)) out.F(f, k++) = compact[static_cast<std::size_t>(v)];
+    for (VertexIndex v : vertices_around_face(mesh.halfedge(face), mesh))
+      out.F(f, k++) = compact[static_cast<std::size_t>(v)];
     ++f;
   }
   return out;

@@ -9,7 +9,8 @@
 
 namespace libmatch {
 
-MeshLevel SimplifyLevel(const TriangleMesh& fine, int target_vertices, const std::vector<int>& keep, int threads) {
+MeshLevel SimplifyLevel(const TriangleMesh& fine, int target_vertices, const std::vector<int>& keep,
+                        int threads) {
   CollapsedMesh collapsed = CollapseEdges(fine.V(), fine.F(), target_vertices, keep);
   MeshLevel level;
   level.mesh = TriangleMesh(std::move(collapsed.V), std::move(collapsed.F));
@@ -26,14 +27,16 @@ MeshHierarchy::MeshHierarchy(const TriangleMesh& full, const std::vector<int>& v
     if (vertex_counts[l] < 4 || vertex_counts[l] >= full.num_vertices() ||
         (l > 0 && vertex_counts[l] <= vertex_counts[l - 1]))
       throw InputError("multiscale.levels: vertex counts must increase, each in [4, " +
-                       std::to_string(full.num_vertices()) + ") (the full mesh is always the last level)");
+                       std::to_string(full.num_vertices()) +
+                       ") (the full mesh is always the last level)");
   }
   // Finest coarse level first, each simplified from the one above it.
   coarse_.resize(vertex_counts.size());
   std::vector<int> keep_here = keep;
   for (int l = static_cast<int>(vertex_counts.size()) - 1; l >= 0; --l) {
     const bool below_full = l + 1 < static_cast<int>(vertex_counts.size());
-    coarse_[l] = SimplifyLevel(below_full ? coarse_[l + 1].mesh : full, vertex_counts[l], keep_here, threads);
+    coarse_[l] = SimplifyLevel(below_full ? coarse_[l + 1].mesh : full, vertex_counts[l], keep_here,
+                               threads);
     if (below_full)
       for (int i = 0; i < coarse_[l].full_vertex.size(); ++i)
         coarse_[l].full_vertex(i) = coarse_[l + 1].full_vertex(coarse_[l].finer_vertex(i));
@@ -54,7 +57,8 @@ std::vector<int> MeshHierarchy::LevelVertices(int level, const std::vector<int>&
   for (int id : full_ids) {
     const auto it = at_level.find(id);
     if (it == at_level.end())
-      throw InputError("multiscale: vertex " + std::to_string(id) + " did not survive to level " + std::to_string(level));
+      throw InputError("multiscale: vertex " + std::to_string(id) + " did not survive to level " +
+                       std::to_string(level));
     out.push_back(it->second);
   }
   return out;

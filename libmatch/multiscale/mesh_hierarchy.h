@@ -26,15 +26,16 @@ struct MeshLevel {
 
 // Simplifies `fine` to at most `target_vertices` vertices, keeping the vertices in `keep`.
 // finer_vertex and full_vertex are both the ids in `fine`. Deterministic.
-MeshLevel SimplifyLevel(const TriangleMesh& fine, int target_vertices, const std::vector<int>& keep, int threads = 0);
+MeshLevel SimplifyLevel(const TriangleMesh& fine, int target_vertices, const std::vector<int>& keep,
+                        int threads = 0);
 
 class MeshHierarchy {
  public:
   // vertex_counts: the coarser levels, coarsest first, strictly increasing and below
   // full.num_vertices(); the full mesh is the last level. keep: full-mesh vertex ids (landmarks).
   // Throws InputError for counts out of order or too small.
-  MeshHierarchy(const TriangleMesh& full, const std::vector<int>& vertex_counts, const std::vector<int>& keep,
-                int threads = 0);
+  MeshHierarchy(const TriangleMesh& full, const std::vector<int>& vertex_counts,
+                const std::vector<int>& keep, int threads = 0);
 
   int num_levels() const { return static_cast<int>(coarse_.size()) + 1; }  // coarse levels + full
   // Level l in [0, num_levels()): 0 is the coarsest, num_levels() − 1 the full mesh.

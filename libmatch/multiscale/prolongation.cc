@@ -11,7 +11,8 @@ Vertices ProlongPositions(const MeshLevel& level, const Vertices& Y_coarse) {
 SurfaceMap ProlongMap(const MeshLevel& source_level, const TriangleMesh& coarse_target,
                       const TriangleMesh& finer_target, const SurfaceMap& P_coarse, int threads) {
   const Vertices images = P_coarse.Apply(coarse_target.V(), coarse_target.F());  // #Vc×3
-  return ProjectOnce(ProlongPositions(source_level, images), finer_target.V(), finer_target.F(), threads);
+  return ProjectOnce(ProlongPositions(source_level, images), finer_target.V(), finer_target.F(),
+                     threads);
 }
 
 SurfaceMap RestrictMap(const Eigen::VectorXi& finer_ids, const TriangleMesh& finer_target,

@@ -43,8 +43,7 @@ inline double SegmentParameter(const PointD<D>& p, const PointD<D>& u, const Poi
 // Keeps the better of `best` and the candidate weights w (first found wins an exact tie).
 template <int D>
 inline void KeepBetter(const PointD<D>& p, const PointD<D>& a, const PointD<D>& b,
-                       const PointD<D>& c, const Eigen::Vector3d& w,
-                       SimplexClosestPoint<D>* best) {
+                       const PointD<D>& c, const Eigen::Vector3d& w, SimplexClosestPoint<D>* best) {
   const double d2 = SquaredDistanceAt<D>(p, a, b, c, w);
   if (d2 < best->squared_distance) *best = {w, d2};
 }

@@ -19,7 +19,7 @@ class FaceTree {
   FaceTree(const FaceTree&) = delete;
   FaceTree& operator=(const FaceTree&) = delete;
 
-  const FaceBoxes& boxes() const { return boxes_; }  // #F×6 per-face boxes
+  const FaceBoxes& boxes() const { return boxes_; }              // #F×6 per-face boxes
   double max_squared_norm() const { return max_squared_norm_; }  // max_j |X_j|²
 
   struct Impl;

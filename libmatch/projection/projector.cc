@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -37,22 +37,21 @@ void CheckFaces(const Faces& F, int num_vertices) {
     for (int k = 0; k < 3; ++k)
       if (F(f, k) < 0 || F(f, k) >= num_vertices)
         throw InputError("projection: face " + std::to_string(f) + " has vertex index " +
-                         std::to_string(F(f, k)) + " outside [0, " +
-                         std::to_string(num_vertices) + ")");
+                         std::to_string(F(f, k)) + " outside [0, " + std::to_string(num_vertices) +
+                         ")");
 }
 
 void CheckFinite(const Vertices& X, const std::string& what) {
   for (int i = 0; i < X.rows(); ++i)
     if (!X.row(i).allFinite())
-      throw InputError("projection: " + what + " row " + std::to_string(i) +
-                       " is not finite");
+      throw InputError("projection: " + what + " row " + std::to_string(i) + " is not finite");
 }
 
 // What one call solves, after checking the arguments: which position sets take part and with
 // which weights. A single set (the other weight 0) is a plain closest point in R^3.
 struct Plan {
-  bool joint = false;   // R^6 (both sets) or R^3 (set `single` only)
-  int single = 0;       // 0: A with p, 1: B with q
+  bool joint = false;  // R^6 (both sets) or R^3 (set `single` only)
+  int single = 0;      // 0: A with p, 1: B with q
 };
 
 Plan MakePlan(const Vertices& p, const Vertices* q, double beta, double gamma, bool has_secondary,
@@ -71,8 +70,8 @@ Plan MakePlan(const Vertices& p, const Vertices* q, double beta, double gamma, b
                        std::to_string(q->rows()));
     CheckFinite(*q, "point q");
     if (B && B->rows() != num_vertices)
-      throw InputError("projection: B has " + std::to_string(B->rows()) +
-                       " rows, the mesh has " + std::to_string(num_vertices) + " vertices");
+      throw InputError("projection: B has " + std::to_string(B->rows()) + " rows, the mesh has " +
+                       std::to_string(num_vertices) + " vertices");
   }
   Plan plan;
   plan.joint = beta > 0 && gamma > 0;
@@ -120,9 +119,8 @@ std::vector<int> SpatialOrder(const Vertices& X) {
     }
     code[i] = c;
   }
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return code[a] != code[b] ? code[a] < code[b] : a < b;
-  });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return code[a] != code[b] ? code[a] < code[b] : a < b; });
   return order;
 }
 
@@ -134,7 +132,8 @@ long RunBlocks(int rows, int threads, const Body& body) {
   constexpr int kBlock = 64;
   const int blocks = (rows + kBlock - 1) / kBlock;
   std::vector<long> counts(blocks, 0);
-  ParallelFor(blocks, threads, [&](int b) { body(b * kBlock, std::min(rows, (b + 1) * kBlock), &counts[b]); });
+  ParallelFor(blocks, threads,
+              [&](int b) { body(b * kBlock, std::min(rows, (b + 1) * kBlock), &counts[b]); });
   long total = 0;
   for (long c : counts) total += c;
   return total;
@@ -176,16 +175,18 @@ SurfaceMap Projector::Project(const Vertices& p, const Vertices* q, double beta,
   const std::vector<int> order = SpatialOrder(lead_is_b ? *q : p);
   if (plan.joint) {
     internal::JointSearch<6> search{internal::JointMesh<6>(F_, A_, beta, &B_, gamma),
-                                    {primary_.get(), secondary_.get()}, {&p, q},
+                                    {primary_.get(), secondary_.get()},
+                                    {&p, q},
                                     lead_is_b ? 1 : 0};
     tested = RunBlocks(rows, threads, [&](int begin, int end, long* count) {
       internal::SearchRows<6>(search, previous, order.data(), begin, end, out.data(), count);
     });
   } else {
     const bool use_b = plan.single == 1;
-    internal::JointSearch<3> search{
-        internal::JointMesh<3>(F_, use_b ? B_ : A_, 1.0, nullptr, 0.0),
-        {use_b ? secondary_.get() : primary_.get(), nullptr}, {use_b ? q : &p, nullptr}, 0};
+    internal::JointSearch<3> search{internal::JointMesh<3>(F_, use_b ? B_ : A_, 1.0, nullptr, 0.0),
+                                    {use_b ? secondary_.get() : primary_.get(), nullptr},
+                                    {use_b ? q : &p, nullptr},
+                                    0};
     tested = RunBlocks(rows, threads, [&](int begin, int end, long* count) {
       internal::SearchRows<3>(search, previous, order.data(), begin, end, out.data(), count);
     });

@@ -24,9 +24,9 @@ class FaceTree;  // CGAL AABB tree over one position set (projector_cgal.cc)
 
 struct ProjectionStats {
   int rows = 0;
-  int rows_changed_face = 0;    // rows whose face differs from `previous` (all rows on a cold start)
-  long candidates_tested = 0;   // exact point–triangle evaluations, summed over rows
-  double seconds = 0;           // wall-clock time of the call
+  int rows_changed_face = 0;   // rows whose face differs from `previous` (all rows on a cold start)
+  long candidates_tested = 0;  // exact point–triangle evaluations, summed over rows
+  double seconds = 0;          // wall-clock time of the call
 };
 
 // Stateful projector: the trees are built once per position set and then answer any number of

@@ -25,14 +25,15 @@ void AddStep(const TriangleMesh& mesh, const ElasticParams& elastic, double fact
              double* b, ceres::Problem* problem) {
   for (int f = 0; f < mesh.num_faces(); ++f) {
     const int i = mesh.F()(f, 0), j = mesh.F()(f, 1), k = mesh.F()(f, 2);
-    problem->AddResidualBlock(MembranePairResidual::Create(elastic, factor * elastic.alpha), nullptr,
-                              a + 3 * i, a + 3 * j, a + 3 * k, b + 3 * i, b + 3 * j, b + 3 * k);
+    problem->AddResidualBlock(MembranePairResidual::Create(elastic, factor * elastic.alpha),
+                              nullptr, a + 3 * i, a + 3 * j, a + 3 * k, b + 3 * i, b + 3 * j,
+                              b + 3 * k);
   }
   if (elastic.eta == 0.0) return;
   for (const Hinge& h : mesh.hinges())
-    problem->AddResidualBlock(BendingPairResidual::Create(elastic.bending, factor * elastic.eta), nullptr,
-                              a + 3 * h.v0, a + 3 * h.v1, a + 3 * h.opp0, a + 3 * h.opp1, b + 3 * h.v0,
-                              b + 3 * h.v1, b + 3 * h.opp0, b + 3 * h.opp1);
+    problem->AddResidualBlock(BendingPairResidual::Create(elastic.bending, factor * elastic.eta),
+                              nullptr, a + 3 * h.v0, a + 3 * h.v1, a + 3 * h.opp0, a + 3 * h.opp1,
+                              b + 3 * h.v0, b + 3 * h.v1, b + 3 * h.opp0, b + 3 * h.opp1);
 }
 
 }  // namespace
@@ -60,9 +61,11 @@ double ShellPathEnergy(const TriangleMesh& mesh, const std::vector<Vertices>& fr
   return static_cast<double>(frames.size() - 1) * sum;
 }
 
-ShellPath ComputeShellGeodesic(const TriangleMesh& input, const Vertices& input_B, const ShellPathOptions& options) {
+ShellPath ComputeShellGeodesic(const TriangleMesh& input, const Vertices& input_B,
+                               const ShellPathOptions& options) {
   options.elastic.Check();
-  if (options.interior_frames < 1) throw InputError("interpolation needs at least one interior frame");
+  if (options.interior_frames < 1)
+    throw InputError("interpolation needs at least one interior frame");
   if (options.max_iterations < 0) throw InputError("max_iterations must be ≥ 0");
   CheckFrame(input.V(), input.num_vertices(), "the first shell");
   CheckFrame(input_B, input.num_vertices(), "the second shell");
@@ -82,10 +85,12 @@ ShellPath ComputeShellGeodesic(const TriangleMesh& input, const Vertices& input_
   ceres::Problem problem;
   const double factor = K + 1;
   for (int k = 0; k <= K; ++k)
-    AddStep(mesh, options.elastic, factor, path.frames[k].data(), path.frames[k + 1].data(), &problem);
+    AddStep(mesh, options.elastic, factor, path.frames[k].data(), path.frames[k + 1].data(),
+            &problem);
   for (Vertices* end : {&path.frames.front(), &path.frames.back()})
     for (int i = 0; i < n; ++i)
-      if (problem.HasParameterBlock(end->data() + 3 * i)) problem.SetParameterBlockConstant(end->data() + 3 * i);
+      if (problem.HasParameterBlock(end->data() + 3 * i))
+        problem.SetParameterBlockConstant(end->data() + 3 * i);
 
   ceres::Solver::Options solver;
   solver.minimizer_type = ceres::TRUST_REGION;
@@ -100,7 +105,8 @@ ShellPath ComputeShellGeodesic(const TriangleMesh& input, const Vertices& input_
   solver.max_num_iterations = options.max_iterations;
   solver.function_tolerance = options.function_tolerance;
   solver.gradient_tolerance = options.gradient_tolerance;
-  solver.num_threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  solver.num_threads =
+      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
@@ -108,13 +114,16 @@ ShellPath ComputeShellGeodesic(const TriangleMesh& input, const Vertices& input_
   path.converged = summary.termination_type == ceres::CONVERGENCE;
   path.solver_message = summary.message;
   if (!summary.IsSolutionUsable())
-    throw SolveError("shell geodesic: the solver did not produce a usable path (" + summary.message + ")");
+    throw SolveError("shell geodesic: the solver did not produce a usable path (" +
+                     summary.message + ")");
   for (const Vertices& frame : path.frames)
-    if (!frame.allFinite()) throw SolveError("shell geodesic: the solver produced a non-finite frame");
+    if (!frame.allFinite())
+      throw SolveError("shell geodesic: the solver produced a non-finite frame");
 
   // Fix the rigid freedom of the interior frames: align each to its linear-blend frame.
   for (int k = 1; k <= K; ++k)
-    path.frames[k] = FitRigidTransform(path.frames[k], blend[k], mesh.vertex_mass()).Apply(path.frames[k]);
+    path.frames[k] =
+        FitRigidTransform(path.frames[k], blend[k], mesh.vertex_mass()).Apply(path.frames[k]);
   path.energy = ShellPathEnergy(mesh, path.frames, options.elastic);
   for (int k = 1; k <= K; ++k) path.frames[k] = to_unit.Inverse(path.frames[k]);
   path.frames.front() = input.V();  // the ends exactly as given

@@ -18,12 +18,12 @@
 namespace libmatch {
 
 struct ShellPathOptions {
-  ElasticParams elastic;      // α, η, μ, λ, ε, bending model
-  int interior_frames = 6;    // K ≥ 1: frames between the two ends
-  int max_iterations = 100;   // Levenberg–Marquardt iterations
+  ElasticParams elastic;     // α, η, μ, λ, ε, bending model
+  int interior_frames = 6;   // K ≥ 1: frames between the two ends
+  int max_iterations = 100;  // Levenberg–Marquardt iterations
   double function_tolerance = 1e-9;
   double gradient_tolerance = 1e-10;
-  int threads = 1;            // Ceres threads (≤ 0: hardware concurrency)
+  int threads = 1;  // Ceres threads (≤ 0: hardware concurrency)
   // LM's linear solver: exact sparse Cholesky of JᵀJ, or (max_linear_iterations > 0) that many
   // Jacobi-preconditioned conjugate-gradient iterations (inexact steps, much cheaper per step).
   int max_linear_iterations = 0;

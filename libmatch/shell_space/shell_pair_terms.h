@@ -7,7 +7,8 @@
 // DESIGN §4b) and of the two bendings (eq. 8, 9); at double values both agree with the fixed-rest
 // functors to round-off (tests/shell_space). With rest vertices x and deformed vertices y:
 //   membrane:  ½‖r‖² = weight · â(x) · W(G(x, y)),      4 residuals, blocks x0 x1 x2 y0 y1 y2
-//   bending:   ½ r²  = weight · (c(x) − c(y))² l̂²/d̂(x),  1 residual,  blocks x0 x1 xo0 xo1 y0 y1 yo0 yo1
+//   bending:   ½ r²  = weight · (c(x) − c(y))² l̂²/d̂(x),  1 residual,  blocks x0 x1 xo0 xo1 y0 y1
+//   yo0 yo1
 // with c = cos θ (cosine) or the signed dihedral angle θ (Discrete Shells).
 // A rest triangle of zero area makes the evaluation fail (Ceres then rejects the trial point, so
 // no NaN leaves a solve); a deformed hinge whose triangle is degenerate contributes 0, as in
@@ -88,7 +89,8 @@ class BendingPairResidual {
     using bending_internal::Dot;
     using std::sqrt;
     T m0[3], m1[3], rest_edge[3];
-    if (!bending_internal::HingeNormals(x0, x1, xo0, xo1, 0.0, 0.0, m0, m1, rest_edge)) return false;
+    if (!bending_internal::HingeNormals(x0, x1, xo0, xo1, 0.0, 0.0, m0, m1, rest_edge))
+      return false;
     const T rest_norm0_sq = Dot(m0, m0), rest_norm1_sq = Dot(m1, m1);
     T n0[3], n1[3], edge[3];
     // Degenerate below kDegenerateAreaRatio of the rest area, as BendingRest's thresholds say.

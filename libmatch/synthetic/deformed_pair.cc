@@ -25,14 +25,19 @@ SyntheticPair MakeDeformedRemeshedPair(const TriangleMesh& base,
     MeshData m = IsotropicRemesh(V, F, edge);
     return TriangleMesh(std::move(m.V), std::move(m.F));
   };
-  SyntheticPair pair{remesh(base.V(), base.F(), source_edge), remesh(deformed_base, base.F(), target_edge), {}, {}};
+  SyntheticPair pair{remesh(base.V(), base.F(), source_edge),
+                     remesh(deformed_base, base.F(), target_edge),
+                     {},
+                     {}};
 
   // Source vertex → its place on the base (face, barycentrics) → the same place on the deformed
   // base → the closest point of the remeshed target.
   const SurfaceMap on_base = ProjectOnce(pair.source.V(), base.V(), base.F(), threads);
-  pair.ground_truth = ProjectOnce(on_base.Apply(deformed_base, base.F()), pair.target.V(), pair.target.F(), threads);
+  pair.ground_truth = ProjectOnce(on_base.Apply(deformed_base, base.F()), pair.target.V(),
+                                  pair.target.F(), threads);
   const SurfaceMap on_deformed = ProjectOnce(pair.target.V(), deformed_base, base.F(), threads);
-  pair.ground_truth_reverse = ProjectOnce(on_deformed.Apply(base.V(), base.F()), pair.source.V(), pair.source.F(), threads);
+  pair.ground_truth_reverse =
+      ProjectOnce(on_deformed.Apply(base.V(), base.F()), pair.source.V(), pair.source.F(), threads);
   return pair;
 }
 

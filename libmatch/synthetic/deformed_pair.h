@@ -18,9 +18,9 @@ namespace libmatch {
 Vertices ExampleDeformation(const Vertices& X);
 
 struct SyntheticPair {
-  TriangleMesh source;          // remeshed base
-  TriangleMesh target;          // remeshed deformed base
-  SurfaceMap ground_truth;      // #V(source) rows on target faces: where each source vertex goes
+  TriangleMesh source;      // remeshed base
+  TriangleMesh target;      // remeshed deformed base
+  SurfaceMap ground_truth;  // #V(source) rows on target faces: where each source vertex goes
   SurfaceMap ground_truth_reverse;  // #V(target) rows on source faces
 };
 

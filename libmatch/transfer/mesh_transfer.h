@@ -37,7 +37,7 @@ class MeshTransfer {
 };
 
 // One-off form of MeshTransfer(source, mesh_vertices).Carry(P, target).
-Vertices TransferMeshVertices(const TriangleMesh& source, const Vertices& mesh_vertices, const SurfaceMap& P,
-                              const TriangleMesh& target);
+Vertices TransferMeshVertices(const TriangleMesh& source, const Vertices& mesh_vertices,
+                              const SurfaceMap& P, const TriangleMesh& target);
 
 }  // namespace libmatch

@@ -45,7 +45,9 @@ AtomicPath::~AtomicPath() {
 void AtomicPath::Commit() {
   std::error_code ec;
   std::filesystem::rename(temporary_, final_, ec);
-  if (ec) throw InputError(final_ + ": cannot write (rename of the temporary file failed: " + ec.message() + ")");
+  if (ec)
+    throw InputError(final_ +
+                     ": cannot write (rename of the temporary file failed: " + ec.message() + ")");
   committed_ = true;
 }
 

@@ -1,5 +1,6 @@
 // Writing output files atomically: content goes to a temporary name in the same directory and is
-// renamed over the final name only when complete, so a crash or an error never leaves a partial file.
+// renamed over the final name only when complete, so a crash or an error never leaves a partial
+// file.
 #pragma once
 
 #include <functional>

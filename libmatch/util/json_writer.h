@@ -23,7 +23,9 @@ class JsonWriter {
   // A value that is already JSON text (e.g. another writer's output), inserted as is.
   JsonWriter& Raw(const std::string& json);
   template <typename T>
-  JsonWriter& Field(const std::string& key, const T& v) { return Key(key).Value(v); }
+  JsonWriter& Field(const std::string& key, const T& v) {
+    return Key(key).Value(v);
+  }
   const std::string& str() const { return out_; }
 
  private:

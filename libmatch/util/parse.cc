@@ -28,7 +28,8 @@ bool TryParseDouble(const std::string& token, double* value) {
   return true;
 }
 
-long long ParseInteger(const std::string& text, const std::string& what, long long min, long long max) {
+long long ParseInteger(const std::string& text, const std::string& what, long long min,
+                       long long max) {
   long long v = 0;
   const bool ok = TryParseInteger(text, &v);
   if (!ok || v < min || v > max) {

@@ -25,8 +25,8 @@ bool TryParseDouble(const std::string& token, double* value);
 long long ParseInteger(const std::string& text, const std::string& what,
                        long long min = std::numeric_limits<long long>::min(),
                        long long max = std::numeric_limits<long long>::max());
-int ParseInt(const std::string& text, const std::string& what, int min = std::numeric_limits<int>::min(),
-             int max = std::numeric_limits<int>::max());
+int ParseInt(const std::string& text, const std::string& what,
+             int min = std::numeric_limits<int>::min(), int max = std::numeric_limits<int>::max());
 double ParseNumber(const std::string& text, const std::string& what,
                    double min = -std::numeric_limits<double>::max(),
                    double max = std::numeric_limits<double>::max());
@@ -49,7 +49,8 @@ std::string ChoiceList(const std::vector<Choice<E>>& choices, const char* separa
 }
 
 template <typename E>
-E ParseChoice(const std::string& text, const std::string& what, const std::vector<Choice<E>>& choices) {
+E ParseChoice(const std::string& text, const std::string& what,
+              const std::vector<Choice<E>>& choices) {
   for (const Choice<E>& c : choices)
     if (text == c.name) return c.value;
   throw InputError(what + ": must be one of " + ChoiceList(choices, ", ") + ", got '" + text + "'");

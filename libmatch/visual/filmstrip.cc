@@ -8,13 +8,15 @@
 
 namespace libmatch {
 
-Image RenderFilmstrip(const std::vector<Vertices>& frames, const Faces& F, const FilmstripOptions& options) {
+Image RenderFilmstrip(const std::vector<Vertices>& frames, const Faces& F,
+                      const FilmstripOptions& options) {
   if (frames.empty()) throw InputError("filmstrip: no frames");
   std::vector<TriangleMesh> meshes;
   for (size_t k = 0; k < frames.size(); ++k) {
     if (frames[k].rows() != frames[0].rows())
-      throw InputError("filmstrip: frame " + std::to_string(k) + " has " + std::to_string(frames[k].rows()) +
-                       " vertices, frame 0 has " + std::to_string(frames[0].rows()));
+      throw InputError("filmstrip: frame " + std::to_string(k) + " has " +
+                       std::to_string(frames[k].rows()) + " vertices, frame 0 has " +
+                       std::to_string(frames[0].rows()));
     meshes.emplace_back(frames[k], F);
   }
   std::vector<const TriangleMesh*> shapes;
@@ -25,7 +27,8 @@ Image RenderFilmstrip(const std::vector<Vertices>& frames, const Faces& F, const
     view.frame_points.conservativeResize(view.frame_points.rows() + X.rows(), 3);
     view.frame_points.bottomRows(X.rows()) = X;
   }
-  const Image texture = MakeCheckerTexture(1024, DefaultCheckerCells(static_cast<int>(frames[0].rows())));
+  const Image texture =
+      MakeCheckerTexture(1024, DefaultCheckerCells(static_cast<int>(frames[0].rows())));
   SurfaceColors colors;
   colors.texture = &texture;
   PlanarProjection facing;  // the texture faces the camera

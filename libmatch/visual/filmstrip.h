@@ -20,6 +20,7 @@ struct FilmstripOptions {
 };
 
 // frames: ≥ 1 positions (#V×3 each) on faces F (#F×3). Throws InputError on size mismatches.
-Image RenderFilmstrip(const std::vector<Vertices>& frames, const Faces& F, const FilmstripOptions& options = {});
+Image RenderFilmstrip(const std::vector<Vertices>& frames, const Faces& F,
+                      const FilmstripOptions& options = {});
 
 }  // namespace libmatch

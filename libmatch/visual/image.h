@@ -14,7 +14,9 @@ struct Image {
   Image() = default;
   Image(int w, int h, std::uint8_t r = 255, std::uint8_t g = 255, std::uint8_t b = 255);
   std::uint8_t* at(int x, int y) { return &rgb[3 * (static_cast<size_t>(y) * width + x)]; }
-  const std::uint8_t* at(int x, int y) const { return &rgb[3 * (static_cast<size_t>(y) * width + x)]; }
+  const std::uint8_t* at(int x, int y) const {
+    return &rgb[3 * (static_cast<size_t>(y) * width + x)];
+  }
 };
 
 // Encodes `image` as PNG and writes it atomically (temporary name, then rename). Throws

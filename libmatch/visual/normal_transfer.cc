@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <string>
 
-#include "libmatch/eval/output_file.h"
 #include "libmatch/eval/curvature.h"
+#include "libmatch/eval/output_file.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -21,19 +21,23 @@ Eigen::MatrixX3d TransferNormalColors(const SurfaceMap& P, const TriangleMesh& t
   return P.Apply(Eigen::MatrixXd(colors), target.F());
 }
 
-void WriteColoredPly(const std::string& path, const Vertices& V, const Faces& F, const Eigen::MatrixX3d& colors) {
+void WriteColoredPly(const std::string& path, const Vertices& V, const Faces& F,
+                     const Eigen::MatrixX3d& colors) {
   if (colors.rows() != V.rows())
     throw InputError("coloured PLY " + path + ": " + std::to_string(V.rows()) + " vertices but " +
                      std::to_string(colors.rows()) + " colours");
   if (!V.allFinite() || !colors.allFinite())
     throw InputError("coloured PLY " + path + ": positions or colours are not finite");
-  std::string text = "ply\nformat ascii 1.0\ncomment libmatch normal transfer\nelement vertex " +
-                     std::to_string(V.rows()) +
-                     "\nproperty double x\nproperty double y\nproperty double z\n"
-                     "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face " +
-                     std::to_string(F.rows()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string text =
+      "ply\nformat ascii 1.0\ncomment libmatch normal transfer\nelement vertex " +
+      std::to_string(V.rows()) +
+      "\nproperty double x\nproperty double y\nproperty double z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face " +
+      std::to_string(F.rows()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   char line[160];
-  auto byte = [](double c) { return static_cast<int>(std::lround(255.0 * std::clamp(c, 0.0, 1.0))); };
+  auto byte = [](double c) {
+    return static_cast<int>(std::lround(255.0 * std::clamp(c, 0.0, 1.0)));
+  };
   for (int i = 0; i < V.rows(); ++i) {
     std::snprintf(line, sizeof line, "%.17g %.17g %.17g %d %d %d\n", V(i, 0), V(i, 1), V(i, 2),
                   byte(colors(i, 0)), byte(colors(i, 1)), byte(colors(i, 2)));

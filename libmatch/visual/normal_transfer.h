@@ -19,6 +19,7 @@ Eigen::MatrixX3d TransferNormalColors(const SurfaceMap& P, const TriangleMesh& t
 
 // ASCII PLY with vertex positions (V #V×3), faces (F #F×3) and colours (#V×3 in
 // [0,1], clamped, written as uchar red/green/blue). Written atomically.
-void WriteColoredPly(const std::string& path, const Vertices& V, const Faces& F, const Eigen::MatrixX3d& colors);
+void WriteColoredPly(const std::string& path, const Vertices& V, const Faces& F,
+                     const Eigen::MatrixX3d& colors);
 
 }  // namespace libmatch

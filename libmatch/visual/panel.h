@@ -23,20 +23,21 @@ Image ComposeSideBySide(const std::vector<Image>& images, int gap = 8,
 // Panes side by side (gap 8) under a band with one caption per pane, centred above it (no band
 // when `captions` is empty; otherwise one caption per pane, printable ASCII).
 Image ComposeCaptioned(const std::vector<Image>& panes, const std::vector<std::string>& captions,
-                       int caption_scale = 2, std::array<std::uint8_t, 3> background = {255, 255, 255});
+                       int caption_scale = 2,
+                       std::array<std::uint8_t, 3> background = {255, 255, 255});
 
 enum class PanelStyle { kTexture, kNormals };
 
 struct PanelOptions {
-  RenderView view;                 // size of each pane, view direction, background
+  RenderView view;  // size of each pane, view direction, background
   // Choose the view direction from the target and source together (AutomaticView, view.h),
   // keeping view's size and background; false: view's direction / azimuth and elevation as given.
   bool automatic_view = true;
   PanelStyle style = PanelStyle::kTexture;
-  PlanarProjection projection;     // target UVs for kTexture (PCA default: with automatic_view,
-                                   // the plane facing the camera instead)
+  PlanarProjection projection;  // target UVs for kTexture (PCA default: with automatic_view,
+                                // the plane facing the camera instead)
   int texture_size = 1024;
-  int texture_cells = 0;           // checker cells; 0: DefaultCheckerCells(target vertices)
+  int texture_cells = 0;  // checker cells; 0: DefaultCheckerCells(target vertices)
   // One caption per pane, left to right (e.g. "target", "initial: error 0.031"), drawn in a band
   // above the panes; empty: no band. Printable ASCII.
   std::vector<std::string> captions;
@@ -45,11 +46,13 @@ struct PanelOptions {
 
 // Panes: target, then the source through `initial` (skipped when nullptr), then through `result`.
 // Maps: #V rows (source vertices) on the target.
-Image RenderMapPanel(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap* initial,
-                     const SurfaceMap& result, const PanelOptions& options = {});
+Image RenderMapPanel(const TriangleMesh& source, const TriangleMesh& target,
+                     const SurfaceMap* initial, const SurfaceMap& result,
+                     const PanelOptions& options = {});
 
 // RenderMapPanel written as PNG (atomically). This is what `match` calls at the end of a run.
 void WritePanel(const std::string& png_path, const TriangleMesh& source, const TriangleMesh& target,
-                const SurfaceMap* initial, const SurfaceMap& result, const PanelOptions& options = {});
+                const SurfaceMap* initial, const SurfaceMap& result,
+                const PanelOptions& options = {});
 
 }  // namespace libmatch

@@ -13,25 +13,30 @@
 
 namespace libmatch {
 
-void ViewFrame(const RenderView& view, Eigen::Vector3d* eye, Eigen::Vector3d* right, Eigen::Vector3d* up) {
+void ViewFrame(const RenderView& view, Eigen::Vector3d* eye, Eigen::Vector3d* right,
+               Eigen::Vector3d* up) {
   if (view.direction.squaredNorm() > 0.0) {
     *eye = view.direction.normalized();
   } else {
     const double az = view.azimuth_deg * M_PI / 180.0, el = view.elevation_deg * M_PI / 180.0;
     *eye = Eigen::Vector3d(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
   }
-  const Eigen::Vector3d hint = view.direction.squaredNorm() > 0.0 ? view.up : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d hint =
+      view.direction.squaredNorm() > 0.0 ? view.up : Eigen::Vector3d::UnitY();
   *right = hint.cross(*eye);
   if (right->norm() < 1e-9)  // looking along the up hint
-    *right = std::abs(eye->x()) < 0.9 ? Eigen::Vector3d(Eigen::Vector3d::UnitX()) : eye->unitOrthogonal();
+    *right = std::abs(eye->x()) < 0.9 ? Eigen::Vector3d(Eigen::Vector3d::UnitX())
+                                      : eye->unitOrthogonal();
   right->normalize();
   *up = eye->cross(*right);
 }
 
-Image RenderMesh(const Vertices& V, const Faces& F, const SurfaceColors& colors, const RenderView& view) {
+Image RenderMesh(const Vertices& V, const Faces& F, const SurfaceColors& colors,
+                 const RenderView& view) {
   if (view.width <= 0 || view.height <= 0 || view.supersample < 1 || view.supersample > 8)
     throw InputError("render: image size must be positive and supersample in [1, 8]");
-  if (!V.allFinite() || !view.frame_points.allFinite() || !view.direction.allFinite() || !view.up.allFinite())
+  if (!V.allFinite() || !view.frame_points.allFinite() || !view.direction.allFinite() ||
+      !view.up.allFinite())
     throw InputError("render: vertex positions or view vectors are not finite");
   if (F.size() > 0 && (F.minCoeff() < 0 || F.maxCoeff() >= V.rows()))
     throw InputError("render: a face index is outside [0, " + std::to_string(V.rows()) + ")");
@@ -41,8 +46,8 @@ Image RenderMesh(const Vertices& V, const Faces& F, const SurfaceColors& colors,
     throw InputError("render: " + std::to_string(colors.vertex_colors.rows()) + " colours for " +
                      std::to_string(V.rows()) + " vertices");
   if (use_texture && colors.uv.rows() != V.rows())
-    throw InputError("render: " + std::to_string(colors.uv.rows()) + " UVs for " + std::to_string(V.rows()) +
-                     " vertices");
+    throw InputError("render: " + std::to_string(colors.uv.rows()) + " UVs for " +
+                     std::to_string(V.rows()) + " vertices");
 
   const int k = view.supersample;
   const int W = view.width * k, H = view.height * k;
@@ -65,7 +70,8 @@ Image RenderMesh(const Vertices& V, const Faces& F, const SurfaceColors& colors,
   const Eigen::MatrixX3d framed = view.frame_points.rows() > 0 ? project(view.frame_points) : S;
   if (framed.rows() > 0) {
     const Eigen::RowVector3d lo = framed.colwise().minCoeff(), hi = framed.colwise().maxCoeff();
-    const double extent_x = std::max(hi(0) - lo(0), 1e-300), extent_y = std::max(hi(1) - lo(1), 1e-300);
+    const double extent_x = std::max(hi(0) - lo(0), 1e-300),
+                 extent_y = std::max(hi(1) - lo(1), 1e-300);
     const double scale = (1.0 - 2.0 * view.margin) * std::min(W / extent_x, H / extent_y);
     S.col(0) = ((S.col(0).array() - 0.5 * (lo(0) + hi(0))) * scale + 0.5 * W).matrix();
     S.col(1) = ((S.col(1).array() - 0.5 * (lo(1) + hi(1))) * scale + 0.5 * H).matrix();
@@ -108,7 +114,8 @@ Image RenderMesh(const Vertices& V, const Faces& F, const SurfaceColors& colors,
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       const size_t pixel = static_cast<size_t>(y) * W + x;
-      double rgb[3] = {view.background[0] / 255.0, view.background[1] / 255.0, view.background[2] / 255.0};
+      double rgb[3] = {view.background[0] / 255.0, view.background[1] / 255.0,
+                       view.background[2] / 255.0};
       const int f = face_at[pixel];
       if (f >= 0) {
         const Eigen::Vector3d& w = bary_at[pixel];
@@ -119,11 +126,14 @@ Image RenderMesh(const Vertices& V, const Faces& F, const SurfaceColors& colors,
         double base[3] = {0.8, 0.8, 0.8};
         if (use_colors) {
           for (int c = 0; c < 3; ++c)
-            base[c] = w(0) * colors.vertex_colors(F(f, 0), c) + w(1) * colors.vertex_colors(F(f, 1), c) +
+            base[c] = w(0) * colors.vertex_colors(F(f, 0), c) +
+                      w(1) * colors.vertex_colors(F(f, 1), c) +
                       w(2) * colors.vertex_colors(F(f, 2), c);
         } else if (use_texture) {
-          const double u = w(0) * colors.uv(F(f, 0), 0) + w(1) * colors.uv(F(f, 1), 0) + w(2) * colors.uv(F(f, 2), 0);
-          const double v = w(0) * colors.uv(F(f, 0), 1) + w(1) * colors.uv(F(f, 1), 1) + w(2) * colors.uv(F(f, 2), 1);
+          const double u = w(0) * colors.uv(F(f, 0), 0) + w(1) * colors.uv(F(f, 1), 0) +
+                           w(2) * colors.uv(F(f, 2), 0);
+          const double v = w(0) * colors.uv(F(f, 0), 1) + w(1) * colors.uv(F(f, 1), 1) +
+                           w(2) * colors.uv(F(f, 2), 1);
           SampleTexture(*colors.texture, u, v, base);
         }
         for (int c = 0; c < 3; ++c) rgb[c] = std::clamp(base[c] * intensity, 0.0, 1.0);

@@ -40,10 +40,12 @@ struct SurfaceColors {
 
 // The camera's orthonormal frame for `view`: eye (unit, from the centre towards the camera),
 // right and up on screen.
-void ViewFrame(const RenderView& view, Eigen::Vector3d* eye, Eigen::Vector3d* right, Eigen::Vector3d* up);
+void ViewFrame(const RenderView& view, Eigen::Vector3d* eye, Eigen::Vector3d* right,
+               Eigen::Vector3d* up);
 
 // Draws V (#V×3), F (#F×3) framed so that its projected bounding box is centred and fills the
 // image minus the margin. Throws InputError on mismatched sizes or non-finite input.
-Image RenderMesh(const Vertices& V, const Faces& F, const SurfaceColors& colors, const RenderView& view = {});
+Image RenderMesh(const Vertices& V, const Faces& F, const SurfaceColors& colors,
+                 const RenderView& view = {});
 
 }  // namespace libmatch

@@ -28,13 +28,15 @@ Image MakeCheckerTexture(int size, int cells) {
         continue;
       }
       const double rgb[3] = {0.25 + 0.75 * r, 0.25 + 0.75 * g, 0.25 + 0.75 * b};
-      for (int c = 0; c < 3; ++c) p[c] = static_cast<std::uint8_t>(std::lround(255.0 * light * rgb[c]));
+      for (int c = 0; c < 3; ++c)
+        p[c] = static_cast<std::uint8_t>(std::lround(255.0 * light * rgb[c]));
     }
   return image;
 }
 
 int DefaultCheckerCells(int num_vertices) {
-  return std::clamp(static_cast<int>(std::lround(0.5 * std::sqrt(std::max(num_vertices, 0)))), 24, 64);
+  return std::clamp(static_cast<int>(std::lround(0.5 * std::sqrt(std::max(num_vertices, 0)))), 24,
+                    64);
 }
 
 void SampleTexture(const Image& texture, double u, double v, double rgb[3]) {
@@ -47,7 +49,8 @@ void SampleTexture(const Image& texture, double u, double v, double rgb[3]) {
   for (int dy = 0; dy <= 1; ++dy)
     for (int dx = 0; dx <= 1; ++dx) {
       const double w = (dx ? tx : 1.0 - tx) * (dy ? ty : 1.0 - ty);
-      const std::uint8_t* p = texture.at(wrap(x0 + dx, texture.width), wrap(y0 + dy, texture.height));
+      const std::uint8_t* p =
+          texture.at(wrap(x0 + dx, texture.width), wrap(y0 + dy, texture.height));
       for (int c = 0; c < 3; ++c) rgb[c] += w * p[c] / 255.0;
     }
 }

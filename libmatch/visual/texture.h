@@ -14,7 +14,8 @@ Image MakeCheckerTexture(int size = 1024, int cells = 24);
 // finer meshes, about one cell per two vertex spacings along the texture's width (24 to 64).
 int DefaultCheckerCells(int num_vertices);
 
-// Bilinear lookup at (u, v), repeating outside [0,1) (v = 0 is the image's bottom row). RGB in [0,1].
+// Bilinear lookup at (u, v), repeating outside [0,1) (v = 0 is the image's bottom row). RGB in
+// [0,1].
 void SampleTexture(const Image& texture, double u, double v, double rgb[3]);
 
 }  // namespace libmatch

@@ -9,10 +9,12 @@
 
 namespace libmatch {
 
-Eigen::MatrixX2d TransferUV(const SurfaceMap& P, const Eigen::MatrixX2d& target_uv, const Faces& target_faces) {
+Eigen::MatrixX2d TransferUV(const SurfaceMap& P, const Eigen::MatrixX2d& target_uv,
+                            const Faces& target_faces) {
   if (target_faces.size() > 0 && target_faces.maxCoeff() >= target_uv.rows())
     throw InputError("texture transfer: " + std::to_string(target_uv.rows()) +
-                     " target UVs but the target faces use vertex " + std::to_string(target_faces.maxCoeff()));
+                     " target UVs but the target faces use vertex " +
+                     std::to_string(target_faces.maxCoeff()));
   P.Check(static_cast<int>(target_faces.rows()), 1e-6);
   return P.Apply(Eigen::MatrixXd(target_uv), target_faces);
 }
@@ -21,8 +23,8 @@ void WriteTexturedObj(const std::string& obj_path, const Vertices& V, const Face
                       const Eigen::MatrixX2d& uv, const Image& texture) {
   namespace fs = std::filesystem;
   if (uv.rows() != V.rows())
-    throw InputError("textured OBJ " + obj_path + ": " + std::to_string(V.rows()) + " vertices but " +
-                     std::to_string(uv.rows()) + " UVs");
+    throw InputError("textured OBJ " + obj_path + ": " + std::to_string(V.rows()) +
+                     " vertices but " + std::to_string(uv.rows()) + " UVs");
   if (!V.allFinite() || !uv.allFinite())
     throw InputError("textured OBJ " + obj_path + ": positions or UVs are not finite");
   const fs::path obj(obj_path);
@@ -30,8 +32,10 @@ void WriteTexturedObj(const std::string& obj_path, const Vertices& V, const Face
   const fs::path mtl = obj.parent_path() / (stem + ".mtl");
   const std::string png_name = stem + "_texture.png";
   WritePng((obj.parent_path() / png_name).string(), texture);
-  WriteOutputFile(mtl.string(), "# libmatch texture transfer\nnewmtl transferred\nKa 1 1 1\nKd 1 1 1\n"
-                                    "Ks 0 0 0\nillum 1\nmap_Kd " + png_name + "\n");
+  WriteOutputFile(mtl.string(),
+                  "# libmatch texture transfer\nnewmtl transferred\nKa 1 1 1\nKd 1 1 1\n"
+                  "Ks 0 0 0\nillum 1\nmap_Kd " +
+                      png_name + "\n");
   std::string text = "# libmatch texture transfer\nmtllib " + stem + ".mtl\n";
   char line[128];
   for (int i = 0; i < V.rows(); ++i) {

@@ -12,7 +12,8 @@
 namespace libmatch {
 
 // P: #V rows on the target; target_uv: #Ṽ×2; target_faces: #F̃×3. Returns #V×2.
-Eigen::MatrixX2d TransferUV(const SurfaceMap& P, const Eigen::MatrixX2d& target_uv, const Faces& target_faces);
+Eigen::MatrixX2d TransferUV(const SurfaceMap& P, const Eigen::MatrixX2d& target_uv,
+                            const Faces& target_faces);
 
 // Writes `obj_path` (V #V×3, F #F×3, one UV per vertex uv #V×2), the material file beside it
 // (same stem, .mtl) and the texture (stem + "_texture.png"), each atomically. The OBJ refers to

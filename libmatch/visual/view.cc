@@ -9,7 +9,8 @@
 
 namespace libmatch {
 
-double SilhouetteArea(const Vertices& V, const Faces& F, const Eigen::Vector3d& direction, int resolution) {
+double SilhouetteArea(const Vertices& V, const Faces& F, const Eigen::Vector3d& direction,
+                      int resolution) {
   if (resolution < 2) throw InputError("silhouette: resolution must be at least 2");
   const Eigen::Vector3d d = direction.normalized();
   const Eigen::Vector3d u = d.unitOrthogonal(), w = d.cross(u);
@@ -21,12 +22,17 @@ double SilhouetteArea(const Vertices& V, const Faces& F, const Eigen::Vector3d& 
   for (int f = 0; f < F.rows(); ++f) {
     Eigen::Vector2d c[3];
     for (int k = 0; k < 3; ++k) c[k] = ((P.row(F(f, k)) - lo) / cell).transpose();
-    const double area = (c[1] - c[0]).x() * (c[2] - c[0]).y() - (c[1] - c[0]).y() * (c[2] - c[0]).x();
+    const double area =
+        (c[1] - c[0]).x() * (c[2] - c[0]).y() - (c[1] - c[0]).y() * (c[2] - c[0]).x();
     if (std::abs(area) < 1e-12) continue;
-    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({c[0].x(), c[1].x(), c[2].x()}))));
-    const int x1 = std::min(resolution - 1, static_cast<int>(std::floor(std::max({c[0].x(), c[1].x(), c[2].x()}))));
-    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({c[0].y(), c[1].y(), c[2].y()}))));
-    const int y1 = std::min(resolution - 1, static_cast<int>(std::floor(std::max({c[0].y(), c[1].y(), c[2].y()}))));
+    const int x0 =
+        std::max(0, static_cast<int>(std::floor(std::min({c[0].x(), c[1].x(), c[2].x()}))));
+    const int x1 = std::min(resolution - 1,
+                            static_cast<int>(std::floor(std::max({c[0].x(), c[1].x(), c[2].x()}))));
+    const int y0 =
+        std::max(0, static_cast<int>(std::floor(std::min({c[0].y(), c[1].y(), c[2].y()}))));
+    const int y1 = std::min(resolution - 1,
+                            static_cast<int>(std::floor(std::max({c[0].y(), c[1].y(), c[2].y()}))));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const Eigen::Vector2d p(x + 0.5, y + 0.5);
@@ -35,7 +41,8 @@ double SilhouetteArea(const Vertices& V, const Faces& F, const Eigen::Vector3d& 
           const Eigen::Vector2d e = c[(k + 2) % 3] - c[(k + 1) % 3], q = p - c[(k + 1) % 3];
           b[k] = (e.x() * q.y() - e.y() * q.x()) / area;
         }
-        if (b[0] >= 0 && b[1] >= 0 && b[2] >= 0) covered[static_cast<size_t>(y) * resolution + x] = 1;
+        if (b[0] >= 0 && b[1] >= 0 && b[2] >= 0)
+          covered[static_cast<size_t>(y) * resolution + x] = 1;
       }
   }
   return static_cast<double>(std::count(covered.begin(), covered.end(), 1)) * cell * cell;
@@ -62,10 +69,13 @@ RenderView AutomaticView(const std::vector<const TriangleMesh*>& shapes, const R
   for (int c = 0; c < 3; ++c) {
     axes[c] = eigen.eigenvectors().col(c);
     areas[c] = 0.0;
-    for (size_t s = 0; s < shapes.size(); ++s) areas[c] += SilhouetteArea(normalised[s], shapes[s]->F(), axes[c]);
+    for (size_t s = 0; s < shapes.size(); ++s)
+      areas[c] += SilhouetteArea(normalised[s], shapes[s]->F(), axes[c]);
   }
   const Eigen::Vector3d spread = eigen.eigenvalues();
-  int best = spread(1) < kNearlyAsThin * spread(0) && std::abs(axes[1].y()) < std::abs(axes[0].y()) ? 1 : 0;
+  int best = spread(1) < kNearlyAsThin * spread(0) && std::abs(axes[1].y()) < std::abs(axes[0].y())
+                 ? 1
+                 : 0;
   int largest_area = 0;
   for (int c = 1; c < 3; ++c)
     if (areas[c] > areas[largest_area]) largest_area = c;

@@ -58,7 +58,8 @@ TEST(MatchBatchApp, HelpAndBadOptions) {
            {m + " --data-root " + b.data + " --only zzz", "--only zzz: no such pair"},
            {m + " --data-root " + b.data + " --match /nonexistent/match", "is not executable"},
            {m + " --data-root " + b.data + " --frobnicate", "unknown argument '--frobnicate'"},
-           {" --manifest " + b.dir + "/absent.yaml --data-root " + b.data, "cannot open manifest"}}) {
+           {" --manifest " + b.dir + "/absent.yaml --data-root " + b.data,
+            "cannot open manifest"}}) {
     r = RunCommand(kBatch + c.args);
     EXPECT_EQ(r.exit_code, kExitBadInput) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.args << "\n" << r.output;
@@ -72,7 +73,8 @@ TEST(MatchBatchApp, SideBySideBatchesShareThePairs) {
   const TinyBatch b("batch_app_side_by_side");
   const std::string run = kBatch + " --manifest " + b.manifest_path + " --output " + b.output +
                           " --data-root " + b.data + " --jobs 1 --set iterations.max=40";
-  RunCommand(run + " > " + b.dir + "/first.log 2>&1 & sleep 0.3; " + run + " > " + b.dir + "/second.log 2>&1; wait");
+  RunCommand(run + " > " + b.dir + "/first.log 2>&1 & sleep 0.3; " + run + " > " + b.dir +
+             "/second.log 2>&1; wait");
   const std::string first = Read(b.dir + "/first.log"), second = Read(b.dir + "/second.log");
   std::printf("first batch:\n%s\nsecond batch:\n%s\n", first.c_str(), second.c_str());
   int started_by_second = 0;
@@ -80,7 +82,9 @@ TEST(MatchBatchApp, SideBySideBatchesShareThePairs) {
     EXPECT_TRUE(fs::exists(b.Pair(pair) + "/summary.json")) << pair;
     const std::string log = Read(b.Pair(pair) + "/match.log");
     size_t runs = 0;
-    for (size_t at = log.find("== match-batch"); at != std::string::npos; at = log.find("== match-batch", at + 1)) ++runs;
+    for (size_t at = log.find("== match-batch"); at != std::string::npos;
+         at = log.find("== match-batch", at + 1))
+      ++runs;
     EXPECT_EQ(runs, 1u) << pair << " ran " << runs << " times";
     started_by_second += second.find(std::string("] ") + pair + ": starting") != std::string::npos;
   }
@@ -100,8 +104,9 @@ TEST(MatchBatchApp, RunsAShardAndCollectsOnlyOnRequest) {
   EXPECT_EQ(ReadSummaryJson(b.Pair("b") + "/summary.json").iterations, 2);
 
   // --config replaces every pair's config: a with 1 iteration.
-  Write(b.dir + "/one.yaml", "model: bijective\ninitial_map: {method: nearest}\niterations: {max: 1}\n"
-                             "output: {panel: false}\n");
+  Write(b.dir + "/one.yaml",
+        "model: bijective\ninitial_map: {method: nearest}\niterations: {max: 1}\n"
+        "output: {panel: false}\n");
   r = RunCommand(common + " --data-root " + b.data + " --only a --config " + b.dir + "/one.yaml");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(ReadSummaryJson(b.Pair("a") + "/summary.json").iterations, 1);
@@ -127,26 +132,33 @@ TEST(SlurmArrayScript, SubmitsOneTaskPerShardAndACollectStep) {
   const std::string jobs = b.dir + "/jobs";
   fs::create_directories(jobs);
   // Stand-in for sbatch: saves the job script (stdin) and the options, prints a job id.
-  const std::string fake = Write(jobs + "/sbatch",
-                                 "#!/usr/bin/env bash\n"
-                                 "d=$(dirname \"$0\"); n=$(( $(ls \"$d\" | grep -c '\\.sh$') + 1 ))\n"
-                                 "cat > \"$d/job-$n.sh\"; printf '%s\\n' \"$@\" > \"$d/job-$n.args\"; echo \"10$n\"\n");
+  const std::string fake =
+      Write(jobs + "/sbatch",
+            "#!/usr/bin/env bash\n"
+            "d=$(dirname \"$0\"); n=$(( $(ls \"$d\" | grep -c '\\.sh$') + 1 ))\n"
+            "cat > \"$d/job-$n.sh\"; printf '%s\\n' \"$@\" > \"$d/job-$n.args\"; echo \"10$n\"\n");
   fs::permissions(fake, fs::perms::owner_all);
   const std::string script = std::string(LIBMATCH_SOURCE_DIR) + "/scripts/slurm-array.sh";
   // The build folder under test, which need not be build/ (LIBMATCH_BUILD tells the script).
-  Result r = RunCommand("LIBMATCH_BUILD=" + std::string(LIBMATCH_BINARY_DIR) + " SBATCH=" + fake + " bash " + script + " " + b.manifest_path + " " + b.data + " " + b.output +
-                 " 2 --set iterations.max=2 -- --partition=test");
+  Result r = RunCommand("LIBMATCH_BUILD=" + std::string(LIBMATCH_BINARY_DIR) + " SBATCH=" + fake +
+                        " bash " + script + " " + b.manifest_path + " " + b.data + " " + b.output +
+                        " 2 --set iterations.max=2 -- --partition=test");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("submitted array job 101 (2 shards) and collect job 102"), std::string::npos) << r.output;
-  const std::string array_args = Read(jobs + "/job-1.args"), collect_args = Read(jobs + "/job-2.args");
+  EXPECT_NE(r.output.find("submitted array job 101 (2 shards) and collect job 102"),
+            std::string::npos)
+      << r.output;
+  const std::string array_args = Read(jobs + "/job-1.args"),
+                    collect_args = Read(jobs + "/job-2.args");
   EXPECT_NE(array_args.find("--array=0-1\n"), std::string::npos) << array_args;
   EXPECT_NE(array_args.find("--partition=test\n"), std::string::npos) << array_args;
   EXPECT_NE(collect_args.find("--dependency=afterany:101\n"), std::string::npos) << collect_args;
 
   // Run the array tasks as Slurm would (ids 0 and 1 of 2), then the collect step.
   for (const int task : {0, 1}) {
-    r = RunCommand("SLURM_ARRAY_TASK_ID=" + std::to_string(task) + " SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_COUNT=2 "
-            "SLURM_CPUS_PER_TASK=1 bash " + jobs + "/job-1.sh");
+    r = RunCommand("SLURM_ARRAY_TASK_ID=" + std::to_string(task) +
+                   " SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_COUNT=2 "
+                   "SLURM_CPUS_PER_TASK=1 bash " +
+                   jobs + "/job-1.sh");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("shard " + std::to_string(task) + "/2"), std::string::npos) << r.output;
     // Shard 0 has positions 0 and 2 (a, c), shard 1 position 1 (b).

@@ -14,13 +14,13 @@
 #include <set>
 #include <sstream>
 
+#include "batch_test_pairs.h"
 #include "libmatch/driver/batch_manifest.h"
 #include "libmatch/driver/batch_results.h"
 #include "libmatch/driver/match_pipeline.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/util/error.h"
-#include "batch_test_pairs.h"
 #include "test_support.h"
 
 namespace libmatch {
@@ -54,7 +54,8 @@ TEST(BatchShard, UnionOfAllShardsIsTheManifestInOrderWithoutRepeats) {
         const std::vector<int> s = ShardPositions(n, Shard{i, count});
         EXPECT_TRUE(std::is_sorted(s.begin(), s.end()));
         // Balanced: shard sizes differ by at most one.
-        EXPECT_LE(std::abs(static_cast<int>(s.size()) - n / count), 1) << n << " " << i << "/" << count;
+        EXPECT_LE(std::abs(static_cast<int>(s.size()) - n / count), 1)
+            << n << " " << i << "/" << count;
         for (const int k : s) {
           ASSERT_GE(k, 0);
           ASSERT_LT(k, n);
@@ -63,7 +64,8 @@ TEST(BatchShard, UnionOfAllShardsIsTheManifestInOrderWithoutRepeats) {
         }
         EXPECT_EQ(s, ShardPositions(n, Shard{i, count})) << "deterministic";
       }
-      for (int k = 0; k < n; ++k) EXPECT_EQ(seen[k], 1) << "pair " << k << " of " << n << ", " << count << " shards";
+      for (int k = 0; k < n; ++k)
+        EXPECT_EQ(seen[k], 1) << "pair " << k << " of " << n << ", " << count << " shards";
     }
   }
 }
@@ -97,22 +99,23 @@ struct ManifestDir {
 
 TEST(BatchManifest, ReadsPairsDefaultsAndNames) {
   const ManifestDir d("batch_manifest");
-  const std::string path = d.Manifest("m.yaml",
-                                      "description: three pairs\n"
-                                      "config: base.yaml\n"
-                                      "set: {iterations.max: 7}\n"
-                                      "pairs:\n"
-                                      "  - {source: a/x.off, target: a/y.off}\n"
-                                      "  - name: second\n"
-                                      "    group: g1\n"
-                                      "    source: a/y.off\n"
-                                      "    target: a/x.off\n"
-                                      "    ground_truth: {source: gt/yx.txt}\n"
-                                      "    set: ['energy.eta=0.5', 'initial_map.landmark_lines=[1, 2]']\n"
-                                      "  - name: third\n"
-                                      "    config: other/c.yaml\n"
-                                      "    source: /abs/s.off\n"
-                                      "    target: t.off\n");
+  const std::string path =
+      d.Manifest("m.yaml",
+                 "description: three pairs\n"
+                 "config: base.yaml\n"
+                 "set: {iterations.max: 7}\n"
+                 "pairs:\n"
+                 "  - {source: a/x.off, target: a/y.off}\n"
+                 "  - name: second\n"
+                 "    group: g1\n"
+                 "    source: a/y.off\n"
+                 "    target: a/x.off\n"
+                 "    ground_truth: {source: gt/yx.txt}\n"
+                 "    set: ['energy.eta=0.5', 'initial_map.landmark_lines=[1, 2]']\n"
+                 "  - name: third\n"
+                 "    config: other/c.yaml\n"
+                 "    source: /abs/s.off\n"
+                 "    target: t.off\n");
   const BatchManifest m = LoadBatchManifest(path);
   ASSERT_EQ(m.pairs.size(), 3u);
   EXPECT_EQ(m.description, "three pairs");
@@ -137,27 +140,35 @@ TEST(BatchManifest, ErrorsNameTheFileLineAndKey) {
   const std::vector<Case> cases = {
       {"config: base.yaml\npairs: []\n", "m.yaml:2: 'pairs' must be a non-empty list"},
       {"config: base.yaml\n", "'pairs' (the list of mesh pairs) is missing"},
-      {"config: base.yaml\npair:\n  - {source: a.off, target: b.off}\n", "m.yaml:2: unknown key 'pair'"},
+      {"config: base.yaml\npair:\n  - {source: a.off, target: b.off}\n",
+       "m.yaml:2: unknown key 'pair'"},
       {"config: base.yaml\npairs:\n  - source: a.off\n    target: b.off\n    iterations: 3\n",
        "m.yaml:5: unknown key 'pairs[0].iterations'"},
-      {"config: base.yaml\npairs:\n  - source: a.off\n    target: b.off\n    initial_map: {method: spectral}\n",
+      {"config: base.yaml\npairs:\n  - source: a.off\n    target: b.off\n    initial_map: {method: "
+       "spectral}\n",
        "m.yaml:5: unknown key 'pairs[0].initial_map.method'"},
       {"config: base.yaml\npairs:\n  - {source: a.off}\n", "m.yaml:3: pairs[0]: 'target'"},
       {"pairs:\n  - {source: a.off, target: b.off}\n", "m.yaml:2: pairs[0]: no config"},
-      {"config: base.yaml\npairs:\n  - {name: p, source: a.off, target: b.off}\n  - {name: p, source: b.off, target: a.off}\n",
+      {"config: base.yaml\npairs:\n  - {name: p, source: a.off, target: b.off}\n  - {name: p, "
+       "source: b.off, target: a.off}\n",
        "m.yaml:4: pairs[1]: name 'p' already used by the pair on line 3"},
-      {"config: base.yaml\npairs:\n  - {name: ../up, source: a.off, target: b.off}\n", "name '../up' must be"},
+      {"config: base.yaml\npairs:\n  - {name: ../up, source: a.off, target: b.off}\n",
+       "name '../up' must be"},
       {"config: base.yaml\npairs:\n  - {source: a.off, target: b.off, set: [energy.eta]}\n",
        "m.yaml:3: pairs[0].set: 'energy.eta' is not key.path=value"},
-      {"config: base.yaml\npairs:\n  - {source: [a.off], target: b.off}\n", "pairs[0].source must be a single value"},
+      {"config: base.yaml\npairs:\n  - {source: [a.off], target: b.off}\n",
+       "pairs[0].source must be a single value"},
       {"config: base.yaml\npairs: [\n", "m.yaml:"},
   };
   for (const Case& c : cases) {
     const std::string path = d.Manifest("m.yaml", c.text);
     const std::string message = ErrorOf([&] { LoadBatchManifest(path); });
-    EXPECT_NE(message.find(c.expected), std::string::npos) << "manifest:\n" << c.text << "message: " << message;
+    EXPECT_NE(message.find(c.expected), std::string::npos) << "manifest:\n"
+                                                           << c.text << "message: " << message;
   }
-  EXPECT_NE(ErrorOf([&] { LoadBatchManifest(d.dir + "/absent.yaml"); }).find("cannot open manifest"), std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] { LoadBatchManifest(d.dir + "/absent.yaml"); }).find("cannot open manifest"),
+      std::string::npos);
 }
 
 TEST(BatchManifest, ResolvesDataAgainstTheRootAndReplacesTheConfigsDataFiles) {
@@ -172,19 +183,21 @@ TEST(BatchManifest, ResolvesDataAgainstTheRootAndReplacesTheConfigsDataFiles) {
                                       "    ground_truth: {source: gt/p.txt}\n"
                                       "    set: {energy.eta: 0.5}\n");
   const BatchManifest m = LoadBatchManifest(path);
-  const MatchConfig c = ResolveBatchPair(m, m.pairs[0], "/data/root", "/out/batch", {"iterations.max=3"});
+  const MatchConfig c =
+      ResolveBatchPair(m, m.pairs[0], "/data/root", "/out/batch", {"iterations.max=3"});
   EXPECT_EQ(c.source, "/data/root/meshes/it's: odd #1.off");  // quoting survives YAML parsing
-  EXPECT_EQ(c.target, "/elsewhere/t.off");                     // absolute paths stay
+  EXPECT_EQ(c.target, "/elsewhere/t.off");                    // absolute paths stay
   EXPECT_EQ(c.ground_truth.source, "/data/root/gt/p.txt");
-  EXPECT_EQ(c.ground_truth.type, "v2v");                       // settings come from the config
-  EXPECT_EQ(c.initial_map.landmarks, "");                      // its data files do not leak in
+  EXPECT_EQ(c.ground_truth.type, "v2v");   // settings come from the config
+  EXPECT_EQ(c.initial_map.landmarks, "");  // its data files do not leak in
   EXPECT_EQ(c.model, MatchModel::kInjective);
-  EXPECT_DOUBLE_EQ(c.elastic.eta, 0.5);                        // pair set after the defaults
-  EXPECT_EQ(c.max_iterations, 3);                              // command line last
+  EXPECT_DOUBLE_EQ(c.elastic.eta, 0.5);  // pair set after the defaults
+  EXPECT_EQ(c.max_iterations, 3);        // command line last
   EXPECT_EQ(c.output_directory, "/out/batch/p");
 
-  const std::string bad = d.Manifest("bad.yaml", "config: base.yaml\npairs:\n  - name: q\n    source: a.off\n"
-                                                 "    target: b.off\n    set: {energy.alfa: 1}\n");
+  const std::string bad = d.Manifest("bad.yaml",
+                                     "config: base.yaml\npairs:\n  - name: q\n    source: a.off\n"
+                                     "    target: b.off\n    set: {energy.alfa: 1}\n");
   const BatchManifest mb = LoadBatchManifest(bad);
   const std::string message = ErrorOf([&] { ResolveBatchPair(mb, mb.pairs[0], "/data", "/out"); });
   EXPECT_NE(message.find("bad.yaml:3: pair 'q': "), std::string::npos) << message;
@@ -192,7 +205,8 @@ TEST(BatchManifest, ResolvesDataAgainstTheRootAndReplacesTheConfigsDataFiles) {
 
   const MatchConfig missing = ResolveBatchPair(m, m.pairs[0], d.dir, d.dir + "/out");
   const std::string files = ErrorOf([&] { CheckPairFiles(m, m.pairs[0], missing); });
-  EXPECT_NE(files.find("m.yaml:4: pair 'p': source: " + d.dir + "/meshes/it's: odd #1.off does not exist"),
+  EXPECT_NE(files.find("m.yaml:4: pair 'p': source: " + d.dir +
+                       "/meshes/it's: odd #1.off does not exist"),
             std::string::npos)
       << files;
 }
@@ -212,7 +226,8 @@ TEST(BatchManifest, SelectionIsShardThenOnlyThenLimit) {
   o.limit = 2;
   EXPECT_EQ(SelectPairs(m, o), (std::vector<int>{0, 1}));
   o.only = {"nope"};
-  EXPECT_NE(ErrorOf([&] { SelectPairs(m, o); }).find("--only nope: no such pair"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { SelectPairs(m, o); }).find("--only nope: no such pair"),
+            std::string::npos);
 }
 
 // Every shipped manifest parses, has the pairs the issue lists, and resolves with the models of
@@ -232,7 +247,8 @@ TEST(BatchManifest, ShippedManifests) {
     EXPECT_EQ(m.pairs.size(), e.pairs) << e.file;
     std::set<std::pair<std::string, std::string>> meshes;
     for (const BatchPair& p : m.pairs) {
-      const MatchConfig c = ResolveBatchPair(m, p, data.empty() ? "/nonexistent" : data, "/tmp/out");
+      const MatchConfig c =
+          ResolveBatchPair(m, p, data.empty() ? "/nonexistent" : data, "/tmp/out");
       EXPECT_EQ(c.model, e.model) << p.name;
       EXPECT_EQ(c.initial_map.method, "spectral") << p.name;
       EXPECT_FALSE(c.initial_map.source_landmarks.empty()) << p.name;
@@ -250,7 +266,8 @@ TEST(BatchManifest, ShippedManifests) {
           std::ifstream in(c.ground_truth.source);
           int lines = 0;
           for (std::string l; std::getline(in, l);) lines += !l.empty();
-          EXPECT_LT(c.ground_truth.skip_landmarks, lines) << p.name << ": landmarks left for the error";
+          EXPECT_LT(c.ground_truth.skip_landmarks, lines)
+              << p.name << ": landmarks left for the error";
         }
       }
     }
@@ -259,7 +276,8 @@ TEST(BatchManifest, ShippedManifests) {
   const BatchManifest shrec = LoadBatchManifest(dir + "shrec07.yaml");
   std::map<std::string, int> per_group;
   for (const BatchPair& p : shrec.pairs) ++per_group[p.group];
-  EXPECT_EQ(per_group, (std::map<std::string, int>{{"airplane", 6}, {"glasses", 6}, {"plier", 6}, {"teddy", 6}}));
+  EXPECT_EQ(per_group, (std::map<std::string, int>{
+                           {"airplane", 6}, {"glasses", 6}, {"plier", 6}, {"teddy", 6}}));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -271,7 +289,8 @@ TEST(BatchRun, RunsAllPairsThenSkipsTheFinishedOnes) {
   EXPECT_EQ(first.finished, 3);
   EXPECT_EQ(first.failed, 0);
   for (const char* name : {"a", "b", "c"}) {
-    EXPECT_TRUE(fs::exists(b.Pair(name) + "/summary.json")) << name << ": " << Read(b.Pair(name) + "/match.log");
+    EXPECT_TRUE(fs::exists(b.Pair(name) + "/summary.json"))
+        << name << ": " << Read(b.Pair(name) + "/match.log");
     EXPECT_EQ(TinyBatch::Outcome(first, name).action, PairAction::kStart);
     EXPECT_TRUE(TinyBatch::Outcome(first, name).ran);
   }
@@ -300,7 +319,8 @@ TEST(BatchRun, RunsAllPairsThenSkipsTheFinishedOnes) {
     EXPECT_EQ(r.iterations, 3) << r.name;
     ASSERT_TRUE(r.initial.geodesic_mean && r.result.geodesic_mean) << r.name;
     EXPECT_GE(*r.result.geodesic_mean, 0.0);
-    EXPECT_TRUE(r.result.conformal_mean && r.result.area_mean && r.result.mean_curvature_error) << r.name;
+    EXPECT_TRUE(r.result.conformal_mean && r.result.area_mean && r.result.mean_curvature_error)
+        << r.name;
     EXPECT_EQ(r.solver, "lm");
   }
   EXPECT_EQ(rows[0].model, "injective");
@@ -342,7 +362,8 @@ TEST(BatchRun, ResumesAnInterruptedPairAndWipesLeftovers) {
   EXPECT_EQ(TinyBatch::Outcome(r, "b").action, PairAction::kRestart);
   EXPECT_EQ(TinyBatch::Outcome(r, "c").action, PairAction::kRestart);
   // a continued from its checkpoint (with the thread count it started with) to the full count.
-  EXPECT_NE(Read(b.Pair("a") + "/match.log").find("resuming from"), std::string::npos) << Read(b.Pair("a") + "/match.log");
+  EXPECT_NE(Read(b.Pair("a") + "/match.log").find("resuming from"), std::string::npos)
+      << Read(b.Pair("a") + "/match.log");
   EXPECT_EQ(ReadSummaryJson(b.Pair("a") + "/summary.json").iterations, 3);
   EXPECT_EQ(LoadMatchConfig(b.Pair("a") + "/config.yaml").threads, 0);
   // b and c were started afresh: the junk is gone, c ran with the manifest's 3 iterations.
@@ -389,32 +410,37 @@ TEST(BatchRun, ReportsFailuresAndLockedPairs) {
 
 TEST(BatchCollect, TablesFromSummaries) {
   const std::string dir = testing::MakeTempDir("batch_collect");
-  Write(dir + "/m.yaml", "config: c.yaml\npairs:\n"
-                         "  - {name: p1, group: cls, source: a.off, target: b.off}\n"
-                         "  - {name: p2, group: cls, source: b.off, target: a.off}\n"
-                         "  - {name: p3, group: cls, source: a.off, target: c.off}\n"
-                         "  - {name: p4, source: c.off, target: a.off}\n"
-                         "  - {name: p5, source: c.off, target: b.off}\n");
+  Write(dir + "/m.yaml",
+        "config: c.yaml\npairs:\n"
+        "  - {name: p1, group: cls, source: a.off, target: b.off}\n"
+        "  - {name: p2, group: cls, source: b.off, target: a.off}\n"
+        "  - {name: p3, group: cls, source: a.off, target: c.off}\n"
+        "  - {name: p4, source: c.off, target: a.off}\n"
+        "  - {name: p5, source: c.off, target: b.off}\n");
   const BatchManifest m = LoadBatchManifest(dir + "/m.yaml");
   auto summary = [](double g0, double g1, double h0, double h1) {
     char buf[2048];
-    std::snprintf(buf, sizeof buf,
-                  "{\"model\": \"bijective\", \"source_vertices\": 10, \"target_vertices\": 12, \"iterations\": 40,"
-                  " \"stop_reason\": \"converged, really\", \"seconds_total\": 2.5, \"seconds_matching\": 2,"
-                  " \"evaluation\": {\"initial\": {\"geodesic_error\": {\"mean\": %g, \"median\": 0.1,"
-                  " \"auc\": 0.5, \"mean_symmetric\": null}, \"conformal_distortion\": {\"mean\": 3, \"median\": 1},"
-                  " \"area_distortion\": {\"mean\": 0.5, \"median\": 0.25}, \"mean_curvature_error\": %g,"
-                  " \"flipped_triangles\": 4},"
-                  " \"result\": {\"geodesic_error\": {\"mean\": %g, \"median\": 0.05, \"auc\": 0.75},"
-                  " \"conformal_distortion\": {\"mean\": 1, \"median\": 0.5}, \"area_distortion\": {\"mean\": 0.25,"
-                  " \"median\": 0.125}, \"mean_curvature_error\": %g, \"flipped_triangles\": 0}}}",
-                  g0, h0, g1, h1);
+    std::snprintf(
+        buf, sizeof buf,
+        "{\"model\": \"bijective\", \"source_vertices\": 10, \"target_vertices\": 12, "
+        "\"iterations\": 40,"
+        " \"stop_reason\": \"converged, really\", \"seconds_total\": 2.5, \"seconds_matching\": 2,"
+        " \"evaluation\": {\"initial\": {\"geodesic_error\": {\"mean\": %g, \"median\": 0.1,"
+        " \"auc\": 0.5, \"mean_symmetric\": null}, \"conformal_distortion\": {\"mean\": 3, "
+        "\"median\": 1},"
+        " \"area_distortion\": {\"mean\": 0.5, \"median\": 0.25}, \"mean_curvature_error\": %g,"
+        " \"flipped_triangles\": 4},"
+        " \"result\": {\"geodesic_error\": {\"mean\": %g, \"median\": 0.05, \"auc\": 0.75},"
+        " \"conformal_distortion\": {\"mean\": 1, \"median\": 0.5}, \"area_distortion\": "
+        "{\"mean\": 0.25,"
+        " \"median\": 0.125}, \"mean_curvature_error\": %g, \"flipped_triangles\": 0}}}",
+        g0, h0, g1, h1);
     return std::string(buf);
   };
   Write(dir + "/out/p1/summary.json", summary(0.2, 0.1, 3.0, 1.5));
   Write(dir + "/out/p2/summary.json", summary(0.4, 0.2, 5.0, 2.5));
   Write(dir + "/out/p3/checkpoint.txt", "libmatch_checkpoint 1\n");  // interrupted
-  Write(dir + "/out/p4/summary.json", "{\"model\": ");                // damaged
+  Write(dir + "/out/p4/summary.json", "{\"model\": ");               // damaged
   const std::vector<CollectedPair> rows = CollectBatch(m, dir + "/out");
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[0].status, "finished");
@@ -445,7 +471,8 @@ TEST(BatchCollect, TablesFromSummaries) {
     }
     return n;
   };
-  EXPECT_EQ(first.rfind("p1,cls,finished,bijective,,10,12,40,\"converged, really\",2.5,2,0.2,0.1,0.5,,3,1,0.5,0.25,3,4,"
+  EXPECT_EQ(first.rfind("p1,cls,finished,bijective,,10,12,40,\"converged, "
+                        "really\",2.5,2,0.2,0.1,0.5,,3,1,0.5,0.25,3,4,"
                         "0.1,0.05,0.75,,1,0.5,0.25,0.125,1.5,0",
                         0),
             0u)
@@ -455,9 +482,12 @@ TEST(BatchCollect, TablesFromSummaries) {
 
   const std::string md = CollectedMarkdown(rows, "title");
   EXPECT_NE(md.find("2 of 5 pairs finished"), std::string::npos) << md;
-  EXPECT_NE(md.find("| p1 | cls | finished | bijective | – | 40 | 2.5 | 0.2 → 0.1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| p1 | cls | finished | bijective | – | 40 | 2.5 | 0.2 → 0.1 |"),
+            std::string::npos)
+      << md;
   // Group "cls": 2 of 3 finished; geodesic means averaged (0.3 → 0.15); curvature summed (8 → 4).
-  EXPECT_NE(md.find("| cls | 2/3 | 0.3 → 0.15 | 0.5 → 0.75 | 3 → 1 | 0.5 → 0.25 | 8 → 4 | 5.0 |"), std::string::npos)
+  EXPECT_NE(md.find("| cls | 2/3 | 0.3 → 0.15 | 0.5 → 0.75 | 3 → 1 | 0.5 → 0.25 | 8 → 4 | 5.0 |"),
+            std::string::npos)
       << md;
 
   WriteCollected(rows, dir + "/out", "title");

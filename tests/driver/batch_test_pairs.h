@@ -47,7 +47,8 @@ struct TinyBatch {
       Vertices V = sphere.V();
       V.col(0) *= s;
       V.col(2) /= s;
-      WriteMesh(data + "/stretched" + std::to_string(static_cast<int>(10 * s)) + ".off", V, sphere.F());
+      WriteMesh(data + "/stretched" + std::to_string(static_cast<int>(10 * s)) + ".off", V,
+                sphere.F());
     }
     std::string identity;
     for (int i = 0; i < sphere.num_vertices(); ++i) identity += std::to_string(i) + "\n";

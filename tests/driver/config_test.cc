@@ -62,37 +62,56 @@ TEST(Config, DefaultsAndRelativePaths) {
 TEST(Config, OverrideErrorsNameTheOptionNotTheFile) {
   const std::string dir = testing::MakeTempDir("config_set_blame");
   const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n");
-  EXPECT_EQ(ErrorOf([&] { LoadMatchConfig(path, {"energy.alpha=heavy"}); }).rfind("--set energy.alpha=heavy: ", 0), 0u);
-  EXPECT_EQ(ErrorOf([&] { LoadMatchConfig(path, {"schedule.beta={kind: linear, iterations: 0}"}); })
-                .rfind("--set schedule.beta={kind: linear, iterations: 0}: schedule.beta.iterations", 0),
+  EXPECT_EQ(ErrorOf([&] {
+              LoadMatchConfig(path, {"energy.alpha=heavy"});
+            }).rfind("--set energy.alpha=heavy: ", 0),
             0u);
-  EXPECT_EQ(ErrorOf([&] { LoadMatchConfig(path, {"energy.alfa=1"}); }).rfind("--set energy.alfa=1: unknown key", 0), 0u);
-  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"energy..alpha=1"}); }).find("empty name"), std::string::npos);
+  EXPECT_EQ(
+      ErrorOf([&] {
+        LoadMatchConfig(path, {"schedule.beta={kind: linear, iterations: 0}"});
+      }).rfind("--set schedule.beta={kind: linear, iterations: 0}: schedule.beta.iterations", 0),
+      0u);
+  EXPECT_EQ(ErrorOf([&] {
+              LoadMatchConfig(path, {"energy.alfa=1"});
+            }).rfind("--set energy.alfa=1: unknown key", 0),
+            0u);
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"energy..alpha=1"}); }).find("empty name"),
+            std::string::npos);
   // The file's own errors still name the file and line.
-  const std::string bad = Write(dir, "b.yaml", "source: a.off\ntarget: b.off\nenergy: {alpha: heavy}\n");
-  EXPECT_EQ(ErrorOf([&] { LoadMatchConfig(bad, {"threads=1"}); }).rfind(bad + ":3: energy.alpha", 0), 0u);
+  const std::string bad =
+      Write(dir, "b.yaml", "source: a.off\ntarget: b.off\nenergy: {alpha: heavy}\n");
+  EXPECT_EQ(
+      ErrorOf([&] { LoadMatchConfig(bad, {"threads=1"}); }).rfind(bad + ":3: energy.alpha", 0), 0u);
 }
 
 TEST(Config, RepeatedKeysAndOutOfRangeNumbersAreRefused) {
   const std::string dir = testing::MakeTempDir("config_garbage");
-  const std::string dup = Write(dir, "d.yaml", "source: a.off\ntarget: b.off\nenergy:\n  eta: 1\n  eta: 2\n");
-  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(dup); }).find("d.yaml:5: energy.eta is given twice (first on line 4)"),
+  const std::string dup =
+      Write(dir, "d.yaml", "source: a.off\ntarget: b.off\nenergy:\n  eta: 1\n  eta: 2\n");
+  EXPECT_NE(ErrorOf([&] {
+              LoadMatchConfig(dup);
+            }).find("d.yaml:5: energy.eta is given twice (first on line 4)"),
             std::string::npos);
   const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n");
-  for (const char* o : {"threads=99999999999", "iterations.max=99999999999", "iterations.max=-1",
-                        "output.checkpoint_interval=-1", "energy.alpha=1e999", "energy.alpha=nan", "energy.mu=.inf",
-                        "initial_map.spectral.fmap_size=99999999999", "initial_map.landmark_lines=[0, -1]",
-                        "initial_map.landmark_lines=[99999999999]", "iterations.patience=0", "threads=1.5"})
-    EXPECT_EQ(ErrorOf([&] { LoadMatchConfig(path, {o}); }).rfind(std::string("--set ") + o + ": ", 0), 0u) << o;
+  for (const char* o :
+       {"threads=99999999999", "iterations.max=99999999999", "iterations.max=-1",
+        "output.checkpoint_interval=-1", "energy.alpha=1e999", "energy.alpha=nan", "energy.mu=.inf",
+        "initial_map.spectral.fmap_size=99999999999", "initial_map.landmark_lines=[0, -1]",
+        "initial_map.landmark_lines=[99999999999]", "iterations.patience=0", "threads=1.5"})
+    EXPECT_EQ(
+        ErrorOf([&] { LoadMatchConfig(path, {o}); }).rfind(std::string("--set ") + o + ": ", 0), 0u)
+        << o;
 }
 
 TEST(Config, FilePathsAreKeptAbsolute) {
   const std::string dir = testing::MakeTempDir("config_absolute");
-  const std::string path = Write(dir, "c.yaml",
-                                 "source: a.off\ntarget: sub/../b.off\ninitial_map: {landmarks: l.txt}\n"
-                                 "ground_truth: {type: v2v, source: gt.txt}\n");
+  const std::string path =
+      Write(dir, "c.yaml",
+            "source: a.off\ntarget: sub/../b.off\ninitial_map: {landmarks: l.txt}\n"
+            "ground_truth: {type: v2v, source: gt.txt}\n");
   const MatchConfig c = LoadMatchConfig(path);
-  for (const std::string* p : {&c.source, &c.target, &c.initial_map.landmarks, &c.ground_truth.source})
+  for (const std::string* p :
+       {&c.source, &c.target, &c.initial_map.landmarks, &c.ground_truth.source})
     EXPECT_TRUE(std::filesystem::path(*p).is_absolute()) << *p;
   EXPECT_EQ(c.target, (std::filesystem::absolute(dir) / "b.off").lexically_normal().string());
   EXPECT_TRUE(c.initial_map.file.empty());  // empty stays empty
@@ -100,7 +119,8 @@ TEST(Config, FilePathsAreKeptAbsolute) {
 
 TEST(Config, UnknownKeyNamesKeyFileAndLine) {
   const std::string dir = testing::MakeTempDir("config_unknown");
-  const std::string path = Write(dir, "typo.yaml", "source: a.off\ntarget: b.off\nenergy:\n  alhpa: 3\n");
+  const std::string path =
+      Write(dir, "typo.yaml", "source: a.off\ntarget: b.off\nenergy:\n  alhpa: 3\n");
   const std::string msg = ErrorOf([&] { LoadMatchConfig(path); });
   EXPECT_NE(msg.find("typo.yaml:4"), std::string::npos) << msg;
   EXPECT_NE(msg.find("unknown key 'energy.alhpa'"), std::string::npos) << msg;
@@ -108,40 +128,51 @@ TEST(Config, UnknownKeyNamesKeyFileAndLine) {
 
 TEST(Config, WrongTypeNamesKey) {
   const std::string dir = testing::MakeTempDir("config_type");
-  const std::string path = Write(dir, "t.yaml", "source: a.off\ntarget: b.off\niterations:\n  max: lots\n");
+  const std::string path =
+      Write(dir, "t.yaml", "source: a.off\ntarget: b.off\niterations:\n  max: lots\n");
   const std::string msg = ErrorOf([&] { LoadMatchConfig(path); });
   EXPECT_NE(msg.find("t.yaml:4"), std::string::npos) << msg;
   EXPECT_NE(msg.find("iterations.max"), std::string::npos) << msg;
   EXPECT_NE(msg.find("an integer"), std::string::npos) << msg;
-  const std::string bad_choice = Write(dir, "m.yaml", "source: a.off\ntarget: b.off\nmodel: surjective\n");
-  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(bad_choice); }).find("model must be one of injective, bijective"),
+  const std::string bad_choice =
+      Write(dir, "m.yaml", "source: a.off\ntarget: b.off\nmodel: surjective\n");
+  EXPECT_NE(ErrorOf([&] {
+              LoadMatchConfig(bad_choice);
+            }).find("model must be one of injective, bijective"),
             std::string::npos);
-  const std::string negative = Write(dir, "n.yaml", "source: a.off\ntarget: b.off\nenergy: {eta: -1}\n");
+  const std::string negative =
+      Write(dir, "n.yaml", "source: a.off\ntarget: b.off\nenergy: {eta: -1}\n");
   EXPECT_NE(ErrorOf([&] { LoadMatchConfig(negative); }).find("energy.eta"), std::string::npos);
   const std::string missing = Write(dir, "s.yaml", "target: b.off\n");
   EXPECT_NE(ErrorOf([&] { LoadMatchConfig(missing); }).find("'source'"), std::string::npos);
-  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(dir + "/nothere.yaml"); }).find("cannot open"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(dir + "/nothere.yaml"); }).find("cannot open"),
+            std::string::npos);
 }
 
 TEST(Config, OverridesApplyAndAreChecked) {
   const std::string dir = testing::MakeTempDir("config_set");
-  const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\nenergy: {eta: 0.5}\n");
-  const MatchConfig c = LoadMatchConfig(path, {"energy.eta=0.25", "iterations.max=7", "model=injective",
-                                               "schedule.beta={kind: constant, value: 5}"});
+  const std::string path =
+      Write(dir, "c.yaml", "source: a.off\ntarget: b.off\nenergy: {eta: 0.5}\n");
+  const MatchConfig c =
+      LoadMatchConfig(path, {"energy.eta=0.25", "iterations.max=7", "model=injective",
+                             "schedule.beta={kind: constant, value: 5}"});
   EXPECT_DOUBLE_EQ(c.elastic.eta, 0.25);
   EXPECT_EQ(c.max_iterations, 7);
   EXPECT_EQ(c.model, MatchModel::kInjective);
   EXPECT_DOUBLE_EQ(c.beta(100), 5.0);
-  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"energy.etta=1"}); }).find("energy.etta"), std::string::npos);
-  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"noequals"}); }).find("key.path=value"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"energy.etta=1"}); }).find("energy.etta"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"noequals"}); }).find("key.path=value"),
+            std::string::npos);
 }
 
 TEST(Config, ResolvedYamlReadsBackIdentically) {
   const std::string dir = testing::MakeTempDir("config_yaml");
-  const std::string path = Write(dir, "c.yaml",
-                                 "source: a.off\ntarget: b.off\nmodel: injective\n"
-                                 "schedule: {beta: {kind: geometric, start: 10, end: 1000, iterations: 5}}\n"
-                                 "initial_map: {landmark_lines: [0, 800], spectral: {zoomout_end: 150, zoomout_step: 2}}\n");
+  const std::string path = Write(
+      dir, "c.yaml",
+      "source: a.off\ntarget: b.off\nmodel: injective\n"
+      "schedule: {beta: {kind: geometric, start: 10, end: 1000, iterations: 5}}\n"
+      "initial_map: {landmark_lines: [0, 800], spectral: {zoomout_end: 150, zoomout_step: 2}}\n");
   const MatchConfig c = LoadMatchConfig(path);
   const std::string yaml = ConfigToYaml(c);
   const std::string again = Write(dir, "resolved.yaml", yaml);
@@ -157,19 +188,33 @@ TEST(Config, ResolvedYamlReadsBackIdentically) {
 TEST(Config, SpectralSizesAreChecked) {
   const std::string dir = testing::MakeTempDir("config_spectral");
   const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n");
-  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"initial_map.spectral.zoomout_end=10"}); })
-                .find("initial_map.spectral"), std::string::npos);
-  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"initial_map.spectral.zoomout_start=50"}); })
-                .find("zoomout_start <= fmap_size"), std::string::npos);
-  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"initial_map.spectral.zoomout_step=x"}); })
-                .find("initial_map.spectral.zoomout_step"), std::string::npos);
-  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"initial_map.spectral.zoom=1"}); })
-                .find("initial_map.spectral.zoom"), std::string::npos);
-  EXPECT_EQ(LoadMatchConfig(path, {"initial_map.spectral.fmap_size=50"}).initial_map.spectral.num_eigs_fmap, 50);
-  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"initial_map.spectral.landmark_guidance=auto"}); })
-                .find("none, moderate, strong, select"), std::string::npos);
-  EXPECT_EQ(LoadMatchConfig(path, {"initial_map.spectral.landmark_guidance=select"}).initial_map.landmark_guidance,
-            "select");  EXPECT_EQ(LoadMatchConfig(path, {"initial_map.method=hot"}).initial_map.method, "hot");
+  EXPECT_NE(ErrorOf([&] {
+              LoadMatchConfig(path, {"initial_map.spectral.zoomout_end=10"});
+            }).find("initial_map.spectral"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] {
+              LoadMatchConfig(path, {"initial_map.spectral.zoomout_start=50"});
+            }).find("zoomout_start <= fmap_size"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] {
+              LoadMatchConfig(path, {"initial_map.spectral.zoomout_step=x"});
+            }).find("initial_map.spectral.zoomout_step"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] {
+              LoadMatchConfig(path, {"initial_map.spectral.zoom=1"});
+            }).find("initial_map.spectral.zoom"),
+            std::string::npos);
+  EXPECT_EQ(LoadMatchConfig(path, {"initial_map.spectral.fmap_size=50"})
+                .initial_map.spectral.num_eigs_fmap,
+            50);
+  EXPECT_NE(ErrorOf([&] {
+              LoadMatchConfig(path, {"initial_map.spectral.landmark_guidance=auto"});
+            }).find("none, moderate, strong, select"),
+            std::string::npos);
+  EXPECT_EQ(LoadMatchConfig(path, {"initial_map.spectral.landmark_guidance=select"})
+                .initial_map.landmark_guidance,
+            "select");
+  EXPECT_EQ(LoadMatchConfig(path, {"initial_map.method=hot"}).initial_map.method, "hot");
 }
 
 // Every field the resolved config contains is documented in the reference text.
@@ -178,18 +223,19 @@ TEST(Config, ReferenceDocumentsEveryField) {
   const MatchConfig c = LoadMatchConfig(Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n"));
   const YAML::Node root = YAML::Load(ConfigToYaml(c));
   const std::string doc = ConfigReference();
-  std::function<void(const YAML::Node&, const std::string&)> visit = [&](const YAML::Node& n, const std::string& prefix) {
-    for (const auto& kv : n) {
-      const std::string key = prefix + kv.first.as<std::string>();
-      if (kv.second.IsMap() && prefix != "schedule.") {
-        visit(kv.second, key + ".");
-      } else {
-        const std::string leaf = kv.first.as<std::string>();
-        EXPECT_TRUE(doc.find(key) != std::string::npos || doc.find(leaf) != std::string::npos)
-            << key << " is not documented";
-      }
-    }
-  };
+  std::function<void(const YAML::Node&, const std::string&)> visit =
+      [&](const YAML::Node& n, const std::string& prefix) {
+        for (const auto& kv : n) {
+          const std::string key = prefix + kv.first.as<std::string>();
+          if (kv.second.IsMap() && prefix != "schedule.") {
+            visit(kv.second, key + ".");
+          } else {
+            const std::string leaf = kv.first.as<std::string>();
+            EXPECT_TRUE(doc.find(key) != std::string::npos || doc.find(leaf) != std::string::npos)
+                << key << " is not documented";
+          }
+        }
+      };
   visit(root, "");
 }
 
@@ -204,8 +250,10 @@ TEST(Config, ShippedConfigsParse) {
   namespace fs = std::filesystem;
   const bool have_data = !testing::SharedDataDir().empty();
   int count = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(std::string(LIBMATCH_SOURCE_DIR) + "/configs")) {
-    if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "manifests") continue;
+  for (const auto& entry :
+       fs::recursive_directory_iterator(std::string(LIBMATCH_SOURCE_DIR) + "/configs")) {
+    if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "manifests")
+      continue;
     ++count;
     const MatchConfig c = LoadMatchConfig(entry.path().string());
     const bool bundled = c.source.find("shared/data") == std::string::npos;
@@ -230,7 +278,8 @@ TEST(Config, ReadmeCarriesTheReference) {
   std::string reference = ConfigReference();
   while (!reference.empty() && reference.back() == '\n') reference.pop_back();
   EXPECT_NE(readme.find(reference), std::string::npos)
-      << "README.md's configuration reference differs from ConfigReference(); paste `match --help`'s";
+      << "README.md's configuration reference differs from ConfigReference(); paste `match "
+         "--help`'s";
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 // run leaves an existing result folder alone, signals leave a checkpoint, and the failed-step rule
 // ends a run with exit code 3.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -60,10 +59,13 @@ struct TinyMatch {
     WriteMesh(dir + "/source.off", a.V(), a.F());
     WriteMesh(dir + "/target.off", V, a.F());
     config = dir + "/c.yaml";
-    Write(config, "source: source.off\ntarget: target.off\nthreads: 1\niterations: {max: 3}\n"
-                  "output: {panel: false, progress: false, checkpoint_interval: 1}\n");
+    Write(config,
+          "source: source.off\ntarget: target.off\nthreads: 1\niterations: {max: 3}\n"
+          "output: {panel: false, progress: false, checkpoint_interval: 1}\n");
   }
-  Shell Match(const std::string& args) const { return RunShell(kBin + "match --config " + config + " " + args); }
+  Shell Match(const std::string& args) const {
+    return RunShell(kBin + "match --config " + config + " " + args);
+  }
   std::string dir, config;
 };
 
@@ -84,16 +86,19 @@ TEST(HostileProbe, InitMapRefusesUnwritableOutputsUpFront) {
     EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
 
   // A failing reverse output: the forward map is not written either.
-  r = RunShell(common + " --output " + t.dir + "/forward.txt --reverse-output " + t.dir + "/missing/reverse.txt");
+  r = RunShell(common + " --output " + t.dir + "/forward.txt --reverse-output " + t.dir +
+               "/missing/reverse.txt");
   EXPECT_EQ(r.exit_code, kExitBadInput) << r.output;
   EXPECT_FALSE(fs::exists(t.dir + "/forward.txt"));
-  r = RunShell(common + " --output " + t.dir + "/forward.txt --reverse-output " + t.dir + "/reverse.txt");
+  r = RunShell(common + " --output " + t.dir + "/forward.txt --reverse-output " + t.dir +
+               "/reverse.txt");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(t.dir + "/forward.txt") && fs::exists(t.dir + "/reverse.txt"));
 
   // 9. Sizes beyond an int are refused, not wrapped to 1215752191.
-  for (const char* option : {"--fmap-size 99999999999", "--zoomout-step 99999999999", "--zoomout 5:99999999999",
-                             "--landmark-lines 1,99999999999", "--landmark-distances nan"}) {
+  for (const char* option :
+       {"--fmap-size 99999999999", "--zoomout-step 99999999999", "--zoomout 5:99999999999",
+        "--landmark-lines 1,99999999999", "--landmark-distances nan"}) {
     r = RunShell(common + " --output " + t.dir + "/x.txt " + option);
     EXPECT_EQ(r.exit_code, kExitBadInput) << option << "\n" << r.output;
     EXPECT_NE(r.output.find("expected"), std::string::npos) << option << "\n" << r.output;
@@ -107,9 +112,11 @@ TEST(HostileProbe, InitMapRefusesUnwritableOutputsUpFront) {
 // ---- 2. render: sizes and angles are range checked; NaN is not a blank picture.
 TEST(HostileProbe, RenderRefusesHugeOrNonFiniteViews) {
   const TinyMatch t("probe_render");
-  const std::string common = kBin + "render --mesh " + t.dir + "/source.off --output " + t.dir + "/p.png";
-  for (const char* option : {"--width 100000 --height 100000", "--width 99999999999", "--azimuth 1e999",
-                             "--azimuth nan", "--elevation inf", "--height 0", "--width 12abc"}) {
+  const std::string common =
+      kBin + "render --mesh " + t.dir + "/source.off --output " + t.dir + "/p.png";
+  for (const char* option :
+       {"--width 100000 --height 100000", "--width 99999999999", "--azimuth 1e999", "--azimuth nan",
+        "--elevation inf", "--height 0", "--width 12abc"}) {
     const Shell r = RunShell(common + " " + option);
     EXPECT_EQ(r.exit_code, kExitBadInput) << option << "\n" << r.output;
     EXPECT_FALSE(fs::exists(t.dir + "/p.png")) << option;
@@ -125,9 +132,10 @@ TEST(HostileProbe, EvaluateRefusesOutOfRangeCounts) {
   for (const char* option : {"--threads 99999999999", "--skip-landmarks 99999999999", "--threads 0",
                              "--skip-landmarks -1"}) {
     const Shell r = RunShell(kBin + "evaluate --source " + t.dir + "/source.off --target " + t.dir +
-                        "/target.off --map m.txt --output " + t.dir + "/e " + option);
+                             "/target.off --map m.txt --output " + t.dir + "/e " + option);
     EXPECT_EQ(r.exit_code, kExitBadInput) << option << "\n" << r.output;
-    EXPECT_NE(r.output.find("expected an integer"), std::string::npos) << option << "\n" << r.output;
+    EXPECT_NE(r.output.find("expected an integer"), std::string::npos) << option << "\n"
+                                                                       << r.output;
   }
 }
 
@@ -138,8 +146,9 @@ TEST(HostileProbe, MatchRefusesZeroAreaFaces) {
   Vertices V = a.V();
   V.row(a.F()(0, 2)) = 0.5 * (V.row(a.F()(0, 0)) + V.row(a.F()(0, 1)));  // face 0 collinear
   WriteMesh(t.dir + "/source.off", V, a.F());
-  for (const std::string& program : {kBin + "match --quiet --config " + t.config,
-                                     kBin + "shell-energy " + t.dir + "/source.off " + t.dir + "/source.off"}) {
+  for (const std::string& program :
+       {kBin + "match --quiet --config " + t.config,
+        kBin + "shell-energy " + t.dir + "/source.off " + t.dir + "/source.off"}) {
     const Shell r = RunShell(program);
     EXPECT_EQ(r.exit_code, kExitBadInput) << program << "\n" << r.output;
     EXPECT_NE(r.output.find("source.off: invalid mesh"), std::string::npos) << r.output;
@@ -183,8 +192,11 @@ TEST(HostileProbe, SavedConfigRerunsFromAnotherDirectory) {
   Shell r = RunShell("cd " + t.dir + " && " + kBin + "match --config c.yaml --output out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string saved = Read(t.dir + "/out/config.yaml");
-  EXPECT_NE(saved.find("source: " + fs::canonical(t.dir).string() + "/source.off"), std::string::npos) << saved;
-  r = RunShell("cd " + t.dir + "/elsewhere && " + kBin + "match --config ../out/config.yaml --output again");
+  EXPECT_NE(saved.find("source: " + fs::canonical(t.dir).string() + "/source.off"),
+            std::string::npos)
+      << saved;
+  r = RunShell("cd " + t.dir + "/elsewhere && " + kBin +
+               "match --config ../out/config.yaml --output again");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(t.dir + "/elsewhere/again/map.txt"));
 }
@@ -194,21 +206,26 @@ TEST(HostileProbe, ConfigGarbageIsRefusedAndBlamedCorrectly) {
   const TinyMatch t("probe_config");
   Shell r = t.Match("--set iterations.max=lots --output " + t.dir + "/o");
   EXPECT_EQ(r.exit_code, kExitBadInput);
-  EXPECT_NE(r.output.find("--set iterations.max=lots: iterations.max must be an integer"), std::string::npos)
+  EXPECT_NE(r.output.find("--set iterations.max=lots: iterations.max must be an integer"),
+            std::string::npos)
       << r.output;
   EXPECT_EQ(r.output.find("c.yaml:1"), std::string::npos) << r.output;
   r = t.Match("--set output.checkpoint_interval=-1");
   EXPECT_EQ(r.exit_code, kExitBadInput);
-  EXPECT_NE(r.output.find("output.checkpoint_interval must be an integer ≥ 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("output.checkpoint_interval must be an integer ≥ 0"), std::string::npos)
+      << r.output;
   r = t.Match("--set no.such.key=1");
   EXPECT_NE(r.output.find("--set no.such.key=1: unknown key 'no'"), std::string::npos) << r.output;
   r = t.Match("--output ''");
   EXPECT_EQ(r.exit_code, kExitBadInput);
   EXPECT_NE(r.output.find("--output needs a directory name"), std::string::npos) << r.output;
-  Write(t.dir + "/dup.yaml", "source: source.off\ntarget: target.off\niterations: {max: 3}\niterations: {max: 9}\n");
+  Write(t.dir + "/dup.yaml",
+        "source: source.off\ntarget: target.off\niterations: {max: 3}\niterations: {max: 9}\n");
   r = RunShell(kBin + "match --config " + t.dir + "/dup.yaml");
   EXPECT_EQ(r.exit_code, kExitBadInput);
-  EXPECT_NE(r.output.find("dup.yaml:4: iterations is given twice (first on line 3)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("dup.yaml:4: iterations is given twice (first on line 3)"),
+            std::string::npos)
+      << r.output;
 }
 
 // ---- 10. A run never overwrites its own inputs.
@@ -227,14 +244,16 @@ TEST(HostileProbe, MatchRefusesToOverwriteItsInput) {
 TEST(HostileProbe, SigtermLeavesAResumableCheckpoint) {
   const TinyMatch t("probe_sigterm");
   const std::string out = t.dir + "/out";
-  const std::string match = kBin + "match --config " + t.config + " --set iterations.max=1000000 " +
-                            "--set output.checkpoint_interval=100000 --set iterations.relative_tolerance=0 " +
-                            "--set output.progress=true " +
-                            "--output " + out;
+  const std::string match =
+      kBin + "match --config " + t.config + " --set iterations.max=1000000 " +
+      "--set output.checkpoint_interval=100000 --set iterations.relative_tolerance=0 " +
+      "--set output.progress=true " + "--output " + out;
   // Wait until the run is iterating (its initial map is written just before), then stop it.
   Shell r = RunShell(match + " & pid=$!; for i in $(seq 200); do [ -f " + out +
-                "/initial_map.txt ] && break; sleep 0.05; done; sleep 0.3; kill -TERM $pid; wait $pid; echo rc=$?");
-  EXPECT_NE(r.output.find("rc=143"), std::string::npos) << r.output;  // ended by the signal, for match-batch
+                     "/initial_map.txt ] && break; sleep 0.05; done; sleep 0.3; kill -TERM $pid; "
+                     "wait $pid; echo rc=$?");
+  EXPECT_NE(r.output.find("rc=143"), std::string::npos)
+      << r.output;  // ended by the signal, for match-batch
   EXPECT_NE(r.output.find("stopped by signal 15"), std::string::npos) << r.output;
   ASSERT_TRUE(fs::exists(out + "/checkpoint.txt")) << r.output;
   EXPECT_EQ(Read(out + "/checkpoint.txt").rfind("libmatch_checkpoint 2\n", 0), 0u);
@@ -246,10 +265,12 @@ TEST(HostileProbe, SigtermLeavesAResumableCheckpoint) {
 TEST(HostileProbe, RepeatedStepFailuresExitWithCode3) {
   const TinyMatch t("probe_exit3");
   Shell r = RunShell("LIBMATCH_TEST_FAIL_STEPS_FROM=2 " + kBin + "match --config " + t.config +
-                " --set iterations.max=10 --set iterations.max_failed_steps=3 --output " + t.dir + "/out");
+                     " --set iterations.max=10 --set iterations.max_failed_steps=3 --output " +
+                     t.dir + "/out");
   EXPECT_EQ(r.exit_code, kExitSolveFailed) << r.output;
-  EXPECT_NE(r.output.find("deformation step failed 3 outer iterations in a row (last: injected failure)"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find("deformation step failed 3 outer iterations in a row (last: injected failure)"),
+      std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(t.dir + "/out/summary.json"));
   EXPECT_FALSE(fs::exists(t.dir + "/out/map.txt"));
@@ -257,7 +278,8 @@ TEST(HostileProbe, RepeatedStepFailuresExitWithCode3) {
 
 TEST(HostileProbe, FailedStepStreakResetsOnASuccess) {
   const TinyMatch t("probe_streak");
-  MatchConfig config = LoadMatchConfig(t.config, {"iterations.max=6", "iterations.max_failed_steps=3"});
+  MatchConfig config =
+      LoadMatchConfig(t.config, {"iterations.max=6", "iterations.max_failed_steps=3"});
   config.output_directory = t.dir + "/out";
   RunOptions options;
   options.progress = nullptr;

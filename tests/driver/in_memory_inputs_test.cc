@@ -28,8 +28,10 @@ std::string WriteFile(const std::string& path, const std::string& text) {
 
 TEST(ConfigFromText, EqualsTheFileRoute) {
   const std::string dir = testing::MakeTempDir("config_text");
-  const MatchConfig from_file = LoadMatchConfig(WriteFile(dir + "/run.yaml", kConfig), {"iterations.max=4"});
-  const MatchConfig from_text = LoadMatchConfigFromText(kConfig, "run.yaml", dir, {"iterations.max=4"});
+  const MatchConfig from_file =
+      LoadMatchConfig(WriteFile(dir + "/run.yaml", kConfig), {"iterations.max=4"});
+  const MatchConfig from_text =
+      LoadMatchConfigFromText(kConfig, "run.yaml", dir, {"iterations.max=4"});
   EXPECT_EQ(from_text.source, dir + "/meshes/a.off");
   EXPECT_EQ(from_text.initial_map.landmarks, dir + "/pairs.txt");
   EXPECT_EQ(from_text.max_iterations, 4);
@@ -48,7 +50,8 @@ TEST(ConfigFromText, ErrorsNameTheGivenNameAndLine) {
   };
   EXPECT_EQ(error_of("source: a\ntarget: b\nenergy: {alpah: 1}\n"),
             "config:3: unknown key 'energy.alpah' (see `match --help` for the fields)");
-  EXPECT_EQ(error_of("source: a\ntarget: b\nmodel: [\n").rfind("config:4: YAML syntax error: ", 0), 0u);
+  EXPECT_EQ(error_of("source: a\ntarget: b\nmodel: [\n").rfind("config:4: YAML syntax error: ", 0),
+            0u);
   EXPECT_EQ(error_of("target: b\n"), "config: 'source' (the source mesh) is required");
 }
 
@@ -66,8 +69,10 @@ TEST(InitialMapsFromLandmarks, EqualTheConfiguredFile) {
   config.threads = 1;
   const InitialMapPair from_memory = BuildInitialMaps(config, source, target, landmarks);
   std::string pairs;
-  for (const auto& [s, t] : landmarks.pairs) pairs += std::to_string(s) + " " + std::to_string(t) + "\n";
-  config.initial_map.landmarks = WriteFile(testing::MakeTempDir("landmark_pairs") + "/pairs.txt", pairs);
+  for (const auto& [s, t] : landmarks.pairs)
+    pairs += std::to_string(s) + " " + std::to_string(t) + "\n";
+  config.initial_map.landmarks =
+      WriteFile(testing::MakeTempDir("landmark_pairs") + "/pairs.txt", pairs);
   const InitialMapPair from_file = BuildInitialMaps(config, source, target);
 
   EXPECT_EQ(from_memory.description, from_file.description);

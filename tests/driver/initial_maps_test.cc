@@ -1,4 +1,5 @@
-// The driver's built-in initial maps: spectral with landmark guidance (initial_map.spectral.landmark_guidance), hot.
+// The driver's built-in initial maps: spectral with landmark guidance
+// (initial_map.spectral.landmark_guidance), hot.
 #include "libmatch/driver/initial_maps.h"
 
 #include <gtest/gtest.h>
@@ -21,10 +22,14 @@ struct GuidedCase {
 // A coarse spot and its deformed, remeshed copy at unit area; 6 landmarks from the ground truth.
 const GuidedCase& Case() {
   static const GuidedCase c = [] {
-    const TriangleMesh spot = LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj").mesh;
+    const TriangleMesh spot =
+        LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj").mesh;
     const SyntheticPair p = MakeDeformedRemeshedPair(spot, ExampleDeformation, 0.12, 0.13);
     const Similarity s = UnitAreaSimilarity(p.source), t = UnitAreaSimilarity(p.target);
-    GuidedCase out{p.source.WithVertices(s.Apply(p.source.V())), p.target.WithVertices(t.Apply(p.target.V())), {}, {}};
+    GuidedCase out{p.source.WithVertices(s.Apply(p.source.V())),
+                   p.target.WithVertices(t.Apply(p.target.V())),
+                   {},
+                   {}};
     const Eigen::VectorXi to = p.ground_truth.ToVertexMap(p.target);
     const std::string path = testing::MakeTempDir("guided_init") + "/landmarks.txt";
     std::ofstream file(path);
@@ -55,7 +60,8 @@ bool SameMap(const SurfaceMap& a, const SurfaceMap& b) {
 
 TEST(DriverInitialMaps, StrongGuidancePinsTheLandmarks) {
   const InitialMapPair strong = Build("strong");
-  EXPECT_NE(strong.description.find("landmark guidance strong"), std::string::npos) << strong.description;
+  EXPECT_NE(strong.description.find("landmark guidance strong"), std::string::npos)
+      << strong.description;
   const Vertices at = strong.P.Apply(Case().target.V(), Case().target.F());
   for (const auto& [s, t] : Case().landmarks)
     EXPECT_LT((at.row(s) - Case().target.V().row(t)).norm(), 1e-9) << "landmark " << s;
@@ -66,7 +72,8 @@ TEST(DriverInitialMaps, SelectReturnsOneCandidateExactly) {
   const InitialMapPair selected = Build("select");
   const size_t at = selected.description.find("selected: ");
   ASSERT_NE(at, std::string::npos) << selected.description;
-  const std::string name = selected.description.substr(at + 10, selected.description.find(' ', at + 10) - at - 10);
+  const std::string name =
+      selected.description.substr(at + 10, selected.description.find(' ', at + 10) - at - 10);
   ASSERT_TRUE(name == "none" || name == "moderate" || name == "strong") << name;
   const InitialMapPair named = Build(name);
   EXPECT_TRUE(SameMap(selected.P, named.P));
@@ -77,7 +84,8 @@ TEST(DriverInitialMaps, HotUsesEveryLandmarkAsAnExactCone) {
   MatchConfig config = Case().config;
   config.initial_map.method = "hot";
   const InitialMapPair hot = BuildInitialMaps(config, Case().source, Case().target);
-  EXPECT_NE(hot.description.find("hot initial maps from 6 landmarks"), std::string::npos) << hot.description;
+  EXPECT_NE(hot.description.find("hot initial maps from 6 landmarks"), std::string::npos)
+      << hot.description;
   const Vertices at = hot.P.Apply(Case().target.V(), Case().target.F());
   const Vertices back = hot.Q.Apply(Case().source.V(), Case().source.F());
   for (const auto& [s, t] : Case().landmarks) {

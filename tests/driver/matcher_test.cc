@@ -32,12 +32,14 @@ struct UnitPair {
 // ~700 × ~600 vertices at unit area; built once per test program.
 const UnitPair& Pair() {
   static const UnitPair pair = [] {
-    const TriangleMesh spot = LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj").mesh;
+    const TriangleMesh spot =
+        LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj").mesh;
     const SyntheticPair p = MakeDeformedRemeshedPair(spot, ExampleDeformation, 0.1, 0.11);
     // Ground truth survives a similarity of either mesh, so normalise both to unit area.
     const Similarity s = UnitAreaSimilarity(p.source), t = UnitAreaSimilarity(p.target);
-    return UnitPair{p.source.WithVertices(s.Apply(p.source.V())), p.target.WithVertices(t.Apply(p.target.V())),
-                    p.ground_truth, p.ground_truth_reverse};
+    return UnitPair{p.source.WithVertices(s.Apply(p.source.V())),
+                    p.target.WithVertices(t.Apply(p.target.V())), p.ground_truth,
+                    p.ground_truth_reverse};
   }();
   return pair;
 }
@@ -68,7 +70,8 @@ SurfaceMap SmoothlyPerturbed(const SurfaceMap& gt, const TriangleMesh& target, d
   Vertices p = gt.Apply(target.V(), target.F());
   for (int i = 0; i < p.rows(); ++i) {
     const Eigen::RowVector3d x = p.row(i);
-    p.row(i) += amplitude * Eigen::RowVector3d(std::sin(3 * x(1)), std::cos(3 * x(2)), std::sin(3 * x(0)));
+    p.row(i) +=
+        amplitude * Eigen::RowVector3d(std::sin(3 * x(1)), std::cos(3 * x(2)), std::sin(3 * x(0)));
   }
   return ProjectOnce(p, target.V(), target.F());
 }
@@ -123,7 +126,8 @@ TEST(Matcher, InjectiveImprovesSmoothlyPerturbedMap) {
   const UnitPair& pair = Pair();
   const SurfaceMap P0 = SmoothlyPerturbed(pair.gt, pair.target, 0.04);
   const Outcome o = RunFrom(MatchModel::kInjective, P0, {});
-  std::printf("injective, smooth perturbation: mean error %.4f -> %.4f\n", o.initial_error, o.final_error);
+  std::printf("injective, smooth perturbation: mean error %.4f -> %.4f\n", o.initial_error,
+              o.final_error);
   EXPECT_LT(o.final_error, 0.75 * o.initial_error);  // measured 0.65
 }
 
@@ -132,16 +136,20 @@ TEST(Matcher, BijectiveImprovesSmoothlyPerturbedMaps) {
   const SurfaceMap P0 = SmoothlyPerturbed(pair.gt, pair.target, 0.04);
   const SurfaceMap Q0 = SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.04);
   const Outcome o = RunFrom(MatchModel::kBijective, P0, Q0);
-  std::printf("bijective, smooth perturbation: mean error %.4f -> %.4f\n", o.initial_error, o.final_error);
+  std::printf("bijective, smooth perturbation: mean error %.4f -> %.4f\n", o.initial_error,
+              o.final_error);
   EXPECT_LT(o.final_error, 0.75 * o.initial_error);  // measured 0.65
 }
 
 TEST(Matcher, BijectiveRecoversFromVertexSnappedMaps) {
   const UnitPair& pair = Pair();
-  const SurfaceMap P0 = SnappedToVertices(SmoothlyPerturbed(pair.gt, pair.target, 0.02), pair.target);
-  const SurfaceMap Q0 = SnappedToVertices(SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.02), pair.source);
+  const SurfaceMap P0 =
+      SnappedToVertices(SmoothlyPerturbed(pair.gt, pair.target, 0.02), pair.target);
+  const SurfaceMap Q0 =
+      SnappedToVertices(SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.02), pair.source);
   const Outcome o = RunFrom(MatchModel::kBijective, P0, Q0);
-  std::printf("bijective, snapped to vertices: mean error %.4f -> %.4f\n", o.initial_error, o.final_error);
+  std::printf("bijective, snapped to vertices: mean error %.4f -> %.4f\n", o.initial_error,
+              o.final_error);
   EXPECT_LT(o.final_error, 0.7 * o.initial_error);  // measured 0.55
 }
 
@@ -162,8 +170,10 @@ TEST(Matcher, PartialHeadImprovesSmoothlyPerturbedMap) {
   Matcher matcher(head.mesh, pair.target, c);
   matcher.Initialize(P0, {});
   matcher.Run();
-  const double before = MeanError(P0, gt, pair.target), after = MeanError(matcher.state().P, gt, pair.target);
-  std::printf("partial (head, %d vertices): mean error %.4f -> %.4f\n", head.mesh.num_vertices(), before, after);
+  const double before = MeanError(P0, gt, pair.target),
+               after = MeanError(matcher.state().P, gt, pair.target);
+  std::printf("partial (head, %d vertices): mean error %.4f -> %.4f\n", head.mesh.num_vertices(),
+              before, after);
   EXPECT_LT(after, 0.75 * before);
 }
 
@@ -175,8 +185,12 @@ TEST(Matcher, ReversibilityResidualsShrink) {
     // ‖Q P X̃ − X̃‖ and ‖P Q X − X‖ in the lumped norms.
     const Vertices QPX = Q.Apply(P.Apply(pair.target.V(), pair.target.F()), pair.source.F());
     const Vertices PQX = P.Apply(Q.Apply(pair.source.V(), pair.source.F()), pair.target.F());
-    const double a = std::sqrt((pair.target.vertex_mass().array() * (QPX - pair.target.V()).rowwise().squaredNorm().array()).sum());
-    const double b = std::sqrt((pair.source.vertex_mass().array() * (PQX - pair.source.V()).rowwise().squaredNorm().array()).sum());
+    const double a = std::sqrt((pair.target.vertex_mass().array() *
+                                (QPX - pair.target.V()).rowwise().squaredNorm().array())
+                                   .sum());
+    const double b = std::sqrt((pair.source.vertex_mass().array() *
+                                (PQX - pair.source.V()).rowwise().squaredNorm().array())
+                                   .sum());
     return std::make_pair(a, b);
   };
   Matcher matcher(pair.source, pair.target, TestConfig(MatchModel::kBijective));
@@ -184,9 +198,9 @@ TEST(Matcher, ReversibilityResidualsShrink) {
   const auto before = residuals(P0, Q0);
   matcher.Run();
   const auto after = residuals(matcher.state().P, matcher.state().Q);
-  std::printf("reversibility: ||QPX~-X~|| %.4f -> %.4f, ||PQX-X|| %.4f -> %.4f\n", before.first, after.first,
-              before.second, after.second);
-  EXPECT_LT(after.first, 0.2 * before.first);  // measured 0.06
+  std::printf("reversibility: ||QPX~-X~|| %.4f -> %.4f, ||PQX-X|| %.4f -> %.4f\n", before.first,
+              after.first, before.second, after.second);
+  EXPECT_LT(after.first, 0.2 * before.first);    // measured 0.06
   EXPECT_LT(after.second, 0.2 * before.second);  // measured 0.06
 }
 
@@ -195,7 +209,8 @@ TEST(Matcher, FinalProjectionProjectsTheFinalDeformedMeshes) {
   MatcherOptions c = TestConfig(MatchModel::kBijective);
   c.max_iterations = 3;
   Matcher matcher(pair.source, pair.target, c);
-  matcher.Initialize(SmoothlyPerturbed(pair.gt, pair.target, 0.04), SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.04));
+  matcher.Initialize(SmoothlyPerturbed(pair.gt, pair.target, 0.04),
+                     SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.04));
   matcher.Run();
   const MatchState before = matcher.state();
   matcher.ProjectFinal();
@@ -206,10 +221,12 @@ TEST(Matcher, FinalProjectionProjectsTheFinalDeformedMeshes) {
   const double beta = c.beta(2), gamma = c.gamma(2);
   Projector onto_target(pair.target.F(), pair.target.V());
   onto_target.SetSecondary(after.Ytilde);
-  const SurfaceMap P = onto_target.Project(after.Y, &pair.source.V(), beta, gamma, nullptr, 1, nullptr);
+  const SurfaceMap P =
+      onto_target.Project(after.Y, &pair.source.V(), beta, gamma, nullptr, 1, nullptr);
   Projector onto_source(pair.source.F(), pair.source.V());
   onto_source.SetSecondary(after.Y);
-  const SurfaceMap Q = onto_source.Project(after.Ytilde, &pair.target.V(), beta, gamma, nullptr, 1, nullptr);
+  const SurfaceMap Q =
+      onto_source.Project(after.Ytilde, &pair.target.V(), beta, gamma, nullptr, 1, nullptr);
   int moved = 0;
   for (int i = 0; i < P.size(); ++i) {
     EXPECT_EQ(after.P[i].face, P[i].face) << "row " << i;
@@ -269,15 +286,18 @@ TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {
   for (size_t row = 1; row < straight.size(); ++row) {
     const bool expected = row % 2 == 0 || row == 7;
     for (size_t k = first; k < first + 8; ++k) {
-      EXPECT_EQ(!straight[row][k].empty(), expected) << "iteration " << row << " column " << header[k];
-      EXPECT_EQ(straight[row][k], resumed[row][k]) << "iteration " << row << " column " << header[k];
+      EXPECT_EQ(!straight[row][k].empty(), expected)
+          << "iteration " << row << " column " << header[k];
+      EXPECT_EQ(straight[row][k], resumed[row][k])
+          << "iteration " << row << " column " << header[k];
     }
   }
   const MapDiagnostics last = ComputeMapDiagnostics(pair.source, pair.target, a);
   EXPECT_NEAR(std::stod(straight[7][first]), last.curvature_error, 1e-8 * last.curvature_error);
   EXPECT_EQ(std::stoi(straight[7][first + 1]), last.flipped_triangles);
   EXPECT_EQ(std::stoi(straight[7][first + 2]), last.degenerate_triangles);
-  EXPECT_NEAR(std::stod(straight[7][first + 3]), last.area_distortion_mean, 1e-8 * last.area_distortion_mean);
+  EXPECT_NEAR(std::stod(straight[7][first + 3]), last.area_distortion_mean,
+              1e-8 * last.area_distortion_mean);
 }
 
 }  // namespace

@@ -27,7 +27,8 @@ std::string ReadFile(const std::string& path) {
 
 TEST(MultiscaleConfig, KeysParseResolveAndAreChecked) {
   const std::string dir = testing::MakeTempDir("multiscale_config");
-  std::ofstream(dir + "/c.yaml") << "source: a.off\ntarget: b.off\nmultiscale: {levels: [500, 2000], iterations: [30, 10, 5]}\n";
+  std::ofstream(dir + "/c.yaml") << "source: a.off\ntarget: b.off\nmultiscale: {levels: [500, "
+                                    "2000], iterations: [30, 10, 5]}\n";
   const MatchConfig c = LoadMatchConfig(dir + "/c.yaml");
   EXPECT_EQ(c.multiscale.levels, (std::vector<int>{500, 2000}));
   EXPECT_EQ(c.multiscale.iterations, (std::vector<int>{30, 10, 5}));
@@ -69,7 +70,8 @@ double MeanError(const SurfaceMap& map, const SurfaceMap& gt, const TriangleMesh
 
 TEST(MultiscalePipeline, CoarseToFineRunImprovesTheMapAndLogsEachLevel) {
   const std::string dir = testing::MakeTempDir("multiscale_run");
-  const TriangleMesh spot = LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj").mesh;
+  const TriangleMesh spot =
+      LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj").mesh;
   const SyntheticPair pair = MakeDeformedRemeshedPair(spot, ExampleDeformation, 0.1, 0.11);
   WriteMesh(dir + "/s.off", pair.source.V(), pair.source.F());
   WriteMesh(dir + "/t.off", pair.target.V(), pair.target.F());
@@ -123,11 +125,14 @@ TEST(MultiscalePipeline, CoarseToFineRunImprovesTheMapAndLogsEachLevel) {
 
   // The result lives on the full meshes and is closer to the ground truth than the initial map.
   const int nt = pair.target.num_vertices(), ft = pair.target.num_faces();
-  const SurfaceMap initial = ReadSurfaceMap(dir + "/out/initial_map.txt", pair.source.num_vertices(), nt, ft);
-  const SurfaceMap result = ReadSurfaceMap(dir + "/out/map.txt", pair.source.num_vertices(), nt, ft);
+  const SurfaceMap initial =
+      ReadSurfaceMap(dir + "/out/initial_map.txt", pair.source.num_vertices(), nt, ft);
+  const SurfaceMap result =
+      ReadSurfaceMap(dir + "/out/map.txt", pair.source.num_vertices(), nt, ft);
   const double before = MeanError(initial, pair.ground_truth, pair.target);
   const double after = MeanError(result, pair.ground_truth, pair.target);
-  std::printf("multiscale: mean error %.4f -> %.4f (%d iterations)\n", before, after, summary.iterations);
+  std::printf("multiscale: mean error %.4f -> %.4f (%d iterations)\n", before, after,
+              summary.iterations);
   EXPECT_LT(after, 0.75 * before);  // measured 0.71 (0.70 with a 300-vertex level)
 }
 

@@ -40,7 +40,7 @@ HingePoints FoldedHinge(double angle) {
   HingePoints h;
   h.p[0] = {0, 0, 0};
   h.p[1] = {1, 0, 0};
-  h.p[2] = {0.4, 0.9, 0};                          // t = (y0, y1, o0) lies in z = 0, normal +z
+  h.p[2] = {0.4, 0.9, 0};  // t = (y0, y1, o0) lies in z = 0, normal +z
   h.p[3] = {0.6, -0.8 * std::cos(angle), -0.8 * std::sin(angle)};  // angle 0: flat, normal +z
   return h;
 }
@@ -64,7 +64,8 @@ TEST(Bending, FlatRestClosedForm) {
   EXPECT_NEAR(rest.length_sq_over_d, l2_over_d, 1e-14);
   for (double phi : {0.3, 1.0, 2.5, -1.2}) {
     const HingePoints y = FoldedHinge(phi);
-    EXPECT_NEAR(Term<CosineBendingResidual>(rest, y), std::pow(1 - std::cos(phi), 2) * l2_over_d, 1e-12);
+    EXPECT_NEAR(Term<CosineBendingResidual>(rest, y), std::pow(1 - std::cos(phi), 2) * l2_over_d,
+                1e-12);
     EXPECT_NEAR(Term<DiscreteShellsBendingResidual>(rest, y), phi * phi * l2_over_d, 1e-12);
   }
 }
@@ -80,7 +81,8 @@ TEST(Bending, RigidMotionInvariance) {
     HingePoints z;
     for (int k = 0; k < 4; ++k) z.p[k] = Z.row(k).transpose();
     const double scale = 4 * rest.length_sq_over_d;
-    EXPECT_NEAR(Term<CosineBendingResidual>(rest, y), Term<CosineBendingResidual>(rest, z), 1e-12 * scale);
+    EXPECT_NEAR(Term<CosineBendingResidual>(rest, y), Term<CosineBendingResidual>(rest, z),
+                1e-12 * scale);
     EXPECT_NEAR(Term<DiscreteShellsBendingResidual>(rest, y),
                 Term<DiscreteShellsBendingResidual>(rest, z), 1e-10 * scale);
   }
@@ -95,7 +97,8 @@ TEST(Bending, CosinePeriodicDiscreteShellsJumpsAtPi) {
   double prev_ds = Term<DiscreteShellsBendingResidual>(rest, FoldedHinge(0.0));
   for (int i = 1; i <= 720; ++i) {
     const HingePoints y = FoldedHinge(i * step);
-    const double c = Term<CosineBendingResidual>(rest, y), d = Term<DiscreteShellsBendingResidual>(rest, y);
+    const double c = Term<CosineBendingResidual>(rest, y),
+                 d = Term<DiscreteShellsBendingResidual>(rest, y);
     max_cos_jump = std::max(max_cos_jump, std::abs(c - prev_cos));
     max_ds_jump = std::max(max_ds_jump, std::abs(d - prev_ds));
     prev_cos = c;
@@ -133,10 +136,14 @@ TEST(Bending, GradientCheck) {
   for (int trial = 0; trial < 60; ++trial) {
     const BendingRest rest = RestOf(RandomHinge(rng));
     const HingePoints y = RandomHinge(rng);
-    const std::vector<const double*> blocks = {y.p[0].data(), y.p[1].data(), y.p[2].data(), y.p[3].data()};
+    const std::vector<const double*> blocks = {y.p[0].data(), y.p[1].data(), y.p[2].data(),
+                                               y.p[3].data()};
     std::string log;
-    EXPECT_LT(GradientCheckError(CosineBendingResidual::Create(rest, 0.7), blocks, &log), 1e-5) << log;
-    EXPECT_LT(GradientCheckError(DiscreteShellsBendingResidual::Create(rest, 0.7), blocks, &log), 1e-5) << log;
+    EXPECT_LT(GradientCheckError(CosineBendingResidual::Create(rest, 0.7), blocks, &log), 1e-5)
+        << log;
+    EXPECT_LT(GradientCheckError(DiscreteShellsBendingResidual::Create(rest, 0.7), blocks, &log),
+              1e-5)
+        << log;
   }
 }
 
@@ -152,7 +159,8 @@ TEST(Mismatch, ValueAndGradientCheck) {
   double r[3];
   const double* blocks[1] = {y.data()};
   ASSERT_TRUE(cost->Evaluate(blocks, r, nullptr));
-  EXPECT_NEAR(0.5 * Eigen::Vector3d(r[0], r[1], r[2]).squaredNorm(), 2.5 * (y - anchor).squaredNorm(), 1e-13);
+  EXPECT_NEAR(0.5 * Eigen::Vector3d(r[0], r[1], r[2]).squaredNorm(),
+              2.5 * (y - anchor).squaredNorm(), 1e-13);
   EXPECT_LT(GradientCheckError(MismatchResidual::Create(anchor, 2.5), {y.data()}), 1e-7);
 }
 
@@ -165,8 +173,11 @@ TEST(Reversibility, ValueAndGradientCheck) {
   const double* blocks[3] = {a.data(), b.data(), c.data()};
   ASSERT_TRUE(cost->Evaluate(blocks, r, nullptr));
   const Eigen::Vector3d q = 0.2 * a + 0.5 * b + 0.3 * c;
-  EXPECT_NEAR(0.5 * Eigen::Vector3d(r[0], r[1], r[2]).squaredNorm(), 1.5 * (q - target).squaredNorm(), 1e-13);
-  EXPECT_LT(GradientCheckError(ReversibilityResidual::Create(bary, target, 1.5), {a.data(), b.data(), c.data()}), 1e-7);
+  EXPECT_NEAR(0.5 * Eigen::Vector3d(r[0], r[1], r[2]).squaredNorm(),
+              1.5 * (q - target).squaredNorm(), 1e-13);
+  EXPECT_LT(GradientCheckError(ReversibilityResidual::Create(bary, target, 1.5),
+                               {a.data(), b.data(), c.data()}),
+            1e-7);
 }
 
 }  // namespace

@@ -176,35 +176,36 @@ TEST(DeformationStep, EvaluationIsBitIdenticalForAnyThreadCount) {
 TEST(DeformationStep, BothSolverPathsReachTheSameMinimum) {
   std::vector<Fixture> fixtures = Variants(24);
   for (int variant : {0, 4}) {  // the elastic model; harmonic with the optional terms
-  Fixture& f = fixtures[variant];
-  StepSolverOptions lm;
-  lm.path = SolverPath::kLevenbergMarquardt;
-  lm.lm_max_iterations = 200;
-  lm.function_tolerance = 1e-15;
-  lm.gradient_tolerance = 1e-14;
-  StepSolverOptions lbfgs = lm;
-  lbfgs.path = SolverPath::kLbfgs;
-  lbfgs.max_iterations = 20000;
-  Vertices y_lm = f.Y, y_lbfgs = f.Y;
-  const StepReport a = SolveStep(f.step, lm, &y_lm);
-  const StepReport b = SolveStep(f.step, lbfgs, &y_lbfgs);
-  ASSERT_TRUE(a.success) << a.message;
-  ASSERT_TRUE(b.success) << b.message;
-  std::printf("LM: %d it, %.15g  L-BFGS: %d it, %.15g  (from %.6g)\n", a.iterations, a.final.total,
-              b.iterations, b.final.total, a.initial.total);
-  EXPECT_LT(a.final.total, 0.5 * a.initial.total);
-  EXPECT_NEAR(a.final.total, b.final.total, 1e-6 * a.final.total)
-      << "LM " << a.message << "\nL-BFGS " << b.message;
-  // The same minimiser, not only the same value.
-  EXPECT_LT((y_lm - y_lbfgs).cwiseAbs().maxCoeff(), 1e-3);
-  // The report's energies are the step's energies at the returned Y.
-  const StepEnergies check = EvaluateStep(f.step, y_lm);
-  EXPECT_DOUBLE_EQ(check.total, a.final.total);
-  EXPECT_NEAR(check.total,
-              check.membrane + check.bending + check.mismatch + check.reversibility + check.fold + check.landmarks,
-              1e-12 * check.total);
-  EXPECT_GT(a.iterations, 0);
-  EXPECT_GT(b.iterations, a.iterations);
+    Fixture& f = fixtures[variant];
+    StepSolverOptions lm;
+    lm.path = SolverPath::kLevenbergMarquardt;
+    lm.lm_max_iterations = 200;
+    lm.function_tolerance = 1e-15;
+    lm.gradient_tolerance = 1e-14;
+    StepSolverOptions lbfgs = lm;
+    lbfgs.path = SolverPath::kLbfgs;
+    lbfgs.max_iterations = 20000;
+    Vertices y_lm = f.Y, y_lbfgs = f.Y;
+    const StepReport a = SolveStep(f.step, lm, &y_lm);
+    const StepReport b = SolveStep(f.step, lbfgs, &y_lbfgs);
+    ASSERT_TRUE(a.success) << a.message;
+    ASSERT_TRUE(b.success) << b.message;
+    std::printf("LM: %d it, %.15g  L-BFGS: %d it, %.15g  (from %.6g)\n", a.iterations,
+                a.final.total, b.iterations, b.final.total, a.initial.total);
+    EXPECT_LT(a.final.total, 0.5 * a.initial.total);
+    EXPECT_NEAR(a.final.total, b.final.total, 1e-6 * a.final.total)
+        << "LM " << a.message << "\nL-BFGS " << b.message;
+    // The same minimiser, not only the same value.
+    EXPECT_LT((y_lm - y_lbfgs).cwiseAbs().maxCoeff(), 1e-3);
+    // The report's energies are the step's energies at the returned Y.
+    const StepEnergies check = EvaluateStep(f.step, y_lm);
+    EXPECT_DOUBLE_EQ(check.total, a.final.total);
+    EXPECT_NEAR(check.total,
+                check.membrane + check.bending + check.mismatch + check.reversibility + check.fold +
+                    check.landmarks,
+                1e-12 * check.total);
+    EXPECT_GT(a.iterations, 0);
+    EXPECT_GT(b.iterations, a.iterations);
   }
 }
 
@@ -295,7 +296,8 @@ TEST(DeformationEnergy, ZeroAtRestAndRigidlyInvariant) {
   EXPECT_EQ(at_rest.admissible_edges, static_cast<int>(torus.hinges().size()));
   const Vertices Y = Jitter(torus.V(), 0.05, rng);
   const DeformationEnergies a = DeformationEnergy(torus, Y, params);
-  const DeformationEnergies b = DeformationEnergy(torus, testing::RandomRigidMotion(Y, rng), params);
+  const DeformationEnergies b =
+      DeformationEnergy(torus, testing::RandomRigidMotion(Y, rng), params);
   EXPECT_GT(a.membrane, 1e-3);
   EXPECT_GT(a.bending, 1e-3);
   EXPECT_NEAR(a.membrane, b.membrane, 1e-10 * a.membrane);
@@ -322,7 +324,8 @@ TEST(DeformationEnergy, AdmissibleMaskDropsHingesOfCollapsedTriangles) {
     const Hinge& hinge = grid.hinges()[h];
     // Moving vertex c also changes other faces around c; compute their areas directly.
     auto area = [&](int f) {
-      const Eigen::Vector3d p = Y.row(grid.F()(f, 0)), q = Y.row(grid.F()(f, 1)), r = Y.row(grid.F()(f, 2));
+      const Eigen::Vector3d p = Y.row(grid.F()(f, 0)), q = Y.row(grid.F()(f, 1)),
+                            r = Y.row(grid.F()(f, 2));
       return (q - p).cross(r - p).norm();
     };
     const bool admissible = area(hinge.face0) > 1e-10 * 2 * grid.face_areas()(hinge.face0) &&

@@ -18,8 +18,8 @@ namespace {
 using testing::GradientCheckError;
 using testing::RandomPoint;
 
-double Term(const MembraneRest& rest, double weight, const Eigen::Vector3d& y0, const Eigen::Vector3d& y1,
-            const Eigen::Vector3d& y2) {
+double Term(const MembraneRest& rest, double weight, const Eigen::Vector3d& y0,
+            const Eigen::Vector3d& y1, const Eigen::Vector3d& y2) {
   double r[DirichletResidual::kNumResiduals];
   EXPECT_TRUE(DirichletResidual(rest, weight)(y0.data(), y1.data(), y2.data(), r));
   double e = 0.0;
@@ -37,34 +37,40 @@ TEST(Dirichlet, RigidMotionCostsTheAreaAndScalingItsSquare) {
     for (int k = 0; k < 3; ++k) X.row(k) = x[k].transpose();
     const Vertices Y = testing::RandomRigidMotion(X, rng);
     const double weight = 2.5;
-    EXPECT_NEAR(Term(rest, weight, Y.row(0).transpose(), Y.row(1).transpose(), Y.row(2).transpose()),
-                weight * rest.area, 1e-12 * rest.area);
+    EXPECT_NEAR(
+        Term(rest, weight, Y.row(0).transpose(), Y.row(1).transpose(), Y.row(2).transpose()),
+        weight * rest.area, 1e-12 * rest.area);
     const double s = 1.7;
-    EXPECT_NEAR(Term(rest, weight, s * x[0], s * x[1], s * x[2]), weight * s * s * rest.area, 1e-12 * rest.area);
+    EXPECT_NEAR(Term(rest, weight, s * x[0], s * x[1], s * x[2]), weight * s * s * rest.area,
+                1e-12 * rest.area);
   }
 }
 
 TEST(Dirichlet, SumOverAMeshIsTheCotangentFormula) {
   // ½ Σ_e ½(cot α + cot β)|y_i − y_j|², cotangents of the rest angles computed here independently;
-  // a perturbed mesh has obtuse angles, so some weights are negative, which the triangle form handles.
+  // a perturbed mesh has obtuse angles, so some weights are negative, which the triangle form
+  // handles.
   std::mt19937 rng(32);
   TriangleMesh rest = MakeIcosphere(2);
   Vertices X = rest.V();
   for (int v = 0; v < X.rows(); ++v) X.row(v) += 0.08 * RandomPoint(rng).transpose();
   rest = rest.WithVertices(X);
   Vertices Y = X;
-  for (int v = 0; v < Y.rows(); ++v) Y.row(v) = (Y.row(v).array() * Eigen::Array3d(1.5, 0.7, 1.1).transpose()).matrix() +
-                                               0.1 * RandomPoint(rng).transpose();
+  for (int v = 0; v < Y.rows(); ++v)
+    Y.row(v) = (Y.row(v).array() * Eigen::Array3d(1.5, 0.7, 1.1).transpose()).matrix() +
+               0.1 * RandomPoint(rng).transpose();
   std::map<std::pair<int, int>, double> weight;  // edge (i < j) → ½ Σ cot of the opposite angles
   double triangle_sum = 0.0;
   const Faces& F = rest.F();
   for (int f = 0; f < F.rows(); ++f) {
     triangle_sum += Term(MembraneRest(X.row(F(f, 0)).transpose(), X.row(F(f, 1)).transpose(),
                                       X.row(F(f, 2)).transpose()),
-                         1.0, Y.row(F(f, 0)).transpose(), Y.row(F(f, 1)).transpose(), Y.row(F(f, 2)).transpose());
+                         1.0, Y.row(F(f, 0)).transpose(), Y.row(F(f, 1)).transpose(),
+                         Y.row(F(f, 2)).transpose());
     for (int k = 0; k < 3; ++k) {
       const int o = F(f, k), i = F(f, (k + 1) % 3), j = F(f, (k + 2) % 3);
-      const Eigen::Vector3d a = (X.row(i) - X.row(o)).transpose(), b = (X.row(j) - X.row(o)).transpose();
+      const Eigen::Vector3d a = (X.row(i) - X.row(o)).transpose(),
+                            b = (X.row(j) - X.row(o)).transpose();
       weight[{std::min(i, j), std::max(i, j)}] += 0.5 * a.dot(b) / a.cross(b).norm();
     }
   }
@@ -89,14 +95,17 @@ TEST(Dirichlet, AddShellEnergyOfTheHarmonicModelIsAlphaTimesTheDirichletEnergy) 
   double expected = 0.0;
   const Faces& F = rest.F();
   for (int f = 0; f < F.rows(); ++f)
-    expected += Term(MembraneRest(rest.V().row(F(f, 0)).transpose(), rest.V().row(F(f, 1)).transpose(),
-                                  rest.V().row(F(f, 2)).transpose()),
-                     params.alpha, Y.row(F(f, 0)).transpose(), Y.row(F(f, 1)).transpose(), Y.row(F(f, 2)).transpose());
+    expected +=
+        Term(MembraneRest(rest.V().row(F(f, 0)).transpose(), rest.V().row(F(f, 1)).transpose(),
+                          rest.V().row(F(f, 2)).transpose()),
+             params.alpha, Y.row(F(f, 0)).transpose(), Y.row(F(f, 1)).transpose(),
+             Y.row(F(f, 2)).transpose());
   ceres::Problem problem;
   AddShellEnergy(&problem, rest, params, Y.data());
   EXPECT_EQ(problem.NumResidualBlocks(), rest.num_faces());  // no membrane, no bending blocks
   double cost = 0.0;
-  ASSERT_TRUE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr));
+  ASSERT_TRUE(
+      problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr));
   EXPECT_NEAR(cost, expected, 1e-12 * expected);
 }
 
@@ -106,7 +115,8 @@ TEST(Dirichlet, GradientCheck) {
     const MembraneRest rest(RandomPoint(rng), RandomPoint(rng), RandomPoint(rng));
     const Eigen::Vector3d y[3] = {RandomPoint(rng), RandomPoint(rng), RandomPoint(rng)};
     std::string log;
-    EXPECT_LT(GradientCheckError(DirichletResidual::Create(rest, 3.0), {y[0].data(), y[1].data(), y[2].data()}, &log),
+    EXPECT_LT(GradientCheckError(DirichletResidual::Create(rest, 3.0),
+                                 {y[0].data(), y[1].data(), y[2].data()}, &log),
               1e-5)
         << log;
   }

@@ -20,9 +20,8 @@ inline double GradientCheckError(ceres::CostFunction* cost, std::vector<const do
   // the C¹-only switches of the terms (ψ at ε, the Taylor branch) and spoils the reference, so
   // start at 1e-4·|x| (still far above round-off).
   options.ridders_relative_initial_step_size = 1e-4;
-  ceres::GradientChecker checker(owned.get(),
-                                 static_cast<const std::vector<const ceres::Manifold*>*>(nullptr),
-                                 options);
+  ceres::GradientChecker checker(
+      owned.get(), static_cast<const std::vector<const ceres::Manifold*>*>(nullptr), options);
   ceres::GradientChecker::ProbeResults results;
   checker.Probe(blocks.data(), 1e-5, &results);
   if (log) *log = results.error_log;

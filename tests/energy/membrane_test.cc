@@ -7,9 +7,9 @@
 #include <random>
 
 #include "energy_test_util.h"
-#include "test_support.h"
 #include "libmatch/energy/log_extension.h"
 #include "libmatch/util/error.h"
+#include "test_support.h"
 
 namespace libmatch {
 namespace {
@@ -173,8 +173,9 @@ TEST(Membrane, UniformScalingClosedForm) {
       for (double s : {0.3, 0.9, 1.0, 1.7, 4.0}) {
         Triangle y;
         for (int k = 0; k < 3; ++k) y.p[k] = s * x.p[k];
-        const double expected = rest.area * (mu * s * s + lambda / 4 * std::pow(s, 4) -
-                                             (mu / 2 + lambda / 4) * 4 * std::log(s) - mu - lambda / 4);
+        const double expected =
+            rest.area * (mu * s * s + lambda / 4 * std::pow(s, 4) -
+                         (mu / 2 + lambda / 4) * 4 * std::log(s) - mu - lambda / 4);
         const double scale = SummandScale(rest, p, y);
         EXPECT_NEAR(ScalarForm(rest, p, y), expected, 1e-12 * scale) << "s = " << s;
         EXPECT_NEAR(ResidualForm(rest, p, y), expected, 1e-12 * scale) << "s = " << s;
@@ -192,8 +193,8 @@ TEST(Membrane, ContinuousAndC1AcrossEpsilon) {
   auto energy = [&](double s, double* gradient) {
     using Jet = ceres::Jet<double, 1>;
     const Jet sj(s, 0);
-    Jet y[9] = {Jet(0.0), Jet(0.0), Jet(0.0), Jet(1.0), Jet(0.0), Jet(0.0),
-                Jet(0.3), 0.8 * sj, Jet(0.0)};
+    Jet y[9] = {Jet(0.0), Jet(0.0), Jet(0.0), Jet(1.0), Jet(0.0),
+                Jet(0.0), Jet(0.3), 0.8 * sj, Jet(0.0)};
     Jet w;
     MembraneEnergy(rest, p.mu, p.lambda, p.epsilon, 1.0)(y, &w);
     *gradient = w.v[0];

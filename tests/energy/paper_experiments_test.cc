@@ -1,4 +1,5 @@
-// The paper's own small experiments as tests (Fig. 6 bottom and Fig. 7), run on meshes made in code.
+// The paper's own small experiments as tests (Fig. 6 bottom and Fig. 7), run on meshes made in
+// code.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -31,7 +32,8 @@ double MaxRelativeEdgeError(const TriangleMesh& rest, const Vertices& Y) {
 double RigidResidual(const Vertices& X, const Vertices& Y) {
   const Eigen::RowVector3d cx = X.colwise().mean(), cy = Y.colwise().mean();
   const Eigen::MatrixX3d A = X.rowwise() - cx, B = Y.rowwise() - cy;
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(B.transpose() * A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(B.transpose() * A,
+                                        Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();  // B ≈ A Rᵀ
   return std::sqrt((A * R.transpose() - B).rowwise().squaredNorm().mean());
 }
@@ -65,11 +67,12 @@ TriangleMesh EllipsoidCap() {
 
 // Fig. 6 bottom: from a copy squashed flat (z = 0 plus noise of 1% of the bounding-box diagonal
 // in z), minimising W_def alone with η = 1e-5 and then η = 1e-3 restores the rest shape up to a
-// rigid motion (and possibly a reflection, see RigidResidual). Measured (seeds 1–3, LM): largest edge-length error 7.5e-13 … 3.7e-9, far inside
-// the 1e-3. α = 1: what matters is η/α, and at α = 20 the same η is 20× weaker relative
-// to the membrane and the second stage stalls in a dented state (edge error 0.05 measured).
-// A closed surface squashed flat (both sheets on top of each other) is not used: there a noisy
-// start often ends in a dented local minimum (edge errors ~0.1 in 4 of 5 seeds we tried).
+// rigid motion (and possibly a reflection, see RigidResidual). Measured (seeds 1–3, LM): largest
+// edge-length error 7.5e-13 … 3.7e-9, far inside the 1e-3. α = 1: what matters is η/α, and
+// at α = 20 the same η is 20× weaker relative to the membrane and the second stage stalls in a
+// dented state (edge error 0.05 measured). A closed surface squashed flat (both sheets on top of
+// each other) is not used: there a noisy start often ends in a dented local minimum (edge errors
+// ~0.1 in 4 of 5 seeds we tried).
 TEST(PaperFigure6, CollapsedShellIsRestoredUpToRigidMotion) {
   const TriangleMesh rest = EllipsoidCap();
   const double diagonal = rest.bounding_box_diagonal();

@@ -1,6 +1,5 @@
 // The shell-energy program prints the library's energies, one `name value` line each, exactly.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -48,7 +47,8 @@ TEST(ShellEnergyApp, PrintsTheLibraryEnergiesWithRoundTripPrecision) {
   WriteMesh(dir + "/rest.off", rest.V(), rest.F());
   WriteMesh(dir + "/deformed.off", Y, rest.F());
   int code = -1;
-  const auto values = RunShellEnergy(dir, dir + "/rest.off " + dir + "/deformed.off --alpha 3 --eta 0.5 --mu 2", &code);
+  const auto values = RunShellEnergy(
+      dir, dir + "/rest.off " + dir + "/deformed.off --alpha 3 --eta 0.5 --mu 2", &code);
   ASSERT_EQ(code, 0);
   ElasticParams params;
   params.alpha = 3;

@@ -10,7 +10,8 @@ namespace libmatch {
 namespace {
 
 SurfaceMap Identity(const TriangleMesh& m) {
-  return SurfaceMap::FromVertexMap(Eigen::VectorXi::LinSpaced(m.num_vertices(), 0, m.num_vertices() - 1), m.F());
+  return SurfaceMap::FromVertexMap(
+      Eigen::VectorXi::LinSpaced(m.num_vertices(), 0, m.num_vertices() - 1), m.F());
 }
 
 TEST(MeanCurvature, SphereOfRadiusRHasCurvatureOneOverR) {

@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/SVD>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <cmath>
 
 #include "libmatch/mesh/generators.h"
@@ -17,7 +17,8 @@ namespace {
 // Applies the in-plane linear map A (2×2) to the x, y coordinates of a planar mesh.
 Vertices ApplyPlanar(const Vertices& X, const Eigen::Matrix2d& A) {
   Vertices Y = X;
-  for (int i = 0; i < X.rows(); ++i) Y.row(i).head<2>() = (A * X.row(i).head<2>().transpose()).transpose();
+  for (int i = 0; i < X.rows(); ++i)
+    Y.row(i).head<2>() = (A * X.row(i).head<2>().transpose()).transpose();
   return Y;
 }
 
@@ -41,7 +42,8 @@ Eigen::VectorXi MirrorVertexMap(int nx, int ny) {
 TEST(Distortion, IdentityHasNoDistortion) {
   const TriangleMesh sphere = MakeIcosphere(2);
   const Eigen::VectorXd c = ConformalDistortion(sphere.V(), sphere.V(), sphere.F());
-  const Eigen::VectorXd a = AreaDistortion(sphere.V(), sphere.V(), sphere.F(), sphere.total_area(), sphere.total_area());
+  const Eigen::VectorXd a =
+      AreaDistortion(sphere.V(), sphere.V(), sphere.F(), sphere.total_area(), sphere.total_area());
   EXPECT_LT(c.cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT(a.cwiseAbs().maxCoeff(), 1e-12);
 }
@@ -59,8 +61,10 @@ TEST(Distortion, AffineMapMatchesSingularValueClosedForm) {
   // areas of both meshes (a uniform affine map) it is 0.
   const double area = grid.total_area();
   const Eigen::VectorXd a_raw = AreaDistortion(grid.V(), Y, grid.F(), area, area);
-  for (int f = 0; f < a_raw.size(); ++f) EXPECT_NEAR(a_raw(f), std::abs(std::log(std::abs(A.determinant()))), 1e-12);
-  const Eigen::VectorXd a_unit = AreaDistortion(grid.V(), Y, grid.F(), area, area * std::abs(A.determinant()));
+  for (int f = 0; f < a_raw.size(); ++f)
+    EXPECT_NEAR(a_raw(f), std::abs(std::log(std::abs(A.determinant()))), 1e-12);
+  const Eigen::VectorXd a_unit =
+      AreaDistortion(grid.V(), Y, grid.F(), area, area * std::abs(A.determinant()));
   EXPECT_LT(a_unit.cwiseAbs().maxCoeff(), 1e-12);
 }
 
@@ -71,7 +75,9 @@ TEST(Distortion, UniformScalingAndRigidMotionAreConformal) {
   EXPECT_LT(ConformalDistortion(sphere.V(), Y, sphere.F()).maxCoeff(), 1e-10);
   // Area distortion at unit area: the scaled copy has 3.7² times the area, so 0 again.
   const TriangleMesh scaled = sphere.WithVertices(Y);
-  EXPECT_LT(AreaDistortion(sphere.V(), Y, sphere.F(), sphere.total_area(), scaled.total_area()).maxCoeff(), 1e-10);
+  EXPECT_LT(AreaDistortion(sphere.V(), Y, sphere.F(), sphere.total_area(), scaled.total_area())
+                .maxCoeff(),
+            1e-10);
 }
 
 TEST(Distortion, DegenerateMappedTriangleIsInfinite) {
@@ -112,13 +118,15 @@ TEST(Orientation, IdentityOnAThinShapeHasNoFlips) {
   // Reversing the source's faces reverses every mapped triangle.
   Faces reversed = disc.F();
   reversed.col(1).swap(reversed.col(2));
-  EXPECT_EQ(CheckOrientation(TriangleMesh(V, reversed), disc, identity).num_flipped, disc.num_faces());
+  EXPECT_EQ(CheckOrientation(TriangleMesh(V, reversed), disc, identity).num_flipped,
+            disc.num_faces());
 }
 
 TEST(Orientation, CollapsedTrianglesAreDegenerateNotFlipped) {
   const TriangleMesh grid = MakeGrid(2, 2);
   // Every source vertex to target vertex 0.
-  const SurfaceMap collapse = SurfaceMap::FromVertexMap(Eigen::VectorXi::Zero(grid.num_vertices()), grid.F());
+  const SurfaceMap collapse =
+      SurfaceMap::FromVertexMap(Eigen::VectorXi::Zero(grid.num_vertices()), grid.F());
   const OrientationCheck check = CheckOrientation(grid, grid, collapse);
   EXPECT_EQ(check.num_flipped, 0);
   EXPECT_EQ(check.num_degenerate, grid.num_faces());

@@ -13,7 +13,9 @@
 namespace libmatch {
 namespace {
 
-testing::ProgramResult RunEvaluate(const std::string& args) { return testing::RunProgram("evaluate", args); }
+testing::ProgramResult RunEvaluate(const std::string& args) {
+  return testing::RunProgram("evaluate", args);
+}
 
 TEST(EvaluateApp, IdentityMapWithVertexGroundTruthAndPictures) {
   const std::string dir = testing::MakeTempDir("evaluate_app");
@@ -22,11 +24,13 @@ TEST(EvaluateApp, IdentityMapWithVertexGroundTruthAndPictures) {
   std::ofstream map(dir + "/identity.txt");
   for (int v = 0; v < sphere.num_vertices(); ++v) map << v << "\n";
   map.close();
-  const testing::ProgramResult r = RunEvaluate("--source " + dir + "/sphere.off --target " + dir + "/sphere.off --map " + dir +
-                       "/identity.txt --gt-v2v " + dir + "/identity.txt --reverse-map " + dir +
-                       "/identity.txt --geodesic exact --threads 1 --pictures --output " + dir + "/out");
+  const testing::ProgramResult r =
+      RunEvaluate("--source " + dir + "/sphere.off --target " + dir + "/sphere.off --map " + dir +
+                  "/identity.txt --gt-v2v " + dir + "/identity.txt --reverse-map " + dir +
+                  "/identity.txt --geodesic exact --threads 1 --pictures --output " + dir + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("geodesic error (exact, 162 pairs): mean 0.0000"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("geodesic error (exact, 162 pairs): mean 0.0000"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("flipped triangles:    0 of 320"), std::string::npos) << r.output;
   for (const char* file : {"summary.json", "geodesic_error_curve.csv", "texture.obj", "texture.mtl",
                            "texture_texture.png", "normals.ply", "panel.png"})
@@ -38,8 +42,9 @@ TEST(EvaluateApp, BadInputExitsTwoWithAMessage) {
   const TriangleMesh grid = MakeGrid(2, 2);
   WriteMesh(dir + "/grid.obj", grid.V(), grid.F());
   std::ofstream(dir + "/short.txt") << "0\n1\n";
-  testing::ProgramResult r = RunEvaluate("--source " + dir + "/grid.obj --target " + dir + "/grid.obj --map " + dir +
-                 "/short.txt --output " + dir + "/out");
+  testing::ProgramResult r =
+      RunEvaluate("--source " + dir + "/grid.obj --target " + dir + "/grid.obj --map " + dir +
+                  "/short.txt --output " + dir + "/out");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("short.txt"), std::string::npos) << r.output;
   r = RunEvaluate("--source " + dir + "/grid.obj --output " + dir + "/out");

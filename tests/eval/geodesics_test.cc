@@ -59,7 +59,8 @@ TEST(ExactGeodesics, SphereWithinOnePercentOfGreatCircle) {
       worst = std::max(worst, std::abs(d(v) - analytic) / analytic);
     }
   }
-  std::printf("exact geodesics on icosphere(3): max relative deviation from great circle %.4f\n", worst);
+  std::printf("exact geodesics on icosphere(3): max relative deviation from great circle %.4f\n",
+              worst);
   EXPECT_LT(worst, 0.01);
 }
 
@@ -73,8 +74,10 @@ TEST(HeatGeodesics, SphereWithinMeasuredToleranceOfExactAndAnalytic) {
     const Eigen::VectorXd h = heat.VertexDistances(source);
     const Eigen::VectorXd e = exact.Distances(
         SurfaceMap::FromVertexMap(Eigen::VectorXi::Constant(1, source), sphere.F())[0],
-        SurfaceMap::FromVertexMap(Eigen::VectorXi::LinSpaced(sphere.num_vertices(), 0, sphere.num_vertices() - 1),
-                                  sphere.F()).points());
+        SurfaceMap::FromVertexMap(
+            Eigen::VectorXi::LinSpaced(sphere.num_vertices(), 0, sphere.num_vertices() - 1),
+            sphere.F())
+            .points());
     EXPECT_NEAR(h(source), 0.0, 1e-9);
     for (int v = 0; v < sphere.num_vertices(); ++v) {
       const double analytic = GreatCircle(sphere.V().row(source), sphere.V().row(v), r);
@@ -82,8 +85,10 @@ TEST(HeatGeodesics, SphereWithinMeasuredToleranceOfExactAndAnalytic) {
       worst_exact = std::max(worst_exact, std::abs(h(v) - e(v)));
     }
   }
-  std::printf("heat method on icosphere(3), radius 1: max |heat - great circle| %.4f, max |heat - exact| %.4f\n",
-              worst_analytic, worst_exact);
+  std::printf(
+      "heat method on icosphere(3), radius 1: max |heat - great circle| %.4f, max |heat - exact| "
+      "%.4f\n",
+      worst_analytic, worst_exact);
   // Measured: ≈0.05 on this mesh (edge length ≈0.15); 0.1 leaves room without hiding a failure
   // (the sphere's half circumference is π).
   EXPECT_LT(worst_analytic, 0.1);
@@ -103,7 +108,9 @@ TEST(HeatGeodesics, FaceInteriorSourceUsesTheCornerRule) {
   double worst = 0.0;
   for (int k = 0; k < 30; ++k)
     worst = std::max(worst, std::abs(d(k) - (targets[k].Evaluate(grid.V(), grid.F()) - s).norm()));
-  std::printf("heat method, face-interior source on a 10x10 unit grid: max |heat - euclidean| %.4f\n", worst);
+  std::printf(
+      "heat method, face-interior source on a 10x10 unit grid: max |heat - euclidean| %.4f\n",
+      worst);
   EXPECT_LT(worst, 0.1);  // one edge length (0.1 … 0.14) bounds the corner rule's overestimate
   EXPECT_DOUBLE_EQ(d(30), 0.0);
 }
@@ -119,7 +126,9 @@ TEST(PairedGeodesicDistances, ExactAndHeatAgreeOnAGridAndRefuseBadInput) {
   const Eigen::VectorXd exact = PairedGeodesicDistances(grid, from, to, GeodesicMethod::kExact);
   const Eigen::VectorXd heat = PairedGeodesicDistances(grid, from, to, GeodesicMethod::kHeat);
   for (int k = 0; k < 12; ++k) {
-    EXPECT_NEAR(exact(k), (from[k].Evaluate(grid.V(), grid.F()) - to[k].Evaluate(grid.V(), grid.F())).norm(), 1e-9);
+    EXPECT_NEAR(exact(k),
+                (from[k].Evaluate(grid.V(), grid.F()) - to[k].Evaluate(grid.V(), grid.F())).norm(),
+                1e-9);
     // Heat is weakest at the boundary (all sources here are boundary vertices): measured ≤ 0.065
     // on this grid of edge length 1/6.
     EXPECT_NEAR(heat(k), exact(k), 0.1);
@@ -137,11 +146,14 @@ TEST(GeodesicError, HeatWithLocalExactPatchesMatchesExactForSmallErrors) {
   // patch radius, so the reported heat-path errors must equal the exact ones.
   const TriangleMesh sphere = MakeIcosphere(3);
   Eigen::VectorXi neighbour(sphere.num_vertices());
-  for (int e = 0; e < sphere.num_edges(); ++e) neighbour(sphere.edges()(e, 0)) = sphere.edges()(e, 1);
-  for (int e = 0; e < sphere.num_edges(); ++e) neighbour(sphere.edges()(e, 1)) = sphere.edges()(e, 0);
+  for (int e = 0; e < sphere.num_edges(); ++e)
+    neighbour(sphere.edges()(e, 0)) = sphere.edges()(e, 1);
+  for (int e = 0; e < sphere.num_edges(); ++e)
+    neighbour(sphere.edges()(e, 1)) = sphere.edges()(e, 0);
   const SurfaceMap P = SurfaceMap::FromVertexMap(neighbour, sphere.F());
   // Every 8th vertex keeps the exact reference fast.
-  const Eigen::VectorXi ids = Eigen::VectorXi::LinSpaced(sphere.num_vertices() / 8, 0, sphere.num_vertices() - 8);
+  const Eigen::VectorXi ids =
+      Eigen::VectorXi::LinSpaced(sphere.num_vertices() / 8, 0, sphere.num_vertices() - 8);
   const GroundTruth gt = GroundTruthFromVertexPairs(ids, ids, sphere.F());
   GeodesicErrorOptions exact_options;
   exact_options.method = GeodesicMethod::kExact;
@@ -157,8 +169,9 @@ TEST(GeodesicError, HeatWithLocalExactPatchesMatchesExactForSmallErrors) {
   EXPECT_EQ(raw.locally_exact_pairs, 0);
   EXPECT_LT((refined.errors - exact.errors).cwiseAbs().maxCoeff(), 1e-9);
   const double raw_deviation = (raw.errors - exact.errors).cwiseAbs().maxCoeff();
-  std::printf("neighbour map on icosphere(3): raw heat max deviation %.2e, with local exact patches %.2e\n",
-              raw_deviation, (refined.errors - exact.errors).cwiseAbs().maxCoeff());
+  std::printf(
+      "neighbour map on icosphere(3): raw heat max deviation %.2e, with local exact patches %.2e\n",
+      raw_deviation, (refined.errors - exact.errors).cwiseAbs().maxCoeff());
   EXPECT_GT(raw_deviation, 1e-4);
 }
 

@@ -72,7 +72,8 @@ TEST(EvaluateMap, IdentityMapOfASphereIsPerfect) {
 TEST(EvaluateMap, PartialEvaluationKeepsTheRelativeSize) {
   const TriangleMesh sphere = MakeIcosphere(3, 1.0);
   const Submesh cap = ExtractSubmesh(sphere, FacesWithinRadius(sphere, 0, 1.0));
-  const Eigen::VectorXi ids = Eigen::Map<const Eigen::VectorXi>(cap.original_vertex.data(), cap.mesh.num_vertices());
+  const Eigen::VectorXi ids =
+      Eigen::Map<const Eigen::VectorXi>(cap.original_vertex.data(), cap.mesh.num_vertices());
   const SurfaceMap P = SurfaceMap::FromVertexMap(ids, sphere.F());
   EvaluationOptions partial;
   partial.partial = true;
@@ -158,7 +159,8 @@ TEST(EvaluateMap, BadInputIsRefusedWithAMessage) {
     EvaluateMap(grid, grid, P, &gt, nullptr);
     FAIL() << "expected InputError";
   } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("source vertex 1000"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("source vertex 1000"), std::string::npos)
+        << error.what();
   }
 }
 
@@ -172,8 +174,8 @@ TEST(WriteEvaluation, WritesSummaryAndCurvesWithoutTemporaries) {
   WriteEvaluation(e, dir);
   const std::string summary = ReadText(dir + "/summary.json");
   for (const char* key : {"\"geodesic_error\"", "\"mean\"", "\"median\"", "\"p90\"", "\"auc\"",
-                          "\"conformal_distortion\"", "\"area_distortion\"", "\"mean_curvature_error\"",
-                          "\"flipped_triangles\"", "\"reversibility\""})
+                          "\"conformal_distortion\"", "\"area_distortion\"",
+                          "\"mean_curvature_error\"", "\"flipped_triangles\"", "\"reversibility\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
   EXPECT_EQ(summary.find("nan"), std::string::npos);
   const std::string curve = ReadText(dir + "/geodesic_error_curve.csv");
@@ -202,8 +204,11 @@ TEST(WriteEvaluations, OneDirectoryPerLabelAndAComparisonTable) {
   const std::string table = ReadText(dir + "/comparison.csv");
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3);
   EXPECT_NE(table.find("\nresult,0,0,0,1,"), std::string::npos) << table;
-  EXPECT_NE(table.find(",24,,\n"), std::string::npos) << "mirror flips all 24 triangles, no reversibility: " << table;
-  EXPECT_THROW(WriteEvaluations({{"a/b", EvaluateMap(grid, grid, identity, nullptr, nullptr)}}, dir), InputError);
+  EXPECT_NE(table.find(",24,,\n"), std::string::npos)
+      << "mirror flips all 24 triangles, no reversibility: " << table;
+  EXPECT_THROW(
+      WriteEvaluations({{"a/b", EvaluateMap(grid, grid, identity, nullptr, nullptr)}}, dir),
+      InputError);
 }
 
 }  // namespace

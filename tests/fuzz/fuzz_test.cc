@@ -5,8 +5,8 @@
 // anything else (another exception, a crash, a sanitizer report, a case taking seconds) fails.
 //
 // LIBMATCH_FUZZ_CASES (default 2000; 1000 in the sanitized CI run) sets the cases per format and
-// LIBMATCH_FUZZ_SEED (default 1) the seed: scripts/fuzz.sh runs many more. A failing case is saved under the temporary folder
-// and named in the failure message.
+// LIBMATCH_FUZZ_SEED (default 1) the seed: scripts/fuzz.sh runs many more. A failing case is saved
+// under the temporary folder and named in the failure message.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -64,20 +64,51 @@ class Mutator {
   }
 
  private:
-  size_t Pick(size_t n) { return n == 0 ? 0 : std::uniform_int_distribution<size_t>(0, n - 1)(rng_); }
+  size_t Pick(size_t n) {
+    return n == 0 ? 0 : std::uniform_int_distribution<size_t>(0, n - 1)(rng_);
+  }
 
   std::string MutateOnce(std::string s, const std::vector<std::string>& seeds) {
-    static const char* kValues[] = {"-1", "0", "1", "-0", "2147483647", "2147483648", "-2147483649",
-                                    "99999999999", "9223372036854775808", "1e999", "-1e999", "1e-320",
-                                    "nan", "inf", "-inf", "0x10", "1.5", "", " ", "\t", "\r", "#", "~",
-                                    "null", "[]", "{}", "'", "\"", ":", "- ", "\xEF\xBB\xBF", "\xff\xfe"};
+    static const char* kValues[] = {"-1",
+                                    "0",
+                                    "1",
+                                    "-0",
+                                    "2147483647",
+                                    "2147483648",
+                                    "-2147483649",
+                                    "99999999999",
+                                    "9223372036854775808",
+                                    "1e999",
+                                    "-1e999",
+                                    "1e-320",
+                                    "nan",
+                                    "inf",
+                                    "-inf",
+                                    "0x10",
+                                    "1.5",
+                                    "",
+                                    " ",
+                                    "\t",
+                                    "\r",
+                                    "#",
+                                    "~",
+                                    "null",
+                                    "[]",
+                                    "{}",
+                                    "'",
+                                    "\"",
+                                    ":",
+                                    "- ",
+                                    "\xEF\xBB\xBF",
+                                    "\xff\xfe"};
     static const char kBytes[] = " \n\t\r0123456789.-+eE#:/[]{},'\"abcxyz\xff";
     switch (Pick(10)) {
       case 0:  // flip a byte
         if (!s.empty()) s[Pick(s.size())] ^= static_cast<char>(1 << Pick(8));
         return s;
       case 1:  // insert a byte
-        s.insert(s.begin() + static_cast<long>(Pick(s.size() + 1)), kBytes[Pick(sizeof kBytes - 1)]);
+        s.insert(s.begin() + static_cast<long>(Pick(s.size() + 1)),
+                 kBytes[Pick(sizeof kBytes - 1)]);
         return s;
       case 2: {  // delete a range
         if (s.empty()) return s;
@@ -97,8 +128,8 @@ class Mutator {
         if (starts.empty()) return s;
         const size_t a = starts[Pick(starts.size())];
         size_t b = a + 1;
-        while (b < s.size() && (std::isalnum(static_cast<unsigned char>(s[b])) || s[b] == '.' || s[b] == '-' ||
-                                s[b] == '+'))
+        while (b < s.size() && (std::isalnum(static_cast<unsigned char>(s[b])) || s[b] == '.' ||
+                                s[b] == '-' || s[b] == '+'))
           ++b;
         return s.replace(a, b - a, kValues[Pick(sizeof kValues / sizeof *kValues)]);
       }
@@ -109,9 +140,15 @@ class Mutator {
         if (lines.empty()) return s;
         const size_t i = Pick(lines.size()), j = Pick(lines.size());
         switch (Pick(5)) {
-          case 0: lines.insert(lines.begin() + static_cast<long>(i), lines[j]); break;
-          case 1: lines.erase(lines.begin() + static_cast<long>(i)); break;
-          case 2: std::swap(lines[i], lines[j]); break;
+          case 0:
+            lines.insert(lines.begin() + static_cast<long>(i), lines[j]);
+            break;
+          case 1:
+            lines.erase(lines.begin() + static_cast<long>(i));
+            break;
+          case 2:
+            std::swap(lines[i], lines[j]);
+            break;
           case 3: {  // a line of another seed
             std::stringstream other(seeds[Pick(seeds.size())]);
             std::vector<std::string> o;
@@ -119,7 +156,8 @@ class Mutator {
             if (!o.empty()) lines.insert(lines.begin() + static_cast<long>(i), o[Pick(o.size())]);
             break;
           }
-          default: lines[i] += std::string(" ") + kValues[Pick(sizeof kValues / sizeof *kValues)];
+          default:
+            lines[i] += std::string(" ") + kValues[Pick(sizeof kValues / sizeof *kValues)];
         }
         std::string out;
         for (const std::string& l : lines) out += l + "\n";
@@ -138,13 +176,15 @@ struct FuzzStats {
 // Runs the cases of one format: `parse(path)` must return (accepted, its guarantees checked
 // inside with EXPECT/ASSERT) or throw InputError.
 FuzzStats Fuzz(const std::string& format, const std::string& dir, const std::string& extension,
-               const std::vector<std::string>& seeds, const std::function<void(const std::string&)>& parse) {
+               const std::vector<std::string>& seeds,
+               const std::function<void(const std::string&)>& parse) {
   const long cases = EnvOr("LIBMATCH_FUZZ_CASES", 2000);
   const uint64_t base_seed = static_cast<uint64_t>(EnvOr("LIBMATCH_FUZZ_SEED", 1));
   FuzzStats stats;
   const std::string path = dir + "/case" + extension;
   for (long k = 0; k < cases; ++k) {
-    Mutator mutator(base_seed * 1000003u + std::hash<std::string>()(format) + static_cast<uint64_t>(k));
+    Mutator mutator(base_seed * 1000003u + std::hash<std::string>()(format) +
+                    static_cast<uint64_t>(k));
     const std::string bytes = mutator.Mutate(seeds[static_cast<size_t>(k) % seeds.size()], seeds);
     WriteFile(path, bytes);
     const auto start = std::chrono::steady_clock::now();
@@ -157,20 +197,22 @@ FuzzStats Fuzz(const std::string& format, const std::string& dir, const std::str
     } catch (const std::exception& e) {
       failure = std::string("threw a non-InputError exception: ") + e.what();
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (failure.empty() && seconds > 2.0) failure = "took " + std::to_string(seconds) + " s (a hang?)";
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (failure.empty() && seconds > 2.0)
+      failure = "took " + std::to_string(seconds) + " s (a hang?)";
     if (failure.empty() && ::testing::Test::HasFailure()) failure = "broke a guarantee (see above)";
     if (!failure.empty()) {
       const std::string saved = dir + "/failing-" + std::to_string(k) + extension;
       WriteFile(saved, bytes);
-      ADD_FAILURE() << format << " case " << k << " (LIBMATCH_FUZZ_SEED=" << base_seed << ") " << failure
-                    << "; input saved as " << saved;
+      ADD_FAILURE() << format << " case " << k << " (LIBMATCH_FUZZ_SEED=" << base_seed << ") "
+                    << failure << "; input saved as " << saved;
       break;
     }
     ++stats.cases;
   }
-  std::printf("fuzz %s: %ld cases, %ld accepted, %ld refused with InputError\n", format.c_str(), stats.cases,
-              stats.accepted, stats.refused);
+  std::printf("fuzz %s: %ld cases, %ld accepted, %ld refused with InputError\n", format.c_str(),
+              stats.cases, stats.accepted, stats.refused);
   return stats;
 }
 
@@ -184,7 +226,8 @@ const TriangleMesh& Grid() {
   return mesh;
 }
 
-std::vector<std::string> MeshSeeds(const std::string& dir, const std::string& ext, bool binary_ply = false) {
+std::vector<std::string> MeshSeeds(const std::string& dir, const std::string& ext,
+                                   bool binary_ply = false) {
   std::vector<std::string> seeds;
   for (const TriangleMesh* m : {&Sphere(), &Grid()}) {
     const std::string p = dir + "/seed" + ext;
@@ -203,10 +246,11 @@ void ExpectValidMesh(const std::string& path) {
 TEST(Fuzz, MeshReaders) {
   const std::string dir = testing::MakeTempDir("fuzz_mesh");
   long total = 0;
-  for (const auto& [ext, binary] :
-       std::vector<std::pair<std::string, bool>>{{".off", false}, {".obj", false}, {".ply", false}, {".ply", true}}) {
+  for (const auto& [ext, binary] : std::vector<std::pair<std::string, bool>>{
+           {".off", false}, {".obj", false}, {".ply", false}, {".ply", true}}) {
     const std::vector<std::string> seeds = MeshSeeds(dir, ext, binary);
-    total += Fuzz(std::string(binary ? "binary" : "ascii") + ext, dir, ext, seeds, ExpectValidMesh).cases;
+    total += Fuzz(std::string(binary ? "binary" : "ascii") + ext, dir, ext, seeds, ExpectValidMesh)
+                 .cases;
   }
   EXPECT_GT(total, 0);
 }
@@ -265,9 +309,11 @@ TEST(Fuzz, ConfigReader) {
   c.eta = Schedule::Linear(0.1, 0.01, 20);
   const std::vector<std::string> seeds = {
       ConfigToYaml(c),
-      "source: a.off\ntarget: a.off\nmodel: injective\nschedule:\n  beta: {kind: geometric, start: 1, end: 100, "
+      "source: a.off\ntarget: a.off\nmodel: injective\nschedule:\n  beta: {kind: geometric, start: "
+      "1, end: 100, "
       "iterations: 5}\niterations: {max: 3, patience: 2}\n",
-      "source: a.off\ntarget: a.off\ninitial_map:\n  method: spectral\n  spectral: {fmap_size: 10, zoomout_start: 5, "
+      "source: a.off\ntarget: a.off\ninitial_map:\n  method: spectral\n  spectral: {fmap_size: 10, "
+      "zoomout_start: 5, "
       "zoomout_end: 20}\noutput: {checkpoint_interval: 0, directory: out}\n"};
   Fuzz("config", dir, ".yaml", seeds, [&](const std::string& path) {
     const MatchConfig loaded = LoadMatchConfig(path, {"threads=1"});
@@ -309,20 +355,23 @@ TEST(Fuzz, CheckpointReader) {
   s.Y = a.V();
   s.Ytilde = b.V();
   std::vector<SurfacePoint> p, q;
-  for (int v = 0; v < a.num_vertices(); ++v) p.push_back({v % b.num_faces(), Eigen::Vector3d(1, 0, 0)});
-  for (int v = 0; v < b.num_vertices(); ++v) q.push_back({v % a.num_faces(), Eigen::Vector3d(0.5, 0.5, 0)});
+  for (int v = 0; v < a.num_vertices(); ++v)
+    p.push_back({v % b.num_faces(), Eigen::Vector3d(1, 0, 0)});
+  for (int v = 0; v < b.num_vertices(); ++v)
+    q.push_back({v % a.num_faces(), Eigen::Vector3d(0.5, 0.5, 0)});
   s.P = SurfaceMap(p);
   s.Q = SurfaceMap(q);
   const uint64_t fingerprint = 12345;
   SaveCheckpoint(dir + "/seed.txt", s, fingerprint);
-  Fuzz("checkpoint", dir, ".checkpoint", {ReadFile(dir + "/seed.txt")}, [&](const std::string& path) {
-    const MatchState r = LoadCheckpoint(path, fingerprint, a.num_vertices(), a.num_faces(), b.num_vertices(),
-                                        b.num_faces());
-    EXPECT_TRUE(r.Y.allFinite() && r.Ytilde.allFinite());
-    EXPECT_NO_THROW(r.P.Check(b.num_faces(), 1e-6));
-    EXPECT_NO_THROW(r.Q.Check(a.num_faces(), 1e-6));
-    EXPECT_GE(r.iteration, 0);
-  });
+  Fuzz("checkpoint", dir, ".checkpoint", {ReadFile(dir + "/seed.txt")},
+       [&](const std::string& path) {
+         const MatchState r = LoadCheckpoint(path, fingerprint, a.num_vertices(), a.num_faces(),
+                                             b.num_vertices(), b.num_faces());
+         EXPECT_TRUE(r.Y.allFinite() && r.Ytilde.allFinite());
+         EXPECT_NO_THROW(r.P.Check(b.num_faces(), 1e-6));
+         EXPECT_NO_THROW(r.Q.Check(a.num_faces(), 1e-6));
+         EXPECT_GE(r.iteration, 0);
+       });
 }
 
 }  // namespace

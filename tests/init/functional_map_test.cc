@@ -1,16 +1,17 @@
+#include "libmatch/init/functional_map.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "init_test_meshes.h"
-#include "test_support.h"
-#include "libmatch/init/functional_map.h"
 #include "libmatch/init/functional_map_conversion.h"
 #include "libmatch/init/laplace_spectrum.h"
 #include "libmatch/init/nearest_rows.h"
 #include "libmatch/init/spectral_descriptors.h"
 #include "libmatch/init/zoomout.h"
 #include "libmatch/util/error.h"
+#include "test_support.h"
 
 namespace libmatch {
 namespace {
@@ -38,7 +39,8 @@ TEST(SpectralDescriptors, WaveKernelSignatureAndMapAreInvariantUnderRenumberingA
   const TriangleMesh mesh = Ellipsoid(3);
   const Eigen::VectorXi perm = RandomPermutation(mesh.num_vertices(), 1);
   std::mt19937 rng(2);
-  const TriangleMesh moved = Renumbered(mesh.WithVertices(testing::RandomRigidMotion(mesh.V(), rng)), perm);
+  const TriangleMesh moved =
+      Renumbered(mesh.WithVertices(testing::RandomRigidMotion(mesh.V(), rng)), perm);
   const LaplaceSpectrum a = ComputeLaplaceSpectrum(mesh, 30), b = ComputeLaplaceSpectrum(moved, 30);
   WaveKernelOptions wk;
   wk.num_energies = 12;
@@ -59,7 +61,8 @@ TEST(SpectralDescriptors, StrideKeepsEveryNthEnergyExactly) {
   const LaplaceSpectrum s = ComputeLaplaceSpectrum(Ellipsoid(2), 20);
   WaveKernelOptions all{20, 7.0, 1}, every4{20, 7.0, 4};
   const Eigen::MatrixXd full = WaveKernelSignature(s, all), sub = WaveKernelSignature(s, every4);
-  const Eigen::MatrixXd full_map = WaveKernelMap(s, {7}, all), sub_map = WaveKernelMap(s, {7}, every4);
+  const Eigen::MatrixXd full_map = WaveKernelMap(s, {7}, all),
+                        sub_map = WaveKernelMap(s, {7}, every4);
   ASSERT_EQ(sub.cols(), 5);
   for (int j = 0; j < 5; ++j) {
     EXPECT_LT((sub.col(j) - full.col(4 * j)).cwiseAbs().maxCoeff(), 1e-15);
@@ -141,14 +144,16 @@ TEST(NearestRows, KdTreeAgreesWithBruteForceAndGraphDescentFindsTheMinimumOnAGri
       NearestRowsByGraphDescent(G, queries, VertexNeighbours(grid.F(), grid.num_vertices()), start);
   const Eigen::VectorXi exact = NearestRowIndices(G, queries);
   for (int i = 0; i < 100; ++i)
-    EXPECT_NEAR((G.row(descended(i)) - queries.row(i)).norm(), (G.row(exact(i)) - queries.row(i)).norm(), 1e-12);
+    EXPECT_NEAR((G.row(descended(i)) - queries.row(i)).norm(),
+                (G.row(exact(i)) - queries.row(i)).norm(), 1e-12);
 }
 
 TEST(ZoomOut, RecoversAVertexRenumberingExactly) {
   const TriangleMesh mesh = Ellipsoid(3);
   const Eigen::VectorXi perm = RandomPermutation(mesh.num_vertices(), 5);
   const TriangleMesh renumbered = Renumbered(mesh, perm);
-  const LaplaceSpectrum A = ComputeLaplaceSpectrum(mesh, 40), B = ComputeLaplaceSpectrum(renumbered, 40);
+  const LaplaceSpectrum A = ComputeLaplaceSpectrum(mesh, 40),
+                        B = ComputeLaplaceSpectrum(renumbered, 40);
   // Start from the true 10×10 map perturbed, and zoom out to 40 with graph descent.
   Eigen::VectorXi inverse(perm.size());
   for (int i = 0; i < perm.size(); ++i) inverse(perm(i)) = i;  // vertex of B → vertex of A

@@ -21,10 +21,12 @@ const Eigen::Matrix3d kJ = Eigen::Vector3d(-1, 1, 1).asDiagonal();
 // directions b − cosh d(a,b)·a (and likewise for c), measured with the Minkowski metric.
 double Angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   const Eigen::Vector3d tb = b + MinkowskiDot(a, b) * a, tc = c + MinkowskiDot(a, c) * a;
-  return std::acos(std::clamp(MinkowskiDot(tb, tc) / std::sqrt(MinkowskiDot(tb, tb) * MinkowskiDot(tc, tc)), -1.0, 1.0));
+  return std::acos(std::clamp(
+      MinkowskiDot(tb, tc) / std::sqrt(MinkowskiDot(tb, tb) * MinkowskiDot(tc, tc)), -1.0, 1.0));
 }
 
-double HyperbolicArea(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+double HyperbolicArea(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                      const Eigen::Vector3d& c) {
   return M_PI - Angle(a, b, c) - Angle(b, c, a) - Angle(c, a, b);  // Gauss–Bonnet, curvature −1
 }
 
@@ -39,9 +41,10 @@ TEST(HyperbolicOrbifold, PolygonGluingsAreIsometriesPairingTheCutSides) {
     for (int s = 0; s + 1 < n; ++s) {
       const Eigen::Matrix3d& g = o.gluings[s];
       EXPECT_LT((g.transpose() * kJ * g - kJ).cwiseAbs().maxCoeff(), 1e-9);  // Lorentz
-      EXPECT_NEAR(g.determinant(), 1.0, 1e-9);                                // orientation kept
-      EXPECT_GT(g(0, 0), 0.0);                                                // future kept
-      // Side s (cone s → s+1) goes onto its copy, endpoint to endpoint (the end cones are their own copies).
+      EXPECT_NEAR(g.determinant(), 1.0, 1e-9);                               // orientation kept
+      EXPECT_GT(g(0, 0), 0.0);                                               // future kept
+      // Side s (cone s → s+1) goes onto its copy, endpoint to endpoint (the end cones are their own
+      // copies).
       const Eigen::Vector3d from = o.cone(s), to = o.cone(s + 1);
       const Eigen::Vector3d from_copy = s == 0 ? o.cone(0) : o.cone_copy(s);
       const Eigen::Vector3d to_copy = s + 2 == n ? o.cone(n - 1) : o.cone_copy(s + 1);
@@ -54,7 +57,8 @@ TEST(HyperbolicOrbifold, PolygonGluingsAreIsometriesPairingTheCutSides) {
     double area = 0.0;
     for (int k = 0; k < m; ++k) {
       const double angle = Angle(o.corners[k], o.corners[(k + 1) % m], o.corners[(k + m - 1) % m]);
-      EXPECT_NEAR(angle, (k == 0 || k == n - 1 ? 2.0 : 1.0) * M_PI / p, 1e-9) << n << " corner " << k;
+      EXPECT_NEAR(angle, (k == 0 || k == n - 1 ? 2.0 : 1.0) * M_PI / p, 1e-9)
+          << n << " corner " << k;
       if (k > 0 && k + 1 < m) area += HyperbolicArea(o.corners[0], o.corners[k], o.corners[k + 1]);
     }
     EXPECT_NEAR(area, 2 * M_PI * (n * (1.0 - 1.0 / p) - 2.0), 1e-9) << n;
@@ -83,18 +87,22 @@ TEST(HyperbolicOrbifold, EmbeddingIsInjectiveSeamlessAndCoversOneTile) {
     std::printf("hot embedding: %d iterations, last step %.2e\n", e.iterations, e.last_step);
     EXPECT_LT(e.last_step, 1e-9);
     EXPECT_GT(HyperbolicSignedAreas(e).minCoeff(), 0.0);
-    for (int s = 0; s < n; ++s) EXPECT_LT((e.X.row(cones[s]).transpose() - o.cone(s)).norm(), 1e-12);
+    for (int s = 0; s < n; ++s)
+      EXPECT_LT((e.X.row(cones[s]).transpose() - o.cone(s)).norm(), 1e-12);
     double area = 0.0;
     for (int f = 0; f < e.cut_faces.rows(); ++f)
-      area += HyperbolicArea(e.X.row(e.cut_faces(f, 0)).transpose(), e.X.row(e.cut_faces(f, 1)).transpose(),
+      area += HyperbolicArea(e.X.row(e.cut_faces(f, 0)).transpose(),
+                             e.X.row(e.cut_faces(f, 1)).transpose(),
                              e.X.row(e.cut_faces(f, 2)).transpose());
     EXPECT_NEAR(area, 2 * M_PI * (n * (1.0 - 1.0 / o.cone_order) - 2.0), 1e-6);
     const int nv = mesh->num_vertices();
     for (int c = nv; c < e.X.rows(); ++c) {
-      const Eigen::Vector3d x = e.X.row(e.original_vertex(c)).transpose(), y = e.X.row(c).transpose();
+      const Eigen::Vector3d x = e.X.row(e.original_vertex(c)).transpose(),
+                            y = e.X.row(c).transpose();
       double d = 1e300;
       for (const Eigen::Matrix3d& g : o.gluings) d = std::min(d, (y - g * x).norm());
-      for (int s = 0; s < n; ++s) d = std::min(d, (y - o.cone_copy(std::clamp(s, 1, n - 2))).norm());
+      for (int s = 0; s < n; ++s)
+        d = std::min(d, (y - o.cone_copy(std::clamp(s, 1, n - 2))).norm());
       EXPECT_LT(d, 1e-8) << c;
     }
   }
@@ -107,8 +115,14 @@ TEST(HyperbolicOrbifold, MapsLandmarksExactlyAndIsBijectiveUpToDiscretisation) {
     maps.forward.Check(pair.target.num_faces());
     maps.backward.Check(pair.source.num_faces());
     for (const auto& [s, t] : pair.landmarks.pairs) {
-      EXPECT_LT((maps.forward[s].Evaluate(pair.target.V(), pair.target.F()) - pair.target.V().row(t)).norm(), 1e-12);
-      EXPECT_LT((maps.backward[t].Evaluate(pair.source.V(), pair.source.F()) - pair.source.V().row(s)).norm(), 1e-12);
+      EXPECT_LT(
+          (maps.forward[s].Evaluate(pair.target.V(), pair.target.F()) - pair.target.V().row(t))
+              .norm(),
+          1e-12);
+      EXPECT_LT(
+          (maps.backward[t].Evaluate(pair.source.V(), pair.source.F()) - pair.source.V().row(s))
+              .norm(),
+          1e-12);
     }
     const OrientationCheck fwd = CheckOrientation(pair.source, pair.target, maps.forward);
     const OrientationCheck bwd = CheckOrientation(pair.target, pair.source, maps.backward);
@@ -116,8 +130,8 @@ TEST(HyperbolicOrbifold, MapsLandmarksExactlyAndIsBijectiveUpToDiscretisation) {
     EXPECT_LE(bwd.num_flipped, 0.005 * pair.target.num_faces()) << num_landmarks;
     const double ef = MeanMapError(maps.forward, pair.target, pair.truth_forward);
     const double eb = MeanMapError(maps.backward, pair.source, pair.truth_backward);
-    std::printf("hot, %d landmarks: forward %.4f backward %.4f, flipped %d / %d\n", num_landmarks, ef, eb,
-                fwd.num_flipped, bwd.num_flipped);
+    std::printf("hot, %d landmarks: forward %.4f backward %.4f, flipped %d / %d\n", num_landmarks,
+                ef, eb, fwd.num_flipped, bwd.num_flipped);
     EXPECT_LT(ef, 0.03) << num_landmarks;
     EXPECT_LT(eb, 0.03) << num_landmarks;
     EXPECT_LT(ef, MeanMapError(maps.forward, pair.target, pair.truth_forward_mirrored));
@@ -136,10 +150,12 @@ TEST(HyperbolicOrbifold, RefusesBadInputWithClearMessages) {
   };
   LandmarkPairs two;
   two.pairs = {pair.landmarks.pairs[0], pair.landmarks.pairs[1]};
-  EXPECT_NE(message([&] { HotInitialMaps(pair.source, pair.target, two); }).find("at least 3"), std::string::npos);
+  EXPECT_NE(message([&] { HotInitialMaps(pair.source, pair.target, two); }).find("at least 3"),
+            std::string::npos);
   LandmarkPairs repeated = pair.landmarks;
   repeated.pairs[2].first = repeated.pairs[0].first;
-  EXPECT_NE(message([&] { HotInitialMaps(pair.source, pair.target, repeated); }).find("pair"), std::string::npos);
+  EXPECT_NE(message([&] { HotInitialMaps(pair.source, pair.target, repeated); }).find("pair"),
+            std::string::npos);
   // Adjacent cones: landmark 3 moved next to landmark 1 on the source.
   LandmarkPairs adjacent = pair.landmarks;
   const int a = adjacent.pairs[1].first;
@@ -152,7 +168,8 @@ TEST(HyperbolicOrbifold, RefusesBadInputWithClearMessages) {
   const testing::MatchingPair torus = testing::MakeTorusPair(12, 6, 12, 6);
   HotInitOptions named;
   named.source_name = "torus.off";
-  const std::string genus = message([&] { HotInitialMaps(torus.source, torus.target, torus.landmarks, named); });
+  const std::string genus =
+      message([&] { HotInitialMaps(torus.source, torus.target, torus.landmarks, named); });
   EXPECT_NE(genus.find("torus.off"), std::string::npos) << genus;
   EXPECT_NE(genus.find("genus 1"), std::string::npos) << genus;
   const TriangleMesh disk = MakeGrid(6, 6);
@@ -183,17 +200,21 @@ TEST(HyperbolicOrbifold, HotOrSpectralKeepsTheSmallerRoundTrip) {
   options.spectral.num_eigs_fmap = 20;
   options.spectral.zoomout_start = 10;
   options.spectral.zoomout_end = 40;
-  const HotOrSpectralSelection sel = SelectHotOrSpectral(pair.source, pair.target, pair.landmarks, options);
-  std::printf("round trips: hot %.4g, spectral %.4g\n", sel.hot_round_trip, sel.spectral_round_trip);
+  const HotOrSpectralSelection sel =
+      SelectHotOrSpectral(pair.source, pair.target, pair.landmarks, options);
+  std::printf("round trips: hot %.4g, spectral %.4g\n", sel.hot_round_trip,
+              sel.spectral_round_trip);
   EXPECT_EQ(sel.chose_hot, sel.hot_round_trip < sel.spectral_round_trip);
   const InitialMaps hot = HotInitialMaps(pair.source, pair.target, pair.landmarks);
-  const InitialMaps spectral = SpectralInitialMaps(pair.source, pair.target, pair.landmarks, options.spectral);
+  const InitialMaps spectral =
+      SpectralInitialMaps(pair.source, pair.target, pair.landmarks, options.spectral);
   const InitialMaps& chosen = sel.chose_hot ? hot : spectral;
   EXPECT_TRUE(SameMap(sel.maps.forward, chosen.forward));
   EXPECT_TRUE(SameMap(sel.maps.backward, chosen.backward));
 
   const MatchingPair torus = testing::MakeTorusPair(24, 10, 24, 10);
-  const HotOrSpectralSelection fallback = SelectHotOrSpectral(torus.source, torus.target, torus.landmarks, options);
+  const HotOrSpectralSelection fallback =
+      SelectHotOrSpectral(torus.source, torus.target, torus.landmarks, options);
   EXPECT_FALSE(fallback.chose_hot);
   EXPECT_NE(fallback.hot_refusal.find("genus 1"), std::string::npos) << fallback.hot_refusal;
 }

@@ -1,12 +1,12 @@
 // The init-map program end to end on generated meshes: files in, surface-map files out, exit codes.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
-#include <tuple>
 #include <string>
-#include <sys/wait.h>
+#include <tuple>
 
 #include "init_test_meshes.h"
 #include "libmatch/mesh/map_io.h"
@@ -18,7 +18,8 @@ namespace libmatch {
 namespace {
 
 int RunInitMap(const std::string& args) {
-  const std::string command = std::string(LIBMATCH_BINARY_DIR) + "/bin/init-map " + args + " > /dev/null 2>&1";
+  const std::string command =
+      std::string(LIBMATCH_BINARY_DIR) + "/bin/init-map " + args + " > /dev/null 2>&1";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -41,41 +42,47 @@ class InitMapApp : public ::testing::Test {
 };
 
 TEST_F(InitMapApp, EveryMethodWritesReadableMapsInBothDirections) {
-  for (const std::string method : {"spectral --fmap-size 20 --zoomout 10:40", "nearest", "orbifold", "hot"}) {
+  for (const std::string method :
+       {"spectral --fmap-size 20 --zoomout 10:40", "nearest", "orbifold", "hot"}) {
     const std::string out = dir_ + "/P.map", rev = dir_ + "/Q.map";
     std::remove(out.c_str());
     std::remove(rev.c_str());
-    ASSERT_EQ(RunInitMap("--source " + dir_ + "/s.off --target " + dir_ + "/t.off --landmarks " + dir_ +
-                         "/pairs.txt --method " + method + " --output " + out + " --reverse-output " + rev),
+    ASSERT_EQ(RunInitMap("--source " + dir_ + "/s.off --target " + dir_ + "/t.off --landmarks " +
+                         dir_ + "/pairs.txt --method " + method + " --output " + out +
+                         " --reverse-output " + rev),
               kExitOk)
         << method;
-    const SurfaceMap P = ReadSurfaceMap(out, pair_.source.num_vertices(), pair_.target.num_vertices(),
-                                        pair_.target.num_faces());
-    const SurfaceMap Q = ReadSurfaceMap(rev, pair_.target.num_vertices(), pair_.source.num_vertices(),
-                                        pair_.source.num_faces());
+    const SurfaceMap P = ReadSurfaceMap(out, pair_.source.num_vertices(),
+                                        pair_.target.num_vertices(), pair_.target.num_faces());
+    const SurfaceMap Q = ReadSurfaceMap(rev, pair_.target.num_vertices(),
+                                        pair_.source.num_vertices(), pair_.source.num_faces());
     EXPECT_EQ(P.size(), pair_.source.num_vertices());
     EXPECT_EQ(Q.size(), pair_.target.num_vertices());
   }
 }
 
 TEST_F(InitMapApp, BadInputExitsWithCode2) {
-  const std::string base = "--source " + dir_ + "/s.off --target " + dir_ + "/t.off --output " + dir_ + "/x.map";
+  const std::string base =
+      "--source " + dir_ + "/s.off --target " + dir_ + "/t.off --output " + dir_ + "/x.map";
   EXPECT_EQ(RunInitMap(base + " --method spectral"), kExitBadInput);  // no landmarks
   EXPECT_EQ(RunInitMap(base + " --method bogus --landmarks " + dir_ + "/pairs.txt"), kExitBadInput);
-  EXPECT_EQ(RunInitMap("--source " + dir_ + "/missing.off --target " + dir_ + "/t.off --method nearest --output " +
-                       dir_ + "/x.map"),
+  EXPECT_EQ(RunInitMap("--source " + dir_ + "/missing.off --target " + dir_ +
+                       "/t.off --method nearest --output " + dir_ + "/x.map"),
             kExitBadInput);
   const TriangleMesh torus = MakeTorus(12, 8);
   WriteMesh(dir_ + "/torus.off", torus.V(), torus.F());
   std::ofstream(dir_ + "/torus_pairs.txt") << "0 0\n20 20\n50 50\n";
-  EXPECT_EQ(RunInitMap("--source " + dir_ + "/torus.off --target " + dir_ + "/torus.off --method orbifold "
-                       "--landmarks " + dir_ + "/torus_pairs.txt --output " + dir_ + "/x.map"),
+  EXPECT_EQ(RunInitMap("--source " + dir_ + "/torus.off --target " + dir_ +
+                       "/torus.off --method orbifold "
+                       "--landmarks " +
+                       dir_ + "/torus_pairs.txt --output " + dir_ + "/x.map"),
             kExitBadInput);
 }
 
 // init-map's exit code and what it printed on stderr.
 std::pair<int, std::string> RunInitMapCapture(const std::string& args, const std::string& log) {
-  const std::string command = std::string(LIBMATCH_BINARY_DIR) + "/bin/init-map " + args + " > /dev/null 2> " + log;
+  const std::string command =
+      std::string(LIBMATCH_BINARY_DIR) + "/bin/init-map " + args + " > /dev/null 2> " + log;
   const int status = std::system(command.c_str());
   std::ifstream in(log);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
@@ -87,15 +94,20 @@ TEST_F(InitMapApp, HotRefusesBadInputNamingTheFileOrLandmark) {
   const TriangleMesh torus = MakeTorus(12, 8);
   WriteMesh(dir_ + "/torus.off", torus.V(), torus.F());
   std::ofstream(dir_ + "/torus_pairs.txt") << "0 0\n20 20\n50 50\n";
-  auto [code, err] = RunInitMapCapture("--source " + dir_ + "/s.off --target " + dir_ + "/torus.off --method hot --landmarks " +
-                                           dir_ + "/torus_pairs.txt --output " + out, log);
+  auto [code, err] = RunInitMapCapture("--source " + dir_ + "/s.off --target " + dir_ +
+                                           "/torus.off --method hot --landmarks " + dir_ +
+                                           "/torus_pairs.txt --output " + out,
+                                       log);
   EXPECT_EQ(code, kExitBadInput);
   EXPECT_NE(err.find(dir_ + "/torus.off"), std::string::npos) << err;
   EXPECT_NE(err.find("genus 1"), std::string::npos) << err;
-  std::ofstream(dir_ + "/two.txt") << pair_.landmarks.pairs[0].first << " " << pair_.landmarks.pairs[0].second << "\n"
-                                   << pair_.landmarks.pairs[1].first << " " << pair_.landmarks.pairs[1].second << "\n";
-  std::tie(code, err) = RunInitMapCapture("--source " + dir_ + "/s.off --target " + dir_ + "/t.off --method hot --landmarks " +
-                                              dir_ + "/two.txt --output " + out, log);
+  std::ofstream(dir_ + "/two.txt")
+      << pair_.landmarks.pairs[0].first << " " << pair_.landmarks.pairs[0].second << "\n"
+      << pair_.landmarks.pairs[1].first << " " << pair_.landmarks.pairs[1].second << "\n";
+  std::tie(code, err) =
+      RunInitMapCapture("--source " + dir_ + "/s.off --target " + dir_ +
+                            "/t.off --method hot --landmarks " + dir_ + "/two.txt --output " + out,
+                        log);
   EXPECT_EQ(code, kExitBadInput);
   EXPECT_NE(err.find("at least 3"), std::string::npos) << err;
   // Landmark pair 2 moved onto a neighbour of landmark pair 0 on the target.
@@ -107,10 +119,13 @@ TEST_F(InitMapApp, HotRefusesBadInputNamingTheFileOrLandmark) {
   ASSERT_GE(neighbour, 0);
   std::ofstream adjacent(dir_ + "/adjacent.txt");
   for (int k = 0; k < pair_.landmarks.size(); ++k)
-    adjacent << pair_.landmarks.pairs[k].first << " " << (k == 2 ? neighbour : pair_.landmarks.pairs[k].second) << "\n";
+    adjacent << pair_.landmarks.pairs[k].first << " "
+             << (k == 2 ? neighbour : pair_.landmarks.pairs[k].second) << "\n";
   adjacent.close();
-  std::tie(code, err) = RunInitMapCapture("--source " + dir_ + "/s.off --target " + dir_ + "/t.off --method hot --landmarks " +
-                                              dir_ + "/adjacent.txt --output " + out, log);
+  std::tie(code, err) = RunInitMapCapture("--source " + dir_ + "/s.off --target " + dir_ +
+                                              "/t.off --method hot --landmarks " + dir_ +
+                                              "/adjacent.txt --output " + out,
+                                          log);
   EXPECT_EQ(code, kExitBadInput);
   EXPECT_NE(err.find(dir_ + "/t.off"), std::string::npos) << err;
   EXPECT_NE(err.find("cones 0 and 2"), std::string::npos) << err;

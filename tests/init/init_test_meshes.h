@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cmath>
 #include <vector>
 
@@ -66,8 +65,8 @@ inline MatchingPair MakeEllipsoidPair(int source_subdiv = 3, int target_subdiv =
   const auto shape = [bumps](const Eigen::RowVector3d& p) {
     double radius = 1.0;
     if (bumps) {
-      const Eigen::RowVector3d centres[] = {{0.8, 0.6, 0.0}, {-0.8, 0.6, 0.0}, {0.5, -0.5, 0.7},
-                                            {-0.5, -0.5, 0.7}};
+      const Eigen::RowVector3d centres[] = {
+          {0.8, 0.6, 0.0}, {-0.8, 0.6, 0.0}, {0.5, -0.5, 0.7}, {-0.5, -0.5, 0.7}};
       for (const auto& c : centres)
         radius += 0.6 * std::exp(-(p - c.normalized()).squaredNorm() / 0.1);
     }
@@ -106,7 +105,7 @@ inline MatchingPair MakeEllipsoidPair(int source_subdiv = 3, int target_subdiv =
   }
   pair.source = TriangleMesh(Vs, sphere_s.F());
   pair.target = TriangleMesh(Vt, sphere_t.F());
-  const Eigen::RowVector3d generic[] = {{0.6, 0.5, 0.62}, {-0.3, 0.8, -0.5}, {0.1, -0.7, 0.7},
+  const Eigen::RowVector3d generic[] = {{0.6, 0.5, 0.62},   {-0.3, 0.8, -0.5}, {0.1, -0.7, 0.7},
                                         {-0.8, -0.3, -0.5}, {0.7, -0.6, -0.2}, {-0.5, 0.2, 0.8}};
   for (int l = 0; l < num_landmarks && l < 6; ++l) {
     const int s = detail::NearestRow(dir_s, generic[l].normalized());

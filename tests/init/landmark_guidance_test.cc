@@ -72,7 +72,8 @@ TEST(ZoomOutGuidance, LandmarkAnchoredCoordinatesUndoAMirroredStart) {
   const Eigen::VectorXi mirror_of = NearestRowIndices(A_mesh.V(), flipped);  // A vertex ↦ its twin
   for (int y = 0; y < n; ++y) mirrored(y) = mirror_of(truth(y));
 
-  const LaplaceSpectrum A = ComputeLaplaceSpectrum(A_mesh, 30), B = ComputeLaplaceSpectrum(B_mesh, 30);
+  const LaplaceSpectrum A = ComputeLaplaceSpectrum(A_mesh, 30),
+                        B = ComputeLaplaceSpectrum(B_mesh, 30);
   const Eigen::MatrixXd C0 = FunctionalMapFromVertexMap(mirrored, A, B, 10, 10);
   const auto neighbours = VertexNeighbours(A_mesh.F(), n);
   ZoomOutOptions zo;
@@ -87,9 +88,10 @@ TEST(ZoomOutGuidance, LandmarkAnchoredCoordinatesUndoAMirroredStart) {
   EXPECT_GT(wrong_plain, n / 2);
   // Distances to three landmarks on the +x side (one per axis) decide the side: every vertex
   // comes back, although the start was mirrored.
-  const std::vector<int> lm_A = {static_cast<int>(NearestRowIndices(A_mesh.V(), Eigen::RowVector3d(1.5, 0, 0))(0)),
-                                 static_cast<int>(NearestRowIndices(A_mesh.V(), Eigen::RowVector3d(0.8, 0.7, 0))(0)),
-                                 static_cast<int>(NearestRowIndices(A_mesh.V(), Eigen::RowVector3d(0.8, 0, 0.5))(0))};
+  const std::vector<int> lm_A = {
+      static_cast<int>(NearestRowIndices(A_mesh.V(), Eigen::RowVector3d(1.5, 0, 0))(0)),
+      static_cast<int>(NearestRowIndices(A_mesh.V(), Eigen::RowVector3d(0.8, 0.7, 0))(0)),
+      static_cast<int>(NearestRowIndices(A_mesh.V(), Eigen::RowVector3d(0.8, 0, 0.5))(0))};
   std::vector<int> lm_B;
   for (int a : lm_A) lm_B.push_back(perm(a));
   ZoomOutGuidance g;
@@ -142,8 +144,12 @@ TEST(SpectralInitGuidance, GuidedMapIsAccurateNotMirroredAndHitsTheLandmarks) {
   EXPECT_LT(bwd, 0.03);
   EXPECT_GT(mirrored, 5 * fwd);
   for (const auto& [s, t] : pair.landmarks.pairs) {
-    EXPECT_LT((maps.forward[s].Evaluate(pair.target.V(), pair.target.F()) - pair.target.V().row(t)).norm(), 1e-12);
-    EXPECT_LT((maps.backward[t].Evaluate(pair.source.V(), pair.source.F()) - pair.source.V().row(s)).norm(), 1e-12);
+    EXPECT_LT((maps.forward[s].Evaluate(pair.target.V(), pair.target.F()) - pair.target.V().row(t))
+                  .norm(),
+              1e-12);
+    EXPECT_LT((maps.backward[t].Evaluate(pair.source.V(), pair.source.F()) - pair.source.V().row(s))
+                  .norm(),
+              1e-12);
   }
 }
 
@@ -171,9 +177,11 @@ TEST(SpectralInitGuidance, SelectionKeepsTheCandidateWithTheSmallestRoundTrip) {
   base.zoomout_start = 15;
   base.zoomout_end = 60;
   const std::vector<SpectralInitOptions> candidates = DefaultGuidanceCandidates(base);
-  const SpectralSelection sel = SelectSpectralInitialMaps(pair.source, pair.target, pair.landmarks, candidates);
+  const SpectralSelection sel =
+      SelectSpectralInitialMaps(pair.source, pair.target, pair.landmarks, candidates);
   ASSERT_EQ(sel.round_trips.size(), candidates.size());
-  EXPECT_EQ(sel.round_trips[sel.chosen], *std::min_element(sel.round_trips.begin(), sel.round_trips.end()));
+  EXPECT_EQ(sel.round_trips[sel.chosen],
+            *std::min_element(sel.round_trips.begin(), sel.round_trips.end()));
   // The chosen maps are exactly that candidate's maps.
   const InitialMaps direct =
       SpectralInitialMaps(pair.source, pair.target, pair.landmarks, candidates[sel.chosen]);
@@ -188,7 +196,8 @@ TEST(SpectralInitGuidance, SelectionKeepsTheCandidateWithTheSmallestRoundTrip) {
   EXPECT_THROW(SelectSpectralInitialMaps(pair.source, pair.target, pair.landmarks, {}), InputError);
   std::vector<SpectralInitOptions> mixed = candidates;
   mixed[1].zoomout_end = 50;
-  EXPECT_THROW(SelectSpectralInitialMaps(pair.source, pair.target, pair.landmarks, mixed), InputError);
+  EXPECT_THROW(SelectSpectralInitialMaps(pair.source, pair.target, pair.landmarks, mixed),
+               InputError);
 }
 
 }  // namespace

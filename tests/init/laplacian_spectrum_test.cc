@@ -62,7 +62,8 @@ TEST(LaplaceSpectrum, EigenpairsSolveTheGeneralisedProblemAndAreMassOrthonormal)
   const Eigen::MatrixXd Ld = L;
   const Eigen::MatrixXd Md = s.mass.asDiagonal();
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense(Ld, Md);
-  for (int j = 1; j < 25; ++j) EXPECT_NEAR(s.eigenvalues(j), dense.eigenvalues()(j), 1e-8 * dense.eigenvalues()(j));
+  for (int j = 1; j < 25; ++j)
+    EXPECT_NEAR(s.eigenvalues(j), dense.eigenvalues()(j), 1e-8 * dense.eigenvalues()(j));
 }
 
 TEST(LaplaceSpectrum, StaysFiniteAndCloseWithZeroAreaTriangles) {
@@ -79,7 +80,8 @@ TEST(LaplaceSpectrum, StaysFiniteAndCloseWithZeroAreaTriangles) {
   const LaplaceSpectrum s = ComputeLaplaceSpectrum(damaged, 8);
   ASSERT_TRUE(s.eigenvalues.allFinite());
   ASSERT_TRUE(s.eigenvectors.allFinite());
-  for (int j = 1; j < 8; ++j) EXPECT_NEAR(s.eigenvalues(j), clean.eigenvalues(j), 0.1 * clean.eigenvalues(j)) << j;
+  for (int j = 1; j < 8; ++j)
+    EXPECT_NEAR(s.eigenvalues(j), clean.eigenvalues(j), 0.1 * clean.eigenvalues(j)) << j;
 }
 
 TEST(LaplaceSpectrum, RefusesTooManyEigenpairs) {

@@ -1,7 +1,8 @@
+#include "libmatch/init/orbifold_tutte.h"
+
 #include <gtest/gtest.h>
 
 #include "init_test_meshes.h"
-#include "libmatch/init/orbifold_tutte.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -29,7 +30,8 @@ void CheckEmbedding(const TriangleMesh& mesh, const std::vector<int>& cones, Orb
   ASSERT_EQ(e.uv.rows(), n + static_cast<int>(e.cut_path.size()) - 2);
   const std::vector<PlaneIsometry> seams = OrbifoldGroupElements(type, 1);
   for (int c = n; c < e.uv.rows(); ++c) {
-    const Eigen::Vector2d u = e.uv.row(e.original_vertex(c)).transpose(), w = e.uv.row(c).transpose();
+    const Eigen::Vector2d u = e.uv.row(e.original_vertex(c)).transpose(),
+                          w = e.uv.row(c).transpose();
     double d = 1e300;
     for (size_t g = 1; g < seams.size(); ++g) d = std::min(d, (w - seams[g](u)).norm());
     EXPECT_LT(d, 1e-9) << c;
@@ -40,7 +42,8 @@ TEST(OrbifoldTutte, Type2222EmbeddingIsInjectiveSeamlessWithConesPinned) {
   const MatchingPair pair = testing::MakeEllipsoidPair(3, 4, 4, /*bumps=*/true);
   CheckEmbedding(pair.source, Cones(pair.landmarks, true, 4), OrbifoldType::k2222,
                  {{0.5, 0}, {1, 0}, {1, 1}, {0.5, 1}});
-  const InitialMaps maps = OrbifoldInitialMaps(pair.source, pair.target, pair.landmarks, OrbifoldType::k2222);
+  const InitialMaps maps =
+      OrbifoldInitialMaps(pair.source, pair.target, pair.landmarks, OrbifoldType::k2222);
   const double fwd = MeanMapError(maps.forward, pair.target, pair.truth_forward);
   std::printf("orbifold (2,2,2,2): forward %.4f\n", fwd);
   EXPECT_LT(fwd, 0.03);
@@ -59,7 +62,8 @@ TEST(OrbifoldTutte, EmbeddingIsInjectiveSeamlessAndPutsConesOnTheSquareCorners) 
       const int v = e.original_vertex(c);
       const Eigen::Vector2d u = e.uv.row(v).transpose(), w = e.uv.row(c).transpose();
       const Eigen::Vector2d about_c1(-u(1), u(0));
-      const Eigen::Vector2d about_c2 = Eigen::Vector2d(1, 1) + Eigen::Vector2d(u(1) - 1, -(u(0) - 1));
+      const Eigen::Vector2d about_c2 =
+          Eigen::Vector2d(1, 1) + Eigen::Vector2d(u(1) - 1, -(u(0) - 1));
       EXPECT_LT(std::min((w - about_c1).norm(), (w - about_c2).norm()), 1e-9) << c;
     }
   }

@@ -1,12 +1,12 @@
+#include "libmatch/init/rigid_alignment.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
 #include <random>
 
 #include "init_test_meshes.h"
 #include "libmatch/init/nearest_init.h"
-#include "libmatch/init/rigid_alignment.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -14,14 +14,15 @@ namespace {
 
 // A blob without symmetries: unit-sphere directions pushed out by three bumps.
 Vertices Blob(const Vertices& directions) {
-  const Eigen::RowVector3d centres[] = {{0.9, 0.3, 0.1}, {-0.2, 0.8, 0.5}, {0.1, -0.4, -0.9},
-                                        {-0.7, -0.6, 0.3}};
+  const Eigen::RowVector3d centres[] = {
+      {0.9, 0.3, 0.1}, {-0.2, 0.8, 0.5}, {0.1, -0.4, -0.9}, {-0.7, -0.6, 0.3}};
   const double heights[] = {0.6, 0.3, 0.45, 0.2};
   Vertices out(directions.rows(), 3);
   for (Eigen::Index i = 0; i < directions.rows(); ++i) {
     const Eigen::RowVector3d d = directions.row(i);
     double r = 1.0;
-    for (int c = 0; c < 4; ++c) r += heights[c] * std::exp(-(d - centres[c].normalized()).squaredNorm() / 0.15);
+    for (int c = 0; c < 4; ++c)
+      r += heights[c] * std::exp(-(d - centres[c].normalized()).squaredNorm() / 0.15);
     out.row(i) = r * Eigen::RowVector3d(1.3 * d.x(), d.y(), 0.8 * d.z());
   }
   return out;
@@ -76,7 +77,8 @@ struct BlobPair {
 
 // Source: blob on a rotated icosphere(3); target: the same blob on icosphere(4), moved by R, t.
 BlobPair MakeBlobPair(bool mirror_source) {
-  const Eigen::Matrix3d spin = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d spin =
+      Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
   const TriangleMesh s = MakeIcosphere(3), t = MakeIcosphere(4);
   BlobPair pair;
   pair.R = testing::TestRotation();
@@ -127,7 +129,8 @@ TEST(NearestInit, SelfMapOfARigidlyMovedRemeshedCopyIsAccurate) {
   const Vertices truth = (pair.source.V() * pair.R.transpose()).rowwise() + pair.t;
   double err = 0.0;
   for (int i = 0; i < result.maps.forward.size(); ++i)
-    err += (result.maps.forward[i].Evaluate(pair.target.V(), pair.target.F()) - truth.row(i)).norm();
+    err +=
+        (result.maps.forward[i].Evaluate(pair.target.V(), pair.target.F()) - truth.row(i)).norm();
   err /= result.maps.forward.size() * std::sqrt(pair.target.total_area());
   std::printf("nearest (ICP) self-map error %.4f\n", err);
   EXPECT_LT(err, 0.01);
@@ -147,8 +150,9 @@ TEST(NearestInit, SelfMapOfARigidlyMovedRemeshedCopyIsAccurate) {
   const double angle_icp = AngleBetween(result.alignment.R, pair.R);
   const double angle_lm = AngleBetween(with_landmarks.alignment.R, pair.R);
   std::printf("rotation error: ICP %.4f rad, landmarks+ICP %.4f rad\n", angle_icp, angle_lm);
-  EXPECT_LT(angle_icp, 0.02);  // measured 0.008 (ICP converges linearly; the map error is what matters)
-  EXPECT_LT(angle_lm, 0.02);   // measured 0.012
+  EXPECT_LT(angle_icp,
+            0.02);  // measured 0.008 (ICP converges linearly; the map error is what matters)
+  EXPECT_LT(angle_lm, 0.02);  // measured 0.012
 }
 
 }  // namespace

@@ -1,10 +1,11 @@
+#include "libmatch/init/spectral_init.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
 #include "init_test_meshes.h"
 #include "libmatch/init/initial_maps.h"
-#include "libmatch/init/spectral_init.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -23,7 +24,8 @@ SpectralInitOptions SmallMeshOptions() {
 
 TEST(SpectralInit, EllipsoidSelfMapAcrossRemeshingAndMotionIsAccurateInBothDirections) {
   const MatchingPair pair = testing::MakeEllipsoidPair();
-  const InitialMaps maps = SpectralInitialMaps(pair.source, pair.target, pair.landmarks, SmallMeshOptions());
+  const InitialMaps maps =
+      SpectralInitialMaps(pair.source, pair.target, pair.landmarks, SmallMeshOptions());
   ASSERT_EQ(maps.forward.size(), pair.source.num_vertices());
   ASSERT_EQ(maps.backward.size(), pair.target.num_vertices());
   maps.forward.Check(pair.target.num_faces());
@@ -31,7 +33,8 @@ TEST(SpectralInit, EllipsoidSelfMapAcrossRemeshingAndMotionIsAccurateInBothDirec
   const double fwd = MeanMapError(maps.forward, pair.target, pair.truth_forward);
   const double bwd = MeanMapError(maps.backward, pair.source, pair.truth_backward);
   const double mirrored = MeanMapError(maps.forward, pair.target, pair.truth_forward_mirrored);
-  std::printf("ellipsoid: forward %.4f backward %.4f (against mirrored truth %.4f)\n", fwd, bwd, mirrored);
+  std::printf("ellipsoid: forward %.4f backward %.4f (against mirrored truth %.4f)\n", fwd, bwd,
+              mirrored);
   // Measured: forward 0.0072, backward 0.0057 (mirrored 0.40); bounds leave headroom.
   EXPECT_LT(fwd, 0.03);
   EXPECT_LT(bwd, 0.03);
@@ -59,11 +62,13 @@ TEST(SpectralInit, ZoomOutImprovesOnACoarseFunctionalMap) {
 
 TEST(SpectralInit, TorusSelfMapAcrossRemeshingIsAccurateAndNotMirrored) {
   const MatchingPair pair = testing::MakeTorusPair();
-  const InitialMaps maps = SpectralInitialMaps(pair.source, pair.target, pair.landmarks, SmallMeshOptions());
+  const InitialMaps maps =
+      SpectralInitialMaps(pair.source, pair.target, pair.landmarks, SmallMeshOptions());
   const double fwd = MeanMapError(maps.forward, pair.target, pair.truth_forward);
   const double bwd = MeanMapError(maps.backward, pair.source, pair.truth_backward);
   const double mirrored = MeanMapError(maps.forward, pair.target, pair.truth_forward_mirrored);
-  std::printf("torus: forward %.4f backward %.4f (against mirrored truth %.4f)\n", fwd, bwd, mirrored);
+  std::printf("torus: forward %.4f backward %.4f (against mirrored truth %.4f)\n", fwd, bwd,
+              mirrored);
   // Measured: forward 0.0087, backward 0.0075 (mirrored 0.29).
   EXPECT_LT(fwd, 0.03);
   EXPECT_LT(bwd, 0.03);
@@ -76,7 +81,8 @@ TEST(SpectralInit, VertexOutputLandsOnTargetVertices) {
   o.zoomout_end = 40;
   o.refine_to_surface_points = false;
   const InitialMaps maps = SpectralInitialMaps(pair.source, pair.target, pair.landmarks, o);
-  for (int i = 0; i < maps.forward.size(); ++i) EXPECT_DOUBLE_EQ(maps.forward[i].bary.maxCoeff(), 1.0);
+  for (int i = 0; i < maps.forward.size(); ++i)
+    EXPECT_DOUBLE_EQ(maps.forward[i].bary.maxCoeff(), 1.0);
 }
 
 TEST(SpectralInit, RefusesBadLandmarksAndOptions) {

@@ -67,8 +67,8 @@ TEST(MapIo, VertexMapsZeroAndOneBased) {
   WriteText(dir + "/zero.txt", "0\n4\n2\n");
   EXPECT_EQ(ReadVertexMap(dir + "/zero.txt", 3, 5), Eigen::Vector3i(0, 4, 2));
   EXPECT_EQ(ReadVertexMap(dir + "/zero.txt", 3, 6, false), Eigen::Vector3i(0, 4, 2));
-  EXPECT_THROW(ReadVertexMap(dir + "/zero.txt", 3, 4), InputError);   // 4 out of range
-  EXPECT_THROW(ReadVertexMap(dir + "/zero.txt", 2, 5), InputError);   // row count
+  EXPECT_THROW(ReadVertexMap(dir + "/zero.txt", 3, 4), InputError);  // 4 out of range
+  EXPECT_THROW(ReadVertexMap(dir + "/zero.txt", 2, 5), InputError);  // row count
   WriteText(dir + "/one.txt", "1\n5\n3\n");
   EXPECT_EQ(ReadVertexMap(dir + "/one.txt", 3, 5, true), Eigen::Vector3i(0, 4, 2));
   WriteVertexMap(dir + "/w.txt", Eigen::Vector3i(3, 1, 2));
@@ -83,7 +83,8 @@ TEST(MapIo, LandmarkFormats) {
   EXPECT_EQ(ReadVts(dir + "/f.vts", 20), (std::vector<int>{12, 0}));
   EXPECT_THROW(ReadFaustVts(dir + "/f.vts", 12), InputError);  // 13 is 1-based 12: out of range
   WriteText(dir + "/p.txt", "# pairs\n0 5\n3 1\n");
-  EXPECT_EQ(ReadLandmarkPairs(dir + "/p.txt", 4, 6), (std::vector<std::pair<int, int>>{{0, 5}, {3, 1}}));
+  EXPECT_EQ(ReadLandmarkPairs(dir + "/p.txt", 4, 6),
+            (std::vector<std::pair<int, int>>{{0, 5}, {3, 1}}));
   EXPECT_THROW(ReadLandmarkPairs(dir + "/p.txt", 3, 6), InputError);
 }
 
@@ -105,7 +106,8 @@ TEST(SurfaceMap, ApplySparseAndVertexMap) {
 TEST(MapIoData, GroundTruthFilesParse) {
   LIBMATCH_REQUIRE_SHARED_DATA(data);
   const LoadedMesh a = LoadMesh(data + "/faust_r/off/tr_reg_000.off");
-  const std::vector<int> gt = ReadVts(data + "/faust_r/corres/tr_reg_000.vts", a.mesh.num_vertices());
+  const std::vector<int> gt =
+      ReadVts(data + "/faust_r/corres/tr_reg_000.vts", a.mesh.num_vertices());
   EXPECT_EQ(gt.size(), 5000u);
   const LoadedMesh s = LoadMesh(data + "/shrec07/meshes/201.off");
   const std::vector<int> lm = ReadVts(data + "/shrec07/landmarks/201.vts", s.mesh.num_vertices());

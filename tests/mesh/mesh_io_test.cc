@@ -36,7 +36,8 @@ void ExpectInputError(F&& f, std::initializer_list<const char*> fragments) {
 
 class MeshIoTest : public ::testing::Test {
  protected:
-  std::string dir_ = testing::MakeTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::string dir_ =
+      testing::MakeTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
 };
 
 TEST_F(MeshIoTest, RoundTripEveryFormat) {
@@ -55,10 +56,11 @@ TEST_F(MeshIoTest, RoundTripEveryFormat) {
 }
 
 TEST_F(MeshIoTest, ObjCornerFormsCrlfAndNegativeIndices) {
-  const std::string path = WriteText(dir_, "q.obj",
-                                     "# comment\r\nv 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nv 1 1 0\r\n"
-                                     "vt 0 0\r\nvn 0 0 1\r\n"
-                                     "f 1//1 2//1 3//1\r\nf 2/1/1 4/1/1 3/1/1\r\nf -4/1 -3/1 -1/1\r\n");
+  const std::string path =
+      WriteText(dir_, "q.obj",
+                "# comment\r\nv 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nv 1 1 0\r\n"
+                "vt 0 0\r\nvn 0 0 1\r\n"
+                "f 1//1 2//1 3//1\r\nf 2/1/1 4/1/1 3/1/1\r\nf -4/1 -3/1 -1/1\r\n");
   const MeshData m = ReadMesh(path);
   ASSERT_EQ(m.F.rows(), 3);
   EXPECT_EQ(m.F.row(0), Eigen::RowVector3i(0, 1, 2));
@@ -71,7 +73,8 @@ TEST_F(MeshIoTest, BinaryBigEndianPly) {
   const std::string path = dir_ + "/be.ply";
   std::ofstream out(path, std::ios::binary);
   out << "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-         "property float z\nproperty uchar red\nelement face 1\nproperty list uchar int vertex_indices\n"
+         "property float z\nproperty uchar red\nelement face 1\nproperty list uchar int "
+         "vertex_indices\n"
          "end_header\n";
   auto put_be = [&](const void* p, int n) {
     const unsigned char* b = static_cast<const unsigned char*>(p);
@@ -107,7 +110,8 @@ TEST_F(MeshIoTest, EmptyFile) {
 }
 
 TEST_F(MeshIoTest, NonTriangleFacesRejectedOrTriangulatedOnRequest) {
-  const std::string path = WriteText(dir_, "quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+  const std::string path =
+      WriteText(dir_, "quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
   ExpectInputError([&] { ReadMesh(path); }, {"quad.off:7", "4 corners"});
   ReadOptions options;
   options.triangulate = true;
@@ -133,32 +137,37 @@ TEST_F(MeshIoTest, NanCoordinates) {
 }
 
 TEST_F(MeshIoTest, CoordinatesThatWouldOverflow) {
-  const std::string path = WriteText(dir_, "huge.off", "OFF\n3 1 0\n0 0 0\n1e150 0 0\n0 1 0\n3 0 1 2\n");
+  const std::string path =
+      WriteText(dir_, "huge.off", "OFF\n3 1 0\n0 0 0\n1e150 0 0\n0 1 0\n3 0 1 2\n");
   ExpectInputError([&] { LoadMesh(path); }, {"huge.off", "vertex 1", "rescale"});
-  const std::string fine = WriteText(dir_, "large.off", "OFF\n3 1 0\n0 0 0\n1e90 0 0\n0 1e90 0\n3 0 1 2\n");
+  const std::string fine =
+      WriteText(dir_, "large.off", "OFF\n3 1 0\n0 0 0\n1e90 0 0\n0 1e90 0\n3 0 1 2\n");
   EXPECT_EQ(LoadMesh(fine).mesh.num_vertices(), 3);
 }
 
 TEST_F(MeshIoTest, NonManifoldEdge) {
-  const std::string path = WriteText(dir_, "ne.off",
-                                     "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
+  const std::string path =
+      WriteText(dir_, "ne.off",
+                "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
   ExpectInputError([&] { LoadMesh(path); }, {"ne.off", "non-manifold edge (0, 1)", "3 faces"});
 }
 
 TEST_F(MeshIoTest, NonManifoldVertex) {
   // Two triangles touching at vertex 0 only (a bow tie).
-  const std::string path = WriteText(dir_, "nv.off",
-                                     "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n");
+  const std::string path = WriteText(
+      dir_, "nv.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n");
   ExpectInputError([&] { LoadMesh(path); }, {"nv.off", "non-manifold vertex 0", "2 separate fans"});
 }
 
 TEST_F(MeshIoTest, InconsistentOrientation) {
-  const std::string path = WriteText(dir_, "o.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n");
+  const std::string path =
+      WriteText(dir_, "o.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n");
   ExpectInputError([&] { LoadMesh(path); }, {"o.off", "inconsistent orientation", "(1, 2)"});
 }
 
 TEST_F(MeshIoTest, UnreferencedVerticesReportedAndRemovedOnRequest) {
-  const std::string path = WriteText(dir_, "u.off", "OFF\n4 1 0\n0 0 0\n9 9 9\n1 0 0\n0 1 0\n3 0 2 3\n");
+  const std::string path =
+      WriteText(dir_, "u.off", "OFF\n4 1 0\n0 0 0\n9 9 9\n1 0 0\n0 1 0\n3 0 2 3\n");
   ExpectInputError([&] { LoadMesh(path); }, {"u.off", "1 unreferenced vertices", "1"});
   LoadOptions options;
   options.remove_unreferenced = true;
@@ -171,8 +180,9 @@ TEST_F(MeshIoTest, UnreferencedVerticesReportedAndRemovedOnRequest) {
 
 TEST_F(MeshIoTest, ZeroAreaFacesAreRefusedWithCountAndFile) {
   // One rule for every program: the membrane energy is undefined on a zero-area face.
-  const std::string path = WriteText(dir_, "z.off",
-                                     "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n1.5 0 0\n3 0 1 2\n3 1 3 4\n3 1 4 2\n");
+  const std::string path =
+      WriteText(dir_, "z.off",
+                "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n1.5 0 0\n3 0 1 2\n3 1 3 4\n3 1 4 2\n");
   const MeshData data = ReadMesh(path);
   const MeshReport report = ValidateMesh(data.V, data.F);
   EXPECT_FALSE(report.ok());
@@ -186,31 +196,39 @@ TEST_F(MeshIoTest, MisleadingInputsGetPreciseMessages) {
   std::filesystem::create_directories(dir_ + "/folder.off");
   ExpectInputError([&] { LoadMesh(dir_ + "/folder.off"); }, {"folder.off", "is a directory"});
   // A UTF-8 byte-order mark does not swallow the first vertex.
-  const std::string bom = WriteText(dir_, "bom.obj", "\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string bom =
+      WriteText(dir_, "bom.obj", "\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   EXPECT_EQ(ReadMesh(bom).V.rows(), 3);
-  const std::string bom_off = WriteText(dir_, "bom.off", "\xEF\xBB\xBFOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  const std::string bom_off =
+      WriteText(dir_, "bom.off", "\xEF\xBB\xBFOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   EXPECT_EQ(ReadMesh(bom_off).F.rows(), 1);
   // Header counts that disagree with the file are named as such.
   const std::string few_vertices =
       WriteText(dir_, "fv.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n0.5 0.5 1\n3 0 1 2\n");
-  ExpectInputError([&] { ReadMesh(few_vertices); }, {"fv.off:6", "face 0", "header announces 3 vertices"});
-  const std::string integer_vertex = WriteText(dir_, "iv.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n0 1 1\n3 0 1 2\n");
-  ExpectInputError([&] { ReadMesh(integer_vertex); }, {"iv.off:6", "0 corners", "header announces 3 vertices"});
+  ExpectInputError([&] { ReadMesh(few_vertices); },
+                   {"fv.off:6", "face 0", "header announces 3 vertices"});
+  const std::string integer_vertex =
+      WriteText(dir_, "iv.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n0 1 1\n3 0 1 2\n");
+  ExpectInputError([&] { ReadMesh(integer_vertex); },
+                   {"iv.off:6", "0 corners", "header announces 3 vertices"});
   const std::string few_faces =
       WriteText(dir_, "ff.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 3 2\n");
   ExpectInputError([&] { ReadMesh(few_faces); }, {"ff.off:8", "after the last of the 1 faces"});
-  const std::string junk = WriteText(dir_, "junk.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\nthis is junk\n");
+  const std::string junk =
+      WriteText(dir_, "junk.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\nthis is junk\n");
   ExpectInputError([&] { ReadMesh(junk); }, {"junk.off:7", "unexpected content"});
   // Counts beyond an int are refused, not wrapped.
   const std::string huge = WriteText(dir_, "huge.off", "OFF\n99999999999 1 0\n0 0 0\n");
   ExpectInputError([&] { ReadMesh(huge); }, {"huge.off:2", "counts must be integers"});
-  const std::string huge_ply = WriteText(dir_, "huge.ply",
-                                         "ply\nformat ascii 1.0\nelement vertex 99999999999\nproperty float x\n"
-                                         "end_header\n");
+  const std::string huge_ply =
+      WriteText(dir_, "huge.ply",
+                "ply\nformat ascii 1.0\nelement vertex 99999999999\nproperty float x\n"
+                "end_header\n");
   ExpectInputError([&] { ReadMesh(huge_ply); }, {"huge.ply:3", "malformed element line"});
   // A NaN vertex id in a binary PLY is refused (it used to be cast to int).
-  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                    "property float z\nelement face 1\nproperty list uchar float vertex_indices\nend_header\n";
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar float vertex_indices\nend_header\n";
   const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   ply.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
   ply += '\3';
@@ -236,7 +254,8 @@ TEST(MeshIoData, SharedModelsParse) {
     EXPECT_TRUE(m.mesh.boundary_loops().empty()) << name;
   }
   // cow.obj really has a pinched vertex; it must be reported, not silently accepted.
-  ExpectInputError([&] { LoadMesh(data + "/models/cow.obj"); }, {"cow.obj", "non-manifold vertex 253"});
+  ExpectInputError([&] { LoadMesh(data + "/models/cow.obj"); },
+                   {"cow.obj", "non-manifold vertex 253"});
 }
 
 }  // namespace

@@ -32,7 +32,8 @@ TEST(Submesh, SphereCapIsADiscWithConsistentIndices) {
     for (int k = 0; k < 3; ++k)
       EXPECT_EQ(cap.original_vertex[cap.mesh.F()(f, k)], sphere.F()(cap.original_face[f], k));
   // Every kept vertex lies within the radius along edges, hence within it in space.
-  for (int v : cap.original_vertex) EXPECT_LE((sphere.V().row(v) - sphere.V().row(center)).norm(), 0.8);
+  for (int v : cap.original_vertex)
+    EXPECT_LE((sphere.V().row(v) - sphere.V().row(center)).norm(), 0.8);
 }
 
 TEST(Submesh, EdgePathDistancesAreShortestPaths) {
@@ -76,7 +77,8 @@ TEST(Submesh, BowTiesAndSmallComponentsAreDropped) {
   const Submesh part = ExtractSubmesh(grid, two);
   EXPECT_EQ(part.mesh.num_faces(), big_faces);
   EXPECT_EQ(part.mesh.num_components(), 1);
-  EXPECT_TRUE(std::set<int>(part.original_face.begin(), part.original_face.end()).count(grid.num_faces() - 1) == 0);
+  EXPECT_TRUE(std::set<int>(part.original_face.begin(), part.original_face.end())
+                  .count(grid.num_faces() - 1) == 0);
 }
 
 TEST(Submesh, BadSelectionsAreErrors) {

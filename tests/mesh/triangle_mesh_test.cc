@@ -68,8 +68,8 @@ TEST(TriangleMesh, MassSumsToArea) {
 TEST(TriangleMesh, OutwardNormalsOnSphere) {
   const TriangleMesh m = MakeIcosphere(2);
   for (int f = 0; f < m.num_faces(); ++f) {
-    const Eigen::RowVector3d c = (m.V().row(m.F()(f, 0)) + m.V().row(m.F()(f, 1)) +
-                                  m.V().row(m.F()(f, 2))) / 3.0;
+    const Eigen::RowVector3d c =
+        (m.V().row(m.F()(f, 0)) + m.V().row(m.F()(f, 1)) + m.V().row(m.F()(f, 2))) / 3.0;
     EXPECT_GT(m.face_normals().row(f).dot(c), 0.0);
     EXPECT_NEAR(m.face_normals().row(f).norm(), 1.0, 1e-12);
   }
@@ -87,7 +87,9 @@ TEST(TriangleMesh, UnitAreaNormalisationRoundTrip) {
   Eigen::RowVector3d c = Eigen::RowVector3d::Zero();
   for (int f = 0; f < unit.num_faces(); ++f)
     c += unit.face_areas()(f) *
-         (unit.V().row(unit.F()(f, 0)) + unit.V().row(unit.F()(f, 1)) + unit.V().row(unit.F()(f, 2))) / 3.0;
+         (unit.V().row(unit.F()(f, 0)) + unit.V().row(unit.F()(f, 1)) +
+          unit.V().row(unit.F()(f, 2))) /
+         3.0;
   EXPECT_LT(c.norm(), 1e-12);
   EXPECT_LT((s.Inverse(unit.V()) - input.V()).cwiseAbs().maxCoeff(), 1e-12);
 }

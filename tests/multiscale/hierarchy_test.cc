@@ -11,7 +11,8 @@ namespace libmatch {
 namespace {
 
 // Every coarse vertex is exactly the finer vertex it names (so it lies on the finer surface).
-void ExpectVerticesOnFiner(const MeshLevel& level, const TriangleMesh& finer, const TriangleMesh& full) {
+void ExpectVerticesOnFiner(const MeshLevel& level, const TriangleMesh& finer,
+                           const TriangleMesh& full) {
   ASSERT_EQ(level.finer_vertex.size(), level.mesh.num_vertices());
   for (int c = 0; c < level.mesh.num_vertices(); ++c) {
     EXPECT_EQ(level.mesh.V().row(c), finer.V().row(level.finer_vertex(c))) << "coarse vertex " << c;
@@ -52,7 +53,8 @@ TEST(MeshHierarchy, LevelsKeepBoundaries) {
     for (const std::vector<int>& loop : h.mesh(l).boundary_loops())
       for (int c : loop) {
         const double x = h.mesh(l).V()(c, 0), y = h.mesh(l).V()(c, 1);
-        EXPECT_TRUE(x == 0 || x == 1 || y == 0 || y == 1) << "coarse boundary vertex at " << x << ", " << y;
+        EXPECT_TRUE(x == 0 || x == 1 || y == 0 || y == 1)
+            << "coarse boundary vertex at " << x << ", " << y;
       }
   }
 }
@@ -66,7 +68,8 @@ TEST(MeshHierarchy, LandmarksSurviveSimplification) {
     const std::vector<int> at_level = h.LevelVertices(l, landmarks);
     ASSERT_EQ(at_level.size(), landmarks.size());
     for (size_t k = 0; k < landmarks.size(); ++k)
-      EXPECT_EQ(h.mesh(l).V().row(at_level[k]), full.V().row(landmarks[k])) << "level " << l << " landmark " << k;
+      EXPECT_EQ(h.mesh(l).V().row(at_level[k]), full.V().row(landmarks[k]))
+          << "level " << l << " landmark " << k;
   }
   ExpectSameTopology(h.mesh(0), full);
 }
@@ -99,7 +102,8 @@ TEST(Prolongation, ExactMapStaysExactOnSubdividedPlane) {
   const TriangleMesh target = source.WithVertices(sheared);
   const MeshHierarchy hs(source, {120}, Corners(source));
   const MeshHierarchy ht(target, {90}, Corners(source));
-  ASSERT_NE(hs.mesh(0).num_faces(), ht.mesh(0).num_faces()) << "the test wants different coarse meshes";
+  ASSERT_NE(hs.mesh(0).num_faces(), ht.mesh(0).num_faces())
+      << "the test wants different coarse meshes";
 
   Eigen::VectorXi identity(source.num_vertices());
   std::iota(identity.data(), identity.data() + identity.size(), 0);
@@ -122,7 +126,9 @@ TEST(Prolongation, ExactMapStaysExactOnSubdividedPlane) {
     Y.col(0) = X.col(0).array() + 0.5;
     return Y;
   };
-  EXPECT_LT((ProlongPositions(hs.coarse(0), deform(hs.mesh(0).V())) - deform(source.V())).cwiseAbs().maxCoeff(),
+  EXPECT_LT((ProlongPositions(hs.coarse(0), deform(hs.mesh(0).V())) - deform(source.V()))
+                .cwiseAbs()
+                .maxCoeff(),
             1e-12);
 }
 
@@ -138,9 +144,11 @@ TEST(Prolongation, IdentityOnSphereIsCloseAndExactAtCoarseVertices) {
       ProlongMap(level, level.mesh, full, SurfaceMap::FromVertexMap(identity, level.mesh.F()));
   const Vertices images = prolonged.Apply(full.V(), full.F());
   const double edge = (full.V().row(full.edges()(0, 0)) - full.V().row(full.edges()(0, 1))).norm();
-  for (int i = 0; i < full.num_vertices(); ++i) EXPECT_LT((images.row(i) - full.V().row(i)).norm(), 0.25 * edge);
+  for (int i = 0; i < full.num_vertices(); ++i)
+    EXPECT_LT((images.row(i) - full.V().row(i)).norm(), 0.25 * edge);
   for (int c = 0; c < level.mesh.num_vertices(); ++c)
-    EXPECT_LT((images.row(level.finer_vertex(c)) - full.V().row(level.finer_vertex(c))).norm(), 1e-12);
+    EXPECT_LT((images.row(level.finer_vertex(c)) - full.V().row(level.finer_vertex(c))).norm(),
+              1e-12);
 }
 
 }  // namespace

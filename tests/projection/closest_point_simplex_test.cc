@@ -50,8 +50,8 @@ void ExpectClosest(const Vec<D>& p, const Vec<D>& a, const Vec<D>& b, const Vec<
   EXPECT_NEAR(r.bary.sum(), 1.0, 1e-15);
   const Vec<D> x = PointAt<D>(a, b, c, r.bary);
   EXPECT_DOUBLE_EQ(r.squared_distance, (p - x).squaredNorm());
-  const double scale2 = std::max({(a - p).squaredNorm(), (b - p).squaredNorm(),
-                                  (c - p).squaredNorm(), 1e-300});
+  const double scale2 =
+      std::max({(a - p).squaredNorm(), (b - p).squaredNorm(), (c - p).squaredNorm(), 1e-300});
   EXPECT_LE(r.squared_distance, GridMinimum<D>(p, a, b, c, grid) * (1 + 1e-12) + 1e-15 * scale2);
   for (const Vec<D>* v : {&a, &b, &c})
     EXPECT_LE((p - x).dot(*v - x), 1e-11 * scale2) << "not a minimiser";
@@ -123,10 +123,10 @@ std::vector<std::array<Vec<D>, 3>> DegenerateTriangles(std::mt19937& rng) {
   for (int trial = 0; trial < 20; ++trial) {
     const Vec<D> a = RandomVec<D>(rng), d = RandomVec<D>(rng), e = RandomVec<D>(rng);
     for (double eps : {1e-3, 1e-6, 1e-9, 1e-13, 0.0}) {
-      out.push_back({a, a + d, a + 0.5 * d + eps * e});   // sliver: c almost on ab
-      out.push_back({a, a + d, a + d + eps * e});         // needle: b and c almost equal
-      out.push_back({a, a + eps * e, a + d});             // needle at the other end
-      out.push_back({a, a + d, a + 1.7 * d + eps * e});   // obtuse collinear-ish
+      out.push_back({a, a + d, a + 0.5 * d + eps * e});  // sliver: c almost on ab
+      out.push_back({a, a + d, a + d + eps * e});        // needle: b and c almost equal
+      out.push_back({a, a + eps * e, a + d});            // needle at the other end
+      out.push_back({a, a + d, a + 1.7 * d + eps * e});  // obtuse collinear-ish
     }
     out.push_back({a, a, a + d});
     out.push_back({a, a + d, a});

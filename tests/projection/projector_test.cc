@@ -69,8 +69,8 @@ double JointDistance(const SurfacePoint& s, const Faces& F, const Vertices& A, c
 }
 
 void ExpectSameAsOracle(const SurfaceMap& got, const SurfaceMap& oracle, const Faces& F,
-                        const Vertices& A, const Vertices* B, const Vertices& p,
-                        const Vertices* q, double beta, double gamma) {
+                        const Vertices& A, const Vertices* B, const Vertices& p, const Vertices* q,
+                        double beta, double gamma) {
   ASSERT_EQ(got.size(), oracle.size());
   got.Check(static_cast<int>(F.rows()), 1e-12);
   int ties = 0;
@@ -80,8 +80,8 @@ void ExpectSameAsOracle(const SurfaceMap& got, const SurfaceMap& oracle, const F
     EXPECT_NEAR(d_got, d_oracle, 1e-12 * d_oracle + 1e-300) << "row " << i;
     if (got[i].face != oracle[i].face) {
       ++ties;
-      EXPECT_NEAR(d_got, d_oracle, 1e-14 * d_oracle) << "row " << i << ": face " << got[i].face
-                                                      << " vs oracle " << oracle[i].face;
+      EXPECT_NEAR(d_got, d_oracle, 1e-14 * d_oracle)
+          << "row " << i << ": face " << got[i].face << " vs oracle " << oracle[i].face;
     }
   }
   EXPECT_LE(ties, got.size() / 100) << "too many rows on another face";
@@ -119,7 +119,8 @@ TEST_P(JointProjection, MatchesBruteForceColdWarmAndAnyThreadCount) {
   PointsAround(A, F, 300, rng, &random_faces);
   for (int threads : {1, 2, 3}) {
     ProjectionStats stats;
-    const SurfaceMap warm = projector.Project(p, &q, w.beta, w.gamma, &random_faces, threads, &stats);
+    const SurfaceMap warm =
+        projector.Project(p, &q, w.beta, w.gamma, &random_faces, threads, &stats);
     ExpectSameAsOracle(warm, oracle, F, A, &B, p, &q, w.beta, w.gamma);
     for (int i = 0; i < warm.size(); ++i) {
       ASSERT_EQ(warm[i].face, cold[i].face) << "row " << i << ", " << threads << " threads";
@@ -135,10 +136,9 @@ TEST_P(JointProjection, MatchesBruteForceColdWarmAndAnyThreadCount) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Weights, JointProjection,
-                         ::testing::Values(Weights{1e3, 2e4}, Weights{2e5, 2e4},
-                                           Weights{1.0, 1.0}, Weights{1e6, 1e-2},
-                                           Weights{1e-2, 1e6}, Weights{1.0, 0.0},
-                                           Weights{0.0, 1.0}),
+                         ::testing::Values(Weights{1e3, 2e4}, Weights{2e5, 2e4}, Weights{1.0, 1.0},
+                                           Weights{1e6, 1e-2}, Weights{1e-2, 1e6},
+                                           Weights{1.0, 0.0}, Weights{0.0, 1.0}),
                          [](const ::testing::TestParamInfo<Weights>& info) {
                            const auto name = [](double w) {
                              char text[32];
@@ -323,8 +323,8 @@ TEST(Projector, FaustPairMatchesBruteForceOnSampledRows) {
   projector.SetSecondary(Yt);
   for (const Weights w : {Weights{1e3, 2e4}, Weights{2e5, 2e4}}) {
     const SurfaceMap got = projector.Project(p, &q, w.beta, w.gamma, nullptr, 2);
-    ExpectSameAsOracle(got, ProjectBruteForce(Ft, Xt, &Yt, p, &q, w.beta, w.gamma), Ft, Xt, &Yt,
-                       p, &q, w.beta, w.gamma);
+    ExpectSameAsOracle(got, ProjectBruteForce(Ft, Xt, &Yt, p, &q, w.beta, w.gamma), Ft, Xt, &Yt, p,
+                       &q, w.beta, w.gamma);
   }
 }
 

@@ -40,7 +40,8 @@ std::vector<double> CrossAngles(const TriangleMesh& mesh, const Vertices& X) {
   std::vector<double> angles;
   for (const Hinge& h : mesh.hinges()) {
     if (std::abs(mesh.V()(h.v0, 0) - mesh.V()(h.v1, 0)) > 1e-12) continue;
-    const Eigen::Vector3d x0 = X.row(h.v0), x1 = X.row(h.v1), o0 = X.row(h.opp0), o1 = X.row(h.opp1);
+    const Eigen::Vector3d x0 = X.row(h.v0), x1 = X.row(h.v1), o0 = X.row(h.opp0),
+                          o1 = X.row(h.opp1);
     angles.push_back(BendingRest(x0, x1, o0, o1).angle);
   }
   return angles;
@@ -57,9 +58,10 @@ ShellPathOptions TestOptions(int frames) {
 
 TEST(ShellGeodesic, EndpointsUnchangedAndEnergyBelowTheLinearBlend) {
   const TriangleMesh strip = MakeSymmetricStrip(kHalfNx, kNy, 0.4);
-  const Vertices B = Rigid(BendAroundY(strip.V(), 1.5),
-                           Eigen::AngleAxisd(0.6, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix(),
-                           Eigen::RowVector3d(0.2, -0.1, 0.3));
+  const Vertices B =
+      Rigid(BendAroundY(strip.V(), 1.5),
+            Eigen::AngleAxisd(0.6, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix(),
+            Eigen::RowVector3d(0.2, -0.1, 0.3));
   const ShellPath path = ComputeShellGeodesic(strip, B, TestOptions(4));
   ASSERT_EQ(path.frames.size(), 6u);
   EXPECT_EQ(path.frames.front(), strip.V());  // bit for bit
@@ -71,9 +73,11 @@ TEST(ShellGeodesic, EndpointsUnchangedAndEnergyBelowTheLinearBlend) {
   ShellPathOptions as_given = TestOptions(4);
   as_given.unit_area = false;
   const ShellPath unscaled = ComputeShellGeodesic(strip, B, as_given);
-  EXPECT_NEAR(unscaled.linear_blend_energy, ShellPathEnergy(strip, LinearBlendPath(strip.V(), B, 4), as_given.elastic),
+  EXPECT_NEAR(unscaled.linear_blend_energy,
+              ShellPathEnergy(strip, LinearBlendPath(strip.V(), B, 4), as_given.elastic),
               1e-12 * unscaled.linear_blend_energy);
-  EXPECT_NEAR(unscaled.energy, ShellPathEnergy(strip, unscaled.frames, as_given.elastic), 1e-12 * unscaled.energy);
+  EXPECT_NEAR(unscaled.energy, ShellPathEnergy(strip, unscaled.frames, as_given.elastic),
+              1e-12 * unscaled.energy);
   EXPECT_LT(unscaled.energy, 0.5 * unscaled.linear_blend_energy);
 }
 
@@ -115,12 +119,14 @@ TEST(ShellGeodesic, RigidMotionPlusIsometricBendHasASymmetricHalfwayMidpoint) {
   const std::vector<double> end = CrossAngles(strip, B), half = CrossAngles(strip, mid);
   ASSERT_EQ(end.size(), half.size());
   ASSERT_FALSE(end.empty());
-  for (size_t h = 0; h < end.size(); ++h) EXPECT_NEAR(half[h], 0.5 * end[h], 0.05 * std::abs(end[h])) << h;
+  for (size_t h = 0; h < end.size(); ++h)
+    EXPECT_NEAR(half[h], 0.5 * end[h], 0.05 * std::abs(end[h])) << h;
 }
 
 TEST(ShellGeodesic, BadInputIsAnInputError) {
   const TriangleMesh strip = MakeSymmetricStrip(2, 1, 0.4);
-  EXPECT_THROW(ComputeShellGeodesic(strip, Vertices(strip.V().topRows(3)), TestOptions(2)), InputError);
+  EXPECT_THROW(ComputeShellGeodesic(strip, Vertices(strip.V().topRows(3)), TestOptions(2)),
+               InputError);
   ShellPathOptions none = TestOptions(0);
   EXPECT_THROW(ComputeShellGeodesic(strip, strip.V(), none), InputError);
   Vertices nan = strip.V();

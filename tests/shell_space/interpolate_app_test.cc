@@ -19,8 +19,8 @@ TEST(InterpolateApp, WritesFramesFilmstripAndEnergies) {
   WriteMesh(dir + "/a.obj", strip.V(), strip.F());
   WriteMesh(dir + "/b.obj", testing::BendAroundY(strip.V(), 1.5), strip.F());
   const testing::ProgramResult r = testing::RunProgram(
-      "interpolate", "--source " + dir + "/a.obj --deformed " + dir + "/b.obj --frames 3 --pane-size 64 --threads 1 --output " +
-                         dir + "/out");
+      "interpolate", "--source " + dir + "/a.obj --deformed " + dir +
+                         "/b.obj --frames 3 --pane-size 64 --threads 1 --output " + dir + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (int k = 0; k <= 4; ++k) {
     const std::string frame = dir + "/out/frame_00" + std::to_string(k) + ".obj";
@@ -39,9 +39,11 @@ TEST(InterpolateApp, WritesFramesFilmstripAndEnergies) {
   EXPECT_NE(r.output.find("ratio"), std::string::npos) << r.output;
 
   // Different connectivity: exit 2 naming the file, no output directory.
-  WriteMesh(dir + "/other.obj", testing::MakeSymmetricStrip(3, 2, 0.5).V(), testing::MakeSymmetricStrip(3, 2, 0.5).F());
-  const testing::ProgramResult bad = testing::RunProgram(
-      "interpolate", "--source " + dir + "/a.obj --deformed " + dir + "/other.obj --output " + dir + "/bad");
+  WriteMesh(dir + "/other.obj", testing::MakeSymmetricStrip(3, 2, 0.5).V(),
+            testing::MakeSymmetricStrip(3, 2, 0.5).F());
+  const testing::ProgramResult bad =
+      testing::RunProgram("interpolate", "--source " + dir + "/a.obj --deformed " + dir +
+                                             "/other.obj --output " + dir + "/bad");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("other.obj"), std::string::npos) << bad.output;
   EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));

@@ -30,7 +30,8 @@ TEST(ShellPairTerms, AgreeWithTheFixedRestTerms) {
     ASSERT_TRUE(MembranePairResidual(params.mu, params.lambda, params.epsilon, 2.5)(
         x[0].data(), x[1].data(), x[2].data(), y[0].data(), y[1].data(), y[2].data(), pair));
     for (int k = 0; k < 4; ++k)
-      worst_membrane = std::max(worst_membrane, std::abs(fixed[k] - pair[k]) / (1.0 + std::abs(fixed[k])));
+      worst_membrane =
+          std::max(worst_membrane, std::abs(fixed[k] - pair[k]) / (1.0 + std::abs(fixed[k])));
 
     const BendingRest hinge(x[0], x[1], x[2], x[3]);
     for (BendingModel model : {BendingModel::kCosine, BendingModel::kDiscreteShells}) {
@@ -38,10 +39,11 @@ TEST(ShellPairTerms, AgreeWithTheFixedRestTerms) {
       std::unique_ptr<ceres::CostFunction> cost(CreateBendingResidual(model, hinge, 0.8));
       const double* blocks[4] = {y[0].data(), y[1].data(), y[2].data(), y[3].data()};
       ASSERT_TRUE(cost->Evaluate(blocks, &r_fixed, nullptr));
-      ASSERT_TRUE(BendingPairResidual(model, 0.8)(x[0].data(), x[1].data(), x[2].data(), x[3].data(),
-                                                  y[0].data(), y[1].data(), y[2].data(), y[3].data(),
-                                                  &r_pair));
-      worst_bending = std::max(worst_bending, std::abs(r_fixed - r_pair) / (1.0 + std::abs(r_fixed)));
+      ASSERT_TRUE(BendingPairResidual(model, 0.8)(x[0].data(), x[1].data(), x[2].data(),
+                                                  x[3].data(), y[0].data(), y[1].data(),
+                                                  y[2].data(), y[3].data(), &r_pair));
+      worst_bending =
+          std::max(worst_bending, std::abs(r_fixed - r_pair) / (1.0 + std::abs(r_fixed)));
     }
   }
   EXPECT_LT(worst_membrane, 1e-12);
@@ -57,10 +59,11 @@ TEST(ShellPairTerms, GradientCheckInBothShells) {
     Eigen::Vector3d x[4], y[4];
     for (int k = 0; k < 4; ++k) x[k] = RandomPoint(rng), y[k] = x[k] + RandomPoint(rng, 0.3);
     std::string log;
-    EXPECT_LT(GradientCheckError(MembranePairResidual::Create(params, 1.5),
-                                 {x[0].data(), x[1].data(), x[2].data(), y[0].data(), y[1].data(), y[2].data()},
-                                 &log),
-              1e-5)
+    EXPECT_LT(
+        GradientCheckError(
+            MembranePairResidual::Create(params, 1.5),
+            {x[0].data(), x[1].data(), x[2].data(), y[0].data(), y[1].data(), y[2].data()}, &log),
+        1e-5)
         << log;
     // θ jumps by 2π at ±π (bending.h): no finite-difference reference near there.
     const bool near_jump = std::abs(BendingRest(x[0], x[1], x[2], x[3]).angle) > 0.9 * M_PI ||
@@ -82,8 +85,8 @@ TEST(ShellPairTerms, ZeroAreaRestFailsTheEvaluation) {
   double r[4];
   EXPECT_FALSE(MembranePairResidual(1, 1, 1e-4, 1)(a.data(), b.data(), c.data(), a.data(), b.data(),
                                                    e.data(), r));
-  EXPECT_FALSE(BendingPairResidual(BendingModel::kCosine, 1)(a.data(), b.data(), c.data(), d.data(),
-                                                             a.data(), b.data(), e.data(), d.data(), r));
+  EXPECT_FALSE(BendingPairResidual(BendingModel::kCosine, 1)(
+      a.data(), b.data(), c.data(), d.data(), a.data(), b.data(), e.data(), d.data(), r));
 }
 
 }  // namespace

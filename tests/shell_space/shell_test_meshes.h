@@ -15,14 +15,14 @@ inline TriangleMesh MakeSymmetricStrip(int half_nx, int ny, double height) {
   const int nx = 2 * half_nx, cols = nx + 1;
   Vertices V((ny + 1) * cols, 3);
   for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i)
-      V.row(j * cols + i) << -1.0 + 2.0 * i / nx, height * j / ny, 0.0;
+    for (int i = 0; i <= nx; ++i) V.row(j * cols + i) << -1.0 + 2.0 * i / nx, height * j / ny, 0.0;
   Faces F(2 * nx * ny, 3);
   int f = 0;
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
-      const int a = j * cols + i, b = a + 1, c = a + cols, d = c + 1;  // a b / c d, counter-clockwise
-      if (i < half_nx) {  // diagonal b–c
+      const int a = j * cols + i, b = a + 1, c = a + cols,
+                d = c + 1;  // a b / c d, counter-clockwise
+      if (i < half_nx) {    // diagonal b–c
         F.row(f++) << a, b, c;
         F.row(f++) << b, d, c;
       } else {  // diagonal a–d

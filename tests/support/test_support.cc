@@ -1,8 +1,8 @@
 #include "test_support.h"
 
-#include <Eigen/Geometry>
 #include <sys/wait.h>
 
+#include <Eigen/Geometry>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -26,7 +26,8 @@ std::string MakeTempDir(const std::string& tag) {
 }
 
 ProgramResult RunProgram(const std::string& program, const std::string& args) {
-  const std::string cmd = std::string(LIBMATCH_BINARY_DIR) + "/bin/" + program + " " + args + " 2>&1";
+  const std::string cmd =
+      std::string(LIBMATCH_BINARY_DIR) + "/bin/" + program + " " + args + " 2>&1";
   ProgramResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;

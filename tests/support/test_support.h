@@ -29,8 +29,8 @@ Vertices RandomRigidMotion(const Vertices& V, std::mt19937& rng);
 }  // namespace libmatch::testing
 
 // Skips the current test, saying so in the output, when the shared benchmark data is absent.
-#define LIBMATCH_REQUIRE_SHARED_DATA(dir_var)                                                \
-  const std::string dir_var = ::libmatch::testing::SharedDataDir();                          \
-  if (dir_var.empty()) {                                                                     \
-    GTEST_SKIP() << "../shared/data not found (set LIBMATCH_DATA to run this data test)";   \
+#define LIBMATCH_REQUIRE_SHARED_DATA(dir_var)                                             \
+  const std::string dir_var = ::libmatch::testing::SharedDataDir();                       \
+  if (dir_var.empty()) {                                                                  \
+    GTEST_SKIP() << "../shared/data not found (set LIBMATCH_DATA to run this data test)"; \
   }

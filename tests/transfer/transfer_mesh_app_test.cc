@@ -23,7 +23,8 @@ TEST(TransferMeshApp, CarriesAQuadMeshToEveryTargetOfACollection) {
   mesh.V = MakeTorus(8, 4).V();
   for (int i = 0; i < 8; ++i)
     for (int j = 0; j < 4; ++j) {
-      const int a = i * 4 + j, b = ((i + 1) % 8) * 4 + j, c = ((i + 1) % 8) * 4 + (j + 1) % 4, d = i * 4 + (j + 1) % 4;
+      const int a = i * 4 + j, b = ((i + 1) % 8) * 4 + j, c = ((i + 1) % 8) * 4 + (j + 1) % 4,
+                d = i * 4 + (j + 1) % 4;
       if (j == 0) {
         mesh.faces.push_back({a, b, c});
         mesh.faces.push_back({a, c, d});
@@ -44,12 +45,12 @@ TEST(TransferMeshApp, CarriesAQuadMeshToEveryTargetOfACollection) {
     collection += " --target " + name + ".off --map " + name + "_map.txt";
   }
   const std::string common = "--source " + dir + "/source.off --mesh " + dir + "/quads.obj";
-  const testing::ProgramResult one =
-      testing::RunProgram("transfer-mesh", common + " --target " + dir + "/target0.off --map " + dir +
-                                               "/target0_map.txt --output " + dir + "/one.off");
+  const testing::ProgramResult one = testing::RunProgram(
+      "transfer-mesh", common + " --target " + dir + "/target0.off --map " + dir +
+                           "/target0_map.txt --output " + dir + "/one.off");
   ASSERT_EQ(one.exit_code, 0) << one.output;
-  const testing::ProgramResult many =
-      testing::RunProgram("transfer-mesh", common + collection + " --output-dir " + dir + "/remeshed");
+  const testing::ProgramResult many = testing::RunProgram(
+      "transfer-mesh", common + collection + " --output-dir " + dir + "/remeshed");
   ASSERT_EQ(many.exit_code, 0) << many.output;
 
   const std::vector<std::string> outputs = {dir + "/one.off", dir + "/remeshed/target0.obj",
@@ -61,15 +62,17 @@ TEST(TransferMeshApp, CarriesAQuadMeshToEveryTargetOfACollection) {
     ASSERT_EQ(out.V.rows(), mesh.V.rows());
     const SurfaceMap closest = ProjectOnce(out.V, target.V(), target.F(), 1);
     for (int i = 0; i < out.V.rows(); ++i)
-      EXPECT_LT((closest[i].Evaluate(target.V(), target.F()) - out.V.row(i)).norm(), 1e-9) << outputs[k] << " " << i;
+      EXPECT_LT((closest[i].Evaluate(target.V(), target.F()) - out.V.row(i)).norm(), 1e-9)
+          << outputs[k] << " " << i;
   }
   // The single-target output and the collection's first agree (to the file's 17 digits).
-  EXPECT_LT((ReadPolygonMesh(outputs[0]).V - ReadPolygonMesh(outputs[1]).V).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((ReadPolygonMesh(outputs[0]).V - ReadPolygonMesh(outputs[1]).V).cwiseAbs().maxCoeff(),
+            1e-15);
 
   // A map that does not fit its target: exit 2, nothing written.
   const testing::ProgramResult bad = testing::RunProgram(
-      "transfer-mesh", common + " --target " + dir + "/target1.off --map " + dir + "/target0_map.txt --output-dir " +
-                           dir + "/bad");
+      "transfer-mesh", common + " --target " + dir + "/target1.off --map " + dir +
+                           "/target0_map.txt --output-dir " + dir + "/bad");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("target0_map.txt"), std::string::npos) << bad.output;
   EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));

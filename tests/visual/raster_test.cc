@@ -29,7 +29,8 @@ TEST(RenderMesh, SphereCoversTheCentreAndLeavesTheCornersEmpty) {
   ASSERT_EQ(im.width, 160);
   ASSERT_EQ(im.height, 120);
   EXPECT_FALSE(IsBackground(im, 80, 60));
-  for (const auto& [x, y] : {std::pair{0, 0}, {159, 0}, {0, 119}, {159, 119}}) EXPECT_TRUE(IsBackground(im, x, y));
+  for (const auto& [x, y] : {std::pair{0, 0}, {159, 0}, {0, 119}, {159, 119}})
+    EXPECT_TRUE(IsBackground(im, x, y));
   // Framing fits the projected bounding box (height ≈ 2r) into (1 − 2·margin)·120 px, so the
   // sphere's silhouette is a disc of radius ≈ 0.9·60 px around the centre.
   const double r = 0.9 * 60.0;
@@ -49,7 +50,8 @@ TEST(RenderMesh, NearerSurfaceHidesTheFartherOne) {
   F << 0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7;
   SurfaceColors colors;
   colors.vertex_colors.resize(8, 3);
-  for (int i = 0; i < 8; ++i) colors.vertex_colors.row(i) = i < 4 ? Eigen::RowVector3d(1, 0, 0) : Eigen::RowVector3d(0, 0, 1);
+  for (int i = 0; i < 8; ++i)
+    colors.vertex_colors.row(i) = i < 4 ? Eigen::RowVector3d(1, 0, 0) : Eigen::RowVector3d(0, 0, 1);
   RenderView front;
   front.width = front.height = 64;
   const Image seen_from_front = RenderMesh(V, F, colors, front);

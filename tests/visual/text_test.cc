@@ -42,7 +42,7 @@ TEST(Text, InkStaysInsideItsBoxAndClipsAtTheBorder) {
   EXPECT_GT(ink, 50);
   Image small(8, 8);
   DrawText(&small, -20, -3, "clipped text", 3);  // must not write outside the image
-  DrawText(&small, 2, 2, "\xe2\x86\x92", 1);       // non-ASCII is drawn as '?'
+  DrawText(&small, 2, 2, "\xe2\x86\x92", 1);     // non-ASCII is drawn as '?'
   int small_ink = 0;
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 8; ++x) small_ink += !IsBackground(small, x, y);

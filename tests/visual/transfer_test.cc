@@ -19,7 +19,8 @@ namespace libmatch {
 namespace {
 
 SurfaceMap Identity(const TriangleMesh& m) {
-  return SurfaceMap::FromVertexMap(Eigen::VectorXi::LinSpaced(m.num_vertices(), 0, m.num_vertices() - 1), m.F());
+  return SurfaceMap::FromVertexMap(
+      Eigen::VectorXi::LinSpaced(m.num_vertices(), 0, m.num_vertices() - 1), m.F());
 }
 
 std::string ReadText(const std::string& path) {
@@ -70,8 +71,9 @@ TEST(TextureTransfer, WritesObjMtlAndPngThatReferToEachOther) {
   const Image png = ReadPng(dir + "/mapped_texture.png");
   EXPECT_EQ(png.width, 64);
   EXPECT_EQ(png.rgb, texture.rgb);
-  EXPECT_THROW(WriteTexturedObj(dir + "/bad.obj", grid.V(), grid.F(), Eigen::MatrixX2d::Zero(2, 2), texture),
-               InputError);
+  EXPECT_THROW(
+      WriteTexturedObj(dir + "/bad.obj", grid.V(), grid.F(), Eigen::MatrixX2d::Zero(2, 2), texture),
+      InputError);
 }
 
 TEST(NormalTransfer, ColoursOfASphereAndThePlyFile) {
@@ -118,9 +120,11 @@ TEST(Panel, IdentityResultPaneEqualsTheTargetPane) {
     int differing = 0;
     for (int y = 0; y < 80; ++y)
       for (int x = 0; x < 96; ++x)
-        for (int c = 0; c < 3; ++c) differing += panel.at(x, y)[c] != panel.at(x + 2 * (96 + 8), y)[c];
+        for (int c = 0; c < 3; ++c)
+          differing += panel.at(x, y)[c] != panel.at(x + 2 * (96 + 8), y)[c];
     EXPECT_EQ(differing, 0);
-    EXPECT_FALSE(panel.at(48, 40)[0] == 255 && panel.at(48, 40)[1] == 255 && panel.at(48, 40)[2] == 255);
+    EXPECT_FALSE(panel.at(48, 40)[0] == 255 && panel.at(48, 40)[1] == 255 &&
+                 panel.at(48, 40)[2] == 255);
   }
   const Image two = RenderMapPanel(sphere, sphere, nullptr, identity, options);
   EXPECT_EQ(two.width, 2 * 96 + 8);

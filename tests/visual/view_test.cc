@@ -26,9 +26,12 @@ TriangleMesh Ellipsoid(double a, double b, double c) {
 TEST(SilhouetteArea, OfAnEllipsoidAlongItsAxes) {
   const TriangleMesh e = Ellipsoid(3.0, 1.0, 0.5);
   // Projected ellipses: π·b·c along x, π·a·c along y, π·a·b along z (within the grid's error).
-  EXPECT_NEAR(SilhouetteArea(e.V(), e.F(), Eigen::Vector3d::UnitX()), M_PI * 0.5, 0.05 * M_PI * 0.5);
-  EXPECT_NEAR(SilhouetteArea(e.V(), e.F(), Eigen::Vector3d::UnitY()), M_PI * 1.5, 0.05 * M_PI * 1.5);
-  EXPECT_NEAR(SilhouetteArea(e.V(), e.F(), Eigen::Vector3d::UnitZ()), M_PI * 3.0, 0.05 * M_PI * 3.0);
+  EXPECT_NEAR(SilhouetteArea(e.V(), e.F(), Eigen::Vector3d::UnitX()), M_PI * 0.5,
+              0.05 * M_PI * 0.5);
+  EXPECT_NEAR(SilhouetteArea(e.V(), e.F(), Eigen::Vector3d::UnitY()), M_PI * 1.5,
+              0.05 * M_PI * 1.5);
+  EXPECT_NEAR(SilhouetteArea(e.V(), e.F(), Eigen::Vector3d::UnitZ()), M_PI * 3.0,
+              0.05 * M_PI * 3.0);
 }
 
 // A standing figure, z up, thin along y (TOSCA's convention): seen from the front (along y), z up
@@ -52,7 +55,8 @@ TEST(AutomaticView, LooksAtTheLargestSilhouetteWithTheVerticalUp) {
 // The bundled deformed spot (y up, thin along x): drawn from the side along its thinnest axis, y
 // up, although the view along its second axis (from above) shows a slightly larger silhouette.
 TEST(AutomaticView, DrawsTheDeformedSpotFromTheSide) {
-  const TriangleMesh spot = LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot_deformed.obj").mesh;
+  const TriangleMesh spot =
+      LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot_deformed.obj").mesh;
   Eigen::Vector3d eye, right, up;
   ViewFrame(AutomaticView({&spot}), &eye, &right, &up);
   EXPECT_GT(std::abs(eye.x()), 0.99);
@@ -73,7 +77,8 @@ TEST(AutomaticView, FollowsTheShapeAndIsOneViewForSeveral) {
 TEST(Filmstrip, OnePanePerFrameOnACommonFraming) {
   const TriangleMesh sphere = MakeIcosphere(2);
   std::vector<Vertices> frames;
-  for (int k = 0; k < 3; ++k) frames.push_back((sphere.V().rowwise() + Eigen::RowVector3d(2.0 * k, 0, 0)).eval());
+  for (int k = 0; k < 3; ++k)
+    frames.push_back((sphere.V().rowwise() + Eigen::RowVector3d(2.0 * k, 0, 0)).eval());
   FilmstripOptions options;
   options.view.width = options.view.height = 60;
   const Image strip = RenderFilmstrip(frames, sphere.F(), options);

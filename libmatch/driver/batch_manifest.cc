@@ -89,16 +89,12 @@ std::string Where(const BatchManifest& m, const BatchPair& p) {
 }  // namespace
 
 const std::vector<std::string>& BatchDataFields() {
-  static const std::vector<std::string> fields = {"source",
-                                                  "target",
-                                                  "initial_map.file",
-                                                  "initial_map.reverse_file",
-                                                  "initial_map.landmarks",
-                                                  "initial_map.source_landmarks",
-                                                  "initial_map.target_landmarks",
-                                                  "ground_truth.source",
-                                                  "ground_truth.target",
-                                                  "ground_truth.target_symmetric"};
+  // The config's own list of file fields (config_inputs.h), so the two never disagree.
+  static const std::vector<std::string> fields = [] {
+    std::vector<std::string> keys;
+    for (const auto& [key, file] : ConfigInputFiles(MatchConfig())) keys.push_back(key);
+    return keys;
+  }();
   return fields;
 }
 

@@ -18,14 +18,8 @@ class MismatchResidual {
 
   template <typename T>
   bool operator()(const T* y, T* residual) const {
-    Residual(anchor_.data(), scale_, y, residual);
+    for (int k = 0; k < 3; ++k) residual[k] = scale_ * (y[k] - anchor_[k]);
     return true;
-  }
-
-  // The formula, for functors that keep anchor and scale = √(2·weight) elsewhere.
-  template <typename T>
-  static void Residual(const double* anchor, double scale, const T* y, T* residual) {
-    for (int k = 0; k < 3; ++k) residual[k] = scale * (y[k] - anchor[k]);
   }
 
   // Residual block on one vertex (3 parameters, 3 residuals).

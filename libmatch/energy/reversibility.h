@@ -20,16 +20,9 @@ class ReversibilityResidual {
 
   template <typename T>
   bool operator()(const T* ya, const T* yb, const T* yc, T* residual) const {
-    Residual(bary_.data(), target_.data(), scale_, ya, yb, yc, residual);
-    return true;
-  }
-
-  // The formula, for functors that keep the row (bary, target, scale = √(2·weight)) elsewhere.
-  template <typename T>
-  static void Residual(const double* bary, const double* target, double scale, const T* ya,
-                       const T* yb, const T* yc, T* residual) {
     for (int k = 0; k < 3; ++k)
-      residual[k] = scale * (bary[0] * ya[k] + bary[1] * yb[k] + bary[2] * yc[k] - target[k]);
+      residual[k] = scale_ * (bary_[0] * ya[k] + bary_[1] * yb[k] + bary_[2] * yc[k] - target_[k]);
+    return true;
   }
 
   // Residual block on the three vertices of the row's face (3 × 3 parameters, 3 residuals).

@@ -26,18 +26,17 @@ namespace libmatch {
 // they read is the solver's, built once.
 class DeformationSolver::LmProblem final : public ceres::EvaluationCallback {
  public:
-  LmProblem(std::shared_ptr<const ShellElements> elements, const DeformationStep& step,
-            const Vertices& Y)
-      : elements_(*elements),
-        bending_(step.elastic.eta > 0.0),
+  // `terms` must outlive the problem.
+  LmProblem(const internal::StepTerms& terms, const Vertices& Y)
+      : elements_(*terms.elements),
+        bending_(terms.bending.weight > 0.0),
         y_(Y),
-        mask_(AdmissibleHinges(elements_, Y.data())),
-        terms_(std::move(elements), step) {
+        mask_(AdmissibleHinges(elements_, Y.data())) {
     ceres::Problem::Options options;
     options.disable_all_safety_checks = true;  // blocks are built here, consistently
     options.evaluation_callback = this;
     problem_ = std::make_unique<ceres::Problem>(options);
-    internal::AddResidualBlocks(terms_, y_.data(), &mask_, problem_.get());
+    internal::AddResidualBlocks(terms, y_.data(), &mask_, problem_.get());
   }
 
   // Ceres calls this with evaluate_jacobians at the start of every inner iteration (at the new
@@ -60,7 +59,6 @@ class DeformationSolver::LmProblem final : public ceres::EvaluationCallback {
   Vertices y_;  // the parameter blocks y_ + 3i
   std::vector<char> mask_, next_mask_;
   bool mask_changed_ = false;
-  const internal::StepTerms terms_;
   std::unique_ptr<ceres::Problem> problem_;  // last: destroyed first, its blocks read the above
 };
 
@@ -82,12 +80,12 @@ StepEnergies DeformationSolver::Evaluate(const DeformationStep& step, const Vert
 }
 
 DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
-    const DeformationStep& step, const StepSolverOptions& options, Vertices* work) {
+    const internal::StepTerms& terms, const StepSolverOptions& options, Vertices* work) {
   Outcome out;
   out.radius = options.initial_trust_region_radius;
   if (!(out.radius > 0.0) || !std::isfinite(out.radius))
     throw InputError("StepSolverOptions.initial_trust_region_radius must be finite and > 0");
-  LmProblem lm(elements_, step, *work);
+  LmProblem lm(terms, *work);
   if (lm.problem()->NumResidualBlocks() == 0 || options.lm_max_iterations == 0) {
     out.message = lm.problem()->NumResidualBlocks() == 0
                       ? "no residual blocks (alpha = eta = beta = gamma = 0)"
@@ -124,7 +122,7 @@ DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
   return out;
 }
 
-DeformationSolver::Outcome DeformationSolver::SolveLbfgs(const DeformationStep& step,
+DeformationSolver::Outcome DeformationSolver::SolveLbfgs(const internal::StepTerms& terms,
                                                          const StepSolverOptions& options,
                                                          Vertices* work) {
   // GradientProblemSolver has no evaluation callback: an iteration callback ends the solve when
@@ -147,8 +145,8 @@ DeformationSolver::Outcome DeformationSolver::SolveLbfgs(const DeformationStep& 
 
   Outcome out;
   out.rounds = 0;
-  auto* function = new StepGradientFunction(internal::StepTerms(elements_, step),
-                                            ResolveThreads(options.threads));
+  auto* function =
+      new StepGradientFunction(internal::StepTerms(terms), ResolveThreads(options.threads));
   function->RefreshAdmissible(work->data());
   ceres::GradientProblem problem(function);
   for (int budget = options.max_iterations; budget > 0;) {
@@ -194,7 +192,7 @@ StepReport DeformationSolver::Solve(const DeformationStep& step, const StepSolve
   Vertices work = *Y;
   const bool lm = options.path == SolverPath::kLevenbergMarquardt;
   const Outcome out =
-      lm ? SolveLevenbergMarquardt(step, options, &work) : SolveLbfgs(step, options, &work);
+      lm ? SolveLevenbergMarquardt(terms, options, &work) : SolveLbfgs(terms, options, &work);
   if (lm) report.trust_region_radius = out.radius;
   report.iterations = out.iterations;
   report.message = out.message;

@@ -16,6 +16,9 @@
 #include "libmatch/energy/shell_elements.h"
 
 namespace libmatch {
+namespace internal {
+struct StepTerms;
+}  // namespace internal
 
 class DeformationSolver {
  public:
@@ -40,9 +43,11 @@ class DeformationSolver {
     std::string message;
     double radius = 0;
   };
-  Outcome SolveLevenbergMarquardt(const DeformationStep& step, const StepSolverOptions& options,
-                                  Vertices* work);
-  Outcome SolveLbfgs(const DeformationStep& step, const StepSolverOptions& options, Vertices* work);
+  // Both solve the step's term table (built once per Solve, also used for its energies).
+  Outcome SolveLevenbergMarquardt(const internal::StepTerms& terms,
+                                  const StepSolverOptions& options, Vertices* work);
+  Outcome SolveLbfgs(const internal::StepTerms& terms, const StepSolverOptions& options,
+                     Vertices* work);
   void CheckStep(const DeformationStep& step) const;
 
   const TriangleMesh& rest_;

@@ -59,12 +59,13 @@ endif()
 # ---- install / export: find_package(libmatch) for downstream projects ----
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS libmatch EXPORT libmatchTargets
+install(TARGETS libmatch ${LIBMATCH_LAYER_TARGETS} EXPORT libmatchTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Public headers only: each module's internal/ folder stays in the source tree.
 install(DIRECTORY libmatch/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/libmatch
-        FILES_MATCHING PATTERN "*.h")
+        FILES_MATCHING PATTERN "*.h" PATTERN "internal" EXCLUDE)
 install(EXPORT libmatchTargets NAMESPACE libmatch::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/libmatch)
 configure_package_config_file(cmake/libmatchConfig.cmake.in

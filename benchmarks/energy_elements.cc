@@ -11,8 +11,8 @@
 
 #include "libmatch/energy/bending.h"
 #include "libmatch/energy/deformation_step.h"
+#include "libmatch/energy/internal/step_gradient_function.h"
 #include "libmatch/energy/membrane.h"
-#include "libmatch/energy/step_gradient_function.h"
 #include "libmatch/mesh/generators.h"
 
 namespace {
@@ -116,7 +116,7 @@ void BM_StepGradientFunction(benchmark::State& state) {
   step.rest = &s.mesh;
   step.beta = 1e3;
   step.anchors = s.mesh.V();
-  StepGradientFunction function(step, static_cast<int>(state.range(0)));
+  internal::StepGradientFunction function(step, static_cast<int>(state.range(0)));
   function.RefreshAdmissible(s.Y.data());
   std::vector<double> gradient(function.NumParameters());
   double cost;

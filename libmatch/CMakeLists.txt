@@ -1,28 +1,62 @@
-# One concept per file; every module is a folder. Sources are collected by folder so that adding a
-# file needs no edit here. Files named *_cgal.cc are the only ones that include CGAL: they form an
-# object library with CGAL's flags (-frounding-math), kept out of everything else.
-file(GLOB_RECURSE LIBMATCH_ALL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-set(LIBMATCH_CGAL_SOURCES ${LIBMATCH_ALL_SOURCES})
-list(FILTER LIBMATCH_CGAL_SOURCES INCLUDE REGEX "_cgal\\.cc$")
-set(LIBMATCH_SOURCES ${LIBMATCH_ALL_SOURCES})
-list(FILTER LIBMATCH_SOURCES EXCLUDE REGEX "_cgal\\.cc$")
+# One concept per file; every module is a folder, every layer (layers.cmake) a static library
+# libmatch::<layer> linking the layer below; libmatch::libmatch is all of them. Sources are
+# collected by folder so that adding a file needs no edit here. Files named *_cgal.cc are the only
+# ones that include CGAL: each layer's form an object library with CGAL's flags
+# (-frounding-math), kept out of everything else.
+include(GNUInstallDirs)
+include(${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
 
-add_library(libmatch STATIC ${LIBMATCH_SOURCES})
+# Every module folder belongs to exactly one layer.
+file(GLOB module_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+set(layered_modules)
+foreach(layer ${LIBMATCH_LAYERS})
+  list(APPEND layered_modules ${LIBMATCH_LAYER_${layer}})
+endforeach()
+foreach(dir ${module_dirs})
+  get_filename_component(module ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND NOT module IN_LIST layered_modules)
+    message(FATAL_ERROR "libmatch/${module}/ is in no layer: add it to libmatch/layers.cmake")
+  endif()
+endforeach()
+
+set(LIBMATCH_LAYER_TARGETS)
+set(lower_layer)
+foreach(layer ${LIBMATCH_LAYERS})
+  set(sources)
+  foreach(module ${LIBMATCH_LAYER_${layer}})
+    file(GLOB_RECURSE module_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cc)
+    list(APPEND sources ${module_sources})
+  endforeach()
+  set(cgal_sources ${sources})
+  list(FILTER cgal_sources INCLUDE REGEX "_cgal\\.cc$")
+  list(FILTER sources EXCLUDE REGEX "_cgal\\.cc$")
+
+  set(target libmatch_${layer})
+  add_library(${target} STATIC ${sources})
+  add_library(libmatch::${layer} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME match_${layer} EXPORT_NAME ${layer})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${target} PUBLIC ${lower_layer} Eigen3::Eigen Ceres::ceres Threads::Threads)
+  target_compile_options(${target} PRIVATE ${LIBMATCH_WARNINGS})
+  if(cgal_sources)
+    add_library(${target}_cgal OBJECT ${cgal_sources})
+    target_include_directories(${target}_cgal PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${target}_cgal PRIVATE CGAL::CGAL Eigen3::Eigen Ceres::ceres)
+    target_compile_options(${target}_cgal PRIVATE ${LIBMATCH_WARNINGS})
+    target_sources(${target} PRIVATE $<TARGET_OBJECTS:${target}_cgal>)
+    # CGAL itself is header-only; its objects need only GMP/MPFR at link time.
+    target_link_libraries(${target} PRIVATE gmp mpfr)
+  endif()
+  list(APPEND LIBMATCH_LAYER_TARGETS ${target})
+  set(lower_layer ${target})
+endforeach()
+# Only the driver reads YAML.
+target_link_libraries(libmatch_driver PRIVATE yaml-cpp)
+
+add_library(libmatch INTERFACE)
 add_library(libmatch::libmatch ALIAS libmatch)
-set_target_properties(libmatch PROPERTIES OUTPUT_NAME match EXPORT_NAME libmatch)
-target_include_directories(libmatch PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(libmatch PUBLIC Eigen3::Eigen Ceres::ceres Threads::Threads
-                               PRIVATE yaml-cpp)
-target_compile_options(libmatch PRIVATE ${LIBMATCH_WARNINGS})
-
-if(LIBMATCH_CGAL_SOURCES)
-  add_library(libmatch_cgal OBJECT ${LIBMATCH_CGAL_SOURCES})
-  target_include_directories(libmatch_cgal PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(libmatch_cgal PRIVATE CGAL::CGAL Eigen3::Eigen Ceres::ceres)
-  target_compile_options(libmatch_cgal PRIVATE ${LIBMATCH_WARNINGS})
-  target_sources(libmatch PRIVATE $<TARGET_OBJECTS:libmatch_cgal>)
-  # CGAL itself is header-only; its objects need only GMP/MPFR at link time.
-  target_link_libraries(libmatch PRIVATE gmp mpfr)
-endif()
+set_target_properties(libmatch PROPERTIES EXPORT_NAME libmatch)
+target_link_libraries(libmatch INTERFACE ${lower_layer})
+set(LIBMATCH_LAYER_TARGETS ${LIBMATCH_LAYER_TARGETS} PARENT_SCOPE)

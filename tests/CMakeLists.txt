@@ -26,6 +26,10 @@ foreach(dir ${TEST_DIRS})
   endif()
 endforeach()
 
+# No module includes a higher layer's headers or another module's internal ones (libmatch/layers.cmake).
+add_test(NAME layering
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+
 # The installed package works for a downstream project (find_package(libmatch)).
 add_test(NAME install_consumer
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "libmatch/energy/internal/step_terms.h"
 #include "libmatch/energy/shell_elements.h"
-#include "libmatch/energy/step_terms.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {

@@ -11,9 +11,9 @@
 #include <cmath>
 #include <string>
 
-#include "libmatch/energy/element_terms.h"
-#include "libmatch/energy/step_gradient_function.h"
-#include "libmatch/energy/step_terms.h"
+#include "libmatch/energy/internal/element_terms.h"
+#include "libmatch/energy/internal/step_gradient_function.h"
+#include "libmatch/energy/internal/step_terms.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parallel_for.h"
 
@@ -145,8 +145,8 @@ DeformationSolver::Outcome DeformationSolver::SolveLbfgs(const internal::StepTer
 
   Outcome out;
   out.rounds = 0;
-  auto* function =
-      new StepGradientFunction(internal::StepTerms(terms), ResolveThreads(options.threads));
+  auto* function = new internal::StepGradientFunction(internal::StepTerms(terms),
+                                                      ResolveThreads(options.threads));
   function->RefreshAdmissible(work->data());
   ceres::GradientProblem problem(function);
   for (int budget = options.max_iterations; budget > 0;) {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "libmatch/energy/step_terms.h"
+#include "libmatch/energy/internal/step_terms.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {

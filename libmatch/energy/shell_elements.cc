@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "libmatch/energy/element_terms.h"
+#include "libmatch/energy/internal/element_terms.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "libmatch/projection/face_tree.h"
-#include "libmatch/projection/joint_mesh.h"
+#include "libmatch/projection/internal/face_tree.h"
+#include "libmatch/projection/internal/joint_mesh.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parallel_for.h"
 

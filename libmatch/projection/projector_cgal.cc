@@ -18,7 +18,7 @@
 #include <string>
 #include <utility>
 
-#include "libmatch/projection/face_tree.h"
+#include "libmatch/projection/internal/face_tree.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch::internal {

@@ -7,8 +7,8 @@
 #include <random>
 
 #include "libmatch/energy/deformation_energy.h"
-#include "libmatch/energy/step_gradient_function.h"
-#include "libmatch/energy/step_terms.h"
+#include "libmatch/energy/internal/step_gradient_function.h"
+#include "libmatch/energy/internal/step_terms.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/util/error.h"
 #include "test_support.h"
@@ -89,7 +89,7 @@ std::vector<Fixture> Variants(unsigned seed) {
 
 TEST(DeformationStep, FirstOrderGradientMatchesCentralDifferences) {
   for (Fixture& f : Variants(21)) {
-    StepGradientFunction function(f.step, 2);
+    internal::StepGradientFunction function(f.step, 2);
     function.RefreshAdmissible(f.Y.data());
     const int n = function.NumParameters();
     std::vector<double> gradient(n);
@@ -131,8 +131,10 @@ TEST(DeformationStep, LeastSquaresFormAgreesWithScalarForm) {
       EXPECT_GT(e.fold, 0.0);
       EXPECT_GT(e.landmarks, 0.0);
     }
-    if (f.step.elastic.model == DeformationModel::kHarmonic) EXPECT_EQ(e.bending, 0.0);
-    StepGradientFunction function(f.step, 1);
+    if (f.step.elastic.model == DeformationModel::kHarmonic) {
+      EXPECT_EQ(e.bending, 0.0);
+    }
+    internal::StepGradientFunction function(f.step, 1);
     function.RefreshAdmissible(f.Y.data());
     std::vector<double> gradient(function.NumParameters());
     double first_order_cost;
@@ -158,7 +160,7 @@ TEST(DeformationStep, EvaluationIsBitIdenticalForAnyThreadCount) {
   std::vector<double> reference;
   double reference_cost = 0;
   for (int threads : {1, 2, 3, 7}) {
-    StepGradientFunction function(step, threads);
+    internal::StepGradientFunction function(step, threads);
     function.RefreshAdmissible(Y.data());
     std::vector<double> gradient(function.NumParameters());
     double cost;

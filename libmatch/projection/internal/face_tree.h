@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "libmatch/mesh/surface_map.h"
-#include "libmatch/projection/joint_mesh.h"
+#include "libmatch/projection/internal/joint_mesh.h"
 
 namespace libmatch::internal {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "libmatch/energy/deformation_step.h"
-#include "libmatch/energy/element_terms.h"
+#include "libmatch/energy/internal/element_terms.h"
 
 namespace libmatch::internal {
 

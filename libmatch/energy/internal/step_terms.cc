@@ -1,4 +1,4 @@
-#include "libmatch/energy/step_terms.h"
+#include "libmatch/energy/internal/step_terms.h"
 
 #include "libmatch/util/error.h"
 

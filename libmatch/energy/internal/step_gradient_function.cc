@@ -1,12 +1,12 @@
-#include "libmatch/energy/step_gradient_function.h"
+#include "libmatch/energy/internal/step_gradient_function.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "libmatch/energy/step_terms.h"
+#include "libmatch/energy/internal/step_terms.h"
 #include "libmatch/util/parallel_for.h"
 
-namespace libmatch {
+namespace libmatch::internal {
 namespace {
 
 constexpr int kElementChunk = 256;  // elements per task: fixed, so sums do not depend on threads
@@ -17,10 +17,10 @@ int NumChunks(int n, int chunk) { return (n + chunk - 1) / chunk; }
 }  // namespace
 
 StepGradientFunction::StepGradientFunction(const DeformationStep& step, int threads)
-    : StepGradientFunction(internal::StepTerms(step), threads) {}
+    : StepGradientFunction(StepTerms(step), threads) {}
 
-StepGradientFunction::StepGradientFunction(const internal::StepTerms& terms, int threads)
-    : terms_(std::make_unique<internal::StepTerms>(terms)),
+StepGradientFunction::StepGradientFunction(const StepTerms& terms, int threads)
+    : terms_(std::make_unique<StepTerms>(terms)),
       num_vertices_(terms.num_vertices),
       threads_(threads) {
   // Slots and chunks, family after family; incidences in that order — the fixed summation order.
@@ -79,14 +79,14 @@ bool StepGradientFunction::Evaluate(const double* y, double* cost, double* gradi
       const FamilyLayout& layout = layout_[f++];
       const int c = task - layout.first_chunk;
       if (c < 0 || c >= layout.num_chunks) return;
-      const auto& family = internal::WithMask(unmasked, &admissible_);
+      const auto& family = WithMask(unmasked, &admissible_);
       constexpr int n = 3 * std::decay_t<decltype(unmasked)>::kVertices;
       const int end = std::min(family.size(), (c + 1) * kElementChunk);
       double sum = 0.0;
       for (int e = c * kElementChunk; e < end; ++e) {
         double value = 0.0;
         double* g = want_gradient ? &slots_[layout.slot_offset + n * e] : nullptr;
-        if (!internal::ElementEnergy(family, e, y, &value, g)) chunk_failed_[task] = 1;
+        if (!ElementEnergy(family, e, y, &value, g)) chunk_failed_[task] = 1;
         sum += value;
       }
       chunk_energy_[task] = sum;
@@ -117,4 +117,4 @@ bool StepGradientFunction::Evaluate(const double* y, double* cost, double* gradi
   return true;
 }
 
-}  // namespace libmatch
+}  // namespace libmatch::internal

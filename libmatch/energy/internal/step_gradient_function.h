@@ -1,5 +1,6 @@
-// The reference path's objective (DESIGN §4b): a deformation step as a ceres::FirstOrderFunction
-// over the 3·#V coordinates of Y (row-major), for ceres::GradientProblemSolver.
+// Internal (not installed). The reference path's objective (DESIGN §4b): a deformation step as a
+// ceres::FirstOrderFunction over the 3·#V coordinates of Y (row-major), for
+// ceres::GradientProblemSolver.
 //
 // Value and gradient are assembled per element of every term family (element_terms.h; Jets of
 // 3·k coordinates for an element on k vertices, the membrane in its scalar form), in parallel
@@ -15,11 +16,9 @@
 
 #include "libmatch/energy/deformation_step.h"
 
-namespace libmatch {
+namespace libmatch::internal {
 
-namespace internal {
 struct StepTerms;
-}
 
 class StepGradientFunction final : public ceres::FirstOrderFunction {
  public:
@@ -28,7 +27,7 @@ class StepGradientFunction final : public ceres::FirstOrderFunction {
   // whose triangles are non-degenerate at the rest positions"; call RefreshAdmissible(y0).
   StepGradientFunction(const DeformationStep& step, int threads);
   // The same from a step's term table (shares its element table).
-  StepGradientFunction(const internal::StepTerms& terms, int threads);
+  StepGradientFunction(const StepTerms& terms, int threads);
   ~StepGradientFunction() override;
 
   // false (and no NaN handed on) when the energy or gradient is not finite, or a hinge marked
@@ -42,7 +41,7 @@ class StepGradientFunction final : public ceres::FirstOrderFunction {
   int NumParameters() const override { return 3 * num_vertices_; }
 
  private:
-  std::unique_ptr<internal::StepTerms> terms_;
+  std::unique_ptr<StepTerms> terms_;
   int num_vertices_ = 0;
   int threads_ = 1;
   // Gradient slots: 3·k per element on k vertices, family after family (StepTerms::ForEach
@@ -61,4 +60,4 @@ class StepGradientFunction final : public ceres::FirstOrderFunction {
   mutable std::vector<char> chunk_failed_;
 };
 
-}  // namespace libmatch
+}  // namespace libmatch::internal

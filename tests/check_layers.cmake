@@ -1,0 +1,51 @@
+# ctest driver for the test `layering`: scans every #include "libmatch/..." in libmatch/ and fails,
+# naming file and line, on
+#  - an upward include: a module including a header of a higher layer (libmatch/layers.cmake);
+#  - another module's internal header (libmatch/<module>/internal/ is for <module> only);
+#  - a public header including an internal one (it would not compile once installed).
+# Usage: cmake -DSOURCE_DIR=<repo> -P check_layers.cmake
+include(${SOURCE_DIR}/libmatch/layers.cmake)
+set(rank 0)
+foreach(layer ${LIBMATCH_LAYERS})
+  foreach(module ${LIBMATCH_LAYER_${layer}})
+    set(rank_of_${module} ${rank})
+    set(layer_of_${module} ${layer})
+  endforeach()
+  math(EXPR rank "${rank} + 1")
+endforeach()
+
+file(GLOB_RECURSE files RELATIVE ${SOURCE_DIR}/libmatch ${SOURCE_DIR}/libmatch/*.h
+     ${SOURCE_DIR}/libmatch/*.cc)
+set(violations "")
+set(checked 0)
+foreach(file ${files})
+  string(REGEX MATCH "^[^/]+" module ${file})
+  if(NOT DEFINED rank_of_${module})
+    string(APPEND violations "libmatch/${file}: module ${module} is in no layer (layers.cmake)\n")
+    continue()
+  endif()
+  file(STRINGS ${SOURCE_DIR}/libmatch/${file} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<]libmatch/")
+  foreach(line ${lines})
+    math(EXPR checked "${checked} + 1")
+    string(REGEX REPLACE "^[^\"<]*[\"<]libmatch/([^\">]*)[\">].*$" "\\1" header "${line}")
+    string(REGEX MATCH "^[^/]+" target ${header})
+    set(where "libmatch/${file}: #include \"libmatch/${header}\"")
+    if(NOT DEFINED rank_of_${target})
+      string(APPEND violations "${where}: no module ${target}\n")
+    elseif(rank_of_${target} GREATER rank_of_${module})
+      string(APPEND violations
+             "${where}: layer ${layer_of_${module}} includes the higher layer ${layer_of_${target}}\n")
+    elseif(header MATCHES "/internal/")
+      if(NOT target STREQUAL module)
+        string(APPEND violations "${where}: internal header of another module\n")
+      elseif(file MATCHES "\\.h$" AND NOT file MATCHES "/internal/")
+        string(APPEND violations "${where}: a public header includes an internal one\n")
+      endif()
+    endif()
+  endforeach()
+endforeach()
+if(violations)
+  message(FATAL_ERROR "layering violations:\n${violations}")
+endif()
+list(LENGTH files num_files)
+message(STATUS "layering: ${checked} includes in ${num_files} files respect ${LIBMATCH_LAYERS}")

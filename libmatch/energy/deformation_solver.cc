@@ -34,9 +34,10 @@ class DeformationSolver::LmProblem final : public ceres::EvaluationCallback {
         mask_(AdmissibleHinges(elements_, Y.data())) {
     ceres::Problem::Options options;
     options.disable_all_safety_checks = true;  // blocks are built here, consistently
+    options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // held in storage_
     options.evaluation_callback = this;
     problem_ = std::make_unique<ceres::Problem>(options);
-    internal::AddResidualBlocks(terms, y_.data(), &mask_, problem_.get());
+    internal::AddResidualBlocks(terms, y_.data(), &mask_, problem_.get(), &storage_);
   }
 
   // Ceres calls this with evaluate_jacobians at the start of every inner iteration (at the new
@@ -59,6 +60,7 @@ class DeformationSolver::LmProblem final : public ceres::EvaluationCallback {
   Vertices y_;  // the parameter blocks y_ + 3i
   std::vector<char> mask_, next_mask_;
   bool mask_changed_ = false;
+  internal::BlockStorage storage_;           // the blocks' functors and cost functions
   std::unique_ptr<ceres::Problem> problem_;  // last: destroyed first, its blocks read the above
 };
 

@@ -13,6 +13,7 @@
 #include "libmatch/init/spectral_descriptors.h"
 #include "libmatch/init/zoomout.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parallel_for.h"
 
 namespace libmatch {
 namespace {
@@ -201,19 +202,27 @@ InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& 
   CheckOptions(options);
   if (landmarks.empty()) throw InputError("spectral init: at least one landmark pair is needed");
   CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
-  const SpectralShape S = PrepareSpectralShape(source, options);
-  const SpectralShape T = PrepareSpectralShape(target, options);
   const LandmarkIds ids = SplitLandmarks(landmarks);  // A = source, B = target
   const LandmarkIds reversed{ids.B, ids.A};
   const int k = options.num_eigs_fmap;
-  const FunctionalMapInputs in_S =
-      PrepareFunctionalMapInputs(S.spectrum, Descriptors(S.spectrum, ids.A, options), k);
-  const FunctionalMapInputs in_T =
-      PrepareFunctionalMapInputs(T.spectrum, Descriptors(T.spectrum, ids.B, options), k);
+  // The two meshes, then the two directions, are independent: each pair runs as two tasks (the
+  // same arithmetic as one after the other, so the maps do not depend on the thread count).
+  SpectralShape S, T;
+  FunctionalMapInputs in_S, in_T;
+  ParallelFor(2, 0, [&](int i) {
+    SpectralShape& shape = i == 0 ? S : T;
+    shape = PrepareSpectralShape(i == 0 ? source : target, options);
+    (i == 0 ? in_S : in_T) = PrepareFunctionalMapInputs(
+        shape.spectrum, Descriptors(shape.spectrum, i == 0 ? ids.A : ids.B, options), k);
+  });
   InitialMaps maps;
   // P: per source vertex a point on the target; Q: per target vertex a point on the source.
-  maps.forward = MapBA(T, S, in_T, in_S, reversed, options);
-  maps.backward = MapBA(S, T, in_S, in_T, ids, options);
+  ParallelFor(2, 0, [&](int i) {
+    if (i == 0)
+      maps.forward = MapBA(T, S, in_T, in_S, reversed, options);
+    else
+      maps.backward = MapBA(S, T, in_S, in_T, ids, options);
+  });
   return maps;
 }
 

@@ -22,6 +22,7 @@
 #include <ceres/problem.h>
 
 #include <array>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -251,27 +252,63 @@ double FamilyEnergy(const Family& family, const double* y) {
 template <size_t>
 constexpr int kThree = 3;
 
+template <class Family>
+using ResidualOf = decltype(std::declval<const Family&>().residual(0));
 template <class Family, size_t... I>
-ceres::ResidualBlockId AddElementBlock(const Family& family, int e, double* y,
-                                       ceres::Problem* problem, std::index_sequence<I...>) {
-  using Residual = decltype(family.residual(0));
-  using Cost = ceres::AutoDiffCostFunction<Residual, Family::kResiduals, kThree<I>...>;
+auto CostOfImpl(std::index_sequence<I...>)
+    -> ceres::AutoDiffCostFunction<ResidualOf<Family>, Family::kResiduals, kThree<I>...>;
+// The autodiff cost function of one element of `Family`: one 3-vector block per vertex.
+template <class Family>
+using CostOf = decltype(CostOfImpl<Family>(std::make_index_sequence<Family::kVertices>()));
+
+template <class Family, size_t... I>
+ceres::ResidualBlockId AddElementBlock(const Family& family, int e, ceres::CostFunction* cost,
+                                       double* y, ceres::Problem* problem,
+                                       std::index_sequence<I...>) {
   const std::array<int, Family::kVertices> v = family.vertices(e);
-  return problem->AddResidualBlock(new Cost(new Residual(family.residual(e))), nullptr,
-                                   (y + 3 * v[I])...);
+  return problem->AddResidualBlock(cost, nullptr, (y + 3 * v[I])...);
 }
 
-// Element e of `family` as a residual block on the per-vertex blocks y + 3i.
+// Element e of `family` as a residual block on the per-vertex blocks y + 3i, with `cost` its
+// cost function.
 template <class Family>
-ceres::ResidualBlockId AddElementBlock(const Family& family, int e, double* y,
-                                       ceres::Problem* problem) {
-  return AddElementBlock(family, e, y, problem, std::make_index_sequence<Family::kVertices>());
+ceres::ResidualBlockId AddElementBlock(const Family& family, int e, ceres::CostFunction* cost,
+                                       double* y, ceres::Problem* problem) {
+  return AddElementBlock(family, e, cost, y, problem,
+                         std::make_index_sequence<Family::kVertices>());
 }
 
-// Every element of `family`, in element order.
+// The functors and cost functions of a problem that does not own them
+// (Problem::Options::cost_function_ownership = DO_NOT_TAKE_OWNERSHIP): per family one array of
+// each instead of two heap objects per block, and no per-block ownership bookkeeping in Ceres.
+// It must outlive the problem.
+using BlockStorage = std::vector<std::shared_ptr<void>>;
+
+// Every element of `family`, in element order. With `storage`, the problem must not own its cost
+// functions and they are kept in *storage; without, the problem takes ownership of each.
 template <class Family>
-void AddFamilyBlocks(const Family& family, double* y, ceres::Problem* problem) {
-  for (int e = 0; e < family.size(); ++e) AddElementBlock(family, e, y, problem);
+void AddFamilyBlocks(const Family& family, double* y, ceres::Problem* problem,
+                     BlockStorage* storage = nullptr) {
+  using Residual = ResidualOf<Family>;
+  using Cost = CostOf<Family>;
+  const int n = family.size();
+  if (storage == nullptr) {
+    for (int e = 0; e < n; ++e)
+      AddElementBlock(family, e, new Cost(new Residual(family.residual(e))), y, problem);
+    return;
+  }
+  if (n == 0) return;
+  auto functors = std::make_shared<std::vector<Residual>>();
+  auto costs = std::make_shared<std::vector<Cost>>();
+  functors->reserve(n);  // no reallocation below: the cost functions point into both arrays
+  costs->reserve(n);
+  for (int e = 0; e < n; ++e) {
+    functors->push_back(family.residual(e));
+    costs->emplace_back(&functors->back(), ceres::DO_NOT_TAKE_OWNERSHIP);
+    AddElementBlock(family, e, &costs->back(), y, problem);
+  }
+  storage->push_back(std::move(functors));
+  storage->push_back(std::move(costs));
 }
 
 }  // namespace libmatch::internal

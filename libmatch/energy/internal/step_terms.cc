@@ -75,8 +75,9 @@ StepEnergies EvaluateTerms(const StepTerms& terms, const double* y) {
 }
 
 void AddResidualBlocks(const StepTerms& terms, double* y, const std::vector<char>* mask,
-                       ceres::Problem* problem) {
-  terms.ForEach([&](const auto& family) { AddFamilyBlocks(WithMask(family, mask), y, problem); });
+                       ceres::Problem* problem, BlockStorage* storage) {
+  terms.ForEach(
+      [&](const auto& family) { AddFamilyBlocks(WithMask(family, mask), y, problem, storage); });
 }
 
 }  // namespace libmatch::internal

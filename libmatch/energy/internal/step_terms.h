@@ -58,7 +58,8 @@ StepEnergies EvaluateTerms(const StepTerms& terms, const double* y);
 
 // Adds every term as residual blocks on the per-vertex blocks y + 3 i (i < num_vertices). The
 // bending residuals read their admissible flag from (*mask)[h], which must outlive the problem.
+// storage: as for AddFamilyBlocks (element_terms.h).
 void AddResidualBlocks(const StepTerms& terms, double* y, const std::vector<char>* mask,
-                       ceres::Problem* problem);
+                       ceres::Problem* problem, BlockStorage* storage = nullptr);
 
 }  // namespace libmatch::internal

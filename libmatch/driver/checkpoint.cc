@@ -94,14 +94,16 @@ uint64_t Fingerprint(const std::string& text) {
   return h;
 }
 
-void SaveCheckpoint(const std::string& path, const MatchState& s, uint64_t config_fingerprint) {
+void SaveCheckpoint(const std::string& path, const MatchState& s, uint64_t config_fingerprint,
+                    int level) {
   WriteFileAtomically(path, [&](std::ostream& out) {
     char buf[64], radii[96];
     std::snprintf(buf, sizeof buf, "%.17g", s.last_energy);
     std::snprintf(radii, sizeof radii, "%.17g %.17g", s.radius_forward, s.radius_backward);
-    out << "libmatch_checkpoint 2\n"
-        << "config_fingerprint " << config_fingerprint << "\n"
-        << "iteration " << s.iteration << "\n"
+    out << "libmatch_checkpoint " << (level > 0 ? 3 : 2) << "\n"
+        << "config_fingerprint " << config_fingerprint << "\n";
+    if (level > 0) out << "level " << level << "\n";
+    out << "iteration " << s.iteration << "\n"
         << "last_energy " << buf << "\n"
         << "small_decrease_streak " << s.small_decrease_streak << "\n"
         << "failed_step_streak " << s.failed_step_streak << "\n"
@@ -113,12 +115,31 @@ void SaveCheckpoint(const std::string& path, const MatchState& s, uint64_t confi
   });
 }
 
+namespace {
+
+// The header: format, fingerprint and (format 3) level; returns the level.
+int ReadHeader(Parser& p, uint64_t config_fingerprint) {
+  const int version = p.Field<int>("libmatch_checkpoint");
+  if (version != 2 && version != 3) p.Fail("unknown version");
+  if (p.Field<uint64_t>("config_fingerprint") != config_fingerprint)
+    p.Fail("it was written with a different configuration; remove it or run without --resume");
+  if (version == 2) return 0;
+  const int level = p.Field<int>("level");
+  if (level < 1) p.Fail("level must be >= 1 in format 3");
+  return level;
+}
+
+}  // namespace
+
+int CheckpointLevel(const std::string& path, uint64_t config_fingerprint) {
+  Parser p(path);
+  return ReadHeader(p, config_fingerprint);
+}
+
 MatchState LoadCheckpoint(const std::string& path, uint64_t config_fingerprint, int source_vertices,
                           int source_faces, int target_vertices, int target_faces) {
   Parser p(path);
-  if (p.Field<int>("libmatch_checkpoint") != 2) p.Fail("unknown version");
-  if (p.Field<uint64_t>("config_fingerprint") != config_fingerprint)
-    p.Fail("it was written with a different configuration; remove it or run without --resume");
+  ReadHeader(p, config_fingerprint);
   MatchState s;
   s.iteration = p.Field<int>("iteration");
   s.last_energy = p.Field<double>("last_energy");

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -143,6 +144,10 @@ struct RunLog {
     records.push_back(r);
     levels.push_back(level);
   }
+  void Truncate(size_t rows) {
+    records.resize(std::min(rows, records.size()));
+    levels.resize(records.size());
+  }
 };
 
 void WriteLogs(const std::string& dir, const RunLog& run_log) {
@@ -178,9 +183,10 @@ void WriteLogs(const std::string& dir, const RunLog& run_log) {
   WriteFileAtomically(Join(dir, OutputFiles::kLogJson), [&](std::ostream& out) { out << j.str(); });
 }
 
-// Reads the iteration log back (for --resume, so the final log covers the whole run).
-std::vector<IterationRecord> ReadLogCsv(const std::string& path, int up_to_iteration) {
-  std::vector<IterationRecord> log;
+// Reads the iteration log back with each row's level (for --resume, so the final log covers the
+// whole run).
+RunLog ReadLogCsv(const std::string& path) {
+  RunLog log;
   std::ifstream in(path);
   std::string line;
   if (!std::getline(in, line)) return log;
@@ -205,7 +211,7 @@ std::vector<IterationRecord> ReadLogCsv(const std::string& path, int up_to_itera
     if (!line.empty() && line.back() == ',') cells.push_back("");
     r.diagnostics = ParseDiagnostics(cells, 25);  // after the 24 numbers above and the level
     r.diagnostics_reverse = ParseDiagnostics(cells, 29);
-    if (r.iteration <= up_to_iteration) log.push_back(r);
+    log.Add(r, cells.size() > 24 ? std::stoi(cells[24]) : 0);
   }
   return log;
 }
@@ -276,14 +282,23 @@ struct MultiscaleOutcome {
   MatchState state;  // on the full meshes (when finished)
   bool finished = false;
   std::string stop_reason;
+  int resumed_from_iteration = 0;  // iterations of earlier invocations (--resume)
+};
+
+// Where a multiscale run keeps its checkpoint and logs.
+struct CheckpointFiles {
+  std::string dir, checkpoint;
+  uint64_t fingerprint = 0;
 };
 
 // The coarse-to-fine run (config.multiscale): simplify both meshes keeping the landmark vertices,
 // restrict the initial maps to the coarsest level, then at each level iterate with LevelConfig and
 // prolong Y, Ỹ, P, Q to the next. (Soft landmark anchors act at single-level runs only.)
+// Checkpoints hold the state of the level being iterated and its number; --resume rebuilds the
+// (deterministic) levels and continues inside that level. On --resume *log holds the earlier log.
 MultiscaleOutcome RunLevels(const MatchConfig& config, const TriangleMesh& source,
                             const TriangleMesh& target, const InitialMapPair& initial,
-                            const RunOptions& options, RunLog* log,
+                            const RunOptions& options, const CheckpointFiles& files, RunLog* log,
                             std::vector<LevelSummary>* levels) {
   const bool bijective = config.model == MatchModel::kBijective;
   const int threads = config.threads;
@@ -302,26 +317,72 @@ MultiscaleOutcome RunLevels(const MatchConfig& config, const TriangleMesh& sourc
         RestrictMap(targets.coarse(0).full_vertex, source, sources.mesh(0), initial.Q, threads);
 
   MultiscaleOutcome outcome;
-  int run_here = 0;
-  for (int l = 0; l < sources.num_levels(); ++l) {
+  auto summary_of = [&](int l) {
     LevelSummary level;
     level.level = l;
     level.source_vertices = sources.mesh(l).num_vertices();
     level.target_vertices = targets.mesh(l).num_vertices();
+    return level;
+  };
+  int start_level = 0;
+  MatchState resumed;
+  if (options.resume) {
+    start_level = CheckpointLevel(files.checkpoint, files.fingerprint);
+    if (start_level >= sources.num_levels())
+      throw InputError(files.checkpoint + ": bad checkpoint: level " + std::to_string(start_level) +
+                       " of a run with " + std::to_string(sources.num_levels()) + " levels");
+    const TriangleMesh &s = sources.mesh(start_level), &tm = targets.mesh(start_level);
+    resumed = LoadCheckpoint(files.checkpoint, files.fingerprint, s.num_vertices(), s.num_faces(),
+                             bijective ? tm.num_vertices() : 0, tm.num_faces());
+    // The log of the earlier levels, then the resumed level's first iterations.
+    const size_t earlier = std::count_if(log->levels.begin(), log->levels.end(),
+                                         [&](int l) { return l < start_level; });
+    log->Truncate(earlier + resumed.iteration);
+    outcome.resumed_from_iteration = static_cast<int>(log->records.size());
+    for (int l = 0; l < start_level; ++l) {  // the finished levels, as far as the log tells
+      LevelSummary level = summary_of(l);
+      level.stop_reason = "finished before --resume";
+      for (size_t k = 0; k < log->records.size(); ++k)
+        if (log->levels[k] == l) {
+          const IterationRecord& r = log->records[k];
+          ++level.iterations;
+          level.seconds += r.seconds_p + r.seconds_y + r.seconds_q + r.seconds_ytilde;
+          level.final_total = r.total;
+        }
+      levels->push_back(level);
+    }
+    if (options.progress)
+      std::fprintf(options.progress, "resuming from %s at level %d, iteration %d\n",
+                   files.checkpoint.c_str(), start_level, resumed.iteration);
+  }
+  int run_here = 0;
+  for (int l = start_level; l < sources.num_levels(); ++l) {
+    LevelSummary level = summary_of(l);
     MatcherOptions level_options = ToMatcherOptions(LevelConfig(config, l));
     level_options.landmark_weight = 0.0;
     Matcher matcher(sources.mesh(l), targets.mesh(l), level_options);
-    if (l == 0)
-      matcher.Initialize(state.P, state.Q);
-    else
+    if (l == 0) matcher.Initialize(state.P, state.Q);
+    if (l == start_level && options.resume)
+      matcher.Restore(resumed);
+    else if (l > 0)
       matcher.Restore(state);
     level.seconds_setup = std::chrono::duration<double>(Clock::now() - t).count();
     if (options.progress)
       std::fprintf(options.progress, "level %d: %d × %d vertices, at most %d iterations\n", l,
                    level.source_vertices, level.target_vertices, level_options.max_iterations);
     t = Clock::now();
-    IterateLevel(matcher, l, static_cast<int>(log->records.size()), level_options.max_iterations,
-                 options, &run_here, log);
+    const int run_before = run_here;
+    auto save = [&] {
+      SaveCheckpoint(files.checkpoint, matcher.state(), files.fingerprint, l);
+      WriteLogs(files.dir, *log);
+    };
+    const int offset = static_cast<int>(log->records.size()) - matcher.state().iteration;
+    IterateLevel(matcher, l, offset, level_options.max_iterations, options, &run_here, log,
+                 [&](const IterationRecord& rec, bool stopping) {
+                   if (config.checkpoint_interval > 0 &&
+                       (rec.iteration % config.checkpoint_interval == 0 || stopping))
+                     save();
+                 });
     level.seconds = std::chrono::duration<double>(Clock::now() - t).count();
     level.iterations = matcher.state().iteration;
     level.final_total = log->records.empty() ? 0.0 : log->records.back().total;
@@ -329,7 +390,11 @@ MultiscaleOutcome RunLevels(const MatchConfig& config, const TriangleMesh& sourc
     level.stop_reason = outcome.finished ? matcher.StopReason() : "stopped on request";
     outcome.stop_reason = level.stop_reason;
     levels->push_back(level);
-    if (!outcome.finished) return outcome;
+    if (!outcome.finished) {
+      // Stopped before this level's first iteration here: its starting state is the checkpoint.
+      if (config.checkpoint_interval > 0 && run_here == run_before) save();
+      return outcome;
+    }
 
     t = Clock::now();
     if (l + 1 == sources.num_levels()) {
@@ -409,8 +474,6 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   summary.output_directory = config.output_directory;
   const std::string& dir = config.output_directory;
   const bool multiscale = !config.multiscale.levels.empty();
-  if (multiscale && options.resume)
-    throw InputError(config.config_path + ": --resume is not supported with multiscale.levels yet");
 
   // Inputs in input units, then working units.
   const LoadedMesh source_in = LoadMesh(config.source);
@@ -452,21 +515,23 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
     if (!fs::exists(checkpoint))
       throw InputError("--resume: there is no checkpoint " + checkpoint +
                        " (run without --resume to start)");
-    matcher.Restore(LoadCheckpoint(checkpoint, fingerprint, source.num_vertices(),
-                                   source.num_faces(), bijective ? target.num_vertices() : 0,
-                                   target.num_faces()));
+    if (!multiscale)  // a multiscale checkpoint lives on a level's meshes (RunLevels loads it)
+      matcher.Restore(LoadCheckpoint(checkpoint, fingerprint, source.num_vertices(),
+                                     source.num_faces(), bijective ? target.num_vertices() : 0,
+                                     target.num_faces()));
   }
 
   RunLog log;
   std::vector<LevelSummary> levels;
   fs::create_directories(dir);
   if (options.resume) {
-    for (const IterationRecord& r :
-         ReadLogCsv(Join(dir, OutputFiles::kLogCsv), matcher.state().iteration))
-      log.Add(r, 0);
-    if (options.progress)
-      std::fprintf(options.progress, "resuming from %s at iteration %d\n", checkpoint.c_str(),
-                   matcher.state().iteration);
+    log = ReadLogCsv(Join(dir, OutputFiles::kLogCsv));
+    if (!multiscale) {
+      log.Truncate(matcher.state().iteration);
+      if (options.progress)
+        std::fprintf(options.progress, "resuming from %s at iteration %d\n", checkpoint.c_str(),
+                     matcher.state().iteration);
+    }
   } else {
     RemoveEarlierResults(dir);  // the directory then holds this run only, even if it fails
     if (options.progress)
@@ -484,12 +549,13 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
     WriteSurfaceMap(Join(dir, OutputFiles::kInitialMapReverse), initial.Q, source.num_vertices(),
                     source.num_faces());
 
-  const int first_iteration = matcher.state().iteration;
+  int first_iteration = matcher.state().iteration;
   int run_here = 0;
   MatchState result;
   if (multiscale) {
-    const MultiscaleOutcome outcome =
-        RunLevels(config, source, target, initial, options, &log, &levels);
+    const MultiscaleOutcome outcome = RunLevels(config, source, target, initial, options,
+                                                {dir, checkpoint, fingerprint}, &log, &levels);
+    first_iteration = outcome.resumed_from_iteration;
     result = outcome.state;
     summary.finished = outcome.finished;
     summary.stop_reason = outcome.stop_reason;

@@ -136,18 +136,69 @@ TEST(MultiscalePipeline, CoarseToFineRunImprovesTheMapAndLogsEachLevel) {
   EXPECT_LT(after, 0.75 * before);  // measured 0.71 (0.70 with a 300-vertex level)
 }
 
-TEST(MultiscalePipeline, ResumeIsRefusedClearly) {
+// A run stopped inside a level (the coarse one, then the full meshes) and resumed ends exactly as
+// the uninterrupted run, with the same log.
+TEST(MultiscalePipeline, ResumeContinuesInsideALevel) {
   const std::string dir = testing::MakeTempDir("multiscale_resume");
-  std::ofstream(dir + "/checkpoint.txt") << "x\n";
+  const TriangleMesh spot =
+      LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj").mesh;
+  const SyntheticPair pair = MakeDeformedRemeshedPair(spot, ExampleDeformation, 0.12, 0.13);
+  WriteMesh(dir + "/s.off", pair.source.V(), pair.source.F());
+  WriteMesh(dir + "/t.off", pair.target.V(), pair.target.F());
   MatchConfig c;
-  c.source = std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj";
-  c.target = c.source;
-  c.multiscale.levels = {100};
-  c.output_directory = dir;
-  RunOptions resume;
-  resume.progress = nullptr;
-  resume.resume = true;
-  EXPECT_THROW(RunMatch(c, resume), InputError);
+  c.source = dir + "/s.off";
+  c.target = dir + "/t.off";
+  c.beta = Schedule::Linear(1e3, 2e5, 6);
+  c.threads = 1;
+  c.solver.threads = 1;
+  c.write_panel = false;
+  c.relative_tolerance = 0;  // every level runs all its iterations
+  c.multiscale.levels = {120};
+  c.multiscale.iterations = {6, 4};
+  c.checkpoint_interval = 1;
+  c.output_directory = dir + "/straight";
+  RunOptions quiet;
+  quiet.progress = nullptr;
+  ASSERT_EQ(RunMatch(c, quiet).iterations, 10);
+  const int n = pair.source.num_vertices(), nt = pair.target.num_vertices();
+  const SurfaceMap straight =
+      ReadSurfaceMap(dir + "/straight/map.txt", n, nt, pair.target.num_faces());
+  const std::string straight_log = ReadFile(dir + "/straight/log.csv");
+
+  for (const int stop_after : {3, 8}) {  // inside level 0, inside level 1
+    c.output_directory = dir + "/resumed" + std::to_string(stop_after);
+    RunOptions killed = quiet;
+    killed.stop_after = stop_after;
+    const RunSummary partial = RunMatch(c, killed);
+    ASSERT_FALSE(partial.finished);
+    EXPECT_EQ(partial.iterations, stop_after);
+    const std::string checkpoint = ReadFile(c.output_directory + "/checkpoint.txt");
+    EXPECT_EQ(checkpoint.find("level 1\n") != std::string::npos, stop_after > 6) << stop_after;
+    RunOptions resume = quiet;
+    resume.resume = true;
+    const RunSummary rest = RunMatch(c, resume);
+    ASSERT_TRUE(rest.finished);
+    EXPECT_EQ(rest.iterations, 10);
+    const SurfaceMap b =
+        ReadSurfaceMap(c.output_directory + "/map.txt", n, nt, pair.target.num_faces());
+    for (int i = 0; i < n; ++i) {
+      ASSERT_EQ(straight[i].face, b[i].face) << "stop after " << stop_after << ", row " << i;
+      ASSERT_EQ(straight[i].bary, b[i].bary) << "stop after " << stop_after << ", row " << i;
+    }
+    // The same rows (energies, levels); only the timing columns may differ.
+    std::istringstream x(straight_log), y(ReadFile(c.output_directory + "/log.csv"));
+    int rows = 0;
+    for (std::string a, b; std::getline(x, a) && std::getline(y, b); ++rows) {
+      auto energies_and_level = [](std::string line) {
+        std::vector<std::string> cells;
+        for (std::istringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
+        cells.erase(cells.begin() + 15, cells.begin() + 19);  // seconds_p .. seconds_ytilde
+        return cells;
+      };
+      EXPECT_EQ(energies_and_level(a), energies_and_level(b)) << "log row " << rows;
+    }
+    EXPECT_EQ(rows, 11);
+  }
 }
 
 }  // namespace

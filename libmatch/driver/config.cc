@@ -495,6 +495,10 @@ const std::vector<Field>& Fields() {
           "outer iterations per level, full meshes last (empty: 40 at the coarsest level, 15 "
           "at each later one); the coarsest level runs the schedules compressed into its "
           "first 2/3, later levels run at their final values")),
+      WhenMultiscale(IntField(
+          "multiscale.initial_level", LIBMATCH_FIELD(multiscale.initial_level), 0, kIntMax,
+          "the level the initial maps are computed on (0 = coarsest, the number of levels = the "
+          "full meshes); map_file and vertex_map maps are read on the full meshes")),
   };
   return fields;
 }
@@ -666,6 +670,9 @@ MatchConfig ReadMatchConfig(YAML::Node root, const std::string& path, const fs::
   for (size_t l = 0; l < c.multiscale.levels.size(); ++l)
     if (l > 0 && c.multiscale.levels[l] <= c.multiscale.levels[l - 1])
       throw InputError(path + ": multiscale.levels must be increasing vertex counts, each ≥ 4");
+  if (c.multiscale.initial_level > static_cast<int>(c.multiscale.levels.size()))
+    throw InputError(path + ": multiscale.initial_level must be at most the number of levels (" +
+                     std::to_string(c.multiscale.levels.size()) + " = the full meshes)");
   if (!c.multiscale.iterations.empty() &&
       c.multiscale.iterations.size() != c.multiscale.levels.size() + 1)
     throw InputError(path +

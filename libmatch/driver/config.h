@@ -46,6 +46,9 @@ struct MultiscaleConfig {
       levels;  // vertex counts of the coarser levels, coarsest first (empty: one level)
   std::vector<int>
       iterations;  // outer iterations per level, full meshes last (empty: 40, then 15 each)
+  // The level the built-in initializers run on (0 = coarsest, levels.size() = the full meshes);
+  // their maps are restricted to the coarsest level and prolonged to the full meshes.
+  int initial_level = 0;
 };
 
 struct MatchConfig {

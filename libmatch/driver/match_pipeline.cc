@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -291,30 +292,83 @@ struct CheckpointFiles {
   uint64_t fingerprint = 0;
 };
 
+// Both meshes' levels (config.multiscale.levels), simplified keeping the configured landmarks.
+struct Hierarchies {
+  Hierarchies(const MatchConfig& config, const TriangleMesh& source, const TriangleMesh& target)
+      : landmarks(ConfiguredLandmarks(config.initial_map, source, target)),
+        sources(source, config.multiscale.levels, Side(landmarks, 0), config.threads),
+        targets(target, config.multiscale.levels, Side(landmarks, 1), config.threads) {}
+  static std::vector<int> Side(const LandmarkPairs& landmarks, int side) {
+    std::vector<int> ids;
+    for (const auto& [a, b] : landmarks.pairs) ids.push_back(side == 0 ? a : b);
+    return ids;
+  }
+  int top() const { return sources.num_levels() - 1; }  // the full meshes
+  LandmarkPairs landmarks;                              // full-mesh ids
+  MeshHierarchy sources, targets;
+};
+
+struct LevelInitialMaps {
+  InitialMapPair full;  // on the full meshes (written, evaluated)
+  SurfaceMap P, Q;      // on the coarsest level (where matching starts)
+};
+
+// The initial maps built on level config.multiscale.initial_level (maps read from files: on the
+// full meshes), restricted level by level down to the coarsest and prolonged level by level up to
+// the full meshes, so that an initializer need not run at full resolution.
+LevelInitialMaps BuildLevelInitialMaps(const MatchConfig& config, const Hierarchies& h) {
+  const MeshHierarchy &S = h.sources, &T = h.targets;
+  const bool bijective = config.model == MatchModel::kBijective;
+  const bool from_files =
+      config.initial_map.method == "map_file" || config.initial_map.method == "vertex_map";
+  const int k = from_files ? h.top() : std::min(config.multiscale.initial_level, h.top());
+  LevelInitialMaps maps;
+  if (k == h.top()) {
+    maps.full = BuildInitialMaps(config, S.mesh(k), T.mesh(k));
+  } else {
+    LandmarkPairs at_level;
+    const std::vector<int> a = S.LevelVertices(k, Hierarchies::Side(h.landmarks, 0));
+    const std::vector<int> b = T.LevelVertices(k, Hierarchies::Side(h.landmarks, 1));
+    for (size_t i = 0; i < a.size(); ++i) at_level.pairs.emplace_back(a[i], b[i]);
+    maps.full = BuildInitialMaps(config, S.mesh(k), T.mesh(k), at_level);
+    maps.full.description += ", built on level " + std::to_string(k) + " (" +
+                             std::to_string(S.mesh(k).num_vertices()) + " × " +
+                             std::to_string(T.mesh(k).num_vertices()) + " vertices) and prolonged";
+  }
+  const bool with_q = bijective && maps.full.Q.size() > 0;
+  maps.P = maps.full.P;
+  if (with_q) maps.Q = maps.full.Q;
+  for (int l = k - 1; l >= 0; --l) {
+    maps.P =
+        RestrictMap(S.coarse(l).finer_vertex, T.mesh(l + 1), T.mesh(l), maps.P, config.threads);
+    if (with_q)
+      maps.Q =
+          RestrictMap(T.coarse(l).finer_vertex, S.mesh(l + 1), S.mesh(l), maps.Q, config.threads);
+  }
+  for (int l = k; l < h.top(); ++l) {
+    maps.full.P = ProlongMap(S.coarse(l), T.mesh(l), T.mesh(l + 1), maps.full.P, config.threads);
+    if (with_q)
+      maps.full.Q = ProlongMap(T.coarse(l), S.mesh(l), S.mesh(l + 1), maps.full.Q, config.threads);
+  }
+  return maps;
+}
+
 // The coarse-to-fine run (config.multiscale): simplify both meshes keeping the landmark vertices,
 // restrict the initial maps to the coarsest level, then at each level iterate with LevelConfig and
 // prolong Y, Ỹ, P, Q to the next. (Soft landmark anchors act at single-level runs only.)
 // Checkpoints hold the state of the level being iterated and its number; --resume rebuilds the
 // (deterministic) levels and continues inside that level. On --resume *log holds the earlier log.
-MultiscaleOutcome RunLevels(const MatchConfig& config, const TriangleMesh& source,
-                            const TriangleMesh& target, const InitialMapPair& initial,
+MultiscaleOutcome RunLevels(const MatchConfig& config, const Hierarchies& h,
+                            const LevelInitialMaps& initial, double seconds_levels,
                             const RunOptions& options, const CheckpointFiles& files, RunLog* log,
                             std::vector<LevelSummary>* levels) {
   const bool bijective = config.model == MatchModel::kBijective;
   const int threads = config.threads;
   auto t = Clock::now();
-  std::vector<int> keep_source, keep_target;
-  for (const auto& [a, b] : ConfiguredLandmarks(config.initial_map, source, target).pairs) {
-    keep_source.push_back(a);
-    keep_target.push_back(b);
-  }
-  const MeshHierarchy sources(source, config.multiscale.levels, keep_source, threads);
-  const MeshHierarchy targets(target, config.multiscale.levels, keep_target, threads);
+  const MeshHierarchy &sources = h.sources, &targets = h.targets;
   MatchState state;
-  state.P = RestrictMap(sources.coarse(0).full_vertex, target, targets.mesh(0), initial.P, threads);
-  if (bijective)
-    state.Q =
-        RestrictMap(targets.coarse(0).full_vertex, source, sources.mesh(0), initial.Q, threads);
+  state.P = initial.P;
+  state.Q = initial.Q;
 
   MultiscaleOutcome outcome;
   auto summary_of = [&](int l) {
@@ -366,7 +420,8 @@ MultiscaleOutcome RunLevels(const MatchConfig& config, const TriangleMesh& sourc
       matcher.Restore(resumed);
     else if (l > 0)
       matcher.Restore(state);
-    level.seconds_setup = std::chrono::duration<double>(Clock::now() - t).count();
+    level.seconds_setup =
+        std::chrono::duration<double>(Clock::now() - t).count() + (l == 0 ? seconds_levels : 0.0);
     if (options.progress)
       std::fprintf(options.progress, "level %d: %d × %d vertices, at most %d iterations\n", l,
                    level.source_vertices, level.target_vertices, level_options.max_iterations);
@@ -496,7 +551,15 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   CheckOutputsSpareInputs(config);
   const std::string resolved = ConfigToYaml(config);
   const uint64_t fingerprint = Fingerprint(resolved);
-  const InitialMapPair initial = BuildInitialMaps(config, source, target);
+  // Multiscale: the levels first, so that the initializer can run on one of them.
+  const auto levels_start = Clock::now();
+  const std::unique_ptr<const Hierarchies> hierarchies =
+      multiscale ? std::make_unique<const Hierarchies>(config, source, target) : nullptr;
+  const double seconds_levels = std::chrono::duration<double>(Clock::now() - levels_start).count();
+  LevelInitialMaps level_maps;
+  if (multiscale) level_maps = BuildLevelInitialMaps(config, *hierarchies);
+  const InitialMapPair initial =
+      multiscale ? level_maps.full : BuildInitialMaps(config, source, target);
   const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, source, target);
   Matcher matcher(source, target, ToMatcherOptions(config));
   if (options.inject_step_failure) {
@@ -553,8 +616,9 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   int run_here = 0;
   MatchState result;
   if (multiscale) {
-    const MultiscaleOutcome outcome = RunLevels(config, source, target, initial, options,
-                                                {dir, checkpoint, fingerprint}, &log, &levels);
+    const MultiscaleOutcome outcome =
+        RunLevels(config, *hierarchies, level_maps, seconds_levels, options,
+                  {dir, checkpoint, fingerprint}, &log, &levels);
     first_iteration = outcome.resumed_from_iteration;
     result = outcome.state;
     summary.finished = outcome.finished;

@@ -37,6 +37,10 @@ TEST(MultiscaleConfig, KeysParseResolveAndAreChecked) {
   EXPECT_THROW(LoadMatchConfig(dir + "/c.yaml", {"multiscale.levels=[2000, 500]"}), InputError);
   EXPECT_THROW(LoadMatchConfig(dir + "/c.yaml", {"multiscale.iterations=[30, 10]"}), InputError);
   EXPECT_THROW(LoadMatchConfig(dir + "/c.yaml", {"multiscale.iterations=[30, 0, 5]"}), InputError);
+  EXPECT_EQ(
+      LoadMatchConfig(dir + "/c.yaml", {"multiscale.initial_level=2"}).multiscale.initial_level,
+      2);  // the full meshes
+  EXPECT_THROW(LoadMatchConfig(dir + "/c.yaml", {"multiscale.initial_level=3"}), InputError);
   // Absent: a single level, and the resolved config does not mention it.
   std::ofstream(dir + "/plain.yaml") << "source: a.off\ntarget: b.off\n";
   const MatchConfig plain = LoadMatchConfig(dir + "/plain.yaml");
@@ -122,6 +126,9 @@ TEST(MultiscalePipeline, CoarseToFineRunImprovesTheMapAndLogsEachLevel) {
   const std::string json = ReadFile(dir + "/out/summary.json");
   EXPECT_NE(json.find("\"levels\""), std::string::npos);
   EXPECT_NE(json.find("\"source_vertices\": 150"), std::string::npos) << json;
+  // The initializer ran on the coarsest level (multiscale.initial_level 0) and was prolonged.
+  EXPECT_NE(json.find("built on level 0 (150 × 150 vertices) and prolonged"), std::string::npos)
+      << json;
 
   // The result lives on the full meshes and is closer to the ground truth than the initial map.
   const int nt = pair.target.num_vertices(), ft = pair.target.num_faces();

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <tuple>
+#include <unordered_map>
 
 #include "libmatch/eval/exact_geodesics.h"
 #include "libmatch/eval/heat_geodesics.h"
@@ -53,6 +55,7 @@ template <typename Solver>
 void SolveAllGroups(const TriangleMesh& mesh, const std::vector<std::vector<int>>& groups,
                     const std::vector<SurfacePoint>& from, const std::vector<SurfacePoint>& to,
                     int threads, Eigen::VectorXd& out) {
+  if (groups.empty()) return;  // no solver to build
   const int workers =
       std::max(1, std::min<int>(ResolveThreads(threads), static_cast<int>(groups.size())));
   std::atomic<size_t> next{0};
@@ -69,15 +72,128 @@ void SolveAllGroups(const TriangleMesh& mesh, const std::vector<std::vector<int>
   });
 }
 
-// Exact distances for the pairs of one group whose current (heat) distance is ≤ max_radius,
-// computed on the patch of faces that meet the Euclidean ball B(g, R) around the group's point g,
-// R = min(max_radius, 1.5 × largest such distance). A geodesic of length ≤ R stays in B(g, R)
-// (Euclidean ≤ geodesic), hence in the patch, so a patch distance ≤ R is the exact distance.
-// Returns the number of pairs replaced.
-int RefineGroupLocally(const TriangleMesh& mesh, const Eigen::VectorXd& longest_edge,
-                       const std::vector<int>& group, const std::vector<SurfacePoint>& from,
-                       const std::vector<SurfacePoint>& to, double max_radius,
-                       Eigen::VectorXd& distances) {
+// Faces per vertex (CSR), for growing patches around a point.
+struct VertexFaces {
+  std::vector<int> start, faces;
+  explicit VertexFaces(const TriangleMesh& mesh) : start(mesh.num_vertices() + 1, 0) {
+    const Faces& F = mesh.F();
+    for (int f = 0; f < F.rows(); ++f)
+      for (int j = 0; j < 3; ++j) ++start[F(f, j) + 1];
+    for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+    faces.resize(start.back());
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for (int f = 0; f < F.rows(); ++f)
+      for (int j = 0; j < 3; ++j) faces[next[F(f, j)]++] = f;
+  }
+};
+
+// The shared data of the local exact passes.
+struct LocalContext {
+  const TriangleMesh& mesh;
+  Eigen::VectorXd longest_edge;  // #F
+  VertexFaces vertex_faces;
+  explicit LocalContext(const TriangleMesh& m)
+      : mesh(m), longest_edge(m.num_faces()), vertex_faces(m) {
+    const Vertices& V = m.V();
+    const Faces& F = m.F();
+    for (int f = 0; f < F.rows(); ++f)
+      longest_edge(f) = std::max({(V.row(F(f, 0)) - V.row(F(f, 1))).norm(),
+                                  (V.row(F(f, 1)) - V.row(F(f, 2))).norm(),
+                                  (V.row(F(f, 2)) - V.row(F(f, 0))).norm()});
+  }
+};
+
+// Exact distances from the group's point g to the pairs `candidates` of the group, on the patch
+// of faces that meet the Euclidean ball B(g, radius) and are connected to g's face through such
+// faces (grown face by face through shared vertices). A geodesic of length ≤ R stays in B(g, R)
+// (Euclidean ≤ geodesic) and is a connected curve, so it crosses patch faces only: a patch
+// distance ≤ R is the exact distance. Writes those and returns the pairs written (others kept).
+int SolveOnBall(const LocalContext& ctx, const std::vector<int>& candidates,
+                const SurfacePoint& centre_point, const std::vector<SurfacePoint>& from,
+                double radius, Eigen::VectorXd& distances, std::vector<char>* resolved = nullptr) {
+  const Vertices& V = ctx.mesh.V();
+  const Faces& F = ctx.mesh.F();
+  const Eigen::RowVector3d centre = centre_point.Evaluate(V, F);
+  // A face whose corners are all farther than R + its longest edge cannot meet the ball.
+  auto meets_ball = [&](int f) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < 3; ++j) nearest = std::min(nearest, (V.row(F(f, j)) - centre).norm());
+    return nearest <= radius + ctx.longest_edge(f);
+  };
+  std::unordered_map<int, int> patch_of_face, patch_of_vertex;
+  std::vector<int> faces{centre_point.face}, vertices;
+  patch_of_face.emplace(centre_point.face, 0);
+  for (size_t next = 0; next < faces.size(); ++next)
+    for (int j = 0; j < 3; ++j) {
+      const int v = F(faces[next], j);
+      if (!patch_of_vertex.emplace(v, static_cast<int>(vertices.size())).second) continue;
+      vertices.push_back(v);
+      for (int k = ctx.vertex_faces.start[v]; k < ctx.vertex_faces.start[v + 1]; ++k) {
+        const int f = ctx.vertex_faces.faces[k];
+        if (patch_of_face.count(f) || !meets_ball(f)) continue;
+        patch_of_face.emplace(f, static_cast<int>(faces.size()));
+        faces.push_back(f);
+      }
+    }
+  Vertices patch_V(vertices.size(), 3);
+  for (size_t i = 0; i < vertices.size(); ++i) patch_V.row(i) = V.row(vertices[i]);
+  Faces patch_F(faces.size(), 3);
+  for (size_t i = 0; i < faces.size(); ++i)
+    for (int j = 0; j < 3; ++j) patch_F(i, j) = patch_of_vertex.at(F(faces[i], j));
+  auto on_patch = [&](const SurfacePoint& p) {
+    SurfacePoint q = p;
+    q.face = patch_of_face.at(p.face);
+    return q;
+  };
+  std::vector<int> inside;
+  std::vector<SurfacePoint> queries;
+  for (int k : candidates)
+    if (patch_of_face.count(from[k].face))
+      inside.push_back(k), queries.push_back(on_patch(from[k]));
+  if (queries.empty()) return 0;
+  Eigen::VectorXd d;
+  try {
+    ExactGeodesics patch(patch_V, patch_F);
+    d = patch.Distances(on_patch(centre_point), queries);
+  } catch (const InputError&) {
+    return 0;  // CGAL refused the patch (e.g. two fans touching at a vertex): keep the values
+  }
+  int written = 0;
+  for (size_t j = 0; j < inside.size(); ++j)
+    if (d(j) <= radius) {
+      distances(inside[j]) = d(j), ++written;
+      if (resolved) (*resolved)[inside[j]] = 1;
+    }
+  return written;
+}
+
+// Before any global solve: the pairs of a group that lie within max_radius (Euclidean) of its
+// point, solved on a ball twice as large as their largest Euclidean distance (plus the largest
+// edge at the point, so that pairs on the point's own face are covered). Marks them resolved.
+int ResolveGroupLocally(const LocalContext& ctx, const std::vector<int>& group,
+                        const std::vector<SurfacePoint>& from, const std::vector<SurfacePoint>& to,
+                        double max_radius, Eigen::VectorXd& distances,
+                        std::vector<char>& resolved) {
+  const Vertices& V = ctx.mesh.V();
+  const Faces& F = ctx.mesh.F();
+  const Eigen::RowVector3d centre = to[group.front()].Evaluate(V, F);
+  std::vector<int> candidates;
+  double largest = 0.0;
+  for (int k : group) {
+    const double e = (from[k].Evaluate(V, F) - centre).norm();
+    if (e <= max_radius) candidates.push_back(k), largest = std::max(largest, e);
+  }
+  if (candidates.empty()) return 0;
+  const double radius =
+      std::min(max_radius, 2.0 * largest + ctx.longest_edge(to[group.front()].face) + 1e-12);
+  return SolveOnBall(ctx, candidates, to[group.front()], from, radius, distances, &resolved);
+}
+
+// After the heat solve: exact distances for the pairs of one group whose heat distance is
+// ≤ max_radius, on the ball of radius R = min(max_radius, 1.5 × largest such distance).
+int RefineGroupLocally(const LocalContext& ctx, const std::vector<int>& group,
+                       const std::vector<SurfacePoint>& from, const std::vector<SurfacePoint>& to,
+                       double max_radius, Eigen::VectorXd& distances) {
   std::vector<int> candidates;
   double largest = 0.0;
   for (int k : group)
@@ -85,52 +201,7 @@ int RefineGroupLocally(const TriangleMesh& mesh, const Eigen::VectorXd& longest_
       candidates.push_back(k), largest = std::max(largest, distances(k));
   if (candidates.empty()) return 0;
   const double radius = std::min(max_radius, 1.5 * largest + 1e-12);
-  const Vertices& V = mesh.V();
-  const Faces& F = mesh.F();
-  const Eigen::RowVector3d centre = to[group.front()].Evaluate(V, F);
-  // A face whose corners are all farther than R + its longest edge cannot meet the ball.
-  std::vector<int> patch_of_face(F.rows(), -1), patch_of_vertex(V.rows(), -1);
-  std::vector<int> faces, vertices;
-  for (int f = 0; f < F.rows(); ++f) {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < 3; ++j) nearest = std::min(nearest, (V.row(F(f, j)) - centre).norm());
-    if (nearest > radius + longest_edge(f)) continue;
-    patch_of_face[f] = static_cast<int>(faces.size());
-    faces.push_back(f);
-    for (int j = 0; j < 3; ++j)
-      if (patch_of_vertex[F(f, j)] < 0) {
-        patch_of_vertex[F(f, j)] = static_cast<int>(vertices.size());
-        vertices.push_back(F(f, j));
-      }
-  }
-  Vertices patch_V(vertices.size(), 3);
-  for (size_t i = 0; i < vertices.size(); ++i) patch_V.row(i) = V.row(vertices[i]);
-  Faces patch_F(faces.size(), 3);
-  for (size_t i = 0; i < faces.size(); ++i)
-    for (int j = 0; j < 3; ++j) patch_F(i, j) = patch_of_vertex[F(faces[i], j)];
-  auto on_patch = [&](const SurfacePoint& p) {
-    SurfacePoint q = p;
-    q.face = patch_of_face[p.face];
-    return q;
-  };
-  const SurfacePoint source = on_patch(to[group.front()]);
-  if (source.face < 0) return 0;
-  std::vector<int> inside;
-  std::vector<SurfacePoint> queries;
-  for (int k : candidates)
-    if (patch_of_face[from[k].face] >= 0) inside.push_back(k), queries.push_back(on_patch(from[k]));
-  if (queries.empty()) return 0;
-  Eigen::VectorXd d;
-  try {
-    ExactGeodesics patch(patch_V, patch_F);
-    d = patch.Distances(source, queries);
-  } catch (const InputError&) {
-    return 0;  // CGAL refused the patch (e.g. two fans touching at a vertex): keep the heat values
-  }
-  int replaced = 0;
-  for (size_t j = 0; j < inside.size(); ++j)
-    if (d(j) <= radius) distances(inside[j]) = d(j), ++replaced;
-  return replaced;
+  return SolveOnBall(ctx, candidates, to[group.front()], from, radius, distances);
 }
 
 }  // namespace
@@ -206,24 +277,36 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
   if (method == GeodesicMethod::kExact) {
     SolveAllGroups<ExactGeodesics>(target, groups, from, to, options.threads, distances);
   } else {
-    SolveAllGroups<HeatGeodesics>(target, groups, from, to, options.threads, distances);
+    // Short pairs first, exactly on small patches; the heat method then solves only the groups
+    // with pairs left (on a large mesh with a good map, few), refined locally as before.
+    std::vector<std::vector<int>> heat_groups = groups;
+    std::optional<LocalContext> ctx;
+    std::atomic<int> replaced{0};
+    const double radius = options.local_exact_radius / normaliser;
     if (options.local_exact_radius > 0.0) {
-      Eigen::VectorXd longest_edge(target.num_faces());
-      const Vertices& V = target.V();
-      const Faces& F = target.F();
-      for (int f = 0; f < F.rows(); ++f)
-        longest_edge(f) = std::max({(V.row(F(f, 0)) - V.row(F(f, 1))).norm(),
-                                    (V.row(F(f, 1)) - V.row(F(f, 2))).norm(),
-                                    (V.row(F(f, 2)) - V.row(F(f, 0))).norm()});
-      std::atomic<int> replaced{0};
-      const double radius = options.local_exact_radius / normaliser;
+      ctx.emplace(target);
+      std::vector<char> resolved(from.size(), 0);
       ParallelFor(static_cast<int>(groups.size()), options.threads, [&](int g) {
-        replaced +=
-            RefineGroupLocally(target, longest_edge, groups[g], from, to, radius, distances);
+        replaced += ResolveGroupLocally(*ctx, groups[g], from, to, radius, distances, resolved);
+      });
+      heat_groups.clear();
+      for (const std::vector<int>& group : groups) {
+        std::vector<int> left;
+        for (int k : group)
+          if (!resolved[k]) left.push_back(k);
+        if (!left.empty()) heat_groups.push_back(std::move(left));
+      }
+    }
+    SolveAllGroups<HeatGeodesics>(target, heat_groups, from, to, options.threads, distances);
+    if (ctx) {
+      ParallelFor(static_cast<int>(heat_groups.size()), options.threads, [&](int g) {
+        replaced += RefineGroupLocally(*ctx, heat_groups[g], from, to, radius, distances);
       });
       result.locally_exact_pairs = replaced;
     }
-    const int samples = std::min<int>(options.deviation_samples, static_cast<int>(groups.size()));
+    // The heat method's deviation, on groups it solved.
+    const int samples =
+        std::min<int>(options.deviation_samples, static_cast<int>(heat_groups.size()));
     if (samples > 0) {
       HeatGeodesics heat(target);
       ExactGeodesics exact(target);
@@ -236,7 +319,7 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
       double sum = 0.0, field_sum = 0.0;
       long field_count = 0;
       for (int s = 0; s < samples; ++s) {
-        const auto& group = groups[static_cast<size_t>(s) * groups.size() / samples];
+        const auto& group = heat_groups[static_cast<size_t>(s) * heat_groups.size() / samples];
         // The group's own pairs (reported values) against exact, then the raw heat field.
         std::vector<SurfacePoint> queries;
         for (int k : group) queries.push_back(from[k]);

@@ -42,6 +42,14 @@ TEST(EvaluateMap, IdentityMapOfASphereIsPerfect) {
     EvaluationOptions options;
     options.geodesic.method = method;
     options.geodesic.deviation_samples = 2;
+    if (method == GeodesicMethod::kHeat) {
+      // Every pair sits on its point: all solved exactly on patches, no heat solve to sample.
+      const MapEvaluation local = EvaluateMap(sphere, sphere, P, &gt, &P, options);
+      EXPECT_EQ(local.geodesic->locally_exact_pairs, gt.size());
+      EXPECT_EQ(local.geodesic->heat_deviation.sampled_sources, 0);
+      EXPECT_LT(local.geodesic->errors.maxCoeff(), 1e-12);
+      options.geodesic.local_exact_radius = 0.0;  // the heat method for every pair
+    }
     const MapEvaluation e = EvaluateMap(sphere, sphere, P, &gt, &P, options);
     ASSERT_TRUE(e.geodesic.has_value());
     EXPECT_EQ(e.geodesic->method_used, method);

@@ -1,4 +1,4 @@
-// make-example [--base spot.obj] [--output DIR] [--edge L]
+// make-example [--base spot.obj] [--output DIR] [--edge L] [--source-edge L]
 // Regenerates the bundled example pair: the base mesh, deformed by ExampleDeformation
 // (libmatch/synthetic/deformed_pair.h) and remeshed isotropically, with its exact ground truth.
 #include <cstdio>
@@ -15,15 +15,17 @@
 int main(int argc, char** argv) {
   using namespace libmatch;
   std::string base = "data/example/spot.obj", out = "data/example";
-  double edge = 0.0;
+  double edge = 0.0, source_edge = 0.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       std::printf(
-          "usage: make-example [--base MESH] [--output DIR] [--edge L]\n"
+          "usage: make-example [--base MESH] [--output DIR] [--edge L] [--source-edge L]\n"
           "Writes DIR/spot_deformed.obj (the deformed, remeshed base), DIR/ground_truth.txt\n"
           "(source -> target map) and DIR/ground_truth_reverse.txt. --edge: target edge length\n"
-          "(default: 1.15 x the base's mean edge length after deformation).\n");
+          "(default: 1.15 x the base's mean edge length after deformation). --source-edge: also\n"
+          "remesh the source to this edge length, written as DIR/spot_remeshed.obj (the maps\n"
+          "then start there; e.g. large pairs for benchmarks).\n");
       return kExitOk;
     }
     if (i + 1 >= argc) {
@@ -34,9 +36,10 @@ int main(int argc, char** argv) {
       base = argv[++i];
     else if (a == "--output")
       out = argv[++i];
-    else if (a == "--edge") {
+    else if (a == "--edge" || a == "--source-edge") {
       try {
-        edge = ParseNumber(argv[++i], "--edge", 0);
+        (a == "--edge" ? edge : source_edge) = ParseNumber(argv[i + 1], a, 0);
+        ++i;
       } catch (const InputError& e) {
         std::fprintf(stderr, "make-example: %s\n", e.what());
         return kExitBadInput;
@@ -56,7 +59,9 @@ int main(int argc, char** argv) {
                    .norm();
       edge = 1.15 * sum / deformed.num_edges();
     }
-    const SyntheticPair pair = MakeDeformedRemeshedPair(mesh, ExampleDeformation, 0.0, edge, 0);
+    const SyntheticPair pair =
+        MakeDeformedRemeshedPair(mesh, ExampleDeformation, source_edge, edge, 0);
+    if (source_edge > 0) WriteMesh(out + "/spot_remeshed.obj", pair.source.V(), pair.source.F());
     WriteMesh(out + "/spot_deformed.obj", pair.target.V(), pair.target.F());
     WriteSurfaceMap(out + "/ground_truth.txt", pair.ground_truth, pair.target.num_vertices(),
                     pair.target.num_faces());

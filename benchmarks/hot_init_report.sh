@@ -52,7 +52,7 @@ for set in $SETS; do
       a=tr_reg_${p%-*}; b=tr_reg_${p#*-}
       for m in nearest orbifold spectral hot; do
         row "FAUST $p" $m $D/off/$a.off $D/off/$b.off \
-          "--source-vts $D/corres/$a.vts --target-vts $D/corres/$b.vts --vts-lines 1,801,1601,2401,3201,4001,4801" \
+          "--source-vts $D/corres/$a.vts --target-vts $D/corres/$b.vts --landmark-lines 0,800,1600,2400,3200,4000,4800" \
           "--gt-vts $D/corres/$a.vts $D/corres/$b.vts"
       done
     done ;;
@@ -62,7 +62,7 @@ for set in $SETS; do
       [ -z "$a" ] && continue
       for m in nearest orbifold spectral hot; do
         row "TOSCA $a→$b" $m $D/off/$a.off $D/off/$b.off \
-          "--source-vts $D/corres/$a.vts --target-vts $D/corres/$b.vts --vts-lines 1,129,257,385,513,641,769" \
+          "--source-vts $D/corres/$a.vts --target-vts $D/corres/$b.vts --landmark-lines 0,128,256,384,512,640,768" \
           "--gt-vts $D/corres/$a.vts $D/corres/$b.vts"
       done
     done < $D/test_pairs.txt ;;
@@ -71,10 +71,10 @@ for set in $SETS; do
     for c in "glasses 41 42 5" "glasses 41 43 5" "airplane 61 62 5" "airplane 61 63 5" \
              "teddy 161 162 9" "teddy 161 163 9" "plier 201 202 4" "plier 201 203 4"; do
       set -- $c
-      lines=$(seq -s, 1 $4)
+      lines=$(seq -s, 0 $(( $4 - 1 )))
       for m in nearest orbifold spectral-select hot; do
         row "SHREC $1 $2→$3" $m $D/meshes/$2.off $D/meshes/$3.off \
-          "--source-vts $D/landmarks/$2.vts --target-vts $D/landmarks/$3.vts --vts-lines $lines" \
+          "--source-vts $D/landmarks/$2.vts --target-vts $D/landmarks/$3.vts --landmark-lines $lines" \
           "--gt-landmarks $D/landmarks/$2.vts $D/landmarks/$3.vts --skip-landmarks $4"
       done
     done ;;

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <queue>
 
 #include "libmatch/init/cone_cut.h"
 #include "libmatch/init/cotangent_laplacian.h"
-#include "libmatch/init/landmark_distances.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -142,6 +142,40 @@ Eigen::MatrixX3d InitialEmbedding(const ConeCut& cut, const std::vector<int>& co
   for (int a = 0; a < N; ++a)
     if (unknown[a] >= 0) X.row(a) = lift(k.row(unknown[a]).transpose()).transpose();
   return X;
+}
+
+// D(i, j): length of the shortest edge path from cones[i] to cones[j] through no other cone (a
+// path through cone k is not a leg the cut can take, and counting it makes tours tie exactly:
+// i → k → j and i → j → k… cost the same when the shortest i → j passes through k).
+Eigen::MatrixXd ConeToConeDistances(const TriangleMesh& mesh, const std::vector<int>& cones) {
+  const int n = static_cast<int>(cones.size()), nv = mesh.num_vertices();
+  std::vector<std::vector<int>> nbrs(nv);
+  for (int e = 0; e < mesh.num_edges(); ++e) {
+    nbrs[mesh.edges()(e, 0)].push_back(mesh.edges()(e, 1));
+    nbrs[mesh.edges()(e, 1)].push_back(mesh.edges()(e, 0));
+  }
+  std::vector<char> is_cone(nv, 0);
+  for (int c : cones) is_cone[c] = 1;
+  Eigen::MatrixXd D(n, n);
+  std::vector<double> dist(nv);
+  using Item = std::pair<double, int>;
+  for (int i = 0; i < n; ++i) {
+    std::fill(dist.begin(), dist.end(), std::numeric_limits<double>::infinity());
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    dist[cones[i]] = 0.0;
+    queue.emplace(0.0, cones[i]);
+    while (!queue.empty()) {
+      const auto [d, v] = queue.top();
+      queue.pop();
+      if (d > dist[v] || (is_cone[v] && v != cones[i])) continue;  // other cones end paths
+      for (int w : nbrs[v]) {
+        const double nd = d + (mesh.V().row(v) - mesh.V().row(w)).norm();
+        if (nd < dist[w]) dist[w] = nd, queue.emplace(nd, w);
+      }
+    }
+    for (int j = 0; j < n; ++j) D(i, j) = dist[cones[j]];
+  }
+  return 0.5 * (D + D.transpose());  // exactly symmetric
 }
 
 }  // namespace
@@ -427,10 +461,10 @@ SurfaceMap ComposeHyperbolicEmbeddings(const HyperbolicEmbedding& A, const Hyper
 
 std::vector<int> ConeCutOrder(const TriangleMesh& mesh, const std::vector<int>& cones) {
   const int n = static_cast<int>(cones.size());
-  const Eigen::MatrixXd to_cone = LandmarkEdgeDistances(mesh.V(), mesh.F(), cones);
-  Eigen::MatrixXd D(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) D(i, j) = to_cone(cones[i], j);
+  const Eigen::MatrixXd D = ConeToConeDistances(mesh, cones);
+  // Near-equal tours (a symmetric shape) are decided by the enumeration order, never by round-off:
+  // a different tour is a different orbifold and a different map.
+  const double tie = 1e-9 * D.maxCoeff();
   std::vector<int> tour;
   if (n <= 12) {
     // Held–Karp over subsets containing cone 0.
@@ -446,13 +480,14 @@ std::vector<int> ConeCutOrder(const TriangleMesh& mesh, const std::vector<int>& 
         for (int next = 1; next < n; ++next) {
           if (set >> next & 1) continue;
           const size_t key = static_cast<size_t>(set | 1 << next) * n + next;
-          if (c + D(last, next) < cost[key]) cost[key] = c + D(last, next), parent[key] = last;
+          if (c + D(last, next) < cost[key] - tie)
+            cost[key] = c + D(last, next), parent[key] = last;
         }
       }
     int last = 1, set = full - 1;
     for (int k = 1; k < n; ++k)
       if (cost[static_cast<size_t>(set) * n + k] + D(k, 0) <
-          cost[static_cast<size_t>(set) * n + last] + D(last, 0))
+          cost[static_cast<size_t>(set) * n + last] + D(last, 0) - tie)
         last = k;
     while (last >= 0) {
       tour.push_back(last);
@@ -470,7 +505,7 @@ std::vector<int> ConeCutOrder(const TriangleMesh& mesh, const std::vector<int>& 
         for (int j = i + 2; j < n; ++j) {
           const int a = tour[i], b = tour[i + 1], c = tour[j], d = tour[(j + 1) % n];
           if (a == d) continue;
-          if (D(a, c) + D(b, d) < D(a, b) + D(c, d) - 1e-12) {
+          if (D(a, c) + D(b, d) < D(a, b) + D(c, d) - tie) {
             std::reverse(tour.begin() + i + 1, tour.begin() + j + 1);
             improved = true;
           }
@@ -480,7 +515,8 @@ std::vector<int> ConeCutOrder(const TriangleMesh& mesh, const std::vector<int>& 
   // Open the tour at its longest leg.
   int longest = 0;
   for (int k = 0; k < n; ++k)
-    if (D(tour[k], tour[(k + 1) % n]) > D(tour[longest], tour[(longest + 1) % n])) longest = k;
+    if (D(tour[k], tour[(k + 1) % n]) > D(tour[longest], tour[(longest + 1) % n]) + tie)
+      longest = k;
   std::rotate(tour.begin(), tour.begin() + (longest + 1) % n, tour.end());
   return tour;
 }

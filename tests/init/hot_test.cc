@@ -179,6 +179,41 @@ TEST(HyperbolicOrbifold, RefusesBadInputWithClearMessages) {
   EXPECT_NE(open.find("boundary"), std::string::npos) << open;
 }
 
+// The cut order is a property of the shape: moving or scaling the mesh (as `match` does, to unit
+// area about the centroid, while `init-map` does not) must not change it. Cones in a row along
+// the long axis make tours that tie exactly when the shortest path between two cones may pass
+// through a third; round-off decided them, and a different order is a different map.
+TEST(HyperbolicOrbifold, CutOrderAndMapDoNotDependOnPlacementOrScale) {
+  const MatchingPair pair = testing::MakeEllipsoidPair(3, 3, 6, /*bumps=*/true);
+  TriangleMesh mesh = pair.source;
+  Vertices V = mesh.V();
+  V.col(0) *= 2.5;  // a long shape
+  mesh = TriangleMesh(V, mesh.F());
+  std::vector<int> cones;
+  for (double x : {-3.2, -1.6, 0.0, 1.6, 3.2})
+    cones.push_back(testing::detail::NearestRow(V, Eigen::RowVector3d(x, 1.2, 0.0)));
+  for (double x : {-1.0, 1.0})
+    cones.push_back(testing::detail::NearestRow(V, Eigen::RowVector3d(x, -1.0, 0.0)));
+  const std::vector<int> order = ConeCutOrder(mesh, cones);
+  for (const double scale : {0.37, 0.74, 1.3, 1.9, 13.0}) {
+    const Eigen::RowVector3d shift(0.123 * scale, -4.56, 7.89);
+    const TriangleMesh moved(((V * scale).rowwise() + shift).eval(), mesh.F());
+    EXPECT_EQ(ConeCutOrder(moved, cones), order) << scale;
+  }
+  // The whole map: the same faces for every vertex after moving both meshes (barycentrics may
+  // differ at round-off where the embedding is squeezed).
+  const InitialMaps maps = HotInitialMaps(pair.source, pair.target, pair.landmarks);
+  const Similarity to_unit_s = UnitAreaSimilarity(pair.source),
+                   to_unit_t = UnitAreaSimilarity(pair.target);
+  const InitialMaps unit = HotInitialMaps(
+      TriangleMesh(to_unit_s.Apply(pair.source.V()), pair.source.F()),
+      TriangleMesh(to_unit_t.Apply(pair.target.V()), pair.target.F()), pair.landmarks);
+  int same = 0;
+  for (int i = 0; i < maps.forward.size(); ++i)
+    same += maps.forward[i].face == unit.forward[i].face;
+  EXPECT_GE(same, maps.forward.size() - 2);
+}
+
 TEST(HyperbolicOrbifold, IsSelectedByName) {
   EXPECT_EQ(ParseInitMethod("hot"), InitMethod::kHot);
   EXPECT_STREQ(InitMethodName(InitMethod::kHot), "hot");

@@ -59,6 +59,13 @@ const char* kUsage =
     "HOT (hyperbolic orbifold Tutte; both meshes closed and genus 0): every landmark pair is a\n"
     "  cone (at least 3, distinct, not adjacent); the maps are bijective and landmark-exact\n"
     "  --hot-weights cotangent|mean-value|uniform   Tutte edge weights (default mean-value)\n"
+    "  --no-protrusion-cones       only the landmarks are cones (default: also the matched tips "
+    "of\n"
+    "                              protrusions far from every landmark, which keeps them "
+    "resolved)\n"
+    "  --protrusion-prominence P   least tip prominence, in sqrt(area) units (default 0.15)\n"
+    "  --protrusion-mismatch M     largest relative landmark-distance mismatch of a tip pair\n"
+    "                              (default 0.2)\n"
     "  hot_or_spectral computes both (spectral with the options above) and keeps the pair of maps\n"
     "  with the smaller round-trip error |QPX~ - X~| + |PQX - X|\n"
     "Nearest options:\n"
@@ -78,6 +85,7 @@ int Run(int argc, char** argv) {
   OrbifoldType orbifold_type = OrbifoldType::k442;
   constexpr int kMaxBasis = 100000;  // eigenfunctions; far beyond any mesh this program can load
   TutteWeights hot_weights = TutteWeights::kMeanValue;
+  ProtrusionConeOptions protrusions;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -144,6 +152,12 @@ int Run(int argc, char** argv) {
       orbifold_type = ParseChoice(value(), "--orbifold", OrbifoldChoices());
     else if (arg == "--hot-weights")
       hot_weights = ParseChoice(value(), "--hot-weights", TutteWeightChoices());
+    else if (arg == "--no-protrusion-cones")
+      protrusions.enabled = false;
+    else if (arg == "--protrusion-prominence")
+      protrusions.min_prominence = ParseNumber(value(), "--protrusion-prominence", 0);
+    else if (arg == "--protrusion-mismatch")
+      protrusions.max_mismatch = ParseNumber(value(), "--protrusion-mismatch", 0);
     else if (arg == "--allow-reflection")
       nearest.icp.allow_reflection = true;
     else
@@ -191,6 +205,7 @@ int Run(int argc, char** argv) {
   init.nearest = nearest;
   init.orbifold = orbifold_type;
   init.hot.tutte.weights = hot_weights;
+  init.hot.protrusion_cones = protrusions;
   init.hot.source_name = source_path;
   init.hot.target_name = target_path;
   const auto t0 = std::chrono::steady_clock::now();
@@ -216,6 +231,15 @@ int Run(int argc, char** argv) {
       std::printf("guidance %s: round trip %.6g%s\n", LandmarkGuidanceChoices()[c].name,
                   sel.round_trips[c], static_cast<int>(c) == sel.chosen ? " (chosen)" : "");
     maps = sel.maps;
+  } else if (init.method == InitMethod::kHot) {
+    HotInitReport report;
+    maps = HotInitialMaps(source, target, landmarks, init.hot, &report);
+    const ProtrusionMatch& p = report.protrusions;
+    std::printf("hot: %d cones (%d protrusion tips matched of %d source / %d target candidates)\n",
+                report.num_cones, static_cast<int>(p.pairs.size()), p.source_tips, p.target_tips);
+    for (size_t k = 0; k < p.pairs.size(); ++k)
+      std::printf("  tip cone: source vertex %d <-> target vertex %d (mismatch %.3f)\n",
+                  p.pairs[k].first, p.pairs[k].second, p.mismatch[k]);
   } else if (init.method == InitMethod::kHotOrSpectral) {
     const HotOrSpectralSelection sel = SelectHotOrSpectral(source, target, landmarks, init);
     std::printf("hot: round trip %.6g%s\nspectral: round trip %.6g%s\n", sel.hot_round_trip,

@@ -393,6 +393,17 @@ const std::vector<Field>& Fields() {
           "positions and pins the landmarks (docs/init.md); select: all three, keeping the maps "
           "with the smallest round-trip error (no ground truth used); init-map "
           "--landmark-guidance alike"),
+      BoolField("initial_map.hot.protrusion_cones",
+                LIBMATCH_FIELD(initial_map.protrusion_cones.enabled),
+                "hot: also cones at the matched tips of protrusions far from every landmark "
+                "(an arm without a landmark is crushed otherwise; docs/init.md)"),
+      NumberField("initial_map.hot.protrusion_prominence",
+                  LIBMATCH_FIELD(initial_map.protrusion_cones.min_prominence), 0, true,
+                  "least prominence of a protrusion tip (distance-to-landmarks persistence), in "
+                  "sqrt(area) units"),
+      NumberField("initial_map.hot.protrusion_mismatch",
+                  LIBMATCH_FIELD(initial_map.protrusion_cones.max_mismatch), 0, true,
+                  "largest relative difference of two tips' landmark distances for a pair"),
       NumberField("energy.alpha", LIBMATCH_FIELD(elastic.alpha), 0, false, "membrane weight"),
       NumberField("energy.eta", LIBMATCH_FIELD(elastic.eta), 0, false, "bending weight"),
       NumberField("energy.mu", LIBMATCH_FIELD(elastic.mu), 0, false, "Lamé coefficient mu"),

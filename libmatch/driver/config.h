@@ -11,6 +11,7 @@
 #include "libmatch/energy/deformation_step.h"
 #include "libmatch/energy/elastic_params.h"
 #include "libmatch/eval/ground_truth_files.h"
+#include "libmatch/init/protrusion_cones.h"
 #include "libmatch/init/spectral_init.h"
 
 namespace libmatch {
@@ -38,6 +39,8 @@ struct InitialMapConfig {
   // Landmark guidance of ZoomOut: none | moderate | strong (DefaultGuidanceCandidates) | select
   // (all three, keeping the maps with the smallest round-trip error ‖QPX̃−X̃‖ + ‖PQX−X‖).
   std::string landmark_guidance = "none";
+  // hot: extra cones at matched protrusion tips far from the landmarks (initial_map.hot.*).
+  ProtrusionConeOptions protrusion_cones;
 };
 
 // Coarse-to-fine matching (libmatch/multiscale): match on simplified meshes first, then prolong.

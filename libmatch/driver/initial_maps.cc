@@ -69,6 +69,7 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
   options.nearest.icp.allow_reflection = c.allow_reflection;
   options.nearest.normalize_area = false;  // the driver has already normalised both meshes
   options.orbifold = ParseChoice(c.orbifold, "initial_map.orbifold", OrbifoldChoices());
+  options.hot.protrusion_cones = c.protrusion_cones;
   const LandmarkGuidance guidance_choice = ParseChoice(
       c.landmark_guidance, "initial_map.spectral.landmark_guidance", LandmarkGuidanceChoices());
   const std::vector<SpectralInitOptions> guided = DefaultGuidanceCandidates(c.spectral);

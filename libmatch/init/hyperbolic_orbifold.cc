@@ -522,7 +522,8 @@ std::vector<int> ConeCutOrder(const TriangleMesh& mesh, const std::vector<int>& 
 }
 
 InitialMaps HotInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
-                           const LandmarkPairs& landmarks, const HotInitOptions& options) {
+                           const LandmarkPairs& landmarks, const HotInitOptions& options,
+                           HotInitReport* report) {
   if (landmarks.size() < 3)
     throw InputError("hot: needs at least 3 landmark pairs (the cones), got " +
                      std::to_string(landmarks.size()));
@@ -535,6 +536,10 @@ InitialMaps HotInitialMaps(const TriangleMesh& source, const TriangleMesh& targe
              "hot: " + options.source_name + " landmarks (cone k = landmark pair k)");
   CheckCones(target, ct, /*forbid_adjacent=*/true,
              "hot: " + options.target_name + " landmarks (cone k = landmark pair k)");
+  const ProtrusionMatch extra =
+      MatchProtrusionTips(source, target, landmarks, options.protrusion_cones);
+  for (const auto& [a, b] : extra.pairs) cs.push_back(a), ct.push_back(b);
+  if (report) report->protrusions = extra, report->num_cones = static_cast<int>(cs.size());
   const std::vector<int> order = ConeCutOrder(source, cs);
   std::vector<int> os, ot;
   for (int k : order) os.push_back(cs[k]), ot.push_back(ct[k]);

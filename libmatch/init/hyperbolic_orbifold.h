@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "libmatch/init/landmarks.h"
+#include "libmatch/init/protrusion_cones.h"
 #include "libmatch/init/spectral_init.h"  // InitialMaps
 #include "libmatch/mesh/triangle_mesh.h"
 
@@ -106,11 +107,22 @@ std::vector<int> ConeCutOrder(const TriangleMesh& mesh, const std::vector<int>& 
 
 struct HotInitOptions {
   HyperbolicTutteOptions tutte;
+  // Extra cones at matched protrusion tips far from the landmarks (protrusion_cones.h); on by
+  // default. Off: the landmarks are the only cones.
+  ProtrusionConeOptions protrusion_cones;
   std::string source_name = "source", target_name = "target";  // for error messages
 };
 
-// Both directions from all landmark pairs (n ≥ 3) as cones, ordered by ConeCutOrder on the source.
+struct HotInitReport {
+  ProtrusionMatch protrusions;  // the extra cones used (empty when disabled or none found)
+  int num_cones = 0;            // landmarks + extra cones
+};
+
+// Both directions from all landmark pairs (n ≥ 3) as cones, plus the matched protrusion tips
+// (options.protrusion_cones), ordered by ConeCutOrder on the source. Every landmark maps exactly
+// onto its partner either way.
 InitialMaps HotInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
-                           const LandmarkPairs& landmarks, const HotInitOptions& options = {});
+                           const LandmarkPairs& landmarks, const HotInitOptions& options = {},
+                           HotInitReport* report = nullptr);
 
 }  // namespace libmatch

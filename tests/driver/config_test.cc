@@ -97,7 +97,8 @@ TEST(Config, RepeatedKeysAndOutOfRangeNumbersAreRefused) {
        {"threads=99999999999", "iterations.max=99999999999", "iterations.max=-1",
         "output.checkpoint_interval=-1", "energy.alpha=1e999", "energy.alpha=nan", "energy.mu=.inf",
         "initial_map.spectral.fmap_size=99999999999", "initial_map.landmark_lines=[0, -1]",
-        "initial_map.landmark_lines=[99999999999]", "iterations.patience=0", "threads=1.5"})
+        "initial_map.landmark_lines=[99999999999]", "iterations.patience=0", "threads=1.5",
+        "initial_map.hot.protrusion_prominence=0", "initial_map.hot.protrusion_cones=maybe"})
     EXPECT_EQ(
         ErrorOf([&] { LoadMatchConfig(path, {o}); }).rfind(std::string("--set ") + o + ": ", 0), 0u)
         << o;

@@ -60,20 +60,26 @@ inline int NearestRow(const Vertices& V, const Eigen::RowVector3d& p) {
 // an extra mild non-isometric bend and a rigid motion. Landmarks at `num_landmarks` generic points.
 // With `bumps`, four Gaussian bumps (placed symmetrically under x ↦ −x) make a shape whose low
 // eigenfunctions no longer embed it, so a small functional map is visibly coarse.
+// `bump_height` and `bump_width` (squared-distance scale) shape them, `target_bump_height` (when
+// positive) makes the target's differ: e.g. 2.5, 0.02 and 3.2 make four long thin arms, none
+// carrying a landmark, longer on the target (a non-isometric pair).
 inline MatchingPair MakeEllipsoidPair(int source_subdiv = 3, int target_subdiv = 4,
-                                      int num_landmarks = 4, bool bumps = false) {
-  const auto shape = [bumps](const Eigen::RowVector3d& p) {
+                                      int num_landmarks = 4, bool bumps = false,
+                                      double bump_height = 0.6, double bump_width = 0.1,
+                                      double target_bump_height = -1.0) {
+  const auto shape_with = [=](const Eigen::RowVector3d& p, double height) {
     double radius = 1.0;
     if (bumps) {
       const Eigen::RowVector3d centres[] = {
           {0.8, 0.6, 0.0}, {-0.8, 0.6, 0.0}, {0.5, -0.5, 0.7}, {-0.5, -0.5, 0.7}};
       for (const auto& c : centres)
-        radius += 0.6 * std::exp(-(p - c.normalized()).squaredNorm() / 0.1);
+        radius += height * std::exp(-(p - c.normalized()).squaredNorm() / bump_width);
     }
     return Eigen::RowVector3d(1.5 * radius * p.x(), radius * p.y(), 0.7 * radius * p.z());
   };
+  const auto shape = [&](const Eigen::RowVector3d& p) { return shape_with(p, bump_height); };
   const auto bent = [&](const Eigen::RowVector3d& p) {
-    Eigen::RowVector3d q = shape(p);
+    Eigen::RowVector3d q = shape_with(p, target_bump_height > 0 ? target_bump_height : bump_height);
     q.z() += 0.08 * p.x() * p.y();
     return q;
   };

@@ -1,0 +1,60 @@
+// Automatic extra cones for the hyperbolic orbifold Tutte maps (hyperbolic_orbifold.h): the tips
+// of protrusions far from every landmark, matched between the two meshes.
+//
+// Why: a Tutte/harmonic embedding squeezes a part without a cone exponentially in its length (an
+// arm with no landmark ends below 1e-15 of the disk), and the two meshes squeeze it differently,
+// so the part maps to the wrong place. A cone at the part's tip keeps it open.
+//
+// Tips: f = edge-path distance to the nearest landmark, in units of √(mesh area). A tip is a local
+// maximum of f whose prominence (0-dimensional persistence of the superlevel sets: f at the
+// maximum minus f at the saddle where its region joins a higher one; f itself for the global
+// maximum) is large. Matching: each tip is described by its (normalised) distances to the L
+// landmarks; source and target tips are paired by the assignment of least total relative
+// descriptor difference, a pair only when that difference is below `max_mismatch` (an unmatched
+// tip adds no cone). Because the descriptor names the landmarks, the left and the right hand are
+// told apart whenever the landmarks are not themselves symmetric.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "libmatch/init/landmarks.h"
+#include "libmatch/mesh/triangle_mesh.h"
+
+namespace libmatch {
+
+struct ProtrusionTip {
+  int vertex = -1;
+  double height = 0.0;      // f at the tip (distance to the nearest landmark / √area)
+  double prominence = 0.0;  // persistence of the maximum, same units
+};
+
+// Local maxima of f = min_l to_landmarks(v, l) / √area with prominence ≥ min_prominence, most
+// prominent first. to_landmarks: #V×L edge-path distances (LandmarkEdgeDistances).
+std::vector<ProtrusionTip> ProtrusionTips(const TriangleMesh& mesh,
+                                          const Eigen::MatrixXd& to_landmarks,
+                                          double min_prominence);
+
+struct ProtrusionConeOptions {
+  bool enabled = true;
+  // A pair needs prominence ≥ min_prominence on at least one mesh and ≥ half of it on the other
+  // (so a tip just below the threshold on one shape still finds its partner).
+  double min_prominence = 0.15;
+  // Largest ‖d_s − d_t‖ / max(‖d_s‖, ‖d_t‖) of the tips' landmark-distance descriptors.
+  double max_mismatch = 0.2;
+  int max_tips = 8;  // per mesh, the most prominent
+};
+
+struct ProtrusionMatch {
+  std::vector<std::pair<int, int>> pairs;  // (source vertex, target vertex), new cones
+  std::vector<double> mismatch;            // per pair
+  int source_tips = 0, target_tips = 0;    // candidates found (prominence ≥ half the threshold)
+};
+
+// Tips of both meshes and their matching. Tips adjacent to a landmark (or to another tip) are
+// dropped, so landmarks plus pairs are valid, non-adjacent cones.
+ProtrusionMatch MatchProtrusionTips(const TriangleMesh& source, const TriangleMesh& target,
+                                    const LandmarkPairs& landmarks,
+                                    const ProtrusionConeOptions& options = {});
+
+}  // namespace libmatch

@@ -110,7 +110,12 @@ DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
   solver_options.initial_trust_region_radius = std::clamp(out.radius, 1e-6, 1e12);
   solver_options.gradient_tolerance = options.gradient_tolerance;
   solver_options.function_tolerance = options.function_tolerance;
-  solver_options.num_threads = ResolveThreads(options.threads);
+  // One Ceres thread: Ceres 2.1 adds the per-thread partial costs of a dynamically scheduled
+  // evaluation, so with more threads the cost's last bits (and through the step-acceptance test
+  // the whole result) depend on the schedule. The match pipeline's results were measured to differ
+  // between threads = 1 and 2 with it, and to be bit-identical with one thread (BENCHMARKS.md,
+  // "energy core").
+  solver_options.num_threads = 1;
   solver_options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, lm.problem(), &summary);

@@ -85,7 +85,8 @@ struct StepSolverOptions {
   // (the outer loop's own stopping test is relative decrease ~1e-6), so it only cuts idle
   // iterations near convergence.
   double function_tolerance = 1e-9;
-  int threads = 0;      // 0 = all cores (util/parallel_for.h)
+  int threads = 0;      // L-BFGS evaluation; 0 = all cores (util/parallel_for.h). LM: one
+                        // thread (Ceres' parallel sums depend on the schedule)
   int lbfgs_rank = 20;  // L-BFGS memory (Ceres' default)
   // LM's linear solver: exact sparse Cholesky of JᵀJ (SPARSE_NORMAL_CHOLESKY, SuiteSparse), or
   // inexact steps by Jacobi-preconditioned conjugate gradients on the normal equations (CGNR),

@@ -148,6 +148,34 @@ TEST(DeformationStep, LeastSquaresFormAgreesWithScalarForm) {
   }
 }
 
+TEST(DeformationStep, LevenbergMarquardtIsBitIdenticalForAnyThreadCount) {
+  std::mt19937 rng(29);
+  const TriangleMesh sphere = MakeIcosphere(4);
+  DeformationStep step;
+  step.rest = &sphere;
+  step.beta = 10;
+  step.anchors = Jitter(sphere.V(), 0.01, rng);
+  const Vertices Y0 = Jitter(sphere.V(), 0.02, rng);
+  StepSolverOptions options;
+  options.path = SolverPath::kLevenbergMarquardt;
+  options.linear_solver = StepSolverOptions::LinearSolver::kConjugateGradients;
+  options.lm_max_iterations = 3;
+  Vertices reference;
+  for (int threads : {1, 2, 3}) {
+    options.threads = threads;
+    Vertices Y = Y0;
+    const StepReport report = SolveStep(step, options, &Y);
+    ASSERT_TRUE(report.success) << report.message;
+    ASSERT_GT(report.iterations, 0);
+    if (threads == 1) {
+      reference = Y;
+      EXPECT_NE(Y, Y0);
+      continue;
+    }
+    EXPECT_TRUE(Y == reference) << threads << " threads";
+  }
+}
+
 TEST(DeformationStep, EvaluationIsBitIdenticalForAnyThreadCount) {
   // Big enough for several chunks of every kind.
   std::mt19937 rng(23);

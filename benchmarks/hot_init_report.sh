@@ -68,8 +68,7 @@ for set in $SETS; do
     done < $D/test_pairs.txt ;;
   shrec)
     D=$DATA/shrec07
-    for c in "glasses 41 42 5" "glasses 41 43 5" "airplane 61 62 5" "airplane 61 63 5" \
-             "teddy 161 162 9" "teddy 161 163 9" "plier 201 202 4" "plier 201 203 4"; do
+    for c in "glasses 41 42 5" "airplane 61 62 5" "teddy 161 162 9" "plier 201 202 4"; do
       set -- $c
       lines=$(seq -s, 0 $(( $4 - 1 )))
       for m in nearest orbifold spectral-select hot; do

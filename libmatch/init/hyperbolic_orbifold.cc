@@ -31,13 +31,66 @@ Eigen::Matrix3d LorentzInverse(const Eigen::Matrix3d& L) {
   return kMinkowski * L.transpose() * kMinkowski;
 }
 
-// Back onto the hyperboloid (X timelike, future).
-bool Normalize(Eigen::Vector3d* x) {
-  const double q = -MinkowskiDot(*x, *x);
-  if (!(q > 0.0) || !((*x)(0) > 0.0)) return false;
-  *x /= std::sqrt(q);
-  return true;
+// The boost taking the origin (1, 0, 0) to hyperboloid point q (a chart centred at q).
+Eigen::Matrix3d BoostTo(const Eigen::Vector3d& q) {
+  const double a = 1.0 / (1.0 + q(0));
+  Eigen::Matrix3d T;
+  T << q(0), q(1), q(2), q(1), 1.0 + a * q(1) * q(1), a * q(1) * q(2), q(2), a * q(1) * q(2),
+      1.0 + a * q(2) * q(2);
+  return T;
 }
+
+// A Lorentz matrix that fixes the origin up to round-off is a rotation: made exactly one, so that
+// points within 1e-13 of a chart's centre keep their relative precision when moved.
+Eigen::Matrix3d Cleaned(Eigen::Matrix3d M) {
+  if (std::abs(M(1, 0)) + std::abs(M(2, 0)) > 1e-8) return M;
+  const double angle = std::atan2(M(2, 1) - M(1, 2), M(1, 1) + M(2, 2));
+  M << 1, 0, 0, 0, std::cos(angle), -std::sin(angle), 0, std::sin(angle), std::cos(angle);
+  return M;
+}
+
+// X0 from the spatial part, so that a point near a chart's centre is exactly on the hyperboloid
+// and its tiny spatial coordinates are kept as they are.
+Eigen::Vector3d Lifted(Eigen::Vector3d x) {
+  x(0) = std::sqrt(1.0 + x(1) * x(1) + x(2) * x(2));
+  return x;
+}
+
+// Hyperbolic distance without cancellation: ⟨a − b, a − b⟩ = 4 sinh²(d/2), with a0 − b0 written
+// through the spatial parts (a0² − b0² = |a_s|² − |b_s|² on the hyperboloid).
+double CloseDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const double d1 = a(1) - b(1), d2 = a(2) - b(2);
+  const double d0 = ((a(1) + b(1)) * d1 + (a(2) + b(2)) * d2) / (a(0) + b(0));
+  return 2.0 * std::asinh(0.5 * std::sqrt(std::max(0.0, d1 * d1 + d2 * d2 - d0 * d0)));
+}
+
+// Charts: 0 is the model itself, 1 + c the boost centred at corner c of Π. A part squeezed towards
+// a cone (the exponential crush of a long protrusion ends at its cone) lives at ~1e-13 of the
+// corner, where coordinates of the model keep 3 digits; in the corner's chart they keep 16.
+struct Charts {
+  std::vector<Eigen::Matrix3d> frame, inverse;  // chart → model, model → chart
+  explicit Charts(const HyperbolicOrbifold& o) {
+    frame.push_back(Eigen::Matrix3d::Identity());
+    for (const Eigen::Vector3d& c : o.corners) frame.push_back(BoostTo(c));
+    for (const Eigen::Matrix3d& T : frame) inverse.push_back(LorentzInverse(T));
+  }
+  int size() const { return static_cast<int>(frame.size()); }
+  // The chart of model point x: the nearest corner within kRadius, else the model.
+  int ChartOf(const Eigen::Vector3d& x) const {
+    int best = 0;
+    double best_distance = kRadius;
+    for (int c = 1; c < size(); ++c) {
+      const double d = HyperbolicDistance(x, frame[c].col(0));
+      if (d < best_distance) best_distance = d, best = c;
+    }
+    return best;
+  }
+  // Coordinates in chart `to` of a point given in chart `from` after the isometry g.
+  Eigen::Matrix3d Map(int from, const Eigen::Matrix3d& g, int to) const {
+    return Cleaned(inverse[to] * g * frame[from]);
+  }
+  static constexpr double kRadius = 0.5;
+};
 
 int ConeOrderFor(int n) {
   int p = 2;
@@ -298,14 +351,41 @@ HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh,
   out.original_vertex = Eigen::Map<const Eigen::VectorXi>(cut.original.data(), N);
   out.cones = cones;
   out.cut_path = cut.path;
-  Eigen::MatrixX3d X = InitialEmbedding(cut, cones, orbifold, w, mesh.V());
+  const Charts charts(orbifold);
+  const Eigen::MatrixX3d start = InitialEmbedding(cut, cones, orbifold, w, mesh.V());
+  // Y: positions in each vertex's chart (the pinned ones exactly at their corner's centre).
+  Eigen::MatrixX3d Y(N, 3);
+  std::vector<int> chart(N, 0);
+  auto model_position = [&](int I) -> Eigen::Vector3d {
+    return charts.frame[chart[I]] * Y.row(I).transpose();
+  };
+  auto set_chart = [&](int I, const Eigen::Vector3d& x) {
+    chart[I] = pinned[I] >= 0 ? 1 + pinned[I] : charts.ChartOf(x);
+    const Eigen::Vector3d y = pinned[I] >= 0 ? Eigen::Vector3d(Eigen::Vector3d::UnitX())
+                                             : Lifted(charts.inverse[chart[I]] * x);
+    Y.row(I) = y.transpose();
+  };
+  for (int I = 0; I < N; ++I) set_chart(I, start.row(I).transpose());
+  std::vector<Eigen::Matrix3d> copy_map(N, Eigen::Matrix3d::Identity());  // original → copy
+  auto update_copies = [&] {
+    for (int I = n; I < N; ++I) {
+      const int v = cut.original[I];
+      copy_map[I] = charts.Map(chart[v], gluing[I], chart[I]);
+      if (pinned[I] < 0) Y.row(I) = Lifted(copy_map[I] * Y.row(v).transpose()).transpose();
+    }
+  };
+  update_copies();
+  std::vector<Eigen::Matrix3d> chart_map(charts.size() * charts.size());
+  for (int a = 0; a < charts.size(); ++a)
+    for (int b = 0; b < charts.size(); ++b)
+      chart_map[a * charts.size() + b] = charts.Map(a, Eigen::Matrix3d::Identity(), b);
   std::vector<Eigen::Matrix<double, 3, 2>> B(N);
   std::vector<Eigen::Triplet<double>> T;
   Eigen::SparseMatrix<double> A(2 * num_unknowns, 2 * num_unknowns);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   for (int it = 0; it < options.max_iterations && num_unknowns > 0; ++it) {
     for (int v = 0; v < n; ++v) {
-      const Eigen::Vector3d x = X.row(v).transpose();
+      const Eigen::Vector3d x = Y.row(v).transpose();
       Eigen::Vector3d b1 =
           Eigen::Vector3d::UnitY() + x(1) * x;  // projections of e1, e2 (⟨e, x⟩ = x_e)
       b1 /= std::sqrt(MinkowskiDot(b1, b1));
@@ -314,7 +394,7 @@ HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh,
       b2 /= std::sqrt(MinkowskiDot(b2, b2));
       B[v] << b1, b2;
     }
-    for (int I = n; I < N; ++I) B[I] = gluing[I] * B[cut.original[I]];
+    for (int I = n; I < N; ++I) B[I] = copy_map[I] * B[cut.original[I]];
     T.clear();
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * num_unknowns);
     for (int f = 0; f < F.rows(); ++f)
@@ -324,17 +404,25 @@ HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh,
         if (row < 0) continue;
         const int Js[2] = {CF(f, (k + 1) % 3), CF(f, (k + 2) % 3)};
         const double ws[2] = {w(f, k), w(f, (k + 2) % 3)};
+        const Eigen::Vector3d xi = Y.row(I).transpose();
         const Eigen::Matrix<double, 2, 3> BtJ = B[I].transpose() * kMinkowski;
         for (int s = 0; s < 2; ++s) {
-          const Eigen::Vector3d xj = X.row(Js[s]).transpose();
-          const double d = HyperbolicDistance(X.row(I).transpose(), xj);
-          const double wt = d > 1e-8 ? ws[s] * d / std::sinh(d) : ws[s];
+          const int J = Js[s];
+          // Neighbour J and its tangent basis in I's chart.
+          const bool same = chart[J] == chart[I];
+          const Eigen::Matrix3d& M = chart_map[chart[J] * charts.size() + chart[I]];
+          const Eigen::Vector3d xj =
+              same ? Eigen::Vector3d(Y.row(J).transpose()) : Lifted(M * Y.row(J).transpose());
+          const Eigen::Matrix<double, 3, 2> Bj =
+              same ? B[J] : Eigen::Matrix<double, 3, 2>(M * B[J]);
+          const double d = CloseDistance(xi, xj);
+          const double wt = d > 1e-4 ? ws[s] * d / std::sinh(d) : ws[s] / (1.0 + d * d / 6.0);
           const double c = wt * std::cosh(d);
           rhs.segment<2>(2 * row) += wt * BtJ * xj;
           for (int r = 0; r < 2; ++r) T.emplace_back(2 * row + r, 2 * row + r, c);
-          const int col = unknown[cut.original[Js[s]]];
+          const int col = unknown[cut.original[J]];
           if (col < 0) continue;
-          const Eigen::Matrix2d block = -wt * BtJ * B[Js[s]];
+          const Eigen::Matrix2d block = -wt * BtJ * Bj;
           for (int r = 0; r < 2; ++r)
             for (int q = 0; q < 2; ++q) T.emplace_back(2 * row + r, 2 * col + q, block(r, q));
         }
@@ -347,7 +435,8 @@ HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh,
     const Eigen::VectorXd delta = ldlt.solve(rhs);
     if (!delta.allFinite())
       throw SolveError("hot: the hyperbolic Tutte system has no finite solution");
-    // Move along the geodesics: X ← cosh|t| X + sinh|t| t/|t|, t = B δ.
+    // Move along the geodesics: Y ← cosh|t| Y + sinh|t| t/|t|, t = B δ; then a vertex that came
+    // near a corner (or left it) changes chart.
     out.last_step = 0.0;
     for (int v = 0; v < n; ++v) {
       if (unknown[v] < 0) continue;
@@ -355,28 +444,56 @@ HyperbolicEmbedding HyperbolicTutteEmbedding(const TriangleMesh& mesh,
       const double len = dv.norm();
       out.last_step = std::max(out.last_step, len);
       if (len == 0.0) continue;
-      Eigen::Vector3d x =
-          std::cosh(len) * X.row(v).transpose() + std::sinh(len) / len * (B[v] * dv);
-      if (!Normalize(&x))
+      const Eigen::Vector3d x =
+          Lifted(std::cosh(len) * Y.row(v).transpose() + std::sinh(len) / len * (B[v] * dv));
+      if (!x.allFinite())
         throw SolveError("hot: an iterate left the hyperboloid (vertex " + std::to_string(v) + ")");
-      X.row(v) = x.transpose();
+      Y.row(v) = x.transpose();
+      const Eigen::Vector3d model = model_position(v);
+      if (charts.ChartOf(model) != chart[v]) set_chart(v, model);
     }
     for (int I = n; I < N; ++I)
-      if (pinned[I] < 0) X.row(I) = (gluing[I] * X.row(cut.original[I]).transpose()).transpose();
+      if (pinned[I] < 0) {
+        const Eigen::Vector3d model = gluing[I] * model_position(cut.original[I]);
+        if (charts.ChartOf(model) != chart[I]) chart[I] = charts.ChartOf(model);
+      }
+    update_copies();
     out.iterations = it + 1;
     if (out.last_step < options.tolerance) break;
   }
-  out.X = X;
+  out.X.resize(N, 3);
+  for (int I = 0; I < N; ++I) out.X.row(I) = model_position(I).transpose();
+  out.Y = Y;
+  out.chart = Eigen::Map<const Eigen::VectorXi>(chart.data(), N);
   return out;
 }
 
+namespace {
+
+// The chart shared by the three corners of cut face f, or 0 (the model).
+int FaceChart(const HyperbolicEmbedding& e, int f) {
+  const int c = e.chart(e.cut_faces(f, 0));
+  return e.chart(e.cut_faces(f, 1)) == c && e.chart(e.cut_faces(f, 2)) == c ? c : 0;
+}
+
+// Position of cut vertex i in chart c (its own chart, or the model when c = 0).
+Eigen::Vector3d PositionIn(const HyperbolicEmbedding& e, int i, int c) {
+  return c == 0 ? Eigen::Vector3d(e.X.row(i).transpose()) : Eigen::Vector3d(e.Y.row(i).transpose());
+}
+
+}  // namespace
+
 Eigen::VectorXd HyperbolicSignedAreas(const HyperbolicEmbedding& e) {
-  const Eigen::MatrixX2d k = e.Klein();
   Eigen::VectorXd areas(e.cut_faces.rows());
   for (int f = 0; f < e.cut_faces.rows(); ++f) {
-    const Eigen::RowVector2d a = k.row(e.cut_faces(f, 0)), b = k.row(e.cut_faces(f, 1)),
-                             c = k.row(e.cut_faces(f, 2));
-    areas(f) = 0.5 * ((b - a)(0) * (c - a)(1) - (b - a)(1) * (c - a)(0));
+    const int c = FaceChart(e, f);
+    Eigen::Vector2d k[3];
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector3d x = PositionIn(e, e.cut_faces(f, j), c);
+      k[j] = x.tail<2>() / x(0);  // Klein coordinates (isometries keep the orientation)
+    }
+    const Eigen::Vector2d u = k[1] - k[0], v = k[2] - k[0];
+    areas(f) = 0.5 * (u(0) * v(1) - u(1) * v(0));
   }
   return areas;
 }
@@ -387,58 +504,94 @@ SurfaceMap ComposeHyperbolicEmbeddings(const HyperbolicEmbedding& A, const Hyper
     throw InputError("hot: the two embeddings have different numbers of cones");
   const HyperbolicOrbifold orbifold = MakeHyperbolicOrbifold(static_cast<int>(A.cones.size()));
   const std::vector<Eigen::Matrix3d> tiles = NeighbourTiles(orbifold);
+  const Charts charts(orbifold);
+  const int nc = charts.size();
   const int nf = static_cast<int>(B.cut_faces.rows());
-  // Cone of each face: β = M_f⁻¹ y writes y as a combination of the corners (Lorentz-invariant).
+  // Each face of B lives in the chart its corners share (else the model); its cone matrix
+  // β = M_f⁻¹ y writes y (in that chart) as a combination of the corners (Lorentz-invariant).
+  std::vector<int> face_chart(nf);
   std::vector<Eigen::Matrix3d> inverse(nf);
   for (int f = 0; f < nf; ++f) {
+    face_chart[f] = FaceChart(B, f);
     Eigen::Matrix3d M;
-    for (int k = 0; k < 3; ++k) M.col(k) = B.X.row(B.cut_faces(f, k)).transpose();
+    for (int k = 0; k < 3; ++k) M.col(k) = PositionIn(B, B.cut_faces(f, k), face_chart[f]);
     inverse[f] = M.inverse();
   }
-  // Uniform grid over the Klein disk image of B (triangles are straight there).
-  const Eigen::MatrixX2d K = B.Klein();
-  const Eigen::Vector2d lo = K.colwise().minCoeff().transpose(),
-                        hi = K.colwise().maxCoeff().transpose();
-  const int g = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(nf)) / 1.5));
-  const Eigen::Vector2d cell_size = (hi - lo) / g;
-  auto cell = [&](double x, int axis) {
-    return std::clamp(static_cast<int>(std::floor((x - lo(axis)) / cell_size(axis))), 0, g - 1);
-  };
-  std::vector<std::vector<int>> cells(g * g);
-  for (int f = 0; f < nf; ++f) {
-    Eigen::Vector2d flo(1e300, 1e300), fhi(-1e300, -1e300);
-    for (int k = 0; k < 3; ++k) {
-      flo = flo.cwiseMin(K.row(B.cut_faces(f, k)).transpose());
-      fhi = fhi.cwiseMax(K.row(B.cut_faces(f, k)).transpose());
+  // Per chart, a uniform grid over the Klein image of its faces (triangles are straight there).
+  struct Grid {
+    Eigen::Vector2d lo{1e300, 1e300}, hi{-1e300, -1e300}, cell_size;
+    int g = 1;
+    std::vector<std::vector<int>> cells;
+    int Cell(double x, int axis) const {
+      return std::clamp(static_cast<int>(std::floor((x - lo(axis)) / cell_size(axis))), 0, g - 1);
     }
-    for (int i = cell(flo(0), 0); i <= cell(fhi(0), 0); ++i)
-      for (int j = cell(flo(1), 1); j <= cell(fhi(1), 1); ++j) cells[i * g + j].push_back(f);
+  };
+  std::vector<Grid> grids(nc);
+  std::vector<std::vector<int>> faces_of(nc);
+  for (int f = 0; f < nf; ++f) faces_of[face_chart[f]].push_back(f);
+  auto klein = [](const Eigen::Vector3d& x) -> Eigen::Vector2d { return x.tail<2>() / x(0); };
+  for (int c = 0; c < nc; ++c) {
+    Grid& grid = grids[c];
+    if (faces_of[c].empty()) continue;
+    for (int f : faces_of[c])
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector2d q = klein(PositionIn(B, B.cut_faces(f, k), c));
+        grid.lo = grid.lo.cwiseMin(q), grid.hi = grid.hi.cwiseMax(q);
+      }
+    grid.g =
+        std::max(1, static_cast<int>(std::sqrt(static_cast<double>(faces_of[c].size())) / 1.5));
+    grid.cell_size = ((grid.hi - grid.lo) / grid.g).cwiseMax(1e-300);
+    grid.cells.assign(grid.g * grid.g, {});
+    for (int f : faces_of[c]) {
+      Eigen::Vector2d flo(1e300, 1e300), fhi(-1e300, -1e300);
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector2d q = klein(PositionIn(B, B.cut_faces(f, k), c));
+        flo = flo.cwiseMin(q), fhi = fhi.cwiseMax(q);
+      }
+      for (int i = grid.Cell(flo(0), 0); i <= grid.Cell(fhi(0), 0); ++i)
+        for (int j = grid.Cell(flo(1), 1); j <= grid.Cell(fhi(1), 1); ++j)
+          grid.cells[i * grid.g + j].push_back(f);
+    }
   }
-  // Best triangle of B for hyperboloid point y: the largest smallest Klein barycentric (≥ 0
-  // inside).
-  auto locate = [&](const Eigen::Vector3d& y, double* best, SurfacePoint* point) {
-    const Eigen::Vector2d q = y.tail<2>() / y(0);
-    if ((q.array() < lo.array() - 1e-9).any() || (q.array() > hi.array() + 1e-9).any()) return;
-    for (int f : cells[cell(q(0), 0) * g + cell(q(1), 1)]) {
+  // Best triangle of B's chart c for point y (in that chart): the largest smallest Klein
+  // barycentric (≥ 0 inside).
+  auto locate = [&](int c, const Eigen::Vector3d& y, double* best, SurfacePoint* point) {
+    const Grid& grid = grids[c];
+    if (grid.cells.empty()) return;
+    const Eigen::Vector2d q = klein(y);
+    const Eigen::Vector2d margin = 1e-9 * (grid.hi - grid.lo).cwiseMax(1e-300);
+    if ((q.array() < (grid.lo - margin).array()).any() ||
+        (q.array() > (grid.hi + margin).array()).any())
+      return;
+    for (int f : grid.cells[grid.Cell(q(0), 0) * grid.g + grid.Cell(q(1), 1)]) {
       const Eigen::Vector3d beta = inverse[f] * y;
-      Eigen::Vector3d klein;  // Klein barycentrics β_k X_k0 / y0 (they sum to 1)
-      for (int k = 0; k < 3; ++k) klein(k) = beta(k) * B.X(B.cut_faces(f, k), 0) / y(0);
-      if (klein.minCoeff() > *best) {
-        *best = klein.minCoeff();
+      Eigen::Vector3d bary;  // Klein barycentrics β_k X_k0 / y0 (they sum to 1)
+      for (int k = 0; k < 3; ++k) bary(k) = beta(k) * PositionIn(B, B.cut_faces(f, k), c)(0) / y(0);
+      if (bary.minCoeff() > *best) {
+        *best = bary.minCoeff();
         point->face = f;
         point->bary = beta.cwiseMax(0.0) / beta.cwiseMax(0.0).sum();
       }
     }
   };
+  // Tile h moves A's chart a into B's chart c by charts.Map(a, h, c) (a rotation, kept exact,
+  // when h takes corner a to corner c). Computed once per (a, h, c).
+  std::vector<Eigen::Matrix3d> moves(static_cast<size_t>(nc) * tiles.size() * nc);
+  for (int a = 0; a < nc; ++a)
+    for (size_t h = 0; h < tiles.size(); ++h)
+      for (int c = 0; c < nc; ++c)
+        moves[(a * tiles.size() + h) * nc + c] = charts.Map(a, tiles[h], c);
   std::vector<SurfacePoint> points(num_vertices_A);
   int outside = 0;
   for (int v = 0; v < num_vertices_A; ++v) {
-    const Eigen::Vector3d x = A.X.row(v).transpose();
+    const int a = A.chart(v);
+    const Eigen::Vector3d x = A.Y.row(v).transpose();
     double best = -std::numeric_limits<double>::infinity();
-    for (const Eigen::Matrix3d& h : tiles) {
-      locate(h * x, &best, &points[v]);
-      if (best >= -1e-12) break;
-    }
+    for (size_t h = 0; h < tiles.size() && best < -1e-12; ++h)
+      for (int c = 0; c < nc; ++c) {
+        const Eigen::Matrix3d& M = moves[(a * tiles.size() + h) * nc + c];
+        locate(c, Lifted(M * x), &best, &points[v]);
+      }
     if (points[v].face < 0) throw SolveError("hot: could not locate vertex " + std::to_string(v));
     if (best < -1e-9) ++outside;
   }

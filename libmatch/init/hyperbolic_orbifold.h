@@ -19,9 +19,13 @@
 //   Σ_j w̃_ij X_j = (Σ_j w̃_ij cosh d_ij) X_i,   w̃_ij = w_ij d_ij / sinh d_ij,
 // so each iteration is one sparse linear solve with the coefficients of the previous iterate
 // (the first one, all d = 0, is the linear "pseudo-Tutte" of the homogeneous coordinates).
+// A part crushed towards a cone (a protrusion whose tip is a cone ends within ~1e-13 of its
+// corner) is solved in the corner's chart (coordinates after the boost that centres the corner),
+// with distances computed without cancellation, so it stays resolved and unflipped.
 //
 // The map: every vertex of one embedding is moved into the other's tile by an element of the
-// group (identity first, then the tiles around Π) and located in a triangle there; barycentric
+// group (identity first, then the tiles around Π) and located in a triangle there, in the chart
+// of that triangle (rotations about a corner are kept exact between charts); barycentric
 // coordinates are those of the hyperboloid point in the cone over the triangle, which isometries
 // preserve. Landmarks map exactly onto their partners.
 #pragma once
@@ -72,13 +76,19 @@ struct HyperbolicTutteOptions {
 };
 
 struct HyperbolicEmbedding {
-  Eigen::MatrixX3d X;               // #V_cut×3 hyperboloid positions of the cut mesh's vertices
+  Eigen::MatrixX3d X;  // #V_cut×3 hyperboloid positions of the cut mesh's vertices
+  // The same positions in charts, which resolve parts squeezed towards a cone: chart(i) = 0 is the
+  // model itself, 1 + c the boost centred at corner c of Π (X = Boost(corner c) · Y). Y keeps
+  // full relative precision within ~1e-13 of a corner, where X keeps a few digits.
+  Eigen::MatrixX3d Y;               // #V_cut×3
+  Eigen::VectorXi chart;            // #V_cut
   Faces cut_faces;                  // #F×3, face f of the input with its vertices in the cut mesh
   Eigen::VectorXi original_vertex;  // #V_cut: input vertex of each cut vertex (first #V: itself)
   std::vector<int> cones;           // input vertex ids, in cut order
   std::vector<int> cut_path;        // input vertex ids along the cut
   int iterations = 0;               // linear solves done
-  double last_step = 0.0;           // largest vertex move of the last iteration
+  double last_step =
+      0.0;  // largest vertex move of the last iteration / that vertex's shortest edge
   // #V_cut×2 positions in the Poincaré disk (X1, X2)/(1 + X0) and the Klein disk (X1, X2)/X0.
   Eigen::MatrixX2d Poincare() const;
   Eigen::MatrixX2d Klein() const;

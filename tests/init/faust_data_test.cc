@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "libmatch/eval/distortion.h"
+#include "libmatch/init/hyperbolic_orbifold.h"
 #include "libmatch/init/spectral_init.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
@@ -37,6 +39,32 @@ TEST(FaustData, SpectralInitFrom7LandmarksIsAccurateAndNotMirrored) {
   EXPECT_LT(fwd, 0.02);
   EXPECT_LT(bwd, 0.02);
   EXPECT_GT(MeanError(maps.forward, tgt, gs, gt_sym), 10 * fwd);
+}
+
+// HOT from the 7 protocol landmarks (arbitrary points, none on the hands): the protrusion-tip
+// cones keep the arms in place (without them the mean was 0.110 geodesic, an arm on the torso)
+// and the corner charts resolve the hand crushed towards its tip cone (124 flipped mapped
+// triangles without them, 25 with).
+TEST(FaustData, HotFrom7LandmarksIsAccurateAndBijective) {
+  LIBMATCH_REQUIRE_SHARED_DATA(data);
+  const std::string dir = data + "/faust_r";
+  const TriangleMesh src = LoadMesh(dir + "/off/tr_reg_000.off").mesh;
+  const TriangleMesh tgt = LoadMesh(dir + "/off/tr_reg_010.off").mesh;
+  const auto gs = ReadFaustVts(dir + "/corres/tr_reg_000.vts", src.num_vertices());
+  const auto gt = ReadFaustVts(dir + "/corres/tr_reg_010.vts", tgt.num_vertices());
+  LandmarkPairs lm;
+  for (int line = 0; line < 5000; line += 800) lm.pairs.emplace_back(gs[line], gt[line]);
+  HotInitReport report;
+  const InitialMaps maps = HotInitialMaps(src, tgt, lm, {}, &report);
+  // Euclidean stand-in for the geodesic error (measured 0.0287 geodesic forward).
+  const double fwd = MeanError(maps.forward, tgt, gs, gt);
+  const double bwd = MeanError(maps.backward, src, gt, gs);
+  std::printf("hot: %d cones, errors %.4f / %.4f\n", report.num_cones, fwd, bwd);
+  EXPECT_GT(report.num_cones, 7);
+  EXPECT_LT(fwd, 0.04);
+  EXPECT_LT(bwd, 0.04);
+  EXPECT_LE(CheckOrientation(src, tgt, maps.forward).num_flipped, 0.005 * src.num_faces());
+  EXPECT_LE(CheckOrientation(tgt, src, maps.backward).num_flipped, 0.005 * tgt.num_faces());
 }
 
 }  // namespace

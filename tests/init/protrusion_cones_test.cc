@@ -54,7 +54,9 @@ TEST(ProtrusionCones, FindsTheTipsOfTheArms) {
     ++found[arm];
     EXPECT_GT(m.V().row(tips[k].vertex).norm(), 2.5) << "tip " << k << " is not at the arm's end";
     EXPECT_LE(tips[k].prominence, tips[k].height + 1e-12);
-    if (k > 0) EXPECT_LE(tips[k].prominence, tips[k - 1].prominence);
+    if (k > 0) {
+      EXPECT_LE(tips[k].prominence, tips[k - 1].prominence);
+    }
   }
   EXPECT_EQ(found, std::vector<int>(4, 1));
   EXPECT_TRUE(ProtrusionTips(m, D, tips[0].height + 1.0).empty());
@@ -125,7 +127,13 @@ TEST(ProtrusionCones, MakeHotAccurateOnArmsWithoutLandmarks) {
   for (const auto& [s, t] : report.protrusions.pairs) cones.push_back(s);
   std::vector<int> ordered;
   for (int k : ConeCutOrder(pair.source, cones)) ordered.push_back(cones[k]);
-  EXPECT_GT(HyperbolicSignedAreas(HyperbolicTutteEmbedding(pair.source, ordered)).minCoeff(), 0.0);
+  const HyperbolicEmbedding e = HyperbolicTutteEmbedding(pair.source, ordered);
+  const Eigen::VectorXd areas = HyperbolicSignedAreas(e);
+  EXPECT_GT(areas.minCoeff(), 0.0);
+  int in_charts = 0;
+  for (int i = 0; i < e.chart.size(); ++i) in_charts += e.chart(i) > 0;
+  std::printf("embedding with tip cones: smallest area %.3g, %d vertices in corner charts\n",
+              areas.minCoeff(), in_charts);
 }
 
 }  // namespace

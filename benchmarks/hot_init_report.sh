@@ -4,7 +4,7 @@
 # pair and method: mean / median geodesic error of P, mean against the mirrored ground truth,
 # flipped mapped triangles, worst-region error (mean over the 10 % worst measured vertices),
 # init-map wall time (both directions, file reading included).
-#   benchmarks/hot_init_report.sh [BUILD_DIR] [DATA_DIR] [faust|tosca|shrec ...]
+#   [METHODS="hot ..."] benchmarks/hot_init_report.sh [BUILD_DIR] [DATA_DIR] [faust|tosca|shrec ...]
 set -euo pipefail
 B=${1:-build}/bin
 DATA=${2:-../shared/data}
@@ -50,7 +50,7 @@ for set in $SETS; do
     D=$DATA/faust_r
     for p in 000-010 000-001 000-004 010-020 001-011; do
       a=tr_reg_${p%-*}; b=tr_reg_${p#*-}
-      for m in nearest orbifold spectral hot; do
+      for m in ${METHODS:-nearest orbifold spectral hot}; do
         row "FAUST $p" $m $D/off/$a.off $D/off/$b.off \
           "--source-vts $D/corres/$a.vts --target-vts $D/corres/$b.vts --landmark-lines 0,800,1600,2400,3200,4000,4800" \
           "--gt-vts $D/corres/$a.vts $D/corres/$b.vts"
@@ -60,7 +60,7 @@ for set in $SETS; do
     D=$DATA/tosca_noniso
     while read -r a b; do
       [ -z "$a" ] && continue
-      for m in nearest orbifold spectral hot; do
+      for m in ${METHODS:-nearest orbifold spectral hot}; do
         row "TOSCA $a→$b" $m $D/off/$a.off $D/off/$b.off \
           "--source-vts $D/corres/$a.vts --target-vts $D/corres/$b.vts --landmark-lines 0,128,256,384,512,640,768" \
           "--gt-vts $D/corres/$a.vts $D/corres/$b.vts"
@@ -71,7 +71,7 @@ for set in $SETS; do
     for c in "glasses 41 42 5" "airplane 61 62 5" "teddy 161 162 9" "plier 201 202 4"; do
       set -- $c
       lines=$(seq -s, 0 $(( $4 - 1 )))
-      for m in nearest orbifold spectral-select hot; do
+      for m in ${METHODS:-nearest orbifold spectral-select hot}; do
         row "SHREC $1 $2→$3" $m $D/meshes/$2.off $D/meshes/$3.off \
           "--source-vts $D/landmarks/$2.vts --target-vts $D/landmarks/$3.vts --landmark-lines $lines" \
           "--gt-landmarks $D/landmarks/$2.vts $D/landmarks/$3.vts --skip-landmarks $4"

@@ -15,6 +15,15 @@ int Find(std::vector<int>& parent, int v) {
   return v;
 }
 
+std::vector<std::vector<int>> Neighbours(const TriangleMesh& mesh) {
+  std::vector<std::vector<int>> nbrs(mesh.num_vertices());
+  for (int e = 0; e < mesh.num_edges(); ++e) {
+    nbrs[mesh.edges()(e, 0)].push_back(mesh.edges()(e, 1));
+    nbrs[mesh.edges()(e, 1)].push_back(mesh.edges()(e, 0));
+  }
+  return nbrs;
+}
+
 std::vector<int> LandmarkVertices(const LandmarkPairs& landmarks, bool source) {
   std::vector<int> v;
   for (const auto& [a, b] : landmarks.pairs) v.push_back(source ? a : b);
@@ -34,11 +43,7 @@ TipSet FindTips(const TriangleMesh& mesh, const std::vector<int>& landmarks, dou
   std::vector<ProtrusionTip> all = ProtrusionTips(mesh, D, min_prominence);
   std::vector<char> taken(mesh.num_vertices(), 0);
   for (int l : landmarks) taken[l] = 1;
-  std::vector<std::vector<int>> nbrs(mesh.num_vertices());
-  for (int e = 0; e < mesh.num_edges(); ++e) {
-    nbrs[mesh.edges()(e, 0)].push_back(mesh.edges()(e, 1));
-    nbrs[mesh.edges()(e, 1)].push_back(mesh.edges()(e, 0));
-  }
+  const std::vector<std::vector<int>> nbrs = Neighbours(mesh);
   TipSet out;
   for (const ProtrusionTip& t : all) {
     if (static_cast<int>(out.tips.size()) >= max_tips) break;
@@ -64,11 +69,7 @@ std::vector<ProtrusionTip> ProtrusionTips(const TriangleMesh& mesh,
   const double scale = 1.0 / std::sqrt(mesh.total_area());
   Eigen::VectorXd f(n);
   for (int v = 0; v < n; ++v) f(v) = scale * to_landmarks.row(v).minCoeff();
-  std::vector<std::vector<int>> nbrs(n);
-  for (int e = 0; e < mesh.num_edges(); ++e) {
-    nbrs[mesh.edges()(e, 0)].push_back(mesh.edges()(e, 1));
-    nbrs[mesh.edges()(e, 1)].push_back(mesh.edges()(e, 0));
-  }
+  const std::vector<std::vector<int>> nbrs = Neighbours(mesh);
   // Superlevel-set persistence: vertices by decreasing f (ties by id), union–find of the regions;
   // each region is named by its highest vertex; when two meet at v the lower one dies there.
   std::vector<int> order(n);

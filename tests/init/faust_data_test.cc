@@ -21,16 +21,32 @@ double MeanError(const SurfaceMap& P, const TriangleMesh& target, const std::vec
   return sum / src.size() / std::sqrt(target.total_area());
 }
 
+// FAUST_r 000 → 010, its dense ground truth and the 7 protocol landmarks (lines 0, 800, …, 4800).
+struct FaustPair {
+  TriangleMesh src, tgt;
+  std::vector<int> gs, gt;
+  LandmarkPairs lm;
+};
+FaustPair LoadFaust000To010(const std::string& data) {
+  const std::string dir = data + "/faust_r";
+  FaustPair p{LoadMesh(dir + "/off/tr_reg_000.off").mesh,
+              LoadMesh(dir + "/off/tr_reg_010.off").mesh,
+              {},
+              {},
+              {}};
+  p.gs = ReadFaustVts(dir + "/corres/tr_reg_000.vts", p.src.num_vertices());
+  p.gt = ReadFaustVts(dir + "/corres/tr_reg_010.vts", p.tgt.num_vertices());
+  for (int line = 0; line < 5000; line += 800) p.lm.pairs.emplace_back(p.gs[line], p.gt[line]);
+  return p;
+}
+
 TEST(FaustData, SpectralInitFrom7LandmarksIsAccurateAndNotMirrored) {
   LIBMATCH_REQUIRE_SHARED_DATA(data);
-  const std::string dir = data + "/faust_r";
-  const TriangleMesh src = LoadMesh(dir + "/off/tr_reg_000.off").mesh;
-  const TriangleMesh tgt = LoadMesh(dir + "/off/tr_reg_010.off").mesh;
-  const auto gs = ReadFaustVts(dir + "/corres/tr_reg_000.vts", src.num_vertices());
-  const auto gt = ReadFaustVts(dir + "/corres/tr_reg_010.vts", tgt.num_vertices());
-  const auto gt_sym = ReadFaustVts(dir + "/corres/tr_reg_010.sym.vts", tgt.num_vertices());
-  LandmarkPairs lm;
-  for (int line = 0; line < 5000; line += 800) lm.pairs.emplace_back(gs[line], gt[line]);
+  const FaustPair pair = LoadFaust000To010(data);
+  const TriangleMesh &src = pair.src, &tgt = pair.tgt;
+  const std::vector<int>&gs = pair.gs, &gt = pair.gt;
+  const LandmarkPairs& lm = pair.lm;
+  const auto gt_sym = ReadFaustVts(data + "/faust_r/corres/tr_reg_010.sym.vts", tgt.num_vertices());
   const InitialMaps maps = SpectralInitialMaps(src, tgt, lm);
   // Euclidean stand-in for the geodesic error (a lower bound); measured 0.0145 forward, 0.0152
   // backward (geodesic, heat method: 0.0154). The target is 0.02 geodesic.
@@ -47,13 +63,10 @@ TEST(FaustData, SpectralInitFrom7LandmarksIsAccurateAndNotMirrored) {
 // triangles without them, 25 with).
 TEST(FaustData, HotFrom7LandmarksIsAccurateAndBijective) {
   LIBMATCH_REQUIRE_SHARED_DATA(data);
-  const std::string dir = data + "/faust_r";
-  const TriangleMesh src = LoadMesh(dir + "/off/tr_reg_000.off").mesh;
-  const TriangleMesh tgt = LoadMesh(dir + "/off/tr_reg_010.off").mesh;
-  const auto gs = ReadFaustVts(dir + "/corres/tr_reg_000.vts", src.num_vertices());
-  const auto gt = ReadFaustVts(dir + "/corres/tr_reg_010.vts", tgt.num_vertices());
-  LandmarkPairs lm;
-  for (int line = 0; line < 5000; line += 800) lm.pairs.emplace_back(gs[line], gt[line]);
+  const FaustPair pair = LoadFaust000To010(data);
+  const TriangleMesh &src = pair.src, &tgt = pair.tgt;
+  const std::vector<int>&gs = pair.gs, &gt = pair.gt;
+  const LandmarkPairs& lm = pair.lm;
   HotInitReport report;
   const InitialMaps maps = HotInitialMaps(src, tgt, lm, {}, &report);
   // Euclidean stand-in for the geodesic error (measured 0.0287 geodesic forward).

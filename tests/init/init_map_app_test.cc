@@ -43,7 +43,8 @@ class InitMapApp : public ::testing::Test {
 
 TEST_F(InitMapApp, EveryMethodWritesReadableMapsInBothDirections) {
   for (const std::string method :
-       {"spectral --fmap-size 20 --zoomout 10:40", "nearest", "orbifold", "hot"}) {
+       {"spectral --fmap-size 20 --zoomout 10:40", "nearest", "orbifold", "hot",
+        "hot --no-protrusion-cones", "hot --protrusion-prominence 0.3 --protrusion-mismatch 0.1"}) {
     const std::string out = dir_ + "/P.map", rev = dir_ + "/Q.map";
     std::remove(out.c_str());
     std::remove(rev.c_str());
@@ -66,6 +67,9 @@ TEST_F(InitMapApp, BadInputExitsWithCode2) {
       "--source " + dir_ + "/s.off --target " + dir_ + "/t.off --output " + dir_ + "/x.map";
   EXPECT_EQ(RunInitMap(base + " --method spectral"), kExitBadInput);  // no landmarks
   EXPECT_EQ(RunInitMap(base + " --method bogus --landmarks " + dir_ + "/pairs.txt"), kExitBadInput);
+  EXPECT_EQ(RunInitMap(base + " --method hot --protrusion-prominence -1 --landmarks " + dir_ +
+                       "/pairs.txt"),
+            kExitBadInput);
   EXPECT_EQ(RunInitMap("--source " + dir_ + "/missing.off --target " + dir_ +
                        "/t.off --method nearest --output " + dir_ + "/x.map"),
             kExitBadInput);

@@ -242,7 +242,8 @@ TEST(BatchManifest, ShippedManifests) {
   };
   for (const Expected& e : {Expected{"faust_intra.yaml", 10, MatchModel::kInjective},
                             Expected{"faust_inter.yaml", 9, MatchModel::kBijective},
-                            Expected{"shrec07.yaml", 24, MatchModel::kBijective}}) {
+                            Expected{"shrec07.yaml", 24, MatchModel::kBijective},
+                            Expected{"tosca_noniso.yaml", 6, MatchModel::kBijective}}) {
     const BatchManifest m = LoadBatchManifest(dir + e.file);
     EXPECT_EQ(m.pairs.size(), e.pairs) << e.file;
     std::set<std::pair<std::string, std::string>> meshes;
@@ -278,6 +279,16 @@ TEST(BatchManifest, ShippedManifests) {
   for (const BatchPair& p : shrec.pairs) ++per_group[p.group];
   EXPECT_EQ(per_group, (std::map<std::string, int>{
                            {"airplane", 6}, {"glasses", 6}, {"plier", 6}, {"teddy", 6}}));
+  // TOSCA: 7 landmark lines feed the initializer, the error is measured on every line.
+  const BatchManifest tosca = LoadBatchManifest(dir + "tosca_noniso.yaml");
+  for (const BatchPair& p : tosca.pairs) {
+    const MatchConfig c =
+        ResolveBatchPair(tosca, p, data.empty() ? "/nonexistent" : data, "/tmp/out");
+    EXPECT_EQ(c.ground_truth.type, "vts") << p.name;
+    EXPECT_EQ(c.ground_truth.skip_landmarks, 0) << p.name;
+    EXPECT_EQ(c.initial_map.landmark_lines, (std::vector<int>{0, 128, 256, 384, 512, 640, 768}))
+        << p.name;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -93,7 +93,15 @@ static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& ot
     step.reverse_targets = other.V();
     step.reverse_mass = other.vertex_mass();
   }
-  if (elastic.fold_weight > 0.0) step.fold_normals = MappedTriangleNormals(rest, other, map);
+  if (elastic.fold_weight > 0.0) {
+    step.fold_normals = MappedTriangleNormals(rest, other, map);
+    // A map that reverses orientation as a whole (a mirrored initial map: most mapped triangles
+    // flipped) is not folded, and pushing every triangle over crumples it (SHREC'07 plier
+    // 201 -> 203, BENCHMARKS.md "Non-isometric pairs"): its folds are the triangles that face the
+    // other way than the majority, so the reference normals turn over.
+    if (2 * CheckOrientation(rest, other, map).num_flipped > rest.num_faces())
+      step.fold_normals = -step.fold_normals;
+  }
   if (landmark_weight > 0.0 && !landmarks.empty()) {
     step.landmark_weight = landmark_weight;
     step.landmark_positions.resize(static_cast<int>(landmarks.size()), 3);

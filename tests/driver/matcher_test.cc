@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "libmatch/driver/match_pipeline.h"
+#include "libmatch/eval/distortion.h"
 #include "libmatch/eval/map_diagnostics.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
@@ -202,6 +203,33 @@ TEST(Matcher, ReversibilityResidualsShrink) {
               after.first, before.second, after.second);
   EXPECT_LT(after.first, 0.2 * before.first);    // measured 0.06
   EXPECT_LT(after.second, 0.2 * before.second);  // measured 0.06
+}
+
+// A mirror image of the source and the map onto it: every mapped triangle is flipped, but the map
+// is an isometry, not a fold. The fold penalty must leave it alone (it used to push every triangle
+// over, crumpling the map).
+TEST(Matcher, FoldPenaltyLeavesAMirroredMapAlone) {
+  const TriangleMesh& source = Pair().source;
+  Vertices mirrored = source.V();
+  mirrored.col(0) *= -1.0;
+  Faces faces = source.F();
+  faces.col(1).swap(faces.col(2));  // outward normals on the mirror image
+  const TriangleMesh mirror(mirrored, faces);
+  const Eigen::VectorXi identity =
+      Eigen::VectorXi::LinSpaced(source.num_vertices(), 0, source.num_vertices() - 1);
+  const SurfaceMap P0 = SurfaceMap::FromVertexMap(identity, mirror.F());
+  const SurfaceMap Q0 = SurfaceMap::FromVertexMap(identity, source.F());
+  ASSERT_EQ(CheckOrientation(source, mirror, P0).num_flipped, source.num_faces());
+  MatcherOptions c = TestConfig(MatchModel::kBijective);
+  c.elastic.fold_weight = 100;
+  c.max_iterations = 3;
+  Matcher matcher(source, mirror, c);
+  matcher.Initialize(P0, Q0);
+  matcher.Run();
+  const double moved = MeanError(matcher.state().P, P0, mirror);
+  std::printf("mirrored map with the fold penalty: P moved by %.2e on average\n", moved);
+  EXPECT_LT(moved, 1e-3);
+  EXPECT_EQ(CheckOrientation(source, mirror, matcher.state().P).num_flipped, source.num_faces());
 }
 
 TEST(Matcher, FinalProjectionProjectsTheFinalDeformedMeshes) {

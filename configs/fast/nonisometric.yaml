@@ -2,7 +2,7 @@
 # (not 200) and inexact CG-based LM steps. On FAUST_r 000->010 this reaches the same or lower
 # error than the paper's schedule in ~1/6 of the time (BENCHMARKS.md, "matcher").
 # Strongly non-isometric pairs: bijective, alpha 20, gamma 2e4 as in the paper's Fig. 14, with a smaller
-# bending weight (eta 0.0005, not 0.002) and the fold penalty (issue 14).
+# bending weight (eta 0.0005, not 0.002), the fold penalty and soft landmark anchors (issue 14).
 # Here: SHREC'07 teddy 161 -> 162.
 source: ../../../shared/data/shrec07/meshes/161.off
 target: ../../../shared/data/shrec07/meshes/162.off
@@ -32,6 +32,11 @@ energy:
   # where they map are pushed back; cosine bending has no gradient at a fully folded hinge and the
   # membrane cannot see orientation, so without it most folds of the initial map persist.
   fold_weight: 100
+  # Soft landmark anchors (beyond the paper): the initializer's landmarks keep pulling the deformed
+  # meshes towards their partners during refinement; with them the mean geodesic error on the six
+  # TOSCA man<->woman pairs falls to 0.88x the initial maps' (0.90x without; BENCHMARKS.md,
+  # "Non-isometric pairs").
+  landmark_weight: 100
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}
   gamma: {kind: constant, value: 2.0e+4}

@@ -1,7 +1,7 @@
 # TOSCA non-isometric humans: the six man <-> woman pairs of tosca_noniso/test_pairs.txt (a man
 # and a woman, independently remeshed to ~5K vertices; issue 14). Paths are relative to the data root
 # given to match-batch (--data-root, e.g. ../shared/data). Parameters: configs/nonisometric.yaml
-# (bijective, eta 0.0005, fold penalty); spectral initial maps (landmark_guidance select) from 7
+# (bijective, eta 0.0005, fold penalty, landmark anchors); spectral initial maps (select) from 7
 # landmarks = lines 0, 128, ..., 768 of the dense correspondence files, and the error measured on
 # all 900 lines of those files (protocol in tosca_noniso/README).
 #   build/bin/match-batch --manifest configs/manifests/tosca_noniso.yaml --data-root ../shared/data

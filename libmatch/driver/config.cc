@@ -496,9 +496,10 @@ const std::vector<Field>& Fields() {
           "at each later one); the coarsest level runs the schedules compressed into its "
           "first 2/3, later levels run at their final values")),
       WhenMultiscale(IntField(
-          "multiscale.initial_level", LIBMATCH_FIELD(multiscale.initial_level), 0, kIntMax,
+          "multiscale.initial_level", LIBMATCH_FIELD(multiscale.initial_level), -1, kIntMax,
           "the level the initial maps are computed on (0 = coarsest, the number of levels = the "
-          "full meshes); map_file and vertex_map maps are read on the full meshes")),
+          "full meshes, -1 = the finest level with at most 10000 vertices, else the coarsest); "
+          "map_file and vertex_map maps are read on the full meshes")),
   };
   return fields;
 }

@@ -46,9 +46,11 @@ struct MultiscaleConfig {
       levels;  // vertex counts of the coarser levels, coarsest first (empty: one level)
   std::vector<int>
       iterations;  // outer iterations per level, full meshes last (empty: 40, then 15 each)
-  // The level the built-in initializers run on (0 = coarsest, levels.size() = the full meshes);
-  // their maps are restricted to the coarsest level and prolonged to the full meshes.
-  int initial_level = 0;
+  // The level the built-in initializers run on (0 = coarsest, levels.size() = the full meshes;
+  // -1 = the finest level with at most kInitialLevelVertices vertices on both sides, else the
+  // coarsest); their maps are restricted to the coarsest level and prolonged to the full meshes.
+  int initial_level = -1;
+  static constexpr int kInitialLevelVertices = 10000;
 };
 
 struct MatchConfig {

@@ -321,7 +321,15 @@ LevelInitialMaps BuildLevelInitialMaps(const MatchConfig& config, const Hierarch
   const bool bijective = config.model == MatchModel::kBijective;
   const bool from_files =
       config.initial_map.method == "map_file" || config.initial_map.method == "vertex_map";
-  const int k = from_files ? h.top() : std::min(config.multiscale.initial_level, h.top());
+  int k = std::min(config.multiscale.initial_level, h.top());
+  if (k < 0) {  // auto: spectral maps at 1K are far worse than at 5K (BENCHMARKS.md, "Multiscale")
+    k = 0;
+    for (int l = 0; l <= h.top(); ++l)
+      if (std::max(S.mesh(l).num_vertices(), T.mesh(l).num_vertices()) <=
+          MultiscaleConfig::kInitialLevelVertices)
+        k = l;
+  }
+  if (from_files) k = h.top();
   LevelInitialMaps maps;
   if (k == h.top()) {
     maps.full = BuildInitialMaps(config, S.mesh(k), T.mesh(k));

@@ -41,6 +41,8 @@ TEST(MultiscaleConfig, KeysParseResolveAndAreChecked) {
       LoadMatchConfig(dir + "/c.yaml", {"multiscale.initial_level=2"}).multiscale.initial_level,
       2);  // the full meshes
   EXPECT_THROW(LoadMatchConfig(dir + "/c.yaml", {"multiscale.initial_level=3"}), InputError);
+  EXPECT_THROW(LoadMatchConfig(dir + "/c.yaml", {"multiscale.initial_level=-2"}), InputError);
+  EXPECT_EQ(c.multiscale.initial_level, -1);  // default: chosen by size
   // Absent: a single level, and the resolved config does not mention it.
   std::ofstream(dir + "/plain.yaml") << "source: a.off\ntarget: b.off\n";
   const MatchConfig plain = LoadMatchConfig(dir + "/plain.yaml");
@@ -90,6 +92,7 @@ TEST(MultiscalePipeline, CoarseToFineRunImprovesTheMapAndLogsEachLevel) {
   c.write_panel = false;
   c.multiscale.levels = {150};
   c.multiscale.iterations = {12, 4};
+  c.multiscale.initial_level = 0;  // (the default would use the full meshes, below 10K vertices)
   c.output_directory = dir + "/out";
   RunOptions quiet;
   quiet.progress = nullptr;
@@ -171,6 +174,8 @@ TEST(MultiscalePipeline, ResumeContinuesInsideALevel) {
   const SurfaceMap straight =
       ReadSurfaceMap(dir + "/straight/map.txt", n, nt, pair.target.num_faces());
   const std::string straight_log = ReadFile(dir + "/straight/log.csv");
+  // The default initial_level (-1) keeps meshes below 10K vertices at full resolution.
+  EXPECT_EQ(ReadFile(dir + "/straight/summary.json").find("built on level"), std::string::npos);
 
   for (const int stop_after : {3, 8}) {  // inside level 0, inside level 1
     c.output_directory = dir + "/resumed" + std::to_string(stop_after);

@@ -570,7 +570,12 @@ SurfaceMap ComposeHyperbolicEmbeddings(const HyperbolicEmbedding& A, const Hyper
       if (bary.minCoeff() > *best) {
         *best = bary.minCoeff();
         point->face = f;
-        point->bary = beta.cwiseMax(0.0) / beta.cwiseMax(0.0).sum();
+        // β can be all ≤ 0 (or overflow) for a point far outside f: fall back to the Klein
+        // barycentrics, then to the centroid, so that no NaN reaches the map.
+        Eigen::Vector3d w = beta.cwiseMax(0.0);
+        if (!w.allFinite() || !(w.sum() > 0.0)) w = bary.cwiseMax(0.0);
+        if (!w.allFinite() || !(w.sum() > 0.0)) w.setOnes();
+        point->bary = w / w.sum();
       }
     }
   };

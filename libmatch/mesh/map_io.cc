@@ -61,6 +61,13 @@ bool AtEnd(std::istringstream& s) {
 
 void WriteSurfaceMap(const std::string& path, const SurfaceMap& map, int target_vertices,
                      int target_faces) {
+  // NaN or a face out of range never reaches a file (the reader would refuse it anyway).
+  for (int i = 0; i < map.size(); ++i) {
+    const SurfacePoint& p = map.points()[i];
+    if (p.face < 0 || p.face >= target_faces || !p.bary.allFinite())
+      throw SolveError(path + ": refusing to write map row " + std::to_string(i) + " (face " +
+                       std::to_string(p.face) + ", barycentrics not finite or face out of range)");
+  }
   WriteFileAtomically(path, [&](std::ostream& out) {
     out << "# libmatch surface map\n"
         << "source_vertices " << map.size() << " target_vertices " << target_vertices

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 
 #include "libmatch/mesh/generators.h"
@@ -40,6 +42,21 @@ TEST(MapIo, SurfaceMapRoundTripIsExact) {
   std::string first;
   std::getline(in, first);
   EXPECT_EQ(first, "# libmatch surface map");
+}
+
+TEST(MapIo, MapWithNaNOrBadFaceIsNeverWritten) {
+  const std::string dir = testing::MakeTempDir("map_nan");
+  std::vector<SurfacePoint> rows(3);
+  for (int i = 0; i < 3; ++i) rows[i].face = i;
+  std::vector<SurfacePoint> nan_rows = rows;
+  nan_rows[1].bary(2) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(WriteSurfaceMap(dir + "/nan.txt", SurfaceMap(nan_rows), 10, 16), SolveError);
+  std::vector<SurfacePoint> face_rows = rows;
+  face_rows[2].face = 16;
+  EXPECT_THROW(WriteSurfaceMap(dir + "/face.txt", SurfaceMap(face_rows), 10, 16), SolveError);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/nan.txt"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/face.txt"));
+  EXPECT_NO_THROW(WriteSurfaceMap(dir + "/ok.txt", SurfaceMap(rows), 10, 16));
 }
 
 TEST(MapIo, SurfaceMapWithWrongCountsIsRefused) {

@@ -19,7 +19,11 @@ std::string SharedDataDir() {
 
 std::string MakeTempDir(const std::string& tag) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::path(LIBMATCH_BINARY_DIR) / "test-tmp" / tag;
+  // One directory per tag and running test: ctest -j runs the tests of one fixture in parallel
+  // processes, which must not share (and wipe) each other's files.
+  fs::path dir = fs::path(LIBMATCH_BINARY_DIR) / "test-tmp" / tag;
+  if (const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info())
+    dir /= std::string(test->test_suite_name()) + "." + test->name();
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

@@ -366,6 +366,11 @@ py::dict Match(const py::handle& VS, const py::handle& FS, const py::handle& VT,
   if (initial_P) CheckMap(*initial_P, nv, target_in.num_faces(), "initial P");
   if (initial_Q) CheckMap(*initial_Q, nt, source_in.num_faces(), "initial Q");
   const bool bijective = config.model == MatchModel::kBijective;
+  // This loop is the single-level one; refuse rather than silently match at one level.
+  if (!config.multiscale.levels.empty())
+    throw InputError(
+        "multiscale.levels is not supported by libmatch.match() yet (it runs one level); run "
+        "the match program for coarse-to-fine matching, or leave multiscale.levels out");
 
   py::gil_scoped_release release;
   const auto start = std::chrono::steady_clock::now();

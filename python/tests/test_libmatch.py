@@ -367,6 +367,8 @@ def test_match_from_initial_maps_and_landmarks(spot, spot_deformed):
         libmatch.match(VS, FS, VT, FT, config=config, initial=v2v[:3])
     with pytest.raises(ValueError, match="landmarks must be a k×2 array"):
         libmatch.match(VS, FS, VT, FT, config=config, landmarks=[1, 2, 3])
+    with pytest.raises(ValueError, match="multiscale.levels is not supported"):
+        libmatch.match(VS, FS, VT, FT, config=dict(config, multiscale={"levels": [1000]}))
 
 
 def test_progress_callback_can_stop_and_raise(spot, spot_deformed):

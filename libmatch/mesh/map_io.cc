@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "libmatch/util/atomic_file.h"
@@ -61,12 +62,12 @@ bool AtEnd(std::istringstream& s) {
 
 void WriteSurfaceMap(const std::string& path, const SurfaceMap& map, int target_vertices,
                      int target_faces) {
-  // NaN or a face out of range never reaches a file (the reader would refuse it anyway).
-  for (int i = 0; i < map.size(); ++i) {
-    const SurfacePoint& p = map.points()[i];
-    if (p.face < 0 || p.face >= target_faces || !p.bary.allFinite())
-      throw SolveError(path + ": refusing to write map row " + std::to_string(i) + " (face " +
-                       std::to_string(p.face) + ", barycentrics not finite or face out of range)");
+  // NaN or a face out of range never reaches a file (the reader would refuse it anyway); the
+  // reader's own tolerances on signs and sums are not the writer's concern, hence no tolerance.
+  try {
+    map.Check(target_faces, std::numeric_limits<double>::infinity());
+  } catch (const InputError& e) {
+    throw SolveError(path + ": refusing to write an invalid map: " + e.what());
   }
   WriteFileAtomically(path, [&](std::ostream& out) {
     out << "# libmatch surface map\n"

@@ -11,9 +11,13 @@
 #include "libmatch/util/atomic_file.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/json_writer.h"
+#include "libmatch/util/parse.h"
 #include "libmatch/visual/filmstrip.h"
 
 namespace {
+
+constexpr int kMaxThreads = 1024;
+constexpr int kMaxPaneSide = 8192;
 
 const char* kUsage =
     "usage: interpolate --source S --deformed D --output DIR [--frames K] [--alpha A] [--eta E]\n"
@@ -61,25 +65,25 @@ int main(int argc, char** argv) {
       else if (arg == "--output")
         output = value(i);
       else if (arg == "--frames")
-        options.interior_frames = std::stoi(value(i));
+        options.interior_frames = ParseInt(value(i), "--frames", 1, 998);
       else if (arg == "--alpha")
-        options.elastic.alpha = std::stod(value(i));
+        options.elastic.alpha = ParseNumber(value(i), "--alpha", 0);
       else if (arg == "--eta")
-        options.elastic.eta = std::stod(value(i));
+        options.elastic.eta = ParseNumber(value(i), "--eta", 0);
       else if (arg == "--mu")
-        options.elastic.mu = std::stod(value(i));
+        options.elastic.mu = ParseNumber(value(i), "--mu", 0);
       else if (arg == "--lambda")
-        options.elastic.lambda = std::stod(value(i));
+        options.elastic.lambda = ParseNumber(value(i), "--lambda", 0);
       else if (arg == "--bending")
         bending = value(i);
       else if (arg == "--max-iterations")
-        options.max_iterations = std::stoi(value(i));
+        options.max_iterations = ParseInt(value(i), "--max-iterations", 0);
       else if (arg == "--threads")
-        options.threads = std::stoi(value(i));
+        options.threads = ParseInt(value(i), "--threads", 0, kMaxThreads);
       else if (arg == "--cg")
-        options.max_linear_iterations = std::stoi(value(i));
+        options.max_linear_iterations = ParseInt(value(i), "--cg", 0);
       else if (arg == "--pane-size")
-        pane_size = std::stoi(value(i));
+        pane_size = ParseInt(value(i), "--pane-size", 16, kMaxPaneSide);
       else if (arg == "--no-unit-area")
         options.unit_area = false;
       else
@@ -91,9 +95,6 @@ int main(int argc, char** argv) {
       options.elastic.bending = BendingModel::kDiscreteShells;
     else if (bending != "cosine")
       throw InputError("--bending must be cosine or discrete_shells, not " + bending);
-    if (options.interior_frames < 1 || options.interior_frames > 998)
-      throw InputError("--frames must be in [1, 998]");
-    if (pane_size < 16) throw InputError("--pane-size must be at least 16");
 
     const TriangleMesh source = LoadMesh(source_path).mesh;
     const TriangleMesh deformed = LoadMesh(deformed_path).mesh;
@@ -150,9 +151,6 @@ int main(int argc, char** argv) {
     return kExitSolveFailed;
   } catch (const std::filesystem::filesystem_error& e) {
     std::fprintf(stderr, "interpolate: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::logic_error&) {  // std::stoi / std::stod
-    std::fprintf(stderr, "interpolate: a numeric option has a non-numeric value\n%s", kUsage);
     return kExitBadInput;
   }
 }

@@ -11,8 +11,11 @@
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/transfer/mesh_transfer.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parse.h"
 
 namespace {
+
+constexpr int kMaxThreads = 1024;
 
 const char* kUsage =
     "usage: transfer-mesh --source S --mesh M --target T --map P --output OUT\n"
@@ -56,7 +59,7 @@ int main(int argc, char** argv) {
       else if (arg == "--output-dir")
         output_dir = value(i);
       else if (arg == "--threads")
-        threads = std::stoi(value(i));
+        threads = ParseInt(value(i), "--threads", 0, kMaxThreads);
       else
         throw InputError("unknown option " + arg);
     }
@@ -106,9 +109,6 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   } catch (const std::filesystem::filesystem_error& e) {
     std::fprintf(stderr, "transfer-mesh: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::logic_error&) {
-    std::fprintf(stderr, "transfer-mesh: a numeric option has a non-numeric value\n%s", kUsage);
     return kExitBadInput;
   }
 }

@@ -191,7 +191,13 @@ RunLog ReadLogCsv(const std::string& path) {
   std::ifstream in(path);
   std::string line;
   if (!std::getline(in, line)) return log;
-  while (std::getline(in, line)) {
+  // log.csv is written atomically, so a row that does not parse means the file was edited or
+  // comes from another version: refuse to resume rather than silently drop the rows after it.
+  auto bad_row = [&](int number) {
+    return InputError(path + ": line " + std::to_string(number) +
+                      " is not an iteration row of this version's log; cannot resume");
+  };
+  for (int number = 2; std::getline(in, line); ++number) {
     IterationRecord r;
     int rejected = 0;
     if (std::sscanf(line.c_str(),
@@ -204,15 +210,22 @@ RunLog ReadLogCsv(const std::string& path) {
                     &r.backward.admissible_edges, &r.seconds_p, &r.seconds_y, &r.seconds_q,
                     &r.seconds_ytilde, &r.p_changed, &r.q_changed, &r.y_solver_iterations,
                     &r.ytilde_solver_iterations, &rejected) != 24)
-      break;
+      throw bad_row(number);
     r.rejected = rejected != 0;
     std::vector<std::string> cells;
     std::stringstream row(line);
     for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
     if (!line.empty() && line.back() == ',') cells.push_back("");
-    r.diagnostics = ParseDiagnostics(cells, 25);  // after the 24 numbers above and the level
-    r.diagnostics_reverse = ParseDiagnostics(cells, 29);
-    log.Add(r, cells.size() > 24 ? std::stoi(cells[24]) : 0);
+    try {
+      r.diagnostics = ParseDiagnostics(cells, 25);  // after the 24 numbers above and the level
+      r.diagnostics_reverse = ParseDiagnostics(cells, 29);
+    } catch (const std::logic_error&) {  // std::stod / std::stoi on a cell that is not a number
+      throw bad_row(number);
+    }
+    int level = 0;
+    if (cells.size() > 24 && std::sscanf(cells[24].c_str(), "%d", &level) != 1)
+      throw bad_row(number);
+    log.Add(r, level);
   }
   return log;
 }

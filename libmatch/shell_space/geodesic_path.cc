@@ -3,12 +3,12 @@
 #include <ceres/ceres.h>
 
 #include <string>
-#include <thread>
 
 #include "libmatch/energy/deformation_energy.h"
 #include "libmatch/init/rigid_alignment.h"
 #include "libmatch/shell_space/shell_pair_terms.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/parallel_for.h"
 
 namespace libmatch {
 namespace {
@@ -105,8 +105,7 @@ ShellPath ComputeShellGeodesic(const TriangleMesh& input, const Vertices& input_
   solver.max_num_iterations = options.max_iterations;
   solver.function_tolerance = options.function_tolerance;
   solver.gradient_tolerance = options.gradient_tolerance;
-  solver.num_threads =
-      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  solver.num_threads = ResolveThreads(options.threads);
   solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);

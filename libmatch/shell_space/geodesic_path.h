@@ -23,7 +23,7 @@ struct ShellPathOptions {
   int max_iterations = 100;  // Levenberg–Marquardt iterations
   double function_tolerance = 1e-9;
   double gradient_tolerance = 1e-10;
-  int threads = 1;  // Ceres threads (≤ 0: hardware concurrency)
+  int threads = 1;  // Ceres threads (0 = all cores; ResolveThreads in util/parallel_for.h)
   // LM's linear solver: exact sparse Cholesky of JᵀJ, or (max_linear_iterations > 0) that many
   // Jacobi-preconditioned conjugate-gradient iterations (inexact steps, much cheaper per step).
   int max_linear_iterations = 0;

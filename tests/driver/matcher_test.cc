@@ -19,6 +19,7 @@
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/mesh/submesh.h"
 #include "libmatch/projection/projector.h"
+#include "libmatch/util/error.h"
 #include "libmatch/synthetic/deformed_pair.h"
 #include "test_support.h"
 
@@ -262,6 +263,45 @@ TEST(Matcher, FinalProjectionProjectsTheFinalDeformedMeshes) {
   }
   for (int j = 0; j < Q.size(); ++j) EXPECT_EQ(after.Q[j].face, Q[j].face) << "row " << j;
   EXPECT_GT(moved, 0) << "the last deformation steps moved Y, so some rows change faces";
+}
+
+TEST(MatchPipeline, ResumeRefusesALogItCannotRead) {
+  const std::string dir = testing::MakeTempDir("resume_bad_log");
+  const UnitPair& pair = Pair();
+  WriteMesh(dir + "/s.off", pair.source.V(), pair.source.F());
+  WriteMesh(dir + "/t.off", pair.target.V(), pair.target.F());
+  MatchConfig c = TestAppConfig(MatchModel::kInjective);
+  c.source = dir + "/s.off";
+  c.target = dir + "/t.off";
+  c.max_iterations = 4;
+  c.checkpoint_interval = 1;
+  c.output_directory = dir + "/out";
+  RunOptions killed;
+  killed.progress = nullptr;
+  killed.stop_after = 2;
+  ASSERT_FALSE(RunMatch(c, killed).finished);
+  // Row 2 (line 3) edited by hand: resuming must say so, not drop it and the rows after it.
+  const std::string log = dir + "/out/log.csv";
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(log);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  ASSERT_EQ(lines.size(), 3u);
+  lines[2] = "2,oops" + lines[2].substr(lines[2].find(',', 2));
+  {
+    std::ofstream out(log);
+    for (const std::string& line : lines) out << line << "\n";
+  }
+  RunOptions resume = killed;
+  resume.stop_after = -1;
+  resume.resume = true;
+  try {
+    RunMatch(c, resume);
+    ADD_FAILURE() << "resumed from an unreadable log";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("log.csv: line 3"), std::string::npos) << e.what();
+  }
 }
 
 TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {

@@ -19,8 +19,8 @@
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/mesh/submesh.h"
 #include "libmatch/projection/projector.h"
-#include "libmatch/util/error.h"
 #include "libmatch/synthetic/deformed_pair.h"
+#include "libmatch/util/error.h"
 #include "test_support.h"
 
 namespace libmatch {

@@ -51,9 +51,9 @@ TEST(InterpolateApp, WritesFramesFilmstripAndEnergies) {
   // Numbers are whole tokens in range, named in the error: no "2x" read as 2, no NaN weight.
   for (const std::string& option :
        {"--frames 2x", "--frames 0", "--eta nan", "--alpha -1", "--threads -2", "--pane-size 8"}) {
-    const testing::ProgramResult r = testing::RunProgram(
-        "interpolate", "--source " + dir + "/a.obj --deformed " + dir + "/b.obj --output " + dir +
-                           "/bad " + option);
+    const testing::ProgramResult r =
+        testing::RunProgram("interpolate", "--source " + dir + "/a.obj --deformed " + dir +
+                                               "/b.obj --output " + dir + "/bad " + option);
     EXPECT_EQ(r.exit_code, 2) << option << ": " << r.output;
     EXPECT_NE(r.output.find(option.substr(0, option.find(' '))), std::string::npos)
         << option << ": " << r.output;

@@ -5,6 +5,7 @@
 #include <ceres/gradient_problem_solver.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <chrono>
@@ -18,6 +19,41 @@
 #include "libmatch/util/parallel_for.h"
 
 namespace libmatch {
+namespace {
+
+// CHOLMOD as Debian 12 builds it (SuiteSparse 5.12 with OpenMP) runs small loops of every
+// supernode of a numeric factorisation as OpenMP parallel regions with a fixed team of 4 threads
+// (a num_threads clause, so OMP_NUM_THREADS has no effect): thousands of regions per
+// factorisation whose workers sleep and wake on futexes. On 2 cores that cost ≈ 440K context
+// switches and 13 % more CPU over 10 outer iterations of the paper schedule, and wall time well
+// above CPU time (BENCHMARKS.md, "energy core"). With max-active-levels 0 on the calling thread the
+// regions run inline, with the same results (the loops write disjoint entries). The OpenMP runtime
+// is looked up at run time: whichever one CHOLMOD loaded, none when it was built without OpenMP.
+class InlineOpenMpRegions {
+ public:
+  InlineOpenMpRegions() {
+    if (set_ == nullptr || get_ == nullptr) return;
+    saved_ = get_();
+    set_(0);
+  }
+  ~InlineOpenMpRegions() {
+    if (saved_ >= 0) set_(saved_);
+  }
+  InlineOpenMpRegions(const InlineOpenMpRegions&) = delete;
+  InlineOpenMpRegions& operator=(const InlineOpenMpRegions&) = delete;
+
+ private:
+  using Setter = void (*)(int);
+  using Getter = int (*)();
+  static inline const Setter set_ =
+      reinterpret_cast<Setter>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
+  static inline const Getter get_ =
+      reinterpret_cast<Getter>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
+  int saved_ = -1;
+};
+
+}  // namespace
+
 // The Levenberg–Marquardt problem of one step: every term of the step's term table (step_terms.h)
 // as residual blocks on y_. It is also the problem's evaluation callback that refreshes the
 // admissible mask at the start of every inner iteration. A problem built once per mesh, whose
@@ -118,7 +154,10 @@ DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
   solver_options.num_threads = 1;
   solver_options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
-  ceres::Solve(solver_options, lm.problem(), &summary);
+  {
+    const InlineOpenMpRegions inline_regions;
+    ceres::Solve(solver_options, lm.problem(), &summary);
+  }
   out.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
   out.message = summary.BriefReport();
   if (!summary.iterations.empty()) out.radius = summary.iterations.back().trust_region_radius;

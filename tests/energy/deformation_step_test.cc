@@ -1,5 +1,6 @@
 #include "libmatch/energy/deformation_step.h"
 
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -174,6 +175,29 @@ TEST(DeformationStep, LevenbergMarquardtIsBitIdenticalForAnyThreadCount) {
     }
     EXPECT_TRUE(Y == reference) << threads << " threads";
   }
+}
+
+TEST(DeformationStep, CholeskyStepRestoresTheOpenMpSetting) {
+  // The sparse Cholesky path runs CHOLMOD's OpenMP regions inline (deformation_solver.cc) and must
+  // leave the caller's max-active-levels as it was.
+  using Setter = void (*)(int);
+  using Getter = int (*)();
+  const auto set = reinterpret_cast<Setter>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
+  const auto get = reinterpret_cast<Getter>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
+  if (set == nullptr || get == nullptr)
+    GTEST_SKIP() << "no OpenMP runtime loaded (CHOLMOD without OpenMP)";
+  const int before = get();
+  set(3);
+  Fixture f(30);
+  StepSolverOptions options;
+  options.linear_solver = StepSolverOptions::LinearSolver::kSparseCholesky;
+  Vertices Y = f.Y;
+  const StepReport report = SolveStep(f.step, options, &Y);
+  const int after = get();
+  set(before);
+  ASSERT_TRUE(report.success) << report.message;
+  EXPECT_GT(report.iterations, 0);
+  EXPECT_EQ(after, 3);
 }
 
 TEST(DeformationStep, EvaluationIsBitIdenticalForAnyThreadCount) {

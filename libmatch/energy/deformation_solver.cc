@@ -24,31 +24,35 @@ namespace {
 // CHOLMOD as Debian 12 builds it (SuiteSparse 5.12 with OpenMP) runs small loops of every
 // supernode of a numeric factorisation as OpenMP parallel regions with a fixed team of 4 threads
 // (a num_threads clause, so OMP_NUM_THREADS has no effect): thousands of regions per
-// factorisation whose workers sleep and wake on futexes. On 2 cores that cost ≈ 440K context
-// switches and 13 % more CPU over 10 outer iterations of the paper schedule, and wall time well
-// above CPU time (BENCHMARKS.md, "energy core"). With max-active-levels 0 on the calling thread the
-// regions run inline, with the same results (the loops write disjoint entries). The OpenMP runtime
-// is looked up at run time: whichever one CHOLMOD loaded, none when it was built without OpenMP.
+// factorisation whose workers sleep and wake on futexes. On 2 cores that cost ≈ 44K context
+// switches per outer iteration of the paper schedule, ≈ 30 % more CPU (much of it system time)
+// and wall time well above CPU time (BENCHMARKS.md, "energy core"). With max-active-levels 0 on the
+// calling thread the regions run inline; the maps stayed bit-identical. The OpenMP runtime is
+// looked up when first needed: whichever one CHOLMOD loaded, none if it was built without OpenMP.
 class InlineOpenMpRegions {
  public:
   InlineOpenMpRegions() {
-    if (set_ == nullptr || get_ == nullptr) return;
-    saved_ = get_();
-    set_(0);
+    if (Runtime().set == nullptr || Runtime().get == nullptr) return;
+    saved_ = Runtime().get();
+    Runtime().set(0);
   }
   ~InlineOpenMpRegions() {
-    if (saved_ >= 0) set_(saved_);
+    if (saved_ >= 0) Runtime().set(saved_);
   }
   InlineOpenMpRegions(const InlineOpenMpRegions&) = delete;
   InlineOpenMpRegions& operator=(const InlineOpenMpRegions&) = delete;
 
  private:
-  using Setter = void (*)(int);
-  using Getter = int (*)();
-  static inline const Setter set_ =
-      reinterpret_cast<Setter>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
-  static inline const Getter get_ =
-      reinterpret_cast<Getter>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
+  struct Functions {
+    void (*set)(int) = nullptr;
+    int (*get)() = nullptr;
+  };
+  static const Functions& Runtime() {
+    static const Functions functions{
+        reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels")),
+        reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"))};
+    return functions;
+  }
   int saved_ = -1;
 };
 

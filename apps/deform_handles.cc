@@ -28,6 +28,7 @@
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/inline_openmp_regions.h"
 #include "libmatch/util/parse.h"
 
 int main(int argc, char** argv) {
@@ -86,7 +87,10 @@ int main(int argc, char** argv) {
     options.function_tolerance = 1e-9;
     options.num_threads = 2;
     ceres::Solver::Summary summary;
-    ceres::Solve(options, &problem, &summary);
+    {
+      const InlineOpenMpRegions inline_regions;  // CHOLMOD's regions (inline_openmp_regions.h)
+      ceres::Solve(options, &problem, &summary);
+    }
 
     double handle_error = 0, strain = 0;
     for (const auto& [v, goal] : handles)

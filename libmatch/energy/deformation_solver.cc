@@ -5,7 +5,6 @@
 #include <ceres/gradient_problem_solver.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
-#include <dlfcn.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,48 +15,10 @@
 #include "libmatch/energy/internal/step_gradient_function.h"
 #include "libmatch/energy/internal/step_terms.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/inline_openmp_regions.h"
 #include "libmatch/util/parallel_for.h"
 
 namespace libmatch {
-namespace {
-
-// CHOLMOD as Debian 12 builds it (SuiteSparse 5.12 with OpenMP) runs small loops of every
-// supernode of a numeric factorisation as OpenMP parallel regions with a fixed team of 4 threads
-// (a num_threads clause, so OMP_NUM_THREADS has no effect): thousands of regions per
-// factorisation whose workers sleep and wake on futexes. On 2 cores that cost ≈ 44K context
-// switches per outer iteration of the paper schedule, ≈ 30 % more CPU (much of it system time)
-// and wall time well above CPU time (BENCHMARKS.md, "energy core"). With max-active-levels 0 on the
-// calling thread the regions run inline; the maps stayed bit-identical. The OpenMP runtime is
-// looked up when first needed: whichever one CHOLMOD loaded, none if it was built without OpenMP.
-class InlineOpenMpRegions {
- public:
-  InlineOpenMpRegions() {
-    if (Runtime().set == nullptr || Runtime().get == nullptr) return;
-    saved_ = Runtime().get();
-    Runtime().set(0);
-  }
-  ~InlineOpenMpRegions() {
-    if (saved_ >= 0) Runtime().set(saved_);
-  }
-  InlineOpenMpRegions(const InlineOpenMpRegions&) = delete;
-  InlineOpenMpRegions& operator=(const InlineOpenMpRegions&) = delete;
-
- private:
-  struct Functions {
-    void (*set)(int) = nullptr;
-    int (*get)() = nullptr;
-  };
-  static const Functions& Runtime() {
-    static const Functions functions{
-        reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels")),
-        reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"))};
-    return functions;
-  }
-  int saved_ = -1;
-};
-
-}  // namespace
-
 // The Levenberg–Marquardt problem of one step: every term of the step's term table (step_terms.h)
 // as residual blocks on y_. It is also the problem's evaluation callback that refreshes the
 // admissible mask at the start of every inner iteration. A problem built once per mesh, whose
@@ -159,7 +120,7 @@ DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
   solver_options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   {
-    const InlineOpenMpRegions inline_regions;
+    const InlineOpenMpRegions inline_regions;  // CHOLMOD's regions (inline_openmp_regions.h)
     ceres::Solve(solver_options, lm.problem(), &summary);
   }
   out.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);

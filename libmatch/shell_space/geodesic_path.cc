@@ -9,6 +9,7 @@
 #include "libmatch/init/rigid_alignment.h"
 #include "libmatch/shell_space/shell_pair_terms.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/inline_openmp_regions.h"
 
 namespace libmatch {
 namespace {
@@ -109,7 +110,10 @@ ShellPath ComputeShellGeodesic(const TriangleMesh& input, const Vertices& input_
       options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
-  ceres::Solve(solver, &problem, &summary);
+  {
+    const InlineOpenMpRegions inline_regions;  // CHOLMOD's regions (inline_openmp_regions.h)
+    ceres::Solve(solver, &problem, &summary);
+  }
   path.iterations = static_cast<int>(summary.iterations.size()) - 1;
   path.converged = summary.termination_type == ceres::CONVERGENCE;
   path.solver_message = summary.message;

@@ -15,6 +15,7 @@
 #include "libmatch/energy/internal/step_gradient_function.h"
 #include "libmatch/energy/internal/step_terms.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/inline_openmp_regions.h"
 #include "libmatch/util/parallel_for.h"
 
 namespace libmatch {
@@ -118,7 +119,10 @@ DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
   solver_options.num_threads = 1;
   solver_options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
-  ceres::Solve(solver_options, lm.problem(), &summary);
+  {
+    const InlineOpenMpRegions inline_regions;  // CHOLMOD's regions (inline_openmp_regions.h)
+    ceres::Solve(solver_options, lm.problem(), &summary);
+  }
   out.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
   out.message = summary.BriefReport();
   if (!summary.iterations.empty()) out.radius = summary.iterations.back().trust_region_radius;

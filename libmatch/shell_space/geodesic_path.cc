@@ -8,6 +8,7 @@
 #include "libmatch/init/rigid_alignment.h"
 #include "libmatch/shell_space/shell_pair_terms.h"
 #include "libmatch/util/error.h"
+#include "libmatch/util/inline_openmp_regions.h"
 #include "libmatch/util/parallel_for.h"
 
 namespace libmatch {
@@ -108,7 +109,10 @@ ShellPath ComputeShellGeodesic(const TriangleMesh& input, const Vertices& input_
   solver.num_threads = ResolveThreads(options.threads);
   solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
-  ceres::Solve(solver, &problem, &summary);
+  {
+    const InlineOpenMpRegions inline_regions;  // CHOLMOD's regions (inline_openmp_regions.h)
+    ceres::Solve(solver, &problem, &summary);
+  }
   path.iterations = static_cast<int>(summary.iterations.size()) - 1;
   path.converged = summary.termination_type == ceres::CONVERGENCE;
   path.solver_message = summary.message;

@@ -19,7 +19,15 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
                  const MatcherOptions& options)
-    : source_(source), target_(target), options_(options) {
+    : source_order_(options.reorder_meshes ? MeshReordering::Spatial(source)
+                                           : MeshReordering::Identity(source)),
+      target_order_(options.reorder_meshes ? MeshReordering::Spatial(target)
+                                           : MeshReordering::Identity(target)),
+      source_reordered_(options.reorder_meshes ? source_order_.Apply(source) : TriangleMesh()),
+      target_reordered_(options.reorder_meshes ? target_order_.Apply(target) : TriangleMesh()),
+      source_(options.reorder_meshes ? source_reordered_ : source),
+      target_(options.reorder_meshes ? target_reordered_ : target),
+      options_(options) {
   if (!options_.unit_area) {
     // Partial matching (paper §6.2): no rescaling, so the weights absorb the areas instead.
     alpha_scale_source_ = 1.0 / source_.total_area();
@@ -45,13 +53,14 @@ Matcher::~Matcher() = default;
 void Matcher::Initialize(const SurfaceMap& P, const SurfaceMap& Q) {
   P.Check(target_.num_faces());
   state_ = MatchState();
-  state_.P = P;
-  state_.Y = P.Apply(target_.V(), target_.F());
+  state_.P = MapToReordered(P, source_order_, target_order_);
+  state_.Y = state_.P.Apply(target_.V(), target_.F());
   if (bijective()) {
     Q.Check(source_.num_faces());
-    state_.Q = Q;
-    state_.Ytilde = Q.Apply(source_.V(), source_.F());
+    state_.Q = MapToReordered(Q, target_order_, source_order_);
+    state_.Ytilde = state_.Q.Apply(source_.V(), source_.F());
   }
+  Publish();
 }
 
 void Matcher::Restore(const MatchState& state) {
@@ -60,14 +69,34 @@ void Matcher::Restore(const MatchState& state) {
        (state.Ytilde.rows() != target_.num_vertices() || state.Q.size() != target_.num_vertices())))
     throw InputError("checkpoint does not match the meshes of this run");
   state_ = state;
+  state_.Y = source_order_.RowsToReordered(state.Y);
+  state_.P = MapToReordered(state.P, source_order_, target_order_);
+  if (bijective()) {
+    state_.Ytilde = target_order_.RowsToReordered(state.Ytilde);
+    state_.Q = MapToReordered(state.Q, target_order_, source_order_);
+  }
+  Publish();
+}
+
+void Matcher::Publish() {
+  const MatchState& s = state_;
+  published_ = s;
+  published_.Y = source_order_.RowsToOriginal(s.Y);
+  published_.P = MapToOriginal(s.P, source_order_, target_order_);
+  if (bijective()) {
+    published_.Ytilde = target_order_.RowsToOriginal(s.Ytilde);
+    published_.Q = MapToOriginal(s.Q, target_order_, source_order_);
+  }
 }
 
 void Matcher::SetLandmarkAnchors(const std::vector<std::pair<int, int>>& pairs) {
-  for (const auto& [s, t] : pairs)
+  landmarks_.clear();
+  for (const auto& [s, t] : pairs) {
     if (s < 0 || s >= source_.num_vertices() || t < 0 || t >= target_.num_vertices())
       throw InputError("landmark anchor (" + std::to_string(s) + ", " + std::to_string(t) +
                        ") is outside the meshes");
-  landmarks_ = pairs;
+    landmarks_.emplace_back(source_order_.ReorderedVertex(s), target_order_.ReorderedVertex(t));
+  }
 }
 
 // One deformation step of Algorithm 1 on `rest`, the other mesh being `other`: anchors =
@@ -183,6 +212,7 @@ void Matcher::ProjectFinal() {
   const IterationRecord w = Weights(k);
   ProjectP(w.beta, w.gamma);
   if (bijective()) ProjectQ(w.beta, w.gamma);
+  Publish();
 }
 
 IterationRecord Matcher::Iterate() {
@@ -215,9 +245,11 @@ IterationRecord Matcher::Iterate() {
 
   rec.rejected = !all_steps_ok || !std::isfinite(rec.total);
   state_.failed_step_streak = rec.rejected ? state_.failed_step_streak + 1 : 0;
-  if (state_.failed_step_streak >= options_.max_failed_steps)
+  if (state_.failed_step_streak >= options_.max_failed_steps) {
+    Publish();
     throw SolveError("deformation step failed " + std::to_string(state_.failed_step_streak) +
                      " outer iterations in a row (last: " + rec.message + ")");
+  }
 
   // Stopping rule: relative decrease below tolerance for `patience` iterations, counted only once
   // the schedules have stopped moving the energy landscape.
@@ -236,6 +268,7 @@ IterationRecord Matcher::Iterate() {
     rec.diagnostics = diagnose_p_->Evaluate(state_.P);
     if (diagnose_q_) rec.diagnostics_reverse = diagnose_q_->Evaluate(state_.Q);
   }
+  Publish();
   return rec;
 }
 
@@ -258,7 +291,7 @@ void Matcher::Run(
     const std::function<void(const IterationRecord&, const MatchState&)>& on_iteration) {
   while (!Done()) {
     const IterationRecord rec = Iterate();
-    if (on_iteration) on_iteration(rec, state_);
+    if (on_iteration) on_iteration(rec, published_);
   }
 }
 

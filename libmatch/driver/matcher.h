@@ -22,6 +22,7 @@
 #include "libmatch/energy/deformation_step.h"
 #include "libmatch/energy/elastic_params.h"
 #include "libmatch/eval/map_diagnostics.h"
+#include "libmatch/mesh/reorder.h"
 #include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
 
@@ -56,6 +57,10 @@ struct MatcherOptions {
   int diagnostics_interval = 5;
   // Weight of the soft landmark anchors (SetLandmarkAnchors); 0 = off. Scaled like β.
   double landmark_weight = 0;
+  // Work on spatially renumbered copies of both meshes (MeshReordering::Spatial, for cache
+  // locality of the deformation steps); everything the matcher takes and gives (maps, Y, Ỹ,
+  // landmarks, MatchState) stays in the callers' numbering. false: work on the meshes as given.
+  bool reorder_meshes = true;
 };
 
 // Everything that determines the rest of a run: saving and restoring it resumes exactly.
@@ -92,7 +97,8 @@ struct IterationRecord {
 
 class Matcher {
  public:
-  // source, target: meshes in working units (they must outlive the matcher).
+  // source, target: meshes in working units (they must outlive the matcher). Every vertex and
+  // face id going in or out is in their numbering (see MatcherOptions::reorder_meshes).
   Matcher(const TriangleMesh& source, const TriangleMesh& target, const MatcherOptions& options);
   ~Matcher();
 
@@ -118,7 +124,7 @@ class Matcher {
   // iteration's projection steps, taken before its deformation steps).
   void ProjectFinal();
 
-  const MatchState& state() const { return state_; }
+  const MatchState& state() const { return published_; }
   // Energies of the current state with the weights of iteration `iteration`, without solving.
   IterationRecord EvaluateCurrent() const;
 
@@ -136,7 +142,12 @@ class Matcher {
   int ProjectQ(double beta, double gamma);        // Q-step (bijective model)
   bool SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y,
                  double* radius, int* iterations, double* seconds, std::string* message);
+  void Publish();  // published_ ← state_ in the callers' numbering
 
+  // From here on, vertex and face ids are those of source_ and target_: the renumbered meshes
+  // (options.reorder_meshes) or the callers' own.
+  MeshReordering source_order_, target_order_;
+  TriangleMesh source_reordered_, target_reordered_;  // empty unless options.reorder_meshes
   const TriangleMesh& source_;
   const TriangleMesh& target_;
   MatcherOptions options_;
@@ -147,7 +158,8 @@ class Matcher {
   std::unique_ptr<DeformationSolver> backward_;  // Ỹ-steps (rest X̃), bijective model
   std::unique_ptr<MapDiagnosticsEvaluator> diagnose_p_, diagnose_q_;  // when diagnostics are on
   std::vector<std::pair<int, int>> landmarks_;  // soft anchors (source vertex, target vertex)
-  MatchState state_;
+  MatchState state_;                            // numbered as source_, target_
+  MatchState published_;                        // state_ numbered as the callers' meshes
   std::function<void(StepReport*)> step_observer_;
 };
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -232,6 +233,16 @@ TEST(Matcher, FoldPenaltyLeavesAMirroredMapAlone) {
   EXPECT_EQ(CheckOrientation(source, mirror, matcher.state().P).num_flipped, source.num_faces());
 }
 
+// The same point of `mesh`: the same face, or (a point on an edge or at a corner, which the
+// matcher's renumbered copy of the mesh may attribute to a neighbouring face) the same position.
+void ExpectSamePoint(const SurfacePoint& a, const SurfacePoint& b, const TriangleMesh& mesh,
+                     int row) {
+  if (a.face == b.face) return;
+  EXPECT_TRUE(a.bary.minCoeff() == 0 && b.bary.minCoeff() == 0) << "row " << row;
+  EXPECT_LT((a.Evaluate(mesh.V(), mesh.F()) - b.Evaluate(mesh.V(), mesh.F())).norm(), 1e-15)
+      << "row " << row;
+}
+
 TEST(Matcher, FinalProjectionProjectsTheFinalDeformedMeshes) {
   const UnitPair& pair = Pair();
   MatcherOptions c = TestConfig(MatchModel::kBijective);
@@ -257,11 +268,74 @@ TEST(Matcher, FinalProjectionProjectsTheFinalDeformedMeshes) {
       onto_source.Project(after.Ytilde, &pair.target.V(), beta, gamma, nullptr, 1, nullptr);
   int moved = 0;
   for (int i = 0; i < P.size(); ++i) {
-    EXPECT_EQ(after.P[i].face, P[i].face) << "row " << i;
+    ExpectSamePoint(after.P[i], P[i], pair.target, i);
     moved += after.P[i].face != before.P[i].face;
   }
-  for (int j = 0; j < Q.size(); ++j) EXPECT_EQ(after.Q[j].face, Q[j].face) << "row " << j;
+  for (int j = 0; j < Q.size(); ++j) ExpectSamePoint(after.Q[j], Q[j], pair.source, j);
   EXPECT_GT(moved, 0) << "the last deformation steps moved Y, so some rows change faces";
+}
+
+// The matcher works on spatially renumbered copies of the meshes (MatcherOptions::
+// reorder_meshes), which do not depend on the input numbering: the same pair numbered otherwise
+// gives bit for bit the same result, numbered as its input.
+TEST(Matcher, RenumberedInputGivesTheRenumberedResult) {
+  const UnitPair& pair = Pair();
+  MatcherOptions c = TestConfig(MatchModel::kBijective);
+  c.max_iterations = 3;
+  c.threads = c.solver.threads = 1;
+  c.landmark_weight = 100;
+  const SurfaceMap P0 = SmoothlyPerturbed(pair.gt, pair.target, 0.04);
+  const SurfaceMap Q0 = SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.04);
+  std::mt19937 rng(5);
+  const testing::ShuffledMesh source = testing::Shuffle(pair.source, rng);
+  const testing::ShuffledMesh target = testing::Shuffle(pair.target, rng);
+
+  Matcher a(pair.source, pair.target, c);
+  a.Initialize(P0, Q0);
+  const auto shuffled_id = [](const testing::ShuffledMesh& m, int v) {
+    return static_cast<int>(std::find(m.old_vertex.begin(), m.old_vertex.end(), v) -
+                            m.old_vertex.begin());
+  };
+  a.SetLandmarkAnchors({{10, 20}});
+  Matcher b(source.mesh, target.mesh, c);
+  b.Initialize(ShuffleMap(P0, source, target), ShuffleMap(Q0, target, source));
+  b.SetLandmarkAnchors({{shuffled_id(source, 10), shuffled_id(target, 20)}});
+  for (int k = 0; k < c.max_iterations; ++k) EXPECT_EQ(a.Iterate().total, b.Iterate().total);
+  const MatchState& x = a.state();
+  const MatchState& y = b.state();
+  EXPECT_EQ(y.Y, source.Rows(x.Y));
+  EXPECT_EQ(y.Ytilde, target.Rows(x.Ytilde));
+  const SurfaceMap P = ShuffleMap(x.P, source, target), Q = ShuffleMap(x.Q, target, source);
+  for (int i = 0; i < P.size(); ++i) {
+    EXPECT_EQ(y.P[i].face, P[i].face) << "row " << i;
+    EXPECT_EQ(y.P[i].bary, P[i].bary) << "row " << i;
+  }
+  for (int j = 0; j < Q.size(); ++j) {
+    EXPECT_EQ(y.Q[j].face, Q[j].face) << "row " << j;
+    EXPECT_EQ(y.Q[j].bary, Q[j].bary) << "row " << j;
+  }
+}
+
+// Without the renumbering the matcher sums the same terms in another order; truncated CG (≤ 10
+// iterations per LM step) amplifies that round-off to ≈ 1e-6 relative in the energies (measured
+// 5.6e-6 at most over these 3 iterations, Y within 3e-6).
+TEST(Matcher, RenumberingChangesOnlyRoundOff) {
+  const UnitPair& pair = Pair();
+  MatcherOptions c = TestConfig(MatchModel::kBijective);
+  c.max_iterations = 3;
+  const SurfaceMap P0 = SmoothlyPerturbed(pair.gt, pair.target, 0.04);
+  const SurfaceMap Q0 = SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.04);
+  Matcher a(pair.source, pair.target, c);
+  c.reorder_meshes = false;
+  Matcher b(pair.source, pair.target, c);
+  a.Initialize(P0, Q0);
+  b.Initialize(P0, Q0);
+  for (int k = 0; k < c.max_iterations; ++k) {
+    const double ea = a.Iterate().total, eb = b.Iterate().total;
+    EXPECT_NEAR(ea, eb, 5e-5 * eb) << "iteration " << k + 1;
+  }
+  EXPECT_LT((a.state().Y - b.state().Y).cwiseAbs().maxCoeff(), 5e-5);
+  EXPECT_LT((a.state().Ytilde - b.state().Ytilde).cwiseAbs().maxCoeff(), 5e-5);
 }
 
 TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {

@@ -3,9 +3,11 @@
 #include <sys/wait.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <numeric>
 
 namespace libmatch::testing {
 
@@ -48,6 +50,47 @@ Vertices RandomRigidMotion(const Vertices& V, std::mt19937& rng) {
   const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
   const Eigen::RowVector3d t(n(rng), n(rng), n(rng));
   return ((V * R.transpose()).rowwise() + t).eval();
+}
+
+ShuffledMesh Shuffle(const TriangleMesh& mesh, std::mt19937& rng) {
+  ShuffledMesh s;
+  s.old_vertex.resize(mesh.num_vertices());
+  std::iota(s.old_vertex.begin(), s.old_vertex.end(), 0);
+  std::shuffle(s.old_vertex.begin(), s.old_vertex.end(), rng);
+  s.old_face.resize(mesh.num_faces());
+  std::iota(s.old_face.begin(), s.old_face.end(), 0);
+  std::shuffle(s.old_face.begin(), s.old_face.end(), rng);
+  std::vector<int> new_vertex(mesh.num_vertices());
+  for (int i = 0; i < mesh.num_vertices(); ++i) new_vertex[s.old_vertex[i]] = i;
+  std::uniform_int_distribution<int> corner(0, 2);
+  Faces F(mesh.num_faces(), 3);
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    s.rotation.push_back(corner(rng));
+    for (int k = 0; k < 3; ++k)
+      F(f, k) = new_vertex[mesh.F()(s.old_face[f], (k + s.rotation[f]) % 3)];
+  }
+  s.mesh = TriangleMesh(s.Rows(mesh.V()), F);
+  return s;
+}
+
+Vertices ShuffledMesh::Rows(const Vertices& input) const {
+  Vertices out(input.rows(), 3);
+  for (int i = 0; i < input.rows(); ++i) out.row(i) = input.row(old_vertex[i]);
+  return out;
+}
+
+SurfacePoint ShuffledMesh::Point(const SurfacePoint& on_input) const {
+  SurfacePoint p;
+  p.face = static_cast<int>(std::find(old_face.begin(), old_face.end(), on_input.face) -
+                            old_face.begin());
+  for (int k = 0; k < 3; ++k) p.bary(k) = on_input.bary((k + rotation[p.face]) % 3);
+  return p;
+}
+
+SurfaceMap ShuffleMap(const SurfaceMap& map, const ShuffledMesh& rows, const ShuffledMesh& faces) {
+  std::vector<SurfacePoint> points;
+  for (int i = 0; i < map.size(); ++i) points.push_back(faces.Point(map[rows.old_vertex[i]]));
+  return SurfaceMap(points);
 }
 
 }  // namespace libmatch::testing

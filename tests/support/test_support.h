@@ -5,7 +5,9 @@
 
 #include <random>
 #include <string>
+#include <vector>
 
+#include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
 
 namespace libmatch::testing {
@@ -26,6 +28,20 @@ ProgramResult RunProgram(const std::string& program, const std::string& args);
 
 // Positions of `mesh` moved by a random rotation + translation (for invariance tests).
 Vertices RandomRigidMotion(const Vertices& V, std::mt19937& rng);
+
+// A mesh with its vertices and faces renumbered at random and each face's corners rotated at
+// random (the same surface), for tests that a result does not depend on the numbering.
+struct ShuffledMesh {
+  TriangleMesh mesh;
+  std::vector<int> old_vertex;  // shuffled vertex i is input vertex old_vertex[i]
+  std::vector<int> old_face;    // shuffled face f is input face old_face[f], whose corner
+  std::vector<int> rotation;    // (k + rotation[f]) % 3 is corner k of shuffled face f
+  Vertices Rows(const Vertices& input) const;              // #V×3 per-vertex rows, shuffled
+  SurfacePoint Point(const SurfacePoint& on_input) const;  // the same point, on the shuffled mesh
+};
+ShuffledMesh Shuffle(const TriangleMesh& mesh, std::mt19937& rng);
+// `map` (rows on the vertices of `rows`' input, points on `faces`' input) in the shuffled ids.
+SurfaceMap ShuffleMap(const SurfaceMap& map, const ShuffledMesh& rows, const ShuffledMesh& faces);
 
 }  // namespace libmatch::testing
 

@@ -23,7 +23,14 @@ std::uint64_t SpreadBits(std::uint64_t x) {
   return x;
 }
 
-// Morton codes of the rows of V in their bounding cube: #V.
+std::vector<int> Inverse(const std::vector<int>& permutation) {
+  std::vector<int> inverse(permutation.size());
+  for (size_t i = 0; i < permutation.size(); ++i) inverse[permutation[i]] = static_cast<int>(i);
+  return inverse;
+}
+
+}  // namespace
+
 std::vector<std::uint64_t> MortonCodes(const Vertices& V) {
   std::vector<std::uint64_t> codes(V.rows());
   if (V.rows() == 0) return codes;
@@ -41,14 +48,6 @@ std::vector<std::uint64_t> MortonCodes(const Vertices& V) {
   }
   return codes;
 }
-
-std::vector<int> Inverse(const std::vector<int>& permutation) {
-  std::vector<int> inverse(permutation.size());
-  for (size_t i = 0; i < permutation.size(); ++i) inverse[permutation[i]] = static_cast<int>(i);
-  return inverse;
-}
-
-}  // namespace
 
 MeshReordering MeshReordering::Identity(const TriangleMesh& mesh) {
   MeshReordering r;

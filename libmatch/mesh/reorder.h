@@ -13,12 +13,17 @@
 // included. Vertices at exactly the same position are the one exception (ordered by input id).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
 
 namespace libmatch {
+
+// Morton (Z-order) codes of the rows of V (#V×3) in their bounding cube, 21 bits per axis: #V.
+// Sorting by them puts points that are close in space close in the order.
+std::vector<std::uint64_t> MortonCodes(const Vertices& V);
 
 class MeshReordering {
  public:

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <string>
 #include <vector>
 
+#include "libmatch/mesh/reorder.h"
 #include "libmatch/projection/internal/face_tree.h"
 #include "libmatch/projection/internal/joint_mesh.h"
 #include "libmatch/util/error.h"
@@ -95,30 +97,9 @@ void CheckPrevious(const SurfaceMap* previous, int rows, int num_faces) {
 // consecutive rows then walk nearby parts of the tree, which keeps it in cache. Only the order of
 // work changes, never a result.
 std::vector<int> SpatialOrder(const Vertices& X) {
-  const int rows = static_cast<int>(X.rows());
-  std::vector<int> order(rows);
-  for (int i = 0; i < rows; ++i) order[i] = i;
-  if (rows < 2) return order;
-  const Eigen::RowVector3d lo = X.colwise().minCoeff(), hi = X.colwise().maxCoeff();
-  const Eigen::RowVector3d extent = (hi - lo).cwiseMax(1e-300);
-  const auto spread = [](uint64_t v) {  // 21 bits → every third bit of 63
-    v &= 0x1fffff;
-    v = (v | v << 32) & 0x1f00000000ffffULL;
-    v = (v | v << 16) & 0x1f0000ff0000ffULL;
-    v = (v | v << 8) & 0x100f00f00f00f00fULL;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-    v = (v | v << 2) & 0x1249249249249249ULL;
-    return v;
-  };
-  std::vector<uint64_t> code(rows);
-  for (int i = 0; i < rows; ++i) {
-    uint64_t c = 0;
-    for (int k = 0; k < 3; ++k) {
-      const double t = std::clamp((X(i, k) - lo(k)) / extent(k), 0.0, 1.0);
-      c |= spread(static_cast<uint64_t>(t * 2097151.0)) << k;
-    }
-    code[i] = c;
-  }
+  const std::vector<std::uint64_t> code = MortonCodes(X);
+  std::vector<int> order(X.rows());
+  std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(),
             [&](int a, int b) { return code[a] != code[b] ? code[a] < code[b] : a < b; });
   return order;

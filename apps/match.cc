@@ -12,6 +12,7 @@
 #include "libmatch/driver/match_pipeline.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parse.h"
+#include "libmatch/util/reuse_freed_memory.h"
 #include "libmatch/util/stop_signal.h"
 
 namespace {
@@ -49,6 +50,7 @@ void PrintUsage(std::FILE* out) {
 
 int main(int argc, char** argv) {
   using namespace libmatch;
+  ReuseFreedMemory();  // every step frees and rebuilds its Ceres problem
   std::string config_path, output;
   bool output_given = false;
   std::vector<std::string> overrides;

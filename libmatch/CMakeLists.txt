@@ -52,7 +52,7 @@ foreach(layer ${LIBMATCH_LAYERS})
   list(APPEND LIBMATCH_LAYER_TARGETS ${target})
   set(lower_layer ${target})
 endforeach()
-# The LM solver looks up the OpenMP runtime CHOLMOD loaded (energy/deformation_solver.cc).
+# util/inline_openmp_regions.cc looks up the OpenMP runtime CHOLMOD loaded (dlsym).
 target_link_libraries(libmatch_core PRIVATE ${CMAKE_DL_LIBS})
 # Only the driver reads YAML.
 target_link_libraries(libmatch_driver PRIVATE yaml-cpp)

@@ -178,8 +178,8 @@ TEST(DeformationStep, LevenbergMarquardtIsBitIdenticalForAnyThreadCount) {
 }
 
 TEST(DeformationStep, CholeskyStepRestoresTheOpenMpSetting) {
-  // The sparse Cholesky path runs CHOLMOD's OpenMP regions inline (deformation_solver.cc) and must
-  // leave the caller's max-active-levels as it was.
+  // The sparse Cholesky path runs CHOLMOD's OpenMP regions inline (inline_openmp_regions.h) and
+  // must leave the caller's max-active-levels as it was.
   using Setter = void (*)(int);
   using Getter = int (*)();
   const auto set = reinterpret_cast<Setter>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));

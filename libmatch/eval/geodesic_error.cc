@@ -104,21 +104,41 @@ struct LocalContext {
 };
 
 // Exact distances from the group's point g to the pairs `candidates` of the group, on the patch
-// of faces that meet the Euclidean ball B(g, radius) and are connected to g's face through such
-// faces (grown face by face through shared vertices). A geodesic of length ≤ R stays in B(g, R)
-// (Euclidean ≤ geodesic) and is a connected curve, so it crosses patch faces only: a patch
-// distance ≤ R is the exact distance. Writes those and returns the pairs written (others kept).
-int SolveOnBall(const LocalContext& ctx, const std::vector<int>& candidates,
-                const SurfacePoint& centre_point, const std::vector<SurfacePoint>& from,
-                double radius, Eigen::VectorXd& distances, std::vector<char>* resolved = nullptr) {
+// of faces that meet the region R(radius) and are connected to g's face through such faces
+// (grown face by face through shared vertices). For a few candidates p_k the region is the union
+// of the ellipsoids {x : |x − g| + |x − p_k| ≤ R}, otherwise the ball B(g, R), which holds them
+// all. Every point x of a curve of length ≤ R from g to p_k lies in its ellipsoid (Euclidean ≤
+// along the curve, on both sides of x), and the curve is connected, so it crosses patch faces
+// only: a patch distance ≤ R is the exact distance. The ellipsoid of a pair at distance ≈ R is
+// thin, so its patch has a fraction of the ball's faces. Writes those and returns the pairs
+// written (others kept). patch_distances (optional, #candidates): every candidate's distance on
+// the patch, ∞ when it is not on the patch; a path on the patch is a path on the mesh, so each is
+// an upper bound.
+int SolveOnPatch(const LocalContext& ctx, const std::vector<int>& candidates,
+                 const SurfacePoint& centre_point, const std::vector<SurfacePoint>& from,
+                 double radius, Eigen::VectorXd& distances, std::vector<char>* resolved = nullptr,
+                 std::vector<double>* patch_distances = nullptr,
+                 std::vector<char>* longer = nullptr) {
+  if (patch_distances)
+    patch_distances->assign(candidates.size(), std::numeric_limits<double>::infinity());
   const Vertices& V = ctx.mesh.V();
   const Faces& F = ctx.mesh.F();
   const Eigen::RowVector3d centre = centre_point.Evaluate(V, F);
-  // A face whose corners are all farther than R + its longest edge cannot meet the ball.
-  auto meets_ball = [&](int f) {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < 3; ++j) nearest = std::min(nearest, (V.row(F(f, j)) - centre).norm());
-    return nearest <= radius + ctx.longest_edge(f);
+  constexpr size_t kMaxEllipsoids = 8;
+  std::vector<Eigen::RowVector3d> foci;  // the p_k, or none: the ball
+  if (candidates.size() <= kMaxEllipsoids)
+    for (int k : candidates) foci.push_back(from[k].Evaluate(V, F));
+  // Every point of face f lies within its longest edge ℓ of each corner, so a face whose corners
+  // all have |v − g| + |v − p| > R + 2ℓ (ball: |v − g| > R + ℓ) cannot meet the region.
+  auto meets_region = [&](int f) {
+    const double slack = ctx.longest_edge(f);
+    double to_centre[3];
+    for (int j = 0; j < 3; ++j) to_centre[j] = (V.row(F(f, j)) - centre).norm();
+    if (foci.empty()) return std::min({to_centre[0], to_centre[1], to_centre[2]}) <= radius + slack;
+    for (const Eigen::RowVector3d& p : foci)
+      for (int j = 0; j < 3; ++j)
+        if (to_centre[j] + (V.row(F(f, j)) - p).norm() <= radius + 2 * slack) return true;
+    return false;
   };
   std::unordered_map<int, int> patch_of_face, patch_of_vertex;
   std::vector<int> faces{centre_point.face}, vertices;
@@ -130,7 +150,7 @@ int SolveOnBall(const LocalContext& ctx, const std::vector<int>& candidates,
       vertices.push_back(v);
       for (int k = ctx.vertex_faces.start[v]; k < ctx.vertex_faces.start[v + 1]; ++k) {
         const int f = ctx.vertex_faces.faces[k];
-        if (patch_of_face.count(f) || !meets_ball(f)) continue;
+        if (patch_of_face.count(f) || !meets_region(f)) continue;
         patch_of_face.emplace(f, static_cast<int>(faces.size()));
         faces.push_back(f);
       }
@@ -145,11 +165,11 @@ int SolveOnBall(const LocalContext& ctx, const std::vector<int>& candidates,
     q.face = patch_of_face.at(p.face);
     return q;
   };
-  std::vector<int> inside;
+  std::vector<int> inside;  // indices into candidates
   std::vector<SurfacePoint> queries;
-  for (int k : candidates)
-    if (patch_of_face.count(from[k].face))
-      inside.push_back(k), queries.push_back(on_patch(from[k]));
+  for (size_t c = 0; c < candidates.size(); ++c)
+    if (patch_of_face.count(from[candidates[c]].face))
+      inside.push_back(static_cast<int>(c)), queries.push_back(on_patch(from[candidates[c]]));
   if (queries.empty()) return 0;
   Eigen::VectorXd d;
   try {
@@ -159,49 +179,83 @@ int SolveOnBall(const LocalContext& ctx, const std::vector<int>& candidates,
     return 0;  // CGAL refused the patch (e.g. two fans touching at a vertex): keep the values
   }
   int written = 0;
-  for (size_t j = 0; j < inside.size(); ++j)
+  for (size_t j = 0; j < inside.size(); ++j) {
+    const int k = candidates[inside[j]];
+    if (patch_distances) (*patch_distances)[inside[j]] = d(j);
     if (d(j) <= radius) {
-      distances(inside[j]) = d(j), ++written;
-      if (resolved) (*resolved)[inside[j]] = 1;
+      distances(k) = d(j), ++written;
+      if (resolved) (*resolved)[k] = 1;
+    } else if (longer) {
+      (*longer)[k] = 1;  // the patch holds every curve of length ≤ R to it: the geodesic is longer
     }
+  }
   return written;
 }
 
 // Before any global solve: the pairs of a group that lie within max_radius (Euclidean) of its
-// point, solved on a ball twice as large as their largest Euclidean distance (plus the largest
-// edge at the point, so that pairs on the point's own face are covered). Marks them resolved.
+// point, in two exact rounds (SolveOnPatch) whose regions follow the distances, not the mesh
+// resolution (the cost of an exact solve grows faster than the patch's face count):
+//  1. R = kFirstRound × their largest Euclidean distance: geodesics on a smooth surface are
+//     rarely much longer than the chord, so this certifies most pairs on a thin patch;
+//  2. for the pairs left, R = their patch distance from round 1 (an upper bound of the geodesic,
+//     so the geodesic lies in the region and round 2 certifies it), or, for pairs round 1 did not
+//     reach, twice their Euclidean distance plus the longest edge at the point.
+// Both rounds are capped at max_radius. Marks the pairs written as resolved, and as `longer` the
+// pairs whose geodesic is proven longer than max_radius (no local pass can certify them).
+constexpr double kFirstRound = 1.25;
 int ResolveGroupLocally(const LocalContext& ctx, const std::vector<int>& group,
                         const std::vector<SurfacePoint>& from, const std::vector<SurfacePoint>& to,
-                        double max_radius, Eigen::VectorXd& distances,
-                        std::vector<char>& resolved) {
+                        double max_radius, Eigen::VectorXd& distances, std::vector<char>& resolved,
+                        std::vector<char>& longer) {
   const Vertices& V = ctx.mesh.V();
   const Faces& F = ctx.mesh.F();
-  const Eigen::RowVector3d centre = to[group.front()].Evaluate(V, F);
+  const SurfacePoint& point = to[group.front()];
+  const Eigen::RowVector3d centre = point.Evaluate(V, F);
+  const double edge = ctx.longest_edge(point.face);
   std::vector<int> candidates;
-  double largest = 0.0;
+  std::vector<double> chord;
   for (int k : group) {
     const double e = (from[k].Evaluate(V, F) - centre).norm();
-    if (e <= max_radius) candidates.push_back(k), largest = std::max(largest, e);
+    if (e <= max_radius)
+      candidates.push_back(k), chord.push_back(e);
+    else
+      longer[k] = 1;  // geodesic ≥ chord
   }
   if (candidates.empty()) return 0;
-  const double radius =
-      std::min(max_radius, 2.0 * largest + ctx.longest_edge(to[group.front()].face) + 1e-12);
-  return SolveOnBall(ctx, candidates, to[group.front()], from, radius, distances, &resolved);
+  const double largest = *std::max_element(chord.begin(), chord.end());
+  std::vector<double> upper;
+  int written = SolveOnPatch(ctx, candidates, point, from,
+                             std::min(max_radius, kFirstRound * largest + 1e-12), distances,
+                             &resolved, &upper);
+  std::vector<int> left;
+  double radius = 0.0;
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    if (resolved[candidates[c]]) continue;
+    left.push_back(candidates[c]);
+    radius = std::max(radius, std::isfinite(upper[c]) ? upper[c] : 2.0 * chord[c] + edge);
+  }
+  if (left.empty()) return written;
+  // Slack for round-off between the two patches' solves of the same geodesic.
+  radius = std::min(max_radius, radius * (1 + 1e-9) + 1e-12);
+  return written + SolveOnPatch(ctx, left, point, from, radius, distances, &resolved, nullptr,
+                                radius == max_radius ? &longer : nullptr);
 }
 
 // After the heat solve: exact distances for the pairs of one group whose heat distance is
-// ≤ max_radius, on the ball of radius R = min(max_radius, 1.5 × largest such distance).
+// ≤ max_radius and which ResolveGroupLocally did not prove longer, on the patch of
+// R = min(max_radius, 1.5 × largest such distance).
 int RefineGroupLocally(const LocalContext& ctx, const std::vector<int>& group,
                        const std::vector<SurfacePoint>& from, const std::vector<SurfacePoint>& to,
-                       double max_radius, Eigen::VectorXd& distances) {
+                       double max_radius, const std::vector<char>& longer,
+                       Eigen::VectorXd& distances) {
   std::vector<int> candidates;
   double largest = 0.0;
   for (int k : group)
-    if (distances(k) <= max_radius)
+    if (distances(k) <= max_radius && !longer[k])
       candidates.push_back(k), largest = std::max(largest, distances(k));
   if (candidates.empty()) return 0;
   const double radius = std::min(max_radius, 1.5 * largest + 1e-12);
-  return SolveOnBall(ctx, candidates, to[group.front()], from, radius, distances);
+  return SolveOnPatch(ctx, candidates, to[group.front()], from, radius, distances);
 }
 
 }  // namespace
@@ -283,11 +337,13 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
     std::optional<LocalContext> ctx;
     std::atomic<int> replaced{0};
     const double radius = options.local_exact_radius / normaliser;
+    std::vector<char> longer(from.size(), 0);
     if (options.local_exact_radius > 0.0) {
       ctx.emplace(target);
       std::vector<char> resolved(from.size(), 0);
       ParallelFor(static_cast<int>(groups.size()), options.threads, [&](int g) {
-        replaced += ResolveGroupLocally(*ctx, groups[g], from, to, radius, distances, resolved);
+        replaced +=
+            ResolveGroupLocally(*ctx, groups[g], from, to, radius, distances, resolved, longer);
       });
       heat_groups.clear();
       for (const std::vector<int>& group : groups) {
@@ -300,13 +356,15 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
     SolveAllGroups<HeatGeodesics>(target, heat_groups, from, to, options.threads, distances);
     if (ctx) {
       ParallelFor(static_cast<int>(heat_groups.size()), options.threads, [&](int g) {
-        replaced += RefineGroupLocally(*ctx, heat_groups[g], from, to, radius, distances);
+        replaced += RefineGroupLocally(*ctx, heat_groups[g], from, to, radius, longer, distances);
       });
       result.locally_exact_pairs = replaced;
     }
     // The heat method's deviation, on groups it solved.
     const int samples =
-        std::min<int>(options.deviation_samples, static_cast<int>(heat_groups.size()));
+        target.num_faces() > options.deviation_max_faces
+            ? 0
+            : std::min<int>(options.deviation_samples, static_cast<int>(heat_groups.size()));
     if (samples > 0) {
       HeatGeodesics heat(target);
       ExactGeodesics exact(target);
@@ -320,17 +378,19 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
       long field_count = 0;
       for (int s = 0; s < samples; ++s) {
         const auto& group = heat_groups[static_cast<size_t>(s) * heat_groups.size() / samples];
-        // The group's own pairs (reported values) against exact, then the raw heat field.
+        // The group's own pairs (reported values) against exact, then the raw heat field; one
+        // exact solve for both.
         std::vector<SurfacePoint> queries;
         for (int k : group) queries.push_back(from[k]);
-        const Eigen::VectorXd e_pairs = exact.Distances(to[group.front()], queries);
+        queries.insert(queries.end(), vertices.begin(), vertices.end());
+        const Eigen::VectorXd exact_all = exact.Distances(to[group.front()], queries);
+        const Eigen::VectorXd e = exact_all.tail(vertices.size());
         for (size_t j = 0; j < group.size(); ++j) {
-          const double diff = std::abs(distances(group[j]) - e_pairs(j)) * normaliser;
+          const double diff = std::abs(distances(group[j]) - exact_all(j)) * normaliser;
           sum += diff;
           dev.max_abs = std::max(dev.max_abs, diff);
           ++dev.sampled_pairs;
         }
-        const Eigen::VectorXd e = exact.Distances(to[group.front()], vertices);
         const Eigen::VectorXd h = heat.Distances(to[group.front()], vertices);
         for (int v = 0; v < e.size(); ++v) {
           const double diff = std::abs(h(v) - e(v)) * normaliser;

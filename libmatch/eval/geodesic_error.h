@@ -32,15 +32,19 @@ struct GeodesicErrorOptions {
   // When the heat method is used, this many distinct ground-truth points (evenly spread over the
   // list) are also solved exactly and the difference is reported. 0 disables the check.
   int deviation_samples = 8;
+  // ... but only on targets with at most this many faces: each sample is one exact solve on the
+  // whole mesh (≈ 2 s at 10K faces, many minutes and > 4 GB at 160K).
+  int deviation_max_faces = 50000;
   double curve_max = 0.25;  // cumulative curve on [0, curve_max] (normalised geodesic units)
   int curve_samples = 101;
   // Worker threads for the geodesic solves (each holds its own copy of the solver); 0 = all cores.
   int threads = 1;
-  // Heat method only: pairs whose distance is at most this (normalised units) are recomputed
-  // exactly on the patch of target faces that can hold their geodesic (faces within that
-  // Euclidean distance of the ground-truth point). The patch result is exact when it is ≤ the
-  // patch radius (a shorter geodesic cannot leave the ball), so these pairs carry no heat error;
-  // the others keep the heat value. 0 disables. Covers the small errors the curve is made of.
+  // Heat method only: pairs whose distance is at most this (normalised units) are computed
+  // exactly on a patch of target faces that can hold their geodesic (faces meeting the ellipsoid
+  // |x − g| + |x − p| ≤ R around the two points, R sized by their distance, not by the mesh
+  // resolution). The patch result is exact when it is ≤ R (a shorter geodesic cannot leave the
+  // ellipsoid), so these pairs carry no heat error; the others keep the heat value. 0 disables.
+  // Covers the small errors the curve is made of.
   double local_exact_radius = 0.1;
 };
 

@@ -195,7 +195,14 @@ std::string FormatEvaluation(const MapEvaluation& e) {
                     g.mean_symmetric);
       out << line;
     }
-    if (g.method_used == GeodesicMethod::kHeat) {
+    if (g.method_used == GeodesicMethod::kHeat && g.heat_deviation.sampled_sources == 0) {
+      std::snprintf(line, sizeof line,
+                    "  %d of %d distances recomputed exactly on local patches; heat not checked "
+                    "against exact (no sample)\n",
+                    g.locally_exact_pairs,
+                    static_cast<int>(g.errors.size() + g.symmetric_errors.size()));
+      out << line;
+    } else if (g.method_used == GeodesicMethod::kHeat) {
       std::snprintf(
           line, sizeof line,
           "  %d of %d distances recomputed exactly on local patches; check against exact on %d "

@@ -8,6 +8,7 @@
 #include "libmatch/eval/geodesic_error.h"
 #include "libmatch/eval/heat_geodesics.h"
 #include "libmatch/mesh/generators.h"
+#include "libmatch/projection/projector.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -173,6 +174,34 @@ TEST(GeodesicError, HeatWithLocalExactPatchesMatchesExactForSmallErrors) {
       "neighbour map on icosphere(3): raw heat max deviation %.2e, with local exact patches %.2e\n",
       raw_deviation, (refined.errors - exact.errors).cwiseAbs().maxCoeff());
   EXPECT_GT(raw_deviation, 1e-4);
+}
+
+TEST(GeodesicError, LocalExactPatchesAreExactForGeodesicsMuchLongerThanTheirChord) {
+  // Every vertex of a torus mapped to the opposite side of its tube: geodesic ≈ π r around the
+  // tube, chord 2r, so the first, thin patch (1.25 × chord) cannot hold the geodesic and the
+  // second round (sized by the first round's patch distance) must certify it.
+  const TriangleMesh torus = MakeTorus(24, 12);
+  Vertices opposite = torus.V();
+  for (int i = 0; i < torus.num_vertices(); ++i) {
+    Eigen::RowVector3d centre(torus.V()(i, 0), torus.V()(i, 1), 0.0);
+    centre *= 1.0 / centre.norm();  // the tube's centre circle has radius 1
+    opposite.row(i) = 2.0 * centre - torus.V().row(i);
+  }
+  const SurfaceMap P = ProjectOnce(opposite, torus.V(), torus.F());
+  const Eigen::VectorXi ids =
+      Eigen::VectorXi::LinSpaced(torus.num_vertices() / 6, 0, torus.num_vertices() - 6);
+  const GroundTruth gt = GroundTruthFromVertexPairs(ids, ids, torus.F());
+  GeodesicErrorOptions exact_options;
+  exact_options.method = GeodesicMethod::kExact;
+  GeodesicErrorOptions local_options;
+  local_options.method = GeodesicMethod::kHeat;
+  local_options.deviation_samples = 0;
+  local_options.local_exact_radius = 0.5;  // normalised; the geodesics are ≈ 0.3
+  const GeodesicErrorResult exact = ComputeGeodesicError(torus, P, gt, exact_options);
+  const GeodesicErrorResult local = ComputeGeodesicError(torus, P, gt, local_options);
+  EXPECT_GT(exact.stats.mean, 0.25);
+  EXPECT_EQ(local.locally_exact_pairs, gt.size());
+  EXPECT_LT((local.errors - exact.errors).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 }  // namespace

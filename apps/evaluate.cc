@@ -31,7 +31,8 @@ const char* kUsage =
     "usage: evaluate --source S --target T --map P --output DIR\n"
     "                [--gt-vts A.vts B.vts [--gt-sym B.sym.vts] | --gt-landmarks A.vts B.vts\n"
     "                 [--skip-landmarks K] | --gt-v2v FILE | --gt-map FILE] [--reverse-map Q]\n"
-    "                 [--geodesic auto|exact|heat] [--threads N] [--one-based] [--pictures]\n"
+    "                 [--geodesic auto|exact|heat] [--threads N] [--regions K] [--one-based]\n"
+    "                 [--pictures]\n"
     "  --map P           source -> target map: a libmatch surface map file, or a vertex map\n"
     "                    (one target vertex per line, 0-based; --one-based for 1-based files)\n"
     "  --gt-vts A B      FAUST_r ground truth: line k of A.vts <-> line k of B.vts (1-based ids);\n"
@@ -46,6 +47,8 @@ const char* kUsage =
     "                    exact is measured on a sample and printed) or auto (default: exact up to\n"
     "                    64 distinct ground-truth points)\n"
     "  --threads N       workers for the geodesic solves, 1 to 1024 (default: all cores)\n"
+    "  --regions K       split the source into K farthest-point regions and report the worst\n"
+    "                    region's mean geodesic error against the median (default 20; 0: off)\n"
     "  --pictures        also write DIR/texture.obj+.mtl+_texture.png, DIR/normals.ply and\n"
     "                    DIR/panel.png (target | source through the map)\n"
     "Exit code: 0 ok, 2 bad input, 3 a geodesic solver failed.\n";
@@ -58,6 +61,7 @@ int main(int argc, char** argv) {
   std::string gt_a, gt_b, gt_kind;
   std::string geodesic = "auto";
   int skip_landmarks = 0;
+  int regions = libmatch::EvaluationOptions{}.num_regions;
   int threads = std::max(1u, std::thread::hardware_concurrency());
   bool one_based = false, pictures = false;
   try {
@@ -96,6 +100,8 @@ int main(int argc, char** argv) {
         geodesic = value(i);
       else if (arg == "--threads")
         threads = ParseInt(value(i), "--threads", 1, kMaxThreads);
+      else if (arg == "--regions")
+        regions = ParseInt(value(i), "--regions", 0, std::numeric_limits<int>::max());
       else if (arg == "--one-based")
         one_based = true;
       else if (arg == "--pictures")
@@ -132,6 +138,7 @@ int main(int argc, char** argv) {
     EvaluationOptions options;
     options.geodesic.method = ParseGeodesicMethod(geodesic);
     options.geodesic.threads = threads;
+    options.num_regions = regions;
     const MapEvaluation e =
         EvaluateMap(source, target, P, gt ? &*gt : nullptr, Q ? &*Q : nullptr, options);
     WriteEvaluation(e, output);

@@ -2,9 +2,11 @@
 # Initial maps from HOT against the other initializers (nearest, orbifold, spectral) on FAUST_r,
 # TOSCA man<->woman and SHREC'07, through the programs (init-map + evaluate). One Markdown row per
 # pair and method: mean / median geodesic error of P, mean against the mirrored ground truth,
-# flipped mapped triangles, worst-region error (mean over the 10 % worst measured vertices),
+# flipped mapped triangles, mean over the 10 % worst measured vertices, worst of 20 source regions
+# (evaluate's region_error: mean error of the worst farthest-point region, and that / the median),
 # init-map wall time (both directions, file reading included).
-#   [METHODS="hot ..."] benchmarks/hot_init_report.sh [BUILD_DIR] [DATA_DIR] [faust|tosca|shrec ...]
+#   [METHODS="hot ..."] [FAUST_PAIRS="000-010 ..."] [SHREC_CLASSES="glasses ..."] \
+#     benchmarks/hot_init_report.sh [BUILD_DIR] [DATA_DIR] [faust|tosca|shrec ...]
 set -euo pipefail
 B=${1:-build}/bin
 DATA=${2:-../shared/data}
@@ -21,7 +23,7 @@ row() {  # name method src tgt init-args eval-args
   t0=$(date +%s.%N)
   if ! $B/init-map --source "$src" --target "$tgt" --method $margs $init_args \
         --output "$OUT/P.map" --reverse-output "$OUT/Q.map" > "$OUT/init.log" 2>&1; then
-    echo "| $name | $method | refused: $(tail -c 120 "$OUT/init.log" | tr '\n|' '  ') | | | | | |"
+    echo "| $name | $method | refused: $(tail -c 120 "$OUT/init.log" | tr '\n|' '  ') | | | | | | |"
     return
   fi
   t1=$(date +%s.%N)
@@ -29,26 +31,24 @@ row() {  # name method src tgt init-args eval-args
   $B/evaluate --source "$src" --target "$tgt" --map "$OUT/P.map" $eval_args --geodesic heat --threads 2 \
     --output "$OUT/ev" > /dev/null
   python3 - "$OUT/ev" "$name" "$method" "$(echo "$t1 - $t0" | bc)" <<'PY'
-import csv, json, sys
+import json, sys
 d, name, method, secs = sys.argv[1:]
 s = json.load(open(d + "/summary.json"))
-err = sorted((float(r["error"]) for r in csv.DictReader(open(d + "/geodesic_errors.csv"))), reverse=True)
-k = max(1, len(err) // 10)
-g = s["geodesic_error"]
+g, r = s["geodesic_error"], s["region_error"]
 mirr = g.get("mean_symmetric")
-print("| %s | %s | %.4f | %.4f | %s | %d | %.4f | %.1f |" % (
+print("| %s | %s | %.4f | %.4f | %s | %d | %.4f | %.4f (%.1f×) | %.1f |" % (
     name, method, g["mean"], g["median"], "%.4f" % mirr if mirr else "–", s["flipped_triangles"],
-    sum(err[:k]) / k, float(secs)))
+    r["worst_decile_mean"], r["worst_mean"], r["worst_ratio"], float(secs)))
 PY
 }
 
-echo "| pair | method | mean | median | mirrored | flips | worst 10 % | time [s] |"
-echo "|---|---|---|---|---|---|---|---|"
+echo "| pair | method | mean | median | mirrored | flips | worst 10 % | worst region (/ median) | time [s] |"
+echo "|---|---|---|---|---|---|---|---|---|"
 for set in $SETS; do
   case $set in
   faust)
     D=$DATA/faust_r
-    for p in 000-010 000-001 000-004 010-020 001-011; do
+    for p in ${FAUST_PAIRS:-000-010 000-001 000-004 010-020 001-011}; do
       a=tr_reg_${p%-*}; b=tr_reg_${p#*-}
       for m in ${METHODS:-nearest orbifold spectral hot}; do
         row "FAUST $p" $m $D/off/$a.off $D/off/$b.off \
@@ -68,8 +68,12 @@ for set in $SETS; do
     done < $D/test_pairs.txt ;;
   shrec)
     D=$DATA/shrec07
-    for c in "glasses 41 42 5" "airplane 61 62 5" "teddy 161 162 9" "plier 201 202 4"; do
-      set -- $c
+    for c in ${SHREC_CLASSES:-glasses airplane teddy plier}; do
+      case $c in
+        glasses) set -- glasses 41 42 5 ;; airplane) set -- airplane 61 62 5 ;;
+        teddy) set -- teddy 161 162 9 ;; plier) set -- plier 201 202 4 ;;
+        *) echo "unknown SHREC'07 class $c" >&2; exit 2 ;;
+      esac
       lines=$(seq -s, 0 $(( $4 - 1 )))
       for m in ${METHODS:-nearest orbifold spectral-select hot}; do
         row "SHREC $1 $2→$3" $m $D/meshes/$2.off $D/meshes/$3.off \

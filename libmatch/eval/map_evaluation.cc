@@ -65,6 +65,9 @@ MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target
   e.target_faces = target.num_faces();
 
   if (gt) e.geodesic = ComputeGeodesicError(target, P, *gt, options.geodesic);
+  if (gt && options.num_regions > 0)
+    e.regions = SummarizeRegionErrors(FarthestPointRegions(source, options.num_regions),
+                                      e.geodesic->source_vertices, e.geodesic->errors);
 
   const Vertices Y = P.Apply(target.V(), target.F());
   e.conformal_per_face = ConformalDistortion(source.V(), Y, source.F(), options.degenerate_ratio);
@@ -112,6 +115,16 @@ std::string EvaluationSummaryJson(const MapEvaluation& e) {
           << ", \"field_max_abs\": " << Number(g.heat_deviation.field_max_abs) << "}";
     out << "\n  },\n";
   }
+  if (e.regions) {
+    const RegionErrors& r = *e.regions;
+    out << "  \"region_error\": {\"regions\": " << r.samples.size()
+        << ", \"measured\": " << r.measured_regions
+        << ", \"worst_mean\": " << Number(r.worst_region_mean)
+        << ", \"worst_ratio\": " << Number(r.worst_region_ratio) << ", \"worst_sample_vertex\": "
+        << (r.worst_region >= 0 ? std::to_string(r.samples[r.worst_region]) : "null")
+        << ", \"median\": " << Number(r.median)
+        << ", \"worst_decile_mean\": " << Number(r.worst_decile_mean) << "},\n";
+  }
   out << "  \"conformal_distortion\": " << StatsJson(e.conformal, "  ") << "\n  },\n";
   out << "  \"area_distortion\": " << StatsJson(e.area, "  ") << "\n  },\n";
   out << "  \"mean_curvature_error\": " << Number(e.mean_curvature_error) << ",\n";
@@ -140,6 +153,14 @@ void WriteEvaluation(const MapEvaluation& e, const std::string& dir) {
       rows += "\n";
     }
     WriteOutputFile((d / "geodesic_errors.csv").string(), rows);
+  }
+  if (e.regions) {
+    const RegionErrors& r = *e.regions;
+    std::string rows = "region,sample_vertex,pairs,mean_error\n";
+    for (size_t g = 0; g < r.samples.size(); ++g)
+      rows += std::to_string(g) + "," + std::to_string(r.samples[g]) + "," +
+              std::to_string(r.counts(g)) + "," + CsvNumber(r.means(g)) + "\n";
+    WriteOutputFile((d / "region_errors.csv").string(), rows);
   }
   WriteOutputFile((d / "conformal_distortion_curve.csv").string(), CurveCsv(e.conformal.curve));
   WriteOutputFile((d / "area_distortion_curve.csv").string(), CurveCsv(e.area.curve));
@@ -208,6 +229,15 @@ std::string FormatEvaluation(const MapEvaluation& e) {
           g.heat_deviation.field_max_abs);
       out << line;
     }
+  }
+  if (e.regions) {
+    const RegionErrors& r = *e.regions;
+    std::snprintf(line, sizeof line,
+                  "  worst region (of %d measured): mean %.4f = %.2f x median; worst 10 %% of "
+                  "pairs: mean %.4f\n",
+                  r.measured_regions, r.worst_region_mean, r.worst_region_ratio,
+                  r.worst_decile_mean);
+    out << line;
   }
   std::snprintf(line, sizeof line,
                 "conformal distortion: mean %.4f  median %.4f  (%d degenerate)\n", e.conformal.mean,

@@ -17,6 +17,7 @@
 #include "libmatch/eval/distortion.h"
 #include "libmatch/eval/error_statistics.h"
 #include "libmatch/eval/geodesic_error.h"
+#include "libmatch/eval/region_error.h"
 #include "libmatch/eval/ground_truth.h"
 #include "libmatch/eval/reversibility.h"
 #include "libmatch/mesh/surface_map.h"
@@ -34,12 +35,18 @@ struct EvaluationOptions {
   // keep their relative size, so area distortion and curvature compare them in common units
   // (both scaled by the target's area) instead of each at unit area.
   bool partial = false;
+  // Regions of the source for the worst-region geodesic error (region_error.h): this many
+  // farthest-point cells; 0 leaves the region measure out.
+  int num_regions = 20;
 };
 
 struct MapEvaluation {
   int source_vertices = 0, source_faces = 0, target_vertices = 0, target_faces = 0;
 
   std::optional<GeodesicErrorResult> geodesic;  // present when ground truth was given
+  // The geodesic errors per source region, the worst region against the median and the mean of the
+  // 10 % worst pairs: present with ground truth unless options.num_regions is 0.
+  std::optional<RegionErrors> regions;
 
   Eigen::VectorXd conformal_per_face;  // #F (source faces); +∞ for degenerate mapped triangles
   Eigen::VectorXd area_per_face;       // #F
@@ -63,7 +70,8 @@ MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target
                           const EvaluationOptions& options = {});
 
 // The summary as JSON text (keys: geodesic_error {mean, median, p90, max, auc, count,
-// mean_symmetric, method, heat_deviation}, conformal_distortion {mean, median, p90, max, auc,
+// mean_symmetric, method, heat_deviation}, region_error {regions, measured, worst_mean,
+// worst_ratio, worst_sample_vertex, median, worst_decile_mean}, conformal_distortion {mean, median, p90, max, auc,
 // infinite}, area_distortion {…}, mean_curvature_error, flipped_triangles, degenerate_triangles,
 // reversibility {target_round_trip, source_round_trip}, sizes). +∞ is written as null.
 std::string EvaluationSummaryJson(const MapEvaluation& evaluation);
@@ -72,6 +80,7 @@ std::string EvaluationSummaryJson(const MapEvaluation& evaluation);
 //   summary.json                      EvaluationSummaryJson
 //   geodesic_error_curve.csv          threshold,fraction          (with ground truth)
 //   geodesic_errors.csv               source_vertex,error[,symmetric_error]
+//   region_errors.csv                 region,sample_vertex,pairs,mean_error   (with regions)
 //   conformal_distortion_curve.csv    threshold,fraction
 //   area_distortion_curve.csv         threshold,fraction
 //   face_distortion.csv               face,conformal,area         (inf for degenerate)

@@ -27,12 +27,17 @@ TEST(EvaluateApp, IdentityMapWithVertexGroundTruthAndPictures) {
   const testing::ProgramResult r =
       RunEvaluate("--source " + dir + "/sphere.off --target " + dir + "/sphere.off --map " + dir +
                   "/identity.txt --gt-v2v " + dir + "/identity.txt --reverse-map " + dir +
-                  "/identity.txt --geodesic exact --threads 1 --pictures --output " + dir + "/out");
+                  "/identity.txt --geodesic exact --threads 1 --regions 5 --pictures --output " + dir +
+                  "/out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("geodesic error (exact, 162 pairs): mean 0.0000"), std::string::npos)
       << r.output;
+  EXPECT_NE(r.output.find("worst region (of 5 measured): mean 0.0000 = 1.00 x median"),
+            std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("flipped triangles:    0 of 320"), std::string::npos) << r.output;
-  for (const char* file : {"summary.json", "geodesic_error_curve.csv", "texture.obj", "texture.mtl",
+  for (const char* file : {"summary.json", "geodesic_error_curve.csv", "region_errors.csv",
+                           "texture.obj", "texture.mtl",
                            "texture_texture.png", "normals.ply", "panel.png"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/out/" + file)) << file;
 }

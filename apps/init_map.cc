@@ -21,7 +21,8 @@
 namespace {
 
 const char* kUsage =
-    "usage: init-map --source S --target T --method spectral|nearest|orbifold|hot|hot_or_spectral\n"
+    "usage: init-map --source S --target T\n"
+    "                --method spectral|nearest|orbifold|hot|hot_or_spectral|hot_zoomout\n"
     "                --output MAP"
     " [--reverse-output MAP2] [landmarks] [options]\n"
     "Computes an initial map source -> target (one surface point per source vertex) and, with\n"
@@ -68,6 +69,10 @@ const char* kUsage =
     "                              (default 0.2)\n"
     "  hot_or_spectral computes both (spectral with the options above) and keeps the pair of maps\n"
     "  with the smaller round-trip error |QPX~ - X~| + |PQX - X|\n"
+    "  hot_zoomout refines the HOT maps by ZoomOut (--zoomout K0:K1, --zoomout-step, the landmark\n"
+    "  guidance and --pin-landmarks as for spectral; the K0 x K0 start is read off HOT's maps)\n"
+    "  --hot-anchor W              hot_zoomout: ZoomOut also matches W x (HOT image position)\n"
+    "                              (default 30; 0: ZoomOut from HOT's map alone)\n"
     "Nearest options:\n"
     "  --alignment none|landmarks|icp|landmarks+icp   rigid alignment first (default icp)\n"
     "  --allow-reflection          let the alignment mirror the source\n"
@@ -85,6 +90,7 @@ int Run(int argc, char** argv) {
   OrbifoldType orbifold_type = OrbifoldType::k442;
   constexpr int kMaxBasis = 100000;  // eigenfunctions; far beyond any mesh this program can load
   TutteWeights hot_weights = TutteWeights::kMeanValue;
+  HotZoomOutOptions init_hot_zoomout;
   ProtrusionConeOptions protrusions;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -158,6 +164,8 @@ int Run(int argc, char** argv) {
       protrusions.min_prominence = ParseNumber(value(), "--protrusion-prominence", 0);
     else if (arg == "--protrusion-mismatch")
       protrusions.max_mismatch = ParseNumber(value(), "--protrusion-mismatch", 0);
+    else if (arg == "--hot-anchor")
+      init_hot_zoomout.anchor_weight = ParseNumber(value(), "--hot-anchor", 0);
     else if (arg == "--allow-reflection")
       nearest.icp.allow_reflection = true;
     else
@@ -194,10 +202,11 @@ int Run(int argc, char** argv) {
     throw InputError("method 'orbifold' needs " + std::to_string(num_cones) +
                      " landmark pairs (the cones; further pairs are ignored)");
 
-  if (method == "hot" && landmarks.size() < 3)
-    throw InputError(
-        "method 'hot' needs at least 3 landmark pairs (all of them become cones), got " +
-        std::to_string(landmarks.size()));
+  if ((init_method == InitMethod::kHot || init_method == InitMethod::kHotZoomOut) &&
+      landmarks.size() < 3)
+    throw InputError("method '" + method +
+                     "' needs at least 3 landmark pairs (all of them become cones), got " +
+                     std::to_string(landmarks.size()));
 
   InitOptions init;
   init.method = init_method;
@@ -208,6 +217,7 @@ int Run(int argc, char** argv) {
   init.hot.protrusion_cones = protrusions;
   init.hot.source_name = source_path;
   init.hot.target_name = target_path;
+  init.hot_zoomout = init_hot_zoomout;
   const auto t0 = std::chrono::steady_clock::now();
   InitialMaps maps;
   if (init.method == InitMethod::kNearest) {
@@ -231,9 +241,18 @@ int Run(int argc, char** argv) {
       std::printf("guidance %s: round trip %.6g%s\n", LandmarkGuidanceChoices()[c].name,
                   sel.round_trips[c], static_cast<int>(c) == sel.chosen ? " (chosen)" : "");
     maps = sel.maps;
-  } else if (init.method == InitMethod::kHot) {
+  } else if (init.method == InitMethod::kHot || init.method == InitMethod::kHotZoomOut) {
+    if (guidance == LandmarkGuidance::kSelect && init.method == InitMethod::kHotZoomOut)
+      throw InputError("--landmark-guidance select is for method spectral, not hot_zoomout");
+    if (guidance == LandmarkGuidance::kModerate)
+      init.spectral = DefaultGuidanceCandidates(spectral)[1];
+    if (guidance == LandmarkGuidance::kStrong)
+      init.spectral = DefaultGuidanceCandidates(spectral)[2];
     HotInitReport report;
-    maps = HotInitialMaps(source, target, landmarks, init.hot, &report);
+    maps = init.method == InitMethod::kHot
+               ? HotInitialMaps(source, target, landmarks, init.hot, &report)
+               : HotZoomOutInitialMaps(source, target, landmarks, init.hot, init.spectral,
+                                       init.hot_zoomout, &report);
     const ProtrusionMatch& p = report.protrusions;
     std::printf("hot: %d cones (%d protrusion tips matched of %d source / %d target candidates)\n",
                 report.num_cones, static_cast<int>(p.pairs.size()), p.source_tips, p.target_tips);

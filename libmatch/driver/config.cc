@@ -348,7 +348,9 @@ const std::vector<Field>& Fields() {
           "line), or built: nearest point after initial_map.align, spectral (functional map + "
           "ZoomOut, needs landmarks), orbifold (orbifold Tutte, 3 or 4 landmark cones, closed "
           "genus-0 meshes), hot (hyperbolic orbifold Tutte, every landmark a cone, at least 3, "
-          "closed genus-0 meshes), hot_or_spectral (both, keeping the smaller round-trip error)"),
+          "closed genus-0 meshes), hot_or_spectral (both, keeping the smaller round-trip error), "
+          "hot_zoomout (hot refined by ZoomOut from zoomout_start to zoomout_end, with the "
+          "spectral landmark guidance none, moderate or strong)"),
       TextField("initial_map.file", LIBMATCH_FIELD(initial_map.file),
                 "P for map_file or vertex_map"),
       TextField("initial_map.reverse_file", LIBMATCH_FIELD(initial_map.reverse_file),
@@ -404,6 +406,11 @@ const std::vector<Field>& Fields() {
       NumberField("initial_map.hot.protrusion_mismatch",
                   LIBMATCH_FIELD(initial_map.protrusion_cones.max_mismatch), 0, true,
                   "largest relative difference of two tips' landmark distances for a pair"),
+      NumberField("initial_map.hot.zoomout_anchor",
+                  LIBMATCH_FIELD(initial_map.hot_zoomout.anchor_weight), 0, false,
+                  "hot_zoomout: weight of each vertex's HOT image position in ZoomOut's "
+                  "point-to-point steps, keeping the refinement at HOT's layout (0: none; "
+                  "init-map --hot-anchor)"),
       NumberField("energy.alpha", LIBMATCH_FIELD(elastic.alpha), 0, false, "membrane weight"),
       NumberField("energy.eta", LIBMATCH_FIELD(elastic.eta), 0, false, "bending weight"),
       NumberField("energy.mu", LIBMATCH_FIELD(elastic.mu), 0, false, "Lamé coefficient mu"),

@@ -11,6 +11,7 @@
 #include "libmatch/energy/deformation_step.h"
 #include "libmatch/energy/elastic_params.h"
 #include "libmatch/eval/ground_truth_files.h"
+#include "libmatch/init/hot_zoomout.h"
 #include "libmatch/init/protrusion_cones.h"
 #include "libmatch/init/spectral_init.h"
 
@@ -24,7 +25,7 @@ struct InitialMapConfig {
   // orbifold:   orbifold Tutte embeddings with 3 or 4 landmark cones (genus-0 closed meshes).
   // hot:        hyperbolic orbifold Tutte embeddings, every landmark a cone (n >= 3; genus-0
   // closed). hot_or_spectral: hot and spectral, keeping the pair of maps with the smaller
-  // round-trip error.
+  // round-trip error. hot_zoomout: hot refined by ZoomOut (spectral.zoomout_* schedule).
   std::string method = "nearest";
   std::string file, reverse_file;
   bool one_based = false;
@@ -41,6 +42,8 @@ struct InitialMapConfig {
   std::string landmark_guidance = "none";
   // hot: extra cones at matched protrusion tips far from the landmarks (initial_map.hot.*).
   ProtrusionConeOptions protrusion_cones;
+  // hot_zoomout: weight of the anchor to HOT's image in ZoomOut (initial_map.hot.zoomout_anchor).
+  HotZoomOutOptions hot_zoomout;
 };
 
 // Coarse-to-fine matching (libmatch/multiscale): match on simplified meshes first, then prolong.

@@ -70,6 +70,7 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
   options.nearest.normalize_area = false;  // the driver has already normalised both meshes
   options.orbifold = ParseChoice(c.orbifold, "initial_map.orbifold", OrbifoldChoices());
   options.hot.protrusion_cones = c.protrusion_cones;
+  options.hot_zoomout = c.hot_zoomout;
   const LandmarkGuidance guidance_choice = ParseChoice(
       c.landmark_guidance, "initial_map.spectral.landmark_guidance", LandmarkGuidanceChoices());
   const std::vector<SpectralInitOptions> guided = DefaultGuidanceCandidates(c.spectral);
@@ -96,9 +97,14 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
     if (!selection.hot_refusal.empty()) guidance += "; hot refused: " + selection.hot_refusal;
     built = selection.maps;
   } else {
+    if (options.method == InitMethod::kHotZoomOut && guidance_choice == LandmarkGuidance::kSelect)
+      throw InputError(
+          "initial_map.spectral.landmark_guidance: select is for method spectral, not "
+          "hot_zoomout (none, moderate or strong)");
     if (guidance_choice == LandmarkGuidance::kModerate) options.spectral = guided[1];
     if (guidance_choice == LandmarkGuidance::kStrong) options.spectral = guided[2];
-    if (options.method == InitMethod::kSpectral && guidance_choice != LandmarkGuidance::kNone)
+    if ((options.method == InitMethod::kSpectral || options.method == InitMethod::kHotZoomOut) &&
+        guidance_choice != LandmarkGuidance::kNone)
       guidance = ", landmark guidance " + c.landmark_guidance;
     built = ComputeInitialMaps(source, target, landmarks, options);
   }

@@ -17,8 +17,8 @@
 #include "libmatch/eval/distortion.h"
 #include "libmatch/eval/error_statistics.h"
 #include "libmatch/eval/geodesic_error.h"
-#include "libmatch/eval/region_error.h"
 #include "libmatch/eval/ground_truth.h"
+#include "libmatch/eval/region_error.h"
 #include "libmatch/eval/reversibility.h"
 #include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
@@ -71,9 +71,10 @@ MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target
 
 // The summary as JSON text (keys: geodesic_error {mean, median, p90, max, auc, count,
 // mean_symmetric, method, heat_deviation}, region_error {regions, measured, worst_mean,
-// worst_ratio, worst_sample_vertex, median, worst_decile_mean}, conformal_distortion {mean, median, p90, max, auc,
-// infinite}, area_distortion {…}, mean_curvature_error, flipped_triangles, degenerate_triangles,
-// reversibility {target_round_trip, source_round_trip}, sizes). +∞ is written as null.
+// worst_ratio, worst_sample_vertex, median, worst_decile_mean}, conformal_distortion {mean, median,
+// p90, max, auc, infinite}, area_distortion {…}, mean_curvature_error, flipped_triangles,
+// degenerate_triangles, reversibility {target_round_trip, source_round_trip}, sizes). +∞ is written
+// as null.
 std::string EvaluationSummaryJson(const MapEvaluation& evaluation);
 
 // Writes into `dir` (created if missing), each file atomically (temporary name, then rename):

@@ -61,8 +61,7 @@ RegionErrors SummarizeRegionErrors(const SourceRegions& regions, const Eigen::Ve
       throw InputError("region errors: vertex " + std::to_string(v) + " outside the " +
                        std::to_string(regions.region.size()) + " partitioned vertices");
     if (!std::isfinite(errors(i)) || errors(i) < 0.0)
-      throw InputError("region errors: error " + std::to_string(i) +
-                       " is negative or not finite");
+      throw InputError("region errors: error " + std::to_string(i) + " is negative or not finite");
     const int region = regions.region(v);
     if (region < 0) continue;
     ++r.counts(region);
@@ -86,7 +85,8 @@ RegionErrors SummarizeRegionErrors(const SourceRegions& regions, const Eigen::Ve
   if (r.median > 0.0)
     r.worst_region_ratio = r.worst_region_mean / r.median;
   else
-    r.worst_region_ratio = r.worst_region_mean > 0.0 ? std::numeric_limits<double>::infinity() : 1.0;
+    r.worst_region_ratio =
+        r.worst_region_mean > 0.0 ? std::numeric_limits<double>::infinity() : 1.0;
   return r;
 }
 

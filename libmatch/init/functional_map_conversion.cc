@@ -118,4 +118,17 @@ Eigen::MatrixXd FunctionalMapFromVertexMap(const Eigen::VectorXi& T_BA, const La
   return B.eigenvectors.leftCols(k_B).transpose() * B.mass.asDiagonal() * pulled;
 }
 
+Eigen::MatrixXd FunctionalMapFromSurfaceMap(const SurfaceMap& map_BA, const Faces& F_A,
+                                            const LaplaceSpectrum& A, const LaplaceSpectrum& B,
+                                            int k_A, int k_B) {
+  if (map_BA.size() != B.eigenvectors.rows())
+    throw InputError("functional map from surface map: map has " + std::to_string(map_BA.size()) +
+                     " rows, mesh has " + std::to_string(B.eigenvectors.rows()) + " vertices");
+  if (k_A > A.size() || k_B > B.size())
+    throw InputError("functional map from surface map: requested size exceeds the spectra");
+  map_BA.Check(static_cast<int>(F_A.rows()), 1e-6);
+  const Eigen::MatrixXd pulled = map_BA.Apply(A.eigenvectors.leftCols(k_A).eval(), F_A);
+  return B.eigenvectors.leftCols(k_B).transpose() * B.mass.asDiagonal() * pulled;
+}
+
 }  // namespace libmatch

@@ -33,6 +33,12 @@ SurfaceMap RefineVertexMapToSurfacePoints(const Eigen::MatrixXd& C_AB, const Eig
 Eigen::MatrixXd FunctionalMapFromVertexMap(const Eigen::VectorXi& T_BA, const LaplaceSpectrum& A,
                                            const LaplaceSpectrum& B, int k_A, int k_B);
 
+// The same for a map to surface points (map_BA: one point of A per vertex of B, F_A #F_A×3): A's
+// basis functions are interpolated at each point.
+Eigen::MatrixXd FunctionalMapFromSurfaceMap(const SurfaceMap& map_BA, const Faces& F_A,
+                                            const LaplaceSpectrum& A, const LaplaceSpectrum& B,
+                                            int k_A, int k_B);
+
 // Closest point to q on the triangle (a, b, c) in any dimension (row vectors of one length):
 // barycentric weights (wa, wb, wc), non-negative and summing to 1.
 Eigen::Vector3d ClosestPointOnTriangleBarycentric(const Eigen::RowVectorXd& q,

@@ -9,6 +9,7 @@ const std::vector<Choice<InitMethod>>& InitMethodChoices() {
       {"orbifold", InitMethod::kOrbifold},
       {"hot", InitMethod::kHot},
       {"hot_or_spectral", InitMethod::kHotOrSpectral},
+      {"hot_zoomout", InitMethod::kHotZoomOut},
   };
   return choices;
 }

@@ -15,7 +15,7 @@ namespace libmatch {
 enum class LandmarkGuidance { kNone, kModerate, kStrong, kSelect };
 
 const std::vector<Choice<InitMethod>>&
-InitMethodChoices();  // nearest | spectral | orbifold | hot | hot_or_spectral
+InitMethodChoices();  // nearest | spectral | orbifold | hot | hot_or_spectral | hot_zoomout
 const std::vector<Choice<RigidAlignmentMethod>>&
 AlignmentChoices();  // none | icp | landmarks | landmarks+icp
 const std::vector<Choice<OrbifoldType>>& OrbifoldChoices();  // 442 | 2222

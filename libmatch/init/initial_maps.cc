@@ -56,6 +56,9 @@ InitialMaps ComputeInitialMaps(const TriangleMesh& source, const TriangleMesh& t
       return HotInitialMaps(source, target, landmarks, options.hot);
     case InitMethod::kHotOrSpectral:
       return SelectHotOrSpectral(source, target, landmarks, options).maps;
+    case InitMethod::kHotZoomOut:
+      return HotZoomOutInitialMaps(source, target, landmarks, options.hot, options.spectral,
+                                   options.hot_zoomout);
   }
   throw InputError("initial maps: invalid method");
 }

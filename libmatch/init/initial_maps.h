@@ -1,9 +1,10 @@
 // One entry point for every built-in initializer, selected by name (for the driver's config
-// `initial_map: {method: spectral|nearest|orbifold|hot, ...}` and for init-map).
+// `initial_map: {method: spectral|nearest|orbifold|hot|hot_zoomout, ...}` and for init-map).
 #pragma once
 
 #include <string>
 
+#include "libmatch/init/hot_zoomout.h"
 #include "libmatch/init/hyperbolic_orbifold.h"
 #include "libmatch/init/landmarks.h"
 #include "libmatch/init/nearest_init.h"
@@ -12,10 +13,10 @@
 
 namespace libmatch {
 
-enum class InitMethod { kSpectral, kNearest, kOrbifold, kHot, kHotOrSpectral };
+enum class InitMethod { kSpectral, kNearest, kOrbifold, kHot, kHotOrSpectral, kHotZoomOut };
 
-// "spectral", "nearest", "orbifold", "hot", "hot_or_spectral"; anything else throws InputError
-// listing the choices.
+// "spectral", "nearest", "orbifold", "hot", "hot_or_spectral", "hot_zoomout"; anything else
+// throws InputError listing the choices.
 InitMethod ParseInitMethod(const std::string& name);
 const char* InitMethodName(InitMethod method);
 
@@ -25,16 +26,19 @@ struct InitOptions {
   NearestInitOptions nearest;
   OrbifoldType orbifold = OrbifoldType::k442;
   HotInitOptions hot;
+  HotZoomOutOptions hot_zoomout;
 };
 
 // P (per source vertex) and Q (per target vertex) by the chosen method. Spectral needs ≥ 1
-// landmark pair, orbifold 3 or 4 (its cones), hot ≥ 3 (all are cones), nearest none unless its
-// alignment uses them. hot_or_spectral: both HOT and spectral maps (options.spectral), keeping the
-// pair with the smaller round-trip error ‖QPX̃ − X̃‖ + ‖PQX − X‖ (ComputeReversibility, a criterion
-// of the inputs only). HOT's P and Q are inverse to each other except where the embedding crushed a
-// part without a cone below round-off (then that part maps to the wrong place), so its round trip
-// measures exactly its typical failure. HOT is skipped (spectral kept) when it refuses the meshes
-// (not closed genus 0, or cones adjacent); `hot_refusal` says why.
+// landmark pair, orbifold 3 or 4 (its cones), hot and hot_zoomout ≥ 3 (all are cones), nearest
+// none unless its alignment uses them. hot_zoomout: HOT's maps refined by ZoomOut with
+// options.spectral's schedule, guidance and pins (HotZoomOutInitialMaps). hot_or_spectral: both HOT
+// and spectral maps (options.spectral), keeping the pair with the smaller round-trip error ‖QPX̃ −
+// X̃‖ + ‖PQX − X‖ (ComputeReversibility, a criterion of the inputs only). HOT's P and Q are inverse
+// to each other except where the embedding crushed a part without a cone below round-off (then that
+// part maps to the wrong place), so its round trip measures exactly its typical failure. HOT is
+// skipped (spectral kept) when it refuses the meshes (not closed genus 0, or cones adjacent);
+// `hot_refusal` says why.
 struct HotOrSpectralSelection {
   InitialMaps maps;
   bool chose_hot = false;

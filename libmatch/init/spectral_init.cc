@@ -66,10 +66,11 @@ Eigen::MatrixXd DistanceFeatures(const SpectralShape& shape, const std::vector<i
 }
 
 // The extra coordinates of guided ZoomOut for the map B → A (see SpectralInitOptions): distance
-// and/or position blocks side by side; empty when both weights are zero.
+// and/or position blocks side by side, then the caller's own (extra, may be null); empty when
+// there are none.
 void GuidanceFeatures(const SpectralShape& A, const SpectralShape& B, const LandmarkIds& ids,
-                      const SpectralInitOptions& o, Eigen::MatrixXd* features_A,
-                      Eigen::MatrixXd* features_B) {
+                      const SpectralInitOptions& o, const ZoomOutGuidance* extra,
+                      Eigen::MatrixXd* features_A, Eigen::MatrixXd* features_B) {
   std::vector<Eigen::MatrixXd> blocks_A, blocks_B;
   if (o.landmark_distance_weight > 0.0) {
     blocks_A.push_back(DistanceFeatures(A, ids.A, o));
@@ -81,6 +82,13 @@ void GuidanceFeatures(const SpectralShape& A, const SpectralShape& B, const Land
     const RigidTransform A_to_B = AlignByLandmarks(A.V, B.V, pairs);
     blocks_A.push_back(o.landmark_position_weight * A_to_B.Apply(A.V));
     blocks_B.push_back(o.landmark_position_weight * B.V);
+  }
+  if (extra && extra->features_A.cols() > 0) {
+    if (extra->features_A.rows() != A.V.rows() || extra->features_B.rows() != B.V.rows() ||
+        extra->features_B.cols() != extra->features_A.cols())
+      throw InputError("spectral init: extra ZoomOut features must be #V_A×m and #V_B×m");
+    blocks_A.push_back(extra->features_A);
+    blocks_B.push_back(extra->features_B);
   }
   auto join = [](const std::vector<Eigen::MatrixXd>& blocks, Eigen::Index rows) {
     Eigen::Index cols = 0;
@@ -123,6 +131,31 @@ Eigen::MatrixXd Descriptors(const LaplaceSpectrum& spectrum, const std::vector<i
   return D;
 }
 
+// ZoomOut from C0_AB with the options' guidance and pins (and the extra ones, if any), then the
+// conversion to points of A.
+SurfaceMap ZoomOutFrom(const SpectralShape& A, const SpectralShape& B, const Eigen::MatrixXd& C0_AB,
+                       const LandmarkIds& ids, const SpectralInitOptions& o,
+                       const ZoomOutGuidance* extra = nullptr) {
+  ZoomOutOptions zo;
+  zo.k_end = o.zoomout_end;
+  zo.step = o.zoomout_step;
+  ZoomOutGuidance guidance;
+  GuidanceFeatures(A, B, ids, o, extra, &guidance.features_A, &guidance.features_B);
+  if (o.pin_landmarks)
+    for (size_t l = 0; l < ids.A.size(); ++l) guidance.pinned.emplace_back(ids.A[l], ids.B[l]);
+  if (extra)
+    guidance.pinned.insert(guidance.pinned.end(), extra->pinned.begin(), extra->pinned.end());
+  const ZoomOutResult zoom = ZoomOut(C0_AB, A.spectrum, B.spectrum, zo, &A.neighbours, &guidance);
+  if (!o.refine_to_surface_points) return SurfaceMap::FromVertexMap(zoom.map_BA, A.F);
+  SurfaceMap map = RefineVertexMapToSurfacePoints(
+      zoom.C_AB, A.spectrum.eigenvectors.leftCols(o.zoomout_end),
+      B.spectrum.eigenvectors.leftCols(o.zoomout_end), A.F, zoom.map_BA);
+  // The refinement may slide a pinned vertex into a neighbouring triangle: put it back.
+  if (o.pin_landmarks)
+    for (size_t l = 0; l < ids.A.size(); ++l) map[ids.B[l]] = PointAtVertex(A.F, ids.A[l]);
+  return map;
+}
+
 // The map B → A from descriptors already prepared on both shapes; ids: the landmarks (guidance
 // and pinning when the options ask for them).
 SurfaceMap MapBA(const SpectralShape& A, const SpectralShape& B, const FunctionalMapInputs& in_A,
@@ -135,24 +168,7 @@ SurfaceMap MapBA(const SpectralShape& A, const SpectralShape& B, const Functiona
     if (o.refine_to_surface_points) return SurfaceMapFromFunctionalMap(C_AB, Phi_A, Phi_B, A.F);
     return SurfaceMap::FromVertexMap(VertexMapFromFunctionalMap(C_AB, Phi_A, Phi_B), A.F);
   }
-  const int k0 = o.zoomout_start;
-  ZoomOutOptions zo;
-  zo.k_end = o.zoomout_end;
-  zo.step = o.zoomout_step;
-  ZoomOutGuidance guidance;
-  GuidanceFeatures(A, B, ids, o, &guidance.features_A, &guidance.features_B);
-  if (o.pin_landmarks)
-    for (size_t l = 0; l < ids.A.size(); ++l) guidance.pinned.emplace_back(ids.A[l], ids.B[l]);
-  const ZoomOutResult zoom =
-      ZoomOut(C_AB.topLeftCorner(k0, k0), A.spectrum, B.spectrum, zo, &A.neighbours, &guidance);
-  if (!o.refine_to_surface_points) return SurfaceMap::FromVertexMap(zoom.map_BA, A.F);
-  SurfaceMap map = RefineVertexMapToSurfacePoints(
-      zoom.C_AB, A.spectrum.eigenvectors.leftCols(o.zoomout_end),
-      B.spectrum.eigenvectors.leftCols(o.zoomout_end), A.F, zoom.map_BA);
-  // The refinement may slide a pinned vertex into a neighbouring triangle: put it back.
-  if (o.pin_landmarks)
-    for (size_t l = 0; l < ids.A.size(); ++l) map[ids.B[l]] = PointAtVertex(A.F, ids.A[l]);
-  return map;
+  return ZoomOutFrom(A, B, C_AB.topLeftCorner(o.zoomout_start, o.zoomout_start), ids, o);
 }
 
 void CheckShapeSizes(const SpectralShape& A, const SpectralShape& B, const SpectralInitOptions& o) {
@@ -194,6 +210,18 @@ SurfaceMap SpectralMapBA(const SpectralShape& A, const SpectralShape& B,
   const FunctionalMapInputs in_B =
       PrepareFunctionalMapInputs(B.spectrum, Descriptors(B.spectrum, ids.B, options), k);
   return MapBA(A, B, in_A, in_B, ids, options);
+}
+
+SurfaceMap ZoomOutMapBA(const SpectralShape& A, const SpectralShape& B,
+                        const Eigen::MatrixXd& C0_AB, const LandmarkPairs& landmarks_AB,
+                        const SpectralInitOptions& options, const ZoomOutGuidance* extra) {
+  CheckOptions(options);
+  CheckLandmarks(landmarks_AB, static_cast<int>(A.spectrum.eigenvectors.rows()),
+                 static_cast<int>(B.spectrum.eigenvectors.rows()));
+  if (options.zoomout_end > std::min(A.spectrum.size(), B.spectrum.size()))
+    throw InputError("spectral init: spectra hold fewer than the " +
+                     std::to_string(options.zoomout_end) + " eigenpairs ZoomOut needs");
+  return ZoomOutFrom(A, B, C0_AB, SplitLandmarks(landmarks_AB), options, extra);
 }
 
 InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& target,

@@ -8,6 +8,7 @@
 #include "libmatch/init/functional_map.h"
 #include "libmatch/init/landmarks.h"
 #include "libmatch/init/laplace_spectrum.h"
+#include "libmatch/init/zoomout.h"
 #include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
 
@@ -95,5 +96,15 @@ SpectralShape PrepareSpectralShape(const TriangleMesh& mesh,
 SurfaceMap SpectralMapBA(const SpectralShape& A, const SpectralShape& B,
                          const LandmarkPairs& landmarks_AB,
                          const SpectralInitOptions& options = {});
+
+// The second half of SpectralMapBA for any starting functional map: ZoomOut from C0_AB (k0×k0,
+// k0 ≤ options.zoomout_end) to options.zoomout_end with the options' landmark guidance and pins,
+// then the surface-point refinement (or vertices, as the options say). Refines another
+// initializer's map once it is expressed as a functional map (FunctionalMapFromSurfaceMap).
+// extra: optional further ZoomOut features (appended after the options' ones) and pins.
+SurfaceMap ZoomOutMapBA(const SpectralShape& A, const SpectralShape& B,
+                        const Eigen::MatrixXd& C0_AB, const LandmarkPairs& landmarks_AB,
+                        const SpectralInitOptions& options = {},
+                        const ZoomOutGuidance* extra = nullptr);
 
 }  // namespace libmatch

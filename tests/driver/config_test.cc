@@ -216,6 +216,13 @@ TEST(Config, SpectralSizesAreChecked) {
                 .initial_map.landmark_guidance,
             "select");
   EXPECT_EQ(LoadMatchConfig(path, {"initial_map.method=hot"}).initial_map.method, "hot");
+  EXPECT_EQ(LoadMatchConfig(path, {"initial_map.method=hot_zoomout"}).initial_map.method,
+            "hot_zoomout");
+  EXPECT_NE(ErrorOf([&] {
+              LoadMatchConfig(path, {"initial_map.method=hot-zoomout"});
+            }).find("hot_zoomout"),
+            std::string::npos)
+      << "the error lists the choices";
 }
 
 // Every field the resolved config contains is documented in the reference text.

@@ -24,11 +24,10 @@ TEST(EvaluateApp, IdentityMapWithVertexGroundTruthAndPictures) {
   std::ofstream map(dir + "/identity.txt");
   for (int v = 0; v < sphere.num_vertices(); ++v) map << v << "\n";
   map.close();
-  const testing::ProgramResult r =
-      RunEvaluate("--source " + dir + "/sphere.off --target " + dir + "/sphere.off --map " + dir +
-                  "/identity.txt --gt-v2v " + dir + "/identity.txt --reverse-map " + dir +
-                  "/identity.txt --geodesic exact --threads 1 --regions 5 --pictures --output " + dir +
-                  "/out");
+  const testing::ProgramResult r = RunEvaluate(
+      "--source " + dir + "/sphere.off --target " + dir + "/sphere.off --map " + dir +
+      "/identity.txt --gt-v2v " + dir + "/identity.txt --reverse-map " + dir +
+      "/identity.txt --geodesic exact --threads 1 --regions 5 --pictures --output " + dir + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("geodesic error (exact, 162 pairs): mean 0.0000"), std::string::npos)
       << r.output;
@@ -36,9 +35,9 @@ TEST(EvaluateApp, IdentityMapWithVertexGroundTruthAndPictures) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("flipped triangles:    0 of 320"), std::string::npos) << r.output;
-  for (const char* file : {"summary.json", "geodesic_error_curve.csv", "region_errors.csv",
-                           "texture.obj", "texture.mtl",
-                           "texture_texture.png", "normals.ply", "panel.png"})
+  for (const char* file :
+       {"summary.json", "geodesic_error_curve.csv", "region_errors.csv", "texture.obj",
+        "texture.mtl", "texture_texture.png", "normals.ply", "panel.png"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/out/" + file)) << file;
 }
 

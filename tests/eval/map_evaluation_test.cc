@@ -181,9 +181,10 @@ TEST(WriteEvaluation, WritesSummaryAndCurvesWithoutTemporaries) {
   const std::string dir = testing::MakeTempDir("write_evaluation") + "/nested/out";
   WriteEvaluation(e, dir);
   const std::string summary = ReadText(dir + "/summary.json");
-  for (const char* key : {"\"geodesic_error\"", "\"mean\"", "\"median\"", "\"p90\"", "\"auc\"",
-                          "\"conformal_distortion\"", "\"area_distortion\"",
-                          "\"mean_curvature_error\"", "\"flipped_triangles\"", "\"reversibility\""})
+  for (const char* key :
+       {"\"geodesic_error\"", "\"mean\"", "\"median\"", "\"p90\"", "\"auc\"",
+        "\"conformal_distortion\"", "\"area_distortion\"", "\"mean_curvature_error\"",
+        "\"flipped_triangles\"", "\"reversibility\"", "\"region_error\"", "\"worst_ratio\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
   EXPECT_EQ(summary.find("nan"), std::string::npos);
   const std::string curve = ReadText(dir + "/geodesic_error_curve.csv");
@@ -194,7 +195,9 @@ TEST(WriteEvaluation, WritesSummaryAndCurvesWithoutTemporaries) {
     ++files;
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
   }
-  EXPECT_EQ(files, 6);
+  EXPECT_EQ(files, 7);  // with region_errors.csv
+  EXPECT_EQ(
+      ReadText(dir + "/region_errors.csv").rfind("region,sample_vertex,pairs,mean_error\n", 0), 0u);
 }
 
 TEST(WriteEvaluations, OneDirectoryPerLabelAndAComparisonTable) {

@@ -44,7 +44,8 @@ class InitMapApp : public ::testing::Test {
 TEST_F(InitMapApp, EveryMethodWritesReadableMapsInBothDirections) {
   for (const std::string method :
        {"spectral --fmap-size 20 --zoomout 10:40", "nearest", "orbifold", "hot",
-        "hot --no-protrusion-cones", "hot --protrusion-prominence 0.3 --protrusion-mismatch 0.1"}) {
+        "hot --no-protrusion-cones", "hot --protrusion-prominence 0.3 --protrusion-mismatch 0.1",
+        "hot_zoomout --fmap-size 20 --zoomout 10:40 --pin-landmarks"}) {
     const std::string out = dir_ + "/P.map", rev = dir_ + "/Q.map";
     std::remove(out.c_str());
     std::remove(rev.c_str());
@@ -114,6 +115,20 @@ TEST_F(InitMapApp, HotRefusesBadInputNamingTheFileOrLandmark) {
                         log);
   EXPECT_EQ(code, kExitBadInput);
   EXPECT_NE(err.find("at least 3"), std::string::npos) << err;
+  std::tie(code, err) = RunInitMapCapture("--source " + dir_ + "/s.off --target " + dir_ +
+                                              "/t.off --method hot_zoomout --landmarks " + dir_ +
+                                              "/two.txt --output " + out,
+                                          log);
+  EXPECT_EQ(code, kExitBadInput);
+  EXPECT_NE(err.find("'hot_zoomout' needs at least 3"), std::string::npos) << err;
+  std::tie(code, err) =
+      RunInitMapCapture("--source " + dir_ + "/s.off --target " + dir_ +
+                            "/t.off --method hot_zoomout --no-zoomout --landmarks " + dir_ +
+                            "/pairs.txt --output " + out,
+                        log);
+  EXPECT_EQ(code, kExitBadInput);
+  EXPECT_NE(err.find("ZoomOut is off"), std::string::npos) << err;
+  EXPECT_FALSE(std::ifstream(out)) << "no output after an error";
   // Landmark pair 2 moved onto a neighbour of landmark pair 0 on the target.
   const int a = pair_.landmarks.pairs[0].second;
   int neighbour = -1;

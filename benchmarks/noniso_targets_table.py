@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
-"""Markdown tables of benchmarks/noniso_targets.sh: per pair, then per class (SHREC'07: Σ curvature
-error, mean area, Σ flips, mean geodesic error; TOSCA: means), initial / elastic / harmonic.
-   noniso_targets_table.py OUT_DIR [CONFIG ...]   (configs default: elastic harmonic)"""
+"""Markdown tables of benchmarks/noniso_targets.sh: per pair, per SHREC'07 class (Σ curvature
+error, mean area, Σ flips, mean geodesic error) and TOSCA (per pair and the mean); every cell lists
+initial / CONFIG ... in the order given.
+   noniso_targets_table.py OUT_DIR [CONFIG ...]   (default: elastic harmonic; a CONFIG is a run
+   directory name under OUT_DIR/<pair>/, e.g. a symlink to another run of the same initial maps)"""
 import json
 import os
 import sys
 
 out = sys.argv[1]
 configs = sys.argv[2:] or ["elastic", "harmonic"]
+stages = ["initial"] + configs
 
 
 def measures(e):
@@ -15,53 +18,80 @@ def measures(e):
             "flips": e["flipped_triangles"], "area": e["area_distortion"]["mean"]}
 
 
-rows = {}  # pair -> {"initial": m, cfg: m, "s_" + cfg: seconds}
+rows = {}  # pair -> {stage: measures, "s": {config: seconds}}
 for pair in sorted(os.listdir(out)):
     for cfg in configs:
         path = os.path.join(out, pair, cfg, "summary.json")
         if not os.path.exists(path):
             continue
         s = json.load(open(path))
-        r = rows.setdefault(pair, {})
+        r = rows.setdefault(pair, {"s": {}})
         r.setdefault("initial", measures(s["evaluation"]["initial"]))
         r[cfg] = measures(s["evaluation"]["result"])
-        r["s_" + cfg] = s["seconds_total"]
-        r["it_" + cfg] = s["iterations"]
+        r["s"][cfg] = s["seconds_total"]
+complete = {p: r for p, r in rows.items() if all(c in r for c in configs)}
 
 
-def cells(r, key, fmt):
-    return " / ".join(fmt % r[c][key] if c in r else "–" for c in ["initial"] + configs)
+def joined(values, fmt):
+    return " / ".join(fmt % v for v in values)
 
 
-print("| pair | geodesic mean | Σ curvature (elastic ratio) | flipped | area mean | s |")
+def with_ratio(values, fmt):  # initial → a (ratio) / b (ratio) ...
+    return fmt % values[0] + " → " + " / ".join(
+        fmt % v + " (%.3f)" % (v / values[0]) for v in values[1:])
+
+
+print("Per pair (" + " / ".join(stages) + "):\n")
+print("| pair | geodesic mean | curvature error (ratio) | flipped | area mean | s |")
 print("|---|---|---|---|---|---|")
 for pair, r in rows.items():
-    ratio = " (%.3f)" % (r["elastic"]["curv"] / r["initial"]["curv"]) if "elastic" in r else ""
-    print("| %s | %s | %s%s | %s | %s | %s |" % (
-        pair, cells(r, "geo", "%.4f"), cells(r, "curv", "%.2f"), ratio, cells(r, "flips", "%d"),
-        cells(r, "area", "%.3f"), " / ".join("%.0f" % r["s_" + c] for c in configs if c in r)))
+    def per_run(key, fmt):
+        return " / ".join(fmt % r[c][key] if c in r else "–" for c in stages)
 
-print()
-print("| class (pairs) | Σ curvature: initial → elastic (ratio) / harmonic | area mean: initial / "
-      "elastic / harmonic | Σ flipped | geodesic mean |")
+    curv = "%.2f → " % r["initial"]["curv"] + " / ".join(
+        "%.2f (%.3f)" % (r[c]["curv"], r[c]["curv"] / r["initial"]["curv"]) if c in r else "–"
+        for c in configs)
+    print("| %s | %s | %s | %s | %s | %s |" % (
+        pair, per_run("geo", "%.4f"), curv, per_run("flips", "%d"), per_run("area", "%.3f"),
+        " / ".join("%.0f" % r["s"][c] if c in r else "–" for c in configs)))
+
+print("\nSHREC'07 (Σ over the pairs named; area and geodesic error are means over them):\n")
+print("| class (pairs) | Σ curvature error (ratio) | area mean | Σ flipped | geodesic mean |")
 print("|---|---|---|---|---|")
 classes = {}
 for pair, r in rows.items():
-    classes.setdefault(pair.split("-")[0] if not pair.startswith(("man", "woman")) else "tosca",
-                       []).append((pair, r))
+    if not pair.startswith(("man", "woman")):
+        classes.setdefault(pair.split("-")[0], []).append((pair, r))
 for cls, members in classes.items():
-    done = [r for _, r in members if all(c in r for c in configs)]
-    if not done:
-        continue
-    stages = ["initial"] + configs
-    tot = {c: {k: sum(r[c][k] for r in done) for k in ("geo", "curv", "flips", "area")}
-           for c in stages}
-    n = len(done)
-    names = ", ".join(p.split("-", 1)[1] for p, r in members if all(c in r for c in configs))
-    ratio = tot["elastic"]["curv"] / tot["initial"]["curv"] if "elastic" in tot else float("nan")
-    curv = "%.2f → %s (%.3f)" % (tot["initial"]["curv"], " / ".join(
-        "%.2f" % tot[c]["curv"] for c in configs), ratio)
+    # Σ over the pairs with every run; a class where none has every run: "–" for the runs missing
+    full = [(p, r) for p, r in members if all(c in r for c in configs)]
+    members = full or members
+    have = [c for c in stages if all(c in r for _, r in members)]
+    n = len(members)
+    tot = {c: {k: sum(r[c][k] for _, r in members) for k in ("geo", "curv", "flips", "area")}
+           for c in have}
+
+    def cell(key, fmt, scale=1.0):
+        return " / ".join(fmt % (tot[c][key] * scale) if c in tot else "–" for c in stages)
+
+    curv = "%.2f → " % tot["initial"]["curv"] + " / ".join(
+        "%.2f (%.3f)" % (tot[c]["curv"], tot[c]["curv"] / tot["initial"]["curv"]) if c in tot
+        else "–" for c in configs)
     print("| %s (%s) | %s | %s | %s | %s |" % (
-        cls, names, curv, " / ".join("%.3f" % (tot[c]["area"] / n) for c in stages),
-        " / ".join("%d" % tot[c]["flips"] for c in stages),
-        " / ".join("%.4f" % (tot[c]["geo"] / n) for c in stages)))
+        cls, ", ".join(p.split("-", 1)[1] for p, _ in members), curv, cell("area", "%.3f", 1 / n),
+        cell("flips", "%d"), cell("geo", "%.4f", 1 / n)))
+
+tosca = [(p, r) for p, r in complete.items() if p.startswith(("man", "woman"))]  # every run
+if tosca:
+    print("\nTOSCA man ↔ woman:\n")
+    print("| pair | geodesic mean (ratio) | flipped | curvature error | area mean |")
+    print("|---|---|---|---|---|")
+    mean = {c: {k: sum(r[c][k] for _, r in tosca) / len(tosca) for k in ("geo", "curv", "flips",
+                                                                          "area")}
+            for c in stages}
+    for pair, r in tosca + [("mean (%d pairs)" % len(tosca), mean)]:
+        print("| %s | %s | %s | %s | %s |" % (
+            pair, with_ratio([r[c]["geo"] for c in stages], "%.4f"),
+            joined([r[c]["flips"] for c in stages], "%.0f"),
+            joined([r[c]["curv"] for c in stages], "%.2f"),
+            joined([r[c]["area"] for c in stages], "%.3f")))

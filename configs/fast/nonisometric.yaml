@@ -23,7 +23,8 @@ energy:
   # bending term first straightens the crumpled initial deformed mesh and drags the map off the
   # features while beta is small; 0.0005 lowered curvature error, flips and area distortion on
   # TOSCA man<->woman and geodesic error, flips and area distortion on SHREC'07 glasses and airplane
-  # (BENCHMARKS.md, "Non-isometric pairs").
+  # (BENCHMARKS.md, "Non-isometric pairs"). From smooth HOT initial maps 0.002 is no better overall
+  # (SHREC'07 curvature error a little lower, TOSCA geodesic error higher; "Targets from HOT").
   eta: 0.0005
   mu: 1
   lambda: 1

@@ -8,6 +8,7 @@
 #include "libmatch/init/initial_maps.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/util/error.h"
+#include "test_support.h"
 
 namespace libmatch {
 namespace {
@@ -140,14 +141,7 @@ TEST(HyperbolicOrbifold, MapsLandmarksExactlyAndIsBijectiveUpToDiscretisation) {
 
 TEST(HyperbolicOrbifold, RefusesBadInputWithClearMessages) {
   const MatchingPair pair = testing::MakeEllipsoidPair(2, 2, 4);
-  auto message = [](auto&& f) {
-    try {
-      f();
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto message = [](auto&& f) { return testing::InputErrorMessage(f); };
   LandmarkPairs two;
   two.pairs = {pair.landmarks.pairs[0], pair.landmarks.pairs[1]};
   EXPECT_NE(message([&] { HotInitialMaps(pair.source, pair.target, two); }).find("at least 3"),

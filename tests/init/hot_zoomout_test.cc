@@ -10,6 +10,7 @@
 #include "libmatch/init/functional_map_conversion.h"
 #include "libmatch/init/initial_maps.h"
 #include "libmatch/util/error.h"
+#include "test_support.h"
 
 namespace libmatch {
 namespace {
@@ -97,14 +98,7 @@ TEST(HotZoomOut, IsSelectedByNameAndRefusesBadInput) {
   EXPECT_EQ(ParseInitMethod("hot_zoomout"), InitMethod::kHotZoomOut);
   EXPECT_STREQ(InitMethodName(InitMethod::kHotZoomOut), "hot_zoomout");
   const MatchingPair pair = testing::MakeEllipsoidPair(2, 2, 4);
-  auto message = [](auto&& f) {
-    try {
-      f();
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto message = [](auto&& f) { return testing::InputErrorMessage(f); };
   SpectralInitOptions off = SmallZoomOut();
   off.zoomout = false;
   EXPECT_NE(message([&] {

@@ -9,6 +9,7 @@
 
 #include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
+#include "libmatch/util/error.h"
 
 namespace libmatch::testing {
 
@@ -25,6 +26,17 @@ struct ProgramResult {
 };
 // Runs build/bin/PROGRAM with `args` (a shell word list) and captures its output.
 ProgramResult RunProgram(const std::string& program, const std::string& args);
+
+// The message of the InputError that f() throws, or "no error" (for tests of error texts).
+template <typename F>
+std::string InputErrorMessage(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
 
 // Positions of `mesh` moved by a random rotation + translation (for invariance tests).
 Vertices RandomRigidMotion(const Vertices& V, std::mt19937& rng);

@@ -469,6 +469,10 @@ const std::vector<Field>& Fields() {
                   "inner solver gradient tolerance"),
       NumberField("solver.function_tolerance", LIBMATCH_FIELD(solver.function_tolerance), 0, false,
                   "inner solver function tolerance"),
+      BoolField("solver.reorder_meshes", LIBMATCH_FIELD(reorder_meshes),
+                "solve on spatially renumbered meshes for cache locality (outputs keep the "
+                "input numbering; the result then does not depend on it); false: the meshes as "
+                "given, which reproduces runs of versions before the renumbering"),
       IntField("threads", LIBMATCH_FIELD(threads), 0, 1024, "worker threads, 0 = all cores"),
       TextField("output.directory", LIBMATCH_FIELD(output_directory),
                 "where results go, relative to the working directory (empty: out/<config name>; "

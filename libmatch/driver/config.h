@@ -86,6 +86,9 @@ struct MatchConfig {
   bool final_projection = false;
   int max_failed_steps = 5;  // consecutive rejected steps before the run is declared failed
   StepSolverOptions solver;
+  // Solve on spatially renumbered meshes (MatcherOptions::reorder_meshes); outputs are in the
+  // input numbering either way.
+  bool reorder_meshes = true;
   int threads = 0;               // 0 = all cores; used by projection and solver evaluation
   std::string output_directory;  // default: out/<config file stem>
   int checkpoint_interval = 25;  // outer iterations between checkpoints (0 = never)

@@ -161,6 +161,9 @@ TEST(Config, OverridesApplyAndAreChecked) {
   EXPECT_EQ(c.max_iterations, 7);
   EXPECT_EQ(c.model, MatchModel::kInjective);
   EXPECT_DOUBLE_EQ(c.beta(100), 5.0);
+  EXPECT_TRUE(c.reorder_meshes);
+  const MatchConfig as_given = LoadMatchConfig(path, {"solver.reorder_meshes=false"});
+  EXPECT_FALSE(as_given.reorder_meshes);
   EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"energy.etta=1"}); }).find("energy.etta"),
             std::string::npos);
   EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"noequals"}); }).find("key.path=value"),

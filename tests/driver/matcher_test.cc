@@ -315,6 +315,13 @@ TEST(MatchPipeline, ResumeRefusesALogItCannotRead) {
   }
 }
 
+TEST(MatchPipeline, ReorderMeshesReachesTheMatcher) {
+  MatchConfig c = TestAppConfig(MatchModel::kBijective);
+  EXPECT_TRUE(ToMatcherOptions(c).reorder_meshes);
+  c.reorder_meshes = false;  // solver.reorder_meshes: false
+  EXPECT_FALSE(ToMatcherOptions(c).reorder_meshes);
+}
+
 // The matcher works on spatially renumbered copies of the meshes (MatcherOptions::
 // reorder_meshes), which do not depend on the input numbering: the same pair numbered otherwise
 // gives bit for bit the same result, numbered as its input.

@@ -27,25 +27,25 @@
 #include "libmatch/mesh/generators.h"
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/util/command_line.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/inline_openmp_regions.h"
-#include "libmatch/util/parse.h"
 
 int main(int argc, char** argv) {
   using namespace libmatch;
   try {
     std::string mesh_path, out_path;
     double lift = 0.25;
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
+    for (CommandLine args(argc, argv); args.Next();) {
+      const std::string arg = args.arg();
       if (arg == "--help" || arg == "-h") {
         std::puts(
             "usage: deform-handles [MESH] [--lift H] [--out FILE]  (see the source for details)");
         return kExitOk;
-      } else if (arg == "--lift" && i + 1 < argc) {
-        lift = ParseNumber(argv[++i], "--lift");
-      } else if (arg == "--out" && i + 1 < argc) {
-        out_path = argv[++i];
+      } else if (arg == "--lift") {
+        lift = args.NumberValue();
+      } else if (arg == "--out") {
+        out_path = args.Value();
       } else if (!arg.empty() && arg[0] == '-') {
         throw InputError("unknown option " + arg);
       } else {

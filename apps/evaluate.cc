@@ -6,7 +6,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <optional>
 #include <string>
 #include <thread>
@@ -16,6 +15,7 @@
 #include "libmatch/eval/map_evaluation.h"
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/util/command_line.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parse.h"
 #include "libmatch/visual/normal_transfer.h"
@@ -65,43 +65,39 @@ int main(int argc, char** argv) {
   int threads = std::max(1u, std::thread::hardware_concurrency());
   bool one_based = false, pictures = false;
   try {
-    auto value = [&](int& i) -> std::string {
-      if (i + 1 >= argc) throw InputError(std::string("option ") + argv[i] + " needs a value");
-      return argv[++i];
-    };
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
+    for (CommandLine args(argc, argv); args.Next();) {
+      const std::string arg = args.arg();
       if (arg == "--help" || arg == "-h") {
         std::fputs(kUsage, stdout);
         return kExitOk;
       } else if (arg == "--source")
-        source_path = value(i);
+        source_path = args.Value();
       else if (arg == "--target")
-        target_path = value(i);
+        target_path = args.Value();
       else if (arg == "--map")
-        map_path = value(i);
+        map_path = args.Value();
       else if (arg == "--output")
-        output = value(i);
+        output = args.Value();
       else if (arg == "--reverse-map")
-        reverse_path = value(i);
+        reverse_path = args.Value();
       else if (arg == "--gt-v2v")
-        v2v_path = value(i), gt_kind = "v2v";
+        v2v_path = args.Value(), gt_kind = "v2v";
       else if (arg == "--gt-map")
-        v2v_path = value(i), gt_kind = "map";
+        v2v_path = args.Value(), gt_kind = "map";
       else if (arg == "--gt-vts" || arg == "--gt-landmarks") {
-        gt_a = value(i);
-        gt_b = value(i);
+        gt_a = args.Value();
+        gt_b = args.Value();
         gt_kind = arg == "--gt-vts" ? "vts" : "landmarks";
       } else if (arg == "--gt-sym")
-        sym_path = value(i);
+        sym_path = args.Value();
       else if (arg == "--skip-landmarks")
-        skip_landmarks = ParseInt(value(i), "--skip-landmarks", 0, std::numeric_limits<int>::max());
+        skip_landmarks = args.IntValue(0);
       else if (arg == "--geodesic")
-        geodesic = value(i);
+        geodesic = args.Value();
       else if (arg == "--threads")
-        threads = ParseInt(value(i), "--threads", 1, kMaxThreads);
+        threads = args.IntValue(1, kMaxThreads);
       else if (arg == "--regions")
-        regions = ParseInt(value(i), "--regions", 0, std::numeric_limits<int>::max());
+        regions = args.IntValue(0);
       else if (arg == "--one-based")
         one_based = true;
       else if (arg == "--pictures")

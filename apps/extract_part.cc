@@ -12,6 +12,7 @@
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/mesh/submesh.h"
+#include "libmatch/util/command_line.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parse.h"
 
@@ -37,35 +38,31 @@ int Run(int argc, char** argv) {
   int center = -1;
   double radius = -1;
   bool relative = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw InputError("option " + arg + " needs a value");
-      return argv[++i];
-    };
+  for (CommandLine args(argc, argv); args.Next();) {
+    const std::string arg = args.arg();
     if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
       return kExitOk;
     } else if (arg == "--mesh")
-      mesh_path = value();
+      mesh_path = args.Value();
     else if (arg == "--center")
-      center = ParseInt(value(), arg, 0);
+      center = args.IntValue(0);
     else if (arg == "--radius")
-      radius = ParseNumber(value(), arg);
+      radius = args.NumberValue();
     else if (arg == "--relative-radius")
       relative = true;
     else if (arg == "--output")
-      output = value();
+      output = args.Value();
     else if (arg == "--index-output")
-      index_output = value();
+      index_output = args.Value();
     else if (arg == "--map")
-      map_path = value();
+      map_path = args.Value();
     else if (arg == "--map-output")
-      map_output = value();
+      map_output = args.Value();
     else if (arg == "--map-target")
-      map_target = value();
+      map_target = args.Value();
     else if (arg == "--rotate")
-      rotate = value();
+      rotate = args.Value();
     else
       throw InputError("unknown argument '" + arg + "' (see extract-part --help)");
   }

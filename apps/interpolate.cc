@@ -9,9 +9,9 @@
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/shell_space/geodesic_path.h"
 #include "libmatch/util/atomic_file.h"
+#include "libmatch/util/command_line.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/json_writer.h"
-#include "libmatch/util/parse.h"
 #include "libmatch/visual/filmstrip.h"
 
 namespace {
@@ -49,41 +49,37 @@ int main(int argc, char** argv) {
     ShellPathOptions options;
     options.threads = 0;
     int pane_size = 256;
-    auto value = [&](int& i) -> std::string {
-      if (i + 1 >= argc) throw InputError(std::string("option ") + argv[i] + " needs a value");
-      return argv[++i];
-    };
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
+    for (CommandLine args(argc, argv); args.Next();) {
+      const std::string arg = args.arg();
       if (arg == "--help" || arg == "-h") {
         std::fputs(kUsage, stdout);
         return kExitOk;
       } else if (arg == "--source")
-        source_path = value(i);
+        source_path = args.Value();
       else if (arg == "--deformed")
-        deformed_path = value(i);
+        deformed_path = args.Value();
       else if (arg == "--output")
-        output = value(i);
+        output = args.Value();
       else if (arg == "--frames")
-        options.interior_frames = ParseInt(value(i), "--frames", 1, 998);
+        options.interior_frames = args.IntValue(1, 998);
       else if (arg == "--alpha")
-        options.elastic.alpha = ParseNumber(value(i), "--alpha", 0);
+        options.elastic.alpha = args.NumberValue(0);
       else if (arg == "--eta")
-        options.elastic.eta = ParseNumber(value(i), "--eta", 0);
+        options.elastic.eta = args.NumberValue(0);
       else if (arg == "--mu")
-        options.elastic.mu = ParseNumber(value(i), "--mu", 0);
+        options.elastic.mu = args.NumberValue(0);
       else if (arg == "--lambda")
-        options.elastic.lambda = ParseNumber(value(i), "--lambda", 0);
+        options.elastic.lambda = args.NumberValue(0);
       else if (arg == "--bending")
-        bending = value(i);
+        bending = args.Value();
       else if (arg == "--max-iterations")
-        options.max_iterations = ParseInt(value(i), "--max-iterations", 0);
+        options.max_iterations = args.IntValue(0);
       else if (arg == "--threads")
-        options.threads = ParseInt(value(i), "--threads", 0, kMaxThreads);
+        options.threads = args.IntValue(0, kMaxThreads);
       else if (arg == "--cg")
-        options.max_linear_iterations = ParseInt(value(i), "--cg", 0);
+        options.max_linear_iterations = args.IntValue(0);
       else if (arg == "--pane-size")
-        pane_size = ParseInt(value(i), "--pane-size", 16, kMaxPaneSide);
+        pane_size = args.IntValue(16, kMaxPaneSide);
       else if (arg == "--no-unit-area")
         options.unit_area = false;
       else

@@ -2,52 +2,46 @@
 // Regenerates the bundled example pair: the base mesh, deformed by ExampleDeformation
 // (libmatch/synthetic/deformed_pair.h) and remeshed isotropically, with its exact ground truth.
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/synthetic/deformed_pair.h"
+#include "libmatch/util/command_line.h"
 #include "libmatch/util/error.h"
-#include "libmatch/util/parse.h"
 
 int main(int argc, char** argv) {
   using namespace libmatch;
   std::string base = "data/example/spot.obj", out = "data/example";
   double edge = 0.0, source_edge = 0.0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::printf(
-          "usage: make-example [--base MESH] [--output DIR] [--edge L] [--source-edge L]\n"
-          "Writes DIR/spot_deformed.obj (the deformed, remeshed base), DIR/ground_truth.txt\n"
-          "(source -> target map) and DIR/ground_truth_reverse.txt. --edge: target edge length\n"
-          "(default: 1.15 x the base's mean edge length after deformation). --source-edge: also\n"
-          "remesh the source to this edge length, written as DIR/spot_remeshed.obj (the maps\n"
-          "then start there; e.g. large pairs for benchmarks).\n");
-      return kExitOk;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "make-example: %s needs a value\n", a.c_str());
-      return kExitBadInput;
-    }
-    if (a == "--base")
-      base = argv[++i];
-    else if (a == "--output")
-      out = argv[++i];
-    else if (a == "--edge" || a == "--source-edge") {
-      try {
-        (a == "--edge" ? edge : source_edge) = ParseNumber(argv[i + 1], a, 0);
-        ++i;
-      } catch (const InputError& e) {
-        std::fprintf(stderr, "make-example: %s\n", e.what());
-        return kExitBadInput;
+  try {
+    for (CommandLine args(argc, argv); args.Next();) {
+      const std::string a = args.arg();
+      if (a == "--help" || a == "-h") {
+        std::printf(
+            "usage: make-example [--base MESH] [--output DIR] [--edge L] [--source-edge L]\n"
+            "Writes DIR/spot_deformed.obj (the deformed, remeshed base), DIR/ground_truth.txt\n"
+            "(source -> target map) and DIR/ground_truth_reverse.txt. --edge: target edge length\n"
+            "(default: 1.15 x the base's mean edge length after deformation). --source-edge: also\n"
+            "remesh the source to this edge length, written as DIR/spot_remeshed.obj (the maps\n"
+            "then start there; e.g. large pairs for benchmarks).\n");
+        return kExitOk;
       }
-    } else {
-      std::fprintf(stderr, "make-example: unknown argument %s\n", a.c_str());
-      return kExitBadInput;
+      if (a == "--base")
+        base = args.Value();
+      else if (a == "--output")
+        out = args.Value();
+      else if (a == "--edge")
+        edge = args.NumberValue(0);
+      else if (a == "--source-edge")
+        source_edge = args.NumberValue(0);
+      else
+        throw InputError("unknown argument " + a);
     }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "make-example: %s\n", e.what());
+    return kExitBadInput;
   }
   try {
     const TriangleMesh mesh = LoadMesh(base).mesh;

@@ -10,6 +10,7 @@
 
 #include "libmatch/driver/config.h"
 #include "libmatch/driver/match_pipeline.h"
+#include "libmatch/util/command_line.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parse.h"
 #include "libmatch/util/reuse_freed_memory.h"
@@ -55,33 +56,31 @@ int main(int argc, char** argv) {
   bool output_given = false;
   std::vector<std::string> overrides;
   RunOptions options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&](const char* name) -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "match: %s needs a value\n", name);
-        std::exit(kExitBadInput);
+  try {
+    for (CommandLine args(argc, argv); args.Next();) {
+      const std::string arg = args.arg();
+      if (arg == "--help" || arg == "-h") {
+        PrintUsage(stdout);
+        return kExitOk;
+      } else if (arg == "--config") {
+        config_path = args.Value();
+      } else if (arg == "--set") {
+        overrides.push_back(args.Value());
+      } else if (arg == "--output") {
+        output = args.Value();
+        output_given = true;
+      } else if (arg == "--resume") {
+        options.resume = true;
+      } else if (arg == "--quiet") {
+        options.progress = nullptr;
+      } else {
+        std::fprintf(stderr, "match: unknown argument '%s' (see match --help)\n", arg.c_str());
+        return kExitBadInput;
       }
-      return argv[++i];
-    };
-    if (arg == "--help" || arg == "-h") {
-      PrintUsage(stdout);
-      return kExitOk;
-    } else if (arg == "--config") {
-      config_path = value("--config");
-    } else if (arg == "--set") {
-      overrides.push_back(value("--set"));
-    } else if (arg == "--output") {
-      output = value("--output");
-      output_given = true;
-    } else if (arg == "--resume") {
-      options.resume = true;
-    } else if (arg == "--quiet") {
-      options.progress = nullptr;
-    } else {
-      std::fprintf(stderr, "match: unknown argument '%s' (see match --help)\n", arg.c_str());
-      return kExitBadInput;
     }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "match: error: %s\n", e.what());
+    return kExitBadInput;
   }
   if (config_path.empty()) {
     std::fprintf(stderr, "match: --config FILE is required (see match --help)\n");

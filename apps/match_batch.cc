@@ -15,6 +15,7 @@
 #include "libmatch/driver/batch.h"
 #include "libmatch/driver/batch_manifest.h"
 #include "libmatch/driver/batch_results.h"
+#include "libmatch/util/command_line.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parse.h"
 #include "libmatch/util/stop_signal.h"
@@ -89,40 +90,36 @@ int main(int argc, char** argv) {
   BatchOptions options;
   options.match_program = DefaultMatchProgram(argv[0]);
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw InputError(arg + " needs a value");
-        return argv[++i];
-      };
+    for (CommandLine args(argc, argv); args.Next();) {
+      const std::string arg = args.arg();
       auto integer = [&](const std::string& text) { return ParseInt(text, arg, 0); };
       if (arg == "--help" || arg == "-h") {
         PrintUsage(stdout);
         return kExitOk;
       } else if (arg == "--manifest") {
-        manifest_path = value();
+        manifest_path = args.Value();
       } else if (arg == "--data-root") {
-        options.data_root = value();
+        options.data_root = args.Value();
       } else if (arg == "--output") {
-        output = value();
+        output = args.Value();
       } else if (arg == "--jobs") {
-        options.jobs = integer(value());
+        options.jobs = integer(args.Value());
         if (options.jobs < 1) throw InputError("--jobs must be ≥ 1");
       } else if (arg == "--shard") {
-        options.shard = ParseShard(value());
+        options.shard = ParseShard(args.Value());
       } else if (arg == "--only") {
-        for (const std::string& n : SplitCommas(value())) options.only.push_back(n);
+        for (const std::string& n : SplitCommas(args.Value())) options.only.push_back(n);
       } else if (arg == "--limit") {
-        options.limit = integer(value());
+        options.limit = integer(args.Value());
         if (options.limit < 0) throw InputError("--limit must be ≥ 0");
       } else if (arg == "--collect-only") {
         collect_only = true;
       } else if (arg == "--config") {
-        config_override = value();
+        config_override = args.Value();
       } else if (arg == "--set") {
-        options.overrides.push_back(value());
+        options.overrides.push_back(args.Value());
       } else if (arg == "--match") {
-        options.match_program = value();
+        options.match_program = args.Value();
       } else if (arg == "--quiet") {
         quiet = true;
       } else {

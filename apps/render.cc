@@ -11,8 +11,8 @@
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/util/atomic_file.h"
+#include "libmatch/util/command_line.h"
 #include "libmatch/util/error.h"
-#include "libmatch/util/parse.h"
 #include "libmatch/visual/normal_transfer.h"
 #include "libmatch/visual/panel.h"
 #include "libmatch/visual/texture.h"
@@ -46,41 +46,35 @@ int main(int argc, char** argv) {
   RenderView view;
   bool fixed_view = false;
   try {
-    auto value = [&](int& i) -> std::string {
-      if (i + 1 >= argc) throw InputError(std::string("option ") + argv[i] + " needs a value");
-      return argv[++i];
-    };
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
+    for (CommandLine args(argc, argv); args.Next();) {
+      const std::string arg = args.arg();
       if (arg == "--help" || arg == "-h") {
         std::fputs(kUsage, stdout);
         return kExitOk;
       } else if (arg == "--mesh")
-        mesh_path = value(i);
+        mesh_path = args.Value();
       else if (arg == "--source")
-        source_path = value(i);
+        source_path = args.Value();
       else if (arg == "--target")
-        target_path = value(i);
+        target_path = args.Value();
       else if (arg == "--map")
-        map_path = value(i);
+        map_path = args.Value();
       else if (arg == "--initial-map")
-        initial_path = value(i);
+        initial_path = args.Value();
       else if (arg == "--output")
-        output = value(i);
+        output = args.Value();
       else if (arg == "--color")
-        color = value(i);
+        color = args.Value();
       else if (arg == "--style")
-        style = value(i);
+        style = args.Value();
       else if (arg == "--width")
-        view.width = ParseInt(value(i), "--width", 1, kMaxPaneSide);
+        view.width = args.IntValue(1, kMaxPaneSide);
       else if (arg == "--height")
-        view.height = ParseInt(value(i), "--height", 1, kMaxPaneSide);
+        view.height = args.IntValue(1, kMaxPaneSide);
       else if (arg == "--azimuth")
-        view.azimuth_deg = ParseNumber(value(i), "--azimuth", -kMaxAngle, kMaxAngle),
-        fixed_view = true;
+        view.azimuth_deg = args.NumberValue(-kMaxAngle, kMaxAngle), fixed_view = true;
       else if (arg == "--elevation")
-        view.elevation_deg = ParseNumber(value(i), "--elevation", -kMaxAngle, kMaxAngle),
-        fixed_view = true;
+        view.elevation_deg = args.NumberValue(-kMaxAngle, kMaxAngle), fixed_view = true;
       else
         throw InputError("unknown option " + arg);
     }

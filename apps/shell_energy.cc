@@ -9,8 +9,8 @@
 #include "libmatch/energy/deformation_energy.h"
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/util/command_line.h"
 #include "libmatch/util/error.h"
-#include "libmatch/util/parse.h"
 
 namespace {
 
@@ -38,25 +38,21 @@ int main(int argc, char** argv) {
     ElasticParams params;
     bool unit_area = false;
     std::vector<std::string> files;
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      auto value = [&]() -> const char* {
-        if (i + 1 >= argc) throw InputError(arg + " needs a value");
-        return argv[++i];
-      };
+    for (CommandLine args(argc, argv); args.Next();) {
+      const std::string arg = args.arg();
       if (arg == "--help" || arg == "-h") {
         std::fputs(kUsage, stdout);
         return kExitOk;
       } else if (arg == "--mu") {
-        params.mu = ParseNumber(value(), "--mu");
+        params.mu = args.NumberValue();
       } else if (arg == "--lambda") {
-        params.lambda = ParseNumber(value(), "--lambda");
+        params.lambda = args.NumberValue();
       } else if (arg == "--epsilon") {
-        params.epsilon = ParseNumber(value(), "--epsilon");
+        params.epsilon = args.NumberValue();
       } else if (arg == "--alpha") {
-        params.alpha = ParseNumber(value(), "--alpha");
+        params.alpha = args.NumberValue();
       } else if (arg == "--eta") {
-        params.eta = ParseNumber(value(), "--eta");
+        params.eta = args.NumberValue();
       } else if (arg == "--unit-area") {
         unit_area = true;
       } else if (!arg.empty() && arg[0] == '-') {

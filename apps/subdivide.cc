@@ -7,16 +7,16 @@
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/mesh/subdivision.h"
+#include "libmatch/util/command_line.h"
 #include "libmatch/util/error.h"
-#include "libmatch/util/parse.h"
 
 int main(int argc, char** argv) {
   using namespace libmatch;
   std::string input, output;
   int times = 1;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
+    for (CommandLine args(argc, argv); args.Next();) {
+      const std::string a = args.arg();
       if (a == "--help" || a == "-h") {
         std::printf(
             "usage: subdivide INPUT OUTPUT [--times N]\n"
@@ -25,8 +25,7 @@ int main(int argc, char** argv) {
         return kExitOk;
       }
       if (a == "--times") {
-        if (i + 1 >= argc) throw InputError("--times needs a value");
-        times = ParseInt(argv[++i], "--times", 0, 6);
+        times = args.IntValue(0, 6);
       } else if (input.empty()) {
         input = a;
       } else if (output.empty()) {

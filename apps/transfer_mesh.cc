@@ -10,8 +10,8 @@
 #include "libmatch/mesh/mesh_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/transfer/mesh_transfer.h"
+#include "libmatch/util/command_line.h"
 #include "libmatch/util/error.h"
-#include "libmatch/util/parse.h"
 
 namespace {
 
@@ -37,29 +37,25 @@ int main(int argc, char** argv) {
     std::string source_path, mesh_path, output, output_dir;
     std::vector<std::string> targets, maps;
     int threads = 0;
-    auto value = [&](int& i) -> std::string {
-      if (i + 1 >= argc) throw InputError(std::string("option ") + argv[i] + " needs a value");
-      return argv[++i];
-    };
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
+    for (CommandLine args(argc, argv); args.Next();) {
+      const std::string arg = args.arg();
       if (arg == "--help" || arg == "-h") {
         std::fputs(kUsage, stdout);
         return kExitOk;
       } else if (arg == "--source")
-        source_path = value(i);
+        source_path = args.Value();
       else if (arg == "--mesh")
-        mesh_path = value(i);
+        mesh_path = args.Value();
       else if (arg == "--target")
-        targets.push_back(value(i));
+        targets.push_back(args.Value());
       else if (arg == "--map")
-        maps.push_back(value(i));
+        maps.push_back(args.Value());
       else if (arg == "--output")
-        output = value(i);
+        output = args.Value();
       else if (arg == "--output-dir")
-        output_dir = value(i);
+        output_dir = args.Value();
       else if (arg == "--threads")
-        threads = ParseInt(value(i), "--threads", 0, kMaxThreads);
+        threads = args.IntValue(0, kMaxThreads);
       else
         throw InputError("unknown option " + arg);
     }

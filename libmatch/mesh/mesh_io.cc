@@ -269,39 +269,25 @@ class PlyBinary {
     const uint16_t one = 1;
     const bool host_little = *reinterpret_cast<const unsigned char*>(&one) == 1;
     if (big_ == host_little) std::reverse(buf, buf + size);
-    if (type == "char" || type == "int8") return *reinterpret_cast<int8_t*>(buf);
-    if (type == "uchar" || type == "uint8") return *reinterpret_cast<uint8_t*>(buf);
-    if (type == "short" || type == "int16") {
-      int16_t x;
-      std::memcpy(&x, buf, 2);
-      return x;
-    }
-    if (type == "ushort" || type == "uint16") {
-      uint16_t x;
-      std::memcpy(&x, buf, 2);
-      return x;
-    }
-    if (type == "int" || type == "int32") {
-      int32_t x;
-      std::memcpy(&x, buf, 4);
-      return x;
-    }
-    if (type == "uint" || type == "uint32") {
-      uint32_t x;
-      std::memcpy(&x, buf, 4);
-      return x;
-    }
-    if (type == "float" || type == "float32") {
-      float x;
-      std::memcpy(&x, buf, 4);
-      return x;
-    }
-    double x;
-    std::memcpy(&x, buf, 8);
-    return x;
+    if (type == "char" || type == "int8") return As<int8_t>(buf);
+    if (type == "uchar" || type == "uint8") return As<uint8_t>(buf);
+    if (type == "short" || type == "int16") return As<int16_t>(buf);
+    if (type == "ushort" || type == "uint16") return As<uint16_t>(buf);
+    if (type == "int" || type == "int32") return As<int32_t>(buf);
+    if (type == "uint" || type == "uint32") return As<uint32_t>(buf);
+    if (type == "float" || type == "float32") return As<float>(buf);
+    return As<double>(buf);
   }
 
  private:
+  // The bytes at buf (already in host order) as a T; memcpy, as buf need not be aligned for T.
+  template <typename T>
+  static double As(const unsigned char* buf) {
+    T x;
+    std::memcpy(&x, buf, sizeof(T));
+    return static_cast<double>(x);
+  }
+
   std::istream& in_;
   bool big_;
   const std::string& path_;

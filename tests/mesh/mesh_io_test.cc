@@ -94,6 +94,35 @@ TEST_F(MeshIoTest, BinaryBigEndianPly) {
   EXPECT_EQ(m.F.row(0), Eigen::RowVector3i(0, 1, 2));
 }
 
+// Every PLY scalar type, in both spellings, as coordinates and as ignored extra properties.
+TEST_F(MeshIoTest, BinaryPlyScalarTypes) {
+  const std::string path = dir_ + "/types.ply";
+  std::ofstream out(path, std::ios::binary);
+  out << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty short x\n"
+         "property uint32 y\nproperty float64 z\nproperty char a\nproperty uint8 b\n"
+         "property ushort c\nproperty int32 d\nproperty float e\nproperty int8 f\n"
+         "element face 1\nproperty list uchar uint vertex_indices\nend_header\n";
+  auto put = [&](auto value) { out.write(reinterpret_cast<const char*>(&value), sizeof(value)); };
+  const int16_t x[3] = {-300, 7, 0};
+  const uint32_t y[3] = {0, 4000000000u, 1};
+  const double z[3] = {0.125, -1e300, 2};
+  for (int v = 0; v < 3; ++v) {
+    put(x[v]), put(y[v]), put(z[v]);
+    put(int8_t{-5}), put(uint8_t{250}), put(uint16_t{65000}), put(int32_t{-70000}), put(1.5f);
+    put(int8_t{-128});
+  }
+  put(uint8_t{3});
+  for (uint32_t id : {0u, 1u, 2u}) put(id);
+  out.close();
+  const MeshData m = ReadMesh(path);
+  for (int v = 0; v < 3; ++v) {
+    EXPECT_EQ(m.V(v, 0), x[v]);
+    EXPECT_EQ(m.V(v, 1), y[v]);
+    EXPECT_EQ(m.V(v, 2), z[v]);
+  }
+  EXPECT_EQ(m.F.row(0), Eigen::RowVector3i(0, 1, 2));
+}
+
 TEST_F(MeshIoTest, TruncatedBinaryPly) {
   const TriangleMesh m = MakeIcosphere(1);
   const std::string path = dir_ + "/t.ply";

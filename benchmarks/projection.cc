@@ -15,11 +15,14 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "libmatch/mesh/generators.h"
+#include "libmatch/mesh/mesh_validation.h"
+#include "libmatch/mesh/subdivision.h"
 #include "libmatch/projection/projector.h"
 
 namespace libmatch {
@@ -29,45 +32,11 @@ namespace {
 const std::string kData = std::getenv("LIBMATCH_DATA") ? std::getenv("LIBMATCH_DATA")
                                                        : LIBMATCH_SOURCE_DIR "/../shared/data";
 
-bool ReadOff(const std::string& path, Vertices* V, Faces* F) {
-  std::ifstream in(path);
-  std::string magic;
-  int nv = 0, nf = 0, ne = 0;
-  if (!(in >> magic >> nv >> nf >> ne) || magic != "OFF") return false;
-  V->resize(nv, 3);
-  F->resize(nf, 3);
-  for (int i = 0; i < nv; ++i) in >> (*V)(i, 0) >> (*V)(i, 1) >> (*V)(i, 2);
-  for (int f = 0; f < nf; ++f) {
-    int k = 0;
-    in >> k >> (*F)(f, 0) >> (*F)(f, 1) >> (*F)(f, 2);
-    if (k != 3) return false;
-  }
-  return static_cast<bool>(in);
-}
-
-// One midpoint subdivision (each triangle → 4); positions on the flat triangles.
-void Subdivide(Vertices* V, Faces* F) {
-  std::map<std::pair<int, int>, int> midpoint;
-  std::vector<Eigen::RowVector3d> points;
-  for (int i = 0; i < V->rows(); ++i) points.push_back(V->row(i));
-  const auto mid = [&](int a, int b) {
-    const auto key = std::minmax(a, b);
-    auto [it, inserted] = midpoint.try_emplace(key, static_cast<int>(points.size()));
-    if (inserted) points.push_back(0.5 * (V->row(a) + V->row(b)));
-    return it->second;
-  };
-  Faces out(4 * F->rows(), 3);
-  for (int f = 0; f < F->rows(); ++f) {
-    const int a = (*F)(f, 0), b = (*F)(f, 1), c = (*F)(f, 2);
-    const int ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-    out.row(4 * f) << a, ab, ca;
-    out.row(4 * f + 1) << ab, b, bc;
-    out.row(4 * f + 2) << ca, bc, c;
-    out.row(4 * f + 3) << ab, bc, ca;
-  }
-  V->resize(points.size(), 3);
-  for (size_t i = 0; i < points.size(); ++i) V->row(i) = points[i];
-  *F = out;
+// The FAUST_r mesh, or nullopt when the data is absent.
+std::optional<TriangleMesh> FaustMesh(const std::string& name) {
+  const std::string path = kData + "/faust_r/off/" + name;
+  if (!std::ifstream(path)) return std::nullopt;
+  return LoadMesh(path).mesh;
 }
 
 Vertices Bumpy(const TriangleMesh& m, double amplitude, double frequency) {
@@ -100,9 +69,12 @@ const Scene& GetScene(int size) {
   if (slot) return *slot;
   slot = std::make_unique<Scene>();
   Scene& s = *slot;
-  if (ReadOff(kData + "/faust_r/off/tr_reg_000.off", &s.X, &s.F) &&
-      ReadOff(kData + "/faust_r/off/tr_reg_010.off", &s.Xt, &s.Ft)) {
-    for (int k = 0; k < size; ++k) Subdivide(&s.X, &s.F), Subdivide(&s.Xt, &s.Ft);
+  std::optional<TriangleMesh> source = FaustMesh("tr_reg_000.off");
+  std::optional<TriangleMesh> target = FaustMesh("tr_reg_010.off");
+  if (source && target) {
+    for (int k = 0; k < size; ++k)
+      source = MidpointSubdivide(*source), target = MidpointSubdivide(*target);
+    s.X = source->V(), s.F = source->F(), s.Xt = target->V(), s.Ft = target->F();
     s.name = "faust";
   } else {
     const int n[] = {50, 100, 160};  // n × 2n vertices: 5000, 20000, 51200

@@ -5,7 +5,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "libmatch/mesh/generators.h"
+#include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/util/error.h"
 #include "test_support.h"
 
@@ -289,31 +289,13 @@ TEST(Projector, ClearErrorsForBadInput) {
   EXPECT_EQ(projector.Project(Vertices(0, 3), nullptr, 1.0, 0.0, nullptr, 2).size(), 0);
 }
 
-// Minimal OFF reader for the data test (the library's mesh I/O lives elsewhere).
-bool ReadOff(const std::string& path, Vertices* V, Faces* F) {
-  std::ifstream in(path);
-  std::string magic;
-  int nv = 0, nf = 0, ne = 0;
-  if (!(in >> magic >> nv >> nf >> ne) || magic != "OFF") return false;
-  V->resize(nv, 3);
-  F->resize(nf, 3);
-  for (int i = 0; i < nv; ++i) in >> (*V)(i, 0) >> (*V)(i, 1) >> (*V)(i, 2);
-  for (int f = 0; f < nf; ++f) {
-    int k = 0;
-    in >> k >> (*F)(f, 0) >> (*F)(f, 1) >> (*F)(f, 2);
-    if (k != 3) return false;
-  }
-  return static_cast<bool>(in);
-}
-
 TEST(Projector, FaustPairMatchesBruteForceOnSampledRows) {
   LIBMATCH_REQUIRE_SHARED_DATA(data);
-  Vertices X, Xt;
-  Faces F, Ft;
-  ASSERT_TRUE(ReadOff(data + "/faust_r/off/tr_reg_000.off", &X, &F));
-  ASSERT_TRUE(ReadOff(data + "/faust_r/off/tr_reg_010.off", &Xt, &Ft));
-  X = UnitAreaSimilarity(TriangleMesh(X, F)).Apply(X);
-  Xt = UnitAreaSimilarity(TriangleMesh(Xt, Ft)).Apply(Xt);
+  const TriangleMesh source = LoadMesh(data + "/faust_r/off/tr_reg_000.off").mesh;
+  const TriangleMesh target = LoadMesh(data + "/faust_r/off/tr_reg_010.off").mesh;
+  const Faces& Ft = target.F();
+  const Vertices X = UnitAreaSimilarity(source).Apply(source.V());
+  const Vertices Xt = UnitAreaSimilarity(target).Apply(target.V());
   // Ỹ: the target moved towards the source (a crude stand-in), rows: every 17th source vertex.
   const Vertices Yt = Bend(Xt);
   const int rows = static_cast<int>((X.rows() + 16) / 17);

@@ -25,12 +25,14 @@ namespace libmatch {
 // blocks read weights and anchors from storage overwritten in place, was measured slower with
 // Ceres 2.1 (BENCHMARKS.md, "energy core"), so each step builds its blocks anew; the element table
 // they read is the solver's, built once.
-class DeformationSolver::LmProblem final : public ceres::EvaluationCallback {
+class DeformationSolver::LmProblem final : public ceres::EvaluationCallback,
+                                           public ceres::IterationCallback {
  public:
-  // `terms` must outlive the problem.
-  LmProblem(const internal::StepTerms& terms, const Vertices& Y)
+  // `terms` must outlive the problem. Solves run at most max_iterations LM iterations.
+  LmProblem(const internal::StepTerms& terms, const Vertices& Y, int max_iterations)
       : elements_(*terms.elements),
         bending_(terms.bending.weight > 0.0),
+        max_iterations_(max_iterations),
         y_(Y),
         mask_(AdmissibleHinges(elements_, Y.data())) {
     ceres::Problem::Options options;
@@ -43,12 +45,22 @@ class DeformationSolver::LmProblem final : public ceres::EvaluationCallback {
 
   // Ceres calls this with evaluate_jacobians at the start of every inner iteration (at the new
   // iterate, already in y_): the mask is refreshed there and held until the next one.
+  // Ceres 2.1's trust-region loop also evaluates the Jacobian after accepting the step of its last
+  // allowed iteration and then stops on the iteration limit without reading it (only the cost):
+  // there the blocks evaluate residuals alone (ElementCost), which leaves every result as it was.
   void PrepareForEvaluation(bool evaluate_jacobians, bool) override {
-    if (!evaluate_jacobians || !bending_) return;
+    if (!evaluate_jacobians) return;
+    residuals_only_ = iterations_done_ >= max_iterations_;
+    if (!bending_) return;
     next_mask_ = AdmissibleHinges(elements_, y_.data());
     if (next_mask_ == mask_) return;
     std::copy(next_mask_.begin(), next_mask_.end(), mask_.begin());  // the blocks point into mask_
     mask_changed_ = true;
+  }
+  // Called at the end of iteration 0, 1, … (ahead of Ceres' own termination tests).
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    iterations_done_ = summary.iteration + 1;
+    return ceres::SOLVER_CONTINUE;
   }
 
   ceres::Problem* problem() { return problem_.get(); }
@@ -58,10 +70,13 @@ class DeformationSolver::LmProblem final : public ceres::EvaluationCallback {
  private:
   const ShellElements& elements_;
   const bool bending_;
+  const int max_iterations_;
+  int iterations_done_ = 0;
+  bool residuals_only_ = false;
   Vertices y_;  // the parameter blocks y_ + 3i
   std::vector<char> mask_, next_mask_;
   bool mask_changed_ = false;
-  internal::BlockStorage storage_;           // the blocks' functors and cost functions
+  internal::BlockStorage storage_{&residuals_only_};  // the blocks' cost functions
   std::unique_ptr<ceres::Problem> problem_;  // last: destroyed first, its blocks read the above
 };
 
@@ -88,7 +103,7 @@ DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
   out.radius = options.initial_trust_region_radius;
   if (!(out.radius > 0.0) || !std::isfinite(out.radius))
     throw InputError("StepSolverOptions.initial_trust_region_radius must be finite and > 0");
-  LmProblem lm(terms, *work);
+  LmProblem lm(terms, *work, options.lm_max_iterations);
   if (lm.problem()->NumResidualBlocks() == 0 || options.lm_max_iterations == 0) {
     out.message = lm.problem()->NumResidualBlocks() == 0
                       ? "no residual blocks (alpha = eta = beta = gamma = 0)"
@@ -118,6 +133,7 @@ DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
   // "energy core").
   solver_options.num_threads = 1;
   solver_options.logging_type = ceres::SILENT;
+  solver_options.callbacks.push_back(&lm);  // counts the iterations done
   ceres::Solver::Summary summary;
   {
     const InlineOpenMpRegions inline_regions;  // CHOLMOD's regions (inline_openmp_regions.h)

@@ -1,5 +1,6 @@
 #include "libmatch/energy/deformation_step.h"
 
+#include <ceres/solver.h>
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
@@ -174,6 +175,78 @@ TEST(DeformationStep, LevenbergMarquardtIsBitIdenticalForAnyThreadCount) {
       continue;
     }
     EXPECT_TRUE(Y == reference) << threads << " threads";
+  }
+}
+
+// Residuals and Jacobian (dense, #residuals×#parameters) of a problem on the blocks of y.
+void EvaluateProblem(ceres::Problem* problem, Vertices* y, std::vector<double>* residuals,
+                     ceres::CRSMatrix* jacobian) {
+  ceres::Problem::EvaluateOptions options;
+  for (int i = 0; i < y->rows(); ++i) options.parameter_blocks.push_back(y->data() + 3 * i);
+  double cost = 0;
+  ASSERT_TRUE(problem->Evaluate(options, &cost, residuals, nullptr, jacobian));
+}
+
+TEST(DeformationStep, StoredBlocksSkipOnlyTheirJacobiansWhenAsked) {
+  for (Fixture& f : Variants(31)) {
+    const internal::StepTerms terms(f.step);
+    Vertices y = f.Y;
+    const std::vector<char> mask = AdmissibleHinges(*terms.elements, y.data());
+    ceres::Problem owning;
+    internal::AddResidualBlocks(terms, y.data(), &mask, &owning);
+    ceres::Problem::Options options;
+    options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    bool residuals_only = false;
+    internal::BlockStorage storage(&residuals_only);
+    ceres::Problem stored(options);
+    internal::AddResidualBlocks(terms, y.data(), &mask, &stored, &storage);
+    std::vector<double> r_owning, r_stored, r_skipped;
+    ceres::CRSMatrix J_owning, J_stored, J_skipped;
+    EvaluateProblem(&owning, &y, &r_owning, &J_owning);
+    EvaluateProblem(&stored, &y, &r_stored, &J_stored);
+    residuals_only = true;
+    EvaluateProblem(&stored, &y, &r_skipped, &J_skipped);
+    EXPECT_EQ(r_stored, r_owning);
+    EXPECT_EQ(J_stored.values, J_owning.values);
+    EXPECT_EQ(J_stored.cols, J_owning.cols);
+    EXPECT_EQ(r_skipped, r_owning);  // bit for bit: the residuals without derivatives
+    ASSERT_EQ(J_skipped.values.size(), J_owning.values.size());
+    for (double v : J_skipped.values) ASSERT_EQ(v, 0.0);
+  }
+}
+
+// The solver skips the Jacobian Ceres evaluates after the last allowed iteration; the result must
+// be bit-identical to a plain Ceres solve of the same blocks that computes it.
+TEST(DeformationStep, SkippedFinalJacobianLeavesTheSolveUnchanged) {
+  Fixture f(37);
+  f.step.elastic.eta = 0.0;  // no admissible mask to refresh: a plain solve is the same problem
+  StepSolverOptions options;
+  options.linear_solver = StepSolverOptions::LinearSolver::kConjugateGradients;
+  for (int iterations : {1, 2, 3}) {
+    options.lm_max_iterations = iterations;
+    Vertices Y = f.Y;
+    const StepReport report = SolveStep(f.step, options, &Y);
+    ASSERT_TRUE(report.success) << report.message;
+    ASSERT_EQ(report.iterations, iterations);
+
+    const internal::StepTerms terms(f.step);
+    Vertices y = f.Y;
+    ceres::Problem problem;
+    internal::AddResidualBlocks(terms, y.data(), nullptr, &problem);
+    ceres::Solver::Options plain;
+    plain.linear_solver_type = ceres::CGNR;
+    plain.preconditioner_type = ceres::JACOBI;
+    plain.min_linear_solver_iterations = 0;
+    plain.max_linear_solver_iterations = options.max_linear_iterations;
+    plain.max_num_iterations = iterations;
+    plain.initial_trust_region_radius = options.initial_trust_region_radius;
+    plain.gradient_tolerance = options.gradient_tolerance;
+    plain.function_tolerance = options.function_tolerance;
+    plain.num_threads = 1;
+    plain.logging_type = ceres::SILENT;
+    ceres::Solver::Summary summary;
+    ceres::Solve(plain, &problem, &summary);
+    EXPECT_TRUE(Y == y) << iterations << " iterations";
   }
 }
 

@@ -20,7 +20,9 @@
 #include <ceres/autodiff_cost_function.h>
 #include <ceres/jet.h>
 #include <ceres/problem.h>
+#include <ceres/sized_cost_function.h>
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <utility>
@@ -278,11 +280,59 @@ ceres::ResidualBlockId AddElementBlock(const Family& family, int e, ceres::CostF
                          std::make_index_sequence<Family::kVertices>());
 }
 
-// The functors and cost functions of a problem that does not own them
-// (Problem::Options::cost_function_ownership = DO_NOT_TAKE_OWNERSHIP): per family one array of
-// each instead of two heap objects per block, and no per-block ownership bookkeeping in Ceres.
-// It must outlive the problem.
-using BlockStorage = std::vector<std::shared_ptr<void>>;
+template <class Family, size_t... I>
+auto SizedCostOfImpl(std::index_sequence<I...>)
+    -> ceres::SizedCostFunction<Family::kResiduals, kThree<I>...>;
+template <class Family>
+using SizedCostOf =
+    decltype(SizedCostOfImpl<Family>(std::make_index_sequence<Family::kVertices>()));
+
+// The cost function of one element of `Family` with its functor inline: autodiff as CostOf, except
+// while *residuals_only is true, when it writes zero Jacobians and only the residuals. For a
+// Jacobian Ceres requests but never reads (the one after the last allowed LM iteration, see
+// DeformationSolver). The residuals are bit for bit those the autodiff path would give: they are
+// evaluated on one-derivative Jets, whose values follow the same arithmetic as any Jet's (plain
+// doubles would not: a Jet divides by multiplying with the reciprocal).
+template <class Family>
+class ElementCost final : public SizedCostOf<Family> {
+ public:
+  using Residual = ResidualOf<Family>;
+  ElementCost(const Residual& functor, const bool* residuals_only)
+      : functor_(functor), residuals_only_(residuals_only) {}
+  ElementCost(ElementCost&& other)  // std::vector needs it; the base is not copyable
+      : functor_(other.functor_), residuals_only_(other.residuals_only_) {}
+  bool Evaluate(double const* const* x, double* r, double** jacobians) const override {
+    constexpr int kR = Family::kResiduals, kV = Family::kVertices;
+    using Dims = typename SizedCostOf<Family>::ParameterDims;
+    // Without residuals_only, as AutoDiffCostFunction (Ceres 2.1).
+    if (jacobians == nullptr) return ceres::internal::VariadicEvaluate<Dims>(functor_, x, r);
+    if (!*residuals_only_)
+      return ceres::internal::AutoDifferentiate<kR, Dims>(functor_, x, kR, r, jacobians);
+    for (int k = 0; k < kV; ++k)
+      if (jacobians[k] != nullptr) std::fill_n(jacobians[k], 3 * kR, 0.0);
+    using ValueJet = ceres::Jet<double, 1>;
+    ValueJet y[3 * kV], out[kR];
+    for (int k = 0; k < kV; ++k)
+      for (int d = 0; d < 3; ++d) y[3 * k + d] = ValueJet(x[k][d]);
+    if (!CallOnBlocks(functor_, y, out, std::make_index_sequence<kV>())) return false;
+    for (int i = 0; i < kR; ++i) r[i] = out[i].a;
+    return true;
+  }
+
+ private:
+  const Residual functor_;
+  const bool* const residuals_only_;
+};
+
+// The cost functions of a problem that does not own them
+// (Problem::Options::cost_function_ownership = DO_NOT_TAKE_OWNERSHIP): per family one array
+// instead of two heap objects per block, and no per-block ownership bookkeeping in Ceres. It must
+// outlive the problem. Its cost functions skip their Jacobians while *residuals_only is true.
+struct BlockStorage {
+  explicit BlockStorage(const bool* jacobians_unused) : residuals_only(jacobians_unused) {}
+  const bool* residuals_only;
+  std::vector<std::shared_ptr<void>> arrays;
+};
 
 // Every element of `family`, in element order. With `storage`, the problem must not own its cost
 // functions and they are kept in *storage; without, the problem takes ownership of each.
@@ -290,25 +340,20 @@ template <class Family>
 void AddFamilyBlocks(const Family& family, double* y, ceres::Problem* problem,
                      BlockStorage* storage = nullptr) {
   using Residual = ResidualOf<Family>;
-  using Cost = CostOf<Family>;
   const int n = family.size();
   if (storage == nullptr) {
     for (int e = 0; e < n; ++e)
-      AddElementBlock(family, e, new Cost(new Residual(family.residual(e))), y, problem);
+      AddElementBlock(family, e, new CostOf<Family>(new Residual(family.residual(e))), y, problem);
     return;
   }
   if (n == 0) return;
-  auto functors = std::make_shared<std::vector<Residual>>();
-  auto costs = std::make_shared<std::vector<Cost>>();
-  functors->reserve(n);  // no reallocation below: the cost functions point into both arrays
-  costs->reserve(n);
+  auto costs = std::make_shared<std::vector<ElementCost<Family>>>();
+  costs->reserve(n);  // no reallocation below: the problem points into the array
   for (int e = 0; e < n; ++e) {
-    functors->push_back(family.residual(e));
-    costs->emplace_back(&functors->back(), ceres::DO_NOT_TAKE_OWNERSHIP);
+    costs->emplace_back(family.residual(e), storage->residuals_only);
     AddElementBlock(family, e, &costs->back(), y, problem);
   }
-  storage->push_back(std::move(functors));
-  storage->push_back(std::move(costs));
+  storage->arrays.push_back(std::move(costs));
 }
 
 }  // namespace libmatch::internal

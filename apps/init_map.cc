@@ -54,6 +54,8 @@ const char* kUsage =
     "                              (SHREC'07: --landmark-distances 10 "
     "--normalize-landmark-distances\n"
     "                               --landmark-positions 30 --pin-landmarks)\n"
+    "                              Guidance is for spectral, hot_or_spectral (its spectral maps)\n"
+    "                              and hot_zoomout (not select); other methods refuse it\n"
     "Orbifold options (both meshes closed and genus 0; the first landmark pairs are the cones):\n"
     "  --orbifold 442|2222         (4,4,2): 3 cones c1, c2 (order 4), c3 (order 2; default);\n"
     "                              (2,2,2,2): 4 cones of order 2\n"
@@ -174,6 +176,7 @@ int Run(int argc, char** argv) {
   if (source_path.empty() || target_path.empty() || method.empty() || output.empty())
     throw InputError("--source, --target, --method and --output are required (see --help)");
   const InitMethod init_method = ParseChoice(method, "--method", InitMethodChoices());
+  CheckLandmarkGuidance(init_method, guidance, "--landmark-guidance");
   nearest.alignment = ParseChoice(alignment, "--alignment", AlignmentChoices());
   if (spectral.zoomout_start > spectral.num_eigs_fmap ||
       spectral.zoomout_end < spectral.zoomout_start)
@@ -218,6 +221,7 @@ int Run(int argc, char** argv) {
   init.hot.source_name = source_path;
   init.hot.target_name = target_path;
   init.hot_zoomout = init_hot_zoomout;
+  init.guidance = guidance;
   const auto t0 = std::chrono::steady_clock::now();
   InitialMaps maps;
   if (init.method == InitMethod::kNearest) {
@@ -242,17 +246,12 @@ int Run(int argc, char** argv) {
                   sel.round_trips[c], static_cast<int>(c) == sel.chosen ? " (chosen)" : "");
     maps = sel.maps;
   } else if (init.method == InitMethod::kHot || init.method == InitMethod::kHotZoomOut) {
-    if (guidance == LandmarkGuidance::kSelect && init.method == InitMethod::kHotZoomOut)
-      throw InputError("--landmark-guidance select is for method spectral, not hot_zoomout");
-    if (guidance == LandmarkGuidance::kModerate)
-      init.spectral = DefaultGuidanceCandidates(spectral)[1];
-    if (guidance == LandmarkGuidance::kStrong)
-      init.spectral = DefaultGuidanceCandidates(spectral)[2];
     HotInitReport report;
     maps = init.method == InitMethod::kHot
                ? HotInitialMaps(source, target, landmarks, init.hot, &report)
-               : HotZoomOutInitialMaps(source, target, landmarks, init.hot, init.spectral,
-                                       init.hot_zoomout, &report);
+               : HotZoomOutInitialMaps(source, target, landmarks, init.hot,
+                                       GuidedSpectralOptions(spectral, guidance), init.hot_zoomout,
+                                       &report);
     const ProtrusionMatch& p = report.protrusions;
     std::printf("hot: %d cones (%d protrusion tips matched of %d source / %d target candidates)\n",
                 report.num_cones, static_cast<int>(p.pairs.size()), p.source_tips, p.target_tips);
@@ -267,10 +266,6 @@ int Run(int argc, char** argv) {
     if (!sel.hot_refusal.empty()) std::printf("hot refused: %s\n", sel.hot_refusal.c_str());
     maps = sel.maps;
   } else {
-    if (guidance == LandmarkGuidance::kModerate)
-      init.spectral = DefaultGuidanceCandidates(spectral)[1];
-    if (guidance == LandmarkGuidance::kStrong)
-      init.spectral = DefaultGuidanceCandidates(spectral)[2];
     maps = ComputeInitialMaps(source, target, landmarks, init);
   }
   const double seconds =

@@ -73,12 +73,13 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
   options.hot_zoomout = c.hot_zoomout;
   const LandmarkGuidance guidance_choice = ParseChoice(
       c.landmark_guidance, "initial_map.spectral.landmark_guidance", LandmarkGuidanceChoices());
-  const std::vector<SpectralInitOptions> guided = DefaultGuidanceCandidates(c.spectral);
+  CheckLandmarkGuidance(options.method, guidance_choice, "initial_map.spectral.landmark_guidance");
+  options.guidance = guidance_choice;
   std::string guidance;
   InitialMaps built;
   if (options.method == InitMethod::kSpectral && guidance_choice == LandmarkGuidance::kSelect) {
     const SpectralSelection selection =
-        SelectSpectralInitialMaps(source, target, landmarks, guided);
+        SelectSpectralInitialMaps(source, target, landmarks, DefaultGuidanceCandidates(c.spectral));
     char text[160];
     std::snprintf(text, sizeof text,
                   ", landmark guidance selected: %s (round trips %.4g / %.4g / %.4g)",
@@ -97,14 +98,7 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
     if (!selection.hot_refusal.empty()) guidance += "; hot refused: " + selection.hot_refusal;
     built = selection.maps;
   } else {
-    if (options.method == InitMethod::kHotZoomOut && guidance_choice == LandmarkGuidance::kSelect)
-      throw InputError(
-          "initial_map.spectral.landmark_guidance: select is for method spectral, not "
-          "hot_zoomout (none, moderate or strong)");
-    if (guidance_choice == LandmarkGuidance::kModerate) options.spectral = guided[1];
-    if (guidance_choice == LandmarkGuidance::kStrong) options.spectral = guided[2];
-    if ((options.method == InitMethod::kSpectral || options.method == InitMethod::kHotZoomOut) &&
-        guidance_choice != LandmarkGuidance::kNone)
+    if (guidance_choice != LandmarkGuidance::kNone)
       guidance = ", landmark guidance " + c.landmark_guidance;
     built = ComputeInitialMaps(source, target, landmarks, options);
   }

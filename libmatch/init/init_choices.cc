@@ -1,5 +1,9 @@
 #include "libmatch/init/init_choices.h"
 
+#include <string>
+
+#include "libmatch/util/error.h"
+
 namespace libmatch {
 
 const std::vector<Choice<InitMethod>>& InitMethodChoices() {
@@ -49,6 +53,24 @@ const std::vector<Choice<LandmarkGuidance>>& LandmarkGuidanceChoices() {
       {"select", LandmarkGuidance::kSelect},
   };
   return choices;
+}
+
+void CheckLandmarkGuidance(InitMethod method, LandmarkGuidance guidance, const char* option) {
+  if (guidance == LandmarkGuidance::kNone || method == InitMethod::kSpectral ||
+      method == InitMethod::kHotOrSpectral)
+    return;
+  const std::string head =
+      std::string(option) + " " + ChoiceName(guidance, LandmarkGuidanceChoices());
+  if (method == InitMethod::kHotZoomOut) {
+    if (guidance != LandmarkGuidance::kSelect) return;
+    throw InputError(head +
+                     " is for methods spectral and hot_or_spectral; hot_zoomout takes none, "
+                     "moderate or strong");
+  }
+  throw InputError(head + " guides ZoomOut, which method '" + InitMethodName(method) +
+                   "' does not run; it applies to spectral, hot_or_spectral and hot_zoomout" +
+                   (method == InitMethod::kHot ? " (HOT refined by ZoomOut: hot_zoomout)" : "") +
+                   " — set it to none for " + InitMethodName(method));
 }
 
 }  // namespace libmatch

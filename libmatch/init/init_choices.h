@@ -10,10 +10,6 @@
 
 namespace libmatch {
 
-// ZoomOut's landmark guidance: none | moderate | strong (DefaultGuidanceCandidates 0, 1, 2) |
-// select (all three, keeping the maps with the smallest round-trip error).
-enum class LandmarkGuidance { kNone, kModerate, kStrong, kSelect };
-
 const std::vector<Choice<InitMethod>>&
 InitMethodChoices();  // nearest | spectral | orbifold | hot | hot_or_spectral | hot_zoomout
 const std::vector<Choice<RigidAlignmentMethod>>&
@@ -22,5 +18,11 @@ const std::vector<Choice<OrbifoldType>>& OrbifoldChoices();  // 442 | 2222
 const std::vector<Choice<LandmarkGuidance>>& LandmarkGuidanceChoices();
 const std::vector<Choice<TutteWeights>>&
 TutteWeightChoices();  // HOT: mean-value | cotangent | uniform
+
+// Landmark guidance steers ZoomOut, so it applies to the methods that run one: spectral and
+// hot_or_spectral (its spectral maps) take every value, hot_zoomout none | moderate | strong.
+// Anything else throws InputError naming `option` (the flag or config key), the value and the
+// method — e.g. method hot has no ZoomOut, so `select` would be silently ignored there.
+void CheckLandmarkGuidance(InitMethod method, LandmarkGuidance guidance, const char* option);
 
 }  // namespace libmatch

@@ -15,10 +15,33 @@ InitMethod ParseInitMethod(const std::string& name) {
 
 const char* InitMethodName(InitMethod method) { return ChoiceName(method, InitMethodChoices()); }
 
+SpectralInitOptions GuidedSpectralOptions(const SpectralInitOptions& options,
+                                          LandmarkGuidance guidance) {
+  if (guidance == LandmarkGuidance::kModerate) return DefaultGuidanceCandidates(options)[1];
+  if (guidance == LandmarkGuidance::kStrong) return DefaultGuidanceCandidates(options)[2];
+  return options;
+}
+
+namespace {
+
+// The spectral maps with the options' guidance (select: the candidate of least round trip).
+InitialMaps GuidedSpectralMaps(const TriangleMesh& source, const TriangleMesh& target,
+                               const LandmarkPairs& landmarks, const InitOptions& options) {
+  if (options.guidance == LandmarkGuidance::kSelect)
+    return SelectSpectralInitialMaps(source, target, landmarks,
+                                     DefaultGuidanceCandidates(options.spectral))
+        .maps;
+  return SpectralInitialMaps(source, target, landmarks,
+                             GuidedSpectralOptions(options.spectral, options.guidance));
+}
+
+}  // namespace
+
 HotOrSpectralSelection SelectHotOrSpectral(const TriangleMesh& source, const TriangleMesh& target,
                                            const LandmarkPairs& landmarks,
                                            const InitOptions& options) {
   CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
+  CheckLandmarkGuidance(InitMethod::kHotOrSpectral, options.guidance, "landmark guidance");
   HotOrSpectralSelection out;
   auto round_trip = [&](const InitialMaps& maps) {
     const Reversibility r = ComputeReversibility(source, target, maps.forward, maps.backward);
@@ -34,7 +57,7 @@ HotOrSpectralSelection SelectHotOrSpectral(const TriangleMesh& source, const Tri
     out.hot_refusal = e.what();
     out.hot_round_trip = std::numeric_limits<double>::infinity();
   }
-  out.maps = SpectralInitialMaps(source, target, landmarks, options.spectral);
+  out.maps = GuidedSpectralMaps(source, target, landmarks, options);
   out.spectral_round_trip = round_trip(out.maps);
   if (out.hot_round_trip < out.spectral_round_trip) {
     out.chose_hot = true;
@@ -45,9 +68,10 @@ HotOrSpectralSelection SelectHotOrSpectral(const TriangleMesh& source, const Tri
 
 InitialMaps ComputeInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
                                const LandmarkPairs& landmarks, const InitOptions& options) {
+  CheckLandmarkGuidance(options.method, options.guidance, "landmark guidance");
   switch (options.method) {
     case InitMethod::kSpectral:
-      return SpectralInitialMaps(source, target, landmarks, options.spectral);
+      return GuidedSpectralMaps(source, target, landmarks, options);
     case InitMethod::kNearest:
       return NearestInitialMaps(source, target, landmarks, options.nearest).maps;
     case InitMethod::kOrbifold:
@@ -57,7 +81,8 @@ InitialMaps ComputeInitialMaps(const TriangleMesh& source, const TriangleMesh& t
     case InitMethod::kHotOrSpectral:
       return SelectHotOrSpectral(source, target, landmarks, options).maps;
     case InitMethod::kHotZoomOut:
-      return HotZoomOutInitialMaps(source, target, landmarks, options.hot, options.spectral,
+      return HotZoomOutInitialMaps(source, target, landmarks, options.hot,
+                                   GuidedSpectralOptions(options.spectral, options.guidance),
                                    options.hot_zoomout);
   }
   throw InputError("initial maps: invalid method");

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <string>
 
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/synthetic/deformed_pair.h"
+#include "libmatch/util/error.h"
 #include "test_support.h"
 
 namespace libmatch {
@@ -78,6 +80,21 @@ TEST(DriverInitialMaps, SelectReturnsOneCandidateExactly) {
   const InitialMapPair named = Build(name);
   EXPECT_TRUE(SameMap(selected.P, named.P));
   EXPECT_TRUE(SameMap(selected.Q, named.Q));
+}
+
+TEST(DriverInitialMaps, GuidanceForAMethodWithoutZoomOutIsAnError) {
+  MatchConfig config = Case().config;
+  config.initial_map.method = "hot";
+  config.initial_map.landmark_guidance = "select";
+  try {
+    BuildInitialMaps(config, Case().source, Case().target);
+    ADD_FAILURE() << "hot with landmark guidance select was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("initial_map.spectral.landmark_guidance select"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("'hot'"), std::string::npos) << what;
+  }
 }
 
 TEST(DriverInitialMaps, HotUsesEveryLandmarkAsAnExactCone) {

@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "init_test_meshes.h"
 #include "libmatch/eval/distortion.h"
 #include "libmatch/init/hyperbolic_orbifold.h"
+#include "libmatch/init/init_choices.h"
 #include "libmatch/init/initial_maps.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/util/error.h"
@@ -246,6 +248,58 @@ TEST(HyperbolicOrbifold, HotOrSpectralKeepsTheSmallerRoundTrip) {
       SelectHotOrSpectral(torus.source, torus.target, torus.landmarks, options);
   EXPECT_FALSE(fallback.chose_hot);
   EXPECT_NE(fallback.hot_refusal.find("genus 1"), std::string::npos) << fallback.hot_refusal;
+
+  // Its spectral maps follow the landmark guidance (here: the fallback, so they are the result).
+  options.guidance = LandmarkGuidance::kStrong;
+  const HotOrSpectralSelection strong =
+      SelectHotOrSpectral(torus.source, torus.target, torus.landmarks, options);
+  const InitialMaps guided = SpectralInitialMaps(torus.source, torus.target, torus.landmarks,
+                                                 DefaultGuidanceCandidates(options.spectral)[2]);
+  EXPECT_TRUE(SameMap(strong.maps.forward, guided.forward));
+  EXPECT_TRUE(SameMap(strong.maps.backward, guided.backward));
+  EXPECT_FALSE(SameMap(strong.maps.forward, fallback.maps.forward));
+}
+
+// Guidance steers ZoomOut: refused (InputError naming the option, value and method) by the
+// methods without one instead of being ignored; hot_zoomout takes all but select.
+TEST(HyperbolicOrbifold, LandmarkGuidanceIsRefusedWhereNoZoomOutRuns) {
+  const LandmarkGuidance all[] = {LandmarkGuidance::kNone, LandmarkGuidance::kModerate,
+                                  LandmarkGuidance::kStrong, LandmarkGuidance::kSelect};
+  for (const InitMethod method : {InitMethod::kSpectral, InitMethod::kHotOrSpectral})
+    for (const LandmarkGuidance g : all) EXPECT_NO_THROW(CheckLandmarkGuidance(method, g, "opt"));
+  for (const LandmarkGuidance g : all) {
+    const bool ok = g != LandmarkGuidance::kSelect;
+    EXPECT_EQ(ok, [&] {
+      try {
+        CheckLandmarkGuidance(InitMethod::kHotZoomOut, g, "opt");
+        return true;
+      } catch (const InputError&) {
+        return false;
+      }
+    }());
+  }
+  for (const InitMethod method : {InitMethod::kHot, InitMethod::kNearest, InitMethod::kOrbifold}) {
+    EXPECT_NO_THROW(CheckLandmarkGuidance(method, LandmarkGuidance::kNone, "opt"));
+    for (const LandmarkGuidance g :
+         {LandmarkGuidance::kModerate, LandmarkGuidance::kStrong, LandmarkGuidance::kSelect}) {
+      try {
+        CheckLandmarkGuidance(method, g, "--landmark-guidance");
+        ADD_FAILURE() << InitMethodName(method) << " accepted guidance";
+      } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("--landmark-guidance"), std::string::npos) << what;
+        EXPECT_NE(what.find(std::string("'") + InitMethodName(method) + "'"), std::string::npos)
+            << what;
+        EXPECT_NE(what.find(ChoiceName(g, LandmarkGuidanceChoices())), std::string::npos) << what;
+      }
+    }
+  }
+  // ComputeInitialMaps checks before any work.
+  const MatchingPair pair = testing::MakeEllipsoidPair(3, 3, 6, /*bumps=*/false);
+  InitOptions options;
+  options.method = InitMethod::kHot;
+  options.guidance = LandmarkGuidance::kSelect;
+  EXPECT_THROW(ComputeInitialMaps(pair.source, pair.target, pair.landmarks, options), InputError);
 }
 
 }  // namespace

@@ -129,6 +129,25 @@ TEST_F(InitMapApp, HotRefusesBadInputNamingTheFileOrLandmark) {
   EXPECT_EQ(code, kExitBadInput);
   EXPECT_NE(err.find("ZoomOut is off"), std::string::npos) << err;
   EXPECT_FALSE(std::ifstream(out)) << "no output after an error";
+  // Landmark guidance steers ZoomOut, which hot does not run: refused, not ignored.
+  for (const std::string flag :
+       {"--landmark-guidance select", "--select-guidance", "--landmark-guidance strong"}) {
+    std::tie(code, err) =
+        RunInitMapCapture("--source " + dir_ + "/s.off --target " + dir_ + "/t.off --method hot " +
+                              flag + " --landmarks " + dir_ + "/pairs.txt --output " + out,
+                          log);
+    EXPECT_EQ(code, kExitBadInput) << flag;
+    EXPECT_NE(err.find("method 'hot' does not run"), std::string::npos) << err;
+    EXPECT_NE(err.find("hot_zoomout"), std::string::npos) << err;
+    EXPECT_FALSE(std::ifstream(out)) << "no output after an error";
+  }
+  std::tie(code, err) = RunInitMapCapture("--source " + dir_ + "/s.off --target " + dir_ +
+                                              "/t.off --method hot_zoomout --select-guidance "
+                                              "--landmarks " +
+                                              dir_ + "/pairs.txt --output " + out,
+                                          log);
+  EXPECT_EQ(code, kExitBadInput);
+  EXPECT_NE(err.find("hot_zoomout takes none, moderate or strong"), std::string::npos) << err;
   // Landmark pair 2 moved onto a neighbour of landmark pair 0 on the target.
   const int a = pair_.landmarks.pairs[0].second;
   int neighbour = -1;

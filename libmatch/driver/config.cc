@@ -393,8 +393,9 @@ const std::vector<Field>& Fields() {
           [] { return Names(LandmarkGuidanceChoices()); },
           "moderate and strong: ZoomOut also matches landmark distances and landmark-aligned "
           "positions and pins the landmarks (docs/init.md); select: all three, keeping the maps "
-          "with the smallest round-trip error (no ground truth used); init-map "
-          "--landmark-guidance alike"),
+          "with the smallest round-trip error (no ground truth used); for spectral, "
+          "hot_or_spectral and hot_zoomout (not select), other methods refuse all but none; "
+          "init-map --landmark-guidance alike"),
       BoolField("initial_map.hot.protrusion_cones",
                 LIBMATCH_FIELD(initial_map.protrusion_cones.enabled),
                 "hot: also cones at the matched tips of protrusions far from every landmark "

@@ -167,8 +167,9 @@ TEST(Config, OverridesApplyAndAreChecked) {
   EXPECT_EQ(c.fold_weight_per_beta, 0.0);
   const MatchConfig ramped = LoadMatchConfig(path, {"energy.fold_weight_per_beta=0.05"});
   EXPECT_DOUBLE_EQ(ramped.fold_weight_per_beta, 0.05);
-  EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"energy.fold_weight_per_beta=-1"}); })
-                .find("energy.fold_weight_per_beta"),
+  EXPECT_NE(ErrorOf([&] {
+              LoadMatchConfig(path, {"energy.fold_weight_per_beta=-1"});
+            }).find("energy.fold_weight_per_beta"),
             std::string::npos);
   EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"energy.etta=1"}); }).find("energy.etta"),
             std::string::npos);

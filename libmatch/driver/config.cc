@@ -430,9 +430,6 @@ const std::vector<Field>& Fields() {
                   "surface's normal where they map (0 = off)"),
       NumberField("energy.fold_margin", LIBMATCH_FIELD(elastic.fold_margin), -1e300, false,
                   "signed area ratio along that normal below which the fold penalty acts"),
-      NumberField("energy.fold_weight_per_beta", LIBMATCH_FIELD(fold_weight_per_beta), 0, false,
-                  "fold penalty growing with the mismatch weight: each step's fold weight is "
-                  "fold_weight + this times that iteration's beta (0 = constant)"),
       NumberField("energy.landmark_weight", LIBMATCH_FIELD(landmark_weight), 0, false,
                   "soft landmark anchors during refinement: the initial_map landmarks pull the "
                   "deformed meshes with this weight, unit-area units (0 = off)"),

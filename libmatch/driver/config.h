@@ -72,9 +72,6 @@ struct MatchConfig {
   // initial_map landmarks pull the deformed meshes, weight · Σ_k |y_{s_k} − x̃_{t_k}|² (working
   // units).
   double landmark_weight = 0.0;
-  // energy.fold_weight_per_beta: the fold weight grows with β, elastic.fold_weight + this · β
-  // (MatcherOptions::fold_weight_per_beta; 0 = constant).
-  double fold_weight_per_beta = 0.0;
   Schedule beta = Schedule::Linear(1e3, 2e5, 200);
   Schedule gamma = Schedule::Constant(2e4);  // reversibility weight (bijective model)
   Schedule eta;                              // bending weight; default: constant elastic.eta

@@ -511,7 +511,6 @@ MatcherOptions ToMatcherOptions(const MatchConfig& config) {
   options.threads = config.threads;
   options.diagnostics_interval = config.diagnostics_interval;
   options.landmark_weight = config.landmark_weight;
-  options.fold_weight_per_beta = config.fold_weight_per_beta;
   options.reorder_meshes = config.reorder_meshes;
   return options;
 }

@@ -101,21 +101,19 @@ void Matcher::SetLandmarkAnchors(const std::vector<std::pair<int, int>>& pairs) 
 
 // One deformation step of Algorithm 1 on `rest`, the other mesh being `other`: anchors =
 // map·X_other (P X̃ for the Y-step, Q X for the Ỹ-step), the reverse term reverse_map·Y ≈ X_other,
-// and the optional fold penalty (normals of `other` where map sends each triangle; weight
-// elastic.fold_weight + fold_weight_per_beta·β) and landmark anchors (landmarks: (vertex of rest,
-// vertex of other) pairs).
+// and the optional fold penalty (normals of `other` where map sends each triangle) and landmark
+// anchors (landmarks: (vertex of rest, vertex of other) pairs).
 static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& other,
                                 const SurfaceMap& map, const SurfaceMap* reverse_map,
                                 const ElasticParams& elastic, double alpha_scale, double beta,
                                 double gamma, double eta,
                                 const std::vector<std::pair<int, int>>& landmarks,
-                                double landmark_weight, double fold_weight_per_beta) {
+                                double landmark_weight) {
   DeformationStep step;
   step.rest = &rest;
   step.elastic = elastic;
   step.elastic.alpha *= alpha_scale;
   step.elastic.eta = eta;
-  step.elastic.fold_weight += fold_weight_per_beta * beta;
   step.beta = beta;
   step.anchors = map.Apply(other.V(), other.F());
   if (reverse_map) {
@@ -124,7 +122,7 @@ static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& ot
     step.reverse_targets = other.V();
     step.reverse_mass = other.vertex_mass();
   }
-  if (step.elastic.fold_weight > 0.0) {
+  if (elastic.fold_weight > 0.0) {
     step.fold_normals = MappedTriangleNormals(rest, other, map);
     // A map that reverses orientation as a whole (a mirrored initial map: most mapped triangles
     // flipped) is not folded, and pushing every triangle over crumples it (SHREC'07 plier
@@ -155,15 +153,14 @@ IterationRecord Matcher::Weights(int iteration) const {
 DeformationStep Matcher::ForwardStep(const IterationRecord& w) const {
   return MakeStep(source_, target_, state_.P, bijective() ? &state_.Q : nullptr, options_.elastic,
                   alpha_scale_source_, w.beta, w.gamma, w.eta, landmarks_,
-                  options_.landmark_weight * weight_scale_, options_.fold_weight_per_beta);
+                  options_.landmark_weight * weight_scale_);
 }
 
 DeformationStep Matcher::BackwardStep(const IterationRecord& w) const {
   std::vector<std::pair<int, int>> reversed;
   for (const auto& [s, t] : landmarks_) reversed.emplace_back(t, s);
   return MakeStep(target_, source_, state_.Q, &state_.P, options_.elastic, alpha_scale_target_,
-                  w.beta, w.gamma, w.eta, reversed, options_.landmark_weight * weight_scale_,
-                  options_.fold_weight_per_beta);
+                  w.beta, w.gamma, w.eta, reversed, options_.landmark_weight * weight_scale_);
 }
 
 void Matcher::EvaluateInto(IterationRecord* rec) const {

@@ -57,12 +57,6 @@ struct MatcherOptions {
   int diagnostics_interval = 5;
   // Weight of the soft landmark anchors (SetLandmarkAnchors); 0 = off. Scaled like β.
   double landmark_weight = 0;
-  // Fold penalty growing with the mismatch weight (beyond the paper): each step's fold weight is
-  // elastic.fold_weight + fold_weight_per_beta · β of that iteration (β as scaled for the step).
-  // Folds of the map appear while β pulls the deformed mesh onto projections that have folded, so
-  // a penalty that keeps pace with β holds them back late without jolting an early map that still
-  // moves (BENCHMARKS.md, "Non-isometric pairs"). 0 = a constant fold weight.
-  double fold_weight_per_beta = 0;
   // Work on spatially renumbered copies of both meshes (MeshReordering::Spatial, for cache
   // locality of the deformation steps); everything the matcher takes and gives (maps, Y, Ỹ,
   // landmarks, MatchState) stays in the callers' numbering. false: work on the meshes as given.

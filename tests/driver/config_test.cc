@@ -164,13 +164,6 @@ TEST(Config, OverridesApplyAndAreChecked) {
   EXPECT_TRUE(c.reorder_meshes);
   const MatchConfig as_given = LoadMatchConfig(path, {"solver.reorder_meshes=false"});
   EXPECT_FALSE(as_given.reorder_meshes);
-  EXPECT_EQ(c.fold_weight_per_beta, 0.0);
-  const MatchConfig ramped = LoadMatchConfig(path, {"energy.fold_weight_per_beta=0.05"});
-  EXPECT_DOUBLE_EQ(ramped.fold_weight_per_beta, 0.05);
-  EXPECT_NE(ErrorOf([&] {
-              LoadMatchConfig(path, {"energy.fold_weight_per_beta=-1"});
-            }).find("energy.fold_weight_per_beta"),
-            std::string::npos);
   EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"energy.etta=1"}); }).find("energy.etta"),
             std::string::npos);
   EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"noequals"}); }).find("key.path=value"),

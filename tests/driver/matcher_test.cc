@@ -234,44 +234,6 @@ TEST(Matcher, FoldPenaltyLeavesAMirroredMapAlone) {
   EXPECT_EQ(CheckOrientation(source, mirror, matcher.state().P).num_flipped, source.num_faces());
 }
 
-// energy.fold_weight_per_beta: each step's fold weight is fold_weight + ratio · β of its
-// iteration, so the same state costs, in the fold term, in proportion to that weight.
-TEST(Matcher, FoldWeightPerBetaGrowsWithBeta) {
-  const UnitPair& pair = Pair();
-  const SurfaceMap P0 =
-      SnappedToVertices(SmoothlyPerturbed(pair.gt, pair.target, 0.04), pair.target);
-  const SurfaceMap Q0 =
-      SnappedToVertices(SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.04), pair.source);
-  ASSERT_GT(CheckOrientation(pair.source, pair.target, P0).num_flipped, 0);
-  // Forward and backward fold energies of the initial state at outer iteration k.
-  const auto fold_at = [&](double weight, double per_beta, int k) {
-    MatcherOptions c = TestConfig(MatchModel::kBijective);
-    c.elastic.fold_weight = weight;
-    c.fold_weight_per_beta = per_beta;
-    Matcher matcher(pair.source, pair.target, c);
-    matcher.Initialize(P0, Q0);
-    MatchState s = matcher.state();
-    s.iteration = k;
-    matcher.Restore(s);
-    const IterationRecord r = matcher.EvaluateCurrent();
-    return std::make_pair(r.forward.fold, r.backward.fold);
-  };
-  const auto [raw_forward, raw_backward] = fold_at(1.0, 0.0, 0);  // the unweighted term
-  ASSERT_GT(raw_forward, 0.0);
-  ASSERT_GT(raw_backward, 0.0);
-  const MatcherOptions c = TestConfig(MatchModel::kBijective);
-  for (const int k : {0, 10, 30}) {
-    const double weight = 5.0 + 0.01 * c.beta(k);  // unit-area meshes: β as scheduled
-    const auto [forward, backward] = fold_at(5.0, 0.01, k);
-    EXPECT_NEAR(forward, weight * raw_forward, 1e-12 * forward) << "iteration " << k;
-    EXPECT_NEAR(backward, weight * raw_backward, 1e-12 * backward) << "iteration " << k;
-  }
-  EXPECT_EQ(fold_at(0.0, 0.0, 10).first, 0.0);
-  // Only the ratio set: the fold normals are still computed and the term acts.
-  const double ramped_only = 0.01 * c.beta(10) * raw_forward;
-  EXPECT_NEAR(fold_at(0.0, 0.01, 10).first, ramped_only, 1e-12 * ramped_only);
-}
-
 // The same point of `mesh`: the same face, or (a point on an edge or at a corner, which the
 // matcher's renumbered copy of the mesh may attribute to a neighbouring face) the same position.
 void ExpectSamePoint(const SurfacePoint& a, const SurfacePoint& b, const TriangleMesh& mesh,
@@ -358,8 +320,6 @@ TEST(MatchPipeline, ReorderMeshesReachesTheMatcher) {
   EXPECT_TRUE(ToMatcherOptions(c).reorder_meshes);
   c.reorder_meshes = false;  // solver.reorder_meshes: false
   EXPECT_FALSE(ToMatcherOptions(c).reorder_meshes);
-  c.fold_weight_per_beta = 0.05;  // energy.fold_weight_per_beta
-  EXPECT_EQ(ToMatcherOptions(c).fold_weight_per_beta, 0.05);
 }
 
 // The matcher works on spatially renumbered copies of the meshes (MatcherOptions::

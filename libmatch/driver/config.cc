@@ -303,6 +303,11 @@ const std::vector<Choice<BendingModel>>& BendingChoices() {
       {"cosine", BendingModel::kCosine}, {"discrete_shells", BendingModel::kDiscreteShells}};
   return c;
 }
+const std::vector<Choice<CollapseCost>>& CollapseCostChoices() {
+  static const std::vector<Choice<CollapseCost>> c = {{"quadric", CollapseCost::kQuadric},
+                                                      {"edge_length", CollapseCost::kEdgeLength}};
+  return c;
+}
 const std::vector<Choice<DeformationModel>>& DeformationModelChoices() {
   static const std::vector<Choice<DeformationModel>> c = {
       {"elastic", DeformationModel::kElastic}, {"harmonic", DeformationModel::kHarmonic}};
@@ -522,6 +527,15 @@ const std::vector<Field>& Fields() {
           "the level the initial maps are computed on (0 = coarsest, the number of levels = the "
           "full meshes, -1 = the finest level with at most 10000 vertices, else the coarsest); "
           "map_file and vertex_map maps are read on the full meshes")),
+      WhenMultiscale(EnumField(
+          "multiscale.simplification", LIBMATCH_FIELD(multiscale.simplification),
+          CollapseCostChoices(),
+          "which edges collapse first: quadric (the smallest quadric error at the endpoint kept; "
+          "keeps tips such as hands and feet) or edge_length (the shortest; the order before)")),
+      WhenMultiscale(NumberField(
+          "multiscale.landmark_weight", LIBMATCH_FIELD(multiscale.landmark_weight), 0, false,
+          "soft landmark anchors on the coarser levels, as energy.landmark_weight (which acts "
+          "on the full meshes); 0 = none")),
   };
   return fields;
 }

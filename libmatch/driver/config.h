@@ -14,6 +14,7 @@
 #include "libmatch/init/hot_zoomout.h"
 #include "libmatch/init/protrusion_cones.h"
 #include "libmatch/init/spectral_init.h"
+#include "libmatch/multiscale/edge_collapse.h"
 
 namespace libmatch {
 
@@ -57,6 +58,12 @@ struct MultiscaleConfig {
   // coarsest); their maps are restricted to the coarsest level and prolonged to the full meshes.
   int initial_level = -1;
   static constexpr int kInitialLevelVertices = 10000;
+  // Which edges the simplification collapses first (quadric error keeps hands and feet; edge
+  // length is the order before, BENCHMARKS.md "Multiscale").
+  CollapseCost simplification = CollapseCost::kQuadric;
+  // Soft landmark anchors on the coarser levels (weight as energy.landmark_weight, which acts on
+  // the full meshes): they keep the coarse match from sliding off the landmarks.
+  double landmark_weight = 100.0;
 };
 
 struct MatchConfig {

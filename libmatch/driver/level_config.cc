@@ -19,6 +19,10 @@ MatchConfig LevelConfig(const MatchConfig& config, int level) {
   MatchConfig c = config;
   const std::vector<int>& iterations = config.multiscale.iterations;
   c.max_iterations = iterations.empty() ? (level == 0 ? 40 : 15) : iterations.at(level);
+  // Soft landmark anchors: multiscale.landmark_weight on the coarser levels, energy.landmark_weight
+  // (as in a single-level run) on the full meshes.
+  if (level < static_cast<int>(config.multiscale.levels.size()))
+    c.landmark_weight = config.multiscale.landmark_weight;
   if (level == 0) {
     c.beta = Compressed(c.beta, c.max_iterations);
     c.gamma = Compressed(c.gamma, c.max_iterations);

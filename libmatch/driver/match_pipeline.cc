@@ -309,15 +309,25 @@ struct CheckpointFiles {
 struct Hierarchies {
   Hierarchies(const MatchConfig& config, const TriangleMesh& source, const TriangleMesh& target)
       : landmarks(ConfiguredLandmarks(config.initial_map, source, target)),
-        sources(source, config.multiscale.levels, Side(landmarks, 0), config.threads),
-        targets(target, config.multiscale.levels, Side(landmarks, 1), config.threads) {}
+        sources(source, config.multiscale.levels, Side(landmarks, 0), config.threads,
+                config.multiscale.simplification),
+        targets(target, config.multiscale.levels, Side(landmarks, 1), config.threads,
+                config.multiscale.simplification) {}
   static std::vector<int> Side(const LandmarkPairs& landmarks, int side) {
     std::vector<int> ids;
     for (const auto& [a, b] : landmarks.pairs) ids.push_back(side == 0 ? a : b);
     return ids;
   }
   int top() const { return sources.num_levels() - 1; }  // the full meshes
-  LandmarkPairs landmarks;                              // full-mesh ids
+  // The landmark pairs as vertex ids of level l (landmarks are never collapsed away).
+  LandmarkPairs LandmarksAt(int l) const {
+    LandmarkPairs at_level;
+    const std::vector<int> a = sources.LevelVertices(l, Side(landmarks, 0));
+    const std::vector<int> b = targets.LevelVertices(l, Side(landmarks, 1));
+    for (size_t i = 0; i < a.size(); ++i) at_level.pairs.emplace_back(a[i], b[i]);
+    return at_level;
+  }
+  LandmarkPairs landmarks;  // full-mesh ids
   MeshHierarchy sources, targets;
 };
 
@@ -347,11 +357,7 @@ LevelInitialMaps BuildLevelInitialMaps(const MatchConfig& config, const Hierarch
   if (k == h.top()) {
     maps.full = BuildInitialMaps(config, S.mesh(k), T.mesh(k));
   } else {
-    LandmarkPairs at_level;
-    const std::vector<int> a = S.LevelVertices(k, Hierarchies::Side(h.landmarks, 0));
-    const std::vector<int> b = T.LevelVertices(k, Hierarchies::Side(h.landmarks, 1));
-    for (size_t i = 0; i < a.size(); ++i) at_level.pairs.emplace_back(a[i], b[i]);
-    maps.full = BuildInitialMaps(config, S.mesh(k), T.mesh(k), at_level);
+    maps.full = BuildInitialMaps(config, S.mesh(k), T.mesh(k), h.LandmarksAt(k));
     maps.full.description += ", built on level " + std::to_string(k) + " (" +
                              std::to_string(S.mesh(k).num_vertices()) + " × " +
                              std::to_string(T.mesh(k).num_vertices()) + " vertices) and prolonged";
@@ -376,7 +382,7 @@ LevelInitialMaps BuildLevelInitialMaps(const MatchConfig& config, const Hierarch
 
 // The coarse-to-fine run (config.multiscale): simplify both meshes keeping the landmark vertices,
 // restrict the initial maps to the coarsest level, then at each level iterate with LevelConfig and
-// prolong Y, Ỹ, P, Q to the next. (Soft landmark anchors act at single-level runs only.)
+// prolong Y, Ỹ, P, Q to the next, with soft landmark anchors per LevelConfig.
 // Checkpoints hold the state of the level being iterated and its number; --resume rebuilds the
 // (deterministic) levels and continues inside that level. On --resume *log holds the earlier log.
 MultiscaleOutcome RunLevels(const MatchConfig& config, const Hierarchies& h,
@@ -434,8 +440,8 @@ MultiscaleOutcome RunLevels(const MatchConfig& config, const Hierarchies& h,
   for (int l = start_level; l < sources.num_levels(); ++l) {
     LevelSummary level = summary_of(l);
     MatcherOptions level_options = ToMatcherOptions(LevelConfig(config, l));
-    level_options.landmark_weight = 0.0;
     Matcher matcher(sources.mesh(l), targets.mesh(l), level_options);
+    if (level_options.landmark_weight > 0.0) matcher.SetLandmarkAnchors(h.LandmarksAt(l).pairs);
     if (l == 0) matcher.Initialize(state.P, state.Q);
     if (l == start_level && options.resume)
       matcher.Restore(resumed);

@@ -17,12 +17,27 @@ struct CollapsedMesh {
       input_vertex;  // #Vc: the input vertex each coarse vertex sits on (V.row(c) == Vin.row(id))
 };
 
-// Collapses the shortest edges of (V #V×3, F #F×3) until at most `target_vertices` remain, or no
-// further collapse is valid. CGAL's link condition keeps the topology (genus, boundary loops);
-// collapses that would flip a face normal by more than 90° are skipped; boundary vertices are kept
-// over interior ones, and the vertices in `keep` are never removed (an edge between two of them is
-// not collapsed). Deterministic. Throws InputError for a non-manifold input.
+// Which edge collapses first.
+enum class CollapseCost {
+  // Quadric error (Garland & Heckbert 1997) at the endpoint kept: the summed squared distances of
+  // that point to the planes of the input triangles merged into both endpoints (boundary edges
+  // weighted 100×), plus 0.01 × the squared edge length so that flat regions collapse evenly
+  // (shortest first) instead of into slivers. Flat regions go first; tips (hands, feet) and
+  // creases are kept.
+  kQuadric,
+  // Edge length: the shortest edge first (an even edge length; thin parts collapse to slivers).
+  kEdgeLength,
+};
+
+// Collapses the edges of (V #V×3, F #F×3), cheapest first by `cost`, until at most
+// `target_vertices` remain, or no further collapse is valid. CGAL's link condition keeps the
+// topology (genus, boundary loops); collapses that would flip a face normal by more than 90° are
+// skipped; boundary vertices are kept over interior ones, and the vertices in `keep` are never
+// removed (an edge between two of them is not collapsed). Between two free endpoints the quadric
+// cost keeps the one of smaller error, the edge-length cost the first. Deterministic. Throws
+// InputError for a non-manifold input.
 CollapsedMesh CollapseEdges(const Vertices& V, const Faces& F, int target_vertices,
-                            const std::vector<int>& keep);
+                            const std::vector<int>& keep,
+                            CollapseCost cost = CollapseCost::kQuadric);
 
 }  // namespace libmatch

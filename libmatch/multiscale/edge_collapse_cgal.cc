@@ -3,6 +3,7 @@
 #include <CGAL/Surface_mesh_simplification/Edge_collapse_visitor_base.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_placement.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Edge_length_cost.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_plane_policies.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
 #include <string>
@@ -18,11 +19,16 @@ using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using VertexIndex = Mesh::Vertex_index;
 namespace SMS = CGAL::Surface_mesh_simplification;
 
+using Quadrics = SMS::GarlandHeckbert_plane_policies<Mesh, Kernel>;
+
 // Half-edge collapse: the merged vertex takes the position of one endpoint — a kept vertex if
-// either is one (none when both are), else a boundary vertex over an interior one, else v0.
+// either is one (none when both are), else a boundary vertex over an interior one, else (both of
+// the same kind) the one where the summed quadric of both endpoints is smaller (with `quadrics`),
+// or v0.
 class EndpointPlacement {
  public:
-  explicit EndpointPlacement(const std::vector<char>* keep) : keep_(keep) {}
+  EndpointPlacement(const std::vector<char>* keep, const Quadrics* quadrics)
+      : keep_(keep), quadrics_(quadrics) {}
   template <typename Profile>
   boost::optional<typename Profile::Point> operator()(const Profile& profile) const {
     const bool keep0 = Kept(profile.v0()), keep1 = Kept(profile.v1());
@@ -31,12 +37,50 @@ class EndpointPlacement {
     if (keep1) return profile.p1();
     const bool border0 = CGAL::is_border(profile.v0(), profile.surface_mesh()) != boost::none;
     const bool border1 = CGAL::is_border(profile.v1(), profile.surface_mesh()) != boost::none;
-    return border1 && !border0 ? profile.p1() : profile.p0();
+    if (border0 != border1) return border1 ? profile.p1() : profile.p0();
+    if (!quadrics_) return profile.p0();
+    const Eigen::Matrix4d q =
+        get(quadrics_->vcm(), profile.v0()) + get(quadrics_->vcm(), profile.v1());
+    auto error = [&q](const typename Profile::Point& p) {
+      const Eigen::Vector4d h(p.x(), p.y(), p.z(), 1.0);
+      return h.dot(q * h);
+    };
+    return error(profile.p1()) < error(profile.p0()) ? profile.p1() : profile.p0();
   }
 
  private:
   bool Kept(VertexIndex v) const { return (*keep_)[static_cast<std::size_t>(v)] != 0; }
   const std::vector<char>* keep_;  // per input vertex (indices stay valid until collect_garbage)
+  const Quadrics* quadrics_;       // null: the edge-length cost
+};
+
+// Quadric error at the placement plus kTieBreak × the squared edge length: on curved parts the
+// quadric decides; where it vanishes (flat regions) the shortest edges go first, keeping the
+// triangles well shaped instead of leaving slivers. The error of moving an endpoint across a
+// surface of curvature κ grows as L⁴κ², so the added term matters only where L²κ² ≲ kTieBreak.
+class QuadricCost {
+ public:
+  using Update_tag = CGAL::Tag_true;  // edge_collapse calls initialize and update_after_collapse
+  explicit QuadricCost(const Quadrics* quadrics) : quadrics_(quadrics) {}
+  template <typename VertexPointMap, typename Traits>
+  void initialize(const Mesh& mesh, const VertexPointMap vpm, const Traits& traits) const {
+    quadrics_->initialize(mesh, vpm, traits);
+  }
+  template <typename Profile, typename VertexDescriptor>
+  void update_after_collapse(const Profile& profile, const VertexDescriptor v) const {
+    quadrics_->update_after_collapse(profile, v);
+  }
+  template <typename Profile>
+  boost::optional<typename Profile::FT> operator()(
+      const Profile& profile, const boost::optional<typename Profile::Point>& placement) const {
+    const boost::optional<typename Profile::FT> error = (*quadrics_)(profile, placement);
+    if (!error) return error;
+    return *error + kTieBreak * CGAL::squared_distance(profile.p0(), profile.p1());
+  }
+
+ private:
+  static constexpr double kTieBreak = 1e-2;
+  const Quadrics* quadrics_;
 };
 
 // Stops once the live vertex count reaches the target.
@@ -72,7 +116,7 @@ struct OriginVisitor : SMS::Edge_collapse_visitor_base<Mesh> {
 }  // namespace
 
 CollapsedMesh CollapseEdges(const Vertices& V, const Faces& F, int target_vertices,
-                            const std::vector<int>& keep) {
+                            const std::vector<int>& keep, CollapseCost cost) {
   if (target_vertices < 3) throw InputError("simplification needs a target of at least 3 vertices");
   Mesh mesh;
   std::vector<VertexIndex> vertex(V.rows());
@@ -96,11 +140,23 @@ CollapsedMesh CollapseEdges(const Vertices& V, const Faces& F, int target_vertic
     OriginVisitor visitor;
     visitor.origin = &origin;
     visitor.keep = &kept;
-    SMS::edge_collapse(mesh, VertexCountStop(&mesh, static_cast<std::size_t>(target_vertices)),
-                       CGAL::parameters::get_cost(SMS::Edge_length_cost<Mesh>())
-                           .get_placement(SMS::Bounded_normal_change_placement<EndpointPlacement>(
-                               EndpointPlacement(&kept)))
-                           .visitor(visitor));
+    const VertexCountStop stop(&mesh, static_cast<std::size_t>(target_vertices));
+    if (cost == CollapseCost::kQuadric) {
+      // The policies' cost is the quadric evaluated at the placement, here the endpoint kept; it
+      // owns the per-vertex quadrics (summed on every collapse), which the placement reads.
+      const Quadrics quadrics(mesh);
+      SMS::edge_collapse(mesh, stop,
+                         CGAL::parameters::get_cost(QuadricCost(&quadrics))
+                             .get_placement(SMS::Bounded_normal_change_placement<EndpointPlacement>(
+                                 EndpointPlacement(&kept, &quadrics)))
+                             .visitor(visitor));
+    } else {
+      SMS::edge_collapse(mesh, stop,
+                         CGAL::parameters::get_cost(SMS::Edge_length_cost<Mesh>())
+                             .get_placement(SMS::Bounded_normal_change_placement<EndpointPlacement>(
+                                 EndpointPlacement(&kept, nullptr)))
+                             .visitor(visitor));
+    }
   }
 
   // Compact: live vertices in increasing order of their index.

@@ -10,8 +10,8 @@
 namespace libmatch {
 
 MeshLevel SimplifyLevel(const TriangleMesh& fine, int target_vertices, const std::vector<int>& keep,
-                        int threads) {
-  CollapsedMesh collapsed = CollapseEdges(fine.V(), fine.F(), target_vertices, keep);
+                        int threads, CollapseCost cost) {
+  CollapsedMesh collapsed = CollapseEdges(fine.V(), fine.F(), target_vertices, keep, cost);
   MeshLevel level;
   level.mesh = TriangleMesh(std::move(collapsed.V), std::move(collapsed.F));
   level.finer_vertex = collapsed.input_vertex;
@@ -21,7 +21,7 @@ MeshLevel SimplifyLevel(const TriangleMesh& fine, int target_vertices, const std
 }
 
 MeshHierarchy::MeshHierarchy(const TriangleMesh& full, const std::vector<int>& vertex_counts,
-                             const std::vector<int>& keep, int threads)
+                             const std::vector<int>& keep, int threads, CollapseCost cost)
     : full_(&full) {
   for (size_t l = 0; l < vertex_counts.size(); ++l) {
     if (vertex_counts[l] < 4 || vertex_counts[l] >= full.num_vertices() ||
@@ -36,7 +36,7 @@ MeshHierarchy::MeshHierarchy(const TriangleMesh& full, const std::vector<int>& v
   for (int l = static_cast<int>(vertex_counts.size()) - 1; l >= 0; --l) {
     const bool below_full = l + 1 < static_cast<int>(vertex_counts.size());
     coarse_[l] = SimplifyLevel(below_full ? coarse_[l + 1].mesh : full, vertex_counts[l], keep_here,
-                               threads);
+                               threads, cost);
     if (below_full)
       for (int i = 0; i < coarse_[l].full_vertex.size(); ++i)
         coarse_[l].full_vertex(i) = coarse_[l + 1].full_vertex(coarse_[l].finer_vertex(i));

@@ -9,6 +9,7 @@
 
 #include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
+#include "libmatch/multiscale/edge_collapse.h"
 
 namespace libmatch {
 
@@ -27,7 +28,7 @@ struct MeshLevel {
 // Simplifies `fine` to at most `target_vertices` vertices, keeping the vertices in `keep`.
 // finer_vertex and full_vertex are both the ids in `fine`. Deterministic.
 MeshLevel SimplifyLevel(const TriangleMesh& fine, int target_vertices, const std::vector<int>& keep,
-                        int threads = 0);
+                        int threads = 0, CollapseCost cost = CollapseCost::kQuadric);
 
 class MeshHierarchy {
  public:
@@ -35,7 +36,8 @@ class MeshHierarchy {
   // full.num_vertices(); the full mesh is the last level. keep: full-mesh vertex ids (landmarks).
   // Throws InputError for counts out of order or too small.
   MeshHierarchy(const TriangleMesh& full, const std::vector<int>& vertex_counts,
-                const std::vector<int>& keep, int threads = 0);
+                const std::vector<int>& keep, int threads = 0,
+                CollapseCost cost = CollapseCost::kQuadric);
 
   int num_levels() const { return static_cast<int>(coarse_.size()) + 1; }  // coarse levels + full
   // Level l in [0, num_levels()): 0 is the coarsest, num_levels() − 1 the full mesh.

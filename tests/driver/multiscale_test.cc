@@ -43,6 +43,16 @@ TEST(MultiscaleConfig, KeysParseResolveAndAreChecked) {
   EXPECT_THROW(LoadMatchConfig(dir + "/c.yaml", {"multiscale.initial_level=3"}), InputError);
   EXPECT_THROW(LoadMatchConfig(dir + "/c.yaml", {"multiscale.initial_level=-2"}), InputError);
   EXPECT_EQ(c.multiscale.initial_level, -1);  // default: chosen by size
+  EXPECT_EQ(c.multiscale.simplification, CollapseCost::kQuadric);
+  EXPECT_EQ(LoadMatchConfig(dir + "/c.yaml", {"multiscale.simplification=edge_length"})
+                .multiscale.simplification,
+            CollapseCost::kEdgeLength);
+  EXPECT_THROW(LoadMatchConfig(dir + "/c.yaml", {"multiscale.simplification=random"}), InputError);
+  EXPECT_EQ(c.multiscale.landmark_weight, 100.0);
+  EXPECT_EQ(
+      LoadMatchConfig(dir + "/c.yaml", {"multiscale.landmark_weight=0"}).multiscale.landmark_weight,
+      0.0);
+  EXPECT_THROW(LoadMatchConfig(dir + "/c.yaml", {"multiscale.landmark_weight=-1"}), InputError);
   // Absent: a single level, and the resolved config does not mention it.
   std::ofstream(dir + "/plain.yaml") << "source: a.off\ntarget: b.off\n";
   const MatchConfig plain = LoadMatchConfig(dir + "/plain.yaml");
@@ -66,6 +76,18 @@ TEST(MultiscaleConfig, CoarsestLevelCompressesTheSchedulesLaterLevelsStartAtTheE
   c.multiscale.iterations.clear();
   EXPECT_EQ(LevelConfig(c, 0).max_iterations, 40);
   EXPECT_EQ(LevelConfig(c, 1).max_iterations, 15);
+}
+
+TEST(MultiscaleConfig, CoarserLevelsAnchorTheLandmarksTheFullMeshesAsConfigured) {
+  MatchConfig c;
+  c.multiscale.levels = {1000, 4000};
+  c.multiscale.landmark_weight = 50;
+  c.landmark_weight = 0;
+  EXPECT_EQ(LevelConfig(c, 0).landmark_weight, 50);
+  EXPECT_EQ(LevelConfig(c, 1).landmark_weight, 50);
+  EXPECT_EQ(LevelConfig(c, 2).landmark_weight, 0);  // the full meshes: energy.landmark_weight
+  c.landmark_weight = 7;
+  EXPECT_EQ(LevelConfig(c, 2).landmark_weight, 7);
 }
 
 // Mean distance between the mapped points and the ground-truth points on the target.
@@ -143,7 +165,52 @@ TEST(MultiscalePipeline, CoarseToFineRunImprovesTheMapAndLogsEachLevel) {
   const double after = MeanError(result, pair.ground_truth, pair.target);
   std::printf("multiscale: mean error %.4f -> %.4f (%d iterations)\n", before, after,
               summary.iterations);
-  EXPECT_LT(after, 0.75 * before);  // measured 0.71 (0.70 with a 300-vertex level)
+  EXPECT_LT(after, 0.75 * before);  // measured 0.68 (0.71 with the edge-length simplification)
+}
+
+// Soft landmark anchors act on every level of a multiscale run: with a large weight the deformed
+// source's landmark vertices end at their partners, far closer than without anchors.
+TEST(MultiscalePipeline, LandmarkAnchorsPullTheLandmarksOnEveryLevel) {
+  const std::string dir = testing::MakeTempDir("multiscale_anchors");
+  const TriangleMesh spot =
+      LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj").mesh;
+  const SyntheticPair pair = MakeDeformedRemeshedPair(spot, ExampleDeformation, 0.12, 0.13);
+  WriteMesh(dir + "/s.off", pair.source.V(), pair.source.F());
+  WriteMesh(dir + "/t.off", pair.target.V(), pair.target.F());
+  // Landmarks: three source vertices and a target vertex away from each one's true image (so
+  // that the anchors, not the data, put them there).
+  const int n = pair.source.num_vertices(), nt = pair.target.num_vertices();
+  const std::vector<std::pair<int, int>> landmarks = {{0, nt / 2}, {n / 3, 5}, {2 * n / 3, nt - 1}};
+  {
+    std::ofstream out(dir + "/landmarks.txt");
+    for (const auto& [a, b] : landmarks) out << a << " " << b << "\n";
+  }
+  MatchConfig c;
+  c.source = dir + "/s.off";
+  c.target = dir + "/t.off";
+  c.initial_map.method = "nearest";
+  c.initial_map.landmarks = dir + "/landmarks.txt";
+  c.beta = Schedule::Linear(1e3, 2e5, 4);
+  c.threads = 1;
+  c.solver.threads = 1;
+  c.write_panel = false;
+  c.multiscale.levels = {120};
+  c.multiscale.iterations = {4, 2};
+  RunOptions quiet;
+  quiet.progress = nullptr;
+  auto landmark_gap = [&](double weight) {  // mean |y_s − x̃_t| over the landmarks
+    c.multiscale.landmark_weight = weight;
+    c.landmark_weight = weight;
+    c.output_directory = dir + "/w" + std::to_string(static_cast<int>(weight));
+    EXPECT_TRUE(RunMatch(c, quiet).finished);
+    const Vertices Y = LoadMesh(c.output_directory + "/deformed_source.obj").mesh.V();
+    double gap = 0;
+    for (const auto& [a, b] : landmarks) gap += (Y.row(a) - pair.target.V().row(b)).norm();
+    return gap / landmarks.size();
+  };
+  const double free = landmark_gap(0), anchored = landmark_gap(1e6);
+  std::printf("landmark gap: %.4f without anchors, %.4f with\n", free, anchored);
+  EXPECT_LT(anchored, 0.1 * free);
 }
 
 // A run stopped inside a level (the coarse one, then the full meshes) and resumed ends exactly as

@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <numeric>
+#include <string>
 
 #include "libmatch/mesh/generators.h"
+#include "libmatch/mesh/mesh_io.h"
+#include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/multiscale/mesh_hierarchy.h"
 #include "libmatch/multiscale/prolongation.h"
 #include "libmatch/util/error.h"
@@ -72,6 +76,32 @@ TEST(MeshHierarchy, LandmarksSurviveSimplification) {
           << "level " << l << " landmark " << k;
   }
   ExpectSameTopology(h.mesh(0), full);
+}
+
+// Distances of the finer vertices to their closest points on the coarse level.
+Eigen::VectorXd DistancesToCoarse(const MeshLevel& level, const TriangleMesh& finer) {
+  return (ProlongPositions(level, level.mesh.V()) - finer.V()).rowwise().norm();
+}
+
+// The quadric cost keeps the shape: on the spot cow (ears, horns, legs) a 300-vertex level lies
+// closer to the input surface than one made by collapsing the shortest edges first.
+TEST(MeshHierarchy, QuadricSimplificationStaysCloserToTheSurfaceThanEdgeLength) {
+  const TriangleMesh full =
+      LoadMesh(std::string(LIBMATCH_SOURCE_DIR) + "/data/example/spot.obj").mesh;
+  const MeshLevel quadric = SimplifyLevel(full, 300, {}, 1, CollapseCost::kQuadric);
+  const MeshLevel shortest = SimplifyLevel(full, 300, {}, 1, CollapseCost::kEdgeLength);
+  for (const MeshLevel* level : {&quadric, &shortest}) {
+    EXPECT_EQ(level->mesh.num_vertices(), 300);
+    ExpectSameTopology(level->mesh, full);
+    ExpectVerticesOnFiner(*level, full, full);
+  }
+  const Eigen::VectorXd q = DistancesToCoarse(quadric, full), e = DistancesToCoarse(shortest, full);
+  std::printf(
+      "distance to the 300-vertex level: quadric mean %.5f max %.5f, edge length mean "
+      "%.5f max %.5f\n",
+      q.mean(), q.maxCoeff(), e.mean(), e.maxCoeff());
+  EXPECT_LT(q.mean(), 0.5 * e.mean());          // measured 0.36
+  EXPECT_LT(q.maxCoeff(), 0.5 * e.maxCoeff());  // measured 0.29
 }
 
 TEST(MeshHierarchy, RejectsBadVertexCounts) {

@@ -61,16 +61,17 @@ void CheckLandmarkGuidance(InitMethod method, LandmarkGuidance guidance, const c
     return;
   const std::string head =
       std::string(option) + " " + ChoiceName(guidance, LandmarkGuidanceChoices());
+  const std::string name = ChoiceName(method, InitMethodChoices());
   if (method == InitMethod::kHotZoomOut) {
     if (guidance != LandmarkGuidance::kSelect) return;
     throw InputError(head +
                      " is for methods spectral and hot_or_spectral; hot_zoomout takes none, "
                      "moderate or strong");
   }
-  throw InputError(head + " guides ZoomOut, which method '" + InitMethodName(method) +
+  throw InputError(head + " guides ZoomOut, which method '" + name +
                    "' does not run; it applies to spectral, hot_or_spectral and hot_zoomout" +
                    (method == InitMethod::kHot ? " (HOT refined by ZoomOut: hot_zoomout)" : "") +
-                   " — set it to none for " + InitMethodName(method));
+                   " — set it to none for " + name);
 }
 
 }  // namespace libmatch

@@ -1,6 +1,7 @@
 # Fast variant of ../faust_inter.yaml: the paper's weights, with beta ramped over 30 outer iterations
 # (not 200) and inexact CG-based LM steps. On FAUST_r 000->010 this reaches the same or lower
-# error than the paper's schedule in ~1/6 of the time (BENCHMARKS.md, "matcher").
+# error than the paper's schedule in ~1/6 of the time (BENCHMARKS.md, "matcher"). Beyond the paper
+# (and not in ../faust_inter.yaml, whose schedule was not measured with them): soft landmark anchors.
 # FAUST_r inter-class pair (different subjects), paper §6.1: bijective, alpha 20, eta 0.001, gamma 2e4.
 # Paths point at ../shared/data beside the checkout (research-only data, never in this repo).
 source: ../../../shared/data/faust_r/off/tr_reg_000.off
@@ -18,6 +19,10 @@ energy:
   mu: 1
   lambda: 1
   bending: cosine
+  # Soft landmark anchors (beyond the paper): the 7 initial-map landmarks keep pulling the deformed
+  # meshes towards their partners. Over the 9 FAUST_r inter pairs the mean geodesic error falls
+  # 0.01369 -> 0.01176 (0.01191 without; no pair worse; BENCHMARKS.md, "FAUST_r").
+  landmark_weight: 100
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}
   gamma: {kind: constant, value: 2.0e+4}

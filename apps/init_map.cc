@@ -15,6 +15,7 @@
 #include "libmatch/mesh/map_io.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/util/atomic_file.h"
+#include "libmatch/util/command_line.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parse.h"
 
@@ -94,80 +95,76 @@ int Run(int argc, char** argv) {
   TutteWeights hot_weights = TutteWeights::kMeanValue;
   HotZoomOutOptions init_hot_zoomout;
   ProtrusionConeOptions protrusions;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw InputError("option " + arg + " needs a value");
-      return argv[++i];
-    };
+  for (CommandLine args(argc, argv); args.Next();) {
+    const std::string arg = args.arg();
     if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
       return kExitOk;
     } else if (arg == "--source")
-      source_path = value();
+      source_path = args.Value();
     else if (arg == "--target")
-      target_path = value();
+      target_path = args.Value();
     else if (arg == "--method")
-      method = value();
+      method = args.Value();
     else if (arg == "--output")
-      output = value();
+      output = args.Value();
     else if (arg == "--reverse-output")
-      reverse_output = value();
+      reverse_output = args.Value();
     else if (arg == "--landmarks")
-      landmark_files.pairs = value();
+      landmark_files.pairs = args.Value();
     else if (arg == "--source-vts")
-      landmark_files.source_vts = value();
+      landmark_files.source_vts = args.Value();
     else if (arg == "--target-vts")
-      landmark_files.target_vts = value();
+      landmark_files.target_vts = args.Value();
     else if (arg == "--landmark-lines")
       landmark_files.lines =
-          ParseIntList(value(), "--landmark-lines", 0, std::numeric_limits<int>::max());
+          ParseIntList(args.Value(), "--landmark-lines", 0, std::numeric_limits<int>::max());
     else if (arg == "--vts-lines")
       throw InputError(
           "--vts-lines (1-based) was replaced by --landmark-lines, which is 0-based like "
           "initial_map.landmark_lines in configs: subtract 1 from each line");
     else if (arg == "--fmap-size")
-      spectral.num_eigs_fmap = ParseInt(value(), "--fmap-size", 2, kMaxBasis);
+      spectral.num_eigs_fmap = args.IntValue(2, kMaxBasis);
     else if (arg == "--zoomout") {
-      const std::string v = value();
+      const std::string v = args.Value();
       const size_t colon = v.find(':');
       if (colon == std::string::npos) throw InputError("--zoomout expects K0:K1, got '" + v + "'");
       spectral.zoomout_start = ParseInt(v.substr(0, colon), "--zoomout K0", 1, kMaxBasis);
       spectral.zoomout_end = ParseInt(v.substr(colon + 1), "--zoomout K1", 1, kMaxBasis);
     } else if (arg == "--zoomout-step")
-      spectral.zoomout_step = ParseInt(value(), "--zoomout-step", 1, kMaxBasis);
+      spectral.zoomout_step = args.IntValue(1, kMaxBasis);
     else if (arg == "--no-zoomout")
       spectral.zoomout = false;
     else if (arg == "--vertex-output")
       spectral.refine_to_surface_points = false;
     else if (arg == "--landmark-distances") {
-      spectral.landmark_distance_weight = ParseNumber(value(), "--landmark-distances", 0);
+      spectral.landmark_distance_weight = args.NumberValue(0);
       explicit_guidance_weights = true;
     } else if (arg == "--normalize-landmark-distances")
       spectral.normalize_landmark_distances = true;
     else if (arg == "--landmark-positions") {
-      spectral.landmark_position_weight = ParseNumber(value(), "--landmark-positions", 0);
+      spectral.landmark_position_weight = args.NumberValue(0);
       explicit_guidance_weights = true;
     } else if (arg == "--pin-landmarks")
       spectral.pin_landmarks = true;
     else if (arg == "--landmark-guidance")
-      guidance = ParseChoice(value(), "--landmark-guidance", LandmarkGuidanceChoices());
+      guidance = ParseChoice(args.Value(), "--landmark-guidance", LandmarkGuidanceChoices());
     else if (arg == "--select-guidance")
       guidance = LandmarkGuidance::kSelect;
     else if (arg == "--alignment")
-      alignment = value();
+      alignment = args.Value();
     else if (arg == "--orbifold")
-      orbifold_type = ParseChoice(value(), "--orbifold", OrbifoldChoices());
+      orbifold_type = ParseChoice(args.Value(), "--orbifold", OrbifoldChoices());
     else if (arg == "--hot-weights")
-      hot_weights = ParseChoice(value(), "--hot-weights", TutteWeightChoices());
+      hot_weights = ParseChoice(args.Value(), "--hot-weights", TutteWeightChoices());
     else if (arg == "--no-protrusion-cones")
       protrusions.enabled = false;
     else if (arg == "--protrusion-prominence")
-      protrusions.min_prominence = ParseNumber(value(), "--protrusion-prominence", 0);
+      protrusions.min_prominence = args.NumberValue(0);
     else if (arg == "--protrusion-mismatch")
-      protrusions.max_mismatch = ParseNumber(value(), "--protrusion-mismatch", 0);
+      protrusions.max_mismatch = args.NumberValue(0);
     else if (arg == "--hot-anchor")
-      init_hot_zoomout.anchor_weight = ParseNumber(value(), "--hot-anchor", 0);
+      init_hot_zoomout.anchor_weight = args.NumberValue(0);
     else if (arg == "--allow-reflection")
       nearest.icp.allow_reflection = true;
     else

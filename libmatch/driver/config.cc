@@ -519,7 +519,7 @@ const std::vector<Field>& Fields() {
           "full meshes are always the last level (docs/multiscale.md)")),
       WhenMultiscale(IntListField(
           "multiscale.iterations", LIBMATCH_FIELD(multiscale.iterations), 1,
-          "outer iterations per level, full meshes last (empty: 40 at the coarsest level, 15 "
+          "outer iterations per level, full meshes last (empty: 40 at the coarsest level, 10 "
           "at each later one); the coarsest level runs the schedules compressed into its "
           "first 2/3, later levels run at their final values")),
       WhenMultiscale(IntField(

@@ -52,7 +52,7 @@ struct MultiscaleConfig {
   std::vector<int>
       levels;  // vertex counts of the coarser levels, coarsest first (empty: one level)
   std::vector<int>
-      iterations;  // outer iterations per level, full meshes last (empty: 40, then 15 each)
+      iterations;  // outer iterations per level, full meshes last (empty: 40, then 10 each)
   // The level the built-in initializers run on (0 = coarsest, levels.size() = the full meshes;
   // -1 = the finest level with at most kInitialLevelVertices vertices on both sides, else the
   // coarsest); their maps are restricted to the coarsest level and prolonged to the full meshes.

@@ -18,7 +18,7 @@ Schedule AtEnd(const Schedule& s) { return Schedule::Constant(s.end); }
 MatchConfig LevelConfig(const MatchConfig& config, int level) {
   MatchConfig c = config;
   const std::vector<int>& iterations = config.multiscale.iterations;
-  c.max_iterations = iterations.empty() ? (level == 0 ? 40 : 15) : iterations.at(level);
+  c.max_iterations = iterations.empty() ? (level == 0 ? 40 : 10) : iterations.at(level);
   // Soft landmark anchors: multiscale.landmark_weight on the coarser levels, energy.landmark_weight
   // (as in a single-level run) on the full meshes.
   if (level < static_cast<int>(config.multiscale.levels.size()))

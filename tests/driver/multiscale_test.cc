@@ -75,7 +75,7 @@ TEST(MultiscaleConfig, CoarsestLevelCompressesTheSchedulesLaterLevelsStartAtTheE
   EXPECT_TRUE(fine.beta.Finished(0));
   c.multiscale.iterations.clear();
   EXPECT_EQ(LevelConfig(c, 0).max_iterations, 40);
-  EXPECT_EQ(LevelConfig(c, 1).max_iterations, 15);
+  EXPECT_EQ(LevelConfig(c, 1).max_iterations, 10);
 }
 
 TEST(MultiscaleConfig, CoarserLevelsAnchorTheLandmarksTheFullMeshesAsConfigured) {

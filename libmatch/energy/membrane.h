@@ -119,9 +119,60 @@ class MembraneResidual {
 
   template <typename T>
   bool operator()(const T* y0, const T* y1, const T* y2, T* residuals) const {
-    using std::sqrt;
     T g11, g12, g22, det_g;
     membrane_internal::EdgeGram(y0, y1, y2, &g11, &g12, &g22, &det_g);
+    return FromGram(g11, g12, g22, det_g, residuals);
+  }
+
+  // The residuals and their Jacobian (jacobians[k]: 4×3 row-major, ∂r/∂y_k; null = not needed)
+  // by the chain rule through the Gram entries (g11, g12, g22, det g), on which alone W depends:
+  // autodiff with 4 derivatives for r(g), the 4×9 derivative of g by hand. The residuals are bit
+  // for bit those of autodiff on y (same value arithmetic), the Jacobian equal to round-off at a
+  // third of its cost.
+  bool EvaluateWithJacobian(const double* y0, const double* y1, const double* y2, double* residuals,
+                            double** jacobians) const {
+    using Jet4 = ceres::Jet<double, 4>;
+    const double e1[3] = {y1[0] - y0[0], y1[1] - y0[1], y1[2] - y0[2]};
+    const double e2[3] = {y2[0] - y0[0], y2[1] - y0[1], y2[2] - y0[2]};
+    double g11, g12, g22, det_g;
+    membrane_internal::EdgeGram(y0, y1, y2, &g11, &g12, &g22, &det_g);
+    Jet4 r[kNumResiduals];
+    if (!FromGram(Jet4(g11, 0), Jet4(g12, 1), Jet4(g22, 2), Jet4(det_g, 3), r)) return false;
+    // ∂g/∂e1 and ∂g/∂e2 (rows g11, g12, g22, det g): det g = |n|², n = e1 × e2.
+    const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                         e1[0] * e2[1] - e1[1] * e2[0]};
+    double d1[4][3], d2[4][3];
+    for (int c = 0; c < 3; ++c) {
+      const int a = (c + 1) % 3, b = (c + 2) % 3;
+      d1[0][c] = 2.0 * e1[c], d1[1][c] = e2[c], d1[2][c] = 0.0;
+      d1[3][c] = 2.0 * (e2[a] * n[b] - e2[b] * n[a]);  // 2 (e2 × n)
+      d2[0][c] = 0.0, d2[1][c] = e1[c], d2[2][c] = 2.0 * e2[c];
+      d2[3][c] = 2.0 * (n[a] * e1[b] - n[b] * e1[a]);  // 2 (n × e1)
+    }
+    for (int i = 0; i < kNumResiduals; ++i) {
+      residuals[i] = r[i].a;
+      for (int c = 0; c < 3; ++c) {
+        double de1 = 0.0, de2 = 0.0;
+        for (int j = 0; j < 4; ++j) de1 += r[i].v[j] * d1[j][c], de2 += r[i].v[j] * d2[j][c];
+        if (jacobians[0] != nullptr) jacobians[0][3 * i + c] = -(de1 + de2);
+        if (jacobians[1] != nullptr) jacobians[1][3 * i + c] = de1;
+        if (jacobians[2] != nullptr) jacobians[2][3 * i + c] = de2;
+      }
+    }
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const MembraneRest& rest, const ElasticParams& params,
+                                     double weight) {
+    return new ceres::AutoDiffCostFunction<MembraneResidual, kNumResiduals, 3, 3, 3>(
+        new MembraneResidual(rest, params.mu, params.lambda, params.epsilon, weight));
+  }
+
+ private:
+  // The residuals from the Gram entries of the deformed edges (membrane_internal::EdgeGram).
+  template <typename T>
+  bool FromGram(const T& g11, const T& g12, const T& g22, const T& det_g, T* residuals) const {
+    using std::sqrt;
     const double a = rest_.linv11, b = rest_.linv21, c = rest_.linv22;
     const T s11 = (a * a) * g11;
     const T s12 = a * (b * g11 + c * g12);
@@ -149,13 +200,6 @@ class MembraneResidual {
     return true;
   }
 
-  static ceres::CostFunction* Create(const MembraneRest& rest, const ElasticParams& params,
-                                     double weight) {
-    return new ceres::AutoDiffCostFunction<MembraneResidual, kNumResiduals, 3, 3, 3>(
-        new MembraneResidual(rest, params.mu, params.lambda, params.epsilon, weight));
-  }
-
- private:
   const MembraneRest rest_;
   const double epsilon_;
   const double shear_scale_, root_scale_, det_scale_;

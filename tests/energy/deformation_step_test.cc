@@ -207,8 +207,15 @@ TEST(DeformationStep, StoredBlocksSkipOnlyTheirJacobiansWhenAsked) {
     residuals_only = true;
     EvaluateProblem(&stored, &y, &r_skipped, &J_skipped);
     EXPECT_EQ(r_stored, r_owning);
-    EXPECT_EQ(J_stored.values, J_owning.values);
+    // The membrane's Jacobian is its own (through the Gram entries): autodiff's to round-off.
     EXPECT_EQ(J_stored.cols, J_owning.cols);
+    ASSERT_EQ(J_stored.values.size(), J_owning.values.size());
+    double scale = 0.0, max_diff = 0.0;
+    for (size_t i = 0; i < J_owning.values.size(); ++i) {
+      scale = std::max(scale, std::abs(J_owning.values[i]));
+      max_diff = std::max(max_diff, std::abs(J_stored.values[i] - J_owning.values[i]));
+    }
+    EXPECT_LT(max_diff, 1e-13 * scale);
     EXPECT_EQ(r_skipped, r_owning);  // bit for bit: the residuals without derivatives
     ASSERT_EQ(J_skipped.values.size(), J_owning.values.size());
     for (double v : J_skipped.values) ASSERT_EQ(v, 0.0);
@@ -216,7 +223,7 @@ TEST(DeformationStep, StoredBlocksSkipOnlyTheirJacobiansWhenAsked) {
 }
 
 // The solver skips the Jacobian Ceres evaluates after the last allowed iteration; the result must
-// be bit-identical to a plain Ceres solve of the same blocks that computes it.
+// be bit-identical to a plain Ceres solve of the same cost functions that computes it.
 TEST(DeformationStep, SkippedFinalJacobianLeavesTheSolveUnchanged) {
   Fixture f(37);
   f.step.elastic.eta = 0.0;  // no admissible mask to refresh: a plain solve is the same problem
@@ -231,8 +238,12 @@ TEST(DeformationStep, SkippedFinalJacobianLeavesTheSolveUnchanged) {
 
     const internal::StepTerms terms(f.step);
     Vertices y = f.Y;
-    ceres::Problem problem;
-    internal::AddResidualBlocks(terms, y.data(), nullptr, &problem);
+    ceres::Problem::Options problem_options;  // the same cost functions, never skipping
+    problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    const bool never = false;
+    internal::BlockStorage storage(&never);
+    ceres::Problem problem(problem_options);
+    internal::AddResidualBlocks(terms, y.data(), nullptr, &problem, &storage);
     ceres::Solver::Options plain;
     plain.linear_solver_type = ceres::CGNR;
     plain.preconditioner_type = ceres::JACOBI;

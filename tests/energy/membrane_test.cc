@@ -251,6 +251,41 @@ TEST(Membrane, GradientCheckResidualForm) {
   }
 }
 
+// The Jacobian through the Gram entries against autodiff on the nine coordinates: residuals bit
+// for bit, Jacobians to round-off, in all branches (generic, near rest: the Taylor series, below
+// ε: the extension, collapsed: the zero subgradient).
+TEST(Membrane, JacobianThroughGramEntriesMatchesAutodiff) {
+  std::mt19937 rng(8);
+  ElasticParams p;
+  p.epsilon = 0.05;
+  for (int trial = 0; trial < 80; ++trial) {
+    const Triangle x = RandomTriangle(rng);
+    Triangle y = RandomTriangle(rng);
+    if (trial % 4 == 1)  // squashed below ε
+      y.p[2] = y.p[0] + 0.4 * (y.p[1] - y.p[0]) + 0.05 * (y.p[2] - y.p[0]);
+    if (trial % 4 == 2)  // a rigid motion of the rest triangle plus a tiny stretch: Taylor branch
+      for (int k = 0; k < 3; ++k)
+        y.p[k] = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) * x.p[k] * 1.001;
+    if (trial == 3) y.p[2] = y.p[1] = y.p[0];  // collapsed to a point
+    const MembraneRest rest(x.p[0], x.p[1], x.p[2]);
+    const MembraneResidual functor(rest, p.mu, p.lambda, p.epsilon, 2.5);
+    std::unique_ptr<ceres::CostFunction> autodiff(MembraneResidual::Create(rest, p, 2.5));
+    const double* blocks[3] = {y.p[0].data(), y.p[1].data(), y.p[2].data()};
+    double r_ad[4], r[4], j_ad[3][12], j[3][12];
+    double* jac_ad[3] = {j_ad[0], j_ad[1], j_ad[2]};
+    double* jac[3] = {j[0], j[1], j[2]};
+    ASSERT_TRUE(autodiff->Evaluate(blocks, r_ad, jac_ad));
+    ASSERT_TRUE(functor.EvaluateWithJacobian(blocks[0], blocks[1], blocks[2], r, jac));
+    double scale = 0.0;
+    for (auto& block : j_ad)
+      for (double v : block) scale = std::max(scale, std::abs(v));
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(r[i], r_ad[i]) << "trial " << trial;
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 12; ++i)
+        EXPECT_NEAR(j[k][i], j_ad[k][i], 1e-13 * std::max(scale, 1.0)) << "trial " << trial;
+  }
+}
+
 // The scalar form as a one-residual cost function, for the same Ceres gradient checker.
 struct ScalarAsResidual {
   MembraneEnergy energy;

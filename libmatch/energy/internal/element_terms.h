@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <array>
 #include <memory>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -287,7 +288,23 @@ template <class Family>
 using SizedCostOf =
     decltype(SizedCostOfImpl<Family>(std::make_index_sequence<Family::kVertices>()));
 
-// The cost function of one element of `Family` with its functor inline: autodiff as CostOf, except
+// Whether a functor computes its residuals' Jacobian itself (MembraneResidual):
+//   bool EvaluateWithJacobian(const double* y_0, …, double* r, double** jacobians) const
+// with the residuals bit for bit its operator()'s on Jets.
+template <class Functor, class = void>
+constexpr bool kHasOwnJacobian = false;
+template <class Functor>
+constexpr bool kHasOwnJacobian<Functor, std::void_t<decltype(&Functor::EvaluateWithJacobian)>> =
+    true;
+
+template <class Functor, size_t... I>
+bool CallWithJacobian(const Functor& f, double const* const* x, double* r, double** jacobians,
+                      std::index_sequence<I...>) {
+  return f.EvaluateWithJacobian(x[I]..., r, jacobians);
+}
+
+// The cost function of one element of `Family` with its functor inline: autodiff as CostOf (or
+// the functor's own Jacobian, kHasOwnJacobian), except
 // while *residuals_only is true, when it writes zero Jacobians and only the residuals. For a
 // Jacobian Ceres requests but never reads (the one after the last allowed LM iteration, see
 // DeformationSolver). The residuals are bit for bit those the autodiff path would give: they are
@@ -306,8 +323,11 @@ class ElementCost final : public SizedCostOf<Family> {
     using Dims = typename SizedCostOf<Family>::ParameterDims;
     // Without residuals_only, as AutoDiffCostFunction (Ceres 2.1).
     if (jacobians == nullptr) return ceres::internal::VariadicEvaluate<Dims>(functor_, x, r);
-    if (!*residuals_only_)
+    if (!*residuals_only_) {
+      if constexpr (kHasOwnJacobian<Residual>)
+        return CallWithJacobian(functor_, x, r, jacobians, std::make_index_sequence<kV>());
       return ceres::internal::AutoDifferentiate<kR, Dims>(functor_, x, kR, r, jacobians);
+    }
     for (int k = 0; k < kV; ++k)
       if (jacobians[k] != nullptr) std::fill_n(jacobians[k], 3 * kR, 0.0);
     using ValueJet = ceres::Jet<double, 1>;

@@ -90,16 +90,64 @@ bool ActiveHinge(const BendingRest& rest, const char* admissible, const T* y0, c
   return true;
 }
 
+// The cosine residual scale·(cos θ̂ − cos θ) from the (unnormalised) face normals.
+template <typename T>
+T CosineFromNormals(const BendingRest& rest, double scale, const T* n0, const T* n1) {
+  using std::sqrt;
+  const T cos_angle = Dot(n0, n1) / sqrt(Dot(n0, n0) * Dot(n1, n1));
+  return scale * (rest.cos_angle - cos_angle);
+}
+
 // The two residuals given the scale √(2·weight·l̂²/d̂) (shared by the functors below).
 template <typename T>
 bool CosineResidual(const BendingRest& rest, double scale, const char* admissible, const T* y0,
                     const T* y1, const T* o0, const T* o1, T* residual) {
-  using std::sqrt;
   T n0[3], n1[3], edge[3];
   bool ok;
   if (!ActiveHinge(rest, admissible, y0, y1, o0, o1, n0, n1, edge, residual, &ok)) return ok;
-  const T cos_angle = Dot(n0, n1) / sqrt(Dot(n0, n0) * Dot(n1, n1));
-  residual[0] = scale * (rest.cos_angle - cos_angle);
+  residual[0] = CosineFromNormals(rest, scale, n0, n1);
+  return true;
+}
+
+// CosineResidual with its Jacobian (jacobians[k]: 1×3, ∂r/∂ of y0, y1, o0, o1; null = not
+// needed) by the chain rule through the normals: autodiff with 6 derivatives for r(n0, n1), the
+// cross products by hand. The residual is bit for bit autodiff's on the 12 coordinates (same value
+// arithmetic), the Jacobian equal to round-off.
+inline bool CosineResidualWithJacobian(const BendingRest& rest, double scale,
+                                       const char* admissible, const double* y0, const double* y1,
+                                       const double* o0, const double* o1, double* residual,
+                                       double** jacobians) {
+  double n0[3], n1[3], edge[3];
+  bool ok;
+  const bool active = ActiveHinge(rest, admissible, y0, y1, o0, o1, n0, n1, edge, residual, &ok);
+  if (!active) {  // residual 0 with a zero derivative (or a failed evaluation)
+    for (int k = 0; k < 4; ++k)
+      if (jacobians[k] != nullptr) jacobians[k][0] = jacobians[k][1] = jacobians[k][2] = 0.0;
+    return ok;
+  }
+  using Jet6 = ceres::Jet<double, 6>;
+  Jet6 m0[3], m1[3];
+  for (int c = 0; c < 3; ++c) m0[c] = Jet6(n0[c], c), m1[c] = Jet6(n1[c], 3 + c);
+  const Jet6 r = CosineFromNormals(rest, scale, m0, m1);
+  residual[0] = r.a;
+  // n0 = edge × a (a = o0 − y0), n1 = (−edge) × b (b = o1 − y1); for n = u × w with g = ∂r/∂n:
+  // ∂r/∂u = w × g, ∂r/∂w = g × u.
+  const double g0[3] = {r.v[0], r.v[1], r.v[2]}, g1[3] = {r.v[3], r.v[4], r.v[5]};
+  const double a[3] = {o0[0] - y0[0], o0[1] - y0[1], o0[2] - y0[2]};
+  const double b[3] = {o1[0] - y1[0], o1[1] - y1[1], o1[2] - y1[2]};
+  const double back[3] = {-edge[0], -edge[1], -edge[2]};
+  double a_g0[3], b_g1[3], d_a[3], d_b[3];
+  Cross(a, g0, a_g0);
+  Cross(b, g1, b_g1);
+  Cross(g0, edge, d_a);
+  Cross(g1, back, d_b);
+  for (int c = 0; c < 3; ++c) {
+    const double d_edge = a_g0[c] - b_g1[c];
+    if (jacobians[0] != nullptr) jacobians[0][c] = -d_edge - d_a[c];
+    if (jacobians[1] != nullptr) jacobians[1][c] = d_edge - d_b[c];
+    if (jacobians[2] != nullptr) jacobians[2][c] = d_a[c];
+    if (jacobians[3] != nullptr) jacobians[3][c] = d_b[c];
+  }
   return true;
 }
 
@@ -192,6 +240,20 @@ class BendingResidual {
       return bending_internal::DiscreteShellsResidual(rest_, scale_, admissible_, y0, y1, o0, o1,
                                                       residual);
     return bending_internal::CosineResidual(rest_, scale_, admissible_, y0, y1, o0, o1, residual);
+  }
+
+  // The residual and its Jacobian (as bending_internal::CosineResidualWithJacobian for the cosine
+  // model, autodiff for Discrete Shells).
+  bool EvaluateWithJacobian(const double* y0, const double* y1, const double* o0, const double* o1,
+                            double* residual, double** jacobians) const {
+    if (model_ == BendingModel::kDiscreteShells) {
+      const double* blocks[4] = {y0, y1, o0, o1};
+      return ceres::internal::AutoDifferentiate<1,
+                                                ceres::internal::ParameterDims<false, 3, 3, 3, 3>>(
+          *this, blocks, 1, residual, jacobians);
+    }
+    return bending_internal::CosineResidualWithJacobian(rest_, scale_, admissible_, y0, y1, o0, o1,
+                                                        residual, jacobians);
   }
 
   static ceres::CostFunction* Create(BendingModel model, const BendingRest& rest, double weight,

@@ -147,6 +147,48 @@ TEST(Bending, GradientCheck) {
   }
 }
 
+// The Jacobian through the normals (cosine) and the model switch against autodiff on the twelve
+// coordinates: residual bit for bit, Jacobian to round-off; masked out and degenerate hinges give
+// zero derivatives (and a degenerate admissible hinge fails, as before).
+TEST(Bending, OwnJacobianMatchesAutodiff) {
+  std::mt19937 rng(12);
+  for (BendingModel model : {BendingModel::kCosine, BendingModel::kDiscreteShells})
+    for (int trial = 0; trial < 40; ++trial) {
+      const HingePoints x = RandomHinge(rng);
+      HingePoints y = RandomHinge(rng);
+      if (trial == 1) y.p[2] = y.p[0];  // degenerate face 0
+      const char admissible = trial == 2 ? 0 : 1;
+      const bool free = trial == 1;  // no mask: the degenerate hinge is simply inactive
+      const BendingResidual functor(model, RestOf(x), 1.7, free ? nullptr : &admissible);
+      std::unique_ptr<ceres::CostFunction> autodiff(
+          BendingResidual::Create(model, RestOf(x), 1.7, free ? nullptr : &admissible));
+      const double* blocks[4] = {y.p[0].data(), y.p[1].data(), y.p[2].data(), y.p[3].data()};
+      double r_ad = 0, r = 0, j_ad[4][3], j[4][3];
+      double* jac_ad[4] = {j_ad[0], j_ad[1], j_ad[2], j_ad[3]};
+      double* jac[4] = {j[0], j[1], j[2], j[3]};
+      ASSERT_TRUE(autodiff->Evaluate(blocks, &r_ad, jac_ad));
+      ASSERT_TRUE(
+          functor.EvaluateWithJacobian(blocks[0], blocks[1], blocks[2], blocks[3], &r, jac));
+      EXPECT_EQ(r, r_ad) << "trial " << trial;
+      double scale = 0.0;
+      for (auto& block : j_ad)
+        for (double v : block) scale = std::max(scale, std::abs(v));
+      for (int k = 0; k < 4; ++k)
+        for (int c = 0; c < 3; ++c)
+          EXPECT_NEAR(j[k][c], j_ad[k][c], 1e-13 * std::max(scale, 1.0)) << "trial " << trial;
+      if (trial == 1 || trial == 2) EXPECT_EQ(scale, 0.0);
+    }
+  // A degenerate hinge marked admissible fails on both paths.
+  HingePoints y = RandomHinge(rng);
+  y.p[3] = y.p[1];
+  const char admissible = 1;
+  const BendingResidual functor(BendingModel::kCosine, RestOf(RandomHinge(rng)), 1.0, &admissible);
+  double r, j[4][3];
+  double* jac[4] = {j[0], j[1], j[2], j[3]};
+  EXPECT_FALSE(functor.EvaluateWithJacobian(y.p[0].data(), y.p[1].data(), y.p[2].data(),
+                                            y.p[3].data(), &r, jac));
+}
+
 TEST(Bending, ZeroAreaRestIsAnInputError) {
   const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(2, 0, 0), d(0, -1, 0);
   EXPECT_THROW(BendingRest(a, b, c, d), InputError);

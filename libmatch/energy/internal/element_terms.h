@@ -288,7 +288,7 @@ template <class Family>
 using SizedCostOf =
     decltype(SizedCostOfImpl<Family>(std::make_index_sequence<Family::kVertices>()));
 
-// Whether a functor computes its residuals' Jacobian itself (MembraneResidual):
+// Whether a functor computes its residuals' Jacobian itself (MembraneResidual, BendingResidual):
 //   bool EvaluateWithJacobian(const double* y_0, …, double* r, double** jacobians) const
 // with the residuals bit for bit its operator()'s on Jets.
 template <class Functor, class = void>
@@ -303,13 +303,13 @@ bool CallWithJacobian(const Functor& f, double const* const* x, double* r, doubl
   return f.EvaluateWithJacobian(x[I]..., r, jacobians);
 }
 
-// The cost function of one element of `Family` with its functor inline: autodiff as CostOf (or
-// the functor's own Jacobian, kHasOwnJacobian), except
-// while *residuals_only is true, when it writes zero Jacobians and only the residuals. For a
-// Jacobian Ceres requests but never reads (the one after the last allowed LM iteration, see
-// DeformationSolver). The residuals are bit for bit those the autodiff path would give: they are
-// evaluated on one-derivative Jets, whose values follow the same arithmetic as any Jet's (plain
-// doubles would not: a Jet divides by multiplying with the reciprocal).
+// The cost function of one element of `Family` with its functor inline: autodiff as CostOf, or
+// the functor's own Jacobian (kHasOwnJacobian). While *residuals_only is true it writes zero
+// Jacobians and only the residuals, for a Jacobian Ceres requests but never reads (the one after
+// the last allowed LM iteration, see DeformationSolver). Those residuals are bit for bit the
+// autodiff path's: they are evaluated on one-derivative Jets, whose values follow the same
+// arithmetic as any Jet's (plain doubles would not: a Jet divides by multiplying with the
+// reciprocal).
 template <class Family>
 class ElementCost final : public SizedCostOf<Family> {
  public:

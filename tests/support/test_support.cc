@@ -21,9 +21,14 @@ std::string SharedDataDir() {
 
 std::string MakeTempDir(const std::string& tag) {
   namespace fs = std::filesystem;
-  // One directory per tag and running test: ctest -j runs the tests of one fixture in parallel
-  // processes, which must not share (and wipe) each other's files.
-  fs::path dir = fs::path(LIBMATCH_BINARY_DIR) / "test-tmp" / tag;
+  // One directory per test program, tag and running test: ctest -j runs the tests of one fixture
+  // in parallel processes, and test_sanitized runs some of the same tests as test_fuzz at the same
+  // time; none may share (and wipe) another's files.
+  fs::path dir = fs::path(LIBMATCH_BINARY_DIR) / "test-tmp";
+  std::error_code no_exe;
+  if (const fs::path exe = fs::read_symlink("/proc/self/exe", no_exe); !no_exe)
+    dir /= exe.filename();
+  dir /= tag;
   if (const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info())
     dir /= std::string(test->test_suite_name()) + "." + test->name();
   fs::remove_all(dir);

@@ -16,8 +16,8 @@ namespace libmatch::testing {
 // ../shared/data beside the checkout (or $LIBMATCH_DATA), or "" when absent.
 std::string SharedDataDir();
 
-// A fresh, empty temporary directory for one tag within the running test (build/test-tmp/TAG/
-// SUITE.NAME; not removed afterwards).
+// A fresh, empty temporary directory for one tag within the running test
+// (build/test-tmp/PROGRAM/TAG/SUITE.NAME; not removed afterwards).
 std::string MakeTempDir(const std::string& tag);
 
 struct ProgramResult {

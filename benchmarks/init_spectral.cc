@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "libmatch/eval/euclidean_error.h"
 #include "libmatch/init/nearest_init.h"
 #include "libmatch/init/orbifold_tutte.h"
 #include "libmatch/init/spectral_init.h"
@@ -28,14 +29,6 @@
 using namespace libmatch;
 
 namespace {
-
-double MeanError(const SurfaceMap& P, const TriangleMesh& target, const std::vector<int>& src,
-                 const std::vector<int>& tgt) {
-  double sum = 0.0;
-  for (size_t k = 0; k < src.size(); ++k)
-    sum += (P[src[k]].Evaluate(target.V(), target.F()) - target.V().row(tgt[k])).norm();
-  return sum / src.size() / std::sqrt(target.total_area());
-}
 
 struct Method {
   std::string name;
@@ -98,12 +91,12 @@ void RunPair(const std::string& label, const TriangleMesh& src, const TriangleMe
                   e.what());
       continue;
     }
-    const double fwd = MeanError(maps.forward, tgt, src_eval, tgt_eval);
-    const double bwd = MeanError(maps.backward, src, tgt_eval, src_eval);
+    const double fwd = MeanEuclideanError(maps.forward, tgt, src_eval, tgt_eval);
+    const double bwd = MeanEuclideanError(maps.backward, src, tgt_eval, src_eval);
     char mirrored[32] = "–";
     if (tgt_eval_mirrored)
       std::snprintf(mirrored, sizeof mirrored, "%.4f",
-                    MeanError(maps.forward, tgt, src_eval, *tgt_eval_mirrored));
+                    MeanEuclideanError(maps.forward, tgt, src_eval, *tgt_eval_mirrored));
     std::printf("| %s | %s | %.4f | %s | %.4f | %.2f |\n", label.c_str(), methods[m].name.c_str(),
                 fwd, mirrored, bwd, Median(times));
     std::fflush(stdout);

@@ -61,12 +61,6 @@ std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
   return rows;
 }
 
-// Mean distance (unit-area units) between mapped points and their ground-truth points.
-double MeanError(const SurfaceMap& map, const SurfaceMap& gt, const TriangleMesh& target) {
-  const Vertices a = map.Apply(target.V(), target.F()), b = gt.Apply(target.V(), target.F());
-  return (a - b).rowwise().norm().mean();
-}
-
 // Ground truth displaced by a smooth field and projected back onto the target: a plausible,
 // smooth but wrong initial map (paper Fig. 8, "VF").
 SurfaceMap SmoothlyPerturbed(const SurfaceMap& gt, const TriangleMesh& target, double amplitude) {
@@ -122,7 +116,8 @@ Outcome RunFrom(MatchModel model, const SurfaceMap& P0, const SurfaceMap& Q0) {
   Matcher matcher(pair.source, pair.target, TestConfig(model));
   matcher.Initialize(P0, Q0);
   matcher.Run();
-  return {MeanError(P0, pair.gt, pair.target), MeanError(matcher.state().P, pair.gt, pair.target)};
+  return {testing::MeanMapDistance(P0, pair.gt, pair.target),
+          testing::MeanMapDistance(matcher.state().P, pair.gt, pair.target)};
 }
 
 TEST(Matcher, InjectiveImprovesSmoothlyPerturbedMap) {
@@ -173,8 +168,8 @@ TEST(Matcher, PartialHeadImprovesSmoothlyPerturbedMap) {
   Matcher matcher(head.mesh, pair.target, c);
   matcher.Initialize(P0, {});
   matcher.Run();
-  const double before = MeanError(P0, gt, pair.target),
-               after = MeanError(matcher.state().P, gt, pair.target);
+  const double before = testing::MeanMapDistance(P0, gt, pair.target),
+               after = testing::MeanMapDistance(matcher.state().P, gt, pair.target);
   std::printf("partial (head, %d vertices): mean error %.4f -> %.4f\n", head.mesh.num_vertices(),
               before, after);
   EXPECT_LT(after, 0.75 * before);
@@ -228,7 +223,7 @@ TEST(Matcher, FoldPenaltyLeavesAMirroredMapAlone) {
   Matcher matcher(source, mirror, c);
   matcher.Initialize(P0, Q0);
   matcher.Run();
-  const double moved = MeanError(matcher.state().P, P0, mirror);
+  const double moved = testing::MeanMapDistance(matcher.state().P, P0, mirror);
   std::printf("mirrored map with the fold penalty: P moved by %.2e on average\n", moved);
   EXPECT_LT(moved, 1e-3);
   EXPECT_EQ(CheckOrientation(source, mirror, matcher.state().P).num_flipped, source.num_faces());

@@ -90,12 +90,6 @@ TEST(MultiscaleConfig, CoarserLevelsAnchorTheLandmarksTheFullMeshesAsConfigured)
   EXPECT_EQ(LevelConfig(c, 2).landmark_weight, 7);
 }
 
-// Mean distance between the mapped points and the ground-truth points on the target.
-double MeanError(const SurfaceMap& map, const SurfaceMap& gt, const TriangleMesh& target) {
-  const Vertices a = map.Apply(target.V(), target.F()), b = gt.Apply(target.V(), target.F());
-  return (a - b).rowwise().norm().mean();
-}
-
 TEST(MultiscalePipeline, CoarseToFineRunImprovesTheMapAndLogsEachLevel) {
   const std::string dir = testing::MakeTempDir("multiscale_run");
   const TriangleMesh spot =
@@ -161,8 +155,8 @@ TEST(MultiscalePipeline, CoarseToFineRunImprovesTheMapAndLogsEachLevel) {
       ReadSurfaceMap(dir + "/out/initial_map.txt", pair.source.num_vertices(), nt, ft);
   const SurfaceMap result =
       ReadSurfaceMap(dir + "/out/map.txt", pair.source.num_vertices(), nt, ft);
-  const double before = MeanError(initial, pair.ground_truth, pair.target);
-  const double after = MeanError(result, pair.ground_truth, pair.target);
+  const double before = testing::MeanMapDistance(initial, pair.ground_truth, pair.target);
+  const double after = testing::MeanMapDistance(result, pair.ground_truth, pair.target);
   std::printf("multiscale: mean error %.4f -> %.4f (%d iterations)\n", before, after,
               summary.iterations);
   EXPECT_LT(after, 0.75 * before);  // measured 0.68 (0.71 with the edge-length simplification)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "libmatch/eval/distortion.h"
+#include "libmatch/eval/euclidean_error.h"
 #include "libmatch/init/hyperbolic_orbifold.h"
 #include "libmatch/init/spectral_init.h"
 #include "libmatch/mesh/map_io.h"
@@ -12,14 +13,6 @@
 
 namespace libmatch {
 namespace {
-
-double MeanError(const SurfaceMap& P, const TriangleMesh& target, const std::vector<int>& src,
-                 const std::vector<int>& tgt) {
-  double sum = 0.0;
-  for (size_t k = 0; k < src.size(); ++k)
-    sum += (P[src[k]].Evaluate(target.V(), target.F()) - target.V().row(tgt[k])).norm();
-  return sum / src.size() / std::sqrt(target.total_area());
-}
 
 // FAUST_r 000 → 010, its dense ground truth and the 7 protocol landmarks (lines 0, 800, …, 4800).
 struct FaustPair {
@@ -50,11 +43,11 @@ TEST(FaustData, SpectralInitFrom7LandmarksIsAccurateAndNotMirrored) {
   const InitialMaps maps = SpectralInitialMaps(src, tgt, lm);
   // Euclidean stand-in for the geodesic error (a lower bound); measured 0.0145 forward, 0.0152
   // backward (geodesic, heat method: 0.0154). The target is 0.02 geodesic.
-  const double fwd = MeanError(maps.forward, tgt, gs, gt);
-  const double bwd = MeanError(maps.backward, src, gt, gs);
+  const double fwd = MeanEuclideanError(maps.forward, tgt, gs, gt);
+  const double bwd = MeanEuclideanError(maps.backward, src, gt, gs);
   EXPECT_LT(fwd, 0.02);
   EXPECT_LT(bwd, 0.02);
-  EXPECT_GT(MeanError(maps.forward, tgt, gs, gt_sym), 10 * fwd);
+  EXPECT_GT(MeanEuclideanError(maps.forward, tgt, gs, gt_sym), 10 * fwd);
 }
 
 // HOT from the 7 protocol landmarks (arbitrary points, none on the hands): the protrusion-tip
@@ -70,8 +63,8 @@ TEST(FaustData, HotFrom7LandmarksIsAccurateAndBijective) {
   HotInitReport report;
   const InitialMaps maps = HotInitialMaps(src, tgt, lm, {}, &report);
   // Euclidean stand-in for the geodesic error (measured 0.0287 geodesic forward).
-  const double fwd = MeanError(maps.forward, tgt, gs, gt);
-  const double bwd = MeanError(maps.backward, src, gt, gs);
+  const double fwd = MeanEuclideanError(maps.forward, tgt, gs, gt);
+  const double bwd = MeanEuclideanError(maps.backward, src, gt, gs);
   std::printf("hot: %d cones, errors %.4f / %.4f\n", report.num_cones, fwd, bwd);
   EXPECT_GT(report.num_cones, 7);
   EXPECT_LT(fwd, 0.04);

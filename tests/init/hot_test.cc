@@ -16,7 +16,6 @@ namespace libmatch {
 namespace {
 
 using testing::MatchingPair;
-using testing::MeanMapError;
 
 const Eigen::Matrix3d kJ = Eigen::Vector3d(-1, 1, 1).asDiagonal();
 
@@ -131,13 +130,13 @@ TEST(HyperbolicOrbifold, MapsLandmarksExactlyAndIsBijectiveUpToDiscretisation) {
     const OrientationCheck bwd = CheckOrientation(pair.target, pair.source, maps.backward);
     EXPECT_LE(fwd.num_flipped, 0.005 * pair.source.num_faces()) << num_landmarks;
     EXPECT_LE(bwd.num_flipped, 0.005 * pair.target.num_faces()) << num_landmarks;
-    const double ef = MeanMapError(maps.forward, pair.target, pair.truth_forward);
-    const double eb = MeanMapError(maps.backward, pair.source, pair.truth_backward);
+    const double ef = MeanEuclideanError(maps.forward, pair.target, pair.truth_forward);
+    const double eb = MeanEuclideanError(maps.backward, pair.source, pair.truth_backward);
     std::printf("hot, %d landmarks: forward %.4f backward %.4f, flipped %d / %d\n", num_landmarks,
                 ef, eb, fwd.num_flipped, bwd.num_flipped);
     EXPECT_LT(ef, 0.03) << num_landmarks;
     EXPECT_LT(eb, 0.03) << num_landmarks;
-    EXPECT_LT(ef, MeanMapError(maps.forward, pair.target, pair.truth_forward_mirrored));
+    EXPECT_LT(ef, MeanEuclideanError(maps.forward, pair.target, pair.truth_forward_mirrored));
   }
 }
 

@@ -16,7 +16,6 @@ namespace libmatch {
 namespace {
 
 using testing::MatchingPair;
-using testing::MeanMapError;
 
 // A spectral basis small enough for a test (ZoomOut 10 → 40 as in the other init tests).
 SpectralInitOptions SmallZoomOut() {
@@ -43,7 +42,7 @@ double LandmarkMiss(const SurfaceMap& map, const TriangleMesh& target, int s, in
 TEST(HotZoomOut, RefinesHotIntoValidLandmarkRespectingMaps) {
   const MatchingPair pair = testing::MakeEllipsoidPair(3, 4, 6, /*bumps=*/true);
   const InitialMaps hot = HotInitialMaps(pair.source, pair.target, pair.landmarks);
-  const double hot_error = MeanMapError(hot.forward, pair.target, pair.truth_forward);
+  const double hot_error = MeanEuclideanError(hot.forward, pair.target, pair.truth_forward);
   for (const auto& [pins, anchor] : {std::pair{false, 30.0}, {true, 30.0}, {false, 0.0}}) {
     SpectralInitOptions spectral = SmallZoomOut();
     spectral.pin_landmarks = pins;
@@ -67,14 +66,14 @@ TEST(HotZoomOut, RefinesHotIntoValidLandmarkRespectingMaps) {
         EXPECT_LT(backward, 3 * MeanEdgeLength(pair.source)) << "landmark " << t;
       }
     }
-    const double ef = MeanMapError(maps.forward, pair.target, pair.truth_forward);
-    const double eb = MeanMapError(maps.backward, pair.source, pair.truth_backward);
+    const double ef = MeanEuclideanError(maps.forward, pair.target, pair.truth_forward);
+    const double eb = MeanEuclideanError(maps.backward, pair.source, pair.truth_backward);
     std::printf("hot %.4f; hot_zoomout (anchor %g%s): forward %.4f backward %.4f\n", hot_error,
                 anchor, pins ? ", pins" : "", ef, eb);
     EXPECT_LT(ef, 0.03);
     EXPECT_LT(eb, 0.03);
     EXPECT_LT(ef, hot_error) << "ZoomOut undoes HOT's stretch on a near-isometric pair";
-    EXPECT_LT(ef, 0.3 * MeanMapError(maps.forward, pair.target, pair.truth_forward_mirrored));
+    EXPECT_LT(ef, 0.3 * MeanEuclideanError(maps.forward, pair.target, pair.truth_forward_mirrored));
     const OrientationCheck flips = CheckOrientation(pair.source, pair.target, maps.forward);
     EXPECT_LE(flips.num_flipped, 0.05 * pair.source.num_faces());
   }

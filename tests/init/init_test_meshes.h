@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "libmatch/eval/euclidean_error.h"
 #include "libmatch/init/landmarks.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/mesh/surface_map.h"
@@ -23,14 +24,6 @@ struct MatchingPair {
   Eigen::Matrix3d R;  // target = R·(deformed shape) + t
   Eigen::RowVector3d t;
 };
-
-// Mean of |mapped point − true point| over all rows, divided by √(area of the mapped-to mesh).
-inline double MeanMapError(const SurfaceMap& map, const TriangleMesh& onto, const Vertices& truth) {
-  double sum = 0.0;
-  for (int i = 0; i < map.size(); ++i)
-    sum += (map[i].Evaluate(onto.V(), onto.F()) - truth.row(i)).norm();
-  return sum / map.size() / std::sqrt(onto.total_area());
-}
 
 inline Eigen::Matrix3d TestRotation() {
   return Eigen::AngleAxisd(0.9, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();

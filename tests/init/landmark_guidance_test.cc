@@ -20,7 +20,6 @@ namespace {
 
 using testing::Ellipsoid;
 using testing::MatchingPair;
-using testing::MeanMapError;
 
 TEST(LandmarkEdgeDistances, AgreeWithBellmanFordAndBoundTheStraightLine) {
   const TriangleMesh grid = MakeGrid(7, 5, 2.0, 1.0);
@@ -136,9 +135,10 @@ TEST(SpectralInitGuidance, GuidedMapIsAccurateNotMirroredAndHitsTheLandmarks) {
       SpectralInitialMaps(pair.source, pair.target, pair.landmarks, GuidedSmallMeshOptions());
   maps.forward.Check(pair.target.num_faces());
   maps.backward.Check(pair.source.num_faces());
-  const double fwd = MeanMapError(maps.forward, pair.target, pair.truth_forward);
-  const double bwd = MeanMapError(maps.backward, pair.source, pair.truth_backward);
-  const double mirrored = MeanMapError(maps.forward, pair.target, pair.truth_forward_mirrored);
+  const double fwd = MeanEuclideanError(maps.forward, pair.target, pair.truth_forward);
+  const double bwd = MeanEuclideanError(maps.backward, pair.source, pair.truth_backward);
+  const double mirrored =
+      MeanEuclideanError(maps.forward, pair.target, pair.truth_forward_mirrored);
   std::printf("guided ellipsoid: forward %.4f backward %.4f (mirrored %.4f)\n", fwd, bwd, mirrored);
   EXPECT_LT(fwd, 0.03);
   EXPECT_LT(bwd, 0.03);
@@ -192,7 +192,7 @@ TEST(SpectralInitGuidance, SelectionKeepsTheCandidateWithTheSmallestRoundTrip) {
   }
   std::printf("round trips: off %.4f, moderate %.4f, strong %.4f; chosen %d\n", sel.round_trips[0],
               sel.round_trips[1], sel.round_trips[2], sel.chosen);
-  EXPECT_LT(MeanMapError(sel.maps.forward, pair.target, pair.truth_forward), 0.03);
+  EXPECT_LT(MeanEuclideanError(sel.maps.forward, pair.target, pair.truth_forward), 0.03);
   EXPECT_THROW(SelectSpectralInitialMaps(pair.source, pair.target, pair.landmarks, {}), InputError);
   std::vector<SpectralInitOptions> mixed = candidates;
   mixed[1].zoomout_end = 50;

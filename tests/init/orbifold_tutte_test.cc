@@ -9,7 +9,6 @@ namespace libmatch {
 namespace {
 
 using testing::MatchingPair;
-using testing::MeanMapError;
 
 std::vector<int> Cones(const LandmarkPairs& lm, bool source, int m) {
   std::vector<int> c;
@@ -44,7 +43,7 @@ TEST(OrbifoldTutte, Type2222EmbeddingIsInjectiveSeamlessWithConesPinned) {
                  {{0.5, 0}, {1, 0}, {1, 1}, {0.5, 1}});
   const InitialMaps maps =
       OrbifoldInitialMaps(pair.source, pair.target, pair.landmarks, OrbifoldType::k2222);
-  const double fwd = MeanMapError(maps.forward, pair.target, pair.truth_forward);
+  const double fwd = MeanEuclideanError(maps.forward, pair.target, pair.truth_forward);
   std::printf("orbifold (2,2,2,2): forward %.4f\n", fwd);
   EXPECT_LT(fwd, 0.03);
 }
@@ -87,8 +86,8 @@ TEST(OrbifoldTutte, ComposedMapIsBijectiveInTheSquareAndAccurateOnARemeshedPair)
   }
   EXPECT_LT(worst, 1e-9);
   const InitialMaps maps = OrbifoldInitialMaps(pair.source, pair.target, pair.landmarks);
-  const double fwd = MeanMapError(maps.forward, pair.target, pair.truth_forward);
-  const double bwd = MeanMapError(maps.backward, pair.source, pair.truth_backward);
+  const double fwd = MeanEuclideanError(maps.forward, pair.target, pair.truth_forward);
+  const double bwd = MeanEuclideanError(maps.backward, pair.source, pair.truth_backward);
   std::printf("orbifold: forward %.4f backward %.4f\n", fwd, bwd);
   EXPECT_LT(fwd, 0.03);
   EXPECT_LT(bwd, 0.03);

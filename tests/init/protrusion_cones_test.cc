@@ -13,7 +13,6 @@ namespace libmatch {
 namespace {
 
 using testing::MatchingPair;
-using testing::MeanMapError;
 
 // Four long arms (symmetric under x ↦ −x), longer on the target; the landmarks on the body only.
 MatchingPair ArmsPair() { return testing::MakeEllipsoidPair(4, 4, 6, true, 2.5, 0.02, 3.2); }
@@ -104,8 +103,8 @@ TEST(ProtrusionCones, MakeHotAccurateOnArmsWithoutLandmarks) {
     return sum / count / std::sqrt(pair.target.total_area());
   };
   const double a_without = arm_error(without.forward), a_with = arm_error(with.forward);
-  const double e_with = MeanMapError(with.forward, pair.target, pair.truth_forward);
-  const double b_with = MeanMapError(with.backward, pair.source, pair.truth_backward);
+  const double e_with = MeanEuclideanError(with.forward, pair.target, pair.truth_forward);
+  const double b_with = MeanEuclideanError(with.backward, pair.source, pair.truth_backward);
   std::printf("hot on arms: arm error %.4f without tip cones, %.4f with; mean %.4f / %.4f\n",
               a_without, a_with, e_with, b_with);
   EXPECT_LT(a_with, 0.5 * a_without);

@@ -12,7 +12,6 @@ namespace libmatch {
 namespace {
 
 using testing::MatchingPair;
-using testing::MeanMapError;
 
 SpectralInitOptions SmallMeshOptions() {
   SpectralInitOptions o;
@@ -30,9 +29,10 @@ TEST(SpectralInit, EllipsoidSelfMapAcrossRemeshingAndMotionIsAccurateInBothDirec
   ASSERT_EQ(maps.backward.size(), pair.target.num_vertices());
   maps.forward.Check(pair.target.num_faces());
   maps.backward.Check(pair.source.num_faces());
-  const double fwd = MeanMapError(maps.forward, pair.target, pair.truth_forward);
-  const double bwd = MeanMapError(maps.backward, pair.source, pair.truth_backward);
-  const double mirrored = MeanMapError(maps.forward, pair.target, pair.truth_forward_mirrored);
+  const double fwd = MeanEuclideanError(maps.forward, pair.target, pair.truth_forward);
+  const double bwd = MeanEuclideanError(maps.backward, pair.source, pair.truth_backward);
+  const double mirrored =
+      MeanEuclideanError(maps.forward, pair.target, pair.truth_forward_mirrored);
   std::printf("ellipsoid: forward %.4f backward %.4f (against mirrored truth %.4f)\n", fwd, bwd,
               mirrored);
   // Measured: forward 0.0072, backward 0.0057 (mirrored 0.40); bounds leave headroom.
@@ -54,8 +54,8 @@ TEST(SpectralInit, ZoomOutImprovesOnACoarseFunctionalMap) {
   zoomed.zoomout_start = 4;
   const InitialMaps fm = SpectralInitialMaps(pair.source, pair.target, pair.landmarks, plain);
   const InitialMaps zo = SpectralInitialMaps(pair.source, pair.target, pair.landmarks, zoomed);
-  const double e_fm = MeanMapError(fm.forward, pair.target, pair.truth_forward);
-  const double e_zo = MeanMapError(zo.forward, pair.target, pair.truth_forward);
+  const double e_fm = MeanEuclideanError(fm.forward, pair.target, pair.truth_forward);
+  const double e_zo = MeanEuclideanError(zo.forward, pair.target, pair.truth_forward);
   std::printf("ellipsoid: FM %.4f, ZoomOut %.4f\n", e_fm, e_zo);
   EXPECT_LT(e_zo, 0.7 * e_fm);  // measured 0.0062 vs 0.0112
 }
@@ -64,9 +64,10 @@ TEST(SpectralInit, TorusSelfMapAcrossRemeshingIsAccurateAndNotMirrored) {
   const MatchingPair pair = testing::MakeTorusPair();
   const InitialMaps maps =
       SpectralInitialMaps(pair.source, pair.target, pair.landmarks, SmallMeshOptions());
-  const double fwd = MeanMapError(maps.forward, pair.target, pair.truth_forward);
-  const double bwd = MeanMapError(maps.backward, pair.source, pair.truth_backward);
-  const double mirrored = MeanMapError(maps.forward, pair.target, pair.truth_forward_mirrored);
+  const double fwd = MeanEuclideanError(maps.forward, pair.target, pair.truth_forward);
+  const double bwd = MeanEuclideanError(maps.backward, pair.source, pair.truth_backward);
+  const double mirrored =
+      MeanEuclideanError(maps.forward, pair.target, pair.truth_forward_mirrored);
   std::printf("torus: forward %.4f backward %.4f (against mirrored truth %.4f)\n", fwd, bwd,
               mirrored);
   // Measured: forward 0.0087, backward 0.0075 (mirrored 0.29).

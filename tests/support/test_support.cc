@@ -98,4 +98,8 @@ SurfaceMap ShuffleMap(const SurfaceMap& map, const ShuffledMesh& rows, const Shu
   return SurfaceMap(points);
 }
 
+double MeanMapDistance(const SurfaceMap& a, const SurfaceMap& b, const TriangleMesh& onto) {
+  return (a.Apply(onto.V(), onto.F()) - b.Apply(onto.V(), onto.F())).rowwise().norm().mean();
+}
+
 }  // namespace libmatch::testing

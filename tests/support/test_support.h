@@ -55,6 +55,10 @@ ShuffledMesh Shuffle(const TriangleMesh& mesh, std::mt19937& rng);
 // `map` (rows on the vertices of `rows`' input, points on `faces`' input) in the shuffled ids.
 SurfaceMap ShuffleMap(const SurfaceMap& map, const ShuffledMesh& rows, const ShuffledMesh& faces);
 
+// Mean distance, in the units of `onto`, between the points of two maps onto it (#V rows each).
+// (libmatch/eval/euclidean_error.h gives the same at unit area.)
+double MeanMapDistance(const SurfaceMap& a, const SurfaceMap& b, const TriangleMesh& onto);
+
 }  // namespace libmatch::testing
 
 // Skips the current test, saying so in the output, when the shared benchmark data is absent.

@@ -692,10 +692,13 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   EvaluationOptions eval_options;
   eval_options.geodesic.threads = config.threads;  // 0 = all cores, as everywhere
   eval_options.partial = !config.unit_area;
-  const MapEvaluation initial_eval = EvaluateMap(source, target, initial.P, gt ? &*gt : nullptr,
-                                                 bijective ? &initial.Q : nullptr, eval_options);
-  const MapEvaluation final_eval = EvaluateMap(source, target, s.P, gt ? &*gt : nullptr,
-                                               bijective ? &s.Q : nullptr, eval_options);
+  // Both in one pass: each ground-truth point's geodesic solve serves the two maps.
+  const std::vector<MapEvaluation> evals = EvaluateMaps(
+      source, target,
+      {{&initial.P, bijective ? &initial.Q : nullptr}, {&s.P, bijective ? &s.Q : nullptr}},
+      gt ? &*gt : nullptr, eval_options);
+  const MapEvaluation& initial_eval = evals[0];
+  const MapEvaluation& final_eval = evals[1];
   WriteEvaluations({{"initial", initial_eval}, {"result", final_eval}}, Join(dir, "evaluation"));
   if (options.progress)
     std::fprintf(options.progress, "result: %s\n", FormatEvaluation(final_eval).c_str());

@@ -247,7 +247,7 @@ int ResolveGroupLocally(const LocalContext& ctx, const std::vector<int>& group,
 int RefineGroupLocally(const LocalContext& ctx, const std::vector<int>& group,
                        const std::vector<SurfacePoint>& from, const std::vector<SurfacePoint>& to,
                        double max_radius, const std::vector<char>& longer,
-                       Eigen::VectorXd& distances) {
+                       Eigen::VectorXd& distances, std::vector<char>& resolved) {
   std::vector<int> candidates;
   double largest = 0.0;
   for (int k : group)
@@ -255,7 +255,7 @@ int RefineGroupLocally(const LocalContext& ctx, const std::vector<int>& group,
       candidates.push_back(k), largest = std::max(largest, distances(k));
   if (candidates.empty()) return 0;
   const double radius = std::min(max_radius, 1.5 * largest + 1e-12);
-  return SolveOnPatch(ctx, candidates, to[group.front()], from, radius, distances);
+  return SolveOnPatch(ctx, candidates, to[group.front()], from, radius, distances, &resolved);
 }
 
 }  // namespace
@@ -300,32 +300,38 @@ Eigen::VectorXd PairedGeodesicDistances(const TriangleMesh& mesh,
   return out;
 }
 
-GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const SurfaceMap& P,
-                                         const GroundTruth& gt,
-                                         const GeodesicErrorOptions& options) {
-  gt.Check(P.size(), target.num_faces());
-  P.Check(target.num_faces(), 1e-6);
+std::vector<GeodesicErrorResult> ComputeGeodesicErrors(const TriangleMesh& target,
+                                                       const std::vector<const SurfaceMap*>& maps,
+                                                       const GroundTruth& gt,
+                                                       const GeodesicErrorOptions& options) {
+  for (const SurfaceMap* P : maps) {
+    gt.Check(P->size(), target.num_faces());
+    P->Check(target.num_faces(), 1e-6);
+  }
   if (!(target.total_area() > 0.0)) throw InputError("geodesic error: target has zero area");
   const double normaliser = 1.0 / std::sqrt(target.total_area());
 
-  GeodesicErrorResult result;
-  result.source_vertices = gt.source_vertices;
-  std::vector<SurfacePoint> mapped(gt.size());
-  for (int k = 0; k < gt.size(); ++k) mapped[k] = P[gt.source_vertices(k)];
-
-  // All distances of one evaluation share one solver: the ground truth and its mirror image are
-  // solved as one list, so a point appearing in both is solved once.
-  std::vector<SurfacePoint> from = mapped, to = gt.target_points;
-  if (gt.has_symmetric()) {
+  // All distances share one solver: per map, the pairs of the ground truth and of its mirror
+  // image, one block after another, so a point appearing in several is solved once.
+  const int block = gt.size() * (gt.has_symmetric() ? 2 : 1);
+  std::vector<SurfacePoint> from, to;
+  for (const SurfaceMap* P : maps) {
+    std::vector<SurfacePoint> mapped(gt.size());
+    for (int k = 0; k < gt.size(); ++k) mapped[k] = (*P)[gt.source_vertices(k)];
     from.insert(from.end(), mapped.begin(), mapped.end());
-    to.insert(to.end(), gt.symmetric_target_points.begin(), gt.symmetric_target_points.end());
+    to.insert(to.end(), gt.target_points.begin(), gt.target_points.end());
+    if (gt.has_symmetric()) {
+      from.insert(from.end(), mapped.begin(), mapped.end());
+      to.insert(to.end(), gt.symmetric_target_points.begin(), gt.symmetric_target_points.end());
+    }
   }
   const auto groups = GroupByTarget(to, target.F());
   GeodesicMethod method = options.method;
   if (method == GeodesicMethod::kAuto)
     method = static_cast<int>(groups.size()) <= options.max_exact_sources ? GeodesicMethod::kExact
                                                                           : GeodesicMethod::kHeat;
-  result.method_used = method;
+  HeatDeviation deviation;
+  std::vector<char> locally_exact(from.size(), 0);  // heat: pairs solved exactly on a patch
 
   Eigen::VectorXd distances(from.size());
   if (method == GeodesicMethod::kExact) {
@@ -335,30 +341,27 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
     // with pairs left (on a large mesh with a good map, few), refined locally as before.
     std::vector<std::vector<int>> heat_groups = groups;
     std::optional<LocalContext> ctx;
-    std::atomic<int> replaced{0};
     const double radius = options.local_exact_radius / normaliser;
     std::vector<char> longer(from.size(), 0);
     if (options.local_exact_radius > 0.0) {
       ctx.emplace(target);
-      std::vector<char> resolved(from.size(), 0);
       ParallelFor(static_cast<int>(groups.size()), options.threads, [&](int g) {
-        replaced +=
-            ResolveGroupLocally(*ctx, groups[g], from, to, radius, distances, resolved, longer);
+        ResolveGroupLocally(*ctx, groups[g], from, to, radius, distances, locally_exact, longer);
       });
       heat_groups.clear();
       for (const std::vector<int>& group : groups) {
         std::vector<int> left;
         for (int k : group)
-          if (!resolved[k]) left.push_back(k);
+          if (!locally_exact[k]) left.push_back(k);
         if (!left.empty()) heat_groups.push_back(std::move(left));
       }
     }
     SolveAllGroups<HeatGeodesics>(target, heat_groups, from, to, options.threads, distances);
     if (ctx) {
       ParallelFor(static_cast<int>(heat_groups.size()), options.threads, [&](int g) {
-        replaced += RefineGroupLocally(*ctx, heat_groups[g], from, to, radius, longer, distances);
+        RefineGroupLocally(*ctx, heat_groups[g], from, to, radius, longer, distances,
+                           locally_exact);
       });
-      result.locally_exact_pairs = replaced;
     }
     // The heat method's deviation, on groups it solved.
     const int samples =
@@ -373,7 +376,7 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
               Eigen::VectorXi::LinSpaced(target.num_vertices(), 0, target.num_vertices() - 1),
               target.F())
               .points();
-      HeatDeviation& dev = result.heat_deviation;
+      HeatDeviation& dev = deviation;
       double sum = 0.0, field_sum = 0.0;
       long field_count = 0;
       for (int s = 0; s < samples; ++s) {
@@ -412,13 +415,30 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
   // The heat method can return tiny negative values next to the source.
   distances = distances.cwiseMax(0.0) * normaliser;
 
-  result.errors = distances.head(gt.size());
-  if (gt.has_symmetric()) {
-    result.symmetric_errors = distances.tail(gt.size());
-    result.mean_symmetric = gt.size() > 0 ? result.symmetric_errors.mean() : 0.0;
+  std::vector<GeodesicErrorResult> results(maps.size());
+  for (size_t m = 0; m < maps.size(); ++m) {
+    GeodesicErrorResult& result = results[m];
+    const int offset = static_cast<int>(m) * block;
+    result.source_vertices = gt.source_vertices;
+    result.method_used = method;
+    result.heat_deviation = deviation;
+    if (method == GeodesicMethod::kHeat)
+      result.locally_exact_pairs = static_cast<int>(std::count(
+          locally_exact.begin() + offset, locally_exact.begin() + offset + block, char{1}));
+    result.errors = distances.segment(offset, gt.size());
+    if (gt.has_symmetric()) {
+      result.symmetric_errors = distances.segment(offset + gt.size(), gt.size());
+      result.mean_symmetric = gt.size() > 0 ? result.symmetric_errors.mean() : 0.0;
+    }
+    result.stats = SummarizeErrors(result.errors, options.curve_max, options.curve_samples);
   }
-  result.stats = SummarizeErrors(result.errors, options.curve_max, options.curve_samples);
-  return result;
+  return results;
+}
+
+GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const SurfaceMap& P,
+                                         const GroundTruth& gt,
+                                         const GeodesicErrorOptions& options) {
+  return ComputeGeodesicErrors(target, {&P}, gt, options).front();
 }
 
 }  // namespace libmatch

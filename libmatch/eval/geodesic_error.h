@@ -85,4 +85,14 @@ GeodesicErrorResult ComputeGeodesicError(const TriangleMesh& target, const Surfa
                                          const GroundTruth& gt,
                                          const GeodesicErrorOptions& options = {});
 
+// The same for several maps onto one target against one ground truth (e.g. the initial and the
+// final map of a run), in one pass: each distinct ground-truth point is solved once for all of
+// them. Exact distances are the same as one map at a time; with the heat method a pair may be
+// certified exactly on a patch where, alone, it kept its heat value (patches are sized by all
+// the maps' points), and heat_deviation is shared. One result per map, in order.
+std::vector<GeodesicErrorResult> ComputeGeodesicErrors(const TriangleMesh& target,
+                                                       const std::vector<const SurfaceMap*>& maps,
+                                                       const GroundTruth& gt,
+                                                       const GeodesicErrorOptions& options = {});
+
 }  // namespace libmatch

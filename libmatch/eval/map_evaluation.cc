@@ -48,26 +48,21 @@ std::string CurveCsv(const CumulativeCurve& c) {
   return out;
 }
 
-}  // namespace
-
-MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target,
-                          const SurfaceMap& P, const GroundTruth* gt, const SurfaceMap* Q,
+// Every measure but the geodesic error, which is given (with the source regions to summarise it
+// over) or absent.
+MapEvaluation EvaluateOne(const TriangleMesh& source, const TriangleMesh& target,
+                          const SurfaceMap& P, const SurfaceMap* Q,
+                          std::optional<GeodesicErrorResult> geodesic, const SourceRegions* regions,
                           const EvaluationOptions& options) {
-  if (P.size() != source.num_vertices())
-    throw InputError("evaluate map: the map has " + std::to_string(P.size()) +
-                     " rows but the source has " + std::to_string(source.num_vertices()) +
-                     " vertices");
-  P.Check(target.num_faces(), 1e-6);
   MapEvaluation e;
   e.source_vertices = source.num_vertices();
   e.source_faces = source.num_faces();
   e.target_vertices = target.num_vertices();
   e.target_faces = target.num_faces();
 
-  if (gt) e.geodesic = ComputeGeodesicError(target, P, *gt, options.geodesic);
-  if (gt && options.num_regions > 0)
-    e.regions = SummarizeRegionErrors(FarthestPointRegions(source, options.num_regions),
-                                      e.geodesic->source_vertices, e.geodesic->errors);
+  e.geodesic = std::move(geodesic);
+  if (e.geodesic && regions)
+    e.regions = SummarizeRegionErrors(*regions, e.geodesic->source_vertices, e.geodesic->errors);
 
   const Vertices Y = P.Apply(target.V(), target.F());
   e.conformal_per_face = ConformalDistortion(source.V(), Y, source.F(), options.degenerate_ratio);
@@ -89,6 +84,42 @@ MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target
 
   if (Q) e.reversibility = ComputeReversibility(source, target, P, *Q);
   return e;
+}
+
+}  // namespace
+
+std::vector<MapEvaluation> EvaluateMaps(const TriangleMesh& source, const TriangleMesh& target,
+                                        const std::vector<MapToEvaluate>& maps,
+                                        const GroundTruth* gt, const EvaluationOptions& options) {
+  std::vector<const SurfaceMap*> Ps;
+  for (const MapToEvaluate& m : maps) {
+    if (!m.P) throw InputError("evaluate map: no map given");
+    if (m.P->size() != source.num_vertices())
+      throw InputError("evaluate map: the map has " + std::to_string(m.P->size()) +
+                       " rows but the source has " + std::to_string(source.num_vertices()) +
+                       " vertices");
+    m.P->Check(target.num_faces(), 1e-6);
+    Ps.push_back(m.P);
+  }
+  std::vector<GeodesicErrorResult> geodesics;
+  std::optional<SourceRegions> regions;
+  if (gt) {
+    geodesics = ComputeGeodesicErrors(target, Ps, *gt, options.geodesic);
+    if (options.num_regions > 0) regions = FarthestPointRegions(source, options.num_regions);
+  }
+  std::vector<MapEvaluation> out;
+  for (size_t m = 0; m < maps.size(); ++m)
+    out.push_back(
+        EvaluateOne(source, target, *maps[m].P, maps[m].Q,
+                    gt ? std::optional<GeodesicErrorResult>(std::move(geodesics[m])) : std::nullopt,
+                    regions ? &*regions : nullptr, options));
+  return out;
+}
+
+MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target,
+                          const SurfaceMap& P, const GroundTruth* gt, const SurfaceMap* Q,
+                          const EvaluationOptions& options) {
+  return EvaluateMaps(source, target, {{&P, Q}}, gt, options).front();
 }
 
 std::string EvaluationSummaryJson(const MapEvaluation& e) {

@@ -69,6 +69,18 @@ MapEvaluation EvaluateMap(const TriangleMesh& source, const TriangleMesh& target
                           const SurfaceMap& P, const GroundTruth* gt, const SurfaceMap* Q,
                           const EvaluationOptions& options = {});
 
+// Several maps P (with optional reverse maps Q) between the same meshes, against one ground truth:
+// the geodesic errors of all of them in one pass (ComputeGeodesicErrors), which is what makes
+// evaluating a run's initial and final map on a large mesh cheaper than two EvaluateMap calls.
+struct MapToEvaluate {
+  const SurfaceMap* P = nullptr;  // required
+  const SurfaceMap* Q = nullptr;  // optional
+};
+std::vector<MapEvaluation> EvaluateMaps(const TriangleMesh& source, const TriangleMesh& target,
+                                        const std::vector<MapToEvaluate>& maps,
+                                        const GroundTruth* gt,
+                                        const EvaluationOptions& options = {});
+
 // The summary as JSON text (keys: geodesic_error {mean, median, p90, max, auc, count,
 // mean_symmetric, method, heat_deviation}, region_error {regions, measured, worst_mean,
 // worst_ratio, worst_sample_vertex, median, worst_decile_mean}, conformal_distortion {mean, median,

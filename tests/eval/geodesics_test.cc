@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <tuple>
 
 #include "libmatch/eval/exact_geodesics.h"
 #include "libmatch/eval/geodesic_error.h"
@@ -202,6 +204,60 @@ TEST(GeodesicError, LocalExactPatchesAreExactForGeodesicsMuchLongerThanTheirChor
   EXPECT_GT(exact.stats.mean, 0.25);
   EXPECT_EQ(local.locally_exact_pairs, gt.size());
   EXPECT_LT((local.errors - exact.errors).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(GeodesicError, SeveralMapsInOnePassAgreeWithOneAtATime) {
+  // A near map (errors ≈ one edge, certified on patches) and a rotated one (long errors, heat),
+  // against a ground truth with a mirrored image, evaluated together and one at a time.
+  const TriangleMesh sphere = MakeIcosphere(3);
+  Eigen::VectorXi neighbour(sphere.num_vertices());
+  for (int e = 0; e < sphere.num_edges(); ++e)
+    neighbour(sphere.edges()(e, 0)) = sphere.edges()(e, 1);
+  for (int e = 0; e < sphere.num_edges(); ++e)
+    neighbour(sphere.edges()(e, 1)) = sphere.edges()(e, 0);
+  const SurfaceMap near = SurfaceMap::FromVertexMap(neighbour, sphere.F());
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).matrix();
+  const SurfaceMap rotated =
+      ProjectOnce((sphere.V() * R.transpose()).eval(), sphere.V(), sphere.F());
+  const Eigen::VectorXi ids =
+      Eigen::VectorXi::LinSpaced(sphere.num_vertices() / 16, 0, sphere.num_vertices() - 16);
+  const Eigen::VectorXi mirrored = ids.reverse();
+  const GroundTruth gt = GroundTruthFromVertexPairs(ids, ids, sphere.F(), &mirrored);
+  for (const GeodesicMethod method : {GeodesicMethod::kExact, GeodesicMethod::kHeat}) {
+    GeodesicErrorOptions options;
+    options.method = method;
+    options.deviation_samples = 0;
+    options.local_exact_radius = 0.1;
+    const std::vector<GeodesicErrorResult> both =
+        ComputeGeodesicErrors(sphere, {&near, &rotated}, gt, options);
+    ASSERT_EQ(both.size(), 2u);
+    GeodesicErrorOptions exact_options = options;
+    exact_options.method = GeodesicMethod::kExact;
+    const SurfaceMap* maps[2] = {&near, &rotated};
+    for (int m = 0; m < 2; ++m) {
+      const GeodesicErrorResult alone = ComputeGeodesicError(sphere, *maps[m], gt, options);
+      const GeodesicErrorResult exact = ComputeGeodesicError(sphere, *maps[m], gt, exact_options);
+      ASSERT_EQ(both[m].errors.size(), gt.size());
+      ASSERT_EQ(both[m].symmetric_errors.size(), gt.size());
+      EXPECT_EQ(both[m].method_used, method);
+      // Each value is the one-at-a-time value or, certified on a larger patch, the exact one.
+      for (int k = 0; k < gt.size(); ++k) {
+        for (const auto& [joint, single, truth] :
+             {std::tuple{both[m].errors(k), alone.errors(k), exact.errors(k)},
+              std::tuple{both[m].symmetric_errors(k), alone.symmetric_errors(k),
+                         exact.symmetric_errors(k)}}) {
+          EXPECT_TRUE(std::abs(joint - single) < 1e-9 || std::abs(joint - truth) < 1e-9)
+              << "map " << m << " pair " << k << ": " << joint << " vs " << single << " / "
+              << truth;
+        }
+      }
+      EXPECT_GE(both[m].locally_exact_pairs, alone.locally_exact_pairs);
+      if (method == GeodesicMethod::kExact) {
+        EXPECT_LT((both[m].errors - exact.errors).cwiseAbs().maxCoeff(), 1e-12);
+      }
+    }
+    EXPECT_LT(both[0].stats.mean, 0.5 * both[1].stats.mean);  // the maps stay apart (0.27×)
+  }
 }
 
 }  // namespace

@@ -345,7 +345,8 @@ LevelInitialMaps BuildLevelInitialMaps(const MatchConfig& config, const Hierarch
   const bool from_files =
       config.initial_map.method == "map_file" || config.initial_map.method == "vertex_map";
   int k = std::min(config.multiscale.initial_level, h.top());
-  if (k < 0) {  // auto: spectral maps at 1K are far worse than at 5K (BENCHMARKS.md, "Multiscale")
+  if (k < 0) {  // auto: the finest level within kInitialLevelVertices (spectral maps at 1K
+                //  were far worse than at 5K)
     k = 0;
     for (int l = 0; l <= h.top(); ++l)
       if (std::max(S.mesh(l).num_vertices(), T.mesh(l).num_vertices()) <=

@@ -65,7 +65,8 @@ double HyperbolicDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 // Positive edge weights of the Tutte equations. kMeanValue (default): Floater's mean-value
 // weights, symmetrised; kCotangent: ½(cot α + cot β) raised to min_weight (the reference's
 // choice); kUniform: 1 per edge. Mean-value weights gave lower errors and far fewer degenerate
-// mapped triangles than cotangents on FAUST_r and TOSCA (BENCHMARKS.md, "HOT initial maps").
+// mapped triangles than cotangents on FAUST_r and TOSCA (measured when HOT was written; the
+// figures are no longer in BENCHMARKS.md).
 enum class TutteWeights { kCotangent, kMeanValue, kUniform };
 
 struct HyperbolicTutteOptions {

@@ -118,6 +118,52 @@ Eigen::MatrixXd FunctionalMapFromVertexMap(const Eigen::VectorXi& T_BA, const La
   return B.eigenvectors.leftCols(k_B).transpose() * B.mass.asDiagonal() * pulled;
 }
 
+const Eigen::MatrixXd& InducedFunctionalMaps::Update(const Eigen::VectorXi& T_BA, int k) {
+  const Eigen::Index k_old = C_.rows();
+  if (T_BA_.size() == 0 || k < k_old || T_BA.size() != T_BA_.size()) {
+    C_ = FunctionalMapFromVertexMap(T_BA, A_, B_, k, k);
+    T_BA_ = T_BA;
+    return C_;
+  }
+  if (k > A_.size() || k > B_.size())
+    throw InputError("functional map from vertex map: requested size exceeds the spectra");
+  const Eigen::MatrixXd& Phi_A = A_.eigenvectors;
+  const Eigen::MatrixXd& Phi_B = B_.eigenvectors;
+  const Eigen::VectorXd& mass = B_.mass;
+  const Eigen::Index n = T_BA.size();
+  for (Eigen::Index y = 0; y < n; ++y)
+    if (T_BA(y) < 0 || T_BA(y) >= Phi_A.rows())
+      throw InputError("functional map from vertex map: vertex id " + std::to_string(T_BA(y)) +
+                       " outside mesh A");
+  std::vector<Eigen::Index> changed;
+  for (Eigen::Index y = 0; y < n; ++y)
+    if (T_BA(y) != T_BA_(y)) changed.push_back(y);
+  // Old block: C += Σ_changed y  m_y Φ_B(y)ᵀ (Φ_A(T(y)) − Φ_A(T_old(y))), as one product.
+  const Eigen::Index c = static_cast<Eigen::Index>(changed.size());
+  Eigen::MatrixXd weighted_B(c, k_old), difference_A(c, k_old);
+  for (Eigen::Index i = 0; i < c; ++i) {
+    const Eigen::Index y = changed[i];
+    weighted_B.row(i) = mass(y) * Phi_B.row(y).head(k_old);
+    difference_A.row(i) = Phi_A.row(T_BA(y)).head(k_old) - Phi_A.row(T_BA_(y)).head(k_old);
+  }
+  Eigen::MatrixXd C(k, k);
+  C.topLeftCorner(k_old, k_old) = C_;
+  C.topLeftCorner(k_old, k_old).noalias() += weighted_B.transpose() * difference_A;
+  // New columns (old rows) and new rows (all columns): direct products with the pulled-back basis.
+  const Eigen::Index grow = k - k_old;
+  if (grow > 0) {
+    Eigen::MatrixXd pulled(n, k);
+    for (Eigen::Index y = 0; y < n; ++y) pulled.row(y) = Phi_A.row(T_BA(y)).head(k);
+    const Eigen::MatrixXd mass_pulled_new = mass.asDiagonal() * pulled.rightCols(grow);
+    C.topRightCorner(k_old, grow).noalias() = Phi_B.leftCols(k_old).transpose() * mass_pulled_new;
+    const Eigen::MatrixXd mass_B_new = mass.asDiagonal() * Phi_B.middleCols(k_old, grow);
+    C.bottomRows(grow).noalias() = mass_B_new.transpose() * pulled;
+  }
+  C_ = std::move(C);
+  T_BA_ = T_BA;
+  return C_;
+}
+
 Eigen::MatrixXd FunctionalMapFromSurfaceMap(const SurfaceMap& map_BA, const Faces& F_A,
                                             const LaplaceSpectrum& A, const LaplaceSpectrum& B,
                                             int k_A, int k_B) {

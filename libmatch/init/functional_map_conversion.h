@@ -33,6 +33,24 @@ SurfaceMap RefineVertexMapToSurfacePoints(const Eigen::MatrixXd& C_AB, const Eig
 Eigen::MatrixXd FunctionalMapFromVertexMap(const Eigen::VectorXi& T_BA, const LaplaceSpectrum& A,
                                            const LaplaceSpectrum& B, int k_A, int k_B);
 
+// FunctionalMapFromVertexMap (k×k, both bases of size k) for a sequence of vertex maps and
+// growing k, as ZoomOut needs it: each Update reuses the previous map's k×k block, so a step
+// k → k′ whose map differs from the previous one in c vertices costs c·k² for the old block and
+// ≈ 2·#V_B·(k + k′) for the new rows and columns instead of #V_B·k′². Equal to the direct product
+// to round-off (a different summation order). A and B must outlive the object.
+class InducedFunctionalMaps {
+ public:
+  InducedFunctionalMaps(const LaplaceSpectrum& A, const LaplaceSpectrum& B) : A_(A), B_(B) {}
+  // T_BA  #V_B ids of A. Returns C (k×k), valid until the next call.
+  const Eigen::MatrixXd& Update(const Eigen::VectorXi& T_BA, int k);
+
+ private:
+  const LaplaceSpectrum& A_;
+  const LaplaceSpectrum& B_;
+  Eigen::VectorXi T_BA_;  // the map C_ was induced by (empty before the first Update)
+  Eigen::MatrixXd C_;
+};
+
 // The same for a map to surface points (map_BA: one point of A per vertex of B, F_A #F_A×3): A's
 // basis functions are interpolated at each point.
 Eigen::MatrixXd FunctionalMapFromSurfaceMap(const SurfaceMap& map_BA, const Faces& F_A,

@@ -57,6 +57,7 @@ ZoomOutResult ZoomOut(const Eigen::MatrixXd& C0_AB, const LaplaceSpectrum& A,
   const bool guided = g.features_A.cols() > 0;
   ZoomOutResult result;
   result.C_AB = C0_AB;
+  InducedFunctionalMaps induced(A, B);
   int k = k0;
   while (true) {
     if (!guided && (options.exact_nearest || k == k0)) {
@@ -74,7 +75,7 @@ ZoomOutResult ZoomOut(const Eigen::MatrixXd& C0_AB, const LaplaceSpectrum& A,
     for (const auto& [a, b] : g.pinned) result.map_BA(b) = a;
     if (k == options.k_end) break;
     k = std::min(options.k_end, k + options.step);
-    result.C_AB = FunctionalMapFromVertexMap(result.map_BA, A, B, k, k);
+    result.C_AB = induced.Update(result.map_BA, k);
   }
   return result;
 }

@@ -148,6 +148,36 @@ TEST(NearestRows, KdTreeAgreesWithBruteForceAndGraphDescentFindsTheMinimumOnAGri
                 (G.row(exact(i)) - queries.row(i)).norm(), 1e-12);
 }
 
+TEST(InducedFunctionalMaps, EqualTheDirectProductToRoundOffAsMapAndBasisChange) {
+  const TriangleMesh mesh = Ellipsoid(3);
+  const TriangleMesh renumbered = Renumbered(mesh, RandomPermutation(mesh.num_vertices(), 7));
+  const LaplaceSpectrum A = ComputeLaplaceSpectrum(mesh, 30),
+                        B = ComputeLaplaceSpectrum(renumbered, 30);
+  std::mt19937 rng(8);
+  std::uniform_int_distribution<int> vertex(0, mesh.num_vertices() - 1);
+  Eigen::VectorXi T(renumbered.num_vertices());
+  for (int y = 0; y < T.size(); ++y) T(y) = vertex(rng);
+  InducedFunctionalMaps induced(A, B);
+  // Growing, unchanged, growing by several, then shrinking (a full product again) bases; between
+  // steps a tenth of the map (then none of it) changes.
+  const int sizes[] = {10, 12, 12, 19, 30, 25};
+  for (int step = 0; step < 6; ++step) {
+    if (step != 2)
+      for (int y = 0; y < T.size(); y += 10) T(y) = vertex(rng);
+    const int k = sizes[step];
+    const Eigen::MatrixXd direct = FunctionalMapFromVertexMap(T, A, B, k, k);
+    const Eigen::MatrixXd& updated = induced.Update(T, k);
+    ASSERT_EQ(updated.rows(), k);
+    ASSERT_EQ(updated.cols(), k);
+    EXPECT_LT((updated - direct).cwiseAbs().maxCoeff(), 1e-13 * direct.cwiseAbs().maxCoeff())
+        << "step " << step;
+  }
+  T(0) = mesh.num_vertices();
+  EXPECT_THROW(induced.Update(T, 25), InputError);
+  T(0) = 0;
+  EXPECT_THROW(induced.Update(T, 31), InputError);
+}
+
 TEST(ZoomOut, RecoversAVertexRenumberingExactly) {
   const TriangleMesh mesh = Ellipsoid(3);
   const Eigen::VectorXi perm = RandomPermutation(mesh.num_vertices(), 5);

@@ -1,6 +1,7 @@
 #include "libmatch/init/functional_map.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <string>
 
 #include "libmatch/util/error.h"
@@ -10,18 +11,34 @@ namespace {
 
 // Multiplication operators O_i = Φᵀ M diag(d_i) Φ (k×k, symmetric) of every descriptor column,
 // stored flattened column-major as columns of a k²×d matrix (entry (p, m) at row p + k·m).
+// O_i(p, m) = Σ_v φ_p(v) φ_m(v) · m_v d_i(v): the products of the k(k+1)/2 basis pairs times M·D
+// give the upper triangles of all d operators at once (half the work of d separate k×k products),
+// summed over blocks of vertices to keep the pair table small; mirrored below the diagonal.
 Eigen::MatrixXd FlattenedMultiplicationOperators(const Eigen::MatrixXd& Phi,
                                                  const Eigen::VectorXd& mass,
                                                  const Eigen::MatrixXd& D) {
-  const Eigen::Index k = Phi.cols();
-  Eigen::MatrixXd out(k * k, D.cols());
-  Eigen::MatrixXd weighted(Phi.rows(), k);
-  Eigen::MatrixXd O(k, k);
-  for (Eigen::Index i = 0; i < D.cols(); ++i) {
-    weighted = (Phi.array().colwise() * (mass.array() * D.col(i).array())).matrix();
-    O.noalias() = Phi.transpose() * weighted;
-    out.col(i) = Eigen::Map<const Eigen::VectorXd>(O.data(), k * k);
+  const Eigen::Index k = Phi.cols(), n = Phi.rows(), num_pairs = k * (k + 1) / 2;
+  constexpr Eigen::Index kBlock = 1024;  // vertices per block
+  Eigen::MatrixXd upper = Eigen::MatrixXd::Zero(num_pairs, D.cols());
+  Eigen::MatrixXd pairs(std::min(n, kBlock), num_pairs);
+  for (Eigen::Index start = 0; start < n; start += kBlock) {
+    const Eigen::Index rows = std::min(kBlock, n - start);
+    Eigen::Index c = 0;
+    for (Eigen::Index m = 0; m < k; ++m)
+      for (Eigen::Index p = 0; p <= m; ++p, ++c)
+        pairs.col(c).head(rows) =
+            Phi.col(p).segment(start, rows).cwiseProduct(Phi.col(m).segment(start, rows));
+    const Eigen::MatrixXd weighted =
+        mass.segment(start, rows).asDiagonal() * D.middleRows(start, rows);
+    upper.noalias() += pairs.topRows(rows).transpose() * weighted;
   }
+  Eigen::MatrixXd out(k * k, D.cols());
+  Eigen::Index c = 0;
+  for (Eigen::Index m = 0; m < k; ++m)
+    for (Eigen::Index p = 0; p <= m; ++p, ++c) {
+      out.row(p + k * m) = upper.row(c);
+      out.row(m + k * p) = upper.row(c);
+    }
   return out;
 }
 

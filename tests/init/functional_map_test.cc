@@ -98,6 +98,26 @@ TEST(FunctionalMap, NonSquareSizesAndErrors) {
   EXPECT_THROW(FitFunctionalMap(s, s, D, D.leftCols(5), 10, 10), InputError);
 }
 
+TEST(FunctionalMap, MultiplicationOperatorsEqualTheDirectProductsToRoundOff) {
+  const TriangleMesh mesh = Ellipsoid(4);  // 2562 vertices: several blocks of vertices
+  const LaplaceSpectrum spectrum = ComputeLaplaceSpectrum(mesh, 12);
+  std::mt19937 rng(9);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::MatrixXd D(mesh.num_vertices(), 5);
+  for (Eigen::Index i = 0; i < D.size(); ++i) D.data()[i] = normal(rng);
+  const int k = 9;
+  const FunctionalMapInputs in = PrepareFunctionalMapInputs(spectrum, D, k);
+  ASSERT_EQ(in.operators.rows(), k * k);
+  ASSERT_EQ(in.operators.cols(), D.cols());
+  const Eigen::MatrixXd Phi = spectrum.eigenvectors.leftCols(k);
+  for (Eigen::Index i = 0; i < D.cols(); ++i) {
+    const Eigen::MatrixXd direct =
+        Phi.transpose() * (spectrum.mass.array() * D.col(i).array()).matrix().asDiagonal() * Phi;
+    const Eigen::Map<const Eigen::MatrixXd> O(in.operators.col(i).data(), k, k);
+    EXPECT_LT((O - direct).cwiseAbs().maxCoeff(), 1e-13 * direct.cwiseAbs().maxCoeff()) << i;
+  }
+}
+
 TEST(FunctionalMapConversion, ClosestPointOnTriangleMatchesDenseSampling) {
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);

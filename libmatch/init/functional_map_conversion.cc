@@ -73,17 +73,27 @@ SurfaceMap RefineVertexMapToSurfacePoints(const Eigen::MatrixXd& C_AB, const Eig
                                           const Eigen::MatrixXd& Phi_B, const Faces& F_A,
                                           const Eigen::VectorXi& T_BA) {
   CheckShapes(C_AB, Phi_A, Phi_B);
+  return RefineVertexMapToSurfacePoints(Eigen::MatrixXd(Phi_A * C_AB.transpose()), Phi_B, F_A,
+                                        T_BA);
+}
+
+SurfaceMap RefineVertexMapToSurfacePoints(const Eigen::MatrixXd& embedded_A,
+                                          const Eigen::MatrixXd& Phi_B, const Faces& F_A,
+                                          const Eigen::VectorXi& T_BA) {
+  if (embedded_A.cols() != Phi_B.cols())
+    throw InputError("surface point refinement: the embedding has " +
+                     std::to_string(embedded_A.cols()) + " columns, the basis of B " +
+                     std::to_string(Phi_B.cols()));
   if (T_BA.size() != Phi_B.rows())
     throw InputError("surface point refinement: vertex map has " + std::to_string(T_BA.size()) +
                      " rows for " + std::to_string(Phi_B.rows()) + " vertices");
-  const Eigen::MatrixXd embedded_A = Phi_A * C_AB.transpose();
-  std::vector<std::vector<int>> faces_of(Phi_A.rows());
+  std::vector<std::vector<int>> faces_of(embedded_A.rows());
   for (int f = 0; f < F_A.rows(); ++f)
     for (int k = 0; k < 3; ++k) faces_of[F_A(f, k)].push_back(f);
   std::vector<SurfacePoint> points(Phi_B.rows());
   for (Eigen::Index y = 0; y < Phi_B.rows(); ++y) {
     const int x = T_BA(y);
-    if (x < 0 || x >= Phi_A.rows() || faces_of[x].empty())
+    if (x < 0 || x >= embedded_A.rows() || faces_of[x].empty())
       throw InputError("surface point refinement: vertex " + std::to_string(x) +
                        " is not a vertex of any face");
     const Eigen::RowVectorXd q = Phi_B.row(y);
@@ -150,14 +160,17 @@ const Eigen::MatrixXd& InducedFunctionalMaps::Update(const Eigen::VectorXi& T_BA
   C.topLeftCorner(k_old, k_old) = C_;
   C.topLeftCorner(k_old, k_old).noalias() += weighted_B.transpose() * difference_A;
   // New columns (old rows) and new rows (all columns): direct products with the pulled-back basis.
-  const Eigen::Index grow = k - k_old;
-  if (grow > 0) {
-    Eigen::MatrixXd pulled(n, k);
-    for (Eigen::Index y = 0; y < n; ++y) pulled.row(y) = Phi_A.row(T_BA(y)).head(k);
-    const Eigen::MatrixXd mass_pulled_new = mass.asDiagonal() * pulled.rightCols(grow);
-    C.topRightCorner(k_old, grow).noalias() = Phi_B.leftCols(k_old).transpose() * mass_pulled_new;
-    const Eigen::MatrixXd mass_B_new = mass.asDiagonal() * Phi_B.middleCols(k_old, grow);
-    C.bottomRows(grow).noalias() = mass_B_new.transpose() * pulled;
+  if (k > k_old) {
+    Eigen::MatrixXd pulled(n, k);  // Φ_A[T_BA, :k], gathered column by column (contiguous reads)
+    for (Eigen::Index j = 0; j < k; ++j)
+      for (Eigen::Index y = 0; y < n; ++y) pulled(y, j) = Phi_A(T_BA(y), j);
+    // Column by column: matrix-vector products (a matrix product with 1–2 columns is slower).
+    for (Eigen::Index j = k_old; j < k; ++j) {
+      const Eigen::VectorXd mass_pulled = mass.cwiseProduct(pulled.col(j));
+      C.col(j).head(k_old).noalias() = Phi_B.leftCols(k_old).transpose() * mass_pulled;
+      const Eigen::VectorXd mass_B = mass.cwiseProduct(Phi_B.col(j));
+      C.row(j).noalias() = (pulled.transpose() * mass_B).transpose();
+    }
   }
   C_ = std::move(C);
   T_BA_ = T_BA;

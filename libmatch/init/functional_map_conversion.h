@@ -27,6 +27,10 @@ SurfaceMap SurfaceMapFromFunctionalMap(const Eigen::MatrixXd& C_AB, const Eigen:
 SurfaceMap RefineVertexMapToSurfacePoints(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
                                           const Eigen::MatrixXd& Phi_B, const Faces& F_A,
                                           const Eigen::VectorXi& T_BA);
+// The same with the embedding already computed: embedded_A = Φ_A·C_ABᵀ (#V_A×k_B).
+SurfaceMap RefineVertexMapToSurfacePoints(const Eigen::MatrixXd& embedded_A,
+                                          const Eigen::MatrixXd& Phi_B, const Faces& F_A,
+                                          const Eigen::VectorXi& T_BA);
 
 // The functional map k_B×k_A induced by a vertex map T_BA (#V_B ids of A): C = Φ_BᵀM_B Φ_A[T_BA],
 // the pull-back of A's first k_A basis functions expressed in B's first k_B.

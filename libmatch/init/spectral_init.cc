@@ -148,8 +148,7 @@ SurfaceMap ZoomOutFrom(const SpectralShape& A, const SpectralShape& B, const Eig
   const ZoomOutResult zoom = ZoomOut(C0_AB, A.spectrum, B.spectrum, zo, &A.neighbours, &guidance);
   if (!o.refine_to_surface_points) return SurfaceMap::FromVertexMap(zoom.map_BA, A.F);
   SurfaceMap map = RefineVertexMapToSurfacePoints(
-      zoom.C_AB, A.spectrum.eigenvectors.leftCols(o.zoomout_end),
-      B.spectrum.eigenvectors.leftCols(o.zoomout_end), A.F, zoom.map_BA);
+      zoom.embedded_A, B.spectrum.eigenvectors.leftCols(o.zoomout_end), A.F, zoom.map_BA);
   // The refinement may slide a pinned vertex into a neighbouring triangle: put it back.
   if (o.pin_landmarks)
     for (size_t l = 0; l < ids.A.size(); ++l) map[ids.B[l]] = PointAtVertex(A.F, ids.A[l]);

@@ -60,18 +60,15 @@ ZoomOutResult ZoomOut(const Eigen::MatrixXd& C0_AB, const LaplaceSpectrum& A,
   InducedFunctionalMaps induced(A, B);
   int k = k0;
   while (true) {
-    if (!guided && (options.exact_nearest || k == k0)) {
-      result.map_BA = VertexMapFromFunctionalMap(result.C_AB, A.eigenvectors.leftCols(k),
-                                                 B.eigenvectors.leftCols(k));
-    } else {
-      const Eigen::MatrixXd points =
-          Beside(A.eigenvectors.leftCols(k) * result.C_AB.transpose(), g.features_A);
-      const Eigen::MatrixXd queries = Beside(B.eigenvectors.leftCols(k), g.features_B);
-      if (options.exact_nearest || k == k0)
-        result.map_BA = NearestRowIndices(points, queries);
-      else
-        result.map_BA = NearestRowsByGraphDescent(points, queries, *neighbours_A, result.map_BA);
-    }
+    result.embedded_A.noalias() = A.eigenvectors.leftCols(k) * result.C_AB.transpose();
+    Eigen::MatrixXd guided_points;
+    if (guided) guided_points = Beside(result.embedded_A, g.features_A);
+    const Eigen::MatrixXd& points = guided ? guided_points : result.embedded_A;
+    const Eigen::MatrixXd queries = Beside(B.eigenvectors.leftCols(k), g.features_B);
+    if (options.exact_nearest || k == k0)
+      result.map_BA = NearestRowIndices(points, queries);
+    else
+      result.map_BA = NearestRowsByGraphDescent(points, queries, *neighbours_A, result.map_BA);
     for (const auto& [a, b] : g.pinned) result.map_BA(b) = a;
     if (k == options.k_end) break;
     k = std::min(options.k_end, k + options.step);

@@ -32,8 +32,9 @@ struct ZoomOutGuidance {
 };
 
 struct ZoomOutResult {
-  Eigen::MatrixXd C_AB;    // k_end×k_end refined functional map A → B
-  Eigen::VectorXi map_BA;  // #V_B vertex ids of A from the last iteration
+  Eigen::MatrixXd C_AB;        // k_end×k_end refined functional map A → B
+  Eigen::VectorXi map_BA;      // #V_B vertex ids of A from the last iteration
+  Eigen::MatrixXd embedded_A;  // #V_A×k_end Φ_A·C_ABᵀ, the embedding the last iteration matched
 };
 
 // C0_AB  k×k square initial map (k ≤ k_end). A and B hold at least k_end eigenpairs.

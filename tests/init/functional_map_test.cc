@@ -216,6 +216,8 @@ TEST(ZoomOut, RecoversAVertexRenumberingExactly) {
   zo.k_end = 40;
   const ZoomOutResult result = ZoomOut(C0, A, B, zo, &neighbours);
   ASSERT_EQ(result.C_AB.rows(), 40);
+  // The embedding the last step matched, returned for the surface-point refinement.
+  EXPECT_EQ(result.embedded_A, A.eigenvectors.leftCols(40) * result.C_AB.transpose());
   int wrong = 0;
   for (int y = 0; y < renumbered.num_vertices(); ++y) wrong += result.map_BA(y) != inverse(y);
   EXPECT_EQ(wrong, 0);

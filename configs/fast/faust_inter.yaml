@@ -13,6 +13,11 @@ initial_map:
   source_landmarks: ../../../shared/data/faust_r/corres/tr_reg_000.vts
   target_landmarks: ../../../shared/data/faust_r/corres/tr_reg_010.vts
   landmark_lines: [0, 800, 1600, 2400, 3200, 4000, 4800]
+  spectral:
+    # ZoomOut 20 -> 150 in steps of 3 (the library's default is 2): 2/3 of its work, no worse here
+    # (mean geodesic error 000->010 0.01142 -> 0.01104, 000->004 0.01119 -> 0.01113; BENCHMARKS.md,
+    # "energy core").
+    zoomout_step: 3
 energy:
   alpha: 20
   eta: 0.001

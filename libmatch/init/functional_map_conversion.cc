@@ -73,17 +73,27 @@ SurfaceMap RefineVertexMapToSurfacePoints(const Eigen::MatrixXd& C_AB, const Eig
                                           const Eigen::MatrixXd& Phi_B, const Faces& F_A,
                                           const Eigen::VectorXi& T_BA) {
   CheckShapes(C_AB, Phi_A, Phi_B);
+  return RefineVertexMapToSurfacePoints(Eigen::MatrixXd(Phi_A * C_AB.transpose()), Phi_B, F_A,
+                                        T_BA);
+}
+
+SurfaceMap RefineVertexMapToSurfacePoints(const Eigen::MatrixXd& embedded_A,
+                                          const Eigen::MatrixXd& Phi_B, const Faces& F_A,
+                                          const Eigen::VectorXi& T_BA) {
+  if (embedded_A.cols() != Phi_B.cols())
+    throw InputError("surface point refinement: the embedding has " +
+                     std::to_string(embedded_A.cols()) + " columns, the basis of B " +
+                     std::to_string(Phi_B.cols()));
   if (T_BA.size() != Phi_B.rows())
     throw InputError("surface point refinement: vertex map has " + std::to_string(T_BA.size()) +
                      " rows for " + std::to_string(Phi_B.rows()) + " vertices");
-  const Eigen::MatrixXd embedded_A = Phi_A * C_AB.transpose();
-  std::vector<std::vector<int>> faces_of(Phi_A.rows());
+  std::vector<std::vector<int>> faces_of(embedded_A.rows());
   for (int f = 0; f < F_A.rows(); ++f)
     for (int k = 0; k < 3; ++k) faces_of[F_A(f, k)].push_back(f);
   std::vector<SurfacePoint> points(Phi_B.rows());
   for (Eigen::Index y = 0; y < Phi_B.rows(); ++y) {
     const int x = T_BA(y);
-    if (x < 0 || x >= Phi_A.rows() || faces_of[x].empty())
+    if (x < 0 || x >= embedded_A.rows() || faces_of[x].empty())
       throw InputError("surface point refinement: vertex " + std::to_string(x) +
                        " is not a vertex of any face");
     const Eigen::RowVectorXd q = Phi_B.row(y);
@@ -116,6 +126,55 @@ Eigen::MatrixXd FunctionalMapFromVertexMap(const Eigen::VectorXi& T_BA, const La
   for (Eigen::Index y = 0; y < T_BA.size(); ++y)
     pulled.row(y) = A.eigenvectors.row(T_BA(y)).head(k_A);
   return B.eigenvectors.leftCols(k_B).transpose() * B.mass.asDiagonal() * pulled;
+}
+
+const Eigen::MatrixXd& InducedFunctionalMaps::Update(const Eigen::VectorXi& T_BA, int k) {
+  const Eigen::Index k_old = C_.rows();
+  if (T_BA_.size() == 0 || k < k_old || T_BA.size() != T_BA_.size()) {
+    C_ = FunctionalMapFromVertexMap(T_BA, A_, B_, k, k);
+    T_BA_ = T_BA;
+    return C_;
+  }
+  if (k > A_.size() || k > B_.size())
+    throw InputError("functional map from vertex map: requested size exceeds the spectra");
+  const Eigen::MatrixXd& Phi_A = A_.eigenvectors;
+  const Eigen::MatrixXd& Phi_B = B_.eigenvectors;
+  const Eigen::VectorXd& mass = B_.mass;
+  const Eigen::Index n = T_BA.size();
+  for (Eigen::Index y = 0; y < n; ++y)
+    if (T_BA(y) < 0 || T_BA(y) >= Phi_A.rows())
+      throw InputError("functional map from vertex map: vertex id " + std::to_string(T_BA(y)) +
+                       " outside mesh A");
+  std::vector<Eigen::Index> changed;
+  for (Eigen::Index y = 0; y < n; ++y)
+    if (T_BA(y) != T_BA_(y)) changed.push_back(y);
+  // Old block: C += Σ_changed y  m_y Φ_B(y)ᵀ (Φ_A(T(y)) − Φ_A(T_old(y))), as one product.
+  const Eigen::Index c = static_cast<Eigen::Index>(changed.size());
+  Eigen::MatrixXd weighted_B(c, k_old), difference_A(c, k_old);
+  for (Eigen::Index i = 0; i < c; ++i) {
+    const Eigen::Index y = changed[i];
+    weighted_B.row(i) = mass(y) * Phi_B.row(y).head(k_old);
+    difference_A.row(i) = Phi_A.row(T_BA(y)).head(k_old) - Phi_A.row(T_BA_(y)).head(k_old);
+  }
+  Eigen::MatrixXd C(k, k);
+  C.topLeftCorner(k_old, k_old) = C_;
+  C.topLeftCorner(k_old, k_old).noalias() += weighted_B.transpose() * difference_A;
+  // New columns (old rows) and new rows (all columns): direct products with the pulled-back basis.
+  if (k > k_old) {
+    Eigen::MatrixXd pulled(n, k);  // Φ_A[T_BA, :k], gathered column by column (contiguous reads)
+    for (Eigen::Index j = 0; j < k; ++j)
+      for (Eigen::Index y = 0; y < n; ++y) pulled(y, j) = Phi_A(T_BA(y), j);
+    // Column by column: matrix-vector products (a matrix product with 1–2 columns is slower).
+    for (Eigen::Index j = k_old; j < k; ++j) {
+      const Eigen::VectorXd mass_pulled = mass.cwiseProduct(pulled.col(j));
+      C.col(j).head(k_old).noalias() = Phi_B.leftCols(k_old).transpose() * mass_pulled;
+      const Eigen::VectorXd mass_B = mass.cwiseProduct(Phi_B.col(j));
+      C.row(j).noalias() = (pulled.transpose() * mass_B).transpose();
+    }
+  }
+  C_ = std::move(C);
+  T_BA_ = T_BA;
+  return C_;
 }
 
 Eigen::MatrixXd FunctionalMapFromSurfaceMap(const SurfaceMap& map_BA, const Faces& F_A,

@@ -98,6 +98,26 @@ TEST(FunctionalMap, NonSquareSizesAndErrors) {
   EXPECT_THROW(FitFunctionalMap(s, s, D, D.leftCols(5), 10, 10), InputError);
 }
 
+TEST(FunctionalMap, MultiplicationOperatorsEqualTheDirectProductsToRoundOff) {
+  const TriangleMesh mesh = Ellipsoid(4);  // 2562 vertices: several blocks of vertices
+  const LaplaceSpectrum spectrum = ComputeLaplaceSpectrum(mesh, 12);
+  std::mt19937 rng(9);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::MatrixXd D(mesh.num_vertices(), 5);
+  for (Eigen::Index i = 0; i < D.size(); ++i) D.data()[i] = normal(rng);
+  const int k = 9;
+  const FunctionalMapInputs in = PrepareFunctionalMapInputs(spectrum, D, k);
+  ASSERT_EQ(in.operators.rows(), k * k);
+  ASSERT_EQ(in.operators.cols(), D.cols());
+  const Eigen::MatrixXd Phi = spectrum.eigenvectors.leftCols(k);
+  for (Eigen::Index i = 0; i < D.cols(); ++i) {
+    const Eigen::MatrixXd direct =
+        Phi.transpose() * (spectrum.mass.array() * D.col(i).array()).matrix().asDiagonal() * Phi;
+    const Eigen::Map<const Eigen::MatrixXd> O(in.operators.col(i).data(), k, k);
+    EXPECT_LT((O - direct).cwiseAbs().maxCoeff(), 1e-13 * direct.cwiseAbs().maxCoeff()) << i;
+  }
+}
+
 TEST(FunctionalMapConversion, ClosestPointOnTriangleMatchesDenseSampling) {
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);
@@ -148,6 +168,36 @@ TEST(NearestRows, KdTreeAgreesWithBruteForceAndGraphDescentFindsTheMinimumOnAGri
                 (G.row(exact(i)) - queries.row(i)).norm(), 1e-12);
 }
 
+TEST(InducedFunctionalMaps, EqualTheDirectProductToRoundOffAsMapAndBasisChange) {
+  const TriangleMesh mesh = Ellipsoid(3);
+  const TriangleMesh renumbered = Renumbered(mesh, RandomPermutation(mesh.num_vertices(), 7));
+  const LaplaceSpectrum A = ComputeLaplaceSpectrum(mesh, 30),
+                        B = ComputeLaplaceSpectrum(renumbered, 30);
+  std::mt19937 rng(8);
+  std::uniform_int_distribution<int> vertex(0, mesh.num_vertices() - 1);
+  Eigen::VectorXi T(renumbered.num_vertices());
+  for (int y = 0; y < T.size(); ++y) T(y) = vertex(rng);
+  InducedFunctionalMaps induced(A, B);
+  // Growing, unchanged, growing by several, then shrinking (a full product again) bases; between
+  // steps a tenth of the map (then none of it) changes.
+  const int sizes[] = {10, 12, 12, 19, 30, 25};
+  for (int step = 0; step < 6; ++step) {
+    if (step != 2)
+      for (int y = 0; y < T.size(); y += 10) T(y) = vertex(rng);
+    const int k = sizes[step];
+    const Eigen::MatrixXd direct = FunctionalMapFromVertexMap(T, A, B, k, k);
+    const Eigen::MatrixXd& updated = induced.Update(T, k);
+    ASSERT_EQ(updated.rows(), k);
+    ASSERT_EQ(updated.cols(), k);
+    EXPECT_LT((updated - direct).cwiseAbs().maxCoeff(), 1e-13 * direct.cwiseAbs().maxCoeff())
+        << "step " << step;
+  }
+  T(0) = mesh.num_vertices();
+  EXPECT_THROW(induced.Update(T, 25), InputError);
+  T(0) = 0;
+  EXPECT_THROW(induced.Update(T, 31), InputError);
+}
+
 TEST(ZoomOut, RecoversAVertexRenumberingExactly) {
   const TriangleMesh mesh = Ellipsoid(3);
   const Eigen::VectorXi perm = RandomPermutation(mesh.num_vertices(), 5);
@@ -166,6 +216,8 @@ TEST(ZoomOut, RecoversAVertexRenumberingExactly) {
   zo.k_end = 40;
   const ZoomOutResult result = ZoomOut(C0, A, B, zo, &neighbours);
   ASSERT_EQ(result.C_AB.rows(), 40);
+  // The embedding the last step matched, returned for the surface-point refinement.
+  EXPECT_EQ(result.embedded_A, A.eigenvectors.leftCols(40) * result.C_AB.transpose());
   int wrong = 0;
   for (int y = 0; y < renumbered.num_vertices(); ++y) wrong += result.map_BA(y) != inverse(y);
   EXPECT_EQ(wrong, 0);

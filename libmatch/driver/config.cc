@@ -455,6 +455,10 @@ const std::vector<Field>& Fields() {
       BoolField("iterations.final_projection", LIBMATCH_FIELD(final_projection),
                 "read the maps out by projecting the final deformed meshes once more (false: the "
                 "last iteration's projection steps)"),
+      IntField("iterations.fold_repair_rounds", LIBMATCH_FIELD(fold_repair_rounds), 0, kIntMax,
+               "rounds of the local fold repair of the finished maps: the images of flipped or "
+               "degenerate mapped triangles and a few rings around them are relaxed by averaging "
+               "and projection onto the other mesh, kept only when they fold less (0 = off)"),
       EnumField("solver.path", LIBMATCH_FIELD(solver.path), SolverPathChoices(),
                 "Levenberg-Marquardt or the paper's quasi-Newton L-BFGS"),
       IntField("solver.lbfgs_max_iterations", LIBMATCH_FIELD(solver.max_iterations), 1, kIntMax,

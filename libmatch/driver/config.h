@@ -91,6 +91,8 @@ struct MatchConfig {
   // Read P and Q out by projecting the final Y, Ỹ once more (Matcher::ProjectFinal) instead of
   // keeping those of the last iteration's projection steps.
   bool final_projection = false;
+  // Rounds of the local fold repair of the finished maps (driver/fold_repair.h); 0 = off.
+  int fold_repair_rounds = 0;
   int max_failed_steps = 5;  // consecutive rejected steps before the run is declared failed
   StepSolverOptions solver;
   // Solve on spatially renumbered meshes (MatcherOptions::reorder_meshes); outputs are in the

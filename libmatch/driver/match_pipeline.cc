@@ -17,6 +17,7 @@
 
 #include "libmatch/driver/checkpoint.h"
 #include "libmatch/driver/config_inputs.h"
+#include "libmatch/driver/fold_repair.h"
 #include "libmatch/driver/initial_maps.h"
 #include "libmatch/driver/level_config.h"
 #include "libmatch/eval/ground_truth_files.h"
@@ -674,6 +675,21 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   WriteLogs(dir, log);
   if (!summary.finished) return summary;
 
+  // Optional local unfolding of the finished maps (iterations.fold_repair_rounds).
+  FoldRepairStats repair, repair_reverse;
+  if (config.fold_repair_rounds > 0) {
+    const FoldRepairOptions repair_options{config.fold_repair_rounds, FoldRepairOptions().sweeps,
+                                           config.threads};
+    result.P = RepairFolds(source, target, result.P, repair_options, &repair);
+    if (bijective)
+      result.Q = RepairFolds(target, source, result.Q, repair_options, &repair_reverse);
+    if (options.progress)
+      std::fprintf(options.progress,
+                   "fold repair: P flipped %d -> %d, degenerate %d -> %d (%d rows moved)\n",
+                   repair.flipped_before, repair.flipped_after, repair.degenerate_before,
+                   repair.degenerate_after, repair.rows_changed);
+  }
+
   // Results, in the input units of the mesh each lives on.
   const MatchState& s = result;
   WriteSurfaceMap(Join(dir, OutputFiles::kMap), s.P, target.num_vertices(), target.num_faces());
@@ -746,6 +762,20 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   j.Key("seconds_by_step").BeginObject();
   j.Field("p", totals.p).Field("y", totals.y).Field("q", totals.q).Field("ytilde", totals.ytilde);
   j.EndObject();
+  if (config.fold_repair_rounds > 0) {
+    j.Key("fold_repair").BeginObject();
+    for (const auto& [key, r] :
+         {std::pair{"forward", &repair}, std::pair{"backward", &repair_reverse}}) {
+      if (key == std::string("backward") && !bijective) continue;
+      j.Key(key).BeginObject();
+      j.Field("flipped_before", r->flipped_before).Field("flipped_after", r->flipped_after);
+      j.Field("degenerate_before", r->degenerate_before)
+          .Field("degenerate_after", r->degenerate_after);
+      j.Field("rounds_accepted", r->rounds_accepted).Field("rows_changed", r->rows_changed);
+      j.EndObject();
+    }
+    j.EndObject();
+  }
   if (!levels.empty()) {
     j.Key("levels").BeginArray();
     for (const LevelSummary& l : levels) {

@@ -140,11 +140,13 @@ OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh
   const Faces& F = source.F();
   OrientationCheck check;
   check.flipped = Eigen::VectorXi::Zero(F.rows());
+  check.degenerate = Eigen::VectorXi::Zero(F.rows());
   for (int f = 0; f < F.rows(); ++f) {
     const Eigen::Vector3d e1 = (Y.row(F(f, 1)) - Y.row(F(f, 0))).transpose();
     const Eigen::Vector3d e2 = (Y.row(F(f, 2)) - Y.row(F(f, 0))).transpose();
     const Eigen::Vector3d normal = e1.cross(e2);
     if (!(0.5 * normal.norm() > degenerate_ratio * source.face_areas()(f))) {
+      check.degenerate(f) = 1;
       ++check.num_degenerate;
       continue;
     }

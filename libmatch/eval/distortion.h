@@ -25,7 +25,8 @@ Eigen::VectorXd AreaDistortion(const Vertices& X, const Vertices& Y, const Faces
                                double degenerate_ratio = 1e-12);
 
 struct OrientationCheck {
-  Eigen::VectorXi flipped;  // #F source faces: 1 when the mapped triangle is inverted
+  Eigen::VectorXi flipped;     // #F source faces: 1 when the mapped triangle is inverted
+  Eigen::VectorXi degenerate;  // #F source faces: 1 when it is too small to have an orientation
   int num_flipped = 0;
   int num_degenerate = 0;  // mapped triangles too small to have an orientation
 };

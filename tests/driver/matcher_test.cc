@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <sstream>
 #include <string>
@@ -313,6 +314,57 @@ TEST(MatchPipeline, ResumeRefusesALogItCannotRead) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("log.csv: line 3"), std::string::npos) << e.what();
   }
+}
+
+// iterations.fold_repair_rounds: the written map is the repaired one, with fewer bad triangles
+// than the map it started from and no more flips, and summary.json reports the counts.
+TEST(MatchPipeline, FoldRepairUnfoldsTheWrittenMap) {
+  const std::string dir = testing::MakeTempDir("fold_repair");
+  const UnitPair& pair = Pair();
+  WriteMesh(dir + "/s.off", pair.source.V(), pair.source.F());
+  WriteMesh(dir + "/t.off", pair.target.V(), pair.target.F());
+  // The ground truth with a few images pushed past a neighbour's: local folds.
+  SurfaceMap folded = pair.gt;
+  const Vertices images = pair.gt.Apply(pair.target.V(), pair.target.F());
+  Vertices pushed(3, 3);
+  const int moved[3] = {10, 250, 500};
+  for (int k = 0; k < 3; ++k) {
+    const int v = moved[k];
+    int w = -1;
+    for (int e = 0; e < pair.source.num_edges() && w < 0; ++e)
+      if (pair.source.edges()(e, 0) == v) w = pair.source.edges()(e, 1);
+    ASSERT_GE(w, 0);
+    pushed.row(k) = images.row(v) + 1.8 * (images.row(w) - images.row(v));
+  }
+  const SurfaceMap projected = ProjectOnce(pushed, pair.target.V(), pair.target.F());
+  for (int k = 0; k < 3; ++k) folded[moved[k]] = projected[k];
+  const OrientationCheck before = CheckOrientation(pair.source, pair.target, folded);
+  ASSERT_GT(before.num_flipped + before.num_degenerate, 0);
+  WriteSurfaceMap(dir + "/P.txt", folded, pair.target.num_vertices(), pair.target.num_faces());
+
+  MatchConfig c = TestAppConfig(MatchModel::kInjective);
+  c.source = dir + "/s.off";
+  c.target = dir + "/t.off";
+  c.initial_map.method = "map_file";
+  c.initial_map.file = dir + "/P.txt";
+  c.max_iterations = 0;  // the repair alone
+  c.fold_repair_rounds = 8;
+  c.write_panel = false;
+  c.output_directory = dir + "/out";
+  RunOptions quiet;
+  quiet.progress = nullptr;
+  ASSERT_TRUE(RunMatch(c, quiet).finished);
+  const SurfaceMap written = ReadSurfaceMap(dir + "/out/map.txt", pair.source.num_vertices(),
+                                            pair.target.num_vertices(), pair.target.num_faces());
+  const OrientationCheck after = CheckOrientation(pair.source, pair.target, written);
+  EXPECT_LT(after.num_flipped + after.num_degenerate, before.num_flipped + before.num_degenerate);
+  EXPECT_LE(after.num_flipped, before.num_flipped);
+  std::ifstream summary(dir + "/out/summary.json");
+  const std::string text((std::istreambuf_iterator<char>(summary)),
+                         std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"fold_repair\""), std::string::npos);
+  EXPECT_NE(text.find("\"flipped_after\": " + std::to_string(after.num_flipped)), std::string::npos)
+      << text.substr(text.find("fold_repair"), 200);
 }
 
 TEST(MatchPipeline, ReorderMeshesReachesTheMatcher) {

@@ -2,15 +2,17 @@
 // unfolds the mapped triangles the refinement left inverted or collapsed, without touching the
 // rest of the map.
 //
-// Round r (r = 0, 1, …): the free vertices are the corners of the bad mapped triangles (flipped or
-// degenerate, eval/distortion.h CheckOrientation) grown by r + 1 rings of the source mesh. Their
-// images are relaxed by `sweeps` × (r + 1) Jacobi sweeps of uniform (Tutte) averaging of the
-// neighbours' images in R³, each followed by the closest-point projection onto the target, with
-// every other vertex held fixed: a small disc bounded by well-mapped vertices is thereby laid out
-// without folds (Tutte's theorem, for a nearly flat and convex neighbourhood). The candidate is
-// kept only when it has fewer bad triangles and no more flipped ones than the map before the round;
-// otherwise the next round retries from that map with one more ring. So the repair never adds a
-// flip, and vertices outside the grown bad regions keep their rows exactly.
+// Each round frees the corners of the bad mapped triangles (flipped or degenerate, eval/
+// distortion.h CheckOrientation) grown by k rings of the source mesh (k = 1 at first, one more
+// after every round in which some region was not kept). Their images are relaxed by `sweeps` × k
+// Jacobi sweeps of uniform (Tutte) averaging of the neighbours' images in R³, each followed by the
+// closest-point projection onto the target, with every other vertex held fixed: a small disc
+// bounded by well-mapped vertices is thereby laid out without folds (Tutte's theorem, for a nearly
+// flat and convex neighbourhood). Each connected free region keeps its relaxed rows only when it
+// then has fewer bad triangles and no more flipped ones. So the repair never adds a flip, and
+// vertices outside the grown bad regions keep their rows exactly. Uniform weights ignore the
+// source's triangle shapes: repaired regions can gain area distortion (BENCHMARKS.md, "Flips from
+// HOT initial maps").
 #pragma once
 
 #include "libmatch/mesh/surface_map.h"

@@ -25,6 +25,11 @@ option(LIBMATCH_SANITIZE "Build with ASan + UBSan" OFF)
 if(LIBMATCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen switches EIGEN_MALLOC_ALREADY_ALIGNED off under ASan and then offsets its blocks by hand,
+  # but Debian's (uninstrumented) libceres was built with it on: matrices Ceres allocates and we
+  # free (GradientChecker::ProbeResults) would go through the other allocator (ASan: bad free).
+  # On x86-64 glibc's and ASan's malloc both return 16-byte-aligned blocks, Eigen's default here.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

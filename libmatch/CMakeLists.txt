@@ -52,6 +52,14 @@ foreach(layer ${LIBMATCH_LAYERS})
   list(APPEND LIBMATCH_LAYER_TARGETS ${target})
   set(lower_layer ${target})
 endforeach()
+# CGAL 5.5's Eigen_sparse_matrix() leaves m_is_symmetric uninitialised and Heat_method_3's build()
+# swaps such a default-constructed member (CGAL/Eigen_sparse_matrix.h:107), so UBSan's bool check
+# aborts on the indeterminate byte inside CGAL's own code; the value is overwritten before use.
+# Sanitizer suppressions cannot stop an -fno-sanitize-recover abort, so this one file (the only
+# user of Heat_method_3) drops just that check; ASan and the rest of UBSan stay on.
+if(LIBMATCH_SANITIZE)
+  set_source_files_properties(eval/heat_geodesics_cgal.cc PROPERTIES COMPILE_OPTIONS -fno-sanitize=bool)
+endif()
 # util/inline_openmp_regions.cc looks up the OpenMP runtime CHOLMOD loaded (dlsym).
 target_link_libraries(libmatch_core PRIVATE ${CMAKE_DL_LIBS})
 # Only the driver reads YAML.

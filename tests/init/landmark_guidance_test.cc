@@ -108,7 +108,7 @@ TEST(ZoomOutGuidance, LandmarkAnchoredCoordinatesUndoAMirroredStart) {
   EXPECT_EQ(ZoomOut(C0, A, B, zo, &neighbours, &pin).map_BA(lm_B[0]), mirror_of(lm_A[0]));
 
   ZoomOutGuidance bad = g;
-  bad.features_B = bad.features_B.leftCols(2);
+  bad.features_B.conservativeResize(Eigen::NoChange, 2);  // not `= leftCols(2)`: that aliases
   EXPECT_THROW(ZoomOut(C0, A, B, zo, &neighbours, &bad), InputError);
   bad = g;
   bad.features_A(0, 0) = std::numeric_limits<double>::quiet_NaN();

@@ -71,6 +71,16 @@ if(LIBMATCH_BUILD_TESTS)
     set_tests_properties(python_tests PROPERTIES
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;LIBMATCH_BIN_DIR=${PROJECT_BINARY_DIR}/bin;LIBMATCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
       TIMEOUT 600)
+    # A sanitized module loads into an uninstrumented python: the ASan runtime must come first
+    # (else it aborts at import), and libstdc++ must be there before it starts, or its
+    # __cxa_throw interceptor finds nothing and aborts at the first C++ exception.
+    if(LIBMATCH_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                      OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                      OUTPUT_VARIABLE cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+      set_property(TEST python_tests APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=${asan_runtime}:${cxx_runtime}")
+    endif()
   else()
     message(STATUS "libmatch Python tests: skipped (install python3-pytest)")
   endif()

@@ -2,7 +2,7 @@
 # README command 2: install dependencies, check formatting, build, run the whole test suite with ctest.
 #   scripts/test.sh              Release build in build/, every test (CI)
 #   scripts/test.sh --sanitize   ASan+UBSan build of everything in build-sanitize/, every unit
-#                                test (slower: several times CI's time; see BENCHMARKS.md)
+#                                test (opt-in, not CI: ~20 min of tests; see BENCHMARKS.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh

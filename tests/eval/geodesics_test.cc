@@ -144,16 +144,19 @@ TEST(PairedGeodesicDistances, ExactAndHeatAgreeOnAGridAndRefuseBadInput) {
   EXPECT_THROW(ParseGeodesicMethod("dijkstra"), InputError);
 }
 
+// Every vertex of `mesh` mapped to one of its neighbours: errors of about one edge.
+SurfaceMap NeighbourMap(const TriangleMesh& mesh) {
+  Eigen::VectorXi neighbour(mesh.num_vertices());
+  for (int e = 0; e < mesh.num_edges(); ++e) neighbour(mesh.edges()(e, 0)) = mesh.edges()(e, 1);
+  for (int e = 0; e < mesh.num_edges(); ++e) neighbour(mesh.edges()(e, 1)) = mesh.edges()(e, 0);
+  return SurfaceMap::FromVertexMap(neighbour, mesh.F());
+}
+
 TEST(GeodesicError, HeatWithLocalExactPatchesMatchesExactForSmallErrors) {
   // Map every vertex of a sphere to a neighbour: errors ≈ one edge (≈0.04 normalised), inside the
   // patch radius, so the reported heat-path errors must equal the exact ones.
   const TriangleMesh sphere = MakeIcosphere(3);
-  Eigen::VectorXi neighbour(sphere.num_vertices());
-  for (int e = 0; e < sphere.num_edges(); ++e)
-    neighbour(sphere.edges()(e, 0)) = sphere.edges()(e, 1);
-  for (int e = 0; e < sphere.num_edges(); ++e)
-    neighbour(sphere.edges()(e, 1)) = sphere.edges()(e, 0);
-  const SurfaceMap P = SurfaceMap::FromVertexMap(neighbour, sphere.F());
+  const SurfaceMap P = NeighbourMap(sphere);
   // Every 8th vertex keeps the exact reference fast.
   const Eigen::VectorXi ids =
       Eigen::VectorXi::LinSpaced(sphere.num_vertices() / 8, 0, sphere.num_vertices() - 8);
@@ -210,12 +213,7 @@ TEST(GeodesicError, SeveralMapsInOnePassAgreeWithOneAtATime) {
   // A near map (errors ≈ one edge, certified on patches) and a rotated one (long errors, heat),
   // against a ground truth with a mirrored image, evaluated together and one at a time.
   const TriangleMesh sphere = MakeIcosphere(3);
-  Eigen::VectorXi neighbour(sphere.num_vertices());
-  for (int e = 0; e < sphere.num_edges(); ++e)
-    neighbour(sphere.edges()(e, 0)) = sphere.edges()(e, 1);
-  for (int e = 0; e < sphere.num_edges(); ++e)
-    neighbour(sphere.edges()(e, 1)) = sphere.edges()(e, 0);
-  const SurfaceMap near = SurfaceMap::FromVertexMap(neighbour, sphere.F());
+  const SurfaceMap near = NeighbourMap(sphere);
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).matrix();
   const SurfaceMap rotated =
       ProjectOnce((sphere.V() * R.transpose()).eval(), sphere.V(), sphere.F());

@@ -6,10 +6,13 @@
 #include <vector>
 
 #include "libmatch/init/nearest_rows.h"
+#include "libmatch/mesh/vertex_ids.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
 namespace {
+
+constexpr char kVertexMapOfA[] = "functional map from vertex map: vertex map T_BA (ids of mesh A)";
 
 void CheckShapes(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
                  const Eigen::MatrixXd& Phi_B) {
@@ -18,6 +21,25 @@ void CheckShapes(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
                      std::to_string(C_AB.cols()) + " but the bases have " +
                      std::to_string(Phi_B.cols()) + " and " + std::to_string(Phi_A.cols()) +
                      " columns");
+}
+
+// Every corner of F_A (#F_A×3) a vertex of a mesh with num_vertices vertices.
+void CheckFaces(const Faces& F_A, Eigen::Index num_vertices, const std::string& what) {
+  for (int f = 0; f < F_A.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (F_A(f, k) < 0 || F_A(f, k) >= num_vertices)
+        throw InputError(what + ": face " + std::to_string(f) + " of A has vertex " +
+                         std::to_string(F_A(f, k)) + ", outside [0, " +
+                         std::to_string(num_vertices) + ")");
+}
+
+// k_A, k_B in [0, size of each spectrum].
+void CheckBasisSizes(int k_A, int k_B, const LaplaceSpectrum& A, const LaplaceSpectrum& B,
+                     const std::string& what) {
+  if (k_A < 0 || k_A > A.size() || k_B < 0 || k_B > B.size())
+    throw InputError(what + ": basis sizes k_A = " + std::to_string(k_A) + ", k_B = " +
+                     std::to_string(k_B) + " must lie in [0, " + std::to_string(A.size()) +
+                     "] and [0, " + std::to_string(B.size()) + "] (eigenpairs available)");
 }
 
 }  // namespace
@@ -87,15 +109,17 @@ SurfaceMap RefineVertexMapToSurfacePoints(const Eigen::MatrixXd& embedded_A,
   if (T_BA.size() != Phi_B.rows())
     throw InputError("surface point refinement: vertex map has " + std::to_string(T_BA.size()) +
                      " rows for " + std::to_string(Phi_B.rows()) + " vertices");
+  CheckVertexIds(T_BA, embedded_A.rows(), "surface point refinement: vertex map (ids of mesh A)");
+  CheckFaces(F_A, embedded_A.rows(), "surface point refinement");
   std::vector<std::vector<int>> faces_of(embedded_A.rows());
   for (int f = 0; f < F_A.rows(); ++f)
     for (int k = 0; k < 3; ++k) faces_of[F_A(f, k)].push_back(f);
   std::vector<SurfacePoint> points(Phi_B.rows());
   for (Eigen::Index y = 0; y < Phi_B.rows(); ++y) {
     const int x = T_BA(y);
-    if (x < 0 || x >= embedded_A.rows() || faces_of[x].empty())
-      throw InputError("surface point refinement: vertex " + std::to_string(x) +
-                       " is not a vertex of any face");
+    if (faces_of[x].empty())
+      throw InputError("surface point refinement: vertex map entry " + std::to_string(y) +
+                       " is vertex " + std::to_string(x) + ", which is not a vertex of any face");
     const Eigen::RowVectorXd q = Phi_B.row(y);
     double best = std::numeric_limits<double>::infinity();
     for (int f : faces_of[x]) {
@@ -120,8 +144,8 @@ Eigen::MatrixXd FunctionalMapFromVertexMap(const Eigen::VectorXi& T_BA, const La
   if (T_BA.size() != B.eigenvectors.rows())
     throw InputError("functional map from vertex map: map has " + std::to_string(T_BA.size()) +
                      " rows, mesh has " + std::to_string(B.eigenvectors.rows()) + " vertices");
-  if (k_A > A.size() || k_B > B.size())
-    throw InputError("functional map from vertex map: requested size exceeds the spectra");
+  CheckBasisSizes(k_A, k_B, A, B, "functional map from vertex map");
+  CheckVertexIds(T_BA, A.eigenvectors.rows(), kVertexMapOfA);
   Eigen::MatrixXd pulled(T_BA.size(), k_A);
   for (Eigen::Index y = 0; y < T_BA.size(); ++y)
     pulled.row(y) = A.eigenvectors.row(T_BA(y)).head(k_A);
@@ -135,16 +159,12 @@ const Eigen::MatrixXd& InducedFunctionalMaps::Update(const Eigen::VectorXi& T_BA
     T_BA_ = T_BA;
     return C_;
   }
-  if (k > A_.size() || k > B_.size())
-    throw InputError("functional map from vertex map: requested size exceeds the spectra");
+  CheckBasisSizes(k, k, A_, B_, "functional map from vertex map");
   const Eigen::MatrixXd& Phi_A = A_.eigenvectors;
   const Eigen::MatrixXd& Phi_B = B_.eigenvectors;
   const Eigen::VectorXd& mass = B_.mass;
   const Eigen::Index n = T_BA.size();
-  for (Eigen::Index y = 0; y < n; ++y)
-    if (T_BA(y) < 0 || T_BA(y) >= Phi_A.rows())
-      throw InputError("functional map from vertex map: vertex id " + std::to_string(T_BA(y)) +
-                       " outside mesh A");
+  CheckVertexIds(T_BA, Phi_A.rows(), kVertexMapOfA);
   std::vector<Eigen::Index> changed;
   for (Eigen::Index y = 0; y < n; ++y)
     if (T_BA(y) != T_BA_(y)) changed.push_back(y);
@@ -183,9 +203,9 @@ Eigen::MatrixXd FunctionalMapFromSurfaceMap(const SurfaceMap& map_BA, const Face
   if (map_BA.size() != B.eigenvectors.rows())
     throw InputError("functional map from surface map: map has " + std::to_string(map_BA.size()) +
                      " rows, mesh has " + std::to_string(B.eigenvectors.rows()) + " vertices");
-  if (k_A > A.size() || k_B > B.size())
-    throw InputError("functional map from surface map: requested size exceeds the spectra");
+  CheckBasisSizes(k_A, k_B, A, B, "functional map from surface map");
   map_BA.Check(static_cast<int>(F_A.rows()), 1e-6);
+  CheckFaces(F_A, A.eigenvectors.rows(), "functional map from surface map");
   const Eigen::MatrixXd pulled = map_BA.Apply(A.eigenvectors.leftCols(k_A).eval(), F_A);
   return B.eigenvectors.leftCols(k_B).transpose() * B.mass.asDiagonal() * pulled;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "libmatch/mesh/vertex_ids.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parallel_for.h"
 
@@ -82,6 +83,13 @@ Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
   if (queries.cols() != points.cols() || start.size() != queries.rows() ||
       static_cast<Eigen::Index>(neighbours.size()) != points.rows())
     throw InputError("graph descent: sizes of points, queries, neighbours and start disagree");
+  CheckVertexIds(start, points.rows(), "graph descent: start (rows of points)");
+  for (size_t v = 0; v < neighbours.size(); ++v)
+    for (int z : neighbours[v])
+      if (z < 0 || z >= points.rows())
+        throw InputError("graph descent: neighbour " + std::to_string(z) + " of row " +
+                         std::to_string(v) + " is outside [0, " + std::to_string(points.rows()) +
+                         ")");
   // Row-major copies: each distance reads one contiguous row.
   using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const RowMatrix P = points, Q = queries;
@@ -90,7 +98,6 @@ Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
   ParallelFor((n + kRowChunk - 1) / kRowChunk, 0, [&](int c) {
     for (int i = c * kRowChunk; i < std::min(n, (c + 1) * kRowChunk); ++i) {
       int current = start(i);
-      if (current < 0 || current >= P.rows()) current = 0;
       double best = (P.row(current) - Q.row(i)).squaredNorm();
       for (bool moved = true; moved;) {
         moved = false;

@@ -41,7 +41,8 @@ std::vector<std::vector<int>> VertexNeighbours(const Faces& F, int num_vertices)
 // start(q) and move to the neighbour (in `neighbours`, over the rows of points #P×k) nearest to q
 // while that improves, ending at a local minimum of the distance. Exact whenever the distance has
 // no other local minimum on the graph; warm-started from a nearby answer (e.g. the previous
-// ZoomOut iteration's) it costs a few one-rings per query instead of a global search.
+// ZoomOut iteration's) it costs a few one-rings per query instead of a global search. Throws
+// InputError on mismatched sizes or a start or neighbour id outside the rows of points.
 Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
                                           const Eigen::MatrixXd& queries,
                                           const std::vector<std::vector<int>>& neighbours,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "libmatch/mesh/vertex_ids.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -57,15 +58,15 @@ Eigen::MatrixXd WaveKernelSignature(const LaplaceSpectrum& spectrum,
 
 Eigen::MatrixXd WaveKernelMap(const LaplaceSpectrum& spectrum, const std::vector<int>& landmarks,
                               const WaveKernelOptions& options) {
-  const Eigen::MatrixXd G = WaveKernelFilters(spectrum.eigenvalues, options);
   const Eigen::MatrixXd& Phi = spectrum.eigenvectors;
+  CheckVertexIds(Eigen::Map<const Eigen::VectorXi>(landmarks.data(),
+                                                   static_cast<Eigen::Index>(landmarks.size())),
+                 Phi.rows(), "wave kernel map: landmark vertices");
+  const Eigen::MatrixXd G = WaveKernelFilters(spectrum.eigenvalues, options);
   const int ne = static_cast<int>(G.cols());
   Eigen::MatrixXd out(Phi.rows(), ne * static_cast<int>(landmarks.size()));
   for (size_t l = 0; l < landmarks.size(); ++l) {
     const int v = landmarks[l];
-    if (v < 0 || v >= Phi.rows())
-      throw InputError("wave kernel map: landmark vertex " + std::to_string(v) +
-                       " outside the mesh");
     // Column e = Φ · diag(φ(l)) · G(:, e).
     const Eigen::MatrixXd weighted = Phi.row(v).transpose().asDiagonal() * G;
     out.middleCols(static_cast<Eigen::Index>(l) * ne, ne) = Phi * weighted;

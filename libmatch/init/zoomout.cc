@@ -20,10 +20,13 @@ void CheckGuidance(const ZoomOutGuidance& g, Eigen::Index num_A, Eigen::Index nu
         std::to_string(g.features_B.rows()) + "×" + std::to_string(g.features_B.cols()) + ")");
   if (has_features && (!g.features_A.allFinite() || !g.features_B.allFinite()))
     throw InputError("ZoomOut: guidance features must be finite");
-  for (const auto& [a, b] : g.pinned)
+  for (size_t k = 0; k < g.pinned.size(); ++k) {
+    const auto [a, b] = g.pinned[k];
     if (a < 0 || a >= num_A || b < 0 || b >= num_B)
-      throw InputError("ZoomOut: pinned pair (" + std::to_string(a) + ", " + std::to_string(b) +
-                       ") outside the meshes");
+      throw InputError("ZoomOut: pinned pair " + std::to_string(k) + " (" + std::to_string(a) +
+                       ", " + std::to_string(b) + ") is outside [0, " + std::to_string(num_A) +
+                       ") × [0, " + std::to_string(num_B) + ")");
+  }
 }
 
 // [left | right] side by side (right may have no columns).

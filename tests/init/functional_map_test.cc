@@ -198,6 +198,69 @@ TEST(InducedFunctionalMaps, EqualTheDirectProductToRoundOffAsMapAndBasisChange) 
   EXPECT_THROW(induced.Update(T, 31), InputError);
 }
 
+// Vertex ids handed in by the caller are range-checked once at each entry; the message names
+// the entry, its value and the valid range.
+TEST(FunctionalMapConversion, VertexIdsOutsideTheMeshAreRejectedNamingTheEntry) {
+  const TriangleMesh mesh = Ellipsoid(2);
+  const int n = mesh.num_vertices();
+  const LaplaceSpectrum A = ComputeLaplaceSpectrum(mesh, 10);
+  const auto message = [](auto&& f) { return testing::InputErrorMessage(f); };
+  const std::string range = "outside [0, " + std::to_string(n) + ")";
+  Eigen::VectorXi T = Eigen::VectorXi::LinSpaced(n, 0, n - 1);
+  EXPECT_EQ(message([&] { FunctionalMapFromVertexMap(T, A, A, 10, 10); }), "no error");
+  T(3) = n;
+  EXPECT_EQ(message([&] { FunctionalMapFromVertexMap(T, A, A, 10, 10); }),
+            "functional map from vertex map: vertex map T_BA (ids of mesh A): entry 3 is " +
+                std::to_string(n) + ", " + range);
+  // The first Update takes the direct product's path, so it is checked there too.
+  InducedFunctionalMaps induced(A, A);
+  EXPECT_NE(message([&] { induced.Update(T, 10); }).find("entry 3 is"), std::string::npos);
+  T(3) = -1;
+  EXPECT_NE(message([&] { FunctionalMapFromVertexMap(T, A, A, 10, 10); }).find("entry 3 is -1"),
+            std::string::npos);
+  T(3) = 3;
+  EXPECT_NE(message([&] { FunctionalMapFromVertexMap(T, A, A, -1, 10); }).find("k_A = -1"),
+            std::string::npos);
+  EXPECT_NE(message([&] { FunctionalMapFromVertexMap(T, A, A, 10, 11); }).find("k_B = 11"),
+            std::string::npos);
+
+  const Eigen::MatrixXd embedded = A.eigenvectors;
+  EXPECT_EQ(message([&] { RefineVertexMapToSurfacePoints(embedded, A.eigenvectors, mesh.F(), T); }),
+            "no error");
+  T(7) = n + 5;
+  EXPECT_EQ(message([&] { RefineVertexMapToSurfacePoints(embedded, A.eigenvectors, mesh.F(), T); }),
+            "surface point refinement: vertex map (ids of mesh A): entry 7 is " +
+                std::to_string(n + 5) + ", " + range);
+  T(7) = 7;
+  Faces bad_faces = mesh.F();
+  bad_faces(2, 1) = n;
+  EXPECT_EQ(
+      message([&] { RefineVertexMapToSurfacePoints(embedded, A.eigenvectors, bad_faces, T); }),
+      "surface point refinement: face 2 of A has vertex " + std::to_string(n) + ", " + range);
+  const SurfaceMap map = SurfaceMap::FromVertexMap(T, mesh.F());
+  EXPECT_EQ(message([&] { FunctionalMapFromSurfaceMap(map, bad_faces, A, A, 10, 10); }),
+            "functional map from surface map: face 2 of A has vertex " + std::to_string(n) + ", " +
+                range);
+
+  const auto neighbours = VertexNeighbours(mesh.F(), n);
+  Eigen::VectorXi start = Eigen::VectorXi::Zero(n);
+  start(4) = n;
+  EXPECT_EQ(
+      message([&] { NearestRowsByGraphDescent(mesh.V(), mesh.V(), neighbours, start); }),
+      "graph descent: start (rows of points): entry 4 is " + std::to_string(n) + ", " + range);
+  start(4) = 0;
+  auto bad_neighbours = neighbours;
+  bad_neighbours[6].push_back(-2);
+  EXPECT_EQ(message([&] { NearestRowsByGraphDescent(mesh.V(), mesh.V(), bad_neighbours, start); }),
+            "graph descent: neighbour -2 of row 6 is " + range);
+
+  const WaveKernelOptions wk{4, 7.0, 1};
+  EXPECT_EQ(message([&] {
+              WaveKernelMap(A, {1, n}, wk);
+            }),
+            "wave kernel map: landmark vertices: entry 1 is " + std::to_string(n) + ", " + range);
+}
+
 TEST(ZoomOut, RecoversAVertexRenumberingExactly) {
   const TriangleMesh mesh = Ellipsoid(3);
   const Eigen::VectorXi perm = RandomPermutation(mesh.num_vertices(), 5);

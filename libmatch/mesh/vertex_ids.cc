@@ -1,0 +1,15 @@
+#include "libmatch/mesh/vertex_ids.h"
+
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+
+void CheckVertexIds(const Eigen::Ref<const Eigen::VectorXi>& ids, Eigen::Index num_vertices,
+                    const std::string& what) {
+  for (Eigen::Index i = 0; i < ids.size(); ++i)
+    if (ids(i) < 0 || ids(i) >= num_vertices)
+      throw InputError(what + ": entry " + std::to_string(i) + " is " + std::to_string(ids(i)) +
+                       ", outside [0, " + std::to_string(num_vertices) + ")");
+}
+
+}  // namespace libmatch

@@ -12,6 +12,8 @@ B=${1:-build}/bin
 DATA=${2:-../shared/data}
 shift $(( $# > 2 ? 2 : $# )) || true
 SETS=${*:-faust tosca shrec}
+# shellcheck source=benchmarks/noniso_pairs.sh
+source "$(dirname "${BASH_SOURCE[0]}")/noniso_pairs.sh"
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 
@@ -21,14 +23,16 @@ row() {  # name method src tgt init-args eval-args
   [ "$method" = nearest ] && margs="nearest --alignment landmarks+icp"
   [ "$method" = spectral-select ] && margs="spectral --select-guidance"
   t0=$(date +%s.%N)
-  if ! $B/init-map --source "$src" --target "$tgt" --method $margs $init_args \
+  # shellcheck disable=SC2086  # margs, init_args and eval_args are word lists
+  if ! "$B/init-map" --source "$src" --target "$tgt" --method $margs $init_args \
         --output "$OUT/P.map" --reverse-output "$OUT/Q.map" > "$OUT/init.log" 2>&1; then
     echo "| $name | $method | refused: $(tail -c 120 "$OUT/init.log" | tr '\n|' '  ') | | | | | | |"
     return
   fi
   t1=$(date +%s.%N)
   rm -rf "$OUT/ev"
-  $B/evaluate --source "$src" --target "$tgt" --map "$OUT/P.map" $eval_args --geodesic heat --threads 2 \
+  # shellcheck disable=SC2086
+  "$B/evaluate" --source "$src" --target "$tgt" --map "$OUT/P.map" $eval_args --geodesic heat --threads 2 \
     --output "$OUT/ev" > /dev/null
   python3 - "$OUT/ev" "$name" "$method" "$(echo "$t1 - $t0" | bc)" <<'PY'
 import json, sys
@@ -51,35 +55,26 @@ for set in $SETS; do
     for p in ${FAUST_PAIRS:-000-010 000-001 000-004 010-020 001-011}; do
       a=tr_reg_${p%-*}; b=tr_reg_${p#*-}
       for m in ${METHODS:-nearest orbifold spectral hot}; do
-        row "FAUST $p" $m $D/off/$a.off $D/off/$b.off \
+        row "FAUST $p" "$m" "$D/off/$a.off" "$D/off/$b.off" \
           "--source-vts $D/corres/$a.vts --target-vts $D/corres/$b.vts --landmark-lines 0,800,1600,2400,3200,4000,4800" \
           "--gt-vts $D/corres/$a.vts $D/corres/$b.vts"
       done
     done ;;
   tosca)
-    D=$DATA/tosca_noniso
-    while read -r a b; do
-      [ -z "$a" ] && continue
+    noniso_pairs "$DATA" tosca | while read -r _ a b src tgt svts tvts lines _; do
       for m in ${METHODS:-nearest orbifold spectral hot}; do
-        row "TOSCA $a→$b" $m $D/off/$a.off $D/off/$b.off \
-          "--source-vts $D/corres/$a.vts --target-vts $D/corres/$b.vts --landmark-lines 0,128,256,384,512,640,768" \
-          "--gt-vts $D/corres/$a.vts $D/corres/$b.vts"
-      done
-    done < $D/test_pairs.txt ;;
-  shrec)
-    D=$DATA/shrec07
-    for c in ${SHREC_CLASSES:-glasses airplane teddy plier}; do
-      case $c in
-        glasses) set -- glasses 41 42 5 ;; airplane) set -- airplane 61 62 5 ;;
-        teddy) set -- teddy 161 162 9 ;; plier) set -- plier 201 202 4 ;;
-        *) echo "unknown SHREC'07 class $c" >&2; exit 2 ;;
-      esac
-      lines=$(seq -s, 0 $(( $4 - 1 )))
-      for m in ${METHODS:-nearest orbifold spectral-select hot}; do
-        row "SHREC $1 $2→$3" $m $D/meshes/$2.off $D/meshes/$3.off \
-          "--source-vts $D/landmarks/$2.vts --target-vts $D/landmarks/$3.vts --landmark-lines $lines" \
-          "--gt-landmarks $D/landmarks/$2.vts $D/landmarks/$3.vts --skip-landmarks $4"
+        row "TOSCA $a→$b" "$m" "$src" "$tgt" \
+          "--source-vts $svts --target-vts $tvts --landmark-lines $lines" "--gt-vts $svts $tvts"
       done
     done ;;
+  shrec)
+    noniso_pairs "$DATA" shrec "${SHREC_CLASSES:-$SHREC07_CLASSES}" first |
+      while read -r cls a b src tgt svts tvts lines skip; do
+        for m in ${METHODS:-nearest orbifold spectral-select hot}; do
+          row "SHREC $cls $a→$b" "$m" "$src" "$tgt" \
+            "--source-vts $svts --target-vts $tvts --landmark-lines $lines" \
+            "--gt-landmarks $svts $tvts --skip-landmarks $skip"
+        done
+      done ;;
   esac
 done

@@ -21,27 +21,21 @@ ROOT=${ROOT:-$(cd "$(dirname "$0")/.." && pwd)}
 mkdir -p "$OUT"
 OUT=$(realpath "$OUT")
 
+# shellcheck source=benchmarks/noniso_pairs.sh
+source "$(dirname "${BASH_SOURCE[0]}")/noniso_pairs.sh"
+
 # One line per pair: name class source target source_vts target_vts landmark_lines gt_type skip
 pairs() {
+  local set cls a b src tgt svts tvts lines skip
   for set in $SETS; do
-    case $set in
-    shrec)
-      D=$DATA/shrec07
-      for c in "glasses 41 42 43 5" "airplane 61 62 63 5" "plier 201 202 203 4" "teddy 161 162 163 9"; do
-        read -r cls m1 m2 m3 n <<< "$c"
-        lines=$(seq -s, 0 $(( n - 1 )))
-        for p in "$m1 $m2" "$m1 $m3" "$m2 $m3"; do
-          read -r a b <<< "$p"
-          echo "$cls-$a-$b $cls $D/meshes/$a.off $D/meshes/$b.off $D/landmarks/$a.vts $D/landmarks/$b.vts $lines landmarks $n"
-        done
-      done ;;
-    tosca)
-      D=$DATA/tosca_noniso
-      while read -r a b; do
-        [ -z "$a" ] && continue
-        echo "${a#8_}-${b#8_} tosca $D/off/$a.off $D/off/$b.off $D/corres/$a.vts $D/corres/$b.vts 0,128,256,384,512,640,768 vts 0"
-      done < "$D/test_pairs.txt" ;;
-    esac
+    noniso_pairs "$DATA" "$set" "glasses airplane plier teddy" |
+      while read -r cls a b src tgt svts tvts lines skip; do
+        if [ "$set" = shrec ]; then
+          echo "$cls-$a-$b $cls $src $tgt $svts $tvts $lines landmarks $skip"
+        else
+          echo "${a#8_}-${b#8_} $cls $src $tgt $svts $tvts $lines vts $skip"
+        fi
+      done
   done | grep -E "^(${ONLY:-.})" || true
 }
 
@@ -86,6 +80,8 @@ match_pair() {  # config name class src tgt svts tvts lines gt skip
 
 export -f init_pair match_pair
 export B OUT INIT ROOT ELASTIC_SET
+# shellcheck disable=SC2086  # a pair line and CONFIGS are word lists
 pairs | while read -r line; do init_pair $line; done
 pairs | while read -r line; do for cfg in $CONFIGS; do echo "$cfg $line"; done; done | xargs -P "$JOBS" -L 1 bash -c 'match_pair "$@"' _
+# shellcheck disable=SC2086
 python3 "$ROOT/benchmarks/noniso_targets_table.py" "$OUT" $CONFIGS

@@ -20,16 +20,23 @@ option(LIBMATCH_BUILD_PYTHON "Build the Python module (skipped when pybind11 or 
 option(LIBMATCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LIBMATCH_BUILD_APPS "Build the command-line programs" ON)
 option(LIBMATCH_BUILD_BENCHMARKS "Build the benchmarks" ON)
-# Everything built with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/test.sh --sanitize).
+# AddressSanitizer + UndefinedBehaviorSanitizer settings, the one definition used by the whole
+# sanitized build (LIBMATCH_SANITIZE) and by the sanitized parser subset (tests/: test_sanitized).
+set(LIBMATCH_SANITIZER_COMPILE_OPTIONS
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+set(LIBMATCH_SANITIZER_LINK_OPTIONS -fsanitize=address,undefined)
+# Eigen switches EIGEN_MALLOC_ALREADY_ALIGNED off under ASan and then offsets its blocks by hand,
+# but Debian's (uninstrumented) libceres was built with it on: matrices Ceres allocates and we
+# free (GradientChecker::ProbeResults) would go through the other allocator (ASan: bad free).
+# On x86-64 glibc's and ASan's malloc both return 16-byte-aligned blocks, Eigen's default here
+# (tests/util/eigen_allocation_test.cc checks both).
+set(LIBMATCH_SANITIZER_DEFINITIONS EIGEN_MALLOC_ALREADY_ALIGNED=1)
+# Everything built with the sanitizers (scripts/test.sh --sanitize).
 option(LIBMATCH_SANITIZE "Build with ASan + UBSan" OFF)
 if(LIBMATCH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-  # Eigen switches EIGEN_MALLOC_ALREADY_ALIGNED off under ASan and then offsets its blocks by hand,
-  # but Debian's (uninstrumented) libceres was built with it on: matrices Ceres allocates and we
-  # free (GradientChecker::ProbeResults) would go through the other allocator (ASan: bad free).
-  # On x86-64 glibc's and ASan's malloc both return 16-byte-aligned blocks, Eigen's default here.
-  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  add_compile_options(${LIBMATCH_SANITIZER_COMPILE_OPTIONS})
+  add_link_options(${LIBMATCH_SANITIZER_LINK_OPTIONS})
+  add_compile_definitions(${LIBMATCH_SANITIZER_DEFINITIONS})
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

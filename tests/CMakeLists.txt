@@ -50,16 +50,17 @@ if(LIBMATCH_SANITIZED_PARSERS AND NOT LIBMATCH_SANITIZE AND CMAKE_CXX_COMPILER_I
       energy/elastic_params.cc
       driver/config.cc driver/schedule.cc driver/checkpoint.cc driver/batch_manifest.cc)
   list(TRANSFORM PARSER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/libmatch/)
-  set(PARSER_TESTS fuzz/fuzz_test.cc util/parse_test.cc mesh/mesh_io_test.cc mesh/map_io_test.cc
+  set(PARSER_TESTS fuzz/fuzz_test.cc util/parse_test.cc util/eigen_allocation_test.cc
+      mesh/mesh_io_test.cc mesh/map_io_test.cc
       mesh/triangle_mesh_test.cc driver/config_test.cc support/test_support.cc)
   list(TRANSFORM PARSER_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
   add_executable(test_sanitized ${PARSER_TESTS} ${PARSER_SOURCES})
   target_include_directories(test_sanitized PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  # The sanitizer settings of the whole sanitized build (CMakeLists.txt), Eigen's allocator included.
   target_compile_definitions(test_sanitized PRIVATE LIBMATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             LIBMATCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  set(LIBMATCH_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_compile_options(test_sanitized PRIVATE ${LIBMATCH_SANITIZER_FLAGS} -O1 -g ${LIBMATCH_WARNINGS})
-  target_link_options(test_sanitized PRIVATE ${LIBMATCH_SANITIZER_FLAGS})
+                             LIBMATCH_BINARY_DIR="${PROJECT_BINARY_DIR}" ${LIBMATCH_SANITIZER_DEFINITIONS})
+  target_compile_options(test_sanitized PRIVATE ${LIBMATCH_SANITIZER_COMPILE_OPTIONS} -O1 -g ${LIBMATCH_WARNINGS})
+  target_link_options(test_sanitized PRIVATE ${LIBMATCH_SANITIZER_LINK_OPTIONS})
   target_link_libraries(test_sanitized PRIVATE GTest::gtest_main GTest::gtest Eigen3::Eigen Ceres::ceres
                         yaml-cpp Threads::Threads)
   add_test(NAME sanitized_parsers COMMAND test_sanitized)

@@ -1,7 +1,9 @@
 // Eigen's heap blocks cross into the prebuilt libceres and back (Ceres allocates a Jacobian, we
 // free it), so both sides must use the same Eigen allocator. libceres was built with
-// EIGEN_MALLOC_ALREADY_ALIGNED on (plain malloc/free); the sanitized build forces it on too
-// (CMakeLists.txt), which is only right while malloc returns Eigen-aligned blocks, ASan's included.
+// EIGEN_MALLOC_ALREADY_ALIGNED on (plain malloc/free); the sanitized builds force it on too
+// (LIBMATCH_SANITIZER_DEFINITIONS in CMakeLists.txt: the whole sanitized build and test_sanitized,
+// which runs these tests as well), which is only right while malloc returns Eigen-aligned blocks,
+// ASan's included.
 
 #include <gtest/gtest.h>
 

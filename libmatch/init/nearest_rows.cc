@@ -76,20 +76,22 @@ std::vector<std::vector<int>> VertexNeighbours(const Faces& F, int num_vertices)
   return out;
 }
 
-Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
-                                          const Eigen::MatrixXd& queries,
-                                          const std::vector<std::vector<int>>& neighbours,
-                                          const Eigen::VectorXi& start) {
+GraphDescent::GraphDescent(const std::vector<std::vector<int>>& neighbours)
+    : neighbours_(neighbours) {
+  const int n = static_cast<int>(neighbours.size());
+  for (int v = 0; v < n; ++v)
+    for (int z : neighbours[v])
+      if (z < 0 || z >= n)
+        throw InputError("graph descent: neighbour " + std::to_string(z) + " of row " +
+                         std::to_string(v) + " is outside [0, " + std::to_string(n) + ")");
+}
+
+Eigen::VectorXi GraphDescent::Query(const Eigen::MatrixXd& points, const Eigen::MatrixXd& queries,
+                                    const Eigen::VectorXi& start) const {
   if (queries.cols() != points.cols() || start.size() != queries.rows() ||
-      static_cast<Eigen::Index>(neighbours.size()) != points.rows())
+      static_cast<Eigen::Index>(neighbours_.size()) != points.rows())
     throw InputError("graph descent: sizes of points, queries, neighbours and start disagree");
   CheckVertexIds(start, points.rows(), "graph descent: start (rows of points)");
-  for (size_t v = 0; v < neighbours.size(); ++v)
-    for (int z : neighbours[v])
-      if (z < 0 || z >= points.rows())
-        throw InputError("graph descent: neighbour " + std::to_string(z) + " of row " +
-                         std::to_string(v) + " is outside [0, " + std::to_string(points.rows()) +
-                         ")");
   // Row-major copies: each distance reads one contiguous row.
   using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const RowMatrix P = points, Q = queries;
@@ -102,7 +104,7 @@ Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
       for (bool moved = true; moved;) {
         moved = false;
         int next = current;
-        for (int z : neighbours[current]) {
+        for (int z : neighbours_[current]) {
           const double d = (P.row(z) - Q.row(i)).squaredNorm();
           if (d < best) best = d, next = z, moved = true;
         }
@@ -112,6 +114,13 @@ Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
     }
   });
   return out;
+}
+
+Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
+                                          const Eigen::MatrixXd& queries,
+                                          const std::vector<std::vector<int>>& neighbours,
+                                          const Eigen::VectorXi& start) {
+  return GraphDescent(neighbours).Query(points, queries, start);
 }
 
 }  // namespace libmatch

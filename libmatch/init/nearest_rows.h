@@ -41,8 +41,22 @@ std::vector<std::vector<int>> VertexNeighbours(const Faces& F, int num_vertices)
 // start(q) and move to the neighbour (in `neighbours`, over the rows of points #P×k) nearest to q
 // while that improves, ending at a local minimum of the distance. Exact whenever the distance has
 // no other local minimum on the graph; warm-started from a nearby answer (e.g. the previous
-// ZoomOut iteration's) it costs a few one-rings per query instead of a global search. Throws
-// InputError on mismatched sizes or a start or neighbour id outside the rows of points.
+// ZoomOut iteration's) it costs a few one-rings per query instead of a global search.
+class GraphDescent {
+ public:
+  // neighbours: one list per point (e.g. VertexNeighbours), ids in [0, #lists), checked here once
+  // (InputError). Referenced, not copied: it must outlive the object.
+  explicit GraphDescent(const std::vector<std::vector<int>>& neighbours);
+  // points #P×k with #P = #lists, queries #Q×k, start #Q rows of points. Returns #Q row ids.
+  // Throws InputError on mismatched sizes or a start id outside [0, #P).
+  Eigen::VectorXi Query(const Eigen::MatrixXd& points, const Eigen::MatrixXd& queries,
+                        const Eigen::VectorXi& start) const;
+
+ private:
+  const std::vector<std::vector<int>>& neighbours_;
+};
+
+// One-off: GraphDescent(neighbours).Query(points, queries, start).
 Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
                                           const Eigen::MatrixXd& queries,
                                           const std::vector<std::vector<int>>& neighbours,

@@ -1,6 +1,7 @@
 #include "libmatch/init/zoomout.h"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include "libmatch/init/functional_map_conversion.h"
@@ -61,6 +62,8 @@ ZoomOutResult ZoomOut(const Eigen::MatrixXd& C0_AB, const LaplaceSpectrum& A,
   ZoomOutResult result;
   result.C_AB = C0_AB;
   InducedFunctionalMaps induced(A, B);
+  std::optional<GraphDescent> descent;  // checks the neighbour lists once, not every iteration
+  if (!options.exact_nearest) descent.emplace(*neighbours_A);
   int k = k0;
   while (true) {
     result.embedded_A.noalias() = A.eigenvectors.leftCols(k) * result.C_AB.transpose();
@@ -71,7 +74,7 @@ ZoomOutResult ZoomOut(const Eigen::MatrixXd& C0_AB, const LaplaceSpectrum& A,
     if (options.exact_nearest || k == k0)
       result.map_BA = NearestRowIndices(points, queries);
     else
-      result.map_BA = NearestRowsByGraphDescent(points, queries, *neighbours_A, result.map_BA);
+      result.map_BA = descent->Query(points, queries, result.map_BA);
     for (const auto& [a, b] : g.pinned) result.map_BA(b) = a;
     if (k == options.k_end) break;
     k = std::min(options.k_end, k + options.step);

@@ -286,6 +286,9 @@ TEST(ZoomOut, RecoversAVertexRenumberingExactly) {
   EXPECT_EQ(wrong, 0);
   zo.exact_nearest = false;
   EXPECT_THROW(ZoomOut(C0, A, B, zo, nullptr), InputError);
+  auto bad_neighbours = neighbours;
+  bad_neighbours[0].push_back(mesh.num_vertices());
+  EXPECT_THROW(ZoomOut(C0, A, B, zo, &bad_neighbours), InputError);
   zo.k_end = 41;
   EXPECT_THROW(ZoomOut(C0, A, B, zo, &neighbours), InputError);
 }

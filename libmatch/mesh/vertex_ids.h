@@ -3,13 +3,12 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <string>
 
 namespace libmatch {
 
 // ids  #I vertex ids of a mesh with num_vertices vertices. Throws InputError
 // "<what>: entry i is v, outside [0, num_vertices)" for the first id out of range.
 void CheckVertexIds(const Eigen::Ref<const Eigen::VectorXi>& ids, Eigen::Index num_vertices,
-                    const std::string& what);
+                    const char* what);
 
 }  // namespace libmatch

@@ -12,6 +12,9 @@
 namespace libmatch {
 namespace {
 
+using RowRef = Eigen::Ref<const Eigen::RowVectorXd>;
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 constexpr char kVertexMapOfA[] = "functional map from vertex map: vertex map T_BA (ids of mesh A)";
 
 void CheckShapes(const Eigen::MatrixXd& C_AB, const Eigen::MatrixXd& Phi_A,
@@ -51,13 +54,15 @@ Eigen::VectorXi VertexMapFromFunctionalMap(const Eigen::MatrixXd& C_AB,
   return NearestRowIndices(Phi_A * C_AB.transpose(), Phi_B);
 }
 
-Eigen::Vector3d ClosestPointOnTriangleBarycentric(const Eigen::RowVectorXd& q,
-                                                  const Eigen::RowVectorXd& a,
-                                                  const Eigen::RowVectorXd& b,
-                                                  const Eigen::RowVectorXd& c) {
+Eigen::Vector3d ClosestPointOnTriangleBarycentric(const RowRef& q, const RowRef& a, const RowRef& b,
+                                                  const RowRef& c) {
   // Minimise |a + s·e1 + t·e2 − q|² over the simplex s, t ≥ 0, s + t ≤ 1: a convex QP whose
   // minimiser is the free minimiser if feasible, else the best of the three edge minimisers.
-  const Eigen::RowVectorXd e1 = b - a, e2 = c - a, r = q - a;
+  // The differences stay unevaluated expressions: no heap temporaries, and the same values (each
+  // reduction starts at element 0 whether its operands are stored or computed on the fly).
+  const auto e1 = b - a;
+  const auto e2 = c - a;
+  const auto r = q - a;
   const double g11 = e1.squaredNorm(), g12 = e1.dot(e2), g22 = e2.squaredNorm();
   const double h1 = e1.dot(r), h2 = e2.dot(r);
   const double det = g11 * g22 - g12 * g12;
@@ -66,15 +71,16 @@ Eigen::Vector3d ClosestPointOnTriangleBarycentric(const Eigen::RowVectorXd& q,
     if (s >= 0.0 && t >= 0.0 && s + t <= 1.0) return Eigen::Vector3d(1.0 - s - t, s, t);
   }
   // Edges: segment p0 + u·(p1 − p0), u ∈ [0, 1].
-  const Eigen::RowVectorXd* corners[3] = {&a, &b, &c};
+  const RowRef* corners[3] = {&a, &b, &c};
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector3d best_w(1.0, 0.0, 0.0);
   for (int k = 0; k < 3; ++k) {
     const int i = k, j = (k + 1) % 3;
-    const Eigen::RowVectorXd d = *corners[j] - *corners[i];
+    const RowRef& p0 = *corners[i];
+    const auto d = *corners[j] - p0;
     const double len2 = d.squaredNorm();
-    const double u = len2 > 0.0 ? std::clamp((q - *corners[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
-    const double dist2 = (*corners[i] + u * d - q).squaredNorm();
+    const double u = len2 > 0.0 ? std::clamp((q - p0).dot(d) / len2, 0.0, 1.0) : 0.0;
+    const double dist2 = (p0 + u * d - q).squaredNorm();
     if (dist2 < best) {
       best = dist2;
       best_w.setZero();
@@ -114,21 +120,20 @@ SurfaceMap RefineVertexMapToSurfacePoints(const Eigen::MatrixXd& embedded_A,
   std::vector<std::vector<int>> faces_of(embedded_A.rows());
   for (int f = 0; f < F_A.rows(); ++f)
     for (int k = 0; k < 3; ++k) faces_of[F_A(f, k)].push_back(f);
-  std::vector<SurfacePoint> points(Phi_B.rows());
-  for (Eigen::Index y = 0; y < Phi_B.rows(); ++y) {
+  // Row-major copies: every corner and query is one contiguous row, read without temporaries.
+  const RowMatrix E = embedded_A, Q = Phi_B;
+  std::vector<SurfacePoint> points(Q.rows());
+  for (Eigen::Index y = 0; y < Q.rows(); ++y) {
     const int x = T_BA(y);
     if (faces_of[x].empty())
       throw InputError("surface point refinement: vertex map entry " + std::to_string(y) +
                        " is vertex " + std::to_string(x) + ", which is not a vertex of any face");
-    const Eigen::RowVectorXd q = Phi_B.row(y);
+    const auto q = Q.row(y);
     double best = std::numeric_limits<double>::infinity();
     for (int f : faces_of[x]) {
-      const Eigen::Vector3d w = ClosestPointOnTriangleBarycentric(
-          q, embedded_A.row(F_A(f, 0)), embedded_A.row(F_A(f, 1)), embedded_A.row(F_A(f, 2)));
-      const Eigen::RowVectorXd p = w(0) * embedded_A.row(F_A(f, 0)) +
-                                   w(1) * embedded_A.row(F_A(f, 1)) +
-                                   w(2) * embedded_A.row(F_A(f, 2));
-      const double dist2 = (p - q).squaredNorm();
+      const auto a = E.row(F_A(f, 0)), b = E.row(F_A(f, 1)), c = E.row(F_A(f, 2));
+      const Eigen::Vector3d w = ClosestPointOnTriangleBarycentric(q, a, b, c);
+      const double dist2 = (w(0) * a + w(1) * b + w(2) * c - q).squaredNorm();
       if (dist2 < best) {
         best = dist2;
         points[y].face = f;

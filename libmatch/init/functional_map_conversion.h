@@ -62,10 +62,11 @@ Eigen::MatrixXd FunctionalMapFromSurfaceMap(const SurfaceMap& map_BA, const Face
                                             int k_A, int k_B);
 
 // Closest point to q on the triangle (a, b, c) in any dimension (row vectors of one length):
-// barycentric weights (wa, wb, wc), non-negative and summing to 1.
-Eigen::Vector3d ClosestPointOnTriangleBarycentric(const Eigen::RowVectorXd& q,
-                                                  const Eigen::RowVectorXd& a,
-                                                  const Eigen::RowVectorXd& b,
-                                                  const Eigen::RowVectorXd& c);
+// barycentric weights (wa, wb, wc), non-negative and summing to 1. Contiguous rows (e.g. of a
+// row-major matrix) bind without a copy; the computation itself allocates nothing.
+Eigen::Vector3d ClosestPointOnTriangleBarycentric(const Eigen::Ref<const Eigen::RowVectorXd>& q,
+                                                  const Eigen::Ref<const Eigen::RowVectorXd>& a,
+                                                  const Eigen::Ref<const Eigen::RowVectorXd>& b,
+                                                  const Eigen::Ref<const Eigen::RowVectorXd>& c);
 
 }  // namespace libmatch

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "libmatch/mesh/vertex_ids.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parallel_for.h"
 
@@ -75,13 +76,22 @@ std::vector<std::vector<int>> VertexNeighbours(const Faces& F, int num_vertices)
   return out;
 }
 
-Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
-                                          const Eigen::MatrixXd& queries,
-                                          const std::vector<std::vector<int>>& neighbours,
-                                          const Eigen::VectorXi& start) {
+GraphDescent::GraphDescent(const std::vector<std::vector<int>>& neighbours)
+    : neighbours_(neighbours) {
+  const int n = static_cast<int>(neighbours.size());
+  for (int v = 0; v < n; ++v)
+    for (int z : neighbours[v])
+      if (z < 0 || z >= n)
+        throw InputError("graph descent: neighbour " + std::to_string(z) + " of row " +
+                         std::to_string(v) + " is outside [0, " + std::to_string(n) + ")");
+}
+
+Eigen::VectorXi GraphDescent::Query(const Eigen::MatrixXd& points, const Eigen::MatrixXd& queries,
+                                    const Eigen::VectorXi& start) const {
   if (queries.cols() != points.cols() || start.size() != queries.rows() ||
-      static_cast<Eigen::Index>(neighbours.size()) != points.rows())
+      static_cast<Eigen::Index>(neighbours_.size()) != points.rows())
     throw InputError("graph descent: sizes of points, queries, neighbours and start disagree");
+  CheckVertexIds(start, points.rows(), "graph descent: start (rows of points)");
   // Row-major copies: each distance reads one contiguous row.
   using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const RowMatrix P = points, Q = queries;
@@ -90,12 +100,11 @@ Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
   ParallelFor((n + kRowChunk - 1) / kRowChunk, 0, [&](int c) {
     for (int i = c * kRowChunk; i < std::min(n, (c + 1) * kRowChunk); ++i) {
       int current = start(i);
-      if (current < 0 || current >= P.rows()) current = 0;
       double best = (P.row(current) - Q.row(i)).squaredNorm();
       for (bool moved = true; moved;) {
         moved = false;
         int next = current;
-        for (int z : neighbours[current]) {
+        for (int z : neighbours_[current]) {
           const double d = (P.row(z) - Q.row(i)).squaredNorm();
           if (d < best) best = d, next = z, moved = true;
         }
@@ -105,6 +114,13 @@ Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
     }
   });
   return out;
+}
+
+Eigen::VectorXi NearestRowsByGraphDescent(const Eigen::MatrixXd& points,
+                                          const Eigen::MatrixXd& queries,
+                                          const std::vector<std::vector<int>>& neighbours,
+                                          const Eigen::VectorXi& start) {
+  return GraphDescent(neighbours).Query(points, queries, start);
 }
 
 }  // namespace libmatch

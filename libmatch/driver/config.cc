@@ -459,6 +459,9 @@ const std::vector<Field>& Fields() {
                "rounds of the local fold repair of the finished maps: the images of flipped or "
                "degenerate mapped triangles and a few rings around them are relaxed by averaging "
                "and projection onto the other mesh, kept only when they fold less (0 = off)"),
+      BoolField("iterations.fold_guard", LIBMATCH_FIELD(fold_guard),
+                "shorten each deformation step at the vertices of triangles it would fold over "
+                "(triangles facing the other mesh's way before the step keep doing so)"),
       EnumField("solver.path", LIBMATCH_FIELD(solver.path), SolverPathChoices(),
                 "Levenberg-Marquardt or the paper's quasi-Newton L-BFGS"),
       IntField("solver.lbfgs_max_iterations", LIBMATCH_FIELD(solver.max_iterations), 1, kIntMax,

@@ -98,6 +98,7 @@ void AddRecord(JsonWriter& j, const IterationRecord& r, int level = -1) {
   j.Field("p_changed", r.p_changed).Field("q_changed", r.q_changed);
   j.Field("y_solver_iterations", r.y_solver_iterations)
       .Field("ytilde_solver_iterations", r.ytilde_solver_iterations);
+  j.Field("y_held_back", r.y_held_back).Field("ytilde_held_back", r.ytilde_held_back);
   j.Field("rejected", r.rejected);
   if (!r.message.empty()) j.Field("message", r.message);
   for (const auto& [key, d] : {std::pair{"diagnostics", &r.diagnostics},
@@ -520,6 +521,7 @@ MatcherOptions ToMatcherOptions(const MatchConfig& config) {
   options.diagnostics_interval = config.diagnostics_interval;
   options.landmark_weight = config.landmark_weight;
   options.reorder_meshes = config.reorder_meshes;
+  options.fold_guard = config.fold_guard;
   return options;
 }
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "libmatch/driver/fold_guard.h"
 #include "libmatch/energy/deformation_solver.h"
 #include "libmatch/eval/distortion.h"
 #include "libmatch/projection/projector.h"
@@ -101,14 +102,14 @@ void Matcher::SetLandmarkAnchors(const std::vector<std::pair<int, int>>& pairs) 
 
 // One deformation step of Algorithm 1 on `rest`, the other mesh being `other`: anchors =
 // map·X_other (P X̃ for the Y-step, Q X for the Ỹ-step), the reverse term reverse_map·Y ≈ X_other,
-// and the optional fold penalty (normals of `other` where map sends each triangle) and landmark
-// anchors (landmarks: (vertex of rest, vertex of other) pairs).
+// the optional fold penalty and fold guard (normals of `other` where map sends each triangle) and
+// landmark anchors (landmarks: (vertex of rest, vertex of other) pairs).
 static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& other,
                                 const SurfaceMap& map, const SurfaceMap* reverse_map,
                                 const ElasticParams& elastic, double alpha_scale, double beta,
                                 double gamma, double eta,
                                 const std::vector<std::pair<int, int>>& landmarks,
-                                double landmark_weight) {
+                                double landmark_weight, bool fold_guard) {
   DeformationStep step;
   step.rest = &rest;
   step.elastic = elastic;
@@ -122,15 +123,10 @@ static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& ot
     step.reverse_targets = other.V();
     step.reverse_mass = other.vertex_mass();
   }
-  if (elastic.fold_weight > 0.0) {
-    step.fold_normals = MappedTriangleNormals(rest, other, map);
-    // A map that reverses orientation as a whole (a mirrored initial map: most mapped triangles
-    // flipped) is not folded, and pushing every triangle over crumples it (SHREC'07 plier
-    // 201 -> 203, BENCHMARKS.md "Non-isometric pairs"): its folds are the triangles that face the
-    // other way than the majority, so the reference normals turn over.
-    if (2 * CheckOrientation(rest, other, map).num_flipped > rest.num_faces())
-      step.fold_normals = -step.fold_normals;
-  }
+  // The fold penalty's and the fold guard's reference (fold_guard.h; a mirrored map's are turned
+  // over, SHREC'07 plier 201 -> 203, BENCHMARKS.md "Non-isometric pairs").
+  if (elastic.fold_weight > 0.0 || fold_guard)
+    step.fold_normals = FoldReferenceNormals(rest, other, map);
   if (landmark_weight > 0.0 && !landmarks.empty()) {
     step.landmark_weight = landmark_weight;
     step.landmark_positions.resize(static_cast<int>(landmarks.size()), 3);
@@ -153,14 +149,15 @@ IterationRecord Matcher::Weights(int iteration) const {
 DeformationStep Matcher::ForwardStep(const IterationRecord& w) const {
   return MakeStep(source_, target_, state_.P, bijective() ? &state_.Q : nullptr, options_.elastic,
                   alpha_scale_source_, w.beta, w.gamma, w.eta, landmarks_,
-                  options_.landmark_weight * weight_scale_);
+                  options_.landmark_weight * weight_scale_, options_.fold_guard);
 }
 
 DeformationStep Matcher::BackwardStep(const IterationRecord& w) const {
   std::vector<std::pair<int, int>> reversed;
   for (const auto& [s, t] : landmarks_) reversed.emplace_back(t, s);
   return MakeStep(target_, source_, state_.Q, &state_.P, options_.elastic, alpha_scale_target_,
-                  w.beta, w.gamma, w.eta, reversed, options_.landmark_weight * weight_scale_);
+                  w.beta, w.gamma, w.eta, reversed, options_.landmark_weight * weight_scale_,
+                  options_.fold_guard);
 }
 
 void Matcher::EvaluateInto(IterationRecord* rec) const {
@@ -173,16 +170,19 @@ void Matcher::EvaluateInto(IterationRecord* rec) const {
 }
 
 bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y,
-                        double* radius, int* iterations, double* seconds, std::string* message) {
+                        double* radius, int* iterations, int* held_back, double* seconds,
+                        std::string* message) {
   const auto start = std::chrono::steady_clock::now();
   StepSolverOptions options = options_.solver;
   if (*radius > 0) options.initial_trust_region_radius = *radius;
-  const Vertices before = step_observer_ ? *Y : Vertices();
+  const Vertices before = step_observer_ || options_.fold_guard ? *Y : Vertices();
   StepReport report = solver.Solve(step, options, Y);  // leaves *Y unchanged on failure
   if (step_observer_) {
     step_observer_(&report);
     if (!report.success) *Y = before;
   }
+  if (options_.fold_guard && report.success)
+    *held_back = GuardFolds(step.rest->F(), step.fold_normals, before, Y).vertices_held_back;
   *seconds = Seconds(start);
   *iterations = report.iterations;
   if (report.success && report.trust_region_radius > 0) *radius = report.trust_region_radius;
@@ -228,7 +228,8 @@ IterationRecord Matcher::Iterate() {
 
   // Y-step.
   all_steps_ok &= SolveInto(*forward_, ForwardStep(rec), &state_.Y, &state_.radius_forward,
-                            &rec.y_solver_iterations, &rec.seconds_y, &rec.message);
+                            &rec.y_solver_iterations, &rec.y_held_back, &rec.seconds_y,
+                            &rec.message);
 
   if (bijective()) {
     // Q-step, then Ỹ-step: the mirror images.
@@ -237,7 +238,8 @@ IterationRecord Matcher::Iterate() {
     rec.seconds_q = Seconds(t);
     all_steps_ok &=
         SolveInto(*backward_, BackwardStep(rec), &state_.Ytilde, &state_.radius_backward,
-                  &rec.ytilde_solver_iterations, &rec.seconds_ytilde, &rec.message);
+                  &rec.ytilde_solver_iterations, &rec.ytilde_held_back,
+                  &rec.seconds_ytilde, &rec.message);
   }
 
   // Energies of the final state of this iteration, all terms with the same P, Q, Y, Ỹ.

@@ -61,6 +61,9 @@ struct MatcherOptions {
   // locality of the deformation steps); everything the matcher takes and gives (maps, Y, Ỹ,
   // landmarks, MatchState) stays in the callers' numbering. false: work on the meshes as given.
   bool reorder_meshes = true;
+  // Fold guard (driver/fold_guard.h): shorten each deformation step locally where it would fold a
+  // triangle that was unfolded along its reference normal before the step.
+  bool fold_guard = false;
 };
 
 // Everything that determines the rest of a run: saving and restoring it resumes exactly.
@@ -88,6 +91,7 @@ struct IterationRecord {
   double seconds_p = 0, seconds_y = 0, seconds_q = 0, seconds_ytilde = 0;
   int p_changed = 0, q_changed = 0;  // rows whose face changed in the projection
   int y_solver_iterations = 0, ytilde_solver_iterations = 0;
+  int y_held_back = 0, ytilde_held_back = 0;  // vertices whose step the fold guard shortened
   bool rejected = false;  // a deformation step failed; its previous value was kept
   std::string message;    // the failure message when rejected
   // Curvature error, flips and area distortion of P (and Q) after this iteration: every
@@ -141,7 +145,8 @@ class Matcher {
   int ProjectP(double beta, double gamma);        // P-step; returns the rows whose face changed
   int ProjectQ(double beta, double gamma);        // Q-step (bijective model)
   bool SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y,
-                 double* radius, int* iterations, double* seconds, std::string* message);
+                 double* radius, int* iterations, int* held_back, double* seconds,
+                 std::string* message);
   void Publish();  // published_ ← state_ in the callers' numbering
 
   // From here on, vertex and face ids are those of source_ and target_: the renumbered meshes

@@ -93,7 +93,7 @@ struct MatchConfig {
   bool final_projection = false;
   // Rounds of the local fold repair of the finished maps (driver/fold_repair.h); 0 = off.
   int fold_repair_rounds = 0;
-  bool fold_guard = false;  // MatcherOptions::fold_guard (driver/fold_guard.h)
+  bool fold_guard = false;   // MatcherOptions::fold_guard (driver/fold_guard.h)
   int max_failed_steps = 5;  // consecutive rejected steps before the run is declared failed
   StepSolverOptions solver;
   // Solve on spatially renumbered meshes (MatcherOptions::reorder_meshes); outputs are in the

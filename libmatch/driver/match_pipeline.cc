@@ -161,7 +161,7 @@ void WriteLogs(const std::string& dir, const RunLog& run_log) {
            "edges_rev,"
            "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_"
            "iterations,rejected,level,"
-        << kDiagnosticsColumns << "\n";
+        << kDiagnosticsColumns << ",y_held_back,ytilde_held_back\n";
     char buf[1024];
     for (size_t i = 0; i < log.size(); ++i) {
       const IterationRecord& r = log[i];
@@ -176,7 +176,8 @@ void WriteLogs(const std::string& dir, const RunLog& run_log) {
           r.p_changed, r.q_changed, r.y_solver_iterations, r.ytilde_solver_iterations,
           r.rejected ? 1 : 0, run_log.levels[i]);
       out << buf << DiagnosticsCells(r.diagnostics) << ","
-          << DiagnosticsCells(r.diagnostics_reverse) << "\n";
+          << DiagnosticsCells(r.diagnostics_reverse) << "," << r.y_held_back << ","
+          << r.ytilde_held_back << "\n";
     }
   });
   JsonWriter j;
@@ -221,6 +222,10 @@ RunLog ReadLogCsv(const std::string& path) {
     try {
       r.diagnostics = ParseDiagnostics(cells, 25);  // after the 24 numbers above and the level
       r.diagnostics_reverse = ParseDiagnostics(cells, 29);
+      if (cells.size() > 34) {  // the fold guard's counts
+        r.y_held_back = std::stoi(cells[33]);
+        r.ytilde_held_back = std::stoi(cells[34]);
+      }
     } catch (const std::logic_error&) {  // std::stod / std::stoi on a cell that is not a number
       throw bad_row(number);
     }

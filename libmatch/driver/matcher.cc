@@ -227,19 +227,18 @@ IterationRecord Matcher::Iterate() {
   rec.seconds_p = Seconds(t);
 
   // Y-step.
-  all_steps_ok &= SolveInto(*forward_, ForwardStep(rec), &state_.Y, &state_.radius_forward,
-                            &rec.y_solver_iterations, &rec.y_held_back, &rec.seconds_y,
-                            &rec.message);
+  all_steps_ok &=
+      SolveInto(*forward_, ForwardStep(rec), &state_.Y, &state_.radius_forward,
+                &rec.y_solver_iterations, &rec.y_held_back, &rec.seconds_y, &rec.message);
 
   if (bijective()) {
     // Q-step, then Ỹ-step: the mirror images.
     t = std::chrono::steady_clock::now();
     rec.q_changed = ProjectQ(rec.beta, rec.gamma);
     rec.seconds_q = Seconds(t);
-    all_steps_ok &=
-        SolveInto(*backward_, BackwardStep(rec), &state_.Ytilde, &state_.radius_backward,
-                  &rec.ytilde_solver_iterations, &rec.ytilde_held_back,
-                  &rec.seconds_ytilde, &rec.message);
+    all_steps_ok &= SolveInto(*backward_, BackwardStep(rec), &state_.Ytilde,
+                              &state_.radius_backward, &rec.ytilde_solver_iterations,
+                              &rec.ytilde_held_back, &rec.seconds_ytilde, &rec.message);
   }
 
   // Energies of the final state of this iteration, all terms with the same P, Q, Y, Ỹ.

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "libmatch/driver/fold_guard.h"
 #include "libmatch/driver/match_pipeline.h"
 #include "libmatch/eval/distortion.h"
 #include "libmatch/eval/map_diagnostics.h"
@@ -228,6 +230,54 @@ TEST(Matcher, FoldPenaltyLeavesAMirroredMapAlone) {
   std::printf("mirrored map with the fold penalty: P moved by %.2e on average\n", moved);
   EXPECT_LT(moved, 1e-3);
   EXPECT_EQ(CheckOrientation(source, mirror, matcher.state().P).num_flipped, source.num_faces());
+}
+
+// Triangles of Y facing the target's way (FoldReferenceNormals of the P the Y-step used) before
+// the Y-step of each iteration that face the other way after it.
+std::vector<int> FoldsMadeByYSteps(bool fold_guard, int* held_back) {
+  const UnitPair& pair = Pair();
+  MatcherOptions c = TestConfig(MatchModel::kBijective);
+  c.fold_guard = fold_guard;
+  c.max_iterations = 6;
+  c.elastic.eta = 0.0005;
+  c.eta = Schedule::Constant(c.elastic.eta);
+  Matcher matcher(pair.source, pair.target, c);
+  // A rough start (snapped to vertices): the LM steps of the first iterations fold triangles.
+  matcher.Initialize(SnappedToVertices(SmoothlyPerturbed(pair.gt, pair.target, 0.08), pair.target),
+                     SnappedToVertices(pair.gt_reverse, pair.source));
+  const Faces& F = pair.source.F();
+  auto signed_areas = [&](const Vertices& Y, const Eigen::MatrixX3d& n) {
+    Eigen::VectorXd s(F.rows());
+    for (int f = 0; f < F.rows(); ++f)
+      s(f) = (Y.row(F(f, 1)) - Y.row(F(f, 0))).cross(Y.row(F(f, 2)) - Y.row(F(f, 0))).dot(n.row(f));
+    return s;
+  };
+  std::vector<int> made;
+  *held_back = 0;
+  while (!matcher.Done()) {
+    const Vertices before = matcher.state().Y;
+    const IterationRecord rec = matcher.Iterate();
+    *held_back += rec.y_held_back + rec.ytilde_held_back;
+    const Eigen::MatrixX3d normals =
+        FoldReferenceNormals(pair.source, pair.target, matcher.state().P);
+    const Eigen::VectorXd s0 = signed_areas(before, normals),
+                          s1 = signed_areas(matcher.state().Y, normals);
+    made.push_back(static_cast<int>(((s0.array() > 0) && (s1.array() <= 0)).count()));
+  }
+  return made;
+}
+
+TEST(Matcher, FoldGuardKeepsYStepsFromFoldingTriangles) {
+  int held_unguarded = 0, held_guarded = 0;
+  const std::vector<int> unguarded = FoldsMadeByYSteps(false, &held_unguarded);
+  const std::vector<int> guarded = FoldsMadeByYSteps(true, &held_guarded);
+  std::printf("most triangles folded by a Y-step: unguarded %d, guarded %d (%d vertices held)\n",
+              *std::max_element(unguarded.begin(), unguarded.end()),
+              *std::max_element(guarded.begin(), guarded.end()), held_guarded);
+  EXPECT_GT(*std::max_element(unguarded.begin(), unguarded.end()), 0) << "the case folds";
+  EXPECT_EQ(held_unguarded, 0);
+  EXPECT_GT(held_guarded, 0);
+  for (size_t k = 0; k < guarded.size(); ++k) EXPECT_EQ(guarded[k], 0) << "iteration " << k + 1;
 }
 
 // The same point of `mesh`: the same face, or (a point on an edge or at a corner, which the
@@ -478,7 +528,9 @@ TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {
   ASSERT_EQ(resumed.size(), 8u);
   const std::vector<std::string>& header = straight[0];
   const size_t first = std::find(header.begin(), header.end(), "curvature_error") - header.begin();
-  ASSERT_EQ(header.size(), first + 8) << "diagnostics columns for P and Q at the end";
+  ASSERT_EQ(header.size(), first + 10)
+      << "diagnostics columns for P and Q, then the fold guard's held-back counts";
+  EXPECT_EQ(header[first + 8], "y_held_back");
   for (size_t row = 1; row < straight.size(); ++row) {
     const bool expected = row % 2 == 0 || row == 7;
     for (size_t k = first; k < first + 8; ++k) {

@@ -19,18 +19,19 @@ double SignedArea(const Vertices& Y, const Faces& F, const Eigen::MatrixX3d& nor
 
 }  // namespace
 
-FoldGuardReport GuardFolds(const Faces& F, const Eigen::MatrixX3d& normals, const Vertices& before,
-                           Vertices* after, const FoldGuardOptions& options) {
+FoldGuardReport GuardFolds(const Faces& F, const Eigen::VectorXd& rest_areas,
+                           const Eigen::MatrixX3d& normals, const Vertices& before, Vertices* after,
+                           const FoldGuardOptions& options) {
   FoldGuardReport report;
   const int num_faces = static_cast<int>(F.rows());
-  // Protected triangles and the signed area each must stay above.
+  // Protected triangles and the signed area each must stay above: s_f > 2 â_f · margin.
   std::vector<int> guarded;
   std::vector<double> floor;
   for (int f = 0; f < num_faces; ++f) {
-    const double s = SignedArea(before, F, normals, f);
-    if (s > 0.0) {
+    const double min_area = 2.0 * rest_areas(f) * options.margin;
+    if (SignedArea(before, F, normals, f) > min_area) {
       guarded.push_back(f);
-      floor.push_back(options.keep_fraction * s);
+      floor.push_back(min_area);
     }
   }
   const Vertices step = *after - before;

@@ -182,7 +182,9 @@ bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, 
     if (!report.success) *Y = before;
   }
   if (options_.fold_guard && report.success)
-    *held_back = GuardFolds(step.rest->F(), step.fold_normals, before, Y).vertices_held_back;
+    *held_back = GuardFolds(step.rest->F(), step.rest->face_areas(), step.fold_normals, before, Y,
+                            FoldGuardOptions{step.elastic.fold_margin})
+                     .vertices_held_back;
   *seconds = Seconds(start);
   *iterations = report.iterations;
   if (report.success && report.trust_region_radius > 0) *radius = report.trust_region_radius;

@@ -26,6 +26,7 @@ Eigen::VectorXd SignedAreas(const Vertices& Y, const Faces& F, const Eigen::Matr
 struct Grid {
   TriangleMesh mesh = MakeGrid(6, 6);
   Eigen::MatrixX3d up = Eigen::MatrixX3d::Zero(mesh.num_faces(), 3);
+  const Eigen::VectorXd& areas = mesh.face_areas();
   Grid() {
     up.col(2).setConstant(1.0);
     EXPECT_GT(SignedAreas(mesh.V(), mesh.F(), up).minCoeff(), 0.0) << "grid faces face up";
@@ -46,7 +47,7 @@ TEST(FoldGuard, StepThatFoldsNothingIsUnchangedBitForBit) {
   for (int v = 0; v < after.rows(); ++v)  // a smooth, non-folding step, in and out of the plane
     after.row(v) += 0.01 * Eigen::RowVector3d(std::sin(3.0 * v), std::cos(5.0 * v), 1.0 + v % 3);
   const Vertices expected = after;
-  const FoldGuardReport report = GuardFolds(g.mesh.F(), g.up, g.mesh.V(), &after);
+  const FoldGuardReport report = GuardFolds(g.mesh.F(), g.areas, g.up, g.mesh.V(), &after);
   EXPECT_EQ(report.vertices_held_back, 0);
   EXPECT_EQ(report.rounds, 0);
   EXPECT_TRUE((after.array() == expected.array()).all());
@@ -59,7 +60,7 @@ TEST(FoldGuard, StepThatFoldsATriangleIsPulledBackLocally) {
   after.row(v) += Eigen::RowVector3d(0.5, 0.3, 0.0);  // 2.5 edge lengths: folds its ring
   const Vertices stepped = after;
   ASSERT_LE(SignedAreas(after, g.mesh.F(), g.up).minCoeff(), 0.0);
-  const FoldGuardReport report = GuardFolds(g.mesh.F(), g.up, g.mesh.V(), &after);
+  const FoldGuardReport report = GuardFolds(g.mesh.F(), g.areas, g.up, g.mesh.V(), &after);
   EXPECT_EQ(report.vertices_held_back, 1);
   EXPECT_EQ(report.vertices_reverted, 0);
   EXPECT_GT(SignedAreas(after, g.mesh.F(), g.up).minCoeff(), 0.0);
@@ -79,7 +80,7 @@ TEST(FoldGuard, StepThatFoldsEverythingEndsAtAQuarterStep) {
   const Grid g;
   Vertices after = g.mesh.V();
   after.col(0) *= -2.0;
-  const FoldGuardReport report = GuardFolds(g.mesh.F(), g.up, g.mesh.V(), &after);
+  const FoldGuardReport report = GuardFolds(g.mesh.F(), g.areas, g.up, g.mesh.V(), &after);
   EXPECT_EQ(report.rounds, 2);
   Vertices quarter = g.mesh.V();
   quarter.col(0) *= 0.25;
@@ -97,10 +98,11 @@ TEST(FoldGuard, TerminatesByRevertingAVertexThatCannotMoveFarEnough) {
   after(2, 1) = -1e4;
   Faces F(1, 3);
   F << 0, 1, 2;
+  const Eigen::VectorXd half = Eigen::VectorXd::Constant(1, 0.5);  // its rest area
   Eigen::MatrixX3d up(1, 3);
   up << 0, 0, 1;
   const FoldGuardOptions options;
-  const FoldGuardReport report = GuardFolds(F, up, before, &after, options);
+  const FoldGuardReport report = GuardFolds(F, half, up, before, &after, options);
   EXPECT_EQ(report.vertices_held_back, 1);
   EXPECT_EQ(report.vertices_reverted, 1);
   EXPECT_EQ(report.rounds, options.max_halvings + 1);
@@ -113,29 +115,36 @@ TEST(FoldGuard, TrianglesFoldedBeforeTheStepAreLeftToThePenalty) {
   after << 0, 0, 0, 1, 0, 0, 0.3, -2, 0;
   Faces F(1, 3);
   F << 0, 1, 2;
+  const Eigen::VectorXd half = Eigen::VectorXd::Constant(1, 0.5);  // its rest area
   Eigen::MatrixX3d down(1, 3);
   down << 0, 0, -1;  // the triangle faces against its reference: folded already
   const Vertices expected = after;
-  EXPECT_EQ(GuardFolds(F, down, before, &after).vertices_held_back, 0);
+  EXPECT_EQ(GuardFolds(F, half, down, before, &after).vertices_held_back, 0);
   EXPECT_TRUE((after.array() == expected.array()).all());
 }
 
-TEST(FoldGuard, KeepFractionGuardsAgainstCollapse) {
+// With a margin, a step may not take a triangle from above it to below it: 1 % of the rest area is
+// refused, half of that step (50.5 %) is kept; without one, only a sign change would be.
+TEST(FoldGuard, MarginGuardsAgainstCollapse) {
   Vertices before(3, 3), after(3, 3);
   before << 0, 0, 0, 1, 0, 0, 0, 1, 0;
   after << 0, 0, 0, 1, 0, 0, 0, 0.01, 0;  // 1 % of its area, same orientation
   Faces F(1, 3);
   F << 0, 1, 2;
+  const Eigen::VectorXd half = Eigen::VectorXd::Constant(1, 0.5);
   Eigen::MatrixX3d up(1, 3);
   up << 0, 0, 1;
   Vertices unguarded = after;
-  EXPECT_EQ(GuardFolds(F, up, before, &unguarded).vertices_held_back, 0);
-  FoldGuardOptions options;
-  options.keep_fraction = 0.1;
-  const FoldGuardReport report = GuardFolds(F, up, before, &after, options);
+  EXPECT_EQ(GuardFolds(F, half, up, before, &unguarded).vertices_held_back, 0);
+  const FoldGuardReport report = GuardFolds(F, half, up, before, &after, FoldGuardOptions{0.1});
   EXPECT_EQ(report.vertices_held_back, 1);
-  EXPECT_GT(SignedAreas(after, F, up)(0), 0.1 * SignedAreas(before, F, up)(0));
   EXPECT_DOUBLE_EQ(after(2, 1), 1.0 - 0.99 / 2);  // t = 1/2
+  // A triangle already below the margin is not protected.
+  Vertices small = before;
+  small(2, 1) = 0.05;
+  Vertices shrunk = small;
+  shrunk(2, 1) = 0.01;
+  EXPECT_EQ(GuardFolds(F, half, up, small, &shrunk, FoldGuardOptions{0.1}).vertices_held_back, 0);
 }
 
 // The reference of a mirrored map (every mapped triangle flipped) is turned over, so the guard
@@ -156,9 +165,12 @@ TEST(FoldGuard, MirroredMapKeepsItsOrientationAsReference) {
   // from a slightly shrunk copy passes unchanged, a step back to the unmirrored source is held.
   const Vertices before = 0.95 * mirrored;
   Vertices towards_mirror = mirrored;
-  EXPECT_EQ(GuardFolds(source.F(), normals, before, &towards_mirror).vertices_held_back, 0);
+  EXPECT_EQ(GuardFolds(source.F(), source.face_areas(), normals, before, &towards_mirror)
+                .vertices_held_back,
+            0);
   Vertices back = source.V();
-  EXPECT_GT(GuardFolds(source.F(), normals, before, &back).vertices_held_back, 0);
+  EXPECT_GT(GuardFolds(source.F(), source.face_areas(), normals, before, &back).vertices_held_back,
+            0);
   EXPECT_GT(SignedAreas(back, source.F(), normals).minCoeff(), 0.0);
 }
 

@@ -232,8 +232,8 @@ TEST(Matcher, FoldPenaltyLeavesAMirroredMapAlone) {
   EXPECT_EQ(CheckOrientation(source, mirror, matcher.state().P).num_flipped, source.num_faces());
 }
 
-// Triangles of Y facing the target's way (FoldReferenceNormals of the P the Y-step used) before
-// the Y-step of each iteration that face the other way after it.
+// Triangles of Y whose signed area ratio along the target (FoldReferenceNormals of the P the
+// Y-step used) the Y-step of each iteration takes from above the fold margin to at or below it.
 std::vector<int> FoldsMadeByYSteps(bool fold_guard, int* held_back) {
   const UnitPair& pair = Pair();
   MatcherOptions c = TestConfig(MatchModel::kBijective);
@@ -243,12 +243,12 @@ std::vector<int> FoldsMadeByYSteps(bool fold_guard, int* held_back) {
   c.eta = Schedule::Constant(c.elastic.eta);
   Matcher matcher(pair.source, pair.target, c);
   // A rough start (snapped to vertices): the LM steps of the first iterations fold triangles.
-  matcher.Initialize(SnappedToVertices(SmoothlyPerturbed(pair.gt, pair.target, 0.08), pair.target),
+  matcher.Initialize(SnappedToVertices(SmoothlyPerturbed(pair.gt, pair.target, 0.2), pair.target),
                      SnappedToVertices(pair.gt_reverse, pair.source));
   const Faces& F = pair.source.F();
   auto signed_areas = [&](const Vertices& Y, const Eigen::MatrixX3d& n) {
     Eigen::VectorXd s(F.rows());
-    for (int f = 0; f < F.rows(); ++f)
+    for (int f = 0; f < F.rows(); ++f)  // (2 â_f s_f)
       s(f) = (Y.row(F(f, 1)) - Y.row(F(f, 0))).cross(Y.row(F(f, 2)) - Y.row(F(f, 0))).dot(n.row(f));
     return s;
   };
@@ -262,7 +262,8 @@ std::vector<int> FoldsMadeByYSteps(bool fold_guard, int* held_back) {
         FoldReferenceNormals(pair.source, pair.target, matcher.state().P);
     const Eigen::VectorXd s0 = signed_areas(before, normals),
                           s1 = signed_areas(matcher.state().Y, normals);
-    made.push_back(static_cast<int>(((s0.array() > 0) && (s1.array() <= 0)).count()));
+    const Eigen::ArrayXd floor = 2.0 * c.elastic.fold_margin * pair.source.face_areas().array();
+    made.push_back(static_cast<int>(((s0.array() > floor) && (s1.array() <= floor)).count()));
   }
   return made;
 }

@@ -436,7 +436,7 @@ const std::vector<Field>& Fields() {
                   "surface's normal where they map (0 = off)"),
       NumberField("energy.fold_margin", LIBMATCH_FIELD(elastic.fold_margin), -1e300, false,
                   "signed area ratio along that normal below which the fold penalty acts (and "
-                  "above which iterations.fold_guard keeps triangles)"),
+                  "iterations.fold_guard stops steps shrinking triangles)"),
       NumberField("energy.landmark_weight", LIBMATCH_FIELD(landmark_weight), 0, false,
                   "soft landmark anchors during refinement: the initial_map landmarks pull the "
                   "deformed meshes with this weight, unit-area units (0 = off)"),
@@ -461,8 +461,9 @@ const std::vector<Field>& Fields() {
                "degenerate mapped triangles and a few rings around them are relaxed by averaging "
                "and projection onto the other mesh, kept only when they fold less (0 = off)"),
       BoolField("iterations.fold_guard", LIBMATCH_FIELD(fold_guard),
-                "shorten each deformation step at the vertices of triangles it would fold: "
-                "triangles above energy.fold_margin before a step stay above it"),
+                "shorten each deformation step at the vertices of triangles it would fold or "
+                "shrink below energy.fold_margin (triangles on or next to a fold are left to the "
+                "fold penalty)"),
       EnumField("solver.path", LIBMATCH_FIELD(solver.path), SolverPathChoices(),
                 "Levenberg-Marquardt or the paper's quasi-Newton L-BFGS"),
       IntField("solver.lbfgs_max_iterations", LIBMATCH_FIELD(solver.max_iterations), 1, kIntMax,

@@ -1,6 +1,7 @@
 #include "libmatch/driver/fold_guard.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -9,7 +10,7 @@
 namespace libmatch {
 namespace {
 
-// s_f = ⟨(y1 − y0) × (y2 − y0), ñ_f⟩.
+// ⟨(y1 − y0) × (y2 − y0), ñ_f⟩ = 2 â_f s_f.
 double SignedArea(const Vertices& Y, const Faces& F, const Eigen::MatrixX3d& normals, int f) {
   const Eigen::Vector3d y0 = Y.row(F(f, 0)).transpose();
   const Eigen::Vector3d e1 = Y.row(F(f, 1)).transpose() - y0;
@@ -24,30 +25,37 @@ FoldGuardReport GuardFolds(const Faces& F, const Eigen::VectorXd& rest_areas,
                            const FoldGuardOptions& options) {
   FoldGuardReport report;
   const int num_faces = static_cast<int>(F.rows());
-  // Protected triangles and the signed area each must stay above: s_f > 2 â_f · margin.
+  const int num_vertices = static_cast<int>(before.rows());
+  Eigen::VectorXd s_before(num_faces);
+  std::vector<char> on_fold(num_vertices, 0);  // a corner of a triangle with s_f ≤ 0
+  for (int f = 0; f < num_faces; ++f) {
+    s_before(f) = SignedArea(before, F, normals, f);
+    if (!(s_before(f) > 0.0))
+      for (int c = 0; c < 3; ++c) on_fold[F(f, c)] = 1;
+  }
+  // Protected triangles and the (doubled) signed area each must keep.
   std::vector<int> guarded;
   std::vector<double> floor;
   for (int f = 0; f < num_faces; ++f) {
-    const double min_area = 2.0 * rest_areas(f) * options.margin;
-    if (SignedArea(before, F, normals, f) > min_area) {
-      guarded.push_back(f);
-      floor.push_back(min_area);
-    }
+    if (on_fold[F(f, 0)] || on_fold[F(f, 1)] || on_fold[F(f, 2)]) continue;
+    guarded.push_back(f);
+    floor.push_back(std::min(2.0 * rest_areas(f) * options.margin, s_before(f)));
   }
   const Vertices step = *after - before;
-  std::vector<int> halvings(before.rows(), 0);
-  std::vector<char> shorten(before.rows(), 0);
+  std::vector<int> halvings(num_vertices, 0);
+  std::vector<char> shorten(num_vertices, 0);
   for (;;) {
     bool failing = false;
     for (size_t k = 0; k < guarded.size(); ++k) {
       const int f = guarded[k];
-      if (SignedArea(*after, F, normals, f) > floor[k]) continue;
+      const double s = SignedArea(*after, F, normals, f);
+      if (s > 0.0 && s >= floor[k]) continue;
       failing = true;
-      for (int c = 0; c < 3; ++c) shorten[F(f, c)] = 1;  // (those that move, below)
+      for (int c = 0; c < 3; ++c) shorten[F(f, c)] = 1;
     }
     if (!failing) break;
     ++report.rounds;
-    for (int v = 0; v < static_cast<int>(before.rows()); ++v) {
+    for (int v = 0; v < num_vertices; ++v) {
       if (!shorten[v]) continue;
       shorten[v] = 0;
       // Not moving, or already reverted: a failing triangle has another corner that moves.

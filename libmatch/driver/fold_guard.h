@@ -1,15 +1,17 @@
 // Fold guard — beyond the paper. The membrane energy has a barrier at det G → 0 but cannot see
 // orientation (energy/fold_penalty.h), so a discrete deformation step can carry a triangle through
 // degeneracy into a folded state of finite energy, which no continuous descent path could reach.
-// The guard pulls such a step back locally: with s_f = ⟨(y1 − y0) × (y2 − y0), ñ_f⟩ / (2 â_f) the
-// signed area ratio of triangle f along its reference normal ñ_f (the fold penalty's; â_f its
-// rest area), every triangle with s_f > margin before the step must keep s_f > margin. The vertices
-// of the triangles that do not get y = y_before + t·(y_after − y_before), t halved per round
-// (t = 0 after max_halvings: fully reverted) until none fails; shrinking one vertex's step can fold
-// a neighbour, hence the rounds. A triangle with all corners reverted has its old s_f, so the
-// rounds end. Triangles at or below the margin before the step are left to the fold penalty.
-// A margin of 0 stops sign changes only, and then the halving tends to leave triangles that the
-// step would have folded almost collapsed, which the next projection flips easily.
+// The guard pulls such a step back locally. With s_f = ⟨(y1 − y0) × (y2 − y0), ñ_f⟩ / (2 â_f) the
+// signed area ratio of triangle f along its reference normal ñ_f (the fold penalty's; â_f its rest
+// area), a protected triangle must keep s_f ≥ min(margin, s_f before the step) and s_f > 0: it may
+// shrink down to the margin, and one below it may not shrink at all (halving a step that would fold
+// it otherwise leaves it nearly collapsed, and the next projection flips such slivers at will).
+// The protected triangles are those with s_f > 0 before the step none of whose corners lies on a
+// triangle with s_f ≤ 0: folded triangles and their neighbours are left free, for the fold penalty
+// to unfold them. The vertices of the triangles that fail get y = y_before + t·(y_after −
+// y_before), t halved per round (t = 0 after max_halvings: fully reverted) until none fails;
+// shrinking one vertex's step can make a neighbour fail, hence the rounds. A triangle with all
+// corners reverted has its old s_f, so the rounds end.
 #pragma once
 
 #include <Eigen/Core>
@@ -20,8 +22,7 @@
 namespace libmatch {
 
 struct FoldGuardOptions {
-  // The signed area ratio protected triangles keep (< 1; 0: only sign changes count).
-  double margin = 0.0;
+  double margin = 0.0;    // the signed area ratio protected triangles may shrink to
   int max_halvings = 10;  // t = 2⁻ᵏ for k ≤ max_halvings, then 0
 };
 

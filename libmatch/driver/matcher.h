@@ -61,9 +61,8 @@ struct MatcherOptions {
   // locality of the deformation steps); everything the matcher takes and gives (maps, Y, Ỹ,
   // landmarks, MatchState) stays in the callers' numbering. false: work on the meshes as given.
   bool reorder_meshes = true;
-  // Fold guard (driver/fold_guard.h): shorten each deformation step locally where it would take a
-  // triangle's signed area ratio along its reference normal from above elastic.fold_margin to
-  // at or below it.
+  // Fold guard (driver/fold_guard.h): shorten each deformation step locally where it would fold a
+  // triangle or shrink it below elastic.fold_margin (away from existing folds).
   bool fold_guard = false;
 };
 

@@ -24,10 +24,13 @@ Eigen::VectorXd SignedAreas(const Vertices& Y, const Faces& F, const Eigen::Matr
 
 // A planar grid with its (upward) face normals as the reference.
 struct Grid {
-  TriangleMesh mesh = MakeGrid(6, 6);
-  Eigen::MatrixX3d up = Eigen::MatrixX3d::Zero(mesh.num_faces(), 3);
-  const Eigen::VectorXd& areas = mesh.face_areas();
-  Grid() {
+  TriangleMesh mesh;
+  Eigen::MatrixX3d up;
+  const Eigen::VectorXd& areas;
+  explicit Grid(int n = 6)
+      : mesh(MakeGrid(n, n)),
+        up(Eigen::MatrixX3d::Zero(mesh.num_faces(), 3)),
+        areas(mesh.face_areas()) {
     up.col(2).setConstant(1.0);
     EXPECT_GT(SignedAreas(mesh.V(), mesh.F(), up).minCoeff(), 0.0) << "grid faces face up";
   }
@@ -123,8 +126,9 @@ TEST(FoldGuard, TrianglesFoldedBeforeTheStepAreLeftToThePenalty) {
   EXPECT_TRUE((after.array() == expected.array()).all());
 }
 
-// With a margin, a step may not take a triangle from above it to below it: 1 % of the rest area is
-// refused, half of that step (50.5 %) is kept; without one, only a sign change would be.
+// With a margin, a step may not take a triangle from above it to below it (1 % of the rest area is
+// refused, half of that step, 50.5 %, is kept), nor shrink one that is below it already; without
+// one, only a sign change would be refused.
 TEST(FoldGuard, MarginGuardsAgainstCollapse) {
   Vertices before(3, 3), after(3, 3);
   before << 0, 0, 0, 1, 0, 0, 0, 1, 0;
@@ -136,15 +140,49 @@ TEST(FoldGuard, MarginGuardsAgainstCollapse) {
   up << 0, 0, 1;
   Vertices unguarded = after;
   EXPECT_EQ(GuardFolds(F, half, up, before, &unguarded).vertices_held_back, 0);
-  const FoldGuardReport report = GuardFolds(F, half, up, before, &after, FoldGuardOptions{0.1});
+  const FoldGuardOptions margin{0.1};
+  const FoldGuardReport report = GuardFolds(F, half, up, before, &after, margin);
   EXPECT_EQ(report.vertices_held_back, 1);
   EXPECT_DOUBLE_EQ(after(2, 1), 1.0 - 0.99 / 2);  // t = 1/2
-  // A triangle already below the margin is not protected.
+  // Below the margin (5 %): shrinking to 1 % is reverted (every t > 0 shrinks it), growing to 8 %
+  // passes.
   Vertices small = before;
   small(2, 1) = 0.05;
-  Vertices shrunk = small;
+  Vertices shrunk = small, grown = small;
   shrunk(2, 1) = 0.01;
-  EXPECT_EQ(GuardFolds(F, half, up, small, &shrunk, FoldGuardOptions{0.1}).vertices_held_back, 0);
+  grown(2, 1) = 0.08;
+  EXPECT_EQ(GuardFolds(F, half, up, small, &shrunk, margin).vertices_reverted, 1);
+  EXPECT_TRUE((shrunk.array() == small.array()).all());
+  EXPECT_EQ(GuardFolds(F, half, up, small, &grown, margin).vertices_held_back, 0);
+  EXPECT_EQ(grown(2, 1), 0.08);
+}
+
+// Triangles with a corner on a folded triangle are left free (for the fold penalty to unfold the
+// fold); elsewhere the guard acts as usual.
+TEST(FoldGuard, NeighboursOfFoldsAreLeftFree) {
+  const Grid g(12);
+  const int v = g.Interior();
+  Vertices before = g.mesh.V();
+  before.row(v) += Eigen::RowVector3d(0.5, 0.3, 0.0);  // folds v's ring
+  ASSERT_LE(SignedAreas(before, g.mesh.F(), g.up).minCoeff(), 0.0);
+  int neighbour = -1, far = -1;
+  for (int e = 0; e < g.mesh.num_edges() && neighbour < 0; ++e)
+    if (g.mesh.edges()(e, 0) == v) neighbour = g.mesh.edges()(e, 1);
+  for (int w = 0; w < g.mesh.num_vertices(); ++w)  // an interior vertex far from v
+    if ((g.mesh.V().row(w) - g.mesh.V().row(v)).norm() > 0.3 && g.mesh.V()(w, 0) > 0.1 &&
+        g.mesh.V()(w, 0) < 0.9 && g.mesh.V()(w, 1) > 0.1 && g.mesh.V()(w, 1) < 0.9)
+      far = w;
+  ASSERT_GE(neighbour, 0);
+  ASSERT_GE(far, 0);
+  Vertices after = before;
+  after.row(neighbour) += Eigen::RowVector3d(-0.5, 0.4, 0.0);
+  after.row(far) += Eigen::RowVector3d(0.4, -0.5, 0.0);
+  const FoldGuardReport report = GuardFolds(g.mesh.F(), g.areas, g.up, before, &after);
+  EXPECT_EQ(report.vertices_held_back, 1);
+  EXPECT_TRUE((after.row(neighbour).array() ==
+               (before.row(neighbour) + Eigen::RowVector3d(-0.5, 0.4, 0.0)).array())
+                  .all());
+  EXPECT_LT((after.row(far) - before.row(far)).norm(), 0.5 * Eigen::Vector2d(0.4, 0.5).norm());
 }
 
 // The reference of a mirrored map (every mapped triangle flipped) is turned over, so the guard

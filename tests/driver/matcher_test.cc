@@ -232,9 +232,10 @@ TEST(Matcher, FoldPenaltyLeavesAMirroredMapAlone) {
   EXPECT_EQ(CheckOrientation(source, mirror, matcher.state().P).num_flipped, source.num_faces());
 }
 
-// Triangles of Y whose signed area ratio along the target (FoldReferenceNormals of the P the
-// Y-step used) the Y-step of each iteration takes from above the fold margin to at or below it.
-std::vector<int> FoldsMadeByYSteps(bool fold_guard, int* held_back) {
+// Per iteration, the triangles whose Y-step breaks the fold guard's rule (fold_guard.h), with the
+// reference normals of the P that step used: not on a fold before the step (no corner on a
+// triangle with s ≤ 0), and after it s ≤ 0 or s below both the fold margin and its old value.
+std::vector<int> GuardRuleBrokenByYSteps(bool fold_guard, int* held_back) {
   const UnitPair& pair = Pair();
   MatcherOptions c = TestConfig(MatchModel::kBijective);
   c.fold_guard = fold_guard;
@@ -262,19 +263,30 @@ std::vector<int> FoldsMadeByYSteps(bool fold_guard, int* held_back) {
         FoldReferenceNormals(pair.source, pair.target, matcher.state().P);
     const Eigen::VectorXd s0 = signed_areas(before, normals),
                           s1 = signed_areas(matcher.state().Y, normals);
-    const Eigen::ArrayXd floor = 2.0 * c.elastic.fold_margin * pair.source.face_areas().array();
-    made.push_back(static_cast<int>(((s0.array() > floor) && (s1.array() <= floor)).count()));
+    const Eigen::ArrayXd floor =
+        (2.0 * c.elastic.fold_margin * pair.source.face_areas().array()).min(s0.array());
+    std::vector<char> on_fold(pair.source.num_vertices(), 0);
+    for (int f = 0; f < F.rows(); ++f)
+      if (s0(f) <= 0)
+        for (int k = 0; k < 3; ++k) on_fold[F(f, k)] = 1;
+    int broken = 0;
+    for (int f = 0; f < F.rows(); ++f)
+      broken += !on_fold[F(f, 0)] && !on_fold[F(f, 1)] && !on_fold[F(f, 2)] &&
+                (s1(f) <= 0 || s1(f) < floor(f));
+    made.push_back(broken);
   }
   return made;
 }
 
-TEST(Matcher, FoldGuardKeepsYStepsFromFoldingTriangles) {
+TEST(Matcher, FoldGuardHoldsEveryYStepToItsRule) {
   int held_unguarded = 0, held_guarded = 0;
-  const std::vector<int> unguarded = FoldsMadeByYSteps(false, &held_unguarded);
-  const std::vector<int> guarded = FoldsMadeByYSteps(true, &held_guarded);
-  std::printf("most triangles folded by a Y-step: unguarded %d, guarded %d (%d vertices held)\n",
-              *std::max_element(unguarded.begin(), unguarded.end()),
-              *std::max_element(guarded.begin(), guarded.end()), held_guarded);
+  const std::vector<int> unguarded = GuardRuleBrokenByYSteps(false, &held_unguarded);
+  const std::vector<int> guarded = GuardRuleBrokenByYSteps(true, &held_guarded);
+  std::printf(
+      "most triangles breaking the guard's rule in a Y-step: unguarded %d, guarded %d (%d "
+      "vertices held)\n",
+      *std::max_element(unguarded.begin(), unguarded.end()),
+      *std::max_element(guarded.begin(), guarded.end()), held_guarded);
   EXPECT_GT(*std::max_element(unguarded.begin(), unguarded.end()), 0) << "the case folds";
   EXPECT_EQ(held_unguarded, 0);
   EXPECT_GT(held_guarded, 0);

@@ -5,7 +5,6 @@
 
 #include "libmatch/driver/fold_guard.h"
 #include "libmatch/energy/deformation_solver.h"
-#include "libmatch/eval/distortion.h"
 #include "libmatch/projection/projector.h"
 #include "libmatch/util/error.h"
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 
 #include "libmatch/eval/distortion.h"
 #include "libmatch/mesh/generators.h"
@@ -47,7 +48,7 @@ struct Grid {
 TEST(FoldGuard, StepThatFoldsNothingIsUnchangedBitForBit) {
   const Grid g;
   Vertices after = g.mesh.V();
-  for (int v = 0; v < after.rows(); ++v)  // a smooth, non-folding step, in and out of the plane
+  for (int v = 0; v < after.rows(); ++v)  // a small step that folds nothing
     after.row(v) += 0.01 * Eigen::RowVector3d(std::sin(3.0 * v), std::cos(5.0 * v), 1.0 + v % 3);
   const Vertices expected = after;
   const FoldGuardReport report = GuardFolds(g.mesh.F(), g.areas, g.up, g.mesh.V(), &after);
@@ -110,6 +111,19 @@ TEST(FoldGuard, TerminatesByRevertingAVertexThatCannotMoveFarEnough) {
   EXPECT_EQ(report.vertices_reverted, 1);
   EXPECT_EQ(report.rounds, options.max_halvings + 1);
   EXPECT_TRUE((after.array() == before.array()).all());
+}
+
+// A step that is not finite at a vertex of a protected triangle fails every round; the vertex is
+// reverted, so no NaN leaves the guard.
+TEST(FoldGuard, NonFiniteStepIsReverted) {
+  const Grid g;
+  const int v = g.Interior();
+  Vertices after = g.mesh.V();
+  after(v, 0) = std::numeric_limits<double>::quiet_NaN();
+  const FoldGuardReport report = GuardFolds(g.mesh.F(), g.areas, g.up, g.mesh.V(), &after);
+  EXPECT_EQ(report.vertices_reverted, 1);
+  EXPECT_TRUE(after.allFinite());
+  EXPECT_TRUE((after.array() == g.mesh.V().array()).all());
 }
 
 TEST(FoldGuard, TrianglesFoldedBeforeTheStepAreLeftToThePenalty) {

@@ -40,13 +40,10 @@ schedule:
   gamma: {kind: constant, value: 2.0e+4}
 iterations:
   max: 300
-  # Fold guard (beyond the paper): every deformation step is shortened locally where it would fold
-  # a triangle or shrink one below energy.fold_margin (triangles on or next to a fold are left to
-  # the fold penalty). From HOT initial maps (fast schedule) flipped triangles fall 618 -> 144 on
-  # SHREC'07 airplane and 415 -> 4 on teddy 161 -> 162 (initial maps: 1, 0), glasses and plier
-  # unchanged; on TOSCA man<->woman 2351 -> 1604 at a higher area distortion (0.397 -> 0.479) and
-  # geodesic error (0.0361 -> 0.0373). From the spectral maps about neutral.
-  fold_guard: true
+  # The fold guard (iterations.fold_guard, on in fast/nonisometric.yaml) is off here: this slow
+  # schedule folds less by itself (SHREC'07 airplane 61 -> 62 from HOT: 65 flipped, 230 with the
+  # fast one), and there the guard gave 55 flipped (373 degenerate) against 65 (84), area
+  # distortion 1.004 against 0.745 and geodesic error 0.191 against 0.174.
 solver:
   path: lm
 ground_truth:

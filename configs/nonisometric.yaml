@@ -40,6 +40,10 @@ schedule:
   gamma: {kind: constant, value: 2.0e+4}
 iterations:
   max: 300
+  # The fold guard (iterations.fold_guard, on in fast/nonisometric.yaml) is off here: this slow
+  # schedule folds less by itself (SHREC'07 airplane 61 -> 62 from HOT: 65 flipped, 230 with the
+  # fast one), and there the guard gave 55 flipped (373 degenerate) against 65 (84), area
+  # distortion 1.004 against 0.745 and geodesic error 0.191 against 0.174.
 solver:
   path: lm
 ground_truth:

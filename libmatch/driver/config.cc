@@ -213,7 +213,7 @@ const std::vector<Choice<Schedule::Kind>>& ScheduleKinds() {
   return kinds;
 }
 
-// {kind: constant, value: V} or {kind: linear|geometric, start: A, end: B, iterations: N}.
+// {kind: constant, value: V} or {kind: linear|geometric, start: A, end: B, iterations: N[, from: K]}.
 // `present` (optional) records that the config gave the schedule.
 template <typename Get>
 Field ScheduleField(std::string key, Get get, bool* (*present)(MatchConfig&), std::string doc) {
@@ -226,7 +226,7 @@ Field ScheduleField(std::string key, Get get, bool* (*present)(MatchConfig&), st
     if (n["kind"]) kind = Text(n["kind"], key + ".kind", o);
     const std::set<std::string> keys =
         kind == "constant" ? std::set<std::string>{"kind", "value"}
-                           : std::set<std::string>{"kind", "start", "end", "iterations"};
+                           : std::set<std::string>{"kind", "start", "end", "iterations", "from"};
     for (const auto& kv : n) {
       const std::string sub = key + "." + kv.first.Scalar();
       if (!keys.count(kv.first.Scalar()))
@@ -251,13 +251,18 @@ Field ScheduleField(std::string key, Get get, bool* (*present)(MatchConfig&), st
     s.kind = kind == "linear" ? Schedule::Kind::kLinear : Schedule::Kind::kGeometric;
     number("start", &s.start);
     number("end", &s.end);
-    if (const YAML::Node it = n["iterations"]) {
-      long long v = 0;
-      const std::string text = Text(it, key + ".iterations", o);
-      if (!TryParseInteger(text, &v) || v < 1 || v > kIntMax)
-        o.Fail(key + ".iterations", it, "must be an integer ≥ 1, got '" + text + "'");
-      s.ramp_iterations = static_cast<int>(v);
-    }
+    auto integer = [&](const char* name, long long least, int* value) {
+      const YAML::Node v = n[name];
+      if (!v) return;
+      long long parsed = 0;
+      const std::string text = Text(v, key + "." + name, o);
+      if (!TryParseInteger(text, &parsed) || parsed < least || parsed > kIntMax)
+        o.Fail(key + "." + name, v,
+               "must be an integer ≥ " + std::to_string(least) + ", got '" + text + "'");
+      *value = static_cast<int>(parsed);
+    };
+    integer("iterations", 1, &s.ramp_iterations);
+    integer("from", 0, &s.from);
     if (s.kind == Schedule::Kind::kGeometric && !(s.start > 0 && s.end > 0))
       o.Fail(key, n, "is geometric and needs start, end > 0");
   };
@@ -273,6 +278,7 @@ Field ScheduleField(std::string key, Get get, bool* (*present)(MatchConfig&), st
       node["start"] = s.start;
       node["end"] = s.end;
       node["iterations"] = s.ramp_iterations;
+      if (s.from > 0) node["from"] = s.from;
     }
     return node;
   };
@@ -832,7 +838,8 @@ std::string ConfigReference() {
   }
   out +=
       "Each schedule is {kind: constant, value: V} or {kind: linear|geometric, start: A, end: B,\n"
-      "iterations: N}. The saved config.yaml of a run has every field, with absolute paths.\n";
+      "iterations: N, from: K}: A until outer iteration K (0-based; default 0), B from K + N - 1\n"
+      "on. The saved config.yaml of a run has every field, with absolute paths.\n";
   return out;
 }
 

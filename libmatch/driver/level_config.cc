@@ -5,9 +5,15 @@
 namespace libmatch {
 namespace {
 
+// The schedule over the first 2/3 of `iterations`: a delayed ramp (from > 0) keeps its share of
+// the span before and in the ramp.
 Schedule Compressed(Schedule s, int iterations) {
-  if (s.kind != Schedule::Kind::kConstant)
-    s.ramp_iterations = std::min(s.ramp_iterations, std::max(2, 2 * iterations / 3));
+  if (s.kind == Schedule::Kind::kConstant) return s;
+  const int cap = std::max(2, 2 * iterations / 3);
+  const int span = s.from + s.ramp_iterations;
+  if (span <= cap) return s;
+  s.from = static_cast<int>(static_cast<long long>(s.from) * cap / span);
+  s.ramp_iterations = std::max(1, std::min(s.ramp_iterations, cap - s.from));
   return s;
 }
 

@@ -44,6 +44,21 @@ TEST(Schedule, LinearRampThenConstant) {
   EXPECT_DOUBLE_EQ(Schedule::Constant(7)(1000), 7.0);
 }
 
+TEST(Schedule, DelayedRampHoldsStartUntilFrom) {
+  const Schedule s = Schedule::Linear(1.0, 5.0, 5, 10);  // 1 until index 10, 5 from index 14 on
+  EXPECT_DOUBLE_EQ(s(0), 1.0);
+  EXPECT_DOUBLE_EQ(s(10), 1.0);
+  EXPECT_DOUBLE_EQ(s(12), 3.0);
+  EXPECT_DOUBLE_EQ(s(14), 5.0);
+  EXPECT_FALSE(s.Finished(13));
+  EXPECT_TRUE(s.Finished(14));
+  const Schedule step = Schedule::Linear(1.0, 5.0, 1, 30);  // a step: 1 before index 30, then 5
+  EXPECT_DOUBLE_EQ(step(29), 1.0);
+  EXPECT_DOUBLE_EQ(step(30), 5.0);
+  EXPECT_FALSE(step.Finished(29));
+  EXPECT_TRUE(step.Finished(30));
+}
+
 TEST(Config, DefaultsAndRelativePaths) {
   const std::string dir = testing::MakeTempDir("config_defaults");
   const std::string path = Write(dir, "c.yaml", "source: meshes/a.off\ntarget: /abs/b.off\n");
@@ -187,6 +202,30 @@ TEST(Config, ResolvedYamlReadsBackIdentically) {
   EXPECT_EQ(d.initial_map.spectral.zoomout_step, 2);
   EXPECT_EQ(d.initial_map.spectral.num_eigs_fmap, SpectralInitOptions().num_eigs_fmap);
   EXPECT_DOUBLE_EQ(d.beta(2), 100.0);
+}
+
+TEST(Config, ScheduleFromDelaysTheRampAndReadsBack) {
+  const std::string dir = testing::MakeTempDir("config_schedule_from");
+  const std::string path = Write(dir, "c.yaml",
+                                 "source: a.off\ntarget: b.off\nschedule:\n  eta: {kind: linear, "
+                                 "start: 0.001, end: 0.01, iterations: 1, from: 30}\n");
+  const MatchConfig c = LoadMatchConfig(path);
+  EXPECT_DOUBLE_EQ(c.eta(29), 0.001);
+  EXPECT_DOUBLE_EQ(c.eta(30), 0.01);
+  const MatchConfig d = LoadMatchConfig(Write(dir, "resolved.yaml", ConfigToYaml(c)));
+  EXPECT_EQ(d.eta.from, 30);
+  EXPECT_DOUBLE_EQ(d.eta(29), 0.001);
+  // Without `from` the saved config has no such key (configs of earlier versions read the same).
+  EXPECT_EQ(ConfigToYaml(LoadMatchConfig(path, {"schedule.eta.from=0"})).find("from:"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf([&] {
+              LoadMatchConfig(path, {"schedule.eta.from=-1"});
+            }).rfind("--set schedule.eta.from=-1: schedule.eta.from must be an integer ≥ 0", 0),
+            0u);
+  EXPECT_NE(ErrorOf([&] {
+              LoadMatchConfig(path, {"schedule.gamma={kind: constant, value: 1, from: 3}"});
+            }).find("is not a field of a constant schedule"),
+            std::string::npos);
 }
 
 TEST(Config, SpectralSizesAreChecked) {

@@ -78,6 +78,19 @@ TEST(MultiscaleConfig, CoarsestLevelCompressesTheSchedulesLaterLevelsStartAtTheE
   EXPECT_EQ(LevelConfig(c, 1).max_iterations, 10);
 }
 
+TEST(MultiscaleConfig, CompressionKeepsADelayedRampLate) {
+  MatchConfig c;
+  c.eta = Schedule::Linear(0.001, 0.01, 10, 30);  // final from index 39 of a 60-iteration run
+  c.multiscale.levels = {1000};
+  c.multiscale.iterations = {30, 12};
+  const Schedule coarse = LevelConfig(c, 0).eta;  // within the first 20 iterations
+  EXPECT_EQ(coarse.from, 15);
+  EXPECT_EQ(coarse.ramp_iterations, 5);
+  EXPECT_DOUBLE_EQ(coarse(14), 0.001);
+  EXPECT_DOUBLE_EQ(coarse(19), 0.01);
+  EXPECT_DOUBLE_EQ(LevelConfig(c, 1).eta(0), 0.01);
+}
+
 TEST(MultiscaleConfig, CoarserLevelsAnchorTheLandmarksTheFullMeshesAsConfigured) {
   MatchConfig c;
   c.multiscale.levels = {1000, 4000};

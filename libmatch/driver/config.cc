@@ -477,6 +477,19 @@ const std::vector<Field>& Fields() {
           "the normal equations"),
       IntField("solver.max_linear_iterations", LIBMATCH_FIELD(solver.max_linear_iterations), 1,
                kIntMax, "cg iterations per LM iteration"),
+      IntField("solver.final_stage.from", LIBMATCH_FIELD(solver_final_stage.from), -1, kIntMax,
+               "outer iteration (0-based) from which the LM steps use the final_stage settings "
+               "below instead of the three above, e.g. exact steps once a delayed eta schedule "
+               "raises the bending weight (-1 = never)"),
+      EnumField("solver.final_stage.linear_solver",
+                LIBMATCH_FIELD(solver_final_stage.linear_solver), LinearSolverChoices(),
+                "LM's linear solver in the final stage"),
+      IntField("solver.final_stage.lm_max_iterations",
+               LIBMATCH_FIELD(solver_final_stage.lm_max_iterations), 1, kIntMax,
+               "inner LM iterations per step in the final stage"),
+      IntField("solver.final_stage.max_linear_iterations",
+               LIBMATCH_FIELD(solver_final_stage.max_linear_iterations), 1, kIntMax,
+               "cg iterations per LM iteration in the final stage"),
       NumberField("solver.initial_trust_region_radius",
                   LIBMATCH_FIELD(solver.initial_trust_region_radius), 0, true,
                   "LM's trust-region radius for the first step of a run; later steps start "

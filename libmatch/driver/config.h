@@ -95,6 +95,8 @@ struct MatchConfig {
   int fold_repair_rounds = 0;
   int max_failed_steps = 5;  // consecutive rejected steps before the run is declared failed
   StepSolverOptions solver;
+  // LM settings from outer iteration solver_final_stage.from on (-1: never).
+  SolverStage solver_final_stage;
   // Solve on spatially renumbered meshes (MatcherOptions::reorder_meshes); outputs are in the
   // input numbering either way.
   bool reorder_meshes = true;

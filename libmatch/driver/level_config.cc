@@ -33,10 +33,15 @@ MatchConfig LevelConfig(const MatchConfig& config, int level) {
     c.beta = Compressed(c.beta, c.max_iterations);
     c.gamma = Compressed(c.gamma, c.max_iterations);
     c.eta = Compressed(c.eta, c.max_iterations);
+    // The final solver stage, like the schedules, within the first 2/3 of the level.
+    if (c.solver_final_stage.from > 0)
+      c.solver_final_stage.from =
+          std::min(c.solver_final_stage.from, std::max(2, 2 * c.max_iterations / 3));
   } else {
     c.beta = AtEnd(c.beta);
     c.gamma = AtEnd(c.gamma);
     c.eta = AtEnd(c.eta);
+    if (c.solver_final_stage.from > 0) c.solver_final_stage.from = 0;
   }
   return c;
 }

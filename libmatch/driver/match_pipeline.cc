@@ -516,6 +516,7 @@ MatcherOptions ToMatcherOptions(const MatchConfig& config) {
   options.patience = config.patience;
   options.max_failed_steps = config.max_failed_steps;
   options.solver = config.solver;
+  options.solver_final_stage = config.solver_final_stage;
   options.threads = config.threads;
   options.diagnostics_interval = config.diagnostics_interval;
   options.landmark_weight = config.landmark_weight;

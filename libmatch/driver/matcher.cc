@@ -175,7 +175,9 @@ void Matcher::EvaluateInto(IterationRecord* rec) const {
 bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y,
                         double* radius, int* iterations, double* seconds, std::string* message) {
   const auto start = std::chrono::steady_clock::now();
-  StepSolverOptions options = options_.solver;
+  const SolverStage& stage = options_.solver_final_stage;
+  StepSolverOptions options =
+      stage.Active(state_.iteration) ? stage.Apply(options_.solver) : options_.solver;
   if (*radius > 0) options.initial_trust_region_radius = *radius;
   const Vertices before = step_observer_ ? *Y : Vertices();
   StepReport report = solver.Solve(step, options, Y);  // leaves *Y unchanged on failure
@@ -253,9 +255,10 @@ IterationRecord Matcher::Iterate() {
 
   // Stopping rule: relative decrease below tolerance for `patience` iterations, counted only once
   // the schedules have stopped moving the energy landscape.
-  const bool schedules_final = options_.beta.Finished(k) &&
-                               (!bijective() || options_.gamma.Finished(k)) &&
-                               options_.eta.Finished(k);
+  const bool schedules_final =
+      options_.beta.Finished(k) && (!bijective() || options_.gamma.Finished(k)) &&
+      options_.eta.Finished(k) &&
+      (options_.solver_final_stage.from < 0 || k >= options_.solver_final_stage.from);
   if (k > 0 && schedules_final && !rec.rejected) {
     const double decrease =
         (state_.last_energy - rec.total) / std::max(std::abs(state_.last_energy), 1e-300);

@@ -33,6 +33,25 @@ class Projector;
 
 enum class MatchModel { kInjective /* paper eq. 4 */, kBijective /* eq. 6 */ };
 
+// LM settings that replace the solver's from outer iteration `from` on (0-based; -1: never): e.g.
+// exact steps for a late stage in which a larger bending weight (a delayed η schedule) must move
+// the map along the target.
+struct SolverStage {
+  int from = -1;
+  StepSolverOptions::LinearSolver linear_solver = StepSolverOptions::LinearSolver::kSparseCholesky;
+  int lm_max_iterations = 3;
+  int max_linear_iterations = 10;
+
+  bool Active(int iteration) const { return from >= 0 && iteration >= from; }
+  // `base` with this stage's LM settings.
+  StepSolverOptions Apply(StepSolverOptions base) const {
+    base.linear_solver = linear_solver;
+    base.lm_max_iterations = lm_max_iterations;
+    base.max_linear_iterations = max_linear_iterations;
+    return base;
+  }
+};
+
 // The algorithm's settings (no files, outputs or reporting: those are the app's MatchConfig,
 // driver/config.h, converted by ToMatcherOptions in match_pipeline.h).
 struct MatcherOptions {
@@ -49,9 +68,10 @@ struct MatcherOptions {
   // consecutive outer iterations once every schedule has reached its final value.
   double relative_tolerance = 1e-5;
   int patience = 3;
-  int max_failed_steps = 5;  // consecutive rejected iterations before SolveError
-  StepSolverOptions solver;  // path (L-BFGS / LM), linear solver, iteration caps, threads
-  int threads = 0;           // projections; 0 = all cores
+  int max_failed_steps = 5;        // consecutive rejected iterations before SolveError
+  StepSolverOptions solver;        // path (L-BFGS / LM), linear solver, iteration caps, threads
+  SolverStage solver_final_stage;  // other LM settings from some iteration on (off by default)
+  int threads = 0;                 // projections; 0 = all cores
   // Map diagnostics (curvature error, flips, area distortion) every this many iterations and at
   // the last one; 0 = never.
   int diagnostics_interval = 5;

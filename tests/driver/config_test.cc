@@ -204,6 +204,25 @@ TEST(Config, ResolvedYamlReadsBackIdentically) {
   EXPECT_DOUBLE_EQ(d.beta(2), 100.0);
 }
 
+TEST(Config, SolverFinalStage) {
+  const std::string dir = testing::MakeTempDir("config_solver_stage");
+  const std::string path = Write(dir, "c.yaml",
+                                 "source: a.off\ntarget: b.off\nsolver:\n  linear_solver: cg\n"
+                                 "  final_stage: {from: 30, lm_max_iterations: 10}\n");
+  const MatchConfig c = LoadMatchConfig(path);
+  EXPECT_EQ(c.solver_final_stage.from, 30);
+  EXPECT_EQ(c.solver_final_stage.lm_max_iterations, 10);
+  EXPECT_EQ(c.solver_final_stage.linear_solver, StepSolverOptions::LinearSolver::kSparseCholesky);
+  EXPECT_EQ(c.solver.linear_solver, StepSolverOptions::LinearSolver::kConjugateGradients);
+  EXPECT_EQ(LoadMatchConfig(Write(dir, "resolved.yaml", ConfigToYaml(c))).solver_final_stage.from,
+            30);
+  EXPECT_EQ(MatchConfig().solver_final_stage.from, -1);  // off by default
+  EXPECT_NE(ErrorOf([&] {
+              LoadMatchConfig(path, {"solver.final_stage.from=-2"});
+            }).find("solver.final_stage.from"),
+            std::string::npos);
+}
+
 TEST(Config, ScheduleFromDelaysTheRampAndReadsBack) {
   const std::string dir = testing::MakeTempDir("config_schedule_from");
   const std::string path = Write(dir, "c.yaml",
@@ -216,8 +235,10 @@ TEST(Config, ScheduleFromDelaysTheRampAndReadsBack) {
   EXPECT_EQ(d.eta.from, 30);
   EXPECT_DOUBLE_EQ(d.eta(29), 0.001);
   // Without `from` the saved config has no such key (configs of earlier versions read the same).
-  EXPECT_EQ(ConfigToYaml(LoadMatchConfig(path, {"schedule.eta.from=0"})).find("from:"),
-            std::string::npos);
+  const std::string yaml = ConfigToYaml(LoadMatchConfig(path, {"schedule.eta.from=0"}));
+  const size_t eta = yaml.find("\n  eta:\n");
+  ASSERT_NE(eta, std::string::npos);
+  EXPECT_GT(yaml.find("from:", eta), yaml.find("\niterations:", eta));
   EXPECT_EQ(ErrorOf([&] {
               LoadMatchConfig(path, {"schedule.eta.from=-1"});
             }).rfind("--set schedule.eta.from=-1: schedule.eta.from must be an integer ≥ 0", 0),

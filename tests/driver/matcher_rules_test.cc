@@ -52,6 +52,17 @@ TEST(MatcherRules, PatienceStopsOnceTheSchedulesAreFinal) {
   EXPECT_NE(matcher.StopReason().find("converged"), std::string::npos) << matcher.StopReason();
 }
 
+TEST(MatcherRules, PatienceWaitsForTheFinalSolverStage) {
+  const SelfPair pair;
+  MatcherOptions o = Options(100);
+  o.relative_tolerance = 1.5;
+  o.solver_final_stage.from = 5;
+  Matcher matcher(pair.mesh, pair.mesh, o);
+  matcher.Initialize(pair.identity, pair.identity);
+  matcher.Run();
+  EXPECT_EQ(matcher.state().iteration, 7);  // indices 5 and 6 make the streak
+}
+
 TEST(MatcherRules, IterationLimitStopsFirstWhenSmaller) {
   const SelfPair pair;
   Matcher matcher(pair.mesh, pair.mesh, Options(2));

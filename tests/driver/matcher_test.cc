@@ -272,6 +272,27 @@ TEST(Matcher, FinalProjectionProjectsTheFinalDeformedMeshes) {
   EXPECT_GT(moved, 0) << "the last deformation steps moved Y, so some rows change faces";
 }
 
+TEST(Matcher, FinalSolverStageTakesOverAtItsIteration) {
+  const UnitPair& pair = Pair();
+  MatcherOptions c = TestConfig(MatchModel::kBijective);
+  c.max_iterations = 4;
+  c.solver.linear_solver = StepSolverOptions::LinearSolver::kConjugateGradients;
+  c.solver.lm_max_iterations = 1;
+  c.solver_final_stage.from = 2;  // iterations 3 and 4 (1-based)
+  c.solver_final_stage.lm_max_iterations = 4;
+  Matcher matcher(pair.source, pair.target, c);
+  matcher.Initialize(SmoothlyPerturbed(pair.gt, pair.target, 0.04),
+                     SmoothlyPerturbed(pair.gt_reverse, pair.source, 0.04));
+  int most_before = 0, most_after = 0;
+  matcher.Run([&](const IterationRecord& rec, const MatchState&) {
+    int& most = rec.iteration <= 2 ? most_before : most_after;
+    most = std::max({most, rec.y_solver_iterations, rec.ytilde_solver_iterations});
+  });
+  EXPECT_EQ(most_before, 1);
+  EXPECT_GT(most_after, 1);
+  EXPECT_LE(most_after, 4);
+}
+
 TEST(MatchPipeline, ResumeRefusesALogItCannotRead) {
   const std::string dir = testing::MakeTempDir("resume_bad_log");
   const UnitPair& pair = Pair();

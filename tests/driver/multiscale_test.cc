@@ -89,6 +89,11 @@ TEST(MultiscaleConfig, CompressionKeepsADelayedRampLate) {
   EXPECT_DOUBLE_EQ(coarse(14), 0.001);
   EXPECT_DOUBLE_EQ(coarse(19), 0.01);
   EXPECT_DOUBLE_EQ(LevelConfig(c, 1).eta(0), 0.01);
+  c.solver_final_stage.from = 30;
+  EXPECT_EQ(LevelConfig(c, 0).solver_final_stage.from, 20);
+  EXPECT_EQ(LevelConfig(c, 1).solver_final_stage.from, 0);
+  c.solver_final_stage.from = -1;
+  EXPECT_EQ(LevelConfig(c, 1).solver_final_stage.from, -1);
 }
 
 TEST(MultiscaleConfig, CoarserLevelsAnchorTheLandmarksTheFullMeshesAsConfigured) {

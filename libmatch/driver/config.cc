@@ -442,6 +442,11 @@ const std::vector<Field>& Fields() {
                   "surface's normal where they map (0 = off)"),
       NumberField("energy.fold_margin", LIBMATCH_FIELD(elastic.fold_margin), -1e300, false,
                   "signed area ratio along that normal below which the fold penalty acts"),
+      NumberField("energy.mismatch_tangential", LIBMATCH_FIELD(elastic.mismatch_tangential), 0,
+                  true,
+                  "weight in (0, 1] of the deformed vertices' offset along the other surface in "
+                  "the mismatch term, relative to the offset across it (1: the paper's term; < 1: "
+                  "vertices slide along the surface within a deformation step, point-to-plane)"),
       NumberField("energy.landmark_weight", LIBMATCH_FIELD(landmark_weight), 0, false,
                   "soft landmark anchors during refinement: the initial_map landmarks pull the "
                   "deformed meshes with this weight, unit-area units (0 = off)"),

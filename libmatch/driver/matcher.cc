@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "libmatch/energy/deformation_solver.h"
+#include "libmatch/eval/curvature.h"
 #include "libmatch/eval/distortion.h"
 #include "libmatch/projection/projector.h"
 #include "libmatch/util/error.h"
@@ -116,6 +117,10 @@ static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& ot
   step.elastic.eta = eta;
   step.beta = beta;
   step.anchors = map.Apply(other.V(), other.F());
+  if (elastic.mismatch_tangential < 1.0)  // the other surface's normals where the anchors lie
+    step.anchor_normals = map.Apply(Eigen::MatrixXd(VertexNormals(other.V(), other.F())), other.F())
+                              .rowwise()
+                              .normalized();
   if (reverse_map) {
     step.gamma = gamma;
     step.reverse_map = reverse_map;

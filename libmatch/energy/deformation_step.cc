@@ -40,6 +40,13 @@ void DeformationStep::Check() const {
   if (!std::isfinite(gamma) || gamma < 0.0)
     throw InputError("DeformationStep.gamma must be finite and >= 0, got " + std::to_string(gamma));
   if (beta > 0.0) RequireShape(anchors, n, "DeformationStep.anchors");
+  if (beta > 0.0 && elastic.mismatch_tangential < 1.0) {
+    if (anchor_normals.rows() != n)
+      throw InputError("DeformationStep.anchor_normals has " +
+                       std::to_string(anchor_normals.rows()) + " rows, expected " +
+                       std::to_string(n) + " (one per vertex; mismatch_tangential < 1)");
+    RequireFinite(anchor_normals, "DeformationStep.anchor_normals");
+  }
   if (gamma > 0.0) {
     if (reverse_map == nullptr)
       throw InputError("DeformationStep.reverse_map is null but gamma > 0");

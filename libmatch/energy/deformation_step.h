@@ -35,7 +35,10 @@ struct DeformationStep {
   const TriangleMesh* rest = nullptr;  // X: rest shape (connectivity + rest data)
   ElasticParams elastic;
   double beta = 0.0;
-  Vertices anchors;                         // #V×3: P X̃ (mass weights: rest->vertex_mass())
+  Vertices anchors;  // #V×3: P X̃ (mass weights: rest->vertex_mass())
+  // #V×3 unit normals of the other surface at the anchors: needed (and read) only when
+  // elastic.mismatch_tangential < 1 (mismatch.h).
+  Eigen::MatrixX3d anchor_normals;
   double gamma = 0.0;                       // 0 → injective model, reverse term absent
   const SurfaceMap* reverse_map = nullptr;  // Q: one SurfacePoint per vertex of the other mesh,
                                             //    faces of rest->F()

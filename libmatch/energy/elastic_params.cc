@@ -22,6 +22,9 @@ void ElasticParams::Check() const {
   RequireNonNegative(mu, "mu");
   RequireNonNegative(lambda, "lambda");
   RequireNonNegative(fold_weight, "fold_weight");
+  if (!(mismatch_tangential > 0.0 && mismatch_tangential <= 1.0))
+    throw InputError("ElasticParams.mismatch_tangential must lie in (0, 1], got " +
+                     std::to_string(mismatch_tangential));
   if (!std::isfinite(fold_margin) || fold_margin > 1.0)
     throw InputError("ElasticParams.fold_margin must be finite and <= 1, got " +
                      std::to_string(fold_margin));

@@ -31,9 +31,13 @@ struct ElasticParams {
   // area ratio along the target normal below which a deformed triangle is penalised.
   double fold_weight = 0.0;
   double fold_margin = 0.1;
+  // Tangential relaxation of the mismatch term (mismatch.h; beyond the paper): τ ∈ (0, 1], the
+  // weight of the anchor offset along the other surface relative to the offset across it; 1 = the
+  // paper's β‖PX̃ − Y‖². τ < 1 needs DeformationStep::anchor_normals.
+  double mismatch_tangential = 1.0;
 
   // Throws InputError naming the offending field unless alpha, eta, fold_weight ≥ 0, mu, lambda ≥ 0
-  // (not both 0), 0 < epsilon < 1/e and fold_margin ≤ 1, all finite.
+  // (not both 0), 0 < epsilon < 1/e, fold_margin ≤ 1 and 0 < mismatch_tangential ≤ 1, all finite.
   void Check() const;
 };
 

@@ -206,6 +206,25 @@ TEST(Mismatch, ValueAndGradientCheck) {
   EXPECT_LT(GradientCheckError(MismatchResidual::Create(anchor, 2.5), {y.data()}), 1e-7);
 }
 
+TEST(Mismatch, TangentialRelaxationValueAndGradientCheck) {
+  std::mt19937 rng(16);
+  const Eigen::Vector3d anchor = RandomPoint(rng), y = RandomPoint(rng);
+  const Eigen::Vector3d n = RandomPoint(rng).normalized(), d = y - anchor;
+  const double tau = 0.1;
+  std::unique_ptr<ceres::CostFunction> cost(MismatchResidual::Create(anchor, 2.5, n, tau));
+  double r[3];
+  const double* blocks[1] = {y.data()};
+  ASSERT_TRUE(cost->Evaluate(blocks, r, nullptr));
+  const double across = n.dot(d), along = (d - across * n).squaredNorm();
+  EXPECT_NEAR(0.5 * Eigen::Vector3d(r[0], r[1], r[2]).squaredNorm(),
+              2.5 * (across * across + tau * along), 1e-13);
+  EXPECT_LT(GradientCheckError(MismatchResidual::Create(anchor, 2.5, n, tau), {y.data()}), 1e-7);
+  // τ = 1 is the plain term whatever the normal.
+  std::unique_ptr<ceres::CostFunction> plain(MismatchResidual::Create(anchor, 2.5, n, 1.0));
+  ASSERT_TRUE(plain->Evaluate(blocks, r, nullptr));
+  EXPECT_NEAR(0.5 * Eigen::Vector3d(r[0], r[1], r[2]).squaredNorm(), 2.5 * d.squaredNorm(), 1e-13);
+}
+
 TEST(Reversibility, ValueAndGradientCheck) {
   std::mt19937 rng(15);
   const Eigen::Vector3d bary(0.2, 0.5, 0.3), target = RandomPoint(rng);

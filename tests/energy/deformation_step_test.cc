@@ -53,7 +53,7 @@ struct Fixture {
     Y = Jitter(rest.V(), 0.15, rng);
   }
   // The optional terms on top: the fold penalty against random normals (so some triangles face
-  // away and the term acts) and three landmark anchors.
+  // away and the term acts), three landmark anchors and the mismatch's tangential relaxation.
   void AddOptionalTerms() {
     step.elastic.fold_weight = 2.0;
     step.elastic.fold_margin = 0.1;
@@ -63,6 +63,9 @@ struct Fixture {
     step.landmark_vertices = {0, 5, 9};
     step.landmark_positions = Jitter(Vertices::Zero(3, 3), 1.0, rng);
     step.landmark_weight = 5.0;
+    step.elastic.mismatch_tangential = 0.2;
+    step.anchor_normals =
+        Jitter(Vertices::Zero(rest.num_vertices(), 3), 1.0, rng).rowwise().normalized();
   }
   std::mt19937 rng;
   TriangleMesh rest;
@@ -409,6 +412,11 @@ TEST(DeformationStep, BadInputIsReportedByName) {
   s = f.step;
   s.reverse_map = &bad;
   EXPECT_NE(message_of(s, f.Y).find("reverse_map"), std::string::npos);
+  s = f.step;
+  s.elastic.mismatch_tangential = 0.5;  // needs anchor normals
+  EXPECT_NE(message_of(s, f.Y).find("anchor_normals"), std::string::npos);
+  s.elastic.mismatch_tangential = 0.0;
+  EXPECT_NE(message_of(s, f.Y).find("mismatch_tangential"), std::string::npos);
   s = f.step;
   s.elastic.epsilon = 2.0;
   EXPECT_NE(message_of(s, f.Y).find("epsilon"), std::string::npos);

@@ -100,10 +100,14 @@ struct MismatchTerm {
 
   std::vector<double> weight;  // #V: β m_i (empty when β = 0)
   Vertices anchors;            // #V×3: P X̃
+  Eigen::MatrixX3d normals;    // #V×3 unit normals at the anchors (tangential < 1 only)
+  double tangential = 1.0;     // τ: weight of the tangential part (mismatch.h)
   int size() const { return static_cast<int>(weight.size()); }
   std::array<int, 1> vertices(int e) const { return {e}; }
   MismatchResidual residual(int e) const {
-    return MismatchResidual(anchors.row(e).transpose(), weight[e]);
+    if (tangential == 1.0) return MismatchResidual(anchors.row(e).transpose(), weight[e]);
+    return MismatchResidual(anchors.row(e).transpose(), weight[e], normals.row(e).transpose(),
+                            tangential);
   }
 };
 

@@ -35,6 +35,8 @@ void StepTerms::SetCoupling(const DeformationStep& step) {
     const Eigen::VectorXd& mass = step.rest->vertex_mass();
     for (int i = 0; i < num_vertices; ++i) mismatch.weight[i] = step.beta * mass(i);
     mismatch.anchors = step.anchors;
+    mismatch.tangential = step.elastic.mismatch_tangential;
+    mismatch.normals = mismatch.tangential < 1.0 ? step.anchor_normals : Eigen::MatrixX3d();
   }
   reversibility.rows.clear();
   if (step.gamma > 0.0) {

@@ -213,8 +213,8 @@ const std::vector<Choice<Schedule::Kind>>& ScheduleKinds() {
   return kinds;
 }
 
-// {kind: constant, value: V} or {kind: linear|geometric, start: A, end: B, iterations: N[, from:
-// K]}. `present` (optional) records that the config gave the schedule.
+// {kind: constant, value: V} or {kind: linear|geometric, start: A, end: B, iterations: N, from: K}
+// (from optional). `present` (optional) records that the config gave the schedule.
 template <typename Get>
 Field ScheduleField(std::string key, Get get, bool* (*present)(MatchConfig&), std::string doc) {
   Field f{key, std::move(doc), {}, {}, true};

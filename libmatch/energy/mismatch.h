@@ -37,10 +37,10 @@ class MismatchResidual {
       for (int k = 0; k < 3; ++k) residual[k] = scale_ * d[k];
       return true;
     }
-    const T along =
+    const T across =
         (1.0 - root_tangential_) * (normal_[0] * d[0] + normal_[1] * d[1] + normal_[2] * d[2]);
     for (int k = 0; k < 3; ++k)
-      residual[k] = scale_ * (root_tangential_ * d[k] + along * normal_[k]);
+      residual[k] = scale_ * (root_tangential_ * d[k] + across * normal_[k]);
     return true;
   }
 

@@ -35,9 +35,22 @@ energy:
   # TOSCA man<->woman pairs falls to 0.88x the initial maps' (0.90x without; BENCHMARKS.md,
   # "Non-isometric pairs").
   landmark_weight: 100
+  # Tangentially relaxed mismatch (beyond the paper; point-to-plane): a deformed vertex's offset
+  # along the target costs 0.01 of its offset across it, so a deformation step slides the mesh along
+  # the target (not ~gradient/beta per iteration). With the late bending stage (schedule.eta), from
+  # HOT maps: SHREC'07 sum curvature error glasses 0.899 -> 0.828x the initial maps', plier 0.972
+  # -> 0.948x, airplane 1.005 -> 0.998x, area distortion lower in every class, TOSCA geodesic
+  # error lower on every pair; flips rise on airplane and TOSCA (BENCHMARKS.md, "Non-isometric
+  # pairs", noniso7).
+  # Measured with configs/fast's 50-iteration schedule only (stage from iteration 30).
+  mismatch_tangential: 0.01
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 200}
   gamma: {kind: constant, value: 2.0e+4}
+  # Late bending stage: once beta is at its end (the deformed mesh lies on the target), a 10x
+  # bending weight makes the remaining slide align creases rather than only lower the membrane
+  # distortion; early, a large eta straightens the crumpled initial deformed mesh (see energy.eta).
+  eta: {kind: linear, start: 0.0005, end: 0.005, iterations: 1, from: 200}
 iterations:
   max: 300
 solver:

@@ -2,6 +2,7 @@
 # reversibility, projection and schedules, with alpha times the Dirichlet energy of the deformed
 # mesh in place of the elastic W_def (energy.model: harmonic; no bending term, so eta is unused).
 # The peer method of the paper's comparison (Ezuz, Solomon, Ben-Chen, TOG 2019), in this harness.
+# It keeps the paper's mismatch term (no energy.mismatch_tangential, not measured with it).
 source: ../../../shared/data/shrec07/meshes/161.off
 target: ../../../shared/data/shrec07/meshes/162.off
 model: bijective

@@ -33,7 +33,7 @@ MatchConfig LevelConfig(const MatchConfig& config, int level) {
     c.beta = Compressed(c.beta, c.max_iterations);
     c.gamma = Compressed(c.gamma, c.max_iterations);
     c.eta = Compressed(c.eta, c.max_iterations);
-    // The final solver stage, like the schedules, within the first 2/3 of the level.
+    // The final solver stage no later than where the compressed schedules end (2/3 of the level).
     if (c.solver_final_stage.from > 0)
       c.solver_final_stage.from =
           std::min(c.solver_final_stage.from, std::max(2, 2 * c.max_iterations / 3));

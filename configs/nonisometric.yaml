@@ -35,9 +35,20 @@ energy:
   # TOSCA man<->woman pairs falls to 0.88x the initial maps' (0.90x without; BENCHMARKS.md,
   # "Non-isometric pairs").
   landmark_weight: 100
+  # Tangentially relaxed mismatch (beyond the paper; point-to-plane): a deformed vertex's offset
+  # along the target costs 0.01 of its offset across it, so a deformation step slides the mesh along
+  # the target (not ~gradient/beta per outer iteration). With the late bending stage (schedule.eta),
+  # SHREC'07 glasses 42 -> 43 from HOT, this schedule: curvature error 0.779 -> 0.712x the initial
+  # map's, geodesic error 0.0569 -> 0.0368, flipped 10 -> 4 (one pair; the fast config's tables:
+  # BENCHMARKS.md, "Non-isometric pairs").
+  mismatch_tangential: 0.01
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 200}
   gamma: {kind: constant, value: 2.0e+4}
+  # Late bending stage: once beta is at its end (the deformed mesh lies on the target), a 10x
+  # bending weight makes the remaining slide align creases rather than only lower the membrane
+  # distortion; early, a large eta straightens the crumpled initial deformed mesh (see energy.eta).
+  eta: {kind: linear, start: 0.0005, end: 0.005, iterations: 1, from: 200}
 iterations:
   max: 300
   # The fold guard (iterations.fold_guard, on in fast/nonisometric.yaml) is off here: this slow

@@ -38,17 +38,30 @@ energy:
   # TOSCA man<->woman pairs falls to 0.88x the initial maps' (0.90x without; BENCHMARKS.md,
   # "Non-isometric pairs").
   landmark_weight: 100
+  # Tangentially relaxed mismatch (beyond the paper; point-to-plane): a deformed vertex's offset
+  # along the target costs 0.01 of its offset across it, so a deformation step slides the mesh along
+  # the target (not ~gradient/beta per outer iteration). With the late bending stage (schedule.eta)
+  # and the fold guard, SHREC'07 sum curvature error per class against the settings without the two:
+  # from spectral maps airplane 0.958 -> 0.870x the initial maps', glasses 0.956 -> 0.934x, plier
+  # 0.985 -> 0.973x, teddy 1.011 -> 0.999x; from HOT maps glasses 0.899 -> 0.826x, plier 0.972 ->
+  # 0.948x, airplane 1.005 -> 1.009x; TOSCA mean geodesic error 0.883 -> 0.874x (spectral), 0.861
+  # -> 0.857x (HOT) (BENCHMARKS.md, "Non-isometric pairs").
+  mismatch_tangential: 0.01
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}
   gamma: {kind: constant, value: 2.0e+4}
+  # Late bending stage: once beta is at its end (the deformed mesh lies on the target), a 10x
+  # bending weight makes the remaining slide align creases rather than only lower the membrane
+  # distortion; early, a large eta straightens the crumpled initial deformed mesh (see energy.eta).
+  eta: {kind: linear, start: 0.0005, end: 0.005, iterations: 1, from: 30}
 iterations:
   max: 50
   # Fold guard (beyond the paper): every deformation step is shortened locally where it would fold
   # a triangle or shrink one below energy.fold_margin (triangles on or next to a fold are left to
-  # the fold penalty). From HOT initial maps (fast schedule) flipped triangles fall 618 -> 144 on
-  # SHREC'07 airplane and 415 -> 4 on teddy 161 -> 162 (initial maps: 1, 0), glasses and plier
-  # unchanged; on TOSCA man<->woman 2351 -> 1604 at a higher area distortion (0.397 -> 0.479) and
-  # geodesic error (0.0361 -> 0.0373). From the spectral maps about neutral.
+  # the fold penalty). With the settings above, from HOT initial maps flipped triangles fall 786 ->
+  # 165 on SHREC'07 airplane (sum) and 421 -> 4 on teddy 161 -> 162 (initial maps: 1, 0), TOSCA mean
+  # 429 -> 275, at a TOSCA geodesic error of 0.857x the initial maps' instead of 0.805x; from
+  # spectral maps teddy's sum 1232 -> 640, other classes within 12 %.
   fold_guard: true
 solver:
   path: lm

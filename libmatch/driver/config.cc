@@ -213,8 +213,8 @@ const std::vector<Choice<Schedule::Kind>>& ScheduleKinds() {
   return kinds;
 }
 
-// {kind: constant, value: V} or {kind: linear|geometric, start: A, end: B, iterations: N}.
-// `present` (optional) records that the config gave the schedule.
+// {kind: constant, value: V} or {kind: linear|geometric, start: A, end: B, iterations: N, from: K}
+// (from optional). `present` (optional) records that the config gave the schedule.
 template <typename Get>
 Field ScheduleField(std::string key, Get get, bool* (*present)(MatchConfig&), std::string doc) {
   Field f{key, std::move(doc), {}, {}, true};
@@ -226,7 +226,7 @@ Field ScheduleField(std::string key, Get get, bool* (*present)(MatchConfig&), st
     if (n["kind"]) kind = Text(n["kind"], key + ".kind", o);
     const std::set<std::string> keys =
         kind == "constant" ? std::set<std::string>{"kind", "value"}
-                           : std::set<std::string>{"kind", "start", "end", "iterations"};
+                           : std::set<std::string>{"kind", "start", "end", "iterations", "from"};
     for (const auto& kv : n) {
       const std::string sub = key + "." + kv.first.Scalar();
       if (!keys.count(kv.first.Scalar()))
@@ -251,13 +251,18 @@ Field ScheduleField(std::string key, Get get, bool* (*present)(MatchConfig&), st
     s.kind = kind == "linear" ? Schedule::Kind::kLinear : Schedule::Kind::kGeometric;
     number("start", &s.start);
     number("end", &s.end);
-    if (const YAML::Node it = n["iterations"]) {
-      long long v = 0;
-      const std::string text = Text(it, key + ".iterations", o);
-      if (!TryParseInteger(text, &v) || v < 1 || v > kIntMax)
-        o.Fail(key + ".iterations", it, "must be an integer ≥ 1, got '" + text + "'");
-      s.ramp_iterations = static_cast<int>(v);
-    }
+    auto integer = [&](const char* name, long long least, int* value) {
+      const YAML::Node v = n[name];
+      if (!v) return;
+      long long parsed = 0;
+      const std::string text = Text(v, key + "." + name, o);
+      if (!TryParseInteger(text, &parsed) || parsed < least || parsed > kIntMax)
+        o.Fail(key + "." + name, v,
+               "must be an integer ≥ " + std::to_string(least) + ", got '" + text + "'");
+      *value = static_cast<int>(parsed);
+    };
+    integer("iterations", 1, &s.ramp_iterations);
+    integer("from", 0, &s.from);
     if (s.kind == Schedule::Kind::kGeometric && !(s.start > 0 && s.end > 0))
       o.Fail(key, n, "is geometric and needs start, end > 0");
   };
@@ -273,6 +278,7 @@ Field ScheduleField(std::string key, Get get, bool* (*present)(MatchConfig&), st
       node["start"] = s.start;
       node["end"] = s.end;
       node["iterations"] = s.ramp_iterations;
+      if (s.from > 0) node["from"] = s.from;
     }
     return node;
   };
@@ -437,6 +443,11 @@ const std::vector<Field>& Fields() {
       NumberField("energy.fold_margin", LIBMATCH_FIELD(elastic.fold_margin), -1e300, false,
                   "signed area ratio along that normal below which the fold penalty acts (and "
                   "iterations.fold_guard stops steps shrinking triangles)"),
+      NumberField("energy.mismatch_tangential", LIBMATCH_FIELD(elastic.mismatch_tangential), 0,
+                  true,
+                  "weight in (0, 1] of the deformed vertices' offset along the other surface in "
+                  "the mismatch term, relative to the offset across it (1: the paper's term; < 1: "
+                  "vertices slide along the surface within a deformation step, point-to-plane)"),
       NumberField("energy.landmark_weight", LIBMATCH_FIELD(landmark_weight), 0, false,
                   "soft landmark anchors during refinement: the initial_map landmarks pull the "
                   "deformed meshes with this weight, unit-area units (0 = off)"),
@@ -476,6 +487,19 @@ const std::vector<Field>& Fields() {
           "the normal equations"),
       IntField("solver.max_linear_iterations", LIBMATCH_FIELD(solver.max_linear_iterations), 1,
                kIntMax, "cg iterations per LM iteration"),
+      IntField("solver.final_stage.from", LIBMATCH_FIELD(solver_final_stage.from), -1, kIntMax,
+               "outer iteration (0-based) from which the LM steps use the final_stage settings "
+               "below instead of the three above, e.g. exact steps once a delayed eta schedule "
+               "raises the bending weight (-1 = never)"),
+      EnumField("solver.final_stage.linear_solver",
+                LIBMATCH_FIELD(solver_final_stage.linear_solver), LinearSolverChoices(),
+                "LM's linear solver in the final stage"),
+      IntField("solver.final_stage.lm_max_iterations",
+               LIBMATCH_FIELD(solver_final_stage.lm_max_iterations), 1, kIntMax,
+               "inner LM iterations per step in the final stage"),
+      IntField("solver.final_stage.max_linear_iterations",
+               LIBMATCH_FIELD(solver_final_stage.max_linear_iterations), 1, kIntMax,
+               "cg iterations per LM iteration in the final stage"),
       NumberField("solver.initial_trust_region_radius",
                   LIBMATCH_FIELD(solver.initial_trust_region_radius), 0, true,
                   "LM's trust-region radius for the first step of a run; later steps start "
@@ -837,7 +861,8 @@ std::string ConfigReference() {
   }
   out +=
       "Each schedule is {kind: constant, value: V} or {kind: linear|geometric, start: A, end: B,\n"
-      "iterations: N}. The saved config.yaml of a run has every field, with absolute paths.\n";
+      "iterations: N, from: K}: A until outer iteration K (0-based; default 0), B from K + N - 1\n"
+      "on. The saved config.yaml of a run has every field, with absolute paths.\n";
   return out;
 }
 

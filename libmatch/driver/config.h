@@ -96,6 +96,8 @@ struct MatchConfig {
   bool fold_guard = false;   // MatcherOptions::fold_guard (driver/fold_guard.h)
   int max_failed_steps = 5;  // consecutive rejected steps before the run is declared failed
   StepSolverOptions solver;
+  // LM settings from outer iteration solver_final_stage.from on (-1: never).
+  SolverStage solver_final_stage;
   // Solve on spatially renumbered meshes (MatcherOptions::reorder_meshes); outputs are in the
   // input numbering either way.
   bool reorder_meshes = true;

@@ -5,6 +5,8 @@
 
 #include "libmatch/driver/fold_guard.h"
 #include "libmatch/energy/deformation_solver.h"
+#include "libmatch/eval/curvature.h"
+#include "libmatch/eval/distortion.h"
 #include "libmatch/projection/projector.h"
 #include "libmatch/util/error.h"
 
@@ -116,6 +118,10 @@ static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& ot
   step.elastic.eta = eta;
   step.beta = beta;
   step.anchors = map.Apply(other.V(), other.F());
+  if (elastic.mismatch_tangential < 1.0)  // the other surface's normals where the anchors lie
+    step.anchor_normals = map.Apply(Eigen::MatrixXd(VertexNormals(other.V(), other.F())), other.F())
+                              .rowwise()
+                              .normalized();
   if (reverse_map) {
     step.gamma = gamma;
     step.reverse_map = reverse_map;
@@ -172,7 +178,9 @@ bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, 
                         double* radius, int* iterations, int* held_back, double* seconds,
                         std::string* message) {
   const auto start = std::chrono::steady_clock::now();
-  StepSolverOptions options = options_.solver;
+  const SolverStage& stage = options_.solver_final_stage;
+  StepSolverOptions options =
+      stage.Active(state_.iteration) ? stage.Apply(options_.solver) : options_.solver;
   if (*radius > 0) options.initial_trust_region_radius = *radius;
   const Vertices before = step_observer_ || options_.fold_guard ? *Y : Vertices();
   StepReport report = solver.Solve(step, options, Y);  // leaves *Y unchanged on failure
@@ -255,9 +263,10 @@ IterationRecord Matcher::Iterate() {
 
   // Stopping rule: relative decrease below tolerance for `patience` iterations, counted only once
   // the schedules have stopped moving the energy landscape.
-  const bool schedules_final = options_.beta.Finished(k) &&
-                               (!bijective() || options_.gamma.Finished(k)) &&
-                               options_.eta.Finished(k);
+  const bool schedules_final =
+      options_.beta.Finished(k) && (!bijective() || options_.gamma.Finished(k)) &&
+      options_.eta.Finished(k) &&
+      (options_.solver_final_stage.from < 0 || k >= options_.solver_final_stage.from);
   if (k > 0 && schedules_final && !rec.rejected) {
     const double decrease =
         (state_.last_energy - rec.total) / std::max(std::abs(state_.last_energy), 1e-300);

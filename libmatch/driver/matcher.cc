@@ -6,7 +6,6 @@
 #include "libmatch/driver/fold_guard.h"
 #include "libmatch/energy/deformation_solver.h"
 #include "libmatch/eval/curvature.h"
-#include "libmatch/eval/distortion.h"
 #include "libmatch/projection/projector.h"
 #include "libmatch/util/error.h"
 

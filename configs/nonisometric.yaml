@@ -38,9 +38,10 @@ energy:
   # Tangentially relaxed mismatch (beyond the paper; point-to-plane): a deformed vertex's offset
   # along the target costs 0.01 of its offset across it, so a deformation step slides the mesh along
   # the target (not ~gradient/beta per outer iteration). With the late bending stage (schedule.eta),
-  # SHREC'07 glasses 42 -> 43 from HOT, this schedule: curvature error 0.779 -> 0.712x the initial
-  # map's, geodesic error 0.0569 -> 0.0368, flipped 10 -> 4 (one pair; the fast config's tables:
-  # BENCHMARKS.md, "Non-isometric pairs").
+  # from HOT maps with this schedule: SHREC'07 glasses 42 -> 43 curvature error 0.779 -> 0.712x the
+  # initial map's, geodesic error 0.0569 -> 0.0368; airplane 62 -> 63 curvature 0.955 -> 0.956x,
+  # geodesic 0.1666 -> 0.1617; TOSCA man_01 -> woman_01 geodesic 0.0189 -> 0.0167, curvature 0.863
+  # -> 0.907x (three pairs; the fast config's tables: BENCHMARKS.md, "Non-isometric pairs").
   mismatch_tangential: 0.01
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 200}

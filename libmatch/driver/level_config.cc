@@ -5,11 +5,14 @@
 namespace libmatch {
 namespace {
 
-// The schedule over the first 2/3 of `iterations`: a delayed ramp (from > 0) keeps its share of
-// the span before and in the ramp.
+// Where a coarse level's compressed schedules end: the first 2/3 of its iterations.
+int CompressedSpan(int iterations) { return std::max(2, 2 * iterations / 3); }
+
+// The schedule over CompressedSpan(iterations): a delayed ramp (from > 0) keeps its share of the
+// span before and in the ramp.
 Schedule Compressed(Schedule s, int iterations) {
   if (s.kind == Schedule::Kind::kConstant) return s;
-  const int cap = std::max(2, 2 * iterations / 3);
+  const int cap = CompressedSpan(iterations);
   const int span = s.from + s.ramp_iterations;
   if (span <= cap) return s;
   s.from = static_cast<int>(static_cast<long long>(s.from) * cap / span);
@@ -36,7 +39,7 @@ MatchConfig LevelConfig(const MatchConfig& config, int level) {
     // The final solver stage no later than where the compressed schedules end (2/3 of the level).
     if (c.solver_final_stage.from > 0)
       c.solver_final_stage.from =
-          std::min(c.solver_final_stage.from, std::max(2, 2 * c.max_iterations / 3));
+          std::min(c.solver_final_stage.from, CompressedSpan(c.max_iterations));
   } else {
     c.beta = AtEnd(c.beta);
     c.gamma = AtEnd(c.gamma);

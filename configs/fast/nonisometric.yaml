@@ -22,8 +22,9 @@ energy:
   # Smaller than the paper's Fig. 14 value (0.002): from our vertex-wise spectral initial maps the
   # bending term first straightens the crumpled initial deformed mesh and drags the map off the
   # features while beta is small; 0.0005 lowered curvature error, flips and area distortion on
-  # TOSCA man<->woman and geodesic error, flips and area distortion on SHREC'07 glasses and airplane
-  # (BENCHMARKS.md, "Non-isometric pairs"). From smooth HOT initial maps 0.002 is no better overall
+  # TOSCA man<->woman (BENCHMARKS.md, "Non-isometric pairs") and, against 0.002 with the fold
+  # penalty, geodesic error, flips and area distortion on SHREC'07 glasses 41->43 (0.0390 -> 0.0341,
+  # 949 -> 243 flips) and airplane 61->63 (0.0344 -> 0.0297, 344 -> 160; runs of commit 9217188). From smooth HOT initial maps 0.002 is no better overall
   # (SHREC'07 curvature error a little lower, TOSCA geodesic error higher; "Targets from HOT").
   eta: 0.0005
   mu: 1

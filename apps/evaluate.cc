@@ -1,5 +1,6 @@
 // evaluate: the paper's error measures of a map (§6.1) — geodesic error against ground truth,
-// conformal and area distortion, mean curvature error, flipped triangles, reversibility — written
+// conformal and area distortion, mean curvature error, flipped triangles (and the large ones among
+// them), reversibility — written
 // to DIR/summary.json and CSV curves; optionally pictures (texture/normal transfer, a PNG panel).
 #include <algorithm>
 #include <cstdio>
@@ -32,7 +33,7 @@ const char* kUsage =
     "                [--gt-vts A.vts B.vts [--gt-sym B.sym.vts] | --gt-landmarks A.vts B.vts\n"
     "                 [--skip-landmarks K] | --gt-v2v FILE | --gt-map FILE] [--reverse-map Q]\n"
     "                 [--geodesic auto|exact|heat] [--threads N] [--regions K] [--one-based]\n"
-    "                 [--pictures]\n"
+    "                 [--large-flip-fraction F] [--pictures]\n"
     "  --map P           source -> target map: a libmatch surface map file, or a vertex map\n"
     "                    (one target vertex per line, 0-based; --one-based for 1-based files)\n"
     "  --gt-vts A B      FAUST_r ground truth: line k of A.vts <-> line k of B.vts (1-based ids);\n"
@@ -49,6 +50,9 @@ const char* kUsage =
     "  --threads N       workers for the geodesic solves, 1 to 1024 (default: all cores)\n"
     "  --regions K       split the source into K farthest-point regions and report the worst\n"
     "                    region's mean geodesic error against the median (default 20; 0: off)\n"
+    "  --large-flip-fraction F  a flipped triangle is large (flipped_large_triangles) when its\n"
+    "                    mapped area is >= F x its rest area, both meshes at unit area\n"
+    "                    (default 0.01)\n"
     "  --pictures        also write DIR/texture.obj+.mtl+_texture.png, DIR/normals.ply and\n"
     "                    DIR/panel.png (target | source through the map)\n"
     "Exit code: 0 ok, 2 bad input, 3 a geodesic solver failed.\n";
@@ -62,6 +66,7 @@ int main(int argc, char** argv) {
   std::string geodesic = "auto";
   int skip_landmarks = 0;
   int regions = libmatch::EvaluationOptions{}.num_regions;
+  double large_flip_fraction = libmatch::EvaluationOptions{}.large_flip_fraction;
   int threads = std::max(1u, std::thread::hardware_concurrency());
   bool one_based = false, pictures = false;
   try {
@@ -98,6 +103,8 @@ int main(int argc, char** argv) {
         threads = args.IntValue(1, kMaxThreads);
       else if (arg == "--regions")
         regions = args.IntValue(0);
+      else if (arg == "--large-flip-fraction")
+        large_flip_fraction = args.NumberValue(0.0);
       else if (arg == "--one-based")
         one_based = true;
       else if (arg == "--pictures")
@@ -135,6 +142,7 @@ int main(int argc, char** argv) {
     options.geodesic.method = ParseGeodesicMethod(geodesic);
     options.geodesic.threads = threads;
     options.num_regions = regions;
+    options.large_flip_fraction = large_flip_fraction;
     const MapEvaluation e =
         EvaluateMap(source, target, P, gt ? &*gt : nullptr, Q ? &*Q : nullptr, options);
     WriteEvaluation(e, output);

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Markdown tables of benchmarks/noniso_targets.sh: per pair, per SHREC'07 class (Σ curvature
 error, mean area, Σ flips, mean geodesic error) and TOSCA (per pair and the mean); every cell lists
-initial / CONFIG ... in the order given.
+initial / CONFIG ... in the order given. Flip cells read "flips (large)": the large ones are the
+flipped triangles of at least 1 % of their rest area (flipped_large_triangles); runs written
+before that key existed show the flips alone.
    noniso_targets_table.py OUT_DIR [CONFIG ...]   (default: elastic harmonic; a CONFIG is a run
    directory name under OUT_DIR/<pair>/, e.g. a symlink to another run of the same initial maps)"""
 import json
@@ -15,7 +17,17 @@ stages = ["initial"] + configs
 
 def measures(e):
     return {"geo": e["geodesic_error"]["mean"], "curv": e["mean_curvature_error"],
-            "flips": e["flipped_triangles"], "area": e["area_distortion"]["mean"]}
+            "flips": e["flipped_triangles"], "large": e.get("flipped_large_triangles"),
+            "area": e["area_distortion"]["mean"]}
+
+
+def flips(m, fmt="%d"):  # "flips (large)", or the flips alone without the large count
+    return fmt % m["flips"] + ("" if m.get("large") is None else " (" + fmt % m["large"] + ")")
+
+
+def total(ms, key):  # Σ over ms; None when a run lacks the key (the large flips)
+    values = [m[key] for m in ms]
+    return None if any(v is None for v in values) else sum(values)
 
 
 rows = {}  # pair -> {stage: measures, "s": {config: seconds}}
@@ -42,7 +54,7 @@ def with_ratio(values, fmt):  # initial → a (ratio) / b (ratio) ...
 
 
 print("Per pair (" + " / ".join(stages) + "):\n")
-print("| pair | geodesic mean | curvature error (ratio) | flipped | area mean | s |")
+print("| pair | geodesic mean | curvature error (ratio) | flipped (large) | area mean | s |")
 print("|---|---|---|---|---|---|")
 for pair, r in rows.items():
     def per_run(key, fmt):
@@ -52,11 +64,12 @@ for pair, r in rows.items():
         "%.2f (%.3f)" % (r[c]["curv"], r[c]["curv"] / r["initial"]["curv"]) if c in r else "–"
         for c in configs)
     print("| %s | %s | %s | %s | %s | %s |" % (
-        pair, per_run("geo", "%.4f"), curv, per_run("flips", "%d"), per_run("area", "%.3f"),
+        pair, per_run("geo", "%.4f"), curv, " / ".join(flips(r[c]) if c in r else "–" for c in stages),
+        per_run("area", "%.3f"),
         " / ".join("%.0f" % r["s"][c] if c in r else "–" for c in configs)))
 
 print("\nSHREC'07 (Σ over the pairs named; area and geodesic error are means over them):\n")
-print("| class (pairs) | Σ curvature error (ratio) | area mean | Σ flipped | geodesic mean |")
+print("| class (pairs) | Σ curvature error (ratio) | area mean | Σ flipped (large) | geodesic mean |")
 print("|---|---|---|---|---|")
 classes = {}
 for pair, r in rows.items():
@@ -68,7 +81,8 @@ for cls, members in classes.items():
     members = full or members
     have = [c for c in stages if all(c in r for _, r in members)]
     n = len(members)
-    tot = {c: {k: sum(r[c][k] for _, r in members) for k in ("geo", "curv", "flips", "area")}
+    tot = {c: {k: total([r[c] for _, r in members], k)
+               for k in ("geo", "curv", "flips", "large", "area")}
            for c in have}
 
     def cell(key, fmt, scale=1.0):
@@ -79,19 +93,20 @@ for cls, members in classes.items():
         else "–" for c in configs)
     print("| %s (%s) | %s | %s | %s | %s |" % (
         cls, ", ".join(p.split("-", 1)[1] for p, _ in members), curv, cell("area", "%.3f", 1 / n),
-        cell("flips", "%d"), cell("geo", "%.4f", 1 / n)))
+        " / ".join(flips(tot[c]) if c in tot else "–" for c in stages), cell("geo", "%.4f", 1 / n)))
 
 tosca = [(p, r) for p, r in complete.items() if p.startswith(("man", "woman"))]  # every run
 if tosca:
     print("\nTOSCA man ↔ woman:\n")
-    print("| pair | geodesic mean (ratio) | flipped | curvature error | area mean |")
+    print("| pair | geodesic mean (ratio) | flipped (large) | curvature error | area mean |")
     print("|---|---|---|---|---|")
-    mean = {c: {k: sum(r[c][k] for _, r in tosca) / len(tosca) for k in ("geo", "curv", "flips",
-                                                                          "area")}
+    mean = {c: {k: None if total([r[c] for _, r in tosca], k) is None
+                else total([r[c] for _, r in tosca], k) / len(tosca)
+                for k in ("geo", "curv", "flips", "large", "area")}
             for c in stages}
     for pair, r in tosca + [("mean (%d pairs)" % len(tosca), mean)]:
         print("| %s | %s | %s | %s | %s |" % (
             pair, with_ratio([r[c]["geo"] for c in stages], "%.4f"),
-            joined([r[c]["flips"] for c in stages], "%.0f"),
+            " / ".join(flips(r[c], "%.0f") for c in stages),
             joined([r[c]["curv"] for c in stages], "%.2f"),
             joined([r[c]["area"] for c in stages], "%.3f")))

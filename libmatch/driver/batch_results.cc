@@ -51,6 +51,7 @@ CollectedMeasures ReadMeasures(const YAML::Node& e) {
   }
   m.mean_curvature_error = Get<double>(e["mean_curvature_error"]);
   m.flipped_triangles = Get<int>(e["flipped_triangles"]);
+  m.flipped_large_triangles = Get<int>(e["flipped_large_triangles"]);
   return m;
 }
 
@@ -185,7 +186,7 @@ std::string CollectedCsv(const std::vector<CollectedPair>& rows) {
           "conformal_mean", "conformal_median", "area_mean", "area_median", "mean_curvature_error",
           "flipped_triangles"})
       out += std::string(",") + stage + "_" + field;
-  out += "\n";
+  out += ",initial_flipped_large_triangles,result_flipped_large_triangles\n";
   for (const CollectedPair& r : rows) {
     out += CsvText(r.name) + "," + CsvText(r.group) + "," + CsvText(r.status) + "," +
            CsvText(r.model) + "," + CsvText(r.solver) + "," + Csv(r.source_vertices) + "," +
@@ -197,7 +198,8 @@ std::string CollectedCsv(const std::vector<CollectedPair>& rows) {
              Csv(m->conformal_mean) + "," + Csv(m->conformal_median) + "," + Csv(m->area_mean) +
              "," + Csv(m->area_median) + "," + Csv(m->mean_curvature_error) + "," +
              Csv(m->flipped_triangles);
-    out += "\n";
+    out += "," + Csv(r.initial.flipped_large_triangles) + "," +
+           Csv(r.result.flipped_large_triangles) + "\n";
   }
   return out;
 }

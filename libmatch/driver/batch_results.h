@@ -16,6 +16,7 @@ struct CollectedMeasures {
   std::optional<double> conformal_mean, conformal_median, area_mean, area_median;
   std::optional<double> mean_curvature_error;
   std::optional<int> flipped_triangles;
+  std::optional<int> flipped_large_triangles;  // absent in summaries of earlier versions
 };
 
 struct CollectedPair {
@@ -37,7 +38,9 @@ std::vector<CollectedPair> CollectBatch(const BatchManifest& manifest,
 // One row from a summary.json (status "finished"); throws InputError when it cannot be parsed.
 CollectedPair ReadSummaryJson(const std::string& path);
 
-// The table as CSV (header + one line per pair; missing values are empty cells).
+// The table as CSV (header + one line per pair; missing values are empty cells). The large flips
+// (initial_flipped_large_triangles, result_flipped_large_triangles) are the last two columns, so
+// that the earlier ones keep their positions.
 std::string CollectedCsv(const std::vector<CollectedPair>& rows);
 
 // The table as Markdown ("initial → result" cells), followed by per-group totals when the pairs

@@ -108,15 +108,20 @@ void AddRecord(JsonWriter& j, const IterationRecord& r, int level = -1) {
       j.Field("curvature_error", (*d)->curvature_error).Field("flipped", (*d)->flipped_triangles);
       j.Field("degenerate", (*d)->degenerate_triangles)
           .Field("area_distortion", (*d)->area_distortion_mean);
+      if ((*d)->flipped_large_triangles >= 0)  // unknown on rows resumed from older logs
+        j.Field("flipped_large", (*d)->flipped_large_triangles);
       j.EndObject();
     }
   j.EndObject();
 }
 
-// The diagnostics columns of log.csv: empty on iterations without diagnostics.
+// The diagnostics columns of log.csv: empty on iterations without diagnostics. The large flips
+// came later: they are the last two columns (kLargeFlipColumns), after the fold guard's, so that
+// the earlier columns keep their positions and older logs still resume.
 constexpr const char* kDiagnosticsColumns =
     "curvature_error,flipped,degenerate,area_distortion,curvature_error_rev,flipped_rev,degenerate_"
     "rev,area_distortion_rev";
+constexpr const char* kLargeFlipColumns = "flipped_large,flipped_large_rev";
 
 std::string DiagnosticsCells(const std::optional<MapDiagnostics>& d) {
   if (!d) return ",,,";
@@ -124,6 +129,11 @@ std::string DiagnosticsCells(const std::optional<MapDiagnostics>& d) {
   std::snprintf(buf, sizeof buf, "%.10g,%d,%d,%.10g", d->curvature_error, d->flipped_triangles,
                 d->degenerate_triangles, d->area_distortion_mean);
   return buf;
+}
+
+std::string LargeFlipCell(const std::optional<MapDiagnostics>& d) {
+  return d && d->flipped_large_triangles >= 0 ? std::to_string(d->flipped_large_triangles)
+                                              : std::string();
 }
 
 // Inverse of DiagnosticsCells on the four cells from cells[first] (absent when empty).
@@ -161,7 +171,7 @@ void WriteLogs(const std::string& dir, const RunLog& run_log) {
            "edges_rev,"
            "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_"
            "iterations,rejected,level,"
-        << kDiagnosticsColumns << ",y_held_back,ytilde_held_back\n";
+        << kDiagnosticsColumns << ",y_held_back,ytilde_held_back," << kLargeFlipColumns << "\n";
     char buf[1024];
     for (size_t i = 0; i < log.size(); ++i) {
       const IterationRecord& r = log[i];
@@ -177,7 +187,8 @@ void WriteLogs(const std::string& dir, const RunLog& run_log) {
           r.rejected ? 1 : 0, run_log.levels[i]);
       out << buf << DiagnosticsCells(r.diagnostics) << ","
           << DiagnosticsCells(r.diagnostics_reverse) << "," << r.y_held_back << ","
-          << r.ytilde_held_back << "\n";
+          << r.ytilde_held_back << "," << LargeFlipCell(r.diagnostics) << ","
+          << LargeFlipCell(r.diagnostics_reverse) << "\n";
     }
   });
   JsonWriter j;
@@ -226,6 +237,13 @@ RunLog ReadLogCsv(const std::string& path) {
         r.y_held_back = std::stoi(cells[33]);
         r.ytilde_held_back = std::stoi(cells[34]);
       }
+      // The large flips; unknown (-1, written back as an empty cell) on the rows of a log from
+      // a version without them.
+      for (const auto& [d, k] :
+           {std::pair{&r.diagnostics, size_t{35}}, std::pair{&r.diagnostics_reverse, size_t{36}}})
+        if (*d)
+          (*d)->flipped_large_triangles =
+              cells.size() > k && !cells[k].empty() ? std::stoi(cells[k]) : -1;
     } catch (const std::logic_error&) {  // std::stod / std::stoi on a cell that is not a number
       throw bad_row(number);
     }

@@ -135,17 +135,34 @@ Eigen::MatrixX3d MappedTriangleNormals(const TriangleMesh& source, const Triangl
 
 OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh& target,
                                   const SurfaceMap& P, double degenerate_ratio) {
+  OrientationOptions options;
+  options.degenerate_ratio = degenerate_ratio;
+  return CheckOrientation(source, target, P, options);
+}
+
+OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh& target,
+                                  const SurfaceMap& P, const OrientationOptions& options) {
+  if (!std::isfinite(options.large_fraction) || options.large_fraction < 0.0)
+    throw InputError("orientation check: the large-flip fraction must be finite and >= 0, not " +
+                     std::to_string(options.large_fraction));
   const Eigen::MatrixX3d reference = MappedTriangleNormals(source, target, P);
   const Vertices Y = P.Apply(target.V(), target.F());
   const Faces& F = source.F();
+  // a_t ≥ fraction · â_t multiplied out (a / A ≥ fraction · â / Â ⇔ a Â ≥ fraction · â A), so a
+  // mesh of zero total area gives no NaN.
+  const double source_scale = options.common_scale ? target.total_area() : source.total_area();
+  const double target_scale = target.total_area();
   OrientationCheck check;
   check.flipped = Eigen::VectorXi::Zero(F.rows());
   check.degenerate = Eigen::VectorXi::Zero(F.rows());
+  check.flipped_large = Eigen::VectorXi::Zero(F.rows());
   for (int f = 0; f < F.rows(); ++f) {
     const Eigen::Vector3d e1 = (Y.row(F(f, 1)) - Y.row(F(f, 0))).transpose();
     const Eigen::Vector3d e2 = (Y.row(F(f, 2)) - Y.row(F(f, 0))).transpose();
     const Eigen::Vector3d normal = e1.cross(e2);
-    if (!(0.5 * normal.norm() > degenerate_ratio * source.face_areas()(f))) {
+    const double mapped_area = 0.5 * normal.norm();
+    const double rest_area = source.face_areas()(f);
+    if (!(mapped_area > options.degenerate_ratio * rest_area)) {
       check.degenerate(f) = 1;
       ++check.num_degenerate;
       continue;
@@ -153,6 +170,10 @@ OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh
     if (normal.dot(reference.row(f).transpose()) < 0.0) {
       check.flipped(f) = 1;
       ++check.num_flipped;
+      if (mapped_area * source_scale >= options.large_fraction * rest_area * target_scale) {
+        check.flipped_large(f) = 1;
+        ++check.num_flipped_large;
+      }
     }
   }
   return check;

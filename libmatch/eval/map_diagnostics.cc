@@ -32,9 +32,12 @@ MapDiagnostics MapDiagnosticsEvaluator::Evaluate(const SurfaceMap& P) const {
   d.curvature_error =
       std::sqrt((mass.array() * (pulled - source_curvature_).array().square()).sum());
 
-  const OrientationCheck orientation = CheckOrientation(source_, target_, P);
+  OrientationOptions orientation_options;
+  orientation_options.common_scale = common_scale_;
+  const OrientationCheck orientation = CheckOrientation(source_, target_, P, orientation_options);
   d.flipped_triangles = orientation.num_flipped;
   d.degenerate_triangles = orientation.num_degenerate;
+  d.flipped_large_triangles = orientation.num_flipped_large;
 
   const Eigen::VectorXd area = AreaDistortion(
       source_.V(), P.Apply(target_.V(), target_.F()), source_.F(),

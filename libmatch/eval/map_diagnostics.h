@@ -17,6 +17,10 @@ struct MapDiagnostics {
   double curvature_error = 0;  // ‖P H̃ − H‖_X, both meshes at unit area (eval/curvature.h)
   int flipped_triangles = 0;   // mapped source triangles inverted against the target (distortion.h)
   int degenerate_triangles = 0;
+  // The flipped ones whose mapped area is ≥ 1 % of the rest area, both at unit area (folds;
+  // OrientationOptions' default). −1: unknown (a log.csv row of an earlier version, read back
+  // by --resume).
+  int flipped_large_triangles = 0;
   double area_distortion_mean = 0;  // mean |log a/â| over the non-degenerate triangles
 };
 

@@ -77,10 +77,15 @@ MapEvaluation EvaluateOne(const TriangleMesh& source, const TriangleMesh& target
                             std::sqrt(options.partial ? target.total_area() : source.total_area());
   e.mean_curvature_error = MeanCurvatureError(source, target, P, options.partial);
 
-  const OrientationCheck orientation =
-      CheckOrientation(source, target, P, options.degenerate_ratio);
+  OrientationOptions orientation_options;
+  orientation_options.degenerate_ratio = options.degenerate_ratio;
+  orientation_options.large_fraction = options.large_flip_fraction;
+  orientation_options.common_scale = options.partial;
+  const OrientationCheck orientation = CheckOrientation(source, target, P, orientation_options);
   e.flipped_triangles = orientation.num_flipped;
   e.degenerate_triangles = orientation.num_degenerate;
+  e.flipped_large_triangles = orientation.num_flipped_large;
+  e.large_flip_fraction = options.large_flip_fraction;
 
   if (Q) e.reversibility = ComputeReversibility(source, target, P, *Q);
   return e;
@@ -160,7 +165,9 @@ std::string EvaluationSummaryJson(const MapEvaluation& e) {
   out << "  \"area_distortion\": " << StatsJson(e.area, "  ") << "\n  },\n";
   out << "  \"mean_curvature_error\": " << Number(e.mean_curvature_error) << ",\n";
   out << "  \"flipped_triangles\": " << e.flipped_triangles << ",\n";
-  out << "  \"degenerate_triangles\": " << e.degenerate_triangles;
+  out << "  \"degenerate_triangles\": " << e.degenerate_triangles << ",\n";
+  out << "  \"flipped_large_triangles\": " << e.flipped_large_triangles << ",\n";
+  out << "  \"large_flip_fraction\": " << Number(e.large_flip_fraction);
   if (e.reversibility)
     out << ",\n  \"reversibility\": {\"target_round_trip\": "
         << Number(e.reversibility->target_round_trip)
@@ -209,7 +216,7 @@ void WriteEvaluations(const std::vector<std::pair<std::string, MapEvaluation>>& 
       "label,geodesic_mean,geodesic_median,geodesic_p90,geodesic_auc,geodesic_mean_symmetric,"
       "conformal_mean,conformal_median,area_mean,area_median,mean_curvature_error,flipped_"
       "triangles,"
-      "target_round_trip,source_round_trip\n";
+      "target_round_trip,source_round_trip,flipped_large_triangles\n";
   auto cell = [](bool present, double x) {
     return present ? "," + CsvNumber(x) : std::string(",");
   };
@@ -227,7 +234,8 @@ void WriteEvaluations(const std::vector<std::pair<std::string, MapEvaluation>>& 
         cell(true, e.conformal.mean) + cell(true, e.conformal.median) + cell(true, e.area.mean) +
         cell(true, e.area.median) + cell(true, e.mean_curvature_error) + "," +
         std::to_string(e.flipped_triangles) + cell(r, r ? e.reversibility->target_round_trip : 0) +
-        cell(r, r ? e.reversibility->source_round_trip : 0) + "\n";
+        cell(r, r ? e.reversibility->source_round_trip : 0) + "," +
+        std::to_string(e.flipped_large_triangles) + "\n";
   }
   WriteOutputFile((fs::path(dir) / "comparison.csv").string(), table);
 }
@@ -286,8 +294,11 @@ std::string FormatEvaluation(const MapEvaluation& e) {
   out << line;
   std::snprintf(line, sizeof line, "mean curvature error: %.4f\n", e.mean_curvature_error);
   out << line;
-  std::snprintf(line, sizeof line, "flipped triangles:    %d of %d  (%d degenerate)\n",
-                e.flipped_triangles, e.source_faces, e.degenerate_triangles);
+  std::snprintf(line, sizeof line,
+                "flipped triangles:    %d of %d  (%d large: mapped area >= %g %% of rest; %d "
+                "degenerate)\n",
+                e.flipped_triangles, e.source_faces, e.flipped_large_triangles,
+                100.0 * e.large_flip_fraction, e.degenerate_triangles);
   out << line;
   if (e.reversibility) {
     std::snprintf(line, sizeof line, "reversibility:        |QPX~ - X~| %.4g  |PQX - X| %.4g\n",

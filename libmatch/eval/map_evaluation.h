@@ -31,6 +31,9 @@ struct EvaluationOptions {
   double area_curve_max = 1.0;
   int curve_samples = 101;
   double degenerate_ratio = 1e-12;  // mapped/rest area below which a triangle is degenerate
+  // A flipped triangle is large (a fold, not a flipped sliver) when its mapped area is at least
+  // this fraction of its rest area, both meshes at unit area (OrientationOptions::large_fraction).
+  double large_flip_fraction = 0.01;
   // Partial matching (the source is a part of the target, config unit_area: false): the meshes
   // keep their relative size, so area distortion and curvature compare them in common units
   // (both scaled by the target's area) instead of each at unit area.
@@ -58,6 +61,8 @@ struct MapEvaluation {
 
   int flipped_triangles = 0;
   int degenerate_triangles = 0;
+  int flipped_large_triangles = 0;    // flipped, mapped area ≥ large_flip_fraction × rest area
+  double large_flip_fraction = 0.01;  // the threshold used (EvaluationOptions)
 
   std::optional<Reversibility> reversibility;  // present when Q was given
 };
@@ -85,8 +90,8 @@ std::vector<MapEvaluation> EvaluateMaps(const TriangleMesh& source, const Triang
 // mean_symmetric, method, heat_deviation}, region_error {regions, measured, worst_mean,
 // worst_ratio, worst_sample_vertex, median, worst_decile_mean}, conformal_distortion {mean, median,
 // p90, max, auc, infinite}, area_distortion {…}, mean_curvature_error, flipped_triangles,
-// degenerate_triangles, reversibility {target_round_trip, source_round_trip}, sizes). +∞ is written
-// as null.
+// degenerate_triangles, flipped_large_triangles, large_flip_fraction, reversibility
+// {target_round_trip, source_round_trip}, sizes). +∞ is written as null.
 std::string EvaluationSummaryJson(const MapEvaluation& evaluation);
 
 // Writes into `dir` (created if missing), each file atomically (temporary name, then rename):
@@ -102,8 +107,10 @@ void WriteEvaluation(const MapEvaluation& evaluation, const std::string& dir);
 // Several maps of one pair side by side (e.g. {"initial", …}, {"result", …}): each evaluation goes
 // to dir/<label>/ (WriteEvaluation) and dir/comparison.csv gets one row per label with the
 // headline numbers (label, geodesic mean/median/p90/auc, mean_symmetric, conformal mean/median,
-// area mean/median, mean_curvature_error, flipped_triangles, the two round trips; empty when not
-// measured). Labels must be non-empty and contain no '/', ',' or whitespace.
+// area mean/median, mean_curvature_error, flipped_triangles, the two round trips, then
+// flipped_large_triangles; empty when not measured; the last column is newer than the others,
+// appended so that the earlier columns keep their positions). Labels must be non-empty and contain
+// no '/', ',' or whitespace.
 void WriteEvaluations(const std::vector<std::pair<std::string, MapEvaluation>>& labelled,
                       const std::string& dir);
 

@@ -440,7 +440,7 @@ TEST(BatchCollect, TablesFromSummaries) {
         " \"auc\": 0.5, \"mean_symmetric\": null}, \"conformal_distortion\": {\"mean\": 3, "
         "\"median\": 1},"
         " \"area_distortion\": {\"mean\": 0.5, \"median\": 0.25}, \"mean_curvature_error\": %g,"
-        " \"flipped_triangles\": 4},"
+        " \"flipped_triangles\": 4, \"flipped_large_triangles\": 2},"
         " \"result\": {\"geodesic_error\": {\"mean\": %g, \"median\": 0.05, \"auc\": 0.75},"
         " \"conformal_distortion\": {\"mean\": 1, \"median\": 0.5}, \"area_distortion\": "
         "{\"mean\": 0.25,"
@@ -463,6 +463,9 @@ TEST(BatchCollect, TablesFromSummaries) {
   EXPECT_FALSE(rows[0].initial.geodesic_mean_symmetric.has_value());  // null
   EXPECT_FALSE(rows[0].result.geodesic_mean_symmetric.has_value());   // absent
   EXPECT_EQ(rows[0].initial.flipped_triangles, 4);
+  EXPECT_EQ(rows[0].initial.flipped_large_triangles, 2);
+  // The result block is written as by a version without the large flips: missing, not 0.
+  EXPECT_FALSE(rows[0].result.flipped_large_triangles.has_value());
   EXPECT_EQ(rows[0].model, "bijective");
 
   const std::string csv = CollectedCsv(rows);
@@ -482,14 +485,15 @@ TEST(BatchCollect, TablesFromSummaries) {
     }
     return n;
   };
-  EXPECT_EQ(first.rfind("p1,cls,finished,bijective,,10,12,40,\"converged, "
-                        "really\",2.5,2,0.2,0.1,0.5,,3,1,0.5,0.25,3,4,"
-                        "0.1,0.05,0.75,,1,0.5,0.25,0.125,1.5,0",
-                        0),
-            0u)
-      << first;
-  EXPECT_EQ(columns(header), 31);
-  for (std::string l; std::getline(lines, l);) EXPECT_EQ(columns(l), 31) << l;
+  EXPECT_EQ(first,
+            "p1,cls,finished,bijective,,10,12,40,\"converged, "
+            "really\",2.5,2,0.2,0.1,0.5,,3,1,0.5,0.25,3,4,"
+            "0.1,0.05,0.75,,1,0.5,0.25,0.125,1.5,0,2,");
+  EXPECT_EQ(columns(header), 33);
+  EXPECT_EQ(header.substr(header.size() - 63),
+            ",initial_flipped_large_triangles,result_flipped_large_triangles")
+      << header;
+  for (std::string l; std::getline(lines, l);) EXPECT_EQ(columns(l), 33) << l;
 
   const std::string md = CollectedMarkdown(rows, "title");
   EXPECT_NE(md.find("2 of 5 pairs finished"), std::string::npos) << md;

@@ -395,6 +395,58 @@ TEST(MatchPipeline, ResumeRefusesALogItCannotRead) {
   }
 }
 
+// A log.csv of the version before the large flips (two columns fewer) still resumes: its rows'
+// large flips stay unknown (empty cells), the value of a row that has one is kept, and the rows
+// run after the resume get theirs.
+TEST(MatchPipeline, ResumeReadsALogWithoutTheLargeFlips) {
+  const std::string dir = testing::MakeTempDir("resume_old_log");
+  const UnitPair& pair = Pair();
+  WriteMesh(dir + "/s.off", pair.source.V(), pair.source.F());
+  WriteMesh(dir + "/t.off", pair.target.V(), pair.target.F());
+  MatchConfig c = TestAppConfig(MatchModel::kInjective);
+  c.source = dir + "/s.off";
+  c.target = dir + "/t.off";
+  c.max_iterations = 3;
+  c.checkpoint_interval = 1;
+  c.diagnostics_interval = 1;
+  c.output_directory = dir + "/out";
+  RunOptions killed;
+  killed.progress = nullptr;
+  killed.stop_after = 2;
+  ASSERT_FALSE(RunMatch(c, killed).finished);
+  const std::string log = dir + "/out/log.csv";
+  std::vector<std::vector<std::string>> rows = ReadCsv(log);
+  ASSERT_EQ(rows.size(), 3u);
+  const size_t large = rows[0].size() - 2;
+  ASSERT_EQ(rows[0][large], "flipped_large");
+  ASSERT_FALSE(rows[1][large].empty());
+  rows[0].resize(large);  // header and iteration 1 as the earlier version wrote them
+  rows[1].resize(large);
+  rows[2][large] = "7";  // a value the resumed run can only have read
+  {
+    std::ofstream out(log);
+    for (const std::vector<std::string>& row : rows) {
+      for (size_t k = 0; k < row.size(); ++k) out << (k ? "," : "") << row[k];
+      out << "\n";
+    }
+  }
+  RunOptions resume = killed;
+  resume.stop_after = -1;
+  resume.resume = true;
+  ASSERT_TRUE(RunMatch(c, resume).finished);
+  const std::vector<std::vector<std::string>> after = ReadCsv(log);
+  ASSERT_EQ(after.size(), 4u);
+  EXPECT_EQ(after[0][large], "flipped_large");
+  const size_t flipped = std::find(after[0].begin(), after[0].end(), "flipped") - after[0].begin();
+  EXPECT_FALSE(after[1][flipped].empty());
+  EXPECT_EQ(after[1][large], "");
+  EXPECT_EQ(after[2][large], "7");
+  const SurfaceMap P = ReadSurfaceMap(dir + "/out/map.txt", pair.source.num_vertices(),
+                                      pair.target.num_vertices(), pair.target.num_faces());
+  EXPECT_EQ(after[3][large],
+            std::to_string(CheckOrientation(pair.source, pair.target, P).num_flipped_large));
+}
+
 // iterations.fold_repair_rounds: the written map is the repaired one, with fewer bad triangles
 // than the map it started from and no more flips, and summary.json reports the counts.
 TEST(MatchPipeline, FoldRepairUnfoldsTheWrittenMap) {
@@ -562,12 +614,17 @@ TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {
   ASSERT_EQ(resumed.size(), 8u);
   const std::vector<std::string>& header = straight[0];
   const size_t first = std::find(header.begin(), header.end(), "curvature_error") - header.begin();
-  ASSERT_EQ(header.size(), first + 10)
-      << "diagnostics columns for P and Q, then the fold guard's held-back counts";
+  ASSERT_EQ(header.size(), first + 12) << "diagnostics columns for P and Q, then the fold guard's "
+                                          "held-back counts, then the large flips of P and Q";
   EXPECT_EQ(header[first + 8], "y_held_back");
+  EXPECT_EQ(header[first + 10], "flipped_large");
+  EXPECT_EQ(header[first + 11], "flipped_large_rev");
   for (size_t row = 1; row < straight.size(); ++row) {
     const bool expected = row % 2 == 0 || row == 7;
-    for (size_t k = first; k < first + 8; ++k) {
+    ASSERT_EQ(straight[row].size(), header.size()) << "iteration " << row;
+    ASSERT_EQ(resumed[row].size(), header.size()) << "iteration " << row;
+    for (size_t k = first; k < first + 12; ++k) {
+      if (k == first + 8 || k == first + 9) continue;  // the fold guard's: on every row
       EXPECT_EQ(!straight[row][k].empty(), expected)
           << "iteration " << row << " column " << header[k];
       EXPECT_EQ(straight[row][k], resumed[row][k])
@@ -580,6 +637,21 @@ TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {
   EXPECT_EQ(std::stoi(straight[7][first + 2]), last.degenerate_triangles);
   EXPECT_NEAR(std::stod(straight[7][first + 3]), last.area_distortion_mean,
               1e-8 * last.area_distortion_mean);
+  EXPECT_EQ(std::stoi(straight[7][first + 10]), last.flipped_large_triangles);
+  EXPECT_EQ(last.flipped_large_triangles,
+            CheckOrientation(pair.source, pair.target, a).num_flipped_large);
+  const SurfaceMap q = ReadSurfaceMap(dir + "/straight/map_reverse.txt", pair.target.num_vertices(),
+                                      pair.source.num_vertices(), pair.source.num_faces());
+  EXPECT_EQ(std::stoi(straight[7][first + 11]),
+            CheckOrientation(pair.target, pair.source, q).num_flipped_large);
+  // summary.json's final record and evaluation carry the count too.
+  std::ifstream summary_file(dir + "/straight/summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(summary_file)),
+                            std::istreambuf_iterator<char>());
+  EXPECT_NE(summary.find("\"flipped_large\": " + std::to_string(last.flipped_large_triangles)),
+            std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("\"flipped_large_triangles\": "), std::string::npos) << summary;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
+#include <limits>
 
 #include "libmatch/mesh/generators.h"
 #include "libmatch/util/error.h"
@@ -130,6 +131,130 @@ TEST(Orientation, CollapsedTrianglesAreDegenerateNotFlipped) {
   const OrientationCheck check = CheckOrientation(grid, grid, collapse);
   EXPECT_EQ(check.num_flipped, 0);
   EXPECT_EQ(check.num_degenerate, grid.num_faces());
+  EXPECT_EQ(check.num_flipped_large, 0);
+  OrientationOptions every_flip_large;
+  every_flip_large.large_fraction = 0.0;
+  EXPECT_EQ(CheckOrientation(grid, grid, collapse, every_flip_large).num_flipped_large, 0);
+}
+
+TEST(Orientation, AMirrorKeepsAreasSoEveryFlipIsLarge) {
+  const TriangleMesh grid = MakeGrid(5, 4);
+  const SurfaceMap mirror = SurfaceMap::FromVertexMap(MirrorVertexMap(5, 4), grid.F());
+  const OrientationCheck check = CheckOrientation(grid, grid, mirror);
+  EXPECT_EQ(check.num_flipped_large, grid.num_faces());
+  EXPECT_EQ(check.flipped_large, check.flipped);
+}
+
+// The unit square z = 0 as two faces (normal +z): face 0 below the diagonal y = x, face 1 above.
+TriangleMesh UnitSquare() {
+  Vertices V(4, 3);
+  V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
+  Faces F(2, 3);
+  F << 0, 1, 2, 0, 2, 3;
+  return TriangleMesh(V, F);
+}
+
+// The point (x, y) of UnitSquare() (exact for dyadic x, y).
+SurfacePoint OnSquare(double x, double y) {
+  SurfacePoint p;
+  if (y <= x) {
+    p.face = 0;
+    p.bary = Eigen::Vector3d(1 - x, x - y, y);
+  } else {
+    p.face = 1;
+    p.bary = Eigen::Vector3d(1 - y, x, y - x);
+  }
+  return p;
+}
+
+// Four separate right triangles of rest area 0.5 (legs `scale`·1 before scaling: area 0.5·scale²)
+// mapped into the unit square: face 0 flipped with legs 1/2 (area 1/8), face 1 flipped with legs
+// 1/16 (a sliver, area 1/512), face 2 unflipped with legs 1/2, face 3 collapsed to a point. At unit
+// area (source 2·scale², target 1) the area ratios a_t/â_t are 1/2, 1/128, 1/2 and 0.
+struct FoldAndSliver {
+  TriangleMesh source, target;
+  SurfaceMap P;
+  explicit FoldAndSliver(double scale = 1.0, double fold_leg = 0.5) {
+    Vertices V(12, 3);
+    Faces F(4, 3);
+    for (int t = 0; t < 4; ++t) {
+      V.row(3 * t) << 2.0 * t, 0, 0;
+      V.row(3 * t + 1) << 2.0 * t + 1, 0, 0;
+      V.row(3 * t + 2) << 2.0 * t, 1, 0;
+      F.row(t) << 3 * t, 3 * t + 1, 3 * t + 2;
+    }
+    source = TriangleMesh(scale * V, F);
+    target = UnitSquare();
+    const double s = 1.0 / 16;
+    P = SurfaceMap({// fold: the legs swapped, so the image turns the other way
+                    OnSquare(0, 0), OnSquare(0, fold_leg), OnSquare(fold_leg, 0),
+                    // sliver, flipped the same way
+                    OnSquare(0.5, 0.5), OnSquare(0.5, 0.5 + s), OnSquare(0.5 + s, 0.5),
+                    // unflipped
+                    OnSquare(0, 0), OnSquare(0.5, 0), OnSquare(0, 0.5),
+                    // collapsed
+                    OnSquare(0.25, 0.25), OnSquare(0.25, 0.25), OnSquare(0.25, 0.25)});
+  }
+};
+
+TEST(Orientation, AFoldIsALargeFlipAndAFlippedSliverIsNot) {
+  const FoldAndSliver pair;
+  const OrientationCheck check = CheckOrientation(pair.source, pair.target, pair.P);
+  EXPECT_EQ(check.num_flipped, 2);
+  EXPECT_EQ(check.num_flipped_large, 1);
+  EXPECT_EQ(check.num_degenerate, 1);
+  EXPECT_EQ(check.flipped, Eigen::Vector4i(1, 1, 0, 0));
+  EXPECT_EQ(check.flipped_large, Eigen::Vector4i(1, 0, 0, 0));
+  EXPECT_EQ(check.degenerate, Eigen::Vector4i(0, 0, 0, 1));
+  // The degenerate_ratio overload and default options agree.
+  const OrientationCheck with_options =
+      CheckOrientation(pair.source, pair.target, pair.P, OrientationOptions());
+  EXPECT_EQ(with_options.flipped_large, check.flipped_large);
+  EXPECT_EQ(with_options.num_flipped, check.num_flipped);
+  // 0: every flipped triangle is large; a fraction above the fold's ratio (1/2): none.
+  OrientationOptions options;
+  options.large_fraction = 0.0;
+  EXPECT_EQ(CheckOrientation(pair.source, pair.target, pair.P, options).num_flipped_large, 2);
+  options.large_fraction = 0.75;
+  EXPECT_EQ(CheckOrientation(pair.source, pair.target, pair.P, options).num_flipped_large, 0);
+  // The collapsed triangle stays degenerate, however low the fraction.
+  EXPECT_EQ(CheckOrientation(pair.source, pair.target, pair.P, options).num_degenerate, 1);
+}
+
+TEST(Orientation, TheLargeFlipThresholdIncludesItsBoundary) {
+  // Fold legs 1/8: area 1/128, ratio (1/128) / (0.5 / 2) = 1/32 exactly.
+  const FoldAndSliver pair(1.0, 0.125);
+  OrientationOptions options;
+  options.large_fraction = 1.0 / 32;
+  EXPECT_EQ(CheckOrientation(pair.source, pair.target, pair.P, options).num_flipped_large, 1);
+  options.large_fraction = std::nextafter(1.0 / 32, 1.0);
+  EXPECT_EQ(CheckOrientation(pair.source, pair.target, pair.P, options).num_flipped_large, 0);
+  options.large_fraction = std::nextafter(1.0 / 32, 0.0);
+  EXPECT_EQ(CheckOrientation(pair.source, pair.target, pair.P, options).num_flipped_large, 1);
+}
+
+TEST(Orientation, LargeFlipsAreMeasuredAtUnitAreaOrInCommonUnits) {
+  // Between the sliver's ratios at unit area (1/128 ≈ 0.0078) and in the target's units (1/256).
+  OrientationOptions options;
+  options.large_fraction = 0.005;
+  for (const double scale : {1.0, 3.0, 0.25}) {  // the source's size does not matter at unit area
+    const FoldAndSliver pair(scale);
+    EXPECT_EQ(CheckOrientation(pair.source, pair.target, pair.P, options).num_flipped_large, 2)
+        << scale;
+  }
+  options.common_scale = true;  // source area 2, target 1: the sliver's ratio halves
+  const FoldAndSliver pair;
+  EXPECT_EQ(CheckOrientation(pair.source, pair.target, pair.P, options).num_flipped_large, 1);
+}
+
+TEST(Orientation, ABadLargeFlipFractionIsAnInputError) {
+  const FoldAndSliver pair;
+  for (const double bad :
+       {-0.01, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    OrientationOptions options;
+    options.large_fraction = bad;
+    EXPECT_THROW(CheckOrientation(pair.source, pair.target, pair.P, options), InputError) << bad;
+  }
 }
 
 }  // namespace

@@ -34,7 +34,10 @@ TEST(EvaluateApp, IdentityMapWithVertexGroundTruthAndPictures) {
   EXPECT_NE(r.output.find("worst region (of 5 measured): mean 0.0000 = 1.00 x median"),
             std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("flipped triangles:    0 of 320"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("flipped triangles:    0 of 320  (0 large: mapped area >= 1 % of rest; 0 "
+                          "degenerate)"),
+            std::string::npos)
+      << r.output;
   for (const char* file :
        {"summary.json", "geodesic_error_curve.csv", "region_errors.csv", "texture.obj",
         "texture.mtl", "texture_texture.png", "normals.ply", "panel.png"})
@@ -54,6 +57,11 @@ TEST(EvaluateApp, BadInputExitsTwoWithAMessage) {
   r = RunEvaluate("--source " + dir + "/grid.obj --output " + dir + "/out");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("required"), std::string::npos) << r.output;
+  r = RunEvaluate("--source " + dir + "/grid.obj --target " + dir + "/grid.obj --map " + dir +
+                  "/short.txt --large-flip-fraction -0.5 --output " + dir + "/out");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--large-flip-fraction"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
   r = RunEvaluate("--bogus");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("unknown option --bogus"), std::string::npos) << r.output;

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
+#include "libmatch/eval/distortion.h"
 #include "libmatch/eval/map_evaluation.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/util/error.h"
@@ -54,6 +57,7 @@ TEST(MapDiagnostics, AgreesWithTheFullEvaluationOnADistortedMap) {
     (target.V().rowwise() - source.V().row(v)).rowwise().squaredNorm().minCoeff(&nearest(v));
   const SurfaceMap P = SurfaceMap::FromVertexMap(nearest, target.F());
   const MapEvaluation full = EvaluateMap(source, target, P, nullptr, nullptr, EvaluationOptions());
+  const OrientationCheck orientation = CheckOrientation(source, target, P);
   const MapDiagnosticsEvaluator evaluator(source, target);
   for (int repeat = 0; repeat < 2; ++repeat) {  // the cache gives the same answer every time
     const MapDiagnostics d = evaluator.Evaluate(P);
@@ -61,9 +65,70 @@ TEST(MapDiagnostics, AgreesWithTheFullEvaluationOnADistortedMap) {
     EXPECT_NEAR(d.curvature_error, full.mean_curvature_error, 1e-12 * full.mean_curvature_error);
     EXPECT_EQ(d.flipped_triangles, full.flipped_triangles);
     EXPECT_EQ(d.degenerate_triangles, full.degenerate_triangles);
+    EXPECT_EQ(d.flipped_large_triangles, full.flipped_large_triangles);
+    EXPECT_EQ(d.flipped_large_triangles, orientation.num_flipped_large);
     EXPECT_GT(d.area_distortion_mean, 0.01);
     EXPECT_NEAR(d.area_distortion_mean, full.area.mean, 1e-12 * full.area.mean);
   }
+}
+
+// Source vertex v ↦ near the target vertex nearest to positions.row(v): moved into one of that
+// vertex's faces by pseudo-random barycentric weights up to 0.25 on the other two corners. The
+// triangles a vertex map would collapse become small and of either orientation, so the map has
+// flipped slivers as well as large flips.
+SurfaceMap JitteredNearestVertexMap(const Vertices& positions, const TriangleMesh& target) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> weight(0.0, 0.25);
+  std::vector<SurfacePoint> points(positions.rows());
+  for (int v = 0; v < positions.rows(); ++v) {
+    int nearest = 0;
+    (target.V().rowwise() - positions.row(v)).rowwise().squaredNorm().minCoeff(&nearest);
+    int face = 0, corner = 0;
+    for (int f = 0; f < target.num_faces(); ++f)
+      for (int k = 0; k < 3; ++k)
+        if (target.F()(f, k) == nearest) face = f, corner = k;
+    const double u = weight(rng), w = weight(rng);
+    points[v].face = face;
+    points[v].bary(corner) = 1.0 - u - w;
+    points[v].bary((corner + 1) % 3) = u;
+    points[v].bary((corner + 2) % 3) = w;
+  }
+  return SurfaceMap(points);
+}
+
+TEST(MapDiagnostics, CountsTheLargeFlipsAsCheckOrientationAndEvaluateMap) {
+  const TriangleMesh source = MakeIcosphere(3, 1.3);
+  const TriangleMesh target = MakeTorus(24, 12);
+  const SurfaceMap P = JitteredNearestVertexMap(source.V(), target);
+  const OrientationCheck orientation = CheckOrientation(source, target, P);
+  // Both kinds of flip occur, so the split is tested, not only the sum.
+  ASSERT_GT(orientation.num_flipped_large, 0);
+  ASSERT_LT(orientation.num_flipped_large, orientation.num_flipped);
+  const MapDiagnostics d = ComputeMapDiagnostics(source, target, P);
+  EXPECT_EQ(d.flipped_triangles, orientation.num_flipped);
+  EXPECT_EQ(d.flipped_large_triangles, orientation.num_flipped_large);
+  const MapEvaluation full = EvaluateMap(source, target, P, nullptr, nullptr);
+  EXPECT_EQ(full.flipped_large_triangles, orientation.num_flipped_large);
+}
+
+TEST(MapDiagnostics, CommonScaleCountsLargeFlipsInTheTargetsUnits) {
+  // The sphere at 4× the torus's area: in common units every mapped triangle is 4× smaller
+  // relative to its rest area than at unit area, so fewer flips are large, as in EvaluateMap's
+  // partial mode.
+  const TriangleMesh target = MakeTorus(24, 12);
+  const TriangleMesh unit = MakeIcosphere(3, 1.3);
+  const TriangleMesh source =
+      unit.WithVertices(unit.V() * std::sqrt(4.0 * target.total_area() / unit.total_area()));
+  const SurfaceMap P = JitteredNearestVertexMap(unit.V(), target);
+  EvaluationOptions partial;
+  partial.partial = true;
+  const MapEvaluation full = EvaluateMap(source, target, P, nullptr, nullptr, partial);
+  const MapDiagnostics common = ComputeMapDiagnostics(source, target, P, true);
+  const MapDiagnostics each = ComputeMapDiagnostics(source, target, P, false);
+  EXPECT_EQ(common.flipped_large_triangles, full.flipped_large_triangles);
+  EXPECT_EQ(common.flipped_triangles, each.flipped_triangles);
+  EXPECT_LT(common.flipped_large_triangles, each.flipped_large_triangles);
+  EXPECT_GT(common.flipped_large_triangles, 0);
 }
 
 TEST(MapDiagnostics, ARowCountMismatchIsRefused) {

@@ -184,7 +184,8 @@ TEST(WriteEvaluation, WritesSummaryAndCurvesWithoutTemporaries) {
   for (const char* key :
        {"\"geodesic_error\"", "\"mean\"", "\"median\"", "\"p90\"", "\"auc\"",
         "\"conformal_distortion\"", "\"area_distortion\"", "\"mean_curvature_error\"",
-        "\"flipped_triangles\"", "\"reversibility\"", "\"region_error\"", "\"worst_ratio\""})
+        "\"flipped_triangles\"", "\"flipped_large_triangles\": 0", "\"large_flip_fraction\": 0.01",
+        "\"reversibility\"", "\"region_error\"", "\"worst_ratio\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
   EXPECT_EQ(summary.find("nan"), std::string::npos);
   const std::string curve = ReadText(dir + "/geodesic_error_curve.csv");
@@ -215,8 +216,12 @@ TEST(WriteEvaluations, OneDirectoryPerLabelAndAComparisonTable) {
   const std::string table = ReadText(dir + "/comparison.csv");
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3);
   EXPECT_NE(table.find("\nresult,0,0,0,1,"), std::string::npos) << table;
-  EXPECT_NE(table.find(",24,,\n"), std::string::npos)
-      << "mirror flips all 24 triangles, no reversibility: " << table;
+  EXPECT_NE(table.find(",24,,,24\n"), std::string::npos)
+      << "mirror flips all 24 triangles, all large, no reversibility: " << table;
+  EXPECT_EQ(table.rfind("label,", 0), 0u);
+  EXPECT_NE(table.find(",target_round_trip,source_round_trip,flipped_large_triangles\n"),
+            std::string::npos)
+      << table;
   EXPECT_THROW(
       WriteEvaluations({{"a/b", EvaluateMap(grid, grid, identity, nullptr, nullptr)}}, dir),
       InputError);

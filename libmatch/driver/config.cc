@@ -520,7 +520,8 @@ const std::vector<Field>& Fields() {
                "outer iterations between checkpoints, 0 = never"),
       IntField("output.diagnostics_interval", LIBMATCH_FIELD(diagnostics_interval), 0, kIntMax,
                "outer iterations between map diagnostics in log.csv (curvature error, flipped "
-               "triangles, area distortion of P and Q; also after the last iteration), 0 = never"),
+               "triangles and the large ones among them, area distortion of P and Q; also after "
+               "the last iteration), 0 = never"),
       BoolField(
           "output.panel", LIBMATCH_FIELD(write_panel),
           "write the pictures: panel.png (target | initial | result), the source textured "

@@ -475,6 +475,11 @@ const std::vector<Field>& Fields() {
                 "shorten each deformation step at the vertices of triangles it would fold or "
                 "shrink below energy.fold_margin (triangles on or next to a fold are left to the "
                 "fold penalty)"),
+      BoolField("iterations.projection_guard", LIBMATCH_FIELD(projection_guard),
+                "after each projection step (P, Q, the final read-out) reset the rows of the "
+                "corners of mapped triangles that got worse (ok < degenerate < flipped; against "
+                "the majority for a mirrored map) to the previous map, until none is worse: the "
+                "flipped count never rises"),
       EnumField("solver.path", LIBMATCH_FIELD(solver.path), SolverPathChoices(),
                 "Levenberg-Marquardt or the paper's quasi-Newton L-BFGS"),
       IntField("solver.lbfgs_max_iterations", LIBMATCH_FIELD(solver.max_iterations), 1, kIntMax,

@@ -99,6 +99,7 @@ void AddRecord(JsonWriter& j, const IterationRecord& r, int level = -1) {
   j.Field("y_solver_iterations", r.y_solver_iterations)
       .Field("ytilde_solver_iterations", r.ytilde_solver_iterations);
   j.Field("y_held_back", r.y_held_back).Field("ytilde_held_back", r.ytilde_held_back);
+  j.Field("p_held_back", r.p_held_back).Field("q_held_back", r.q_held_back);
   j.Field("rejected", r.rejected);
   if (!r.message.empty()) j.Field("message", r.message);
   for (const auto& [key, d] : {std::pair{"diagnostics", &r.diagnostics},
@@ -161,7 +162,7 @@ void WriteLogs(const std::string& dir, const RunLog& run_log) {
            "edges_rev,"
            "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_"
            "iterations,rejected,level,"
-        << kDiagnosticsColumns << ",y_held_back,ytilde_held_back\n";
+        << kDiagnosticsColumns << ",y_held_back,ytilde_held_back,p_held_back,q_held_back\n";
     char buf[1024];
     for (size_t i = 0; i < log.size(); ++i) {
       const IterationRecord& r = log[i];
@@ -177,7 +178,7 @@ void WriteLogs(const std::string& dir, const RunLog& run_log) {
           r.rejected ? 1 : 0, run_log.levels[i]);
       out << buf << DiagnosticsCells(r.diagnostics) << ","
           << DiagnosticsCells(r.diagnostics_reverse) << "," << r.y_held_back << ","
-          << r.ytilde_held_back << "\n";
+          << r.ytilde_held_back << "," << r.p_held_back << "," << r.q_held_back << "\n";
     }
   });
   JsonWriter j;
@@ -225,6 +226,10 @@ RunLog ReadLogCsv(const std::string& path) {
       if (cells.size() > 34) {  // the fold guard's counts
         r.y_held_back = std::stoi(cells[33]);
         r.ytilde_held_back = std::stoi(cells[34]);
+      }
+      if (cells.size() > 36) {  // the projection guard's
+        r.p_held_back = std::stoi(cells[35]);
+        r.q_held_back = std::stoi(cells[36]);
       }
     } catch (const std::logic_error&) {  // std::stod / std::stoi on a cell that is not a number
       throw bad_row(number);
@@ -528,6 +533,7 @@ MatcherOptions ToMatcherOptions(const MatchConfig& config) {
   options.landmark_weight = config.landmark_weight;
   options.reorder_meshes = config.reorder_meshes;
   options.fold_guard = config.fold_guard;
+  options.projection_guard = config.projection_guard;
   return options;
 }
 

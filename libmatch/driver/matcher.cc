@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "libmatch/driver/fold_guard.h"
+#include "libmatch/driver/projection_guard.h"
 #include "libmatch/energy/deformation_solver.h"
 #include "libmatch/eval/curvature.h"
 #include "libmatch/projection/projector.h"
@@ -198,28 +199,47 @@ bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, 
   return report.success && std::isfinite(report.final.total);
 }
 
-int Matcher::ProjectP(double beta, double gamma) {
+// The projection guard after a P- or Q-step (projection_guard.h): *map is reset where it got worse
+// than `before`. Returns the rows reset; *changed becomes the rows whose face differs from before.
+static int GuardStep(const TriangleMesh& from, const TriangleMesh& onto, const SurfaceMap& before,
+                     SurfaceMap* map, int* changed) {
+  const int reverted = GuardProjection(from, onto, before, map).vertices_reverted;
+  if (reverted > 0) {
+    *changed = 0;
+    for (int i = 0; i < map->size(); ++i) *changed += (*map)[i].face != before[i].face;
+  }
+  return reverted;
+}
+
+int Matcher::ProjectP(double beta, double gamma, int* held_back) {
   ProjectionStats stats;
   if (bijective()) onto_target_->SetSecondary(state_.Ytilde);
+  const SurfaceMap before = options_.projection_guard ? state_.P : SurfaceMap();
   state_.P =
       onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr,
                             bijective() ? beta : 1.0, gamma, &state_.P, options_.threads, &stats);
+  if (options_.projection_guard)
+    *held_back = GuardStep(source_, target_, before, &state_.P, &stats.rows_changed_face);
   return stats.rows_changed_face;
 }
 
-int Matcher::ProjectQ(double beta, double gamma) {
+int Matcher::ProjectQ(double beta, double gamma, int* held_back) {
   ProjectionStats stats;
   onto_source_->SetSecondary(state_.Y);
+  const SurfaceMap before = options_.projection_guard ? state_.Q : SurfaceMap();
   state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), beta, gamma, &state_.Q,
                                    options_.threads, &stats);
+  if (options_.projection_guard)
+    *held_back = GuardStep(target_, source_, before, &state_.Q, &stats.rows_changed_face);
   return stats.rows_changed_face;
 }
 
 void Matcher::ProjectFinal() {
   const int k = std::max(0, state_.iteration - 1);  // the weights of the last iteration
   const IterationRecord w = Weights(k);
-  ProjectP(w.beta, w.gamma);
-  if (bijective()) ProjectQ(w.beta, w.gamma);
+  int held_back = 0;
+  ProjectP(w.beta, w.gamma, &held_back);
+  if (bijective()) ProjectQ(w.beta, w.gamma, &held_back);
   Publish();
 }
 
@@ -231,7 +251,7 @@ IterationRecord Matcher::Iterate() {
 
   // P-step: exact projection of (√β y_i, √γ x_i) onto the target embedded with (√β X̃, √γ Ỹ).
   auto t = std::chrono::steady_clock::now();
-  rec.p_changed = ProjectP(rec.beta, rec.gamma);
+  rec.p_changed = ProjectP(rec.beta, rec.gamma, &rec.p_held_back);
   rec.seconds_p = Seconds(t);
 
   // Y-step.
@@ -242,7 +262,7 @@ IterationRecord Matcher::Iterate() {
   if (bijective()) {
     // Q-step, then Ỹ-step: the mirror images.
     t = std::chrono::steady_clock::now();
-    rec.q_changed = ProjectQ(rec.beta, rec.gamma);
+    rec.q_changed = ProjectQ(rec.beta, rec.gamma, &rec.q_held_back);
     rec.seconds_q = Seconds(t);
     all_steps_ok &= SolveInto(*backward_, BackwardStep(rec), &state_.Ytilde,
                               &state_.radius_backward, &rec.ytilde_solver_iterations,

@@ -84,6 +84,10 @@ struct MatcherOptions {
   // Fold guard (driver/fold_guard.h): shorten each deformation step locally where it would fold a
   // triangle or shrink it below elastic.fold_margin (away from existing folds).
   bool fold_guard = false;
+  // Projection guard (driver/projection_guard.h): after each P- and Q-step and in ProjectFinal,
+  // reset the rows of the corners of mapped triangles whose orientation state got worse (ok <
+  // degenerate < flipped) to the previous map, so the flipped count never rises across a step.
+  bool projection_guard = false;
 };
 
 // Everything that determines the rest of a run: saving and restoring it resumes exactly.
@@ -109,9 +113,10 @@ struct IterationRecord {
   StepEnergies backward;  // Ỹ-step terms: W_def(X̃,Ỹ), β‖QX−Ỹ‖², γ‖PỸ−X‖² (bijective)
   double total = 0;  // E_inj or E_bij after the iteration
   double seconds_p = 0, seconds_y = 0, seconds_q = 0, seconds_ytilde = 0;
-  int p_changed = 0, q_changed = 0;  // rows whose face changed in the projection
+  int p_changed = 0, q_changed = 0;  // rows whose face changed in the projection (guarded)
   int y_solver_iterations = 0, ytilde_solver_iterations = 0;
   int y_held_back = 0, ytilde_held_back = 0;  // vertices whose step the fold guard shortened
+  int p_held_back = 0, q_held_back = 0;  // rows of P, Q the projection guard reset
   bool rejected = false;  // a deformation step failed; its previous value was kept
   std::string message;    // the failure message when rejected
   // Curvature error, flips and area distortion of P (and Q) after this iteration: every
@@ -162,8 +167,9 @@ class Matcher {
   DeformationStep ForwardStep(const IterationRecord& weights) const;
   DeformationStep BackwardStep(const IterationRecord& weights) const;
   void EvaluateInto(IterationRecord* rec) const;  // rec->forward/backward/total at the state
-  int ProjectP(double beta, double gamma);        // P-step; returns the rows whose face changed
-  int ProjectQ(double beta, double gamma);        // Q-step (bijective model)
+  // P-step; returns the rows whose face changed, *held_back the rows the projection guard reset.
+  int ProjectP(double beta, double gamma, int* held_back);
+  int ProjectQ(double beta, double gamma, int* held_back);  // Q-step (bijective model)
   bool SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y,
                  double* radius, int* iterations, int* held_back, double* seconds,
                  std::string* message);

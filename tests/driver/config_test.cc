@@ -179,6 +179,15 @@ TEST(Config, OverridesApplyAndAreChecked) {
   EXPECT_TRUE(c.reorder_meshes);
   const MatchConfig as_given = LoadMatchConfig(path, {"solver.reorder_meshes=false"});
   EXPECT_FALSE(as_given.reorder_meshes);
+  EXPECT_FALSE(c.projection_guard);  // off by default, like the fold guard
+  EXPECT_FALSE(c.fold_guard);
+  const MatchConfig guarded = LoadMatchConfig(path, {"iterations.projection_guard=true"});
+  EXPECT_TRUE(guarded.projection_guard);
+  EXPECT_FALSE(guarded.fold_guard);
+  EXPECT_NE(ErrorOf([&] {
+              LoadMatchConfig(path, {"iterations.projection_guard=maybe"});
+            }).find("iterations.projection_guard"),
+            std::string::npos);
   EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"energy.etta=1"}); }).find("energy.etta"),
             std::string::npos);
   EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"noequals"}); }).find("key.path=value"),

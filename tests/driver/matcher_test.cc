@@ -562,9 +562,14 @@ TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {
   ASSERT_EQ(resumed.size(), 8u);
   const std::vector<std::string>& header = straight[0];
   const size_t first = std::find(header.begin(), header.end(), "curvature_error") - header.begin();
-  ASSERT_EQ(header.size(), first + 10)
-      << "diagnostics columns for P and Q, then the fold guard's held-back counts";
+  ASSERT_EQ(header.size(), first + 12)
+      << "diagnostics columns for P and Q, then the fold guard's and the projection guard's "
+         "held-back counts";
   EXPECT_EQ(header[first + 8], "y_held_back");
+  EXPECT_EQ(header[first + 10], "p_held_back");
+  EXPECT_EQ(header[first + 11], "q_held_back");
+  for (size_t row = 1; row < straight.size(); ++row)
+    EXPECT_EQ(straight[row].size(), header.size()) << "iteration " << row;
   for (size_t row = 1; row < straight.size(); ++row) {
     const bool expected = row % 2 == 0 || row == 7;
     for (size_t k = first; k < first + 8; ++k) {

@@ -1,0 +1,41 @@
+// Projection guard — beyond the paper. The P- and Q-steps project every deformed vertex onto the
+// other mesh independently (projection/projector.h), so nothing keeps the mapped triangles
+// oriented: a step can flip a mapped triangle, in particular a sliver (from HOT initial maps 7–12 %
+// of the mapped triangles are below 1 % of their rest area), even where the deformed mesh Y is
+// unfolded. The guard compares each source triangle's orientation state under the new map with its
+// state under the old one, ordered ok < degenerate < flipped (eval/distortion.h CheckOrientation:
+// degenerate below degenerate_ratio × the rest area, flipped against the other mesh's normal where
+// the triangle is mapped). The corner rows of every triangle whose state got worse are reset to
+// the old map; a reset vertex can make a neighbouring triangle (with corners old and new) worse,
+// so the rounds repeat, re-checking only the triangles around newly reset vertices, until no
+// triangle is worse. The reset set only grows and a triangle with all corners reset has its old
+// state, so the rounds end; afterwards no triangle is worse than before: the flipped count does
+// not rise and no ok triangle becomes degenerate.
+//
+// A mirrored map (most mapped triangles flipped, e.g. SHREC'07 plier 201 -> 203 from spectral maps)
+// is not folded; as for the fold penalty's reference (fold_guard.h FoldReferenceNormals), the
+// order is then taken against the majority: flipped < degenerate < ok. Mirrored or not is decided
+// on the old map, and the guard keeps that decision stable: the minority cannot grow.
+#pragma once
+
+#include "libmatch/mesh/surface_map.h"
+#include "libmatch/mesh/triangle_mesh.h"
+
+namespace libmatch {
+
+struct ProjectionGuardReport {
+  int triangles_worse = 0;    // triangles the unguarded new map made worse
+  int vertices_reverted = 0;  // rows of the new map reset to the old one
+  int rounds = 0;             // rounds that found a worse triangle
+  bool mirrored = false;      // the old map was mirrored: the order was taken against it
+};
+
+// source: the mesh the maps run from (#V vertices, #F faces); target: the mesh they run onto;
+// before: the map before the projection step, after: the map it produced (each #V rows on target
+// faces), guarded in place. With no triangle worse, *after is left bit-for-bit unchanged.
+// degenerate_ratio: CheckOrientation's.
+ProjectionGuardReport GuardProjection(const TriangleMesh& source, const TriangleMesh& target,
+                                      const SurfaceMap& before, SurfaceMap* after,
+                                      double degenerate_ratio = 1e-12);
+
+}  // namespace libmatch

@@ -93,9 +93,9 @@ struct MatchConfig {
   bool final_projection = false;
   // Rounds of the local fold repair of the finished maps (driver/fold_repair.h); 0 = off.
   int fold_repair_rounds = 0;
-  bool fold_guard = false;   // MatcherOptions::fold_guard (driver/fold_guard.h)
+  bool fold_guard = false;        // MatcherOptions::fold_guard (driver/fold_guard.h)
   bool projection_guard = false;  // MatcherOptions::projection_guard (driver/projection_guard.h)
-  int max_failed_steps = 5;  // consecutive rejected steps before the run is declared failed
+  int max_failed_steps = 5;       // consecutive rejected steps before the run is declared failed
   StepSolverOptions solver;
   // LM settings from outer iteration solver_final_stage.from on (-1: never).
   SolverStage solver_final_stage;

@@ -116,7 +116,7 @@ struct IterationRecord {
   int p_changed = 0, q_changed = 0;  // rows whose face changed in the projection (guarded)
   int y_solver_iterations = 0, ytilde_solver_iterations = 0;
   int y_held_back = 0, ytilde_held_back = 0;  // vertices whose step the fold guard shortened
-  int p_held_back = 0, q_held_back = 0;  // rows of P, Q the projection guard reset
+  int p_held_back = 0, q_held_back = 0;       // rows of P, Q the projection guard reset
   bool rejected = false;  // a deformation step failed; its previous value was kept
   std::string message;    // the failure message when rejected
   // Curvature error, flips and area distortion of P (and Q) after this iteration: every

@@ -82,8 +82,7 @@ class TriangleOrientation {
     } else {
       for (int k = 0; k < 3; ++k) {
         const SurfacePoint& p = map[F(f, k)];
-        for (int j = 0; j < 3; ++j)
-          n += p.bary(j) * vertex_normals_.row(TF(p.face, j)).transpose();
+        for (int j = 0; j < 3; ++j) n += p.bary(j) * vertex_normals_.row(TF(p.face, j)).transpose();
       }
     }
     const double length = n.norm();

@@ -293,6 +293,80 @@ TEST(Matcher, FoldGuardHoldsEveryYStepToItsRule) {
   for (size_t k = 0; k < guarded.size(); ++k) EXPECT_EQ(guarded[k], 0) << "iteration " << k + 1;
 }
 
+// Flipped mapped triangles of P and Q, from the initial maps (entry 0) through every iteration
+// (the matcher's diagnostics, every iteration) to the final read-out (last entry), and the rows
+// the projection guard reset.
+struct FlipHistory {
+  std::vector<int> p, q;
+  int held_back = 0;
+};
+
+FlipHistory FlipsPerIteration(bool projection_guard, double amplitude) {
+  const UnitPair& pair = Pair();
+  MatcherOptions c = TestConfig(MatchModel::kBijective);
+  c.projection_guard = projection_guard;
+  c.max_iterations = 8;
+  c.diagnostics_interval = 1;
+  Matcher matcher(pair.source, pair.target, c);
+  const SurfaceMap P0 = SmoothlyPerturbed(pair.gt, pair.target, amplitude);
+  const SurfaceMap Q0 = SmoothlyPerturbed(pair.gt_reverse, pair.source, amplitude);
+  matcher.Initialize(P0, Q0);
+  FlipHistory h;
+  h.p.push_back(CheckOrientation(pair.source, pair.target, P0).num_flipped);
+  h.q.push_back(CheckOrientation(pair.target, pair.source, Q0).num_flipped);
+  while (!matcher.Done()) {
+    const IterationRecord rec = matcher.Iterate();
+    h.held_back += rec.p_held_back + rec.q_held_back;
+    EXPECT_TRUE(rec.diagnostics && rec.diagnostics_reverse);
+    h.p.push_back(rec.diagnostics->flipped_triangles);
+    h.q.push_back(rec.diagnostics_reverse->flipped_triangles);
+  }
+  matcher.ProjectFinal();
+  h.p.push_back(CheckOrientation(pair.source, pair.target, matcher.state().P).num_flipped);
+  h.q.push_back(CheckOrientation(pair.target, pair.source, matcher.state().Q).num_flipped);
+  return h;
+}
+
+std::string Joined(const std::vector<int>& v) {
+  std::string s;
+  for (int x : v) s += (s.empty() ? "" : " ") + std::to_string(x);
+  return s;
+}
+
+// iterations.projection_guard: the flipped count of P and of Q never rises across a projection
+// step (nor the final read-out), so the final maps flip no more than the initial ones. Without it
+// the same runs flip more in some steps: from the ground truth (P 4 flipped, Q 1) Q ends with 2,
+// from a rough start (a smooth but large perturbation) P rises 132 -> 186 in iteration 2.
+TEST(Matcher, ProjectionGuardNeverRaisesTheFlippedCount) {
+  int rises_unguarded = 0;
+  for (double amplitude : {0.0, 0.2}) {
+    const FlipHistory unguarded = FlipsPerIteration(false, amplitude);
+    const FlipHistory guarded = FlipsPerIteration(true, amplitude);
+    std::printf("start %.1f, flipped P per step: unguarded %s, guarded %s\n", amplitude,
+                Joined(unguarded.p).c_str(), Joined(guarded.p).c_str());
+    std::printf("start %.1f, flipped Q per step: unguarded %s, guarded %s (%d rows reset)\n",
+                amplitude, Joined(unguarded.q).c_str(), Joined(guarded.q).c_str(),
+                guarded.held_back);
+    EXPECT_EQ(unguarded.held_back, 0);
+    EXPECT_GT(guarded.held_back, 0);
+    for (size_t k = 1; k < unguarded.p.size(); ++k)
+      rises_unguarded +=
+          (unguarded.p[k] > unguarded.p[k - 1]) + (unguarded.q[k] > unguarded.q[k - 1]);
+    for (size_t k = 1; k < guarded.p.size(); ++k) {
+      EXPECT_LE(guarded.p[k], guarded.p[k - 1]) << "start " << amplitude << ", P, step " << k;
+      EXPECT_LE(guarded.q[k], guarded.q[k - 1]) << "start " << amplitude << ", Q, step " << k;
+    }
+  }
+  EXPECT_GT(rises_unguarded, 0) << "the cases flip more in some step without the guard";
+}
+
+TEST(MatchPipeline, ProjectionGuardReachesTheMatcher) {
+  MatchConfig c = TestAppConfig(MatchModel::kBijective);
+  EXPECT_FALSE(ToMatcherOptions(c).projection_guard);
+  c.projection_guard = true;  // iterations.projection_guard: true
+  EXPECT_TRUE(ToMatcherOptions(c).projection_guard);
+}
+
 // The same point of `mesh`: the same face, or (a point on an edge or at a corner, which the
 // matcher's renumbered copy of the mesh may attribute to a neighbouring face) the same position.
 void ExpectSamePoint(const SurfacePoint& a, const SurfacePoint& b, const TriangleMesh& mesh,

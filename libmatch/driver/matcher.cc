@@ -62,7 +62,15 @@ void Matcher::Initialize(const SurfaceMap& P, const SurfaceMap& Q) {
     state_.Q = MapToReordered(Q, target_order_, source_order_);
     state_.Ytilde = state_.Q.Apply(source_.V(), source_.F());
   }
+  SetFlipAllowances();
   Publish();
+}
+
+void Matcher::SetFlipAllowances() {
+  if (!options_.projection_guard) return;
+  allowed_flipped_p_ = InitialFlipAllowance(source_, target_, state_.P);
+  if (bijective()) allowed_flipped_q_ = InitialFlipAllowance(target_, source_, state_.Q);
+  allowances_set_ = true;
 }
 
 void Matcher::Restore(const MatchState& state) {
@@ -77,6 +85,9 @@ void Matcher::Restore(const MatchState& state) {
     state_.Ytilde = target_order_.RowsToReordered(state.Ytilde);
     state_.Q = MapToReordered(state.Q, target_order_, source_order_);
   }
+  // After Initialize (a resumed run) the initial maps' allowances stay; otherwise (a multiscale
+  // level after the first) the map the level starts from gives them.
+  if (!allowances_set_) SetFlipAllowances();
   Publish();
 }
 
@@ -200,10 +211,13 @@ bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, 
 }
 
 // The projection guard after a P- or Q-step (projection_guard.h): *map is reset where it got worse
-// than `before`. Returns the rows reset; *changed becomes the rows whose face differs from before.
+// than `before`, unless it flips at most allowed_flipped triangles. Returns the rows reset;
+// *changed becomes the rows whose face differs from before.
 static int GuardStep(const TriangleMesh& from, const TriangleMesh& onto, const SurfaceMap& before,
-                     SurfaceMap* map, int* changed) {
-  const int reverted = GuardProjection(from, onto, before, map).vertices_reverted;
+                     int allowed_flipped, SurfaceMap* map, int* changed) {
+  ProjectionGuardOptions options;
+  options.allowed_flipped = allowed_flipped;
+  const int reverted = GuardProjection(from, onto, before, map, options).vertices_reverted;
   if (reverted > 0) {
     *changed = 0;
     for (int i = 0; i < map->size(); ++i) *changed += (*map)[i].face != before[i].face;
@@ -219,7 +233,8 @@ int Matcher::ProjectP(double beta, double gamma, int* held_back) {
       onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr,
                             bijective() ? beta : 1.0, gamma, &state_.P, options_.threads, &stats);
   if (options_.projection_guard)
-    *held_back = GuardStep(source_, target_, before, &state_.P, &stats.rows_changed_face);
+    *held_back = GuardStep(source_, target_, before, allowed_flipped_p_, &state_.P,
+                           &stats.rows_changed_face);
   return stats.rows_changed_face;
 }
 
@@ -230,7 +245,8 @@ int Matcher::ProjectQ(double beta, double gamma, int* held_back) {
   state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), beta, gamma, &state_.Q,
                                    options_.threads, &stats);
   if (options_.projection_guard)
-    *held_back = GuardStep(target_, source_, before, &state_.Q, &stats.rows_changed_face);
+    *held_back = GuardStep(target_, source_, before, allowed_flipped_q_, &state_.Q,
+                           &stats.rows_changed_face);
   return stats.rows_changed_face;
 }
 

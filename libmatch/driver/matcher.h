@@ -85,8 +85,9 @@ struct MatcherOptions {
   // triangle or shrink it below elastic.fold_margin (away from existing folds).
   bool fold_guard = false;
   // Projection guard (driver/projection_guard.h): after each P- and Q-step and in ProjectFinal,
-  // reset the rows of the corners of mapped triangles whose orientation state got worse (ok <
-  // degenerate < flipped) to the previous map, so the flipped count never rises across a step.
+  // when the new map flips more triangles than the initial map (Initialize's; Restore's without
+  // it), reset the rows of the corners of mapped triangles whose orientation state got worse (ok
+  // < degenerate < flipped) to the previous map: P and Q never flip more than the initial maps.
   bool projection_guard = false;
 };
 
@@ -173,7 +174,8 @@ class Matcher {
   bool SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y,
                  double* radius, int* iterations, int* held_back, double* seconds,
                  std::string* message);
-  void Publish();  // published_ ← state_ in the callers' numbering
+  void Publish();            // published_ ← state_ in the callers' numbering
+  void SetFlipAllowances();  // the projection guard's, from state_.P and state_.Q
 
   // From here on, vertex and face ids are those of source_ and target_: the renumbered meshes
   // (options.reorder_meshes) or the callers' own.
@@ -192,6 +194,10 @@ class Matcher {
   MatchState state_;                            // numbered as source_, target_
   MatchState published_;                        // state_ numbered as the callers' meshes
   std::function<void(StepReport*)> step_observer_;
+  // The projection guard's allowances: the flipped counts of the maps the run started from (-1:
+  // none, a mirrored map).
+  int allowed_flipped_p_ = -1, allowed_flipped_q_ = -1;
+  bool allowances_set_ = false;
 };
 
 }  // namespace libmatch

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "libmatch/eval/curvature.h"
+#include "libmatch/eval/distortion.h"
 #include "libmatch/eval/ground_truth.h"
 
 namespace libmatch {
@@ -105,11 +106,11 @@ int Rank(State s, bool mirrored) { return mirrored ? 2 - s : s; }
 
 ProjectionGuardReport GuardProjection(const TriangleMesh& source, const TriangleMesh& target,
                                       const SurfaceMap& before, SurfaceMap* after,
-                                      double degenerate_ratio) {
+                                      const ProjectionGuardOptions& options) {
   ProjectionGuardReport report;
   const Faces& F = source.F();
   const int num_faces = source.num_faces();
-  const TriangleOrientation orientation(source, target, degenerate_ratio);
+  const TriangleOrientation orientation(source, target, options.degenerate_ratio);
   const Vertices images_before = before.Apply(target.V(), target.F());
   Vertices images = after->Apply(target.V(), target.F());
   std::vector<State> old_state(num_faces);
@@ -120,12 +121,13 @@ ProjectionGuardReport GuardProjection(const TriangleMesh& source, const Triangle
   }
   report.mirrored = 2 * flipped > num_faces;  // FoldReferenceNormals' rule
   std::vector<int> worse;
-  for (int f = 0; f < num_faces; ++f)
-    if (Rank(orientation.Of(f, *after, images), report.mirrored) >
-        Rank(old_state[f], report.mirrored))
-      worse.push_back(f);
+  for (int f = 0; f < num_faces; ++f) {
+    const int rank = Rank(orientation.Of(f, *after, images), report.mirrored);
+    report.flipped += rank == 2;
+    if (rank > Rank(old_state[f], report.mirrored)) worse.push_back(f);
+  }
   report.triangles_worse = static_cast<int>(worse.size());
-  if (worse.empty()) return report;
+  if (worse.empty() || report.flipped <= options.allowed_flipped) return report;
 
   // The source faces around each source vertex (offsets, ids).
   std::vector<int> first(source.num_vertices() + 1, 0);
@@ -169,6 +171,12 @@ ProjectionGuardReport GuardProjection(const TriangleMesh& source, const Triangle
       }
   }
   return report;
+}
+
+int InitialFlipAllowance(const TriangleMesh& source, const TriangleMesh& target,
+                         const SurfaceMap& initial, double degenerate_ratio) {
+  const int flipped = CheckOrientation(source, target, initial, degenerate_ratio).num_flipped;
+  return 2 * flipped > source.num_faces() ? -1 : flipped;
 }
 
 }  // namespace libmatch

@@ -12,10 +12,18 @@
 // state, so the rounds end; afterwards no triangle is worse than before: the flipped count does
 // not rise and no ok triangle becomes degenerate.
 //
+// An allowance (options.allowed_flipped, the matcher's: the initial map's flipped count) lets a
+// step through unchanged while its flipped count stays within it: the target is a final map that
+// flips no more than the initial one, and holding every step to the previous map's states pins the
+// map where it must pass through a few folds to move on (SHREC'07 glasses from HOT maps: Σ
+// curvature error 0.850× the initial maps' held per step, 0.835× with the allowance, 0.826×
+// unguarded; BENCHMARKS.md / results_pguard.md).
+//
 // A mirrored map (most mapped triangles flipped, e.g. SHREC'07 plier 201 -> 203 from spectral maps)
 // is not folded; as for the fold penalty's reference (fold_guard.h FoldReferenceNormals), the
-// order is then taken against the majority: flipped < degenerate < ok. Mirrored or not is decided
-// on the old map, and the guard keeps that decision stable: the minority cannot grow.
+// order is then taken against the majority: flipped < degenerate < ok, and "flipped" above (and
+// in the allowance) means facing against the majority. Mirrored or not is decided on the old map;
+// held per step, the minority cannot grow, so the decision stays.
 #pragma once
 
 #include "libmatch/mesh/surface_map.h"
@@ -23,8 +31,16 @@
 
 namespace libmatch {
 
+struct ProjectionGuardOptions {
+  double degenerate_ratio = 1e-12;  // CheckOrientation's
+  // A new map with at most this many flipped triangles passes unchanged; -1: none (every step is
+  // held to the old map's states).
+  int allowed_flipped = -1;
+};
+
 struct ProjectionGuardReport {
   int triangles_worse = 0;    // triangles the unguarded new map made worse
+  int flipped = 0;            // flipped triangles of the unguarded new map
   int vertices_reverted = 0;  // rows of the new map reset to the old one
   int rounds = 0;             // rounds that found a worse triangle
   bool mirrored = false;      // the old map was mirrored: the order was taken against it
@@ -32,10 +48,15 @@ struct ProjectionGuardReport {
 
 // source: the mesh the maps run from (#V vertices, #F faces); target: the mesh they run onto;
 // before: the map before the projection step, after: the map it produced (each #V rows on target
-// faces), guarded in place. With no triangle worse, *after is left bit-for-bit unchanged.
-// degenerate_ratio: CheckOrientation's.
+// faces), guarded in place. With no triangle worse, or within the allowance, *after is left
+// bit-for-bit unchanged.
 ProjectionGuardReport GuardProjection(const TriangleMesh& source, const TriangleMesh& target,
                                       const SurfaceMap& before, SurfaceMap* after,
-                                      double degenerate_ratio = 1e-12);
+                                      const ProjectionGuardOptions& options = {});
+
+// The allowance the matcher gives the steps from `initial` (source → target): its flipped count,
+// or -1 (none) for a mirrored map, which is held per step.
+int InitialFlipAllowance(const TriangleMesh& source, const TriangleMesh& target,
+                         const SurfaceMap& initial, double degenerate_ratio = 1e-12);
 
 }  // namespace libmatch

@@ -333,12 +333,12 @@ std::string Joined(const std::vector<int>& v) {
   return s;
 }
 
-// iterations.projection_guard: the flipped count of P and of Q never rises across a projection
-// step (nor the final read-out), so the final maps flip no more than the initial ones. Without it
-// the same runs flip more in some steps: from the ground truth (P 4 flipped, Q 1) Q ends with 2,
-// from a rough start (a smooth but large perturbation) P rises 132 -> 186 in iteration 2.
-TEST(Matcher, ProjectionGuardNeverRaisesTheFlippedCount) {
-  int rises_unguarded = 0;
+// iterations.projection_guard: P and Q never flip more triangles than the initial maps, in any
+// iteration or the final read-out. Without it the same run does: from the ground truth (P 4
+// flipped, Q 1) Q ends with 2. From a rough start (a smooth but large perturbation, P 352 flipped)
+// no step exceeds the allowance, so the guard leaves that run alone.
+TEST(Matcher, ProjectionGuardKeepsFlipsWithinTheInitialMaps) {
+  int exceeded_unguarded = 0, held_back = 0;
   for (double amplitude : {0.0, 0.2}) {
     const FlipHistory unguarded = FlipsPerIteration(false, amplitude);
     const FlipHistory guarded = FlipsPerIteration(true, amplitude);
@@ -348,16 +348,16 @@ TEST(Matcher, ProjectionGuardNeverRaisesTheFlippedCount) {
                 amplitude, Joined(unguarded.q).c_str(), Joined(guarded.q).c_str(),
                 guarded.held_back);
     EXPECT_EQ(unguarded.held_back, 0);
-    EXPECT_GT(guarded.held_back, 0);
+    held_back += guarded.held_back;
     for (size_t k = 1; k < unguarded.p.size(); ++k)
-      rises_unguarded +=
-          (unguarded.p[k] > unguarded.p[k - 1]) + (unguarded.q[k] > unguarded.q[k - 1]);
+      exceeded_unguarded += (unguarded.p[k] > unguarded.p[0]) + (unguarded.q[k] > unguarded.q[0]);
     for (size_t k = 1; k < guarded.p.size(); ++k) {
-      EXPECT_LE(guarded.p[k], guarded.p[k - 1]) << "start " << amplitude << ", P, step " << k;
-      EXPECT_LE(guarded.q[k], guarded.q[k - 1]) << "start " << amplitude << ", Q, step " << k;
+      EXPECT_LE(guarded.p[k], guarded.p[0]) << "start " << amplitude << ", P, step " << k;
+      EXPECT_LE(guarded.q[k], guarded.q[0]) << "start " << amplitude << ", Q, step " << k;
     }
   }
-  EXPECT_GT(rises_unguarded, 0) << "the cases flip more in some step without the guard";
+  EXPECT_GT(exceeded_unguarded, 0) << "the cases flip more than the initial maps unguarded";
+  EXPECT_GT(held_back, 0);
 }
 
 TEST(MatchPipeline, ProjectionGuardReachesTheMatcher) {

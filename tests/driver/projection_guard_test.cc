@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -82,7 +83,42 @@ TEST(ProjectionGuard, ProjectionThatFlipsATriangleIsResetLocally) {
   EXPECT_TRUE(SameRow(after[c], before[c]));
   EXPECT_TRUE(SameRow(after[far], unguarded[far])) << "a row away from the flips keeps its step";
   for (int v = 0; v < grid.num_vertices(); ++v)
-    if (v != far) EXPECT_TRUE(SameRow(after[v], before[v])) << v;
+    EXPECT_TRUE(v == far || SameRow(after[v], before[v])) << v;
+}
+
+// With an allowance the same step passes unchanged while it flips no more than allowed.
+TEST(ProjectionGuard, StepWithinTheAllowancePassesUnchanged) {
+  const TriangleMesh grid = MakeGrid(6, 6);
+  const SurfaceMap before = Identity(grid);
+  const int c = InteriorVertexNearCentre(grid);
+  Vertices moved(1, 3);
+  moved.row(0) = grid.V().row(c) + Eigen::RowVector3d(0.3, 0.25, 0.0);  // past its neighbours
+  SurfaceMap after = before;
+  after[c] = ProjectOnce(moved, grid.V(), grid.F())[0];
+  const int flipped = CheckOrientation(grid, grid, after).num_flipped;
+  ASSERT_GT(flipped, 0);
+  ProjectionGuardOptions options;
+  options.allowed_flipped = flipped;
+  SurfaceMap within = after;
+  const ProjectionGuardReport passed = GuardProjection(grid, grid, before, &within, options);
+  EXPECT_EQ(passed.flipped, flipped);
+  EXPECT_GT(passed.triangles_worse, 0);
+  EXPECT_EQ(passed.vertices_reverted, 0);
+  EXPECT_TRUE(SameRow(within[c], after[c]));
+  options.allowed_flipped = flipped - 1;
+  SurfaceMap beyond = after;
+  const ProjectionGuardReport held = GuardProjection(grid, grid, before, &beyond, options);
+  EXPECT_GT(held.vertices_reverted, 0);
+  EXPECT_TRUE(SameRow(beyond[c], before[c]));
+  EXPECT_EQ(CheckOrientation(grid, grid, beyond).num_flipped, 0);
+  // The matcher's allowance: the initial map's flipped count, none for a mirrored map.
+  EXPECT_EQ(InitialFlipAllowance(grid, grid, after), flipped);
+  Vertices mirrored = grid.V();
+  mirrored.col(0) *= -1.0;
+  Faces faces = grid.F();
+  faces.col(1).swap(faces.col(2));  // the mirror image faces up again
+  EXPECT_EQ(InitialFlipAllowance(grid, TriangleMesh(mirrored, faces), before), -1)
+      << "every mapped triangle faces against the mirror image's normals";
 }
 
 TEST(ProjectionGuard, StepThatMakesNothingWorseIsUnchangedBitForBit) {
@@ -168,6 +204,18 @@ void CheckRandomSteps(bool mirror) {
       EXPECT_GE(flipped_after, flipped_before);
     else
       EXPECT_LE(flipped_after, flipped_before);
+    if (!mirrored) {  // an allowance between the two counts: within it or held to `before`
+      const int unguarded_flipped = CheckOrientation(sphere, target, unguarded).num_flipped;
+      ProjectionGuardOptions options;
+      options.allowed_flipped = (flipped_before + unguarded_flipped) / 2;
+      SurfaceMap allowed = unguarded;
+      GuardProjection(sphere, target, before, &allowed, options);
+      const int flipped_allowed = CheckOrientation(sphere, target, allowed).num_flipped;
+      EXPECT_LE(flipped_allowed, std::max(options.allowed_flipped, flipped_before));
+      if (unguarded_flipped <= options.allowed_flipped) {
+        for (int v = 0; v < allowed.size(); ++v) ASSERT_TRUE(SameRow(allowed[v], unguarded[v]));
+      }
+    }
   }
   std::printf("%s: %d of 40 steps made a triangle worse, %d needed more than one round\n",
               mirror ? "mirrored" : "direct", steps_with_worse, cascades);

@@ -476,10 +476,11 @@ const std::vector<Field>& Fields() {
                 "shrink below energy.fold_margin (triangles on or next to a fold are left to the "
                 "fold penalty)"),
       BoolField("iterations.projection_guard", LIBMATCH_FIELD(projection_guard),
-                "keep P and Q from flipping more mapped triangles than the initial maps: a "
-                "projection step (P, Q, the final read-out) that would is reset to the previous "
-                "map at the corners of the triangles it made worse (ok < degenerate < flipped; "
-                "against the majority for a mirrored map, whose steps are all held so)"),
+                "keep P and Q from having more flipped, or more flipped or degenerate, mapped "
+                "triangles than the initial maps: a projection step (P, Q, the final read-out) "
+                "that would is reset to the previous map at the corners of the triangles it made "
+                "worse (ok < degenerate < flipped; against the majority for a mirrored map, whose "
+                "steps are all held so)"),
       EnumField("solver.path", LIBMATCH_FIELD(solver.path), SolverPathChoices(),
                 "Levenberg-Marquardt or the paper's quasi-Newton L-BFGS"),
       IntField("solver.lbfgs_max_iterations", LIBMATCH_FIELD(solver.max_iterations), 1, kIntMax,

@@ -68,8 +68,8 @@ void Matcher::Initialize(const SurfaceMap& P, const SurfaceMap& Q) {
 
 void Matcher::SetFlipAllowances() {
   if (!options_.projection_guard) return;
-  allowed_flipped_p_ = InitialFlipAllowance(source_, target_, state_.P);
-  if (bijective()) allowed_flipped_q_ = InitialFlipAllowance(target_, source_, state_.Q);
+  allowed_p_ = InitialFlipAllowance(source_, target_, state_.P);
+  if (bijective()) allowed_q_ = InitialFlipAllowance(target_, source_, state_.Q);
   allowances_set_ = true;
 }
 
@@ -211,12 +211,12 @@ bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, 
 }
 
 // The projection guard after a P- or Q-step (projection_guard.h): *map is reset where it got worse
-// than `before`, unless it flips at most allowed_flipped triangles. Returns the rows reset;
+// than `before`, unless it stays within the allowance. Returns the rows reset;
 // *changed becomes the rows whose face differs from before.
 static int GuardStep(const TriangleMesh& from, const TriangleMesh& onto, const SurfaceMap& before,
-                     int allowed_flipped, SurfaceMap* map, int* changed) {
+                     const FlipAllowance& allowed, SurfaceMap* map, int* changed) {
   ProjectionGuardOptions options;
-  options.allowed_flipped = allowed_flipped;
+  options.allowed = allowed;
   const int reverted = GuardProjection(from, onto, before, map, options).vertices_reverted;
   if (reverted > 0) {
     *changed = 0;
@@ -233,8 +233,8 @@ int Matcher::ProjectP(double beta, double gamma, int* held_back) {
       onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr,
                             bijective() ? beta : 1.0, gamma, &state_.P, options_.threads, &stats);
   if (options_.projection_guard)
-    *held_back = GuardStep(source_, target_, before, allowed_flipped_p_, &state_.P,
-                           &stats.rows_changed_face);
+    *held_back =
+        GuardStep(source_, target_, before, allowed_p_, &state_.P, &stats.rows_changed_face);
   return stats.rows_changed_face;
 }
 
@@ -245,8 +245,8 @@ int Matcher::ProjectQ(double beta, double gamma, int* held_back) {
   state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), beta, gamma, &state_.Q,
                                    options_.threads, &stats);
   if (options_.projection_guard)
-    *held_back = GuardStep(target_, source_, before, allowed_flipped_q_, &state_.Q,
-                           &stats.rows_changed_face);
+    *held_back =
+        GuardStep(target_, source_, before, allowed_q_, &state_.Q, &stats.rows_changed_face);
   return stats.rows_changed_face;
 }
 

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "libmatch/driver/projection_guard.h"
 #include "libmatch/driver/schedule.h"
 #include "libmatch/energy/deformation_step.h"
 #include "libmatch/energy/elastic_params.h"
@@ -85,9 +86,10 @@ struct MatcherOptions {
   // triangle or shrink it below elastic.fold_margin (away from existing folds).
   bool fold_guard = false;
   // Projection guard (driver/projection_guard.h): after each P- and Q-step and in ProjectFinal,
-  // when the new map flips more triangles than the initial map (Initialize's; Restore's without
-  // it), reset the rows of the corners of mapped triangles whose orientation state got worse (ok
-  // < degenerate < flipped) to the previous map: P and Q never flip more than the initial maps.
+  // when the new map has more flipped, or more flipped or degenerate, mapped triangles than the
+  // initial map (Initialize's; Restore's without it), reset the rows of the corners of the
+  // triangles whose orientation state got worse (ok < degenerate < flipped) to the previous map:
+  // P and Q never fold more than the initial maps.
   bool projection_guard = false;
 };
 
@@ -194,9 +196,9 @@ class Matcher {
   MatchState state_;                            // numbered as source_, target_
   MatchState published_;                        // state_ numbered as the callers' meshes
   std::function<void(StepReport*)> step_observer_;
-  // The projection guard's allowances: the flipped counts of the maps the run started from (-1:
-  // none, a mirrored map).
-  int allowed_flipped_p_ = -1, allowed_flipped_q_ = -1;
+  // The projection guard's allowances: the flipped and bad counts of the maps the run started
+  // from (none for a mirrored map).
+  FlipAllowance allowed_p_, allowed_q_;
   bool allowances_set_ = false;
 };
 

@@ -124,10 +124,13 @@ ProjectionGuardReport GuardProjection(const TriangleMesh& source, const Triangle
   for (int f = 0; f < num_faces; ++f) {
     const int rank = Rank(orientation.Of(f, *after, images), report.mirrored);
     report.flipped += rank == 2;
+    report.bad += rank > 0;
     if (rank > Rank(old_state[f], report.mirrored)) worse.push_back(f);
   }
   report.triangles_worse = static_cast<int>(worse.size());
-  if (worse.empty() || report.flipped <= options.allowed_flipped) return report;
+  if (worse.empty() ||
+      (report.flipped <= options.allowed.flipped && report.bad <= options.allowed.bad))
+    return report;
 
   // The source faces around each source vertex (offsets, ids).
   std::vector<int> first(source.num_vertices() + 1, 0);
@@ -173,10 +176,14 @@ ProjectionGuardReport GuardProjection(const TriangleMesh& source, const Triangle
   return report;
 }
 
-int InitialFlipAllowance(const TriangleMesh& source, const TriangleMesh& target,
-                         const SurfaceMap& initial, double degenerate_ratio) {
-  const int flipped = CheckOrientation(source, target, initial, degenerate_ratio).num_flipped;
-  return 2 * flipped > source.num_faces() ? -1 : flipped;
+FlipAllowance InitialFlipAllowance(const TriangleMesh& source, const TriangleMesh& target,
+                                   const SurfaceMap& initial, double degenerate_ratio) {
+  const OrientationCheck check = CheckOrientation(source, target, initial, degenerate_ratio);
+  FlipAllowance allowance;
+  if (2 * check.num_flipped > source.num_faces()) return allowance;  // mirrored: none
+  allowance.flipped = check.num_flipped;
+  allowance.bad = check.num_flipped + check.num_degenerate;
+  return allowance;
 }
 
 }  // namespace libmatch

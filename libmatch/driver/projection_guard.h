@@ -12,12 +12,12 @@
 // state, so the rounds end; afterwards no triangle is worse than before: the flipped count does
 // not rise and no ok triangle becomes degenerate.
 //
-// An allowance (options.allowed_flipped, the matcher's: the initial map's flipped count) lets a
-// step through unchanged while its flipped count stays within it: the target is a final map that
-// flips no more than the initial one, and holding every step to the previous map's states pins the
-// map where it must pass through a few folds to move on (SHREC'07 glasses from HOT maps: Σ
-// curvature error 0.850× the initial maps' held per step, 0.835× with the allowance, 0.826×
-// unguarded; BENCHMARKS.md / results_pguard.md).
+// An allowance (options.allowed, the matcher's: the initial map's counts) lets a step through
+// unchanged while its flipped and its bad (flipped or degenerate) counts stay within it: the
+// target is a final map that folds no more than the initial one, and holding every step to the
+// previous map's states pins the map where it must pass through a few folds to move on (SHREC'07
+// glasses from HOT maps: Σ curvature error 0.850× the initial maps' held per step, 0.826×
+// unguarded; results_pguard.md).
 //
 // A mirrored map (most mapped triangles flipped, e.g. SHREC'07 plier 201 -> 203 from spectral maps)
 // is not folded; as for the fold penalty's reference (fold_guard.h FoldReferenceNormals), the
@@ -31,16 +31,23 @@
 
 namespace libmatch {
 
+// Triangles a map may have in a bad state (against the majority for a mirrored map); -1: none.
+struct FlipAllowance {
+  int flipped = -1;
+  int bad = -1;  // flipped or degenerate
+};
+
 struct ProjectionGuardOptions {
   double degenerate_ratio = 1e-12;  // CheckOrientation's
-  // A new map with at most this many flipped triangles passes unchanged; -1: none (every step is
-  // held to the old map's states).
-  int allowed_flipped = -1;
+  // A new map within this allowance passes unchanged; the default, none, holds every step to the
+  // old map's states.
+  FlipAllowance allowed;
 };
 
 struct ProjectionGuardReport {
   int triangles_worse = 0;    // triangles the unguarded new map made worse
   int flipped = 0;            // flipped triangles of the unguarded new map
+  int bad = 0;                // flipped or degenerate ones
   int vertices_reverted = 0;  // rows of the new map reset to the old one
   int rounds = 0;             // rounds that found a worse triangle
   bool mirrored = false;      // the old map was mirrored: the order was taken against it
@@ -54,9 +61,9 @@ ProjectionGuardReport GuardProjection(const TriangleMesh& source, const Triangle
                                       const SurfaceMap& before, SurfaceMap* after,
                                       const ProjectionGuardOptions& options = {});
 
-// The allowance the matcher gives the steps from `initial` (source → target): its flipped count,
-// or -1 (none) for a mirrored map, which is held per step.
-int InitialFlipAllowance(const TriangleMesh& source, const TriangleMesh& target,
-                         const SurfaceMap& initial, double degenerate_ratio = 1e-12);
+// The allowance the matcher gives the steps from `initial` (source → target): its flipped and bad
+// counts, or none for a mirrored map, which is held per step.
+FlipAllowance InitialFlipAllowance(const TriangleMesh& source, const TriangleMesh& target,
+                                   const SurfaceMap& initial, double degenerate_ratio = 1e-12);
 
 }  // namespace libmatch

@@ -293,11 +293,12 @@ TEST(Matcher, FoldGuardHoldsEveryYStepToItsRule) {
   for (size_t k = 0; k < guarded.size(); ++k) EXPECT_EQ(guarded[k], 0) << "iteration " << k + 1;
 }
 
-// Flipped mapped triangles of P and Q, from the initial maps (entry 0) through every iteration
-// (the matcher's diagnostics, every iteration) to the final read-out (last entry), and the rows
-// the projection guard reset.
+// Flipped (and flipped or degenerate) mapped triangles of P and Q, from the initial maps (entry 0)
+// through every iteration (the matcher's diagnostics, every iteration) to the final read-out (last
+// entry), and the rows the projection guard reset.
 struct FlipHistory {
-  std::vector<int> p, q;
+  std::vector<int> p, q;          // flipped
+  std::vector<int> p_bad, q_bad;  // flipped or degenerate
   int held_back = 0;
 };
 
@@ -312,18 +313,25 @@ FlipHistory FlipsPerIteration(bool projection_guard, double amplitude) {
   const SurfaceMap Q0 = SmoothlyPerturbed(pair.gt_reverse, pair.source, amplitude);
   matcher.Initialize(P0, Q0);
   FlipHistory h;
-  h.p.push_back(CheckOrientation(pair.source, pair.target, P0).num_flipped);
-  h.q.push_back(CheckOrientation(pair.target, pair.source, Q0).num_flipped);
+  auto add = [&h](const OrientationCheck& p, const OrientationCheck& q) {
+    h.p.push_back(p.num_flipped), h.p_bad.push_back(p.num_flipped + p.num_degenerate);
+    h.q.push_back(q.num_flipped), h.q_bad.push_back(q.num_flipped + q.num_degenerate);
+  };
+  add(CheckOrientation(pair.source, pair.target, P0),
+      CheckOrientation(pair.target, pair.source, Q0));
   while (!matcher.Done()) {
     const IterationRecord rec = matcher.Iterate();
     h.held_back += rec.p_held_back + rec.q_held_back;
     EXPECT_TRUE(rec.diagnostics && rec.diagnostics_reverse);
-    h.p.push_back(rec.diagnostics->flipped_triangles);
-    h.q.push_back(rec.diagnostics_reverse->flipped_triangles);
+    const MapDiagnostics &d = *rec.diagnostics, &r = *rec.diagnostics_reverse;
+    h.p.push_back(d.flipped_triangles);
+    h.p_bad.push_back(d.flipped_triangles + d.degenerate_triangles);
+    h.q.push_back(r.flipped_triangles);
+    h.q_bad.push_back(r.flipped_triangles + r.degenerate_triangles);
   }
   matcher.ProjectFinal();
-  h.p.push_back(CheckOrientation(pair.source, pair.target, matcher.state().P).num_flipped);
-  h.q.push_back(CheckOrientation(pair.target, pair.source, matcher.state().Q).num_flipped);
+  add(CheckOrientation(pair.source, pair.target, matcher.state().P),
+      CheckOrientation(pair.target, pair.source, matcher.state().Q));
   return h;
 }
 
@@ -333,10 +341,11 @@ std::string Joined(const std::vector<int>& v) {
   return s;
 }
 
-// iterations.projection_guard: P and Q never flip more triangles than the initial maps, in any
-// iteration or the final read-out. Without it the same run does: from the ground truth (P 4
-// flipped, Q 1) Q ends with 2. From a rough start (a smooth but large perturbation, P 352 flipped)
-// no step exceeds the allowance, so the guard leaves that run alone.
+// iterations.projection_guard: P and Q never have more flipped, nor more flipped or degenerate,
+// triangles than the initial maps, in any iteration or the final read-out. Without it the same run
+// does: from the ground truth (P 4 flipped, Q 1) Q ends with 2. From a rough start (a smooth but
+// large perturbation, P 352 flipped) no step exceeds the allowance, so the guard leaves that run
+// alone.
 TEST(Matcher, ProjectionGuardKeepsFlipsWithinTheInitialMaps) {
   int exceeded_unguarded = 0, held_back = 0;
   for (double amplitude : {0.0, 0.2}) {
@@ -354,6 +363,8 @@ TEST(Matcher, ProjectionGuardKeepsFlipsWithinTheInitialMaps) {
     for (size_t k = 1; k < guarded.p.size(); ++k) {
       EXPECT_LE(guarded.p[k], guarded.p[0]) << "start " << amplitude << ", P, step " << k;
       EXPECT_LE(guarded.q[k], guarded.q[0]) << "start " << amplitude << ", Q, step " << k;
+      EXPECT_LE(guarded.p_bad[k], guarded.p_bad[0]) << "start " << amplitude << ", P, step " << k;
+      EXPECT_LE(guarded.q_bad[k], guarded.q_bad[0]) << "start " << amplitude << ", Q, step " << k;
     }
   }
   EXPECT_GT(exceeded_unguarded, 0) << "the cases flip more than the initial maps unguarded";

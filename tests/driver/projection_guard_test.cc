@@ -86,7 +86,8 @@ TEST(ProjectionGuard, ProjectionThatFlipsATriangleIsResetLocally) {
     EXPECT_TRUE(v == far || SameRow(after[v], before[v])) << v;
 }
 
-// With an allowance the same step passes unchanged while it flips no more than allowed.
+// With an allowance the same step passes unchanged while its flipped and its flipped-or-
+// degenerate counts stay within it.
 TEST(ProjectionGuard, StepWithinTheAllowancePassesUnchanged) {
   const TriangleMesh grid = MakeGrid(6, 6);
   const SurfaceMap before = Identity(grid);
@@ -95,30 +96,40 @@ TEST(ProjectionGuard, StepWithinTheAllowancePassesUnchanged) {
   moved.row(0) = grid.V().row(c) + Eigen::RowVector3d(0.3, 0.25, 0.0);  // past its neighbours
   SurfaceMap after = before;
   after[c] = ProjectOnce(moved, grid.V(), grid.F())[0];
-  const int flipped = CheckOrientation(grid, grid, after).num_flipped;
+  const OrientationCheck check = CheckOrientation(grid, grid, after);
+  const int flipped = check.num_flipped, bad = check.num_flipped + check.num_degenerate;
   ASSERT_GT(flipped, 0);
-  ProjectionGuardOptions options;
-  options.allowed_flipped = flipped;
-  SurfaceMap within = after;
-  const ProjectionGuardReport passed = GuardProjection(grid, grid, before, &within, options);
-  EXPECT_EQ(passed.flipped, flipped);
-  EXPECT_GT(passed.triangles_worse, 0);
-  EXPECT_EQ(passed.vertices_reverted, 0);
+  auto guarded = [&](int allowed_flipped, int allowed_bad, ProjectionGuardReport* report) {
+    ProjectionGuardOptions options;
+    options.allowed = {allowed_flipped, allowed_bad};
+    SurfaceMap map = after;
+    *report = GuardProjection(grid, grid, before, &map, options);
+    return map;
+  };
+  ProjectionGuardReport report;
+  const SurfaceMap within = guarded(flipped, bad, &report);
+  EXPECT_EQ(report.flipped, flipped);
+  EXPECT_EQ(report.bad, bad);
+  EXPECT_GT(report.triangles_worse, 0);
+  EXPECT_EQ(report.vertices_reverted, 0);
   EXPECT_TRUE(SameRow(within[c], after[c]));
-  options.allowed_flipped = flipped - 1;
-  SurfaceMap beyond = after;
-  const ProjectionGuardReport held = GuardProjection(grid, grid, before, &beyond, options);
-  EXPECT_GT(held.vertices_reverted, 0);
-  EXPECT_TRUE(SameRow(beyond[c], before[c]));
-  EXPECT_EQ(CheckOrientation(grid, grid, beyond).num_flipped, 0);
-  // The matcher's allowance: the initial map's flipped count, none for a mirrored map.
-  EXPECT_EQ(InitialFlipAllowance(grid, grid, after), flipped);
+  for (const auto& [f, b] : {std::pair{flipped - 1, bad}, std::pair{flipped, bad - 1}}) {
+    const SurfaceMap beyond = guarded(f, b, &report);
+    EXPECT_GT(report.vertices_reverted, 0) << "allowance " << f << ", " << b;
+    EXPECT_TRUE(SameRow(beyond[c], before[c]));
+    EXPECT_EQ(CheckOrientation(grid, grid, beyond).num_flipped, 0);
+  }
+  // The matcher's allowance: the initial map's counts, none for a mirrored map.
+  const FlipAllowance initial = InitialFlipAllowance(grid, grid, after);
+  EXPECT_EQ(initial.flipped, flipped);
+  EXPECT_EQ(initial.bad, bad);
   Vertices mirrored = grid.V();
   mirrored.col(0) *= -1.0;
   Faces faces = grid.F();
   faces.col(1).swap(faces.col(2));  // the mirror image faces up again
-  EXPECT_EQ(InitialFlipAllowance(grid, TriangleMesh(mirrored, faces), before), -1)
-      << "every mapped triangle faces against the mirror image's normals";
+  const FlipAllowance none = InitialFlipAllowance(grid, TriangleMesh(mirrored, faces), before);
+  EXPECT_EQ(none.flipped, -1) << "every mapped triangle faces against the mirror image's normals";
+  EXPECT_EQ(none.bad, -1);
 }
 
 TEST(ProjectionGuard, StepThatMakesNothingWorseIsUnchangedBitForBit) {
@@ -205,14 +216,20 @@ void CheckRandomSteps(bool mirror) {
     else
       EXPECT_LE(flipped_after, flipped_before);
     if (!mirrored) {  // an allowance between the two counts: within it or held to `before`
-      const int unguarded_flipped = CheckOrientation(sphere, target, unguarded).num_flipped;
+      const OrientationCheck b = CheckOrientation(sphere, target, before);
+      const OrientationCheck u = CheckOrientation(sphere, target, unguarded);
       ProjectionGuardOptions options;
-      options.allowed_flipped = (flipped_before + unguarded_flipped) / 2;
+      options.allowed.flipped = (b.num_flipped + u.num_flipped) / 2;
+      options.allowed.bad =
+          (b.num_flipped + b.num_degenerate + u.num_flipped + u.num_degenerate + 1) / 2;
       SurfaceMap allowed = unguarded;
       GuardProjection(sphere, target, before, &allowed, options);
-      const int flipped_allowed = CheckOrientation(sphere, target, allowed).num_flipped;
-      EXPECT_LE(flipped_allowed, std::max(options.allowed_flipped, flipped_before));
-      if (unguarded_flipped <= options.allowed_flipped) {
+      const OrientationCheck a = CheckOrientation(sphere, target, allowed);
+      EXPECT_LE(a.num_flipped, std::max(options.allowed.flipped, b.num_flipped));
+      EXPECT_LE(a.num_flipped + a.num_degenerate,
+                std::max(options.allowed.bad, b.num_flipped + b.num_degenerate));
+      if (u.num_flipped <= options.allowed.flipped &&
+          u.num_flipped + u.num_degenerate <= options.allowed.bad) {
         for (int v = 0; v < allowed.size(); ++v) ASSERT_TRUE(SameRow(allowed[v], unguarded[v]));
       }
     }

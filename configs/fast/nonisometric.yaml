@@ -65,8 +65,9 @@ iterations:
   # 0 (initial maps: 1), teddy 161 -> 162 4 -> 0, TOSCA mean 275 -> 4 (16), TOSCA geodesic error
   # 0.857x -> 0.833x the initial maps', sum curvature error airplane 1.009 -> 0.999x, glasses 0.826
   # -> 0.835x, but area distortion rises (TOSCA 0.460 -> 0.811, airplane 0.791 -> 1.158; HOT's
-  # 1.060, 1.391); from spectral maps curvature error within 1 %, TOSCA geodesic error 0.874x ->
-  # 0.863x, flips teddy 640 -> 1522 (initial 5199) (BENCHMARKS.md, "Non-isometric pairs").
+  # 1.060, 1.391); from spectral maps SHREC'07 sum curvature error within 1 %, TOSCA geodesic
+  # error 0.874x -> 0.863x, flips teddy 640 -> 1522 (initial 5199) (BENCHMARKS.md, "Non-isometric
+  # pairs").
   projection_guard: true
   fold_guard: false
 solver:

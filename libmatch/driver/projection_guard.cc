@@ -1,11 +1,13 @@
 #include "libmatch/driver/projection_guard.h"
 
 #include <Eigen/Geometry>
+#include <string>
 #include <vector>
 
 #include "libmatch/eval/curvature.h"
 #include "libmatch/eval/distortion.h"
 #include "libmatch/eval/ground_truth.h"
+#include "libmatch/util/error.h"
 
 namespace libmatch {
 namespace {
@@ -107,6 +109,12 @@ int Rank(State s, bool mirrored) { return mirrored ? 2 - s : s; }
 ProjectionGuardReport GuardProjection(const TriangleMesh& source, const TriangleMesh& target,
                                       const SurfaceMap& before, SurfaceMap* after,
                                       const ProjectionGuardOptions& options) {
+  if (before.size() != source.num_vertices() || after->size() != source.num_vertices())
+    throw InputError("projection guard: maps of " + std::to_string(before.size()) + " and " +
+                     std::to_string(after->size()) + " rows for a source of " +
+                     std::to_string(source.num_vertices()) + " vertices");
+  before.Check(target.num_faces(), 1e-6);
+  after->Check(target.num_faces(), 1e-6);
   ProjectionGuardReport report;
   const Faces& F = source.F();
   const int num_faces = source.num_faces();

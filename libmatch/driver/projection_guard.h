@@ -56,7 +56,7 @@ struct ProjectionGuardReport {
 // source: the mesh the maps run from (#V vertices, #F faces); target: the mesh they run onto;
 // before: the map before the projection step, after: the map it produced (each #V rows on target
 // faces), guarded in place. With no triangle worse, or within the allowance, *after is left
-// bit-for-bit unchanged.
+// bit-for-bit unchanged. Throws InputError for maps of another size or with rows off the target.
 ProjectionGuardReport GuardProjection(const TriangleMesh& source, const TriangleMesh& target,
                                       const SurfaceMap& before, SurfaceMap* after,
                                       const ProjectionGuardOptions& options = {});

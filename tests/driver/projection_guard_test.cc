@@ -9,6 +9,8 @@
 #include "libmatch/eval/distortion.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/projection/projector.h"
+#include "libmatch/util/error.h"
+#include "test_support.h"
 
 namespace libmatch {
 namespace {
@@ -238,6 +240,19 @@ void CheckRandomSteps(bool mirror) {
               mirror ? "mirrored" : "direct", steps_with_worse, cascades);
   EXPECT_GT(steps_with_worse, 20) << "the steps exercise the guard";
   EXPECT_GT(cascades, 0) << "some reset makes a neighbouring triangle worse";
+}
+
+TEST(ProjectionGuard, MapsOfTheWrongSizeAreRefused) {
+  const TriangleMesh grid = MakeGrid(3, 3);
+  const SurfaceMap before = Identity(grid);
+  SurfaceMap shorter(std::vector<SurfacePoint>(before.points().begin(), before.points().end() - 1));
+  EXPECT_NE(testing::InputErrorMessage([&] {
+              GuardProjection(grid, grid, before, &shorter);
+            }).find("rows for a source of"),
+            std::string::npos);
+  SurfaceMap off = before;
+  off[0].face = grid.num_faces();  // no such face
+  EXPECT_THROW(GuardProjection(grid, grid, before, &off), InputError);
 }
 
 TEST(ProjectionGuard, RandomStepsNeverMakeATriangleWorse) { CheckRandomSteps(false); }

@@ -99,6 +99,7 @@ void AddRecord(JsonWriter& j, const IterationRecord& r, int level = -1) {
   j.Field("y_solver_iterations", r.y_solver_iterations)
       .Field("ytilde_solver_iterations", r.ytilde_solver_iterations);
   j.Field("y_held_back", r.y_held_back).Field("ytilde_held_back", r.ytilde_held_back);
+  j.Field("p_held_back", r.p_held_back).Field("q_held_back", r.q_held_back);
   j.Field("rejected", r.rejected);
   if (!r.message.empty()) j.Field("message", r.message);
   for (const auto& [key, d] : {std::pair{"diagnostics", &r.diagnostics},
@@ -116,8 +117,8 @@ void AddRecord(JsonWriter& j, const IterationRecord& r, int level = -1) {
 }
 
 // The diagnostics columns of log.csv: empty on iterations without diagnostics. The large flips
-// came later: they are the last two columns (kLargeFlipColumns), after the fold guard's, so that
-// the earlier columns keep their positions and older logs still resume.
+// came later (kLargeFlipColumns, after the fold guard's), then the projection guard's counts:
+// columns are only appended, so the earlier ones keep their positions and older logs still resume.
 constexpr const char* kDiagnosticsColumns =
     "curvature_error,flipped,degenerate,area_distortion,curvature_error_rev,flipped_rev,degenerate_"
     "rev,area_distortion_rev";
@@ -171,7 +172,8 @@ void WriteLogs(const std::string& dir, const RunLog& run_log) {
            "edges_rev,"
            "seconds_p,seconds_y,seconds_q,seconds_ytilde,p_changed,q_changed,y_iterations,ytilde_"
            "iterations,rejected,level,"
-        << kDiagnosticsColumns << ",y_held_back,ytilde_held_back," << kLargeFlipColumns << "\n";
+        << kDiagnosticsColumns << ",y_held_back,ytilde_held_back," << kLargeFlipColumns
+        << ",p_held_back,q_held_back\n";
     char buf[1024];
     for (size_t i = 0; i < log.size(); ++i) {
       const IterationRecord& r = log[i];
@@ -188,7 +190,8 @@ void WriteLogs(const std::string& dir, const RunLog& run_log) {
       out << buf << DiagnosticsCells(r.diagnostics) << ","
           << DiagnosticsCells(r.diagnostics_reverse) << "," << r.y_held_back << ","
           << r.ytilde_held_back << "," << LargeFlipCell(r.diagnostics) << ","
-          << LargeFlipCell(r.diagnostics_reverse) << "\n";
+          << LargeFlipCell(r.diagnostics_reverse) << "," << r.p_held_back << "," << r.q_held_back
+          << "\n";
     }
   });
   JsonWriter j;
@@ -244,6 +247,10 @@ RunLog ReadLogCsv(const std::string& path) {
         if (*d)
           (*d)->flipped_large_triangles =
               cells.size() > k && !cells[k].empty() ? std::stoi(cells[k]) : -1;
+      if (cells.size() > 38) {  // the projection guard's
+        r.p_held_back = std::stoi(cells[37]);
+        r.q_held_back = std::stoi(cells[38]);
+      }
     } catch (const std::logic_error&) {  // std::stod / std::stoi on a cell that is not a number
       throw bad_row(number);
     }
@@ -546,6 +553,7 @@ MatcherOptions ToMatcherOptions(const MatchConfig& config) {
   options.landmark_weight = config.landmark_weight;
   options.reorder_meshes = config.reorder_meshes;
   options.fold_guard = config.fold_guard;
+  options.projection_guard = config.projection_guard;
   return options;
 }
 

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "libmatch/driver/projection_guard.h"
 #include "libmatch/driver/schedule.h"
 #include "libmatch/energy/deformation_step.h"
 #include "libmatch/energy/elastic_params.h"
@@ -84,6 +85,12 @@ struct MatcherOptions {
   // Fold guard (driver/fold_guard.h): shorten each deformation step locally where it would fold a
   // triangle or shrink it below elastic.fold_margin (away from existing folds).
   bool fold_guard = false;
+  // Projection guard (driver/projection_guard.h): after each P- and Q-step and in ProjectFinal,
+  // when the new map has more flipped, or more flipped or degenerate, mapped triangles than the
+  // initial map (Initialize's; Restore's without it), reset the rows of the corners of the
+  // triangles whose orientation state got worse (ok < degenerate < flipped) to the previous map:
+  // P and Q never fold more than the initial maps.
+  bool projection_guard = false;
 };
 
 // Everything that determines the rest of a run: saving and restoring it resumes exactly.
@@ -109,9 +116,10 @@ struct IterationRecord {
   StepEnergies backward;  // Ỹ-step terms: W_def(X̃,Ỹ), β‖QX−Ỹ‖², γ‖PỸ−X‖² (bijective)
   double total = 0;  // E_inj or E_bij after the iteration
   double seconds_p = 0, seconds_y = 0, seconds_q = 0, seconds_ytilde = 0;
-  int p_changed = 0, q_changed = 0;  // rows whose face changed in the projection
+  int p_changed = 0, q_changed = 0;  // rows whose face changed in the projection (guarded)
   int y_solver_iterations = 0, ytilde_solver_iterations = 0;
   int y_held_back = 0, ytilde_held_back = 0;  // vertices whose step the fold guard shortened
+  int p_held_back = 0, q_held_back = 0;       // rows of P, Q the projection guard reset
   bool rejected = false;  // a deformation step failed; its previous value was kept
   std::string message;    // the failure message when rejected
   // Curvature error, flips and area distortion of P (and Q) after this iteration: every
@@ -162,12 +170,14 @@ class Matcher {
   DeformationStep ForwardStep(const IterationRecord& weights) const;
   DeformationStep BackwardStep(const IterationRecord& weights) const;
   void EvaluateInto(IterationRecord* rec) const;  // rec->forward/backward/total at the state
-  int ProjectP(double beta, double gamma);        // P-step; returns the rows whose face changed
-  int ProjectQ(double beta, double gamma);        // Q-step (bijective model)
+  // P-step; returns the rows whose face changed, *held_back the rows the projection guard reset.
+  int ProjectP(double beta, double gamma, int* held_back);
+  int ProjectQ(double beta, double gamma, int* held_back);  // Q-step (bijective model)
   bool SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y,
                  double* radius, int* iterations, int* held_back, double* seconds,
                  std::string* message);
-  void Publish();  // published_ ← state_ in the callers' numbering
+  void Publish();            // published_ ← state_ in the callers' numbering
+  void SetFlipAllowances();  // the projection guard's, from state_.P and state_.Q
 
   // From here on, vertex and face ids are those of source_ and target_: the renumbered meshes
   // (options.reorder_meshes) or the callers' own.
@@ -186,6 +196,10 @@ class Matcher {
   MatchState state_;                            // numbered as source_, target_
   MatchState published_;                        // state_ numbered as the callers' meshes
   std::function<void(StepReport*)> step_observer_;
+  // The projection guard's allowances: the flipped and bad counts of the maps the run started
+  // from (none for a mirrored map).
+  FlipAllowance allowed_p_, allowed_q_;
+  bool allowances_set_ = false;
 };
 
 }  // namespace libmatch

@@ -293,6 +293,91 @@ TEST(Matcher, FoldGuardHoldsEveryYStepToItsRule) {
   for (size_t k = 0; k < guarded.size(); ++k) EXPECT_EQ(guarded[k], 0) << "iteration " << k + 1;
 }
 
+// Flipped (and flipped or degenerate) mapped triangles of P and Q, from the initial maps (entry 0)
+// through every iteration (the matcher's diagnostics, every iteration) to the final read-out (last
+// entry), and the rows the projection guard reset.
+struct FlipHistory {
+  std::vector<int> p, q;          // flipped
+  std::vector<int> p_bad, q_bad;  // flipped or degenerate
+  int held_back = 0;
+};
+
+FlipHistory FlipsPerIteration(bool projection_guard, double amplitude) {
+  const UnitPair& pair = Pair();
+  MatcherOptions c = TestConfig(MatchModel::kBijective);
+  c.projection_guard = projection_guard;
+  c.max_iterations = 8;
+  c.diagnostics_interval = 1;
+  Matcher matcher(pair.source, pair.target, c);
+  const SurfaceMap P0 = SmoothlyPerturbed(pair.gt, pair.target, amplitude);
+  const SurfaceMap Q0 = SmoothlyPerturbed(pair.gt_reverse, pair.source, amplitude);
+  matcher.Initialize(P0, Q0);
+  FlipHistory h;
+  auto add = [&h](const OrientationCheck& p, const OrientationCheck& q) {
+    h.p.push_back(p.num_flipped), h.p_bad.push_back(p.num_flipped + p.num_degenerate);
+    h.q.push_back(q.num_flipped), h.q_bad.push_back(q.num_flipped + q.num_degenerate);
+  };
+  add(CheckOrientation(pair.source, pair.target, P0),
+      CheckOrientation(pair.target, pair.source, Q0));
+  while (!matcher.Done()) {
+    const IterationRecord rec = matcher.Iterate();
+    h.held_back += rec.p_held_back + rec.q_held_back;
+    EXPECT_TRUE(rec.diagnostics && rec.diagnostics_reverse);
+    const MapDiagnostics &d = *rec.diagnostics, &r = *rec.diagnostics_reverse;
+    h.p.push_back(d.flipped_triangles);
+    h.p_bad.push_back(d.flipped_triangles + d.degenerate_triangles);
+    h.q.push_back(r.flipped_triangles);
+    h.q_bad.push_back(r.flipped_triangles + r.degenerate_triangles);
+  }
+  matcher.ProjectFinal();
+  add(CheckOrientation(pair.source, pair.target, matcher.state().P),
+      CheckOrientation(pair.target, pair.source, matcher.state().Q));
+  return h;
+}
+
+std::string Joined(const std::vector<int>& v) {
+  std::string s;
+  for (int x : v) s += (s.empty() ? "" : " ") + std::to_string(x);
+  return s;
+}
+
+// iterations.projection_guard: P and Q never have more flipped, nor more flipped or degenerate,
+// triangles than the initial maps, in any iteration or the final read-out. Without it the same run
+// does: from the ground truth (P 4 flipped, Q 1) Q ends with 2. From a rough start (a smooth but
+// large perturbation, P 352 flipped) no step exceeds the allowance, so the guard leaves that run
+// alone.
+TEST(Matcher, ProjectionGuardKeepsFlipsWithinTheInitialMaps) {
+  int exceeded_unguarded = 0, held_back = 0;
+  for (double amplitude : {0.0, 0.2}) {
+    const FlipHistory unguarded = FlipsPerIteration(false, amplitude);
+    const FlipHistory guarded = FlipsPerIteration(true, amplitude);
+    std::printf("start %.1f, flipped P per step: unguarded %s, guarded %s\n", amplitude,
+                Joined(unguarded.p).c_str(), Joined(guarded.p).c_str());
+    std::printf("start %.1f, flipped Q per step: unguarded %s, guarded %s (%d rows reset)\n",
+                amplitude, Joined(unguarded.q).c_str(), Joined(guarded.q).c_str(),
+                guarded.held_back);
+    EXPECT_EQ(unguarded.held_back, 0);
+    held_back += guarded.held_back;
+    for (size_t k = 1; k < unguarded.p.size(); ++k)
+      exceeded_unguarded += (unguarded.p[k] > unguarded.p[0]) + (unguarded.q[k] > unguarded.q[0]);
+    for (size_t k = 1; k < guarded.p.size(); ++k) {
+      EXPECT_LE(guarded.p[k], guarded.p[0]) << "start " << amplitude << ", P, step " << k;
+      EXPECT_LE(guarded.q[k], guarded.q[0]) << "start " << amplitude << ", Q, step " << k;
+      EXPECT_LE(guarded.p_bad[k], guarded.p_bad[0]) << "start " << amplitude << ", P, step " << k;
+      EXPECT_LE(guarded.q_bad[k], guarded.q_bad[0]) << "start " << amplitude << ", Q, step " << k;
+    }
+  }
+  EXPECT_GT(exceeded_unguarded, 0) << "the cases flip more than the initial maps unguarded";
+  EXPECT_GT(held_back, 0);
+}
+
+TEST(MatchPipeline, ProjectionGuardReachesTheMatcher) {
+  MatchConfig c = TestAppConfig(MatchModel::kBijective);
+  EXPECT_FALSE(ToMatcherOptions(c).projection_guard);
+  c.projection_guard = true;  // iterations.projection_guard: true
+  EXPECT_TRUE(ToMatcherOptions(c).projection_guard);
+}
+
 // The same point of `mesh`: the same face, or (a point on an edge or at a corner, which the
 // matcher's renumbered copy of the mesh may attribute to a neighbouring face) the same position.
 void ExpectSamePoint(const SurfacePoint& a, const SurfacePoint& b, const TriangleMesh& mesh,
@@ -614,11 +699,16 @@ TEST(MatchPipeline, ResumeEqualsUninterruptedRun) {
   ASSERT_EQ(resumed.size(), 8u);
   const std::vector<std::string>& header = straight[0];
   const size_t first = std::find(header.begin(), header.end(), "curvature_error") - header.begin();
-  ASSERT_EQ(header.size(), first + 12) << "diagnostics columns for P and Q, then the fold guard's "
-                                          "held-back counts, then the large flips of P and Q";
+  ASSERT_EQ(header.size(), first + 14)
+      << "diagnostics columns for P and Q, then the fold guard's held-back counts, the large flips "
+         "of P and Q and the projection guard's held-back counts";
   EXPECT_EQ(header[first + 8], "y_held_back");
   EXPECT_EQ(header[first + 10], "flipped_large");
   EXPECT_EQ(header[first + 11], "flipped_large_rev");
+  EXPECT_EQ(header[first + 12], "p_held_back");
+  EXPECT_EQ(header[first + 13], "q_held_back");
+  for (size_t row = 1; row < straight.size(); ++row)
+    EXPECT_EQ(straight[row].size(), header.size()) << "iteration " << row;
   for (size_t row = 1; row < straight.size(); ++row) {
     const bool expected = row % 2 == 0 || row == 7;
     ASSERT_EQ(straight[row].size(), header.size()) << "iteration " << row;

@@ -53,8 +53,11 @@ schedule:
   eta: {kind: linear, start: 0.0005, end: 0.005, iterations: 1, from: 200}
 iterations:
   max: 300
-  # The projection guard (iterations.projection_guard, on in fast/nonisometric.yaml) is not measured
-  # with this schedule and stays off. The fold guard (iterations.fold_guard) is off too: this slow
+  # The projection guard (iterations.projection_guard, on in fast/nonisometric.yaml) stays off: from
+  # HOT maps it keeps the flips at or below the initial maps' (airplane 62 -> 63 256 -> 0, TOSCA
+  # man_01 -> woman_01 291 -> 4) but costs more here than in the fast config (man_01 geodesic error
+  # 0.0167 -> 0.0214, area distortion 0.182 -> 0.641; glasses 42 -> 43 curvature error 0.712 ->
+  # 0.754x the initial map's). The fold guard (iterations.fold_guard) is off too: this slow
   # schedule folds less by itself (SHREC'07 airplane 61 -> 62 from HOT: 65 flipped, 230 with the
   # fast one), and there the guard gave 55 flipped (373 degenerate) against 65 (84), area
   # distortion 1.004 against 0.745 and geodesic error 0.191 against 0.174.

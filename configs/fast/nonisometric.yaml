@@ -42,12 +42,11 @@ energy:
   # Tangentially relaxed mismatch (beyond the paper; point-to-plane): a deformed vertex's offset
   # along the target costs 0.01 of its offset across it, so a deformation step slides the mesh along
   # the target (not ~gradient/beta per outer iteration). With the late bending stage (schedule.eta)
-  # and the fold guard (since replaced by the projection guard, iterations below), SHREC'07 sum
-  # curvature error per class against the settings without the two: from spectral maps airplane
-  # 0.958 -> 0.870x the initial maps', glasses 0.956 -> 0.934x, plier 0.985 -> 0.973x, teddy 1.011
-  # -> 0.999x; from HOT maps glasses 0.899 -> 0.826x, plier 0.972 -> 0.948x, airplane 1.005 ->
-  # 1.009x; TOSCA mean geodesic error 0.883 -> 0.874x (spectral), 0.861 -> 0.857x (HOT)
-  # (BENCHMARKS.md, "Non-isometric pairs").
+  # and the fold guard, SHREC'07 sum curvature error per class against the settings without the two:
+  # from spectral maps airplane 0.958 -> 0.870x the initial maps', glasses 0.956 -> 0.934x, plier
+  # 0.985 -> 0.973x, teddy 1.011 -> 0.999x; from HOT maps glasses 0.899 -> 0.826x, plier 0.972 ->
+  # 0.948x, airplane 1.005 -> 1.009x; TOSCA mean geodesic error 0.883 -> 0.874x (spectral), 0.861
+  # -> 0.857x (HOT) (BENCHMARKS.md, "Non-isometric pairs").
   mismatch_tangential: 0.01
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}
@@ -58,19 +57,23 @@ schedule:
   eta: {kind: linear, start: 0.0005, end: 0.005, iterations: 1, from: 30}
 iterations:
   max: 50
-  # Projection guard (beyond the paper): a P- or Q-step that would leave more flipped, or more
-  # flipped or degenerate, mapped triangles than the initial map is reset to the previous map at the
-  # corners of the triangles it made worse, so the maps never fold more than the initial ones. It
-  # replaces the fold guard (iterations.fold_guard, which shortens deformation steps): against the
-  # fold guard alone, from HOT initial maps flipped triangles fall on SHREC'07 airplane (sum) 165 ->
-  # 0 (initial maps: 1), teddy 161 -> 162 4 -> 0, TOSCA mean 275 -> 4 (16), TOSCA geodesic error
-  # 0.857x -> 0.833x the initial maps', sum curvature error airplane 1.009 -> 0.999x, glasses 0.826
-  # -> 0.835x, but area distortion rises (TOSCA 0.460 -> 0.811, airplane 0.791 -> 1.158; HOT's
-  # 1.060, 1.391); from spectral maps SHREC'07 sum curvature error within 1 %, TOSCA geodesic
-  # error 0.874x -> 0.863x, flips teddy 640 -> 1522 (initial 5199) (BENCHMARKS.md, "Non-isometric
-  # pairs").
+  # Two guards (beyond the paper). The fold guard shortens a deformation step locally where it
+  # would fold a triangle or shrink one below energy.fold_margin (triangles on or next to a fold are
+  # left to the fold penalty): with the settings above, from HOT initial maps flipped triangles fall
+  # 786 -> 165 on SHREC'07 airplane (sum) and 421 -> 4 on teddy 161 -> 162 (initial maps: 1, 0),
+  # TOSCA mean 429 -> 275, at a TOSCA geodesic error of 0.857x the initial maps' instead of 0.805x;
+  # from spectral maps teddy's sum 1232 -> 640. The projection guard resets a P- or Q-step that
+  # would leave more flipped, or more flipped or degenerate, mapped triangles than the initial map
+  # to the previous map at the corners of the triangles it made worse, so the maps never fold more
+  # than the initial ones: added to the fold guard, from HOT maps flipped triangles airplane 165 ->
+  # 0, teddy 4 -> 0, TOSCA mean 275 -> 4 (initial 16), sum curvature error per class within 1 %,
+  # TOSCA geodesic error 0.857x -> 0.884x and area distortion up (TOSCA 0.460 -> 0.750, airplane
+  # 0.791 -> 1.150; HOT's 1.060, 1.391); from spectral maps curvature airplane 0.870 -> 0.888x,
+  # teddy 0.999 -> 0.986x, TOSCA geodesic 0.874x -> 0.868x. The projection guard alone reaches
+  # 0.833x on TOSCA from HOT but leaves spectral teddy's area distortion above its initial map's
+  # (0.234 against 0.228) (BENCHMARKS.md, "Non-isometric pairs").
+  fold_guard: true
   projection_guard: true
-  fold_guard: false
 solver:
   path: lm
   linear_solver: cg

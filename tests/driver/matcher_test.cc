@@ -502,10 +502,12 @@ TEST(MatchPipeline, ResumeReadsALogWithoutTheLargeFlips) {
   const std::string log = dir + "/out/log.csv";
   std::vector<std::vector<std::string>> rows = ReadCsv(log);
   ASSERT_EQ(rows.size(), 3u);
-  const size_t large = rows[0].size() - 2;
-  ASSERT_EQ(rows[0][large], "flipped_large");
+  const size_t large = std::find(rows[0].begin(), rows[0].end(), "flipped_large") - rows[0].begin();
+  ASSERT_LT(large, rows[0].size());
+  ASSERT_EQ(rows[0][large + 1], "flipped_large_rev");
   ASSERT_FALSE(rows[1][large].empty());
-  rows[0].resize(large);  // header and iteration 1 as the earlier version wrote them
+  rows[0].resize(large);  // header and iteration 1 as the earlier version wrote them (no large
+                          // flips, no projection guard counts)
   rows[1].resize(large);
   rows[2][large] = "7";  // a value the resumed run can only have read
   {

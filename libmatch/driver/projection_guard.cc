@@ -1,105 +1,17 @@
 #include "libmatch/driver/projection_guard.h"
 
-#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
-#include "libmatch/eval/curvature.h"
 #include "libmatch/eval/distortion.h"
-#include "libmatch/eval/ground_truth.h"
+#include "libmatch/eval/mapped_orientation.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
 namespace {
 
-enum State : int { kOk = 0, kDegenerate = 1, kFlipped = 2 };
-
-// CheckOrientation's verdict (eval/distortion.cc) on one source triangle at a time, so that a
-// round re-checks only the triangles around the rows it reset: the same reference normal
-// (MappedTriangleNormals) and the same arithmetic, in the same order. The guard's tests compare it
-// with CheckOrientation.
-class TriangleOrientation {
- public:
-  TriangleOrientation(const TriangleMesh& source, const TriangleMesh& target,
-                      double degenerate_ratio)
-      : source_(source),
-        target_(target),
-        degenerate_ratio_(degenerate_ratio),
-        vertex_normals_(VertexNormals(target.V(), target.F())) {
-    const Faces& TF = target.F();
-    std::vector<int> count(target.num_vertices() + 1, 0);
-    for (int f = 0; f < TF.rows(); ++f)
-      for (int k = 0; k < 3; ++k) ++count[TF(f, k) + 1];
-    for (int v = 0; v < target.num_vertices(); ++v) count[v + 1] += count[v];
-    first_face_ = count;
-    faces_of_vertex_.resize(3 * TF.rows());
-    for (int f = 0; f < TF.rows(); ++f)  // in face order, as MappedTriangleNormals lists them
-      for (int k = 0; k < 3; ++k) faces_of_vertex_[count[TF(f, k)]++] = f;
-  }
-
-  // map: #V rows on target faces; images: #V×3, map applied to the target's positions.
-  State Of(int f, const SurfaceMap& map, const Vertices& images) const {
-    const Faces& F = source_.F();
-    const Eigen::Vector3d reference = ReferenceNormal(f, map);
-    const Eigen::Vector3d e1 = (images.row(F(f, 1)) - images.row(F(f, 0))).transpose();
-    const Eigen::Vector3d e2 = (images.row(F(f, 2)) - images.row(F(f, 0))).transpose();
-    const Eigen::Vector3d normal = e1.cross(e2);
-    if (!(0.5 * normal.norm() > degenerate_ratio_ * source_.face_areas()(f))) return kDegenerate;
-    return normal.dot(reference) < 0.0 ? kFlipped : kOk;
-  }
-
- private:
-  // The target faces a mapped point lies on, [*begin, *end): all faces around it at a vertex.
-  void FacesOfPoint(const SurfacePoint& p, const int** begin, const int** end) const {
-    const int v = VertexOfSurfacePoint(p, target_.F(), 1e-9);
-    if (v >= 0) {
-      *begin = faces_of_vertex_.data() + first_face_[v];
-      *end = faces_of_vertex_.data() + first_face_[v + 1];
-    } else {
-      *begin = &p.face;
-      *end = &p.face + 1;
-    }
-  }
-
-  static bool Contains(const int* begin, const int* end, int face) {
-    for (const int* it = begin; it != end; ++it)
-      if (*it == face) return true;
-    return false;
-  }
-
-  Eigen::Vector3d ReferenceNormal(int f, const SurfaceMap& map) const {
-    const Faces& F = source_.F();
-    const Faces& TF = target_.F();
-    // The first face of corner 0's list that corners 1 and 2 also lie on: MappedTriangleNormals'
-    // common.front().
-    const int *b0, *e0, *b1, *e1, *b2, *e2;
-    FacesOfPoint(map[F(f, 0)], &b0, &e0);
-    FacesOfPoint(map[F(f, 1)], &b1, &e1);
-    FacesOfPoint(map[F(f, 2)], &b2, &e2);
-    int common = -1;
-    for (const int* it = b0; it != e0 && common < 0; ++it)
-      if (Contains(b1, e1, *it) && Contains(b2, e2, *it)) common = *it;
-    Eigen::Vector3d n = Eigen::Vector3d::Zero();
-    if (common >= 0) {
-      n = target_.face_normals().row(common).transpose();
-    } else {
-      for (int k = 0; k < 3; ++k) {
-        const SurfacePoint& p = map[F(f, k)];
-        for (int j = 0; j < 3; ++j) n += p.bary(j) * vertex_normals_.row(TF(p.face, j)).transpose();
-      }
-    }
-    const double length = n.norm();
-    if (length > 0.0) n /= length;
-    return n;
-  }
-
-  const TriangleMesh& source_;
-  const TriangleMesh& target_;
-  double degenerate_ratio_;
-  Eigen::MatrixX3d vertex_normals_;
-  std::vector<int> first_face_;       // #Ṽ+1 offsets into faces_of_vertex_
-  std::vector<int> faces_of_vertex_;  // the target faces around each target vertex
-};
+using State = MappedTriangleOrientation::State;
+constexpr State kFlipped = MappedTriangleOrientation::kFlipped;
 
 // The order the guard keeps: ok < degenerate < flipped, or against a mirrored map's majority.
 int Rank(State s, bool mirrored) { return mirrored ? 2 - s : s; }
@@ -118,7 +30,7 @@ ProjectionGuardReport GuardProjection(const TriangleMesh& source, const Triangle
   ProjectionGuardReport report;
   const Faces& F = source.F();
   const int num_faces = source.num_faces();
-  const TriangleOrientation orientation(source, target, options.degenerate_ratio);
+  const MappedTriangleOrientation orientation(source, target, options.degenerate_ratio);
   const Vertices images_before = before.Apply(target.V(), target.F());
   Vertices images = after->Apply(target.V(), target.F());
   std::vector<State> old_state(num_faces);

@@ -6,10 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <string>
-#include <vector>
 
-#include "libmatch/eval/curvature.h"
-#include "libmatch/eval/ground_truth.h"
+#include "libmatch/eval/mapped_orientation.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -39,6 +37,15 @@ double TriangleArea(const Vertices& P, const Faces& F, int f) {
   const Eigen::Vector3d e1 = (P.row(F(f, 1)) - P.row(F(f, 0))).transpose();
   const Eigen::Vector3d e2 = (P.row(F(f, 2)) - P.row(F(f, 0))).transpose();
   return 0.5 * e1.cross(e2).norm();
+}
+
+// The map runs from every source vertex onto the target's faces.
+void CheckMap(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap& P) {
+  if (P.size() != source.num_vertices())
+    throw InputError("orientation check: map has " + std::to_string(P.size()) +
+                     " rows but the source has " + std::to_string(source.num_vertices()) +
+                     " vertices");
+  P.Check(target.num_faces(), 1e-6);
 }
 
 }  // namespace
@@ -88,48 +95,11 @@ Eigen::VectorXd AreaDistortion(const Vertices& X, const Vertices& Y, const Faces
 
 Eigen::MatrixX3d MappedTriangleNormals(const TriangleMesh& source, const TriangleMesh& target,
                                        const SurfaceMap& P) {
-  if (P.size() != source.num_vertices())
-    throw InputError("orientation check: map has " + std::to_string(P.size()) +
-                     " rows but the source has " + std::to_string(source.num_vertices()) +
-                     " vertices");
-  P.Check(target.num_faces(), 1e-6);
-  const Faces& F = source.F();
-  const Faces& TF = target.F();
-  const Eigen::MatrixX3d vertex_normals = VertexNormals(target.V(), TF);
-  std::vector<std::vector<int>> faces_of_vertex(target.num_vertices());
-  for (int f = 0; f < TF.rows(); ++f)
-    for (int k = 0; k < 3; ++k) faces_of_vertex[TF(f, k)].push_back(f);
-  // The target faces a mapped point lies on: all faces around it when it sits on a vertex.
-  auto faces_of_point = [&](const SurfacePoint& p) {
-    const int v = VertexOfSurfacePoint(p, TF, 1e-9);
-    return v >= 0 ? faces_of_vertex[v] : std::vector<int>{p.face};
-  };
-  Eigen::MatrixX3d normals(F.rows(), 3);
-  for (int f = 0; f < F.rows(); ++f) {
-    // A target face holding all three mapped corners if there is one (exact for a map that sends
-    // the triangle into one face), else the target's smooth vertex-normal field summed over the
-    // three mapped corners.
-    std::vector<int> common = faces_of_point(P[F(f, 0)]);
-    for (int k = 1; k < 3 && !common.empty(); ++k) {
-      const std::vector<int> other = faces_of_point(P[F(f, k)]);
-      std::vector<int> kept;
-      for (int c : common)
-        if (std::find(other.begin(), other.end(), c) != other.end()) kept.push_back(c);
-      common.swap(kept);
-    }
-    Eigen::Vector3d n = Eigen::Vector3d::Zero();
-    if (!common.empty()) {
-      n = target.face_normals().row(common.front()).transpose();
-    } else {
-      for (int k = 0; k < 3; ++k) {
-        const SurfacePoint& p = P[F(f, k)];
-        for (int j = 0; j < 3; ++j) n += p.bary(j) * vertex_normals.row(TF(p.face, j)).transpose();
-      }
-    }
-    const double length = n.norm();
-    if (length > 0.0) n /= length;
-    normals.row(f) = n.transpose();
-  }
+  CheckMap(source, target, P);
+  const MappedTriangleOrientation orientation(source, target);
+  Eigen::MatrixX3d normals(source.num_faces(), 3);
+  for (int f = 0; f < source.num_faces(); ++f)
+    normals.row(f) = orientation.ReferenceNormal(f, P).transpose();
   return normals;
 }
 
@@ -145,7 +115,8 @@ OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh
   if (!std::isfinite(options.large_fraction) || options.large_fraction < 0.0)
     throw InputError("orientation check: the large-flip fraction must be finite and >= 0, not " +
                      std::to_string(options.large_fraction));
-  const Eigen::MatrixX3d reference = MappedTriangleNormals(source, target, P);
+  CheckMap(source, target, P);
+  const MappedTriangleOrientation orientation(source, target, options.degenerate_ratio);
   const Vertices Y = P.Apply(target.V(), target.F());
   const Faces& F = source.F();
   // a_t ≥ fraction · â_t multiplied out (a / A ≥ fraction · â / Â ⇔ a Â ≥ fraction · â A), so a
@@ -157,19 +128,15 @@ OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh
   check.degenerate = Eigen::VectorXi::Zero(F.rows());
   check.flipped_large = Eigen::VectorXi::Zero(F.rows());
   for (int f = 0; f < F.rows(); ++f) {
-    const Eigen::Vector3d e1 = (Y.row(F(f, 1)) - Y.row(F(f, 0))).transpose();
-    const Eigen::Vector3d e2 = (Y.row(F(f, 2)) - Y.row(F(f, 0))).transpose();
-    const Eigen::Vector3d normal = e1.cross(e2);
-    const double mapped_area = 0.5 * normal.norm();
-    const double rest_area = source.face_areas()(f);
-    if (!(mapped_area > options.degenerate_ratio * rest_area)) {
+    double mapped_area = 0.0;
+    const MappedTriangleOrientation::State state = orientation.Of(f, P, Y, &mapped_area);
+    if (state == MappedTriangleOrientation::kDegenerate) {
       check.degenerate(f) = 1;
       ++check.num_degenerate;
-      continue;
-    }
-    if (normal.dot(reference.row(f).transpose()) < 0.0) {
+    } else if (state == MappedTriangleOrientation::kFlipped) {
       check.flipped(f) = 1;
       ++check.num_flipped;
+      const double rest_area = source.face_areas()(f);
       if (mapped_area * source_scale >= options.large_fraction * rest_area * target_scale) {
         check.flipped_large(f) = 1;
         ++check.num_flipped_large;

@@ -49,14 +49,16 @@ struct OrientationOptions {
 // The unit normal of the target where each source triangle is mapped (#F(source)×3): the normal
 // of a target face containing all three mapped corners if one exists, otherwise the normalised sum
 // over the three corners of the target's (area-weighted, linearly interpolated) vertex normals.
-// The reference of CheckOrientation and of the fold penalty (energy/fold_penalty.h).
+// The reference of CheckOrientation and of the fold penalty (energy/fold_penalty.h); one triangle
+// at a time: MappedTriangleOrientation::ReferenceNormal (mapped_orientation.h).
 Eigen::MatrixX3d MappedTriangleNormals(const TriangleMesh& source, const TriangleMesh& target,
                                        const SurfaceMap& P);
 
 // A mapped triangle (P's images of the three corners of source face t) is flipped when its normal
 // points against the target surface there (MappedTriangleNormals). Degenerate mapped triangles
 // (area below degenerate_ratio × the rest area) count as degenerate, not flipped. The large flips
-// are those of OrientationOptions' default (1 %, each mesh at unit area).
+// are those of OrientationOptions' default (1 %, each mesh at unit area). One triangle at a time:
+// MappedTriangleOrientation::Of (mapped_orientation.h).
 OrientationCheck CheckOrientation(const TriangleMesh& source, const TriangleMesh& target,
                                   const SurfaceMap& P, double degenerate_ratio = 1e-12);
 

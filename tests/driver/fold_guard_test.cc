@@ -8,6 +8,7 @@
 
 #include "libmatch/eval/distortion.h"
 #include "libmatch/mesh/generators.h"
+#include "test_support.h"
 
 namespace libmatch {
 namespace {
@@ -36,12 +37,7 @@ struct Grid {
     EXPECT_GT(SignedAreas(mesh.V(), mesh.F(), up).minCoeff(), 0.0) << "grid faces face up";
   }
   int Interior() const {  // the vertex nearest the centre
-    int best = 0;
-    for (int v = 0; v < mesh.num_vertices(); ++v)
-      if ((mesh.V().row(v) - Eigen::RowVector3d(0.5, 0.5, 0)).norm() <
-          (mesh.V().row(best) - Eigen::RowVector3d(0.5, 0.5, 0)).norm())
-        best = v;
-    return best;
+    return testing::NearestVertex(mesh.V(), Eigen::RowVector3d(0.5, 0.5, 0));
   }
 };
 

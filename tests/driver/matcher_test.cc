@@ -441,20 +441,27 @@ TEST(Matcher, FinalSolverStageTakesOverAtItsIteration) {
   EXPECT_LE(most_after, 4);
 }
 
-TEST(MatchPipeline, ResumeRefusesALogItCannotRead) {
-  const std::string dir = testing::MakeTempDir("resume_bad_log");
+// The injective test pair written to dir, run with a checkpoint every iteration into dir/out;
+// *killed stops it after two iterations (for the resume tests).
+MatchConfig ResumableRun(const std::string& dir, int max_iterations, RunOptions* killed) {
   const UnitPair& pair = Pair();
   WriteMesh(dir + "/s.off", pair.source.V(), pair.source.F());
   WriteMesh(dir + "/t.off", pair.target.V(), pair.target.F());
   MatchConfig c = TestAppConfig(MatchModel::kInjective);
   c.source = dir + "/s.off";
   c.target = dir + "/t.off";
-  c.max_iterations = 4;
+  c.max_iterations = max_iterations;
   c.checkpoint_interval = 1;
   c.output_directory = dir + "/out";
+  killed->progress = nullptr;
+  killed->stop_after = 2;
+  return c;
+}
+
+TEST(MatchPipeline, ResumeRefusesALogItCannotRead) {
+  const std::string dir = testing::MakeTempDir("resume_bad_log");
   RunOptions killed;
-  killed.progress = nullptr;
-  killed.stop_after = 2;
+  const MatchConfig c = ResumableRun(dir, 4, &killed);
   ASSERT_FALSE(RunMatch(c, killed).finished);
   // Row 2 (line 3) edited by hand: resuming must say so, not drop it and the rows after it.
   const std::string log = dir + "/out/log.csv";
@@ -480,24 +487,15 @@ TEST(MatchPipeline, ResumeRefusesALogItCannotRead) {
   }
 }
 
-// A log.csv of the version before the large flips (two columns fewer) still resumes: its rows'
-// large flips stay unknown (empty cells), the value of a row that has one is kept, and the rows
-// run after the resume get theirs.
+// A log.csv of the version before the large flips (without them and the projection guard's
+// counts) still resumes: its rows' large flips stay unknown (empty cells), the value of a row that
+// has one is kept, and the rows run after the resume get theirs.
 TEST(MatchPipeline, ResumeReadsALogWithoutTheLargeFlips) {
   const std::string dir = testing::MakeTempDir("resume_old_log");
   const UnitPair& pair = Pair();
-  WriteMesh(dir + "/s.off", pair.source.V(), pair.source.F());
-  WriteMesh(dir + "/t.off", pair.target.V(), pair.target.F());
-  MatchConfig c = TestAppConfig(MatchModel::kInjective);
-  c.source = dir + "/s.off";
-  c.target = dir + "/t.off";
-  c.max_iterations = 3;
-  c.checkpoint_interval = 1;
-  c.diagnostics_interval = 1;
-  c.output_directory = dir + "/out";
   RunOptions killed;
-  killed.progress = nullptr;
-  killed.stop_after = 2;
+  MatchConfig c = ResumableRun(dir, 3, &killed);
+  c.diagnostics_interval = 1;
   ASSERT_FALSE(RunMatch(c, killed).finished);
   const std::string log = dir + "/out/log.csv";
   std::vector<std::vector<std::string>> rows = ReadCsv(log);

@@ -34,12 +34,7 @@ bool SameRow(const SurfacePoint& a, const SurfacePoint& b) {
 }
 
 int InteriorVertexNearCentre(const TriangleMesh& grid) {
-  int best = 0;
-  for (int v = 0; v < grid.num_vertices(); ++v)
-    if ((grid.V().row(v) - Eigen::RowVector3d(0.5, 0.5, 0)).norm() <
-        (grid.V().row(best) - Eigen::RowVector3d(0.5, 0.5, 0)).norm())
-      best = v;
-  return best;
+  return testing::NearestVertex(grid.V(), Eigen::RowVector3d(0.5, 0.5, 0));
 }
 
 // A map of the grid onto itself in which one vertex's image jumps past its neighbour's folds the

@@ -102,4 +102,11 @@ double MeanMapDistance(const SurfaceMap& a, const SurfaceMap& b, const TriangleM
   return (a.Apply(onto.V(), onto.F()) - b.Apply(onto.V(), onto.F())).rowwise().norm().mean();
 }
 
+int NearestVertex(const Vertices& V, const Eigen::RowVector3d& p) {
+  int best = 0;
+  for (int v = 1; v < V.rows(); ++v)
+    if ((V.row(v) - p).norm() < (V.row(best) - p).norm()) best = v;
+  return best;
+}
+
 }  // namespace libmatch::testing

@@ -27,6 +27,9 @@ struct ProgramResult {
 // Runs build/bin/PROGRAM with `args` (a shell word list) and captures its output.
 ProgramResult RunProgram(const std::string& program, const std::string& args);
 
+// The row of V (#V×3) nearest p (the first of equals).
+int NearestVertex(const Vertices& V, const Eigen::RowVector3d& p);
+
 // The message of the InputError that f() throws, or "no error" (for tests of error texts).
 template <typename F>
 std::string InputErrorMessage(F&& f) {

@@ -168,7 +168,8 @@ def init_map(VS, FS, VT, FT, method="nearest", landmarks=None, threads=0, **opti
     return _libmatch._init_map(VS, FS, VT, FT, cfg, landmarks)
 
 
-def evaluate(VS, FS, VT, FT, P, Q=None, ground_truth=None, geodesic="auto", partial=False, threads=0):
+def evaluate(VS, FS, VT, FT, P, Q=None, ground_truth=None, geodesic="auto", partial=False,
+             large_flip_fraction=0.01, threads=0):
     """The error measures of the `evaluate` program for the map P (source → target): a dict with
     the keys of its summary.json (geodesic_error, conformal_distortion, area_distortion,
     mean_curvature_error, flipped_triangles, reversibility with Q, ...) plus the per-item arrays
@@ -177,5 +178,8 @@ def evaluate(VS, FS, VT, FT, P, Q=None, ground_truth=None, geodesic="auto", part
 
     ground_truth  a SurfaceMap (dense), a vertex map (#VS target ids) or (k, 2) vertex pairs
     geodesic      "auto" | "exact" | "heat"
-    partial       the source is a part of the target (measures in common units)"""
-    return _libmatch._evaluate(VS, FS, VT, FT, P, Q, ground_truth, geodesic, partial, threads)
+    partial       the source is a part of the target (measures in common units)
+    large_flip_fraction  flipped triangles whose mapped area is at least this fraction of their
+                  rest area (both meshes at unit area) count as large: flipped_large_triangles"""
+    return _libmatch._evaluate(VS, FS, VT, FT, P, Q, ground_truth, geodesic, partial,
+                               large_flip_fraction, threads)

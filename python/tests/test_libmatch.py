@@ -281,6 +281,7 @@ def test_init_map_and_evaluate_match_the_program(tmp_path, spot, spot_deformed):
             if isinstance(value, float):
                 assert got[section][key] == pytest.approx(value, rel=1e-12, abs=1e-15), (section, key)
     assert got["flipped_triangles"] == expected["flipped_triangles"]
+    assert got["flipped_large_triangles"] == expected["flipped_large_triangles"]
     assert got["mean_curvature_error"] == pytest.approx(expected["mean_curvature_error"], rel=1e-12)
     assert got["reversibility"]["target_round_trip"] > 0
     assert got["geodesic_errors"].shape == (3,) and got["conformal_per_face"].shape == (len(FS),)
@@ -288,6 +289,26 @@ def test_init_map_and_evaluate_match_the_program(tmp_path, spot, spot_deformed):
     truth = libmatch.SurfaceMap.from_vertex_map(ground_truth_map().to_vertex_map(VT, FT), FT)
     exact = libmatch.evaluate(VS, FS, VT, FT, truth, ground_truth=pairs, geodesic="exact")
     assert exact["geodesic_error"]["max"] < 1e-12
+
+
+def test_evaluate_counts_the_large_flips_at_the_fraction_given(spot, spot_deformed):
+    VS, FS = spot
+    VT, FT = spot_deformed
+    # A map that folds: every source vertex sent to the target point of a shuffled source vertex.
+    P, _, _ = libmatch.init_map(VS, FS, VT, FT, method="nearest", threads=1)
+    v2v = P.to_vertex_map(VT, FT)
+    v2v = v2v[np.random.default_rng(3).permutation(len(v2v))]
+    folded = libmatch.SurfaceMap.from_vertex_map(v2v, FT)
+    every = libmatch.evaluate(VS, FS, VT, FT, folded, large_flip_fraction=0.0, threads=1)
+    default = libmatch.evaluate(VS, FS, VT, FT, folded, threads=1)
+    none = libmatch.evaluate(VS, FS, VT, FT, folded, large_flip_fraction=1e12, threads=1)
+    assert every["flipped_triangles"] > 0
+    assert every["flipped_large_triangles"] == every["flipped_triangles"]
+    assert 0 <= default["flipped_large_triangles"] <= default["flipped_triangles"]
+    assert default["large_flip_fraction"] == 0.01
+    assert none["flipped_large_triangles"] == 0
+    with pytest.raises(libmatch.InputError, match="-1"):
+        libmatch.evaluate(VS, FS, VT, FT, folded, large_flip_fraction=-1.0, threads=1)
 
 
 def test_init_map_refuses_bad_options(spot, spot_deformed):

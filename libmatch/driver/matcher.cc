@@ -42,6 +42,10 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
     onto_source_ = std::make_unique<Projector>(source_.F(), source_.V());
     backward_ = std::make_unique<DeformationSolver>(target_);
   }
+  if (options_.projection_guard) {
+    guard_p_ = std::make_unique<ProjectionGuard>(source_, target_);
+    if (bijective()) guard_q_ = std::make_unique<ProjectionGuard>(target_, source_);
+  }
   if (options_.diagnostics_interval > 0) {
     diagnose_p_ = std::make_unique<MapDiagnosticsEvaluator>(source_, target_, !options_.unit_area);
     if (bijective())
@@ -213,11 +217,9 @@ bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, 
 // The projection guard after a P- or Q-step (projection_guard.h): *map is reset where it got worse
 // than `before`, unless it stays within the allowance. Returns the rows reset;
 // *changed becomes the rows whose face differs from before.
-static int GuardStep(const TriangleMesh& from, const TriangleMesh& onto, const SurfaceMap& before,
+static int GuardStep(const ProjectionGuard& guard, const SurfaceMap& before,
                      const FlipAllowance& allowed, SurfaceMap* map, int* changed) {
-  ProjectionGuardOptions options;
-  options.allowed = allowed;
-  const int reverted = GuardProjection(from, onto, before, map, options).vertices_reverted;
+  const int reverted = guard.Guard(before, map, allowed).vertices_reverted;
   if (reverted > 0) {
     *changed = 0;
     for (int i = 0; i < map->size(); ++i) *changed += (*map)[i].face != before[i].face;
@@ -233,8 +235,7 @@ int Matcher::ProjectP(double beta, double gamma, int* held_back) {
       onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr,
                             bijective() ? beta : 1.0, gamma, &state_.P, options_.threads, &stats);
   if (options_.projection_guard)
-    *held_back =
-        GuardStep(source_, target_, before, allowed_p_, &state_.P, &stats.rows_changed_face);
+    *held_back = GuardStep(*guard_p_, before, allowed_p_, &state_.P, &stats.rows_changed_face);
   return stats.rows_changed_face;
 }
 
@@ -245,8 +246,7 @@ int Matcher::ProjectQ(double beta, double gamma, int* held_back) {
   state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), beta, gamma, &state_.Q,
                                    options_.threads, &stats);
   if (options_.projection_guard)
-    *held_back =
-        GuardStep(target_, source_, before, allowed_q_, &state_.Q, &stats.rows_changed_face);
+    *held_back = GuardStep(*guard_q_, before, allowed_q_, &state_.Q, &stats.rows_changed_face);
   return stats.rows_changed_face;
 }
 

@@ -196,6 +196,8 @@ class Matcher {
   MatchState state_;                            // numbered as source_, target_
   MatchState published_;                        // state_ numbered as the callers' meshes
   std::function<void(StepReport*)> step_observer_;
+  std::unique_ptr<ProjectionGuard> guard_p_,
+      guard_q_;  // options.projection_guard: P, Q (bijective)
   // The projection guard's allowances: the flipped and bad counts of the maps the run started
   // from (none for a mirrored map).
   FlipAllowance allowed_p_, allowed_q_;

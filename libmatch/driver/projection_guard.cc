@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "libmatch/eval/distortion.h"
-#include "libmatch/eval/mapped_orientation.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -18,9 +17,24 @@ int Rank(State s, bool mirrored) { return mirrored ? 2 - s : s; }
 
 }  // namespace
 
+ProjectionGuard::ProjectionGuard(const TriangleMesh& source, const TriangleMesh& target,
+                                 double degenerate_ratio)
+    : source_(source),
+      target_(target),
+      orientation_(source, target, degenerate_ratio),
+      source_faces_(source) {}
+
 ProjectionGuardReport GuardProjection(const TriangleMesh& source, const TriangleMesh& target,
                                       const SurfaceMap& before, SurfaceMap* after,
                                       const ProjectionGuardOptions& options) {
+  return ProjectionGuard(source, target, options.degenerate_ratio)
+      .Guard(before, after, options.allowed);
+}
+
+ProjectionGuardReport ProjectionGuard::Guard(const SurfaceMap& before, SurfaceMap* after,
+                                             const FlipAllowance& allowed) const {
+  const TriangleMesh& source = source_;
+  const TriangleMesh& target = target_;
   if (before.size() != source.num_vertices() || after->size() != source.num_vertices())
     throw InputError("projection guard: maps of " + std::to_string(before.size()) + " and " +
                      std::to_string(after->size()) + " rows for a source of " +
@@ -30,7 +44,7 @@ ProjectionGuardReport GuardProjection(const TriangleMesh& source, const Triangle
   ProjectionGuardReport report;
   const Faces& F = source.F();
   const int num_faces = source.num_faces();
-  const MappedTriangleOrientation orientation(source, target, options.degenerate_ratio);
+  const MappedTriangleOrientation& orientation = orientation_;
   const Vertices images_before = before.Apply(target.V(), target.F());
   Vertices images = after->Apply(target.V(), target.F());
   std::vector<State> old_state(num_faces);
@@ -48,21 +62,8 @@ ProjectionGuardReport GuardProjection(const TriangleMesh& source, const Triangle
     if (rank > Rank(old_state[f], report.mirrored)) worse.push_back(f);
   }
   report.triangles_worse = static_cast<int>(worse.size());
-  if (worse.empty() ||
-      (report.flipped <= options.allowed.flipped && report.bad <= options.allowed.bad))
+  if (worse.empty() || (report.flipped <= allowed.flipped && report.bad <= allowed.bad))
     return report;
-
-  // The source faces around each source vertex (offsets, ids).
-  std::vector<int> first(source.num_vertices() + 1, 0);
-  for (int f = 0; f < num_faces; ++f)
-    for (int k = 0; k < 3; ++k) ++first[F(f, k) + 1];
-  for (int v = 0; v < source.num_vertices(); ++v) first[v + 1] += first[v];
-  std::vector<int> faces_around(3 * num_faces);
-  {
-    std::vector<int> next(first.begin(), first.end() - 1);
-    for (int f = 0; f < num_faces; ++f)
-      for (int k = 0; k < 3; ++k) faces_around[next[F(f, k)]++] = f;
-  }
 
   std::vector<char> reverted(source.num_vertices(), 0);
   std::vector<int> stamp(num_faces, -1);  // the round a face was last queued for a re-check
@@ -84,8 +85,8 @@ ProjectionGuardReport GuardProjection(const TriangleMesh& source, const Triangle
     report.vertices_reverted += static_cast<int>(reset.size());
     worse.clear();
     for (int v : reset)
-      for (int i = first[v]; i < first[v + 1]; ++i) {
-        const int f = faces_around[i];
+      for (const int* it = source_faces_.begin(v); it != source_faces_.end(v); ++it) {
+        const int f = *it;
         if (stamp[f] == report.rounds) continue;
         stamp[f] = report.rounds;
         if (Rank(orientation.Of(f, *after, images), report.mirrored) >

@@ -26,8 +26,10 @@
 // held per step, the minority cannot grow, so the decision stays.
 #pragma once
 
+#include "libmatch/eval/mapped_orientation.h"
 #include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
+#include "libmatch/mesh/vertex_faces.h"
 
 namespace libmatch {
 
@@ -53,10 +55,31 @@ struct ProjectionGuardReport {
   bool mirrored = false;      // the old map was mirrored: the order was taken against it
 };
 
-// source: the mesh the maps run from (#V vertices, #F faces); target: the mesh they run onto;
-// before: the map before the projection step, after: the map it produced (each #V rows on target
-// faces), guarded in place. With no triangle worse, or within the allowance, *after is left
-// bit-for-bit unchanged. Throws InputError for maps of another size or with rows off the target.
+// The guard for repeated steps between one pair of meshes: the orientation check's data (the
+// target's vertex normals and faces around its vertices) and the source's faces around its
+// vertices, built once. source: the mesh the maps run from (#V vertices, #F faces); target: the
+// mesh they run onto; both must outlive the guard.
+class ProjectionGuard {
+ public:
+  ProjectionGuard(const TriangleMesh& source, const TriangleMesh& target,
+                  double degenerate_ratio = 1e-12);
+
+  // before: the map before the projection step, after: the map it produced (each #V rows on
+  // target faces), guarded in place. With no triangle worse, or within the allowance, *after is
+  // left bit-for-bit unchanged. Throws InputError for maps of another size or with rows off the
+  // target.
+  ProjectionGuardReport Guard(const SurfaceMap& before, SurfaceMap* after,
+                              const FlipAllowance& allowed = {}) const;
+
+ private:
+  const TriangleMesh& source_;
+  const TriangleMesh& target_;
+  MappedTriangleOrientation orientation_;
+  VertexFaces source_faces_;  // the source faces around each source vertex
+};
+
+// One step: ProjectionGuard(source, target, options.degenerate_ratio).Guard(before, after,
+// options.allowed).
 ProjectionGuardReport GuardProjection(const TriangleMesh& source, const TriangleMesh& target,
                                       const SurfaceMap& before, SurfaceMap* after,
                                       const ProjectionGuardOptions& options = {});

@@ -11,6 +11,7 @@
 
 #include "libmatch/eval/exact_geodesics.h"
 #include "libmatch/eval/heat_geodesics.h"
+#include "libmatch/mesh/vertex_faces.h"
 #include "libmatch/util/error.h"
 #include "libmatch/util/parallel_for.h"
 
@@ -71,21 +72,6 @@ void SolveAllGroups(const TriangleMesh& mesh, const std::vector<std::vector<int>
     }
   });
 }
-
-// Faces per vertex (CSR), for growing patches around a point.
-struct VertexFaces {
-  std::vector<int> start, faces;
-  explicit VertexFaces(const TriangleMesh& mesh) : start(mesh.num_vertices() + 1, 0) {
-    const Faces& F = mesh.F();
-    for (int f = 0; f < F.rows(); ++f)
-      for (int j = 0; j < 3; ++j) ++start[F(f, j) + 1];
-    for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
-    faces.resize(start.back());
-    std::vector<int> next(start.begin(), start.end() - 1);
-    for (int f = 0; f < F.rows(); ++f)
-      for (int j = 0; j < 3; ++j) faces[next[F(f, j)]++] = f;
-  }
-};
 
 // The shared data of the local exact passes.
 struct LocalContext {

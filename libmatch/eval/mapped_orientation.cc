@@ -22,24 +22,15 @@ MappedTriangleOrientation::MappedTriangleOrientation(const TriangleMesh& source,
     : source_(source),
       target_(target),
       degenerate_ratio_(degenerate_ratio),
-      vertex_normals_(VertexNormals(target.V(), target.F())) {
-  const Faces& TF = target.F();
-  std::vector<int> count(target.num_vertices() + 1, 0);
-  for (int f = 0; f < TF.rows(); ++f)
-    for (int k = 0; k < 3; ++k) ++count[TF(f, k) + 1];
-  for (int v = 0; v < target.num_vertices(); ++v) count[v + 1] += count[v];
-  first_face_ = count;
-  faces_of_vertex_.resize(3 * TF.rows());
-  for (int f = 0; f < TF.rows(); ++f)
-    for (int k = 0; k < 3; ++k) faces_of_vertex_[count[TF(f, k)]++] = f;
-}
+      vertex_normals_(VertexNormals(target.V(), target.F())),
+      faces_of_vertex_(target) {}
 
 void MappedTriangleOrientation::FacesOfPoint(const SurfacePoint& p, const int** begin,
                                              const int** end) const {
   const int v = VertexOfSurfacePoint(p, target_.F(), 1e-9);
   if (v >= 0) {
-    *begin = faces_of_vertex_.data() + first_face_[v];
-    *end = faces_of_vertex_.data() + first_face_[v + 1];
+    *begin = faces_of_vertex_.begin(v);
+    *end = faces_of_vertex_.end(v);
   } else {
     *begin = &p.face;
     *end = &p.face + 1;

@@ -16,6 +16,7 @@
 
 #include "libmatch/mesh/surface_map.h"
 #include "libmatch/mesh/triangle_mesh.h"
+#include "libmatch/mesh/vertex_faces.h"
 
 namespace libmatch {
 
@@ -45,9 +46,8 @@ class MappedTriangleOrientation {
   const TriangleMesh& source_;
   const TriangleMesh& target_;
   double degenerate_ratio_;
-  Eigen::MatrixX3d vertex_normals_;   // #Ṽ×3, the target's (eval/curvature.h VertexNormals)
-  std::vector<int> first_face_;       // #Ṽ+1 offsets into faces_of_vertex_
-  std::vector<int> faces_of_vertex_;  // 3·#F̃: the target faces around each vertex, in face order
+  Eigen::MatrixX3d vertex_normals_;  // #Ṽ×3, the target's (eval/curvature.h VertexNormals)
+  VertexFaces faces_of_vertex_;      // the target faces around each vertex, in face order
 };
 
 }  // namespace libmatch

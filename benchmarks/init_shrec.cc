@@ -1,7 +1,7 @@
 // Landmark-guided spectral initial maps on SHREC'07 (and a FAUST_r check): geodesic error of the
 // initial maps, both directions, for several settings of the landmark guidance, as Markdown.
 //   bench_init_shrec [--data DIR] [--faust] [--no-shrec] [--exact] [--class NAME ...] [--variant
-//   W:PIN[:NORM[:POS]] ...]
+//   W:PIN[:NORM[:POS]] ...] [--choose]
 // W = SpectralInitOptions::landmark_distance_weight, PIN = 0|1 (pin_landmarks), optionally
 // W:PIN:NORM[:POS] with NORM = 0|1 (normalize_landmark_distances) and POS =
 // landmark_position_weight; default variants
@@ -12,6 +12,9 @@
 // below 0.1, or --exact). FAUST_r (--faust): 000→010, 000→001, 000→004, 7 landmarks (lines 1,
 // 801, …, 4801), error over all 5000 ground-truth pairs, heat method, forward map only.
 // Spectra are computed once per mesh and shared by all variants (times exclude them).
+// --choose: also the variant `select` would keep among those given (ChooseMapPair: mirrored
+// candidates refused, the rest ranked by round trip x (1 + 4 x flipped fraction)), per pair and
+// as a class mean; on FAUST_r the backward maps are then computed too (for the round trip).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -25,6 +28,7 @@
 #include "libmatch/eval/geodesic_error.h"
 #include "libmatch/eval/ground_truth.h"
 #include "libmatch/eval/reversibility.h"
+#include "libmatch/init/map_pair_choice.h"
 #include "libmatch/init/rigid_alignment.h"
 #include "libmatch/init/spectral_init.h"
 #include "libmatch/mesh/map_io.h"
@@ -84,7 +88,7 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
 
 int main(int argc, char** argv) {
   std::string data = LIBMATCH_SOURCE_DIR "/../shared/data";
-  bool faust = false, shrec = true;
+  bool faust = false, shrec = true, choose = false;
   std::vector<Variant> variants;
   std::vector<std::string> only_classes;
   for (int i = 1; i < argc; ++i) {
@@ -99,6 +103,8 @@ int main(int argc, char** argv) {
       g_exact = true;
     else if (a == "--rms")
       g_print_rms = true;
+    else if (a == "--choose")
+      choose = true;
     else if (a == "--class" && i + 1 < argc)
       only_classes.push_back(argv[++i]);
     else if (a == "--variant" && i + 1 < argc) {
@@ -153,6 +159,7 @@ int main(int argc, char** argv) {
         shapes.push_back(std::move(s));
       }
       std::vector<double> sums(variants.size(), 0.0);
+      double chosen_sum = 0.0;
       int count = 0;
       for (size_t i = 0; i < shapes.size(); ++i)
         for (size_t j = 0; j < shapes.size(); ++j) {
@@ -172,6 +179,8 @@ int main(int argc, char** argv) {
           if (g_print_rms)
             std::printf("| %s | landmark Kabsch rms %.4f (unit area) |\n", label.c_str(),
                         AlignByLandmarks(T.spectral.V, S.spectral.V, lm_TS).rms_error);
+          std::vector<MapPairScore> scores;
+          std::vector<std::pair<double, double>> errors;
           for (size_t v = 0; v < variants.size(); ++v) {
             const auto t0 = std::chrono::steady_clock::now();
             const SpectralInitOptions o = variants[v].Options();
@@ -188,19 +197,39 @@ int main(int argc, char** argv) {
             sums[v] += fwd + bwd;
             overall[variants[v].Name()].push_back(fwd);
             overall[variants[v].Name()].push_back(bwd);
+            if (choose) scores.push_back(ScoreMapPair(S.mesh, T.mesh, P, Q));
+            errors.emplace_back(fwd, bwd);
+          }
+          if (choose) {
+            const int k = ChooseMapPair(scores);
+            std::printf("| %s | **chosen: %s** (flipped", label.c_str(),
+                        variants[k].Name().c_str());
+            for (const MapPairScore& sc : scores) std::printf(" %.3f", sc.flipped_fraction);
+            std::printf(") | %.4f | %.4f | | %.4f |\n", errors[k].first, errors[k].second,
+                        scores[k].round_trip);
+            std::fflush(stdout);
+            chosen_sum += errors[k].first + errors[k].second;
+            overall["chosen"].push_back(errors[k].first);
+            overall["chosen"].push_back(errors[k].second);
           }
           count += 2;
         }
       for (size_t v = 0; v < variants.size(); ++v)
         std::printf("| **%s mean** (12 maps) | %s | %.4f | | |\n", c.name.c_str(),
                     variants[v].Name().c_str(), sums[v] / count);
+      if (choose)
+        std::printf("| **%s mean** (12 maps) | chosen | %.4f | | |\n", c.name.c_str(),
+                    chosen_sum / count);
       std::fflush(stdout);
     }
-    for (const Variant& v : variants) {
+    std::vector<std::string> names;
+    for (const Variant& v : variants) names.push_back(v.Name());
+    if (choose) names.push_back("chosen");
+    for (const std::string& name : names) {
       double s = 0;
-      for (double e : overall[v.Name()]) s += e;
-      std::printf("| **all classes mean** | %s | %.4f | | |\n", v.Name().c_str(),
-                  s / overall[v.Name()].size());
+      for (double e : overall[name]) s += e;
+      std::printf("| **all classes mean** | %s | %.4f | | |\n", name.c_str(),
+                  s / overall[name].size());
     }
   }
   if (faust) {
@@ -214,12 +243,25 @@ int main(int argc, char** argv) {
       const auto gt = ReadFaustVts(dir + "/corres/tr_reg_" + b + ".vts", tgt.num_vertices());
       LandmarkPairs lm_TS;
       for (int line = 0; line < 5000; line += 800) lm_TS.pairs.emplace_back(gt[line], gs[line]);
+      std::vector<MapPairScore> scores;
       for (const Variant& v : variants) {
         const auto t0 = std::chrono::steady_clock::now();
         const SurfaceMap P = SpectralMapBA(T, S, lm_TS, v.Options());
         const double t = Seconds(t0);
         std::printf("| FAUST 000→%s | %s | %.4f | – | %.2f (one map) |\n", b.c_str(),
                     v.Name().c_str(), GeodesicError(tgt, P, gs, gt), t);
+        std::fflush(stdout);
+        if (choose) {
+          const SurfaceMap Q = SpectralMapBA(S, T, lm_TS.Reversed(), v.Options());
+          scores.push_back(ScoreMapPair(src, tgt, P, Q));
+        }
+      }
+      if (choose) {
+        const int k = ChooseMapPair(scores);
+        std::printf("| FAUST 000→%s | **chosen: %s** (flipped", b.c_str(),
+                    variants[k].Name().c_str());
+        for (const MapPairScore& sc : scores) std::printf(" %.3f", sc.flipped_fraction);
+        std::printf(") | | | | %.4f |\n", scores[k].round_trip);
         std::fflush(stdout);
       }
     }

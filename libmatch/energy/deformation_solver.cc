@@ -20,9 +20,13 @@
 
 namespace libmatch {
 // The Levenberg–Marquardt problem of one step: every term of the step's term table (step_terms.h)
-// as residual blocks on y_. It is also the problem's evaluation callback that refreshes the
-// admissible mask at the start of every inner iteration. A problem built once per mesh, whose
-// blocks read weights and anchors from storage overwritten in place, was measured slower with
+// as residual blocks on y_. The admissible mask is held fixed within one Ceres solve: an iteration
+// callback ends the solve when an accepted step changes it, and SolveLevenbergMarquardt resumes
+// with the new mask and the remaining budget. (Swapping the mask inside a solve changes the cost
+// Ceres compares with its best point so far: when re-admitted hinges add more bending than the
+// step saved, Ceres returned the start and discarded every step — SHREC'07 glasses: Y and Ỹ frozen
+// for the first outer iterations, class mean 0.0347 -> 0.0380.) A problem built once per mesh,
+// whose blocks read weights and anchors from storage overwritten in place, was measured slower with
 // Ceres 2.1 (BENCHMARKS.md, "energy core"), so each step builds its blocks anew; the element table
 // they read is the solver's, built once.
 class DeformationSolver::LmProblem final : public ceres::EvaluationCallback,
@@ -43,24 +47,32 @@ class DeformationSolver::LmProblem final : public ceres::EvaluationCallback,
     internal::AddResidualBlocks(terms, y_.data(), &mask_, problem_.get(), &storage_);
   }
 
-  // Ceres calls this with evaluate_jacobians at the start of every inner iteration (at the new
-  // iterate, already in y_): the mask is refreshed there and held until the next one.
   // Ceres 2.1's trust-region loop also evaluates the Jacobian after accepting the step of its last
   // allowed iteration and then stops on the iteration limit without reading it (only the cost):
   // there the blocks evaluate residuals alone (ElementCost), which leaves every result as it was.
   void PrepareForEvaluation(bool evaluate_jacobians, bool) override {
-    if (!evaluate_jacobians) return;
-    residuals_only_ = iterations_done_ >= max_iterations_;
+    if (evaluate_jacobians) residuals_only_ = iterations_done_ >= max_iterations_;
+  }
+  // Called at the end of iteration 0, 1, … (ahead of Ceres' own termination tests). After an
+  // accepted step y_ holds the new iterate (Ceres writes each evaluated point there, as the
+  // problem has an evaluation callback): a changed mask ends the solve (see the class comment).
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    iterations_done_ = summary.iteration + 1;
+    if (!bending_ || summary.iteration == 0 || !summary.step_is_successful)
+      return ceres::SOLVER_CONTINUE;
+    next_mask_ = AdmissibleHinges(elements_, y_.data());
+    return next_mask_ == mask_ ? ceres::SOLVER_CONTINUE : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+  }
+  // The next solve: at most `max_iterations` iterations, with the mask at the current y_.
+  void StartRound(int max_iterations) {
+    max_iterations_ = max_iterations;
+    iterations_done_ = 0;
+    residuals_only_ = false;
     if (!bending_) return;
     next_mask_ = AdmissibleHinges(elements_, y_.data());
     if (next_mask_ == mask_) return;
     std::copy(next_mask_.begin(), next_mask_.end(), mask_.begin());  // the blocks point into mask_
     mask_changed_ = true;
-  }
-  // Called at the end of iteration 0, 1, … (ahead of Ceres' own termination tests).
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
-    iterations_done_ = summary.iteration + 1;
-    return ceres::SOLVER_CONTINUE;
   }
 
   ceres::Problem* problem() { return problem_.get(); }
@@ -70,7 +82,7 @@ class DeformationSolver::LmProblem final : public ceres::EvaluationCallback,
  private:
   const ShellElements& elements_;
   const bool bending_;
-  const int max_iterations_;
+  int max_iterations_;
   int iterations_done_ = 0;
   bool residuals_only_ = false;
   Vertices y_;  // the parameter blocks y_ + 3i
@@ -100,6 +112,7 @@ StepEnergies DeformationSolver::Evaluate(const DeformationStep& step, const Vert
 DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
     const internal::StepTerms& terms, const StepSolverOptions& options, Vertices* work) {
   Outcome out;
+  out.rounds = 0;
   out.radius = options.initial_trust_region_radius;
   if (!(out.radius > 0.0) || !std::isfinite(out.radius))
     throw InputError("StepSolverOptions.initial_trust_region_radius must be finite and > 0");
@@ -122,8 +135,6 @@ DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
     solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
     solver_options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
   }
-  solver_options.max_num_iterations = options.lm_max_iterations;
-  solver_options.initial_trust_region_radius = std::clamp(out.radius, 1e-6, 1e12);
   solver_options.gradient_tolerance = options.gradient_tolerance;
   solver_options.function_tolerance = options.function_tolerance;
   // One Ceres thread: Ceres 2.1 adds the per-thread partial costs of a dynamically scheduled
@@ -133,17 +144,28 @@ DeformationSolver::Outcome DeformationSolver::SolveLevenbergMarquardt(
   // "energy core").
   solver_options.num_threads = 1;
   solver_options.logging_type = ceres::SILENT;
-  solver_options.callbacks.push_back(&lm);  // counts the iterations done
-  ceres::Solver::Summary summary;
-  {
-    const InlineOpenMpRegions inline_regions;  // CHOLMOD's regions (inline_openmp_regions.h)
-    ceres::Solve(solver_options, lm.problem(), &summary);
+  solver_options.callbacks.push_back(&lm);  // counts the iterations, watches the mask
+  // Rounds of one fixed mask each, sharing the iteration budget (as the L-BFGS path below).
+  int budget = options.lm_max_iterations;
+  while (budget > 0) {
+    lm.StartRound(budget);
+    solver_options.max_num_iterations = budget;
+    solver_options.initial_trust_region_radius = std::clamp(out.radius, 1e-6, 1e12);
+    ceres::Solver::Summary summary;
+    {
+      const InlineOpenMpRegions inline_regions;  // CHOLMOD's regions (inline_openmp_regions.h)
+      ceres::Solve(solver_options, lm.problem(), &summary);
+    }
+    const int done = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+    out.iterations += done;
+    budget -= std::max(done, 1);
+    ++out.rounds;
+    out.message = summary.BriefReport();
+    if (!summary.iterations.empty()) out.radius = summary.iterations.back().trust_region_radius;
+    out.failed = summary.termination_type == ceres::USER_FAILURE ||
+                 (summary.termination_type == ceres::FAILURE && !summary.IsSolutionUsable());
+    if (summary.termination_type != ceres::USER_SUCCESS) break;  // not a mask change
   }
-  out.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-  out.message = summary.BriefReport();
-  if (!summary.iterations.empty()) out.radius = summary.iterations.back().trust_region_radius;
-  out.failed = summary.termination_type == ceres::USER_FAILURE ||
-               (summary.termination_type == ceres::FAILURE && !summary.IsSolutionUsable());
   out.mask_changed = lm.mask_changed();
   *work = lm.y();
   return out;

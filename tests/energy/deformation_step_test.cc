@@ -388,6 +388,27 @@ TEST(DeformationStep, CollapsedStartStaysFinite) {
   }
 }
 
+TEST(DeformationStep, LevenbergMarquardtKeepsStepsThatReadmitHinges) {
+  // Two vertices of face 0 coincide: its hinges are out of the bending term until the first
+  // accepted step opens it. With a large eta the re-admitted hinges cost more than that step
+  // saved, so when the mask was swapped inside one Ceres solve, Ceres' best-point test (a cost
+  // under the new mask against one under the old) kept the first iterate and threw the later
+  // steps away: 3 LM iterations ended at 0.53x the start's energy (SHREC'07 glasses: Y and Ỹ frozen
+  // for the first outer iterations). Solved in fixed-mask rounds they reach 0.003x.
+  Fixture f(0);
+  f.step.elastic.eta = 1e4;
+  Vertices start = f.rest.V();
+  start.row(f.rest.F()(0, 0)) = start.row(f.rest.F()(0, 1));
+  StepSolverOptions options;
+  options.path = SolverPath::kLevenbergMarquardt;
+  options.lm_max_iterations = 3;
+  Vertices y = start;
+  const StepReport r = SolveStep(f.step, options, &y);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_GT(r.final.admissible_edges, r.initial.admissible_edges) << r.message;
+  EXPECT_LT(r.final.total, 0.1 * r.initial.total) << r.message;
+}
+
 TEST(DeformationStep, BadInputIsReportedByName) {
   Fixture f(26);
   auto message_of = [&](const DeformationStep& step, const Vertices& y) -> std::string {

@@ -122,6 +122,21 @@ Field NumberField(std::string key, Get get, double min, bool exclusive, std::str
   return f;
 }
 
+// A number in (0, 1].
+template <typename Get>
+Field FractionField(std::string key, Get get, std::string doc) {
+  Field f{key, std::move(doc), {}, {}};
+  f.read = [key, get](const YAML::Node& n, MatchConfig& c, const Origin& o) {
+    double v = 0;
+    const std::string text = Text(n, key, o);
+    if (!TryParseDouble(text, &v) || !(v > 0 && v <= 1))
+      o.Fail(key, n, "must be a number in (0, 1], got '" + text + "'");
+    get(c) = v;
+  };
+  f.write = [get](const MatchConfig& c) { return YAML::Node(get(const_cast<MatchConfig&>(c))); };
+  return f;
+}
+
 template <typename Get>
 Field TextField(std::string key, Get get, std::string doc) {
   Field f{key, std::move(doc), {}, {}};
@@ -309,6 +324,11 @@ const std::vector<Choice<BendingModel>>& BendingChoices() {
       {"cosine", BendingModel::kCosine}, {"discrete_shells", BendingModel::kDiscreteShells}};
   return c;
 }
+const std::vector<Choice<CurvatureEstimator>>& CurvatureEstimatorChoices() {
+  static const std::vector<Choice<CurvatureEstimator>> c = {
+      {"cotangent", CurvatureEstimator::kCotangent}, {"robust", CurvatureEstimator::kRobust}};
+  return c;
+}
 const std::vector<Choice<CollapseCost>>& CollapseCostChoices() {
   static const std::vector<Choice<CollapseCost>> c = {{"quadric", CollapseCost::kQuadric},
                                                       {"edge_length", CollapseCost::kEdgeLength}};
@@ -452,6 +472,17 @@ const std::vector<Field>& Fields() {
       NumberField("energy.landmark_weight", LIBMATCH_FIELD(landmark_weight), 0, false,
                   "soft landmark anchors during refinement: the initial_map landmarks pull the "
                   "deformed meshes with this weight, unit-area units (0 = off)"),
+      NumberField("energy.curvature_feature_weight", LIBMATCH_FIELD(curvature_feature_weight), 0,
+                  false,
+                  "beyond the paper: weight w of a signed mean-curvature channel in the P- and "
+                  "Q-steps, + w*beta*|P H~ - H|^2 per row (H at unit area, computed once per "
+                  "run; docs/nonisometric.md; 0 = off)"),
+      EnumField("energy.curvature_feature_estimator",
+                LIBMATCH_FIELD(curvature_feature_estimator), CurvatureEstimatorChoices(),
+                "the mean-curvature estimator of that channel (eval/curvature.h)"),
+      FractionField("energy.curvature_feature_quantile", LIBMATCH_FIELD(curvature_feature_quantile),
+                  "that channel clamps each mesh's H to +- this quantile of its |H|, in (0, 1] "
+                  "(1: unclamped), so that crease and sliver extremes pull no row across the mesh"),
       ScheduleField("schedule.beta", LIBMATCH_FIELD(beta), nullptr, "mismatch weight schedule"),
       ScheduleField("schedule.gamma", LIBMATCH_FIELD(gamma), nullptr,
                     "reversibility weight schedule"),

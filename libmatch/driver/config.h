@@ -80,6 +80,11 @@ struct MatchConfig {
   // initial_map landmarks pull the deformed meshes, weight · Σ_k |y_{s_k} − x̃_{t_k}|² (working
   // units).
   double landmark_weight = 0.0;
+  // Curvature feature channel in the projection (energy.curvature_feature_weight, 0 = off;
+  // MatcherOptions::curvature_feature_weight) and its mean-curvature estimator.
+  double curvature_feature_weight = 0.0;
+  CurvatureEstimator curvature_feature_estimator = CurvatureEstimator::kCotangent;
+  double curvature_feature_quantile = 0.99;
   Schedule beta = Schedule::Linear(1e3, 2e5, 200);
   Schedule gamma = Schedule::Constant(2e4);  // reversibility weight (bijective model)
   Schedule eta;                              // bending weight; default: constant elastic.eta

@@ -551,6 +551,9 @@ MatcherOptions ToMatcherOptions(const MatchConfig& config) {
   options.threads = config.threads;
   options.diagnostics_interval = config.diagnostics_interval;
   options.landmark_weight = config.landmark_weight;
+  options.curvature_feature_weight = config.curvature_feature_weight;
+  options.curvature_feature_estimator = config.curvature_feature_estimator;
+  options.curvature_feature_quantile = config.curvature_feature_quantile;
   options.reorder_meshes = config.reorder_meshes;
   options.fold_guard = config.fold_guard;
   options.projection_guard = config.projection_guard;
@@ -627,6 +630,9 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
       multiscale ? level_maps.full : BuildInitialMaps(config, source, target);
   const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, source, target);
   Matcher matcher(source, target, ToMatcherOptions(config));
+  if (options.progress && config.curvature_feature_weight > 0)
+    std::fprintf(options.progress, "curvature feature: H of both meshes in %.3f s\n",
+                 matcher.curvature_feature_seconds());
   if (options.inject_step_failure) {
     matcher.SetStepObserver([&matcher, fail = options.inject_step_failure](StepReport* report) {
       if (!fail(matcher.state().iteration + 1)) return;

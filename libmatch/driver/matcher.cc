@@ -1,7 +1,9 @@
 #include "libmatch/driver/matcher.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <vector>
 
 #include "libmatch/driver/fold_guard.h"
 #include "libmatch/driver/projection_guard.h"
@@ -15,6 +17,22 @@ namespace {
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// The curvature feature's values of one mesh: H clamped to ± the `quantile` of |H|.
+Eigen::VectorXd FeatureValues(const TriangleMesh& mesh, CurvatureEstimator estimator,
+                              double quantile) {
+  Eigen::VectorXd H = MeanCurvature(mesh, estimator);
+  if (quantile < 1.0 && H.size() > 0) {
+    std::vector<double> magnitude(H.size());
+    for (int i = 0; i < H.size(); ++i) magnitude[i] = std::abs(H(i));
+    const size_t k = std::min(magnitude.size() - 1,
+                              static_cast<size_t>(std::floor(quantile * (magnitude.size() - 1))));
+    std::nth_element(magnitude.begin(), magnitude.begin() + k, magnitude.end());
+    const double limit = magnitude[k];
+    H = H.cwiseMax(-limit).cwiseMin(limit);
+  }
+  return H;
 }
 
 }  // namespace
@@ -36,11 +54,25 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
     alpha_scale_target_ = 1.0 / target_.total_area();
     weight_scale_ = 1.0 / (source_.total_area() * target_.total_area());
   }
+  if (!std::isfinite(options_.curvature_feature_weight) || options_.curvature_feature_weight < 0)
+    throw InputError("curvature feature weight must be finite and >= 0");
+  if (!(options_.curvature_feature_quantile > 0 && options_.curvature_feature_quantile <= 1))
+    throw InputError("curvature feature quantile must be in (0, 1]");
   onto_target_ = std::make_unique<Projector>(target_.F(), target_.V());
   forward_ = std::make_unique<DeformationSolver>(source_);
   if (bijective()) {
     onto_source_ = std::make_unique<Projector>(source_.F(), source_.V());
     backward_ = std::make_unique<DeformationSolver>(target_);
+  }
+  if (options_.curvature_feature_weight > 0) {
+    const auto start = std::chrono::steady_clock::now();
+    feature_source_ = FeatureValues(source_, options_.curvature_feature_estimator,
+                                    options_.curvature_feature_quantile);
+    feature_target_ = FeatureValues(target_, options_.curvature_feature_estimator,
+                                    options_.curvature_feature_quantile);
+    onto_target_->SetFeature(feature_target_);
+    if (bijective()) onto_source_->SetFeature(feature_source_);
+    feature_seconds_ = Seconds(start);
   }
   if (options_.projection_guard) {
     guard_p_ = std::make_unique<ProjectionGuard>(source_, target_);
@@ -187,6 +219,24 @@ void Matcher::EvaluateInto(IterationRecord* rec) const {
     rec->backward = backward_->Evaluate(BackwardStep(*rec), state_.Ytilde);
     rec->total += rec->backward.total;
   }
+  if (options_.curvature_feature_weight > 0) {
+    rec->feature = FeatureEnergy(rec->beta);
+    rec->total += rec->feature;
+  }
+}
+
+// w·β Σ_i m_i ((P H̃)_i − H_i)² (+ the Q side): the channel's part of the energy the P- and
+// Q-steps minimise.
+double Matcher::FeatureEnergy(double beta) const {
+  const auto mismatch = [](const SurfaceMap& map, const TriangleMesh& rest,
+                           const Eigen::VectorXd& own, const TriangleMesh& other,
+                           const Eigen::VectorXd& others) {
+    const Eigen::VectorXd pulled = map.Apply(Eigen::MatrixXd(others), other.F()).col(0);
+    return (rest.vertex_mass().array() * (pulled - own).array().square()).sum();
+  };
+  double sum = mismatch(state_.P, source_, feature_source_, target_, feature_target_);
+  if (bijective()) sum += mismatch(state_.Q, target_, feature_target_, source_, feature_source_);
+  return options_.curvature_feature_weight * beta * sum;
 }
 
 bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y,
@@ -220,12 +270,13 @@ bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, 
 // back; *changed becomes the rows whose face differs from before.
 static int GuardStep(const ProjectionGuard& guard, const SurfaceMap& before,
                      const FlipAllowance& allowed, int halvings, const Projector& projector,
-                     double beta, double gamma, int threads, SurfaceMap* map, int* changed) {
+                     double beta, double gamma, double kappa, int threads, SurfaceMap* map,
+                     int* changed) {
   GuardHalving halving;
   halving.halvings = halvings;
   if (halvings > 0)
     halving.midpoint = [&](const SurfaceMap& a, const SurfaceMap& b) {
-      return projector.ProjectMidpoints(a, b, beta, gamma, threads);
+      return projector.ProjectMidpoints(a, b, beta, gamma, threads, kappa);
     };
   const ProjectionGuardReport report = guard.Guard(before, map, allowed, halving);
   const int held_back = report.vertices_reverted + report.vertices_halved;
@@ -241,12 +292,15 @@ int Matcher::ProjectP(double beta, double gamma, int* held_back) {
   if (bijective()) onto_target_->SetSecondary(state_.Ytilde);
   const SurfaceMap before = options_.projection_guard ? state_.P : SurfaceMap();
   const double beta_p = bijective() ? beta : 1.0;
+  // κ = w·β against the mismatch weight β_p of this call (1 for the injective model).
+  const double kappa = options_.curvature_feature_weight * beta_p;
+  const FeatureTerm feature{kappa > 0 ? &feature_source_ : nullptr, kappa};
   state_.P = onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr, beta_p, gamma,
-                                   &state_.P, options_.threads, &stats);
+                                   &state_.P, options_.threads, &stats, feature);
   if (options_.projection_guard)
     *held_back =
         GuardStep(*guard_p_, before, allowed_p_, options_.projection_guard_halvings, *onto_target_,
-                  beta_p, gamma, options_.threads, &state_.P, &stats.rows_changed_face);
+                  beta_p, gamma, kappa, options_.threads, &state_.P, &stats.rows_changed_face);
   return stats.rows_changed_face;
 }
 
@@ -254,12 +308,14 @@ int Matcher::ProjectQ(double beta, double gamma, int* held_back) {
   ProjectionStats stats;
   onto_source_->SetSecondary(state_.Y);
   const SurfaceMap before = options_.projection_guard ? state_.Q : SurfaceMap();
+  const double kappa = options_.curvature_feature_weight * beta;
+  const FeatureTerm feature{kappa > 0 ? &feature_target_ : nullptr, kappa};
   state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), beta, gamma, &state_.Q,
-                                   options_.threads, &stats);
+                                   options_.threads, &stats, feature);
   if (options_.projection_guard)
     *held_back =
         GuardStep(*guard_q_, before, allowed_q_, options_.projection_guard_halvings, *onto_source_,
-                  beta, gamma, options_.threads, &state_.Q, &stats.rows_changed_face);
+                  beta, gamma, kappa, options_.threads, &state_.Q, &stats.rows_changed_face);
   return stats.rows_changed_face;
 }
 

@@ -22,6 +22,7 @@
 #include "libmatch/driver/schedule.h"
 #include "libmatch/energy/deformation_step.h"
 #include "libmatch/energy/elastic_params.h"
+#include "libmatch/eval/curvature.h"
 #include "libmatch/eval/map_diagnostics.h"
 #include "libmatch/mesh/reorder.h"
 #include "libmatch/mesh/surface_map.h"
@@ -94,6 +95,18 @@ struct MatcherOptions {
   // With the projection guard: pull a row it resets halfway back (the step's own projection of the
   // midpoint, projection_guard.h) up to this many times before resetting it; 0 = reset at once.
   int projection_guard_halvings = 0;
+  // Curvature feature channel (beyond the paper; 0 = off): the P-step also matches the signed
+  // mean curvature, minimising per row β|b·X̃_t − y_i|² + γ|b·Ỹ_t − x_i|² + w·β|b·H̃_t − H_i|²
+  // (the Q-step alike with the roles swapped), H, H̃ computed once per run on the working meshes
+  // (unit area: dimensionless up to √area) with curvature_feature_estimator. κ = w·β keeps the
+  // channel's weight relative to the mismatch along the β schedule. The term, summed with the
+  // source's (target's) lumped mass, is part of the total energy (IterationRecord::feature).
+  double curvature_feature_weight = 0;
+  CurvatureEstimator curvature_feature_estimator = CurvatureEstimator::kCotangent;
+  // Each mesh's H is clamped to ± this quantile of its |H| (in (0, 1]; 1: unclamped): the
+  // squared term would otherwise let the few extreme values of creases and slivers (cotangent H
+  // on SHREC'07) pull their rows anywhere on the other mesh.
+  double curvature_feature_quantile = 0.99;
 };
 
 // Everything that determines the rest of a run: saving and restoring it resumes exactly.
@@ -117,7 +130,8 @@ struct IterationRecord {
   double beta = 0, gamma = 0, eta = 0;
   StepEnergies forward;  // Y-step terms: W_def(X,Y), β‖PX̃−Y‖², γ‖QY−X̃‖²
   StepEnergies backward;  // Ỹ-step terms: W_def(X̃,Ỹ), β‖QX−Ỹ‖², γ‖PỸ−X‖² (bijective)
-  double total = 0;  // E_inj or E_bij after the iteration
+  double feature = 0;     // w·β(‖PH̃ − H‖²_X + ‖QH − H̃‖²_X̃): the curvature feature channel
+  double total = 0;       // E_inj or E_bij after the iteration (+ feature)
   double seconds_p = 0, seconds_y = 0, seconds_q = 0, seconds_ytilde = 0;
   int p_changed = 0, q_changed = 0;  // rows whose face changed in the projection (guarded)
   int y_solver_iterations = 0, ytilde_solver_iterations = 0;
@@ -167,6 +181,9 @@ class Matcher {
   // setting report->success = false makes the step count as failed (its Y is then restored).
   void SetStepObserver(std::function<void(StepReport*)> observer);
 
+  // Wall-clock seconds spent computing the curvature feature's H and H̃ (0 when it is off).
+  double curvature_feature_seconds() const { return feature_seconds_; }
+
  private:
   bool bijective() const { return options_.model == MatchModel::kBijective; }
   IterationRecord Weights(int iteration) const;  // β, γ, η of 0-based `iteration`
@@ -196,6 +213,10 @@ class Matcher {
   std::unique_ptr<DeformationSolver> backward_;  // Ỹ-steps (rest X̃), bijective model
   std::unique_ptr<MapDiagnosticsEvaluator> diagnose_p_, diagnose_q_;  // when diagnostics are on
   std::vector<std::pair<int, int>> landmarks_;  // soft anchors (source vertex, target vertex)
+  // The curvature feature channel's mean curvatures of source_ and target_ (empty when it is off).
+  Eigen::VectorXd feature_source_, feature_target_;
+  double feature_seconds_ = 0;
+  double FeatureEnergy(double beta) const;  // IterationRecord::feature at the state
   MatchState state_;                            // numbered as source_, target_
   MatchState published_;                        // state_ numbered as the callers' meshes
   std::function<void(StepReport*)> step_observer_;

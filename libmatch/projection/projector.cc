@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "libmatch/mesh/reorder.h"
@@ -81,6 +82,24 @@ Plan MakePlan(const Vertices& p, const Vertices* q, double beta, double gamma, b
   return plan;
 }
 
+// The feature channel's arguments: off (kappa 0 or no s) or valid.
+bool CheckFeature(const FeatureTerm& feature, const Eigen::VectorXd* h, int rows,
+                  int num_vertices) {
+  if (!std::isfinite(feature.kappa) || feature.kappa < 0)
+    throw InputError("projection: the feature weight must be finite and >= 0 (got " +
+                     std::to_string(feature.kappa) + ")");
+  if (!feature.active()) return false;
+  if (!h) throw InputError("projection: a feature term needs the mesh's feature values");
+  if (h->size() != num_vertices)
+    throw InputError("projection: " + std::to_string(h->size()) + " feature values for " +
+                     std::to_string(num_vertices) + " vertices");
+  if (feature.s->size() != rows)
+    throw InputError("projection: " + std::to_string(feature.s->size()) +
+                     " row feature values for " + std::to_string(rows) + " rows");
+  if (!feature.s->allFinite()) throw InputError("projection: a row feature value is not finite");
+  return true;
+}
+
 void CheckPrevious(const SurfaceMap* previous, int rows, int num_faces) {
   if (!previous) return;
   if (previous->size() != rows)
@@ -132,6 +151,15 @@ Projector::~Projector() = default;
 Projector::Projector(Projector&&) noexcept = default;
 Projector& Projector::operator=(Projector&&) noexcept = default;
 
+void Projector::SetFeature(const Eigen::VectorXd& h) {
+  if (h.size() != A_.rows())
+    throw InputError("projection: " + std::to_string(h.size()) + " feature values for " +
+                     std::to_string(A_.rows()) + " vertices");
+  if (!h.allFinite()) throw InputError("projection: a feature value is not finite");
+  h_ = h;
+  has_feature_ = true;
+}
+
 void Projector::SetSecondary(const Vertices& B) {
   if (B.rows() != A_.rows())
     throw InputError("projection: the secondary positions have " + std::to_string(B.rows()) +
@@ -143,35 +171,50 @@ void Projector::SetSecondary(const Vertices& B) {
 }
 
 SurfaceMap Projector::Project(const Vertices& p, const Vertices* q, double beta, double gamma,
-                              const SurfaceMap* previous, int threads,
-                              ProjectionStats* stats) const {
+                              const SurfaceMap* previous, int threads, ProjectionStats* stats,
+                              const FeatureTerm& feature) const {
   const auto start = std::chrono::steady_clock::now();
   const Plan plan = MakePlan(p, q, beta, gamma, has_secondary(), nullptr, num_vertices());
   const int rows = static_cast<int>(p.rows());
   CheckPrevious(previous, rows, num_faces());
+  const bool with_feature =
+      CheckFeature(feature, has_feature_ ? &h_ : nullptr, rows, num_vertices());
 
   std::vector<SurfacePoint> out(rows);
   long tested = 0;
   const bool lead_is_b = plan.joint ? gamma > beta : plan.single == 1;
   const std::vector<int> order = SpatialOrder(lead_is_b ? *q : p);
-  if (plan.joint) {
-    internal::JointSearch<6> search{internal::JointMesh<6>(F_, A_, beta, &B_, gamma),
-                                    {primary_.get(), secondary_.get()},
-                                    {&p, q},
-                                    lead_is_b ? 1 : 0};
-    tested = RunBlocks(rows, threads, [&](int begin, int end, long* count) {
-      internal::SearchRows<6>(search, previous, order.data(), begin, end, out.data(), count);
-    });
-  } else {
-    const bool use_b = plan.single == 1;
-    internal::JointSearch<3> search{internal::JointMesh<3>(F_, use_b ? B_ : A_, 1.0, nullptr, 0.0),
-                                    {use_b ? secondary_.get() : primary_.get(), nullptr},
-                                    {use_b ? q : &p, nullptr},
-                                    0};
-    tested = RunBlocks(rows, threads, [&](int begin, int end, long* count) {
-      internal::SearchRows<3>(search, previous, order.data(), begin, end, out.data(), count);
-    });
-  }
+  // D: 3 or 6 for the position sets, +1 with the feature channel (relative to the unit weight of
+  // the single set, so its kappa is divided by that set's weight).
+  const auto run = [&](auto dim) {
+    constexpr int D = decltype(dim)::value;
+    using Mesh = internal::JointMesh<D>;
+    if constexpr (Mesh::kSets == 2) {
+      internal::JointSearch<D> search{Mesh(F_, A_, beta, &B_, gamma),
+                                      {primary_.get(), secondary_.get()},
+                                      {&p, q},
+                                      lead_is_b ? 1 : 0};
+      if constexpr (Mesh::kFeature) search.mesh.WithFeature(&h_, feature.s, feature.kappa);
+      tested = RunBlocks(rows, threads, [&](int begin, int end, long* count) {
+        internal::SearchRows<D>(search, previous, order.data(), begin, end, out.data(), count);
+      });
+    } else {
+      const bool use_b = plan.single == 1;
+      internal::JointSearch<D> search{Mesh(F_, use_b ? B_ : A_, 1.0, nullptr, 0.0),
+                                      {use_b ? secondary_.get() : primary_.get(), nullptr},
+                                      {use_b ? q : &p, nullptr},
+                                      0};
+      if constexpr (Mesh::kFeature)
+        search.mesh.WithFeature(&h_, feature.s, feature.kappa / (use_b ? gamma : beta));
+      tested = RunBlocks(rows, threads, [&](int begin, int end, long* count) {
+        internal::SearchRows<D>(search, previous, order.data(), begin, end, out.data(), count);
+      });
+    }
+  };
+  if (plan.joint)
+    with_feature ? run(std::integral_constant<int, 7>()) : run(std::integral_constant<int, 6>());
+  else
+    with_feature ? run(std::integral_constant<int, 4>()) : run(std::integral_constant<int, 3>());
 
   if (stats) {
     stats->rows = rows;
@@ -186,7 +229,7 @@ SurfaceMap Projector::Project(const Vertices& p, const Vertices* q, double beta,
 }
 
 SurfaceMap Projector::ProjectMidpoints(const SurfaceMap& a, const SurfaceMap& b, double beta,
-                                       double gamma, int threads) const {
+                                       double gamma, int threads, double kappa) const {
   if (a.size() != b.size())
     throw InputError("projection: midpoints of " + std::to_string(a.size()) + " and " +
                      std::to_string(b.size()) + " rows");
@@ -197,7 +240,15 @@ SurfaceMap Projector::ProjectMidpoints(const SurfaceMap& a, const SurfaceMap& b,
   if (gamma > 0 && !has_secondary())
     throw InputError("projection: gamma > 0 needs the secondary positions (SetSecondary / B)");
   const Vertices q = gamma > 0 ? Vertices(0.5 * (a.Apply(B_, F_) + b.Apply(B_, F_))) : Vertices();
-  return Project(p, gamma > 0 ? &q : nullptr, beta, gamma, &b, threads);
+  FeatureTerm feature;
+  Eigen::VectorXd s;
+  if (kappa > 0) {
+    if (!has_feature_) throw InputError("projection: a feature term needs SetFeature");
+    const Eigen::MatrixXd h = h_;
+    s = 0.5 * (a.Apply(h, F_) + b.Apply(h, F_)).col(0);
+    feature = {&s, kappa};
+  }
+  return Project(p, gamma > 0 ? &q : nullptr, beta, gamma, &b, threads, nullptr, feature);
 }
 
 SurfaceMap ProjectOnce(const Vertices& points, const Vertices& V, const Faces& F, int threads) {
@@ -208,6 +259,9 @@ namespace {
 
 template <int D>
 SurfaceMap BruteForce(const internal::JointMesh<D>& mesh, const Vertices& p, const Vertices* q) {
+  if constexpr (internal::JointMesh<D>::kFeature) {
+    if (!mesh.h || !mesh.s) throw InputError("projection: the feature channel has no values");
+  }
   std::vector<SurfacePoint> out(p.rows());
   for (int i = 0; i < p.rows(); ++i) {
     const auto row = mesh.Row(p, q, i);
@@ -229,11 +283,23 @@ SurfaceMap BruteForce(const internal::JointMesh<D>& mesh, const Vertices& p, con
 }  // namespace
 
 SurfaceMap ProjectBruteForce(const Faces& F, const Vertices& A, const Vertices* B,
-                             const Vertices& p, const Vertices* q, double beta, double gamma) {
+                             const Vertices& p, const Vertices* q, double beta, double gamma,
+                             const Eigen::VectorXd* h, const FeatureTerm& feature) {
   CheckFaces(F, static_cast<int>(A.rows()));
   CheckFinite(A, "primary position");
   if (B) CheckFinite(*B, "secondary position");
   const Plan plan = MakePlan(p, q, beta, gamma, B != nullptr, B, static_cast<int>(A.rows()));
+  if (CheckFeature(feature, h, static_cast<int>(p.rows()), static_cast<int>(A.rows()))) {
+    if (!h->allFinite()) throw InputError("projection: a feature value is not finite");
+    if (plan.joint)
+      return BruteForce<7>(
+          internal::JointMesh<7>(F, A, beta, B, gamma).WithFeature(h, feature.s, feature.kappa),
+          p, q);
+    const bool use_b = plan.single == 1;
+    return BruteForce<4>(internal::JointMesh<4>(F, use_b ? *B : A, 1.0, nullptr, 0.0)
+                             .WithFeature(h, feature.s, feature.kappa / (use_b ? gamma : beta)),
+                         use_b ? *q : p, nullptr);
+  }
   if (plan.joint) return BruteForce<6>(internal::JointMesh<6>(F, A, beta, B, gamma), p, q);
   if (plan.single == 1)
     return BruteForce<3>(internal::JointMesh<3>(F, *B, 1.0, nullptr, 0.0), *q, nullptr);

@@ -6,6 +6,11 @@
 // brute-force scan over all faces (ProjectBruteForce), up to exact ties which both break towards
 // the smaller face index.
 //
+// Optional feature channel (beyond the paper; FeatureTerm): + kappa·|b·h_t − s_i|² with h a scalar
+// per vertex of F (SetFeature) and s one per row, e.g. the signed mean curvature of both meshes
+// (MatcherOptions::curvature_feature_weight). Still exact: the term is ≥ 0, so the position
+// bounds that prune the search stay lower bounds; kappa = 0 is the plain projection, bit for bit.
+//
 // Matcher use. P-step: F = target faces, A = X̃ (fixed), B = Ỹ (SetSecondary every outer
 // iteration), p = Y, q = X. Q-step: F = source faces, A = X, B = Y, p = Ỹ, q = X̃. Injective
 // model: gamma = 0, no secondary set.
@@ -21,6 +26,13 @@ namespace libmatch {
 namespace internal {
 class FaceTree;  // CGAL AABB tree over one position set (projector_cgal.cc)
 }
+
+// The feature channel's per-row values and weight for one Project call.
+struct FeatureTerm {
+  const Eigen::VectorXd* s = nullptr;  // #rows values matched against the mesh's h; null: off
+  double kappa = 0;                    // ≥ 0, finite; 0: off
+  bool active() const { return s != nullptr && kappa > 0; }
+};
 
 struct ProjectionStats {
   int rows = 0;
@@ -45,22 +57,30 @@ class Projector {
   void SetSecondary(const Vertices& B);
   bool has_secondary() const { return secondary_ != nullptr; }
 
+  // h  #Ṽ per-vertex feature values (finite). Required before any Project call with an active
+  // FeatureTerm.
+  void SetFeature(const Eigen::VectorXd& h);
+  bool has_feature() const { return has_feature_; }
+
   // p  #rows×3 points matched against A (e.g. Y); q  #rows×3 points matched against B (e.g. X),
   // ignored (may be null) when gamma == 0. beta, gamma ≥ 0, finite, not both 0.
   // previous: the last map (#rows entries, faces of F) whose faces seed the pruning bound of each
   // row (warm start), or null (cold start); the result is the same either way, only the work
   // differs. threads: 0 = hardware concurrency. The output is identical for any thread count.
+  // feature: the optional channel (s #rows finite values, kappa ≥ 0; needs SetFeature).
   SurfaceMap Project(const Vertices& p, const Vertices* q, double beta, double gamma,
-                     const SurfaceMap* previous, int threads,
-                     ProjectionStats* stats = nullptr) const;
+                     const SurfaceMap* previous, int threads, ProjectionStats* stats = nullptr,
+                     const FeatureTerm& feature = {}) const;
 
   // The projection guard's halving (driver/projection_guard.h): for each i, the row Project gives
   // the point midway between the images of a[i] and b[i] in Project's own space with these
   // weights, i.e. (√β A, √γ B) in R^6 (R^3 when gamma == 0), so the pulled-back point is weighed
   // exactly as the step that produced b. a, b: equally many rows on faces of F; b seeds the search.
+  // kappa > 0 (needs SetFeature): the feature channel too, the midpoint's feature value being the
+  // mean of h at a[i] and at b[i] (the embedding is linear in h as well).
   // Throws InputError for rows of other sizes or off F, and as Project does.
   SurfaceMap ProjectMidpoints(const SurfaceMap& a, const SurfaceMap& b, double beta, double gamma,
-                              int threads) const;
+                              int threads, double kappa = 0) const;
 
   int num_faces() const { return static_cast<int>(F_.rows()); }
   int num_vertices() const { return static_cast<int>(A_.rows()); }
@@ -69,6 +89,8 @@ class Projector {
   Faces F_;
   Vertices A_;
   Vertices B_;
+  Eigen::VectorXd h_;
+  bool has_feature_ = false;
   std::unique_ptr<internal::FaceTree> primary_;
   std::unique_ptr<internal::FaceTree> secondary_;
 };
@@ -77,8 +99,10 @@ class Projector {
 SurfaceMap ProjectOnce(const Vertices& points, const Vertices& V, const Faces& F, int threads = 0);
 
 // The oracle: the same minimisation by scanning every face for every row (single thread,
-// O(#rows·#F)). B and q may be null when gamma == 0. For tests and benchmarks.
+// O(#rows·#F)). B and q may be null when gamma == 0; h (#Ṽ) is needed when feature is active.
+// For tests and benchmarks.
 SurfaceMap ProjectBruteForce(const Faces& F, const Vertices& A, const Vertices* B,
-                             const Vertices& p, const Vertices* q, double beta, double gamma);
+                             const Vertices& p, const Vertices* q, double beta, double gamma,
+                             const Eigen::VectorXd* h = nullptr, const FeatureTerm& feature = {});
 
 }  // namespace libmatch

@@ -5,7 +5,8 @@
 // face t that could still win has w0·dist²(p0, t in set 0) + w1·dist²(p1, t in set 1) ≤ U, so
 // in particular w_lead·dist²(p_lead, box of any tree node holding t) ≤ U and the sum of both
 // sets' distances to t's own boxes is ≤ U. Nodes and faces failing these bounds are skipped;
-// everything else gets the exact point–triangle test. Starting from U = ∞ (cold) or from the row's
+// everything else gets the exact point–triangle test. An optional feature channel (D = 4, 7) only
+// adds a term ≥ 0 to every face's value, so these bounds stay valid lower bounds. Starting from U = ∞ (cold) or from the row's
 // previous face (warm) only changes how soon U becomes small. This is the box query of radius
 // √(U/w_lead) of the design note with a radius that shrinks during the walk; we never use a
 // Sphere_3 query (CGAL's do_intersect(Sphere_3, Triangle_3) misses triangles inside the ball).
@@ -53,10 +54,15 @@ class RowWalk {
       : search_(search), first_triangle_(first_triangle) {
     point_ = search.mesh.Row(*search.points[0], search.points[1], row);
     double scale2 = 0.0;
-    for (int k = 0; k < (D == 6 ? 2 : 1); ++k) {
+    for (int k = 0; k < JointMesh<D>::kSets; ++k) {
       for (int c = 0; c < 3; ++c) raw_[k][c] = (*search.points[k])(row, c);
       scale2 += search.mesh.weight[k] *
                 (search.points[k]->row(row).squaredNorm() + search.trees[k]->max_squared_norm());
+    }
+    if constexpr (JointMesh<D>::kFeature) {
+      const JointMesh<D>& m = search.mesh;
+      const double s = (*m.s)(row);
+      scale2 += m.feature_weight * (s * s + m.max_feature_squared);
     }
     absolute_slack_ = kAbsoluteSlack * scale2;
   }
@@ -77,7 +83,7 @@ class RowWalk {
   void intersection(const int&, const Primitive& primitive) {
     const int face = static_cast<int>(primitive.id() - first_triangle_);
     double bound = 0.0;
-    for (int k = 0; k < (D == 6 ? 2 : 1); ++k) {
+    for (int k = 0; k < JointMesh<D>::kSets; ++k) {
       const double* box = search_.trees[k]->boxes().row(face).data();
       bound += search_.mesh.weight[k] * SquaredDistanceToBox(raw_[k], box, box + 3);
     }
@@ -163,7 +169,11 @@ void SearchRows(const JointSearch<D>& search, const SurfaceMap* previous, const 
 
 template void SearchRows<3>(const JointSearch<3>&, const SurfaceMap*, const int*, int, int,
                             SurfacePoint*, long*);
+template void SearchRows<4>(const JointSearch<4>&, const SurfaceMap*, const int*, int, int,
+                            SurfacePoint*, long*);
 template void SearchRows<6>(const JointSearch<6>&, const SurfaceMap*, const int*, int, int,
+                            SurfacePoint*, long*);
+template void SearchRows<7>(const JointSearch<7>&, const SurfaceMap*, const int*, int, int,
                             SurfacePoint*, long*);
 
 }  // namespace libmatch::internal

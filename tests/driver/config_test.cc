@@ -9,6 +9,7 @@
 #include <functional>
 #include <iterator>
 
+#include "libmatch/driver/match_pipeline.h"
 #include "libmatch/driver/schedule.h"
 #include "libmatch/util/error.h"
 #include "test_support.h"
@@ -203,6 +204,49 @@ TEST(Config, OverridesApplyAndAreChecked) {
             std::string::npos);
   EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {"noequals"}); }).find("key.path=value"),
             std::string::npos);
+}
+
+TEST(Config, CurvatureFeatureIsOffByDefaultAndChecked) {
+  const std::string dir = testing::MakeTempDir("config_curvature_feature");
+  const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n");
+  const MatchConfig c = LoadMatchConfig(path);
+  EXPECT_EQ(c.curvature_feature_weight, 0.0);
+  EXPECT_EQ(c.curvature_feature_estimator, CurvatureEstimator::kCotangent);
+  const MatchConfig on =
+      LoadMatchConfig(path, {"energy.curvature_feature_weight=0.001",
+                             "energy.curvature_feature_estimator=robust"});
+  EXPECT_DOUBLE_EQ(on.curvature_feature_weight, 0.001);
+  EXPECT_EQ(on.curvature_feature_estimator, CurvatureEstimator::kRobust);
+  // It reaches the matcher and reads back from the resolved config.
+  const MatcherOptions o = ToMatcherOptions(on);
+  EXPECT_DOUBLE_EQ(o.curvature_feature_weight, 0.001);
+  EXPECT_EQ(o.curvature_feature_estimator, CurvatureEstimator::kRobust);
+  const MatchConfig back = LoadMatchConfig(Write(dir, "resolved.yaml", ConfigToYaml(on)));
+  EXPECT_DOUBLE_EQ(back.curvature_feature_weight, 0.001);
+  EXPECT_EQ(back.curvature_feature_estimator, CurvatureEstimator::kRobust);
+  for (const char* bad : {"energy.curvature_feature_weight=-0.1",
+                          "energy.curvature_feature_weight=nan",
+                          "energy.curvature_feature_weight=.inf",
+                          "energy.curvature_feature_weight=heavy"}) {
+    const std::string error = ErrorOf([&] { LoadMatchConfig(path, {bad}); });
+    EXPECT_EQ(error.rfind(std::string("--set ") + bad + ": energy.curvature_feature_weight", 0),
+              0u)
+        << error;
+  }
+  EXPECT_DOUBLE_EQ(c.curvature_feature_quantile, 0.99);
+  EXPECT_DOUBLE_EQ(
+      LoadMatchConfig(path, {"energy.curvature_feature_quantile=1"}).curvature_feature_quantile,
+      1.0);
+  for (const char* bad : {"0", "1.01", "-0.5", "nan", "most"}) {
+    const std::string error = ErrorOf(
+        [&] { LoadMatchConfig(path, {std::string("energy.curvature_feature_quantile=") + bad}); });
+    EXPECT_NE(error.find("energy.curvature_feature_quantile must be a number in (0, 1]"),
+              std::string::npos)
+        << error;
+  }
+  const std::string error =
+      ErrorOf([&] { LoadMatchConfig(path, {"energy.curvature_feature_estimator=kslns"}); });
+  EXPECT_NE(error.find("cotangent, robust"), std::string::npos) << error;
 }
 
 TEST(Config, ResolvedYamlReadsBackIdentically) {

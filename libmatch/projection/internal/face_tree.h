@@ -32,8 +32,9 @@ class FaceTree {
 };
 
 // Everything one pruned search needs. Set k ∈ {0, 1} has positions mesh.X[k], tree trees[k]
-// (over the same positions) and row points points[k] (#rows×3); set 1 only for D = 6. The walk
-// runs in trees[lead]; the per-face lower bound uses the boxes of every set.
+// (over the same positions) and row points points[k] (#rows×3); set 1 only for D ≥ 6. The walk
+// runs in trees[lead]; the per-face lower bound uses the boxes of every set. The feature channel
+// (D = 4, 7) has no tree: its term is ≥ 0, so the position bounds stay lower bounds.
 template <int D>
 struct JointSearch {
   JointMesh<D> mesh;
@@ -51,7 +52,11 @@ void SearchRows(const JointSearch<D>& search, const SurfaceMap* previous, const 
 
 extern template void SearchRows<3>(const JointSearch<3>&, const SurfaceMap*, const int*, int, int,
                                    SurfacePoint*, long*);
+extern template void SearchRows<4>(const JointSearch<4>&, const SurfaceMap*, const int*, int, int,
+                                   SurfacePoint*, long*);
 extern template void SearchRows<6>(const JointSearch<6>&, const SurfaceMap*, const int*, int, int,
+                                   SurfacePoint*, long*);
+extern template void SearchRows<7>(const JointSearch<7>&, const SurfaceMap*, const int*, int, int,
                                    SurfacePoint*, long*);
 
 }  // namespace libmatch::internal

@@ -1,0 +1,121 @@
+// The matcher's curvature feature channel (MatcherOptions::curvature_feature_weight): on two flat
+// sheets with one bump each, at different places, it moves the map of the source's bump towards
+// the target's bump, where the elastic energy alone barely moves it; weight 0 is the plain run.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "libmatch/driver/matcher.h"
+#include "libmatch/eval/curvature.h"
+#include "libmatch/mesh/generators.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace {
+
+// A 1×1 sheet (24×24 cells) with a Gaussian bump centred at (cx, 0.5), scaled to unit area.
+TriangleMesh BumpSheet(double cx) {
+  const TriangleMesh grid = MakeGrid(24, 24);
+  Vertices V = grid.V();
+  for (int i = 0; i < V.rows(); ++i) {
+    const double dx = V(i, 0) - cx, dy = V(i, 1) - 0.5;
+    V(i, 2) = 0.12 * std::exp(-(dx * dx + dy * dy) / (2 * 0.07 * 0.07));
+  }
+  const TriangleMesh bumped = grid.WithVertices(V);
+  return grid.WithVertices(V / std::sqrt(bumped.total_area()));
+}
+
+int Apex(const TriangleMesh& mesh) {
+  int best = 0;
+  for (int i = 1; i < mesh.num_vertices(); ++i)
+    if (mesh.V()(i, 2) > mesh.V()(best, 2)) best = i;
+  return best;
+}
+
+MatcherOptions Options(double feature_weight) {
+  MatcherOptions o;
+  o.model = MatchModel::kBijective;
+  o.elastic.alpha = 20;
+  o.elastic.eta = 0.0005;
+  o.beta = Schedule::Linear(1e3, 2e4, 10);
+  o.gamma = Schedule::Constant(2e4);
+  o.eta = Schedule::Constant(o.elastic.eta);
+  o.max_iterations = 12;
+  o.threads = 1;
+  o.solver.threads = 1;
+  o.diagnostics_interval = 0;
+  o.curvature_feature_weight = feature_weight;
+  return o;
+}
+
+struct Result {
+  double apex_distance;  // |P(source apex) − target apex|
+  double curvature_error;
+  MatchState state;
+  IterationRecord last;
+};
+
+Result Run(const TriangleMesh& source, const TriangleMesh& target, double w) {
+  // The identity of the grid: source (x, y) ↦ target (x, y), so the bumps are apart.
+  Eigen::VectorXi identity(source.num_vertices());
+  for (int i = 0; i < identity.size(); ++i) identity(i) = i;
+  Matcher matcher(source, target, Options(w));
+  matcher.Initialize(SurfaceMap::FromVertexMap(identity, target.F()),
+                     SurfaceMap::FromVertexMap(identity, source.F()));
+  Result r;
+  while (!matcher.Done()) r.last = matcher.Iterate();
+  r.state = matcher.state();
+  const Eigen::RowVector3d image =
+      r.state.P[Apex(source)].Evaluate(target.V(), target.F());
+  r.apex_distance = (image - target.V().row(Apex(target))).norm();
+  r.curvature_error = MeanCurvatureError(source, target, r.state.P);
+  return r;
+}
+
+TEST(CurvatureFeature, PullsTheBumpOntoTheBump) {
+  const TriangleMesh source = BumpSheet(0.4), target = BumpSheet(0.6);
+  const double apart = (source.V().row(Apex(source)) - target.V().row(Apex(target))).norm();
+  const Result plain = Run(source, target, 0.0);
+  const Result with = Run(source, target, 1e-3);
+  EXPECT_EQ(plain.last.feature, 0.0);
+  EXPECT_GT(with.last.feature, 0.0);
+  // Without the channel the apex's image stays far from the target's apex; with it, close.
+  EXPECT_GT(plain.apex_distance, 0.5 * apart) << "plain " << plain.apex_distance;
+  EXPECT_LT(with.apex_distance, 0.25 * apart)
+      << "with " << with.apex_distance << ", plain " << plain.apex_distance << ", apart " << apart;
+  EXPECT_LT(with.curvature_error, 0.5 * plain.curvature_error);
+}
+
+TEST(CurvatureFeature, ZeroWeightIsThePlainRunAndBadWeightsAreRefused) {
+  const TriangleMesh source = BumpSheet(0.45), target = BumpSheet(0.55);
+  Eigen::VectorXi identity(source.num_vertices());
+  for (int i = 0; i < identity.size(); ++i) identity(i) = i;
+  const SurfaceMap P0 = SurfaceMap::FromVertexMap(identity, target.F());
+  const SurfaceMap Q0 = SurfaceMap::FromVertexMap(identity, source.F());
+  MatcherOptions a = Options(0.0), b = Options(0.0);
+  b.curvature_feature_estimator = CurvatureEstimator::kRobust;  // unused at weight 0
+  a.max_iterations = b.max_iterations = 3;
+  Matcher ma(source, target, a), mb(source, target, b);
+  ma.Initialize(P0, Q0);
+  mb.Initialize(P0, Q0);
+  ma.Run();
+  mb.Run();
+  EXPECT_EQ(mb.curvature_feature_seconds(), 0.0);
+  ASSERT_EQ(ma.state().Y, mb.state().Y);
+  for (int i = 0; i < ma.state().P.size(); ++i) {
+    ASSERT_EQ(ma.state().P[i].face, mb.state().P[i].face);
+    ASSERT_EQ(ma.state().P[i].bary, mb.state().P[i].bary);
+  }
+  for (double bad : {-1.0, std::nan(""), INFINITY}) {
+    MatcherOptions o = Options(bad);
+    EXPECT_THROW(Matcher(source, target, o), InputError) << bad;
+  }
+  for (double bad : {0.0, 1.5, std::nan("")}) {
+    MatcherOptions o = Options(1e-3);
+    o.curvature_feature_quantile = bad;
+    EXPECT_THROW(Matcher(source, target, o), InputError) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace libmatch

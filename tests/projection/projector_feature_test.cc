@@ -1,0 +1,244 @@
+// The projection's optional feature channel (+ kappa·|b·h_t − s_i|², projector.h FeatureTerm):
+// exact against the brute-force oracle, independent of warm start and thread count, and with
+// kappa = 0 the plain projection bit for bit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "libmatch/mesh/generators.h"
+#include "libmatch/projection/projector.h"
+#include "libmatch/util/error.h"
+
+namespace libmatch {
+namespace {
+
+Vertices Noisy(const Vertices& V, double sigma, std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, sigma);
+  Vertices out = V;
+  for (int i = 0; i < out.rows(); ++i)
+    for (int k = 0; k < 3; ++k) out(i, k) += n(rng);
+  return out;
+}
+
+Vertices Bend(const Vertices& V) {
+  Vertices out(V.rows(), 3);
+  for (int i = 0; i < V.rows(); ++i) {
+    const double x = V(i, 0), y = V(i, 1), z = V(i, 2);
+    out.row(i) << 1.3 * x + 0.2 * std::sin(3 * y), 0.8 * y + 0.1 * z * z, z + 0.3 * x * y;
+  }
+  return out;
+}
+
+// A per-vertex feature with structure (a stand-in for mean curvature): smooth part plus noise.
+Eigen::VectorXd VertexFeature(const Vertices& V, std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, 0.3);
+  Eigen::VectorXd h(V.rows());
+  for (int i = 0; i < V.rows(); ++i) h(i) = 2.0 * std::sin(4.0 * V(i, 0)) * V(i, 2) + n(rng);
+  return h;
+}
+
+// Rows near random points of the mesh, at distances cycling through near, mid and far, with
+// feature values near (and sometimes far from) the feature there.
+void RowsAround(const Vertices& V, const Faces& F, const Eigen::VectorXd& h, int rows,
+                std::mt19937& rng, Vertices* p, Eigen::VectorXd* s) {
+  std::uniform_int_distribution<int> face(0, static_cast<int>(F.rows()) - 1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> n(0.0, 1.0);
+  p->resize(rows, 3);
+  s->resize(rows);
+  const double sigmas[] = {1e-3, 0.05, 0.5, 3.0};
+  for (int i = 0; i < rows; ++i) {
+    SurfacePoint x;
+    x.face = face(rng);
+    x.bary << u(rng), u(rng), u(rng);
+    x.bary /= x.bary.sum();
+    const double sigma = sigmas[i % 4];
+    p->row(i) = x.Evaluate(V, F) + sigma * Eigen::RowVector3d(n(rng), n(rng), n(rng));
+    double value = 0.0;
+    for (int k = 0; k < 3; ++k) value += x.bary(k) * h(F(x.face, k));
+    (*s)(i) = value + sigmas[(i / 4) % 4] * n(rng);
+  }
+}
+
+// The row's objective, evaluated independently of the library.
+double Objective(const SurfacePoint& x, const Faces& F, const Vertices& A, const Vertices* B,
+                 const Eigen::VectorXd& h, const Vertices& p, const Vertices* q,
+                 const Eigen::VectorXd& s, double beta, double gamma, double kappa, int i) {
+  double d2 = beta * (x.Evaluate(A, F) - p.row(i)).squaredNorm();
+  if (gamma > 0) d2 += gamma * (x.Evaluate(*B, F) - q->row(i)).squaredNorm();
+  double value = 0.0;
+  for (int k = 0; k < 3; ++k) value += x.bary(k) * h(F(x.face, k));
+  return d2 + kappa * (value - s(i)) * (value - s(i));
+}
+
+struct FeatureWeights {
+  double beta, gamma, kappa;
+};
+
+class FeatureProjection : public ::testing::TestWithParam<FeatureWeights> {};
+
+TEST_P(FeatureProjection, MatchesBruteForceColdWarmAndAnyThreadCount) {
+  const FeatureWeights w = GetParam();
+  std::mt19937 rng(static_cast<unsigned>(7 + 100 * std::log10(w.kappa + 1) + w.gamma));
+  const TriangleMesh sphere = MakeIcosphere(3);
+  const Faces& F = sphere.F();
+  const Vertices A = Noisy(sphere.V(), 0.02, rng);
+  const Vertices B = Noisy(Bend(A), 0.02, rng);
+  const Eigen::VectorXd h = VertexFeature(A, rng);
+  Vertices p, q;
+  Eigen::VectorXd s, s_b;
+  RowsAround(A, F, h, 300, rng, &p, &s);
+  RowsAround(B, F, h, 300, rng, &q, &s_b);
+
+  Projector projector(F, A);
+  projector.SetSecondary(B);
+  projector.SetFeature(h);
+  const FeatureTerm feature{&s, w.kappa};
+  const Vertices* qp = w.gamma > 0 ? &q : nullptr;
+  const SurfaceMap oracle = ProjectBruteForce(F, A, &B, p, qp, w.beta, w.gamma, &h, feature);
+
+  ProjectionStats cold_stats;
+  const SurfaceMap cold =
+      projector.Project(p, qp, w.beta, w.gamma, nullptr, 1, &cold_stats, feature);
+  ASSERT_EQ(cold.size(), 300);
+  cold.Check(static_cast<int>(F.rows()), 1e-12);
+  int other_face = 0;
+  for (int i = 0; i < cold.size(); ++i) {
+    const double got = Objective(cold[i], F, A, &B, h, p, qp, s, w.beta, w.gamma, w.kappa, i);
+    const double best = Objective(oracle[i], F, A, &B, h, p, qp, s, w.beta, w.gamma, w.kappa, i);
+    EXPECT_NEAR(got, best, 1e-12 * best + 1e-300) << "row " << i;
+    other_face += cold[i].face != oracle[i].face;
+  }
+  EXPECT_LE(other_face, 3) << "rows off the oracle's face (exact ties only)";
+  EXPECT_LT(cold_stats.candidates_tested, 300L * F.rows() / 4) << "pruning does not prune";
+
+  // Warm from unrelated faces, any thread count: the very same rows.
+  std::vector<SurfacePoint> random_rows(300);
+  std::uniform_int_distribution<int> face(0, static_cast<int>(F.rows()) - 1);
+  for (SurfacePoint& x : random_rows) x.face = face(rng);
+  const SurfaceMap random_faces(std::move(random_rows));
+  for (int threads : {1, 2, 3}) {
+    const SurfaceMap warm =
+        projector.Project(p, qp, w.beta, w.gamma, &random_faces, threads, nullptr, feature);
+    for (int i = 0; i < warm.size(); ++i) {
+      ASSERT_EQ(warm[i].face, cold[i].face) << "row " << i << ", " << threads << " threads";
+      ASSERT_EQ(warm[i].bary, cold[i].bary) << "row " << i << ", " << threads << " threads";
+    }
+  }
+
+  // The channel acts: against the plain projection its own term is lower and some rows move.
+  const SurfaceMap plain = projector.Project(p, qp, w.beta, w.gamma, nullptr, 1);
+  double feature_with = 0, feature_without = 0;
+  int moved = 0;
+  for (int i = 0; i < plain.size(); ++i) {
+    feature_with += Objective(cold[i], F, A, &B, h, p, qp, s, 0, 0, 1, i);
+    feature_without += Objective(plain[i], F, A, &B, h, p, qp, s, 0, 0, 1, i);
+    moved += plain[i].face != cold[i].face;
+  }
+  EXPECT_LT(feature_with, feature_without);
+  EXPECT_GT(moved, 10);
+}
+
+INSTANTIATE_TEST_SUITE_P(Weights, FeatureProjection,
+                         ::testing::Values(FeatureWeights{1e3, 2e4, 1e3},
+                                           FeatureWeights{2e5, 2e4, 2e3},
+                                           FeatureWeights{1.0, 1.0, 0.05},
+                                           FeatureWeights{1.0, 0.0, 0.1},
+                                           FeatureWeights{1.0, 0.0, 10.0},
+                                           FeatureWeights{0.0, 1.0, 0.1}));
+
+TEST(ProjectorFeature, ZeroWeightIsThePlainProjectionBitForBit) {
+  std::mt19937 rng(5);
+  const TriangleMesh sphere = MakeIcosphere(3);
+  const Faces& F = sphere.F();
+  const Vertices A = Noisy(sphere.V(), 0.02, rng);
+  const Vertices B = Bend(A);
+  const Eigen::VectorXd h = VertexFeature(A, rng);
+  Vertices p, q;
+  Eigen::VectorXd s, unused;
+  RowsAround(A, F, h, 200, rng, &p, &s);
+  RowsAround(B, F, h, 200, rng, &q, &unused);
+  Projector plain(F, A), with(F, A);
+  plain.SetSecondary(B);
+  with.SetSecondary(B);
+  with.SetFeature(h);
+  ProjectionStats a, b;
+  const SurfaceMap x = plain.Project(p, &q, 1e3, 2e4, nullptr, 2, &a);
+  const SurfaceMap y = with.Project(p, &q, 1e3, 2e4, nullptr, 2, &b, FeatureTerm{&s, 0.0});
+  for (int i = 0; i < x.size(); ++i) {
+    ASSERT_EQ(x[i].face, y[i].face) << i;
+    ASSERT_EQ(x[i].bary, y[i].bary) << i;
+  }
+  EXPECT_EQ(a.candidates_tested, b.candidates_tested);
+}
+
+TEST(ProjectorFeature, MidpointsIncludeTheFeature) {
+  std::mt19937 rng(9);
+  const TriangleMesh sphere = MakeIcosphere(2);
+  const Faces& F = sphere.F();
+  const Vertices A = sphere.V();
+  const Vertices B = Bend(A);
+  const Eigen::VectorXd h = VertexFeature(A, rng);
+  Projector projector(F, A);
+  projector.SetSecondary(B);
+  projector.SetFeature(h);
+  std::uniform_int_distribution<int> face(0, static_cast<int>(F.rows()) - 1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<SurfacePoint> ra(150), rb(150);
+  for (auto* rows : {&ra, &rb})
+    for (SurfacePoint& x : *rows) {
+      x.face = face(rng);
+      x.bary << u(rng), u(rng), u(rng);
+      x.bary /= x.bary.sum();
+    }
+  const SurfaceMap a(ra), b(rb);
+  const Eigen::MatrixXd hm = h;
+  const Vertices p = 0.5 * (a.Apply(A, F) + b.Apply(A, F));
+  const Vertices q = 0.5 * (a.Apply(B, F) + b.Apply(B, F));
+  const Eigen::VectorXd s = 0.5 * (a.Apply(hm, F) + b.Apply(hm, F)).col(0);
+  const double kappa = 5e3;
+  const SurfaceMap got = projector.ProjectMidpoints(a, b, 1e3, 2e4, 1, kappa);
+  const SurfaceMap oracle = ProjectBruteForce(F, A, &B, p, &q, 1e3, 2e4, &h, {&s, kappa});
+  for (int i = 0; i < got.size(); ++i) {
+    const double g = Objective(got[i], F, A, &B, h, p, &q, s, 1e3, 2e4, kappa, i);
+    const double o = Objective(oracle[i], F, A, &B, h, p, &q, s, 1e3, 2e4, kappa, i);
+    EXPECT_NEAR(g, o, 1e-12 * o + 1e-300) << i;
+  }
+  Projector no_feature(F, A);
+  no_feature.SetSecondary(B);
+  EXPECT_THROW(no_feature.ProjectMidpoints(a, b, 1e3, 2e4, 1, kappa), InputError);
+}
+
+TEST(ProjectorFeature, ClearErrorsForBadInput) {
+  const TriangleMesh sphere = MakeIcosphere(1);
+  const Faces& F = sphere.F();
+  const Vertices& A = sphere.V();
+  const Eigen::VectorXd h = Eigen::VectorXd::Ones(A.rows());
+  const Vertices p = A;
+  const Eigen::VectorXd s = Eigen::VectorXd::Zero(p.rows());
+  Projector projector(F, A);
+  EXPECT_THROW(projector.Project(p, nullptr, 1, 0, nullptr, 1, nullptr, {&s, 1.0}), InputError)
+      << "no SetFeature";
+  EXPECT_THROW(projector.SetFeature(Eigen::VectorXd::Ones(A.rows() - 1)), InputError);
+  Eigen::VectorXd bad = h;
+  bad(3) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(projector.SetFeature(bad), InputError);
+  projector.SetFeature(h);
+  const Eigen::VectorXd short_s = Eigen::VectorXd::Zero(p.rows() - 1);
+  EXPECT_THROW(projector.Project(p, nullptr, 1, 0, nullptr, 1, nullptr, {&short_s, 1.0}),
+               InputError);
+  EXPECT_THROW(projector.Project(p, nullptr, 1, 0, nullptr, 1, nullptr, {&s, -1.0}), InputError);
+  EXPECT_THROW(projector.Project(p, nullptr, 1, 0, nullptr, 1, nullptr, {&s, std::nan("")}),
+               InputError);
+  Eigen::VectorXd nan_s = s;
+  nan_s(0) = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(projector.Project(p, nullptr, 1, 0, nullptr, 1, nullptr, {&nan_s, 1.0}),
+               InputError);
+  EXPECT_THROW(ProjectBruteForce(F, A, nullptr, p, nullptr, 1, 0, nullptr, {&s, 1.0}), InputError);
+}
+
+}  // namespace
+}  // namespace libmatch

@@ -483,6 +483,8 @@ const std::vector<Field>& Fields() {
       FractionField("energy.curvature_feature_quantile", LIBMATCH_FIELD(curvature_feature_quantile),
                   "that channel clamps each mesh's H to +- this quantile of its |H|, in (0, 1] "
                   "(1: unclamped), so that crease and sliver extremes pull no row across the mesh"),
+      IntField("energy.curvature_feature_smoothing", LIBMATCH_FIELD(curvature_feature_smoothing), 0,
+               1000, "then rounds of 1-ring averaging of that H (0: none)"),
       ScheduleField("schedule.beta", LIBMATCH_FIELD(beta), nullptr, "mismatch weight schedule"),
       ScheduleField("schedule.gamma", LIBMATCH_FIELD(gamma), nullptr,
                     "reversibility weight schedule"),

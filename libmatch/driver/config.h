@@ -85,6 +85,7 @@ struct MatchConfig {
   double curvature_feature_weight = 0.0;
   CurvatureEstimator curvature_feature_estimator = CurvatureEstimator::kCotangent;
   double curvature_feature_quantile = 0.99;
+  int curvature_feature_smoothing = 0;
   Schedule beta = Schedule::Linear(1e3, 2e5, 200);
   Schedule gamma = Schedule::Constant(2e4);  // reversibility weight (bijective model)
   Schedule eta;                              // bending weight; default: constant elastic.eta

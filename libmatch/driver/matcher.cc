@@ -19,9 +19,10 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-// The curvature feature's values of one mesh: H clamped to ± the `quantile` of |H|.
+// The curvature feature's values of one mesh: H clamped to ± the `quantile` of |H|, then
+// `smoothing` rounds of 1-ring averaging.
 Eigen::VectorXd FeatureValues(const TriangleMesh& mesh, CurvatureEstimator estimator,
-                              double quantile) {
+                              double quantile, int smoothing) {
   Eigen::VectorXd H = MeanCurvature(mesh, estimator);
   if (quantile < 1.0 && H.size() > 0) {
     std::vector<double> magnitude(H.size());
@@ -31,6 +32,17 @@ Eigen::VectorXd FeatureValues(const TriangleMesh& mesh, CurvatureEstimator estim
     std::nth_element(magnitude.begin(), magnitude.begin() + k, magnitude.end());
     const double limit = magnitude[k];
     H = H.cwiseMax(-limit).cwiseMin(limit);
+  }
+  const Eigen::MatrixX2i& E = mesh.edges();
+  for (int round = 0; round < smoothing; ++round) {
+    Eigen::VectorXd sum = H, count = Eigen::VectorXd::Ones(H.size());
+    for (int e = 0; e < E.rows(); ++e) {
+      sum(E(e, 0)) += H(E(e, 1));
+      sum(E(e, 1)) += H(E(e, 0));
+      count(E(e, 0)) += 1;
+      count(E(e, 1)) += 1;
+    }
+    H = sum.cwiseQuotient(count);
   }
   return H;
 }
@@ -58,6 +70,8 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
     throw InputError("curvature feature weight must be finite and >= 0");
   if (!(options_.curvature_feature_quantile > 0 && options_.curvature_feature_quantile <= 1))
     throw InputError("curvature feature quantile must be in (0, 1]");
+  if (options_.curvature_feature_smoothing < 0)
+    throw InputError("curvature feature smoothing must be >= 0 rounds");
   onto_target_ = std::make_unique<Projector>(target_.F(), target_.V());
   forward_ = std::make_unique<DeformationSolver>(source_);
   if (bijective()) {
@@ -67,9 +81,11 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
   if (options_.curvature_feature_weight > 0) {
     const auto start = std::chrono::steady_clock::now();
     feature_source_ = FeatureValues(source_, options_.curvature_feature_estimator,
-                                    options_.curvature_feature_quantile);
+                                    options_.curvature_feature_quantile,
+                                    options_.curvature_feature_smoothing);
     feature_target_ = FeatureValues(target_, options_.curvature_feature_estimator,
-                                    options_.curvature_feature_quantile);
+                                    options_.curvature_feature_quantile,
+                                    options_.curvature_feature_smoothing);
     onto_target_->SetFeature(feature_target_);
     if (bijective()) onto_source_->SetFeature(feature_source_);
     feature_seconds_ = Seconds(start);

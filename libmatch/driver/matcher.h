@@ -107,6 +107,9 @@ struct MatcherOptions {
   // squared term would otherwise let the few extreme values of creases and slivers (cotangent H
   // on SHREC'07) pull their rows anywhere on the other mesh.
   double curvature_feature_quantile = 0.99;
+  // Then this many rounds of 1-ring averaging (H_i ← mean of H_i and its neighbours; 0: none):
+  // per-vertex H is noisy, and a noisy feature pins rows to the noise.
+  int curvature_feature_smoothing = 0;
 };
 
 // Everything that determines the rest of a run: saving and restoring it resumes exactly.

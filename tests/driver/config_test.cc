@@ -244,6 +244,19 @@ TEST(Config, CurvatureFeatureIsOffByDefaultAndChecked) {
               std::string::npos)
         << error;
   }
+  EXPECT_EQ(c.curvature_feature_smoothing, 0);
+  EXPECT_EQ(
+      LoadMatchConfig(path, {"energy.curvature_feature_smoothing=5"}).curvature_feature_smoothing,
+      5);
+  EXPECT_EQ(ToMatcherOptions(LoadMatchConfig(path, {"energy.curvature_feature_smoothing=5"}))
+                .curvature_feature_smoothing,
+            5);
+  for (const char* bad : {"-1", "2.5", "many"})
+    EXPECT_NE(ErrorOf([&] {
+                LoadMatchConfig(path, {std::string("energy.curvature_feature_smoothing=") + bad});
+              }).find("energy.curvature_feature_smoothing"),
+              std::string::npos)
+        << bad;
   const std::string error =
       ErrorOf([&] { LoadMatchConfig(path, {"energy.curvature_feature_estimator=kslns"}); });
   EXPECT_NE(error.find("cotangent, robust"), std::string::npos) << error;

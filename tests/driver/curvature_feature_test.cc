@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "libmatch/driver/matcher.h"
 #include "libmatch/eval/curvature.h"
@@ -55,7 +56,7 @@ struct Result {
   IterationRecord last;
 };
 
-Result Run(const TriangleMesh& source, const TriangleMesh& target, double w) {
+Result RunPair(const TriangleMesh& source, const TriangleMesh& target, double w) {
   // The identity of the grid: source (x, y) ↦ target (x, y), so the bumps are apart.
   Eigen::VectorXi identity(source.num_vertices());
   for (int i = 0; i < identity.size(); ++i) identity(i) = i;
@@ -75,8 +76,8 @@ Result Run(const TriangleMesh& source, const TriangleMesh& target, double w) {
 TEST(CurvatureFeature, PullsTheBumpOntoTheBump) {
   const TriangleMesh source = BumpSheet(0.4), target = BumpSheet(0.6);
   const double apart = (source.V().row(Apex(source)) - target.V().row(Apex(target))).norm();
-  const Result plain = Run(source, target, 0.0);
-  const Result with = Run(source, target, 1e-3);
+  const Result plain = RunPair(source, target, 0.0);
+  const Result with = RunPair(source, target, 1e-3);
   EXPECT_EQ(plain.last.feature, 0.0);
   EXPECT_GT(with.last.feature, 0.0);
   // Without the channel the apex's image stays far from the target's apex; with it, close.
@@ -106,7 +107,7 @@ TEST(CurvatureFeature, ZeroWeightIsThePlainRunAndBadWeightsAreRefused) {
     ASSERT_EQ(ma.state().P[i].face, mb.state().P[i].face);
     ASSERT_EQ(ma.state().P[i].bary, mb.state().P[i].bary);
   }
-  for (double bad : {-1.0, std::nan(""), INFINITY}) {
+  for (double bad : {-1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
     MatcherOptions o = Options(bad);
     EXPECT_THROW(Matcher(source, target, o), InputError) << bad;
   }
@@ -115,6 +116,9 @@ TEST(CurvatureFeature, ZeroWeightIsThePlainRunAndBadWeightsAreRefused) {
     o.curvature_feature_quantile = bad;
     EXPECT_THROW(Matcher(source, target, o), InputError) << bad;
   }
+  MatcherOptions negative_rounds = Options(1e-3);
+  negative_rounds.curvature_feature_smoothing = -1;
+  EXPECT_THROW(Matcher(source, target, negative_rounds), InputError);
 }
 
 }  // namespace

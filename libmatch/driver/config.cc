@@ -477,12 +477,13 @@ const std::vector<Field>& Fields() {
                   "beyond the paper: weight w of a signed mean-curvature channel in the P- and "
                   "Q-steps, + w*beta*|P H~ - H|^2 per row (H at unit area, computed once per "
                   "run; docs/nonisometric.md; 0 = off)"),
-      EnumField("energy.curvature_feature_estimator",
-                LIBMATCH_FIELD(curvature_feature_estimator), CurvatureEstimatorChoices(),
+      EnumField("energy.curvature_feature_estimator", LIBMATCH_FIELD(curvature_feature_estimator),
+                CurvatureEstimatorChoices(),
                 "the mean-curvature estimator of that channel (eval/curvature.h)"),
-      FractionField("energy.curvature_feature_quantile", LIBMATCH_FIELD(curvature_feature_quantile),
-                  "that channel clamps each mesh's H to +- this quantile of its |H|, in (0, 1] "
-                  "(1: unclamped), so that crease and sliver extremes pull no row across the mesh"),
+      FractionField(
+          "energy.curvature_feature_quantile", LIBMATCH_FIELD(curvature_feature_quantile),
+          "that channel clamps each mesh's H to +- this quantile of its |H|, in (0, 1] "
+          "(1: unclamped), so that crease and sliver extremes pull no row across the mesh"),
       IntField("energy.curvature_feature_smoothing", LIBMATCH_FIELD(curvature_feature_smoothing), 0,
                1000, "then rounds of 1-ring averaging of that H (0: none)"),
       ScheduleField("schedule.beta", LIBMATCH_FIELD(beta), nullptr, "mismatch weight schedule"),

@@ -80,12 +80,12 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
   }
   if (options_.curvature_feature_weight > 0) {
     const auto start = std::chrono::steady_clock::now();
-    feature_source_ = FeatureValues(source_, options_.curvature_feature_estimator,
-                                    options_.curvature_feature_quantile,
-                                    options_.curvature_feature_smoothing);
-    feature_target_ = FeatureValues(target_, options_.curvature_feature_estimator,
-                                    options_.curvature_feature_quantile,
-                                    options_.curvature_feature_smoothing);
+    feature_source_ =
+        FeatureValues(source_, options_.curvature_feature_estimator,
+                      options_.curvature_feature_quantile, options_.curvature_feature_smoothing);
+    feature_target_ =
+        FeatureValues(target_, options_.curvature_feature_estimator,
+                      options_.curvature_feature_quantile, options_.curvature_feature_smoothing);
     onto_target_->SetFeature(feature_target_);
     if (bijective()) onto_source_->SetFeature(feature_source_);
     feature_seconds_ = Seconds(start);

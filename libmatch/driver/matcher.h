@@ -133,8 +133,8 @@ struct IterationRecord {
   double beta = 0, gamma = 0, eta = 0;
   StepEnergies forward;  // Y-step terms: W_def(X,Y), β‖PX̃−Y‖², γ‖QY−X̃‖²
   StepEnergies backward;  // Ỹ-step terms: W_def(X̃,Ỹ), β‖QX−Ỹ‖², γ‖PỸ−X‖² (bijective)
-  double feature = 0;     // w·β(‖PH̃ − H‖²_X + ‖QH − H̃‖²_X̃): the curvature feature channel
-  double total = 0;       // E_inj or E_bij after the iteration (+ feature)
+  double feature = 0;  // w·β(‖PH̃ − H‖²_X + ‖QH − H̃‖²_X̃): the curvature feature channel
+  double total = 0;  // E_inj or E_bij after the iteration (+ feature)
   double seconds_p = 0, seconds_y = 0, seconds_q = 0, seconds_ytilde = 0;
   int p_changed = 0, q_changed = 0;  // rows whose face changed in the projection (guarded)
   int y_solver_iterations = 0, ytilde_solver_iterations = 0;
@@ -220,8 +220,8 @@ class Matcher {
   Eigen::VectorXd feature_source_, feature_target_;
   double feature_seconds_ = 0;
   double FeatureEnergy(double beta) const;  // IterationRecord::feature at the state
-  MatchState state_;                            // numbered as source_, target_
-  MatchState published_;                        // state_ numbered as the callers' meshes
+  MatchState state_;                        // numbered as source_, target_
+  MatchState published_;                    // state_ numbered as the callers' meshes
   std::function<void(StepReport*)> step_observer_;
   std::unique_ptr<ProjectionGuard> guard_p_,
       guard_q_;  // options.projection_guard: P, Q (bijective)

@@ -293,8 +293,8 @@ SurfaceMap ProjectBruteForce(const Faces& F, const Vertices& A, const Vertices* 
     if (!h->allFinite()) throw InputError("projection: a feature value is not finite");
     if (plan.joint)
       return BruteForce<7>(
-          internal::JointMesh<7>(F, A, beta, B, gamma).WithFeature(h, feature.s, feature.kappa),
-          p, q);
+          internal::JointMesh<7>(F, A, beta, B, gamma).WithFeature(h, feature.s, feature.kappa), p,
+          q);
     const bool use_b = plan.single == 1;
     return BruteForce<4>(internal::JointMesh<4>(F, use_b ? *B : A, 1.0, nullptr, 0.0)
                              .WithFeature(h, feature.s, feature.kappa / (use_b ? gamma : beta)),

@@ -6,10 +6,11 @@
 // in particular w_lead·dist²(p_lead, box of any tree node holding t) ≤ U and the sum of both
 // sets' distances to t's own boxes is ≤ U. Nodes and faces failing these bounds are skipped;
 // everything else gets the exact point–triangle test. An optional feature channel (D = 4, 7) only
-// adds a term ≥ 0 to every face's value, so these bounds stay valid lower bounds. Starting from U = ∞ (cold) or from the row's
-// previous face (warm) only changes how soon U becomes small. This is the box query of radius
-// √(U/w_lead) of the design note with a radius that shrinks during the walk; we never use a
-// Sphere_3 query (CGAL's do_intersect(Sphere_3, Triangle_3) misses triangles inside the ball).
+// adds a term ≥ 0 to every face's value, so these bounds stay valid lower bounds. Starting from U =
+// ∞ (cold) or from the row's previous face (warm) only changes how soon U becomes small. This is
+// the box query of radius √(U/w_lead) of the design note with a radius that shrinks during the
+// walk; we never use a Sphere_3 query (CGAL's do_intersect(Sphere_3, Triangle_3) misses triangles
+// inside the ball).
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>

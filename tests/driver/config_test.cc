@@ -212,9 +212,8 @@ TEST(Config, CurvatureFeatureIsOffByDefaultAndChecked) {
   const MatchConfig c = LoadMatchConfig(path);
   EXPECT_EQ(c.curvature_feature_weight, 0.0);
   EXPECT_EQ(c.curvature_feature_estimator, CurvatureEstimator::kCotangent);
-  const MatchConfig on =
-      LoadMatchConfig(path, {"energy.curvature_feature_weight=0.001",
-                             "energy.curvature_feature_estimator=robust"});
+  const MatchConfig on = LoadMatchConfig(
+      path, {"energy.curvature_feature_weight=0.001", "energy.curvature_feature_estimator=robust"});
   EXPECT_DOUBLE_EQ(on.curvature_feature_weight, 0.001);
   EXPECT_EQ(on.curvature_feature_estimator, CurvatureEstimator::kRobust);
   // It reaches the matcher and reads back from the resolved config.
@@ -224,13 +223,11 @@ TEST(Config, CurvatureFeatureIsOffByDefaultAndChecked) {
   const MatchConfig back = LoadMatchConfig(Write(dir, "resolved.yaml", ConfigToYaml(on)));
   EXPECT_DOUBLE_EQ(back.curvature_feature_weight, 0.001);
   EXPECT_EQ(back.curvature_feature_estimator, CurvatureEstimator::kRobust);
-  for (const char* bad : {"energy.curvature_feature_weight=-0.1",
-                          "energy.curvature_feature_weight=nan",
-                          "energy.curvature_feature_weight=.inf",
-                          "energy.curvature_feature_weight=heavy"}) {
+  for (const char* bad :
+       {"energy.curvature_feature_weight=-0.1", "energy.curvature_feature_weight=nan",
+        "energy.curvature_feature_weight=.inf", "energy.curvature_feature_weight=heavy"}) {
     const std::string error = ErrorOf([&] { LoadMatchConfig(path, {bad}); });
-    EXPECT_EQ(error.rfind(std::string("--set ") + bad + ": energy.curvature_feature_weight", 0),
-              0u)
+    EXPECT_EQ(error.rfind(std::string("--set ") + bad + ": energy.curvature_feature_weight", 0), 0u)
         << error;
   }
   EXPECT_DOUBLE_EQ(c.curvature_feature_quantile, 0.99);

@@ -66,8 +66,7 @@ Result RunPair(const TriangleMesh& source, const TriangleMesh& target, double w)
   Result r;
   while (!matcher.Done()) r.last = matcher.Iterate();
   r.state = matcher.state();
-  const Eigen::RowVector3d image =
-      r.state.P[Apex(source)].Evaluate(target.V(), target.F());
+  const Eigen::RowVector3d image = r.state.P[Apex(source)].Evaluate(target.V(), target.F());
   r.apex_distance = (image - target.V().row(Apex(target))).norm();
   r.curvature_error = MeanCurvatureError(source, target, r.state.P);
   return r;

@@ -142,13 +142,11 @@ TEST_P(FeatureProjection, MatchesBruteForceColdWarmAndAnyThreadCount) {
   EXPECT_GT(moved, 10);
 }
 
-INSTANTIATE_TEST_SUITE_P(Weights, FeatureProjection,
-                         ::testing::Values(FeatureWeights{1e3, 2e4, 1e3},
-                                           FeatureWeights{2e5, 2e4, 2e3},
-                                           FeatureWeights{1.0, 1.0, 0.05},
-                                           FeatureWeights{1.0, 0.0, 0.1},
-                                           FeatureWeights{1.0, 0.0, 10.0},
-                                           FeatureWeights{0.0, 1.0, 0.1}));
+INSTANTIATE_TEST_SUITE_P(
+    Weights, FeatureProjection,
+    ::testing::Values(FeatureWeights{1e3, 2e4, 1e3}, FeatureWeights{2e5, 2e4, 2e3},
+                      FeatureWeights{1.0, 1.0, 0.05}, FeatureWeights{1.0, 0.0, 0.1},
+                      FeatureWeights{1.0, 0.0, 10.0}, FeatureWeights{0.0, 1.0, 0.1}));
 
 TEST(ProjectorFeature, ZeroWeightIsThePlainProjectionBitForBit) {
   std::mt19937 rng(5);
@@ -235,8 +233,7 @@ TEST(ProjectorFeature, ClearErrorsForBadInput) {
                InputError);
   Eigen::VectorXd nan_s = s;
   nan_s(0) = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(projector.Project(p, nullptr, 1, 0, nullptr, 1, nullptr, {&nan_s, 1.0}),
-               InputError);
+  EXPECT_THROW(projector.Project(p, nullptr, 1, 0, nullptr, 1, nullptr, {&nan_s, 1.0}), InputError);
   EXPECT_THROW(ProjectBruteForce(F, A, nullptr, p, nullptr, 1, 0, nullptr, {&s, 1.0}), InputError);
 }
 

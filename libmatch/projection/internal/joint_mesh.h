@@ -36,7 +36,7 @@ struct JointMesh {
   static_assert(D == 3 || D == 4 || D == 6 || D == 7,
                 "a joint mesh is R^3 (one position set) or R^6 (two), plus optionally a feature");
   using Point = Eigen::Matrix<double, D, 1>;
-  static constexpr int kSets = D >= 6 ? 2 : 1;         // position sets taking part
+  static constexpr int kSets = D >= 6 ? 2 : 1;        // position sets taking part
   static constexpr bool kFeature = D == 4 || D == 7;  // the scalar feature channel
 
   const Faces* F = nullptr;

@@ -486,6 +486,9 @@ const std::vector<Field>& Fields() {
           "(1: unclamped), so that crease and sliver extremes pull no row across the mesh"),
       IntField("energy.curvature_feature_smoothing", LIBMATCH_FIELD(curvature_feature_smoothing), 0,
                1000, "then rounds of 1-ring averaging of that H (0: none)"),
+      BoolField("energy.curvature_feature_fade", LIBMATCH_FIELD(curvature_feature_fade),
+                "that channel's weight is w*beta of the first iteration throughout (fading "
+                "against the mismatch as beta ramps up) instead of w*beta"),
       ScheduleField("schedule.beta", LIBMATCH_FIELD(beta), nullptr, "mismatch weight schedule"),
       ScheduleField("schedule.gamma", LIBMATCH_FIELD(gamma), nullptr,
                     "reversibility weight schedule"),

@@ -86,6 +86,7 @@ struct MatchConfig {
   CurvatureEstimator curvature_feature_estimator = CurvatureEstimator::kCotangent;
   double curvature_feature_quantile = 0.99;
   int curvature_feature_smoothing = 0;
+  bool curvature_feature_fade = false;
   Schedule beta = Schedule::Linear(1e3, 2e5, 200);
   Schedule gamma = Schedule::Constant(2e4);  // reversibility weight (bijective model)
   Schedule eta;                              // bending weight; default: constant elastic.eta

@@ -555,6 +555,7 @@ MatcherOptions ToMatcherOptions(const MatchConfig& config) {
   options.curvature_feature_estimator = config.curvature_feature_estimator;
   options.curvature_feature_quantile = config.curvature_feature_quantile;
   options.curvature_feature_smoothing = config.curvature_feature_smoothing;
+  options.curvature_feature_fade = config.curvature_feature_fade;
   options.reorder_meshes = config.reorder_meshes;
   options.fold_guard = config.fold_guard;
   options.projection_guard = config.projection_guard;

@@ -241,6 +241,12 @@ void Matcher::EvaluateInto(IterationRecord* rec) const {
   }
 }
 
+// κ: w·β, or with curvature_feature_fade w·β(0), constant while β ramps up.
+double Matcher::FeatureKappa(double beta) const {
+  const double w = options_.curvature_feature_weight;
+  return options_.curvature_feature_fade ? w * options_.beta(0) * weight_scale_ : w * beta;
+}
+
 // w·β Σ_i m_i ((P H̃)_i − H_i)² (+ the Q side): the channel's part of the energy the P- and
 // Q-steps minimise.
 double Matcher::FeatureEnergy(double beta) const {
@@ -252,7 +258,7 @@ double Matcher::FeatureEnergy(double beta) const {
   };
   double sum = mismatch(state_.P, source_, feature_source_, target_, feature_target_);
   if (bijective()) sum += mismatch(state_.Q, target_, feature_target_, source_, feature_source_);
-  return options_.curvature_feature_weight * beta * sum;
+  return FeatureKappa(beta) * sum;
 }
 
 bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y,
@@ -309,7 +315,7 @@ int Matcher::ProjectP(double beta, double gamma, int* held_back) {
   const SurfaceMap before = options_.projection_guard ? state_.P : SurfaceMap();
   const double beta_p = bijective() ? beta : 1.0;
   // κ = w·β against the mismatch weight β_p of this call (1 for the injective model).
-  const double kappa = options_.curvature_feature_weight * beta_p;
+  const double kappa = bijective() ? FeatureKappa(beta) : FeatureKappa(beta) / beta;
   const FeatureTerm feature{kappa > 0 ? &feature_source_ : nullptr, kappa};
   state_.P = onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr, beta_p, gamma,
                                    &state_.P, options_.threads, &stats, feature);
@@ -324,7 +330,7 @@ int Matcher::ProjectQ(double beta, double gamma, int* held_back) {
   ProjectionStats stats;
   onto_source_->SetSecondary(state_.Y);
   const SurfaceMap before = options_.projection_guard ? state_.Q : SurfaceMap();
-  const double kappa = options_.curvature_feature_weight * beta;
+  const double kappa = FeatureKappa(beta);
   const FeatureTerm feature{kappa > 0 ? &feature_target_ : nullptr, kappa};
   state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), beta, gamma, &state_.Q,
                                    options_.threads, &stats, feature);

@@ -110,6 +110,9 @@ struct MatcherOptions {
   // Then this many rounds of 1-ring averaging (H_i ← mean of H_i and its neighbours; 0: none):
   // per-vertex H is noisy, and a noisy feature pins rows to the noise.
   int curvature_feature_smoothing = 0;
+  // κ = w·β(0) throughout instead of w·β: the channel's relative weight fades as β ramps up
+  // (strong while the deformed meshes are far from the other surface, weak for the final map).
+  bool curvature_feature_fade = false;
 };
 
 // Everything that determines the rest of a run: saving and restoring it resumes exactly.
@@ -220,6 +223,7 @@ class Matcher {
   Eigen::VectorXd feature_source_, feature_target_;
   double feature_seconds_ = 0;
   double FeatureEnergy(double beta) const;  // IterationRecord::feature at the state
+  double FeatureKappa(double beta) const;   // the channel's weight κ at mismatch weight β
   MatchState state_;                        // numbered as source_, target_
   MatchState published_;                    // state_ numbered as the callers' meshes
   std::function<void(StepReport*)> step_observer_;

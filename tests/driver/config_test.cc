@@ -242,6 +242,9 @@ TEST(Config, CurvatureFeatureIsOffByDefaultAndChecked) {
         << error;
   }
   EXPECT_EQ(c.curvature_feature_smoothing, 0);
+  EXPECT_FALSE(c.curvature_feature_fade);
+  EXPECT_TRUE(ToMatcherOptions(LoadMatchConfig(path, {"energy.curvature_feature_fade=true"}))
+                  .curvature_feature_fade);
   EXPECT_EQ(
       LoadMatchConfig(path, {"energy.curvature_feature_smoothing=5"}).curvature_feature_smoothing,
       5);

@@ -56,11 +56,12 @@ struct Result {
   IterationRecord last;
 };
 
-Result RunPair(const TriangleMesh& source, const TriangleMesh& target, double w) {
+Result RunPair(const TriangleMesh& source, const TriangleMesh& target, double w,
+               const MatcherOptions* options = nullptr) {
   // The identity of the grid: source (x, y) ↦ target (x, y), so the bumps are apart.
   Eigen::VectorXi identity(source.num_vertices());
   for (int i = 0; i < identity.size(); ++i) identity(i) = i;
-  Matcher matcher(source, target, Options(w));
+  Matcher matcher(source, target, options ? *options : Options(w));
   matcher.Initialize(SurfaceMap::FromVertexMap(identity, target.F()),
                      SurfaceMap::FromVertexMap(identity, source.F()));
   Result r;
@@ -84,6 +85,16 @@ TEST(CurvatureFeature, PullsTheBumpOntoTheBump) {
   EXPECT_LT(with.apex_distance, 0.25 * apart)
       << "with " << with.apex_distance << ", plain " << plain.apex_distance << ", apart " << apart;
   EXPECT_LT(with.curvature_error, 0.5 * plain.curvature_error);
+  // Fading (κ = w·β(0) throughout, β ramping 1e3 → 2e4): at the same w the channel ends 20×
+  // weaker and the apex stays; with 20·w it ends at the unfaded weight and pulls like it.
+  MatcherOptions fade = Options(1e-3);
+  fade.curvature_feature_fade = true;
+  const Result faded = RunPair(source, target, 1e-3, &fade);
+  EXPECT_GT(faded.last.feature, 0.0);
+  EXPECT_LT(faded.last.feature, with.last.feature);
+  fade.curvature_feature_weight = 2e-2;
+  const Result strong = RunPair(source, target, 2e-2, &fade);
+  EXPECT_LT(strong.apex_distance, 0.25 * apart) << "faded from 20 w: " << strong.apex_distance;
 }
 
 TEST(CurvatureFeature, ZeroWeightIsThePlainRunAndBadWeightsAreRefused) {

@@ -314,8 +314,9 @@ int Matcher::ProjectP(double beta, double gamma, int* held_back) {
   if (bijective()) onto_target_->SetSecondary(state_.Ytilde);
   const SurfaceMap before = options_.projection_guard ? state_.P : SurfaceMap();
   const double beta_p = bijective() ? beta : 1.0;
-  // κ = w·β against the mismatch weight β_p of this call (1 for the injective model).
-  const double kappa = bijective() ? FeatureKappa(beta) : FeatureKappa(beta) / beta;
+  // κ against the mismatch weight β_p of this call: the injective P-step weighs positions by 1,
+  // not β, so its κ is divided by β (0 when β is: no NaN reaches the projection).
+  const double kappa = bijective() ? FeatureKappa(beta) : beta > 0 ? FeatureKappa(beta) / beta : 0;
   const FeatureTerm feature{kappa > 0 ? &feature_source_ : nullptr, kappa};
   state_.P = onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr, beta_p, gamma,
                                    &state_.P, options_.threads, &stats, feature);

@@ -9,7 +9,6 @@
 #include <functional>
 #include <iterator>
 
-#include "libmatch/driver/match_pipeline.h"
 #include "libmatch/driver/schedule.h"
 #include "libmatch/util/error.h"
 #include "test_support.h"
@@ -216,10 +215,7 @@ TEST(Config, CurvatureFeatureIsOffByDefaultAndChecked) {
       path, {"energy.curvature_feature_weight=0.001", "energy.curvature_feature_estimator=robust"});
   EXPECT_DOUBLE_EQ(on.curvature_feature_weight, 0.001);
   EXPECT_EQ(on.curvature_feature_estimator, CurvatureEstimator::kRobust);
-  // It reaches the matcher and reads back from the resolved config.
-  const MatcherOptions o = ToMatcherOptions(on);
-  EXPECT_DOUBLE_EQ(o.curvature_feature_weight, 0.001);
-  EXPECT_EQ(o.curvature_feature_estimator, CurvatureEstimator::kRobust);
+  // It reads back from the resolved config (into MatcherOptions: curvature_feature_test.cc).
   const MatchConfig back = LoadMatchConfig(Write(dir, "resolved.yaml", ConfigToYaml(on)));
   EXPECT_DOUBLE_EQ(back.curvature_feature_weight, 0.001);
   EXPECT_EQ(back.curvature_feature_estimator, CurvatureEstimator::kRobust);
@@ -243,14 +239,10 @@ TEST(Config, CurvatureFeatureIsOffByDefaultAndChecked) {
   }
   EXPECT_EQ(c.curvature_feature_smoothing, 0);
   EXPECT_FALSE(c.curvature_feature_fade);
-  EXPECT_TRUE(ToMatcherOptions(LoadMatchConfig(path, {"energy.curvature_feature_fade=true"}))
-                  .curvature_feature_fade);
+  EXPECT_TRUE(LoadMatchConfig(path, {"energy.curvature_feature_fade=true"}).curvature_feature_fade);
   EXPECT_EQ(
       LoadMatchConfig(path, {"energy.curvature_feature_smoothing=5"}).curvature_feature_smoothing,
       5);
-  EXPECT_EQ(ToMatcherOptions(LoadMatchConfig(path, {"energy.curvature_feature_smoothing=5"}))
-                .curvature_feature_smoothing,
-            5);
   for (const char* bad : {"-1", "2.5", "many"})
     EXPECT_NE(ErrorOf([&] {
                 LoadMatchConfig(path, {std::string("energy.curvature_feature_smoothing=") + bad});

@@ -4,12 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 
+#include "libmatch/driver/config.h"
+#include "libmatch/driver/match_pipeline.h"
 #include "libmatch/driver/matcher.h"
 #include "libmatch/eval/curvature.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/util/error.h"
+#include "test_support.h"
 
 namespace libmatch {
 namespace {
@@ -95,6 +99,15 @@ TEST(CurvatureFeature, PullsTheBumpOntoTheBump) {
   fade.curvature_feature_weight = 2e-2;
   const Result strong = RunPair(source, target, 2e-2, &fade);
   EXPECT_LT(strong.apex_distance, 0.25 * apart) << "faded from 20 w: " << strong.apex_distance;
+  // The injective model (P-step positions weighed by 1, κ = w): the same pull.
+  MatcherOptions injective = Options(0.0);
+  injective.model = MatchModel::kInjective;
+  const Result plain_injective = RunPair(source, target, 0.0, &injective);
+  injective.curvature_feature_weight = 1e-3;
+  const Result with_injective = RunPair(source, target, 1e-3, &injective);
+  EXPECT_LT(with_injective.apex_distance, 0.5 * plain_injective.apex_distance)
+      << "injective: with " << with_injective.apex_distance << ", plain "
+      << plain_injective.apex_distance;
 }
 
 TEST(CurvatureFeature, ZeroWeightIsThePlainRunAndBadWeightsAreRefused) {
@@ -129,6 +142,23 @@ TEST(CurvatureFeature, ZeroWeightIsThePlainRunAndBadWeightsAreRefused) {
   MatcherOptions negative_rounds = Options(1e-3);
   negative_rounds.curvature_feature_smoothing = -1;
   EXPECT_THROW(Matcher(source, target, negative_rounds), InputError);
+}
+
+TEST(CurvatureFeature, ConfigReachesTheMatcherOptions) {
+  const std::string dir = testing::MakeTempDir("curvature_feature_config");
+  const std::string path = dir + "/c.yaml";
+  std::ofstream(path) << "source: a.off\ntarget: b.off\n";
+  const MatcherOptions off = ToMatcherOptions(LoadMatchConfig(path));
+  EXPECT_EQ(off.curvature_feature_weight, 0.0);
+  const MatcherOptions on = ToMatcherOptions(LoadMatchConfig(
+      path, {"energy.curvature_feature_weight=3e-6", "energy.curvature_feature_estimator=robust",
+             "energy.curvature_feature_quantile=0.9", "energy.curvature_feature_smoothing=5",
+             "energy.curvature_feature_fade=true"}));
+  EXPECT_DOUBLE_EQ(on.curvature_feature_weight, 3e-6);
+  EXPECT_EQ(on.curvature_feature_estimator, CurvatureEstimator::kRobust);
+  EXPECT_DOUBLE_EQ(on.curvature_feature_quantile, 0.9);
+  EXPECT_EQ(on.curvature_feature_smoothing, 5);
+  EXPECT_TRUE(on.curvature_feature_fade);
 }
 
 }  // namespace

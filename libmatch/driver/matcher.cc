@@ -1,7 +1,9 @@
 #include "libmatch/driver/matcher.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <vector>
 
 #include "libmatch/driver/fold_guard.h"
 #include "libmatch/driver/projection_guard.h"
@@ -15,6 +17,34 @@ namespace {
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// The curvature feature's values of one mesh: H clamped to ± the `quantile` of |H|, then
+// `smoothing` rounds of 1-ring averaging.
+Eigen::VectorXd FeatureValues(const TriangleMesh& mesh, CurvatureEstimator estimator,
+                              double quantile, int smoothing) {
+  Eigen::VectorXd H = MeanCurvature(mesh, estimator);
+  if (quantile < 1.0 && H.size() > 0) {
+    std::vector<double> magnitude(H.size());
+    for (int i = 0; i < H.size(); ++i) magnitude[i] = std::abs(H(i));
+    const size_t k = std::min(magnitude.size() - 1,
+                              static_cast<size_t>(std::floor(quantile * (magnitude.size() - 1))));
+    std::nth_element(magnitude.begin(), magnitude.begin() + k, magnitude.end());
+    const double limit = magnitude[k];
+    H = H.cwiseMax(-limit).cwiseMin(limit);
+  }
+  const Eigen::MatrixX2i& E = mesh.edges();
+  for (int round = 0; round < smoothing; ++round) {
+    Eigen::VectorXd sum = H, count = Eigen::VectorXd::Ones(H.size());
+    for (int e = 0; e < E.rows(); ++e) {
+      sum(E(e, 0)) += H(E(e, 1));
+      sum(E(e, 1)) += H(E(e, 0));
+      count(E(e, 0)) += 1;
+      count(E(e, 1)) += 1;
+    }
+    H = sum.cwiseQuotient(count);
+  }
+  return H;
 }
 
 }  // namespace
@@ -36,11 +66,29 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
     alpha_scale_target_ = 1.0 / target_.total_area();
     weight_scale_ = 1.0 / (source_.total_area() * target_.total_area());
   }
+  if (!std::isfinite(options_.curvature_feature_weight) || options_.curvature_feature_weight < 0)
+    throw InputError("curvature feature weight must be finite and >= 0");
+  if (!(options_.curvature_feature_quantile > 0 && options_.curvature_feature_quantile <= 1))
+    throw InputError("curvature feature quantile must be in (0, 1]");
+  if (options_.curvature_feature_smoothing < 0)
+    throw InputError("curvature feature smoothing must be >= 0 rounds");
   onto_target_ = std::make_unique<Projector>(target_.F(), target_.V());
   forward_ = std::make_unique<DeformationSolver>(source_);
   if (bijective()) {
     onto_source_ = std::make_unique<Projector>(source_.F(), source_.V());
     backward_ = std::make_unique<DeformationSolver>(target_);
+  }
+  if (options_.curvature_feature_weight > 0) {
+    const auto start = std::chrono::steady_clock::now();
+    feature_source_ =
+        FeatureValues(source_, options_.curvature_feature_estimator,
+                      options_.curvature_feature_quantile, options_.curvature_feature_smoothing);
+    feature_target_ =
+        FeatureValues(target_, options_.curvature_feature_estimator,
+                      options_.curvature_feature_quantile, options_.curvature_feature_smoothing);
+    onto_target_->SetFeature(feature_target_);
+    if (bijective()) onto_source_->SetFeature(feature_source_);
+    feature_seconds_ = Seconds(start);
   }
   if (options_.projection_guard) {
     guard_p_ = std::make_unique<ProjectionGuard>(source_, target_);
@@ -187,6 +235,30 @@ void Matcher::EvaluateInto(IterationRecord* rec) const {
     rec->backward = backward_->Evaluate(BackwardStep(*rec), state_.Ytilde);
     rec->total += rec->backward.total;
   }
+  if (options_.curvature_feature_weight > 0) {
+    rec->feature = FeatureEnergy(rec->beta);
+    rec->total += rec->feature;
+  }
+}
+
+// κ: w·β, or with curvature_feature_fade w·β(0), constant while β ramps up.
+double Matcher::FeatureKappa(double beta) const {
+  const double w = options_.curvature_feature_weight;
+  return options_.curvature_feature_fade ? w * options_.beta(0) * weight_scale_ : w * beta;
+}
+
+// w·β Σ_i m_i ((P H̃)_i − H_i)² (+ the Q side): the channel's part of the energy the P- and
+// Q-steps minimise.
+double Matcher::FeatureEnergy(double beta) const {
+  const auto mismatch = [](const SurfaceMap& map, const TriangleMesh& rest,
+                           const Eigen::VectorXd& own, const TriangleMesh& other,
+                           const Eigen::VectorXd& others) {
+    const Eigen::VectorXd pulled = map.Apply(Eigen::MatrixXd(others), other.F()).col(0);
+    return (rest.vertex_mass().array() * (pulled - own).array().square()).sum();
+  };
+  double sum = mismatch(state_.P, source_, feature_source_, target_, feature_target_);
+  if (bijective()) sum += mismatch(state_.Q, target_, feature_target_, source_, feature_source_);
+  return FeatureKappa(beta) * sum;
 }
 
 bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y,
@@ -220,12 +292,13 @@ bool Matcher::SolveInto(DeformationSolver& solver, const DeformationStep& step, 
 // back; *changed becomes the rows whose face differs from before.
 static int GuardStep(const ProjectionGuard& guard, const SurfaceMap& before,
                      const FlipAllowance& allowed, int halvings, const Projector& projector,
-                     double beta, double gamma, int threads, SurfaceMap* map, int* changed) {
+                     double beta, double gamma, double kappa, int threads, SurfaceMap* map,
+                     int* changed) {
   GuardHalving halving;
   halving.halvings = halvings;
   if (halvings > 0)
     halving.midpoint = [&](const SurfaceMap& a, const SurfaceMap& b) {
-      return projector.ProjectMidpoints(a, b, beta, gamma, threads);
+      return projector.ProjectMidpoints(a, b, beta, gamma, threads, kappa);
     };
   const ProjectionGuardReport report = guard.Guard(before, map, allowed, halving);
   const int held_back = report.vertices_reverted + report.vertices_halved;
@@ -241,12 +314,16 @@ int Matcher::ProjectP(double beta, double gamma, int* held_back) {
   if (bijective()) onto_target_->SetSecondary(state_.Ytilde);
   const SurfaceMap before = options_.projection_guard ? state_.P : SurfaceMap();
   const double beta_p = bijective() ? beta : 1.0;
+  // κ against the mismatch weight β_p of this call: the injective P-step weighs positions by 1,
+  // not β, so its κ is divided by β (0 when β is: no NaN reaches the projection).
+  const double kappa = bijective() ? FeatureKappa(beta) : beta > 0 ? FeatureKappa(beta) / beta : 0;
+  const FeatureTerm feature{kappa > 0 ? &feature_source_ : nullptr, kappa};
   state_.P = onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr, beta_p, gamma,
-                                   &state_.P, options_.threads, &stats);
+                                   &state_.P, options_.threads, &stats, feature);
   if (options_.projection_guard)
     *held_back =
         GuardStep(*guard_p_, before, allowed_p_, options_.projection_guard_halvings, *onto_target_,
-                  beta_p, gamma, options_.threads, &state_.P, &stats.rows_changed_face);
+                  beta_p, gamma, kappa, options_.threads, &state_.P, &stats.rows_changed_face);
   return stats.rows_changed_face;
 }
 
@@ -254,12 +331,14 @@ int Matcher::ProjectQ(double beta, double gamma, int* held_back) {
   ProjectionStats stats;
   onto_source_->SetSecondary(state_.Y);
   const SurfaceMap before = options_.projection_guard ? state_.Q : SurfaceMap();
+  const double kappa = FeatureKappa(beta);
+  const FeatureTerm feature{kappa > 0 ? &feature_target_ : nullptr, kappa};
   state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), beta, gamma, &state_.Q,
-                                   options_.threads, &stats);
+                                   options_.threads, &stats, feature);
   if (options_.projection_guard)
     *held_back =
         GuardStep(*guard_q_, before, allowed_q_, options_.projection_guard_halvings, *onto_source_,
-                  beta, gamma, options_.threads, &state_.Q, &stats.rows_changed_face);
+                  beta, gamma, kappa, options_.threads, &state_.Q, &stats.rows_changed_face);
   return stats.rows_changed_face;
 }
 

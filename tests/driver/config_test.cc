@@ -205,6 +205,55 @@ TEST(Config, OverridesApplyAndAreChecked) {
             std::string::npos);
 }
 
+TEST(Config, CurvatureFeatureIsOffByDefaultAndChecked) {
+  const std::string dir = testing::MakeTempDir("config_curvature_feature");
+  const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n");
+  const MatchConfig c = LoadMatchConfig(path);
+  EXPECT_EQ(c.curvature_feature_weight, 0.0);
+  EXPECT_EQ(c.curvature_feature_estimator, CurvatureEstimator::kCotangent);
+  const MatchConfig on = LoadMatchConfig(
+      path, {"energy.curvature_feature_weight=0.001", "energy.curvature_feature_estimator=robust"});
+  EXPECT_DOUBLE_EQ(on.curvature_feature_weight, 0.001);
+  EXPECT_EQ(on.curvature_feature_estimator, CurvatureEstimator::kRobust);
+  // It reads back from the resolved config (into MatcherOptions: curvature_feature_test.cc).
+  const MatchConfig back = LoadMatchConfig(Write(dir, "resolved.yaml", ConfigToYaml(on)));
+  EXPECT_DOUBLE_EQ(back.curvature_feature_weight, 0.001);
+  EXPECT_EQ(back.curvature_feature_estimator, CurvatureEstimator::kRobust);
+  for (const char* bad :
+       {"energy.curvature_feature_weight=-0.1", "energy.curvature_feature_weight=nan",
+        "energy.curvature_feature_weight=.inf", "energy.curvature_feature_weight=heavy"}) {
+    const std::string error = ErrorOf([&] { LoadMatchConfig(path, {bad}); });
+    EXPECT_EQ(error.rfind(std::string("--set ") + bad + ": energy.curvature_feature_weight", 0), 0u)
+        << error;
+  }
+  EXPECT_DOUBLE_EQ(c.curvature_feature_quantile, 0.99);
+  EXPECT_DOUBLE_EQ(
+      LoadMatchConfig(path, {"energy.curvature_feature_quantile=1"}).curvature_feature_quantile,
+      1.0);
+  for (const char* bad : {"0", "1.01", "-0.5", "nan", "most"}) {
+    const std::string error = ErrorOf(
+        [&] { LoadMatchConfig(path, {std::string("energy.curvature_feature_quantile=") + bad}); });
+    EXPECT_NE(error.find("energy.curvature_feature_quantile must be a number in (0, 1]"),
+              std::string::npos)
+        << error;
+  }
+  EXPECT_EQ(c.curvature_feature_smoothing, 0);
+  EXPECT_FALSE(c.curvature_feature_fade);
+  EXPECT_TRUE(LoadMatchConfig(path, {"energy.curvature_feature_fade=true"}).curvature_feature_fade);
+  EXPECT_EQ(
+      LoadMatchConfig(path, {"energy.curvature_feature_smoothing=5"}).curvature_feature_smoothing,
+      5);
+  for (const char* bad : {"-1", "2.5", "many"})
+    EXPECT_NE(ErrorOf([&] {
+                LoadMatchConfig(path, {std::string("energy.curvature_feature_smoothing=") + bad});
+              }).find("energy.curvature_feature_smoothing"),
+              std::string::npos)
+        << bad;
+  const std::string error =
+      ErrorOf([&] { LoadMatchConfig(path, {"energy.curvature_feature_estimator=kslns"}); });
+  EXPECT_NE(error.find("cotangent, robust"), std::string::npos) << error;
+}
+
 TEST(Config, ResolvedYamlReadsBackIdentically) {
   const std::string dir = testing::MakeTempDir("config_yaml");
   const std::string path = Write(

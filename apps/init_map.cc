@@ -45,6 +45,8 @@ const char* kUsage =
     "  --normalize-landmark-distances  each landmark's distances divided by their mean first\n"
     "  --landmark-positions W      ZoomOut also matches W x (positions after landmark Kabsch)\n"
     "  --pin-landmarks             landmark vertices map exactly onto their partners\n"
+    "  --orientation-weight W      orientation-preserving term of the functional-map fit\n"
+    "                              (default 0: off; also under --landmark-guidance)\n"
     "  --landmark-guidance G       none (default) | moderate (3, 10, pins) | strong (10, 30, pins) "
     "|\n"
     "                              select: all three, keeping the pair with the smallest "
@@ -149,6 +151,8 @@ int Run(int argc, char** argv) {
       explicit_guidance_weights = true;
     } else if (arg == "--pin-landmarks")
       spectral.pin_landmarks = true;
+    else if (arg == "--orientation-weight")
+      spectral.fmap.orientation_weight = args.NumberValue(0);
     else if (arg == "--landmark-guidance")
       guidance = ParseChoice(args.Value(), "--landmark-guidance", LandmarkGuidanceChoices());
     else if (arg == "--select-guidance")

@@ -1,7 +1,7 @@
 // Landmark-guided spectral initial maps on SHREC'07 (and a FAUST_r check): geodesic error of the
 // initial maps, both directions, for several settings of the landmark guidance, as Markdown.
 //   bench_init_shrec [--data DIR] [--faust] [--no-shrec] [--exact] [--class NAME ...] [--variant
-//   W:PIN[:NORM[:POS]] ...]
+//   W:PIN[:NORM[:POS]][/oW][/nz] | select[/oW] ...] [--tosca]
 // W = SpectralInitOptions::landmark_distance_weight, PIN = 0|1 (pin_landmarks), optionally
 // W:PIN:NORM[:POS] with NORM = 0|1 (normalize_landmark_distances) and POS =
 // landmark_position_weight; default variants
@@ -11,6 +11,10 @@
 // distance / √(target area) over the held-out landmarks (CGAL heat method with exact local patches
 // below 0.1, or --exact). FAUST_r (--faust): 000→010, 000→001, 000→004, 7 landmarks (lines 1,
 // 801, …, 4801), error over all 5000 ground-truth pairs, heat method, forward map only.
+// /oW: orientation-preserving term of weight W; /nz: no ZoomOut; select: the three guidance
+// candidates chosen as init-map --select-guidance does. --tosca: the six TOSCA man <-> woman
+// pairs (landmarks .vts lines 0, 128, …, 768; error over all 900 lines). Flipped: large flipped
+// mapped triangles over the source's faces (CheckOrientation).
 // Spectra are computed once per mesh and shared by all variants (times exclude them).
 #include <algorithm>
 #include <chrono>
@@ -22,9 +26,11 @@
 #include <string>
 #include <vector>
 
+#include "libmatch/eval/distortion.h"
 #include "libmatch/eval/geodesic_error.h"
 #include "libmatch/eval/ground_truth.h"
 #include "libmatch/eval/reversibility.h"
+#include "libmatch/init/map_pair_choice.h"
 #include "libmatch/init/rigid_alignment.h"
 #include "libmatch/init/spectral_init.h"
 #include "libmatch/mesh/map_io.h"
@@ -39,11 +45,23 @@ struct Variant {
   bool pin = false;
   bool normalize = false;
   double position_weight = 0.0;
+  double orientation_weight = 0.0;  // /oW: FunctionalMapOptions::orientation_weight
+  bool no_zoomout = false;          // /nz: the fitted 35×35 map converted directly
+  bool select = false;              // select[/oW]: DefaultGuidanceCandidates + ChooseMapPair
   std::string Name() const {
-    char s[96];
-    std::snprintf(s, sizeof s, "dist %g%s, pos %g%s", weight, normalize ? " normalised" : "",
-                  position_weight, pin ? ", pin" : "");
-    return s;
+    char s[160];
+    if (select)
+      std::snprintf(s, sizeof s, "select");
+    else
+      std::snprintf(s, sizeof s, "dist %g%s, pos %g%s", weight, normalize ? " normalised" : "",
+                    position_weight, pin ? ", pin" : "");
+    std::string out = s;
+    if (orientation_weight > 0) {
+      std::snprintf(s, sizeof s, ", orient %g", orientation_weight);
+      out += s;
+    }
+    if (no_zoomout) out += ", no ZoomOut";
+    return out;
   }
   SpectralInitOptions Options() const {
     SpectralInitOptions o;
@@ -51,9 +69,46 @@ struct Variant {
     o.pin_landmarks = pin;
     o.normalize_landmark_distances = normalize;
     o.landmark_position_weight = position_weight;
+    o.fmap.orientation_weight = orientation_weight;
+    o.zoomout = !no_zoomout;
     return o;
   }
 };
+
+// Both maps of one variant on prepared shapes (P: S → T, a point of T per vertex of S), the
+// chosen candidate for select variants.
+struct VariantMaps {
+  SurfaceMap P, Q;
+  int chosen = -1;
+};
+VariantMaps RunVariant(const Variant& v, const TriangleMesh& Sm, const TriangleMesh& Tm,
+                       const SpectralShape& S, const SpectralShape& T,
+                       const LandmarkPairs& lm_TS) {
+  VariantMaps out;
+  if (!v.select) {
+    out.P = SpectralMapBA(T, S, lm_TS, v.Options());
+    out.Q = SpectralMapBA(S, T, lm_TS.Reversed(), v.Options());
+    return out;
+  }
+  const std::vector<SpectralInitOptions> candidates = DefaultGuidanceCandidates(v.Options());
+  std::vector<MapPairScore> scores;
+  std::vector<VariantMaps> maps(candidates.size());
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    maps[c].P = SpectralMapBA(T, S, lm_TS, candidates[c]);
+    maps[c].Q = SpectralMapBA(S, T, lm_TS.Reversed(), candidates[c]);
+    scores.push_back(ScoreMapPair(Sm, Tm, maps[c].P, maps[c].Q));
+  }
+  const int chosen = ChooseMapPair(scores);
+  out = std::move(maps[chosen]);
+  out.chosen = chosen;
+  return out;
+}
+
+// Large flipped mapped triangles of P (source → target) over the source's faces.
+double FlippedFraction(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap& P) {
+  return static_cast<double>(CheckOrientation(source, target, P).num_flipped_large) /
+         std::max(1, source.num_faces());
+}
 
 struct Shape {
   TriangleMesh mesh;
@@ -76,6 +131,11 @@ double GeodesicError(const TriangleMesh& target, const SurfaceMap& P, const std:
   return ComputeGeodesicError(target, P, gt, o).stats.mean;
 }
 
+const char* ChosenText(int chosen) {
+  static const char* names[] = {" → none", " → moderate", " → strong"};
+  return chosen >= 0 && chosen < 3 ? names[chosen] : "";
+}
+
 double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -84,7 +144,7 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
 
 int main(int argc, char** argv) {
   std::string data = LIBMATCH_SOURCE_DIR "/../shared/data";
-  bool faust = false, shrec = true;
+  bool faust = false, shrec = true, tosca = false;
   std::vector<Variant> variants;
   std::vector<std::string> only_classes;
   for (int i = 1; i < argc; ++i) {
@@ -101,10 +161,29 @@ int main(int argc, char** argv) {
       g_print_rms = true;
     else if (a == "--class" && i + 1 < argc)
       only_classes.push_back(argv[++i]);
+    else if (a == "--tosca")
+      tosca = true;
     else if (a == "--variant" && i + 1 < argc) {
-      const std::string v = argv[++i];
-      const size_t colon = v.find(':');
+      std::string v = argv[++i];
       Variant x;
+      // suffixes: /oW orientation weight, /nz no ZoomOut
+      for (size_t slash; (slash = v.rfind('/')) != std::string::npos; v = v.substr(0, slash)) {
+        const std::string suffix = v.substr(slash + 1);
+        if (suffix == "nz")
+          x.no_zoomout = true;
+        else if (!suffix.empty() && suffix[0] == 'o')
+          x.orientation_weight = std::atof(suffix.c_str() + 1);
+        else {
+          std::fprintf(stderr, "unknown variant suffix /%s\n", suffix.c_str());
+          return 2;
+        }
+      }
+      if (v == "select") {
+        x.select = true;
+        variants.push_back(x);
+        continue;
+      }
+      const size_t colon = v.find(':');
       x.weight = std::atof(v.substr(0, colon).c_str());
       // W:P or W:P:N (N = 1: normalised distances)
       const std::string rest = colon == std::string::npos ? "" : v.substr(colon + 1);
@@ -123,8 +202,9 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::printf(
-      "| pair | variant | error fwd | error bwd | time [s] (both maps) | round trips |\n"
-      "|---|---|---|---|---|---|\n");
+      "| pair | variant | error fwd | error bwd | flipped fwd | flipped bwd | time [s] (both "
+      "maps) | round trips |\n"
+      "|---|---|---|---|---|---|---|---|\n");
   const SpectralInitOptions base;
   if (shrec) {
     const std::string dir = data + "/shrec07";
@@ -138,6 +218,7 @@ int main(int argc, char** argv) {
                                         {"teddy", {161, 162, 163}, 9},
                                         {"plier", {201, 202, 203}, 4}};
     std::map<std::string, std::vector<double>> overall;
+    std::map<std::string, double> overall_flips;
     for (const Class& c : classes) {
       if (!only_classes.empty() &&
           std::find(only_classes.begin(), only_classes.end(), c.name) == only_classes.end())
@@ -152,7 +233,7 @@ int main(int argc, char** argv) {
                                          s->mesh.num_vertices()));
         shapes.push_back(std::move(s));
       }
-      std::vector<double> sums(variants.size(), 0.0);
+      std::vector<double> sums(variants.size(), 0.0), flips(variants.size(), 0.0);
       int count = 0;
       for (size_t i = 0; i < shapes.size(); ++i)
         for (size_t j = 0; j < shapes.size(); ++j) {
@@ -174,33 +255,79 @@ int main(int argc, char** argv) {
                         AlignByLandmarks(T.spectral.V, S.spectral.V, lm_TS).rms_error);
           for (size_t v = 0; v < variants.size(); ++v) {
             const auto t0 = std::chrono::steady_clock::now();
-            const SpectralInitOptions o = variants[v].Options();
-            const SurfaceMap P = SpectralMapBA(T.spectral, S.spectral, lm_TS, o);
-            const SurfaceMap Q = SpectralMapBA(S.spectral, T.spectral, lm_TS.Reversed(), o);
+            const VariantMaps m =
+                RunVariant(variants[v], S.mesh, T.mesh, S.spectral, T.spectral, lm_TS);
             const double t = Seconds(t0);
-            const double fwd = GeodesicError(T.mesh, P, eval_S, eval_T);
-            const double bwd = GeodesicError(S.mesh, Q, eval_T, eval_S);
-            const Reversibility rev = ComputeReversibility(S.mesh, T.mesh, P, Q);
-            std::printf("| %s | %s | %.4f | %.4f | %.2f | %.4f |\n", label.c_str(),
-                        variants[v].Name().c_str(), fwd, bwd, t,
-                        rev.source_round_trip + rev.target_round_trip);
+            const double fwd = GeodesicError(T.mesh, m.P, eval_S, eval_T);
+            const double bwd = GeodesicError(S.mesh, m.Q, eval_T, eval_S);
+            const double flip_fwd = FlippedFraction(S.mesh, T.mesh, m.P);
+            const double flip_bwd = FlippedFraction(T.mesh, S.mesh, m.Q);
+            const Reversibility rev = ComputeReversibility(S.mesh, T.mesh, m.P, m.Q);
+            std::printf("| %s | %s%s | %.4f | %.4f | %.4f | %.4f | %.2f | %.4f |\n", label.c_str(),
+                        variants[v].Name().c_str(), ChosenText(m.chosen), fwd, bwd, flip_fwd,
+                        flip_bwd, t, rev.source_round_trip + rev.target_round_trip);
             std::fflush(stdout);
             sums[v] += fwd + bwd;
+            flips[v] += flip_fwd + flip_bwd;
             overall[variants[v].Name()].push_back(fwd);
             overall[variants[v].Name()].push_back(bwd);
+            overall_flips[variants[v].Name()] += flip_fwd + flip_bwd;
           }
           count += 2;
         }
       for (size_t v = 0; v < variants.size(); ++v)
-        std::printf("| **%s mean** (12 maps) | %s | %.4f | | |\n", c.name.c_str(),
-                    variants[v].Name().c_str(), sums[v] / count);
+        std::printf("| **%s mean** (12 maps) | %s | %.4f | | %.4f | | | |\n", c.name.c_str(),
+                    variants[v].Name().c_str(), sums[v] / count, flips[v] / count);
       std::fflush(stdout);
     }
     for (const Variant& v : variants) {
       double s = 0;
       for (double e : overall[v.Name()]) s += e;
-      std::printf("| **all classes mean** | %s | %.4f | | |\n", v.Name().c_str(),
-                  s / overall[v.Name()].size());
+      std::printf("| **all classes mean** | %s | %.4f | | %.4f | | | |\n", v.Name().c_str(),
+                  s / overall[v.Name()].size(),
+                  overall_flips[v.Name()] / overall[v.Name()].size());
+    }
+  }
+  if (tosca) {
+    // The six man <-> woman pairs of benchmarks/noniso_pairs.sh: landmarks = .vts lines 0, 128,
+    // …, 768; error over all lines (dense ground truth), both maps.
+    const std::string dir = data + "/tosca_noniso";
+    std::ifstream list(dir + "/test_pairs.txt");
+    std::map<std::string, std::vector<double>> sum;
+    std::map<std::string, double> sum_flips;
+    for (std::string a, b; list >> a >> b;) {
+      const TriangleMesh Sm = LoadMesh(dir + "/off/" + a + ".off").mesh;
+      const TriangleMesh Tm = LoadMesh(dir + "/off/" + b + ".off").mesh;
+      const SpectralShape S = PrepareSpectralShape(Sm, base);
+      const SpectralShape T = PrepareSpectralShape(Tm, base);
+      const auto gs = ReadFaustVts(dir + "/corres/" + a + ".vts", Sm.num_vertices());
+      const auto gt = ReadFaustVts(dir + "/corres/" + b + ".vts", Tm.num_vertices());
+      LandmarkPairs lm_TS;
+      for (size_t line = 0; line <= 768 && line < gs.size(); line += 128)
+        lm_TS.pairs.emplace_back(gt[line], gs[line]);
+      for (const Variant& v : variants) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const VariantMaps m = RunVariant(v, Sm, Tm, S, T, lm_TS);
+        const double t = Seconds(t0);
+        const double fwd = GeodesicError(Tm, m.P, gs, gt);
+        const double bwd = GeodesicError(Sm, m.Q, gt, gs);
+        const double flip_fwd = FlippedFraction(Sm, Tm, m.P);
+        const double flip_bwd = FlippedFraction(Tm, Sm, m.Q);
+        const Reversibility rev = ComputeReversibility(Sm, Tm, m.P, m.Q);
+        std::printf("| TOSCA %s→%s | %s%s | %.4f | %.4f | %.4f | %.4f | %.2f | %.4f |\n",
+                    a.c_str(), b.c_str(), v.Name().c_str(), ChosenText(m.chosen), fwd, bwd,
+                    flip_fwd, flip_bwd, t, rev.source_round_trip + rev.target_round_trip);
+        std::fflush(stdout);
+        sum[v.Name()].push_back(fwd + bwd);
+        sum_flips[v.Name()] += flip_fwd + flip_bwd;
+      }
+    }
+    for (const Variant& v : variants) {
+      double s = 0;
+      for (double e : sum[v.Name()]) s += e;
+      const double n = 2.0 * std::max<size_t>(1, sum[v.Name()].size());
+      std::printf("| **TOSCA mean** | %s | %.4f | | %.4f | | | |\n", v.Name().c_str(), s / n,
+                  sum_flips[v.Name()] / n);
     }
   }
   if (faust) {

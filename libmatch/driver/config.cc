@@ -399,6 +399,12 @@ const std::vector<Field>& Fields() {
       IntField("initial_map.spectral.zoomout_step",
                LIBMATCH_FIELD(initial_map.spectral.zoomout_step), 1, 100000,
                "basis growth per ZoomOut iteration"),
+      NumberField("initial_map.spectral.orientation_weight",
+                  LIBMATCH_FIELD(initial_map.spectral.fmap.orientation_weight), 0, false,
+                  "weight of the orientation-preserving term of the functional-map fit (Ren et "
+                  "al. 2018: commutativity with the descriptors' operators <n x grad d, grad u>, "
+                  "whose sign a mirror reverses; docs/init.md); 0: off; init-map "
+                  "--orientation-weight alike"),
       NameField(
           "initial_map.spectral.landmark_guidance", LIBMATCH_FIELD(initial_map.landmark_guidance),
           [] { return Names(LandmarkGuidanceChoices()); },

@@ -2,8 +2,10 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <cmath>
 #include <string>
 
+#include "libmatch/init/orientation_operators.h"
 #include "libmatch/util/error.h"
 
 namespace libmatch {
@@ -42,7 +44,50 @@ Eigen::MatrixXd FlattenedMultiplicationOperators(const Eigen::MatrixXd& Phi,
   return out;
 }
 
+// Adds w·(the Hessian of ½ Σ_i ‖C X_i − Y_i C‖²_F) for general (not symmetric) X_i = OA column i
+// (k_A×k_A), Y_i = OB column i (k_B×k_B), unknown vec(C) with C(p, q) at p + k_B·q: the gradient
+// C X Xᵀ − Y C Xᵀ − Yᵀ C X + YᵀY C, whose entries at ((p,q),(m,l)) are δ_pm (X Xᵀ)(l,q) +
+// δ_ql (YᵀY)(p,m) − X(q,l) Y(p,m) − X(l,q) Y(m,p).
+void AddGeneralCommutativity(const Eigen::MatrixXd& OA, const Eigen::MatrixXd& OB, int k_A,
+                             int k_B, double w, Eigen::MatrixXd* H) {
+  auto idx = [k_B](int p, int q) { return p + k_B * q; };
+  Eigen::MatrixXd sum_XXt = Eigen::MatrixXd::Zero(k_A, k_A);
+  Eigen::MatrixXd sum_YtY = Eigen::MatrixXd::Zero(k_B, k_B);
+  for (Eigen::Index i = 0; i < OA.cols(); ++i) {
+    const Eigen::Map<const Eigen::MatrixXd> X(OA.col(i).data(), k_A, k_A);
+    const Eigen::Map<const Eigen::MatrixXd> Y(OB.col(i).data(), k_B, k_B);
+    sum_XXt.noalias() += X * X.transpose();
+    sum_YtY.noalias() += Y.transpose() * Y;
+  }
+  // cross((p,m),(q,l)) = Σ_i Y_i(p,m) X_i(q,l).
+  const Eigen::MatrixXd cross = OB * OA.transpose();
+  for (int q = 0; q < k_A; ++q)
+    for (int l = 0; l < k_A; ++l)
+      for (int p = 0; p < k_B; ++p) (*H)(idx(p, q), idx(p, l)) += w * sum_XXt(l, q);
+  for (int q = 0; q < k_A; ++q)
+    for (int p = 0; p < k_B; ++p)
+      for (int m = 0; m < k_B; ++m) (*H)(idx(p, q), idx(m, q)) += w * sum_YtY(p, m);
+  for (int l = 0; l < k_A; ++l)
+    for (int m = 0; m < k_B; ++m)
+      for (int q = 0; q < k_A; ++q)
+        for (int p = 0; p < k_B; ++p)
+          (*H)(idx(p, q), idx(m, l)) -=
+              w * (cross(p + k_B * m, q + k_A * l) + cross(m + k_B * p, l + k_A * q));
+}
+
 }  // namespace
+
+void AddOrientationOperators(const Vertices& V, const Faces& F, const Eigen::MatrixXd& D,
+                             FunctionalMapInputs* inputs) {
+  if (inputs == nullptr || inputs->spectrum == nullptr)
+    throw InputError("functional map: inputs not prepared");
+  if (D.cols() != inputs->coefficients.cols())
+    throw InputError("functional map: orientation operators need the inputs' " +
+                     std::to_string(inputs->coefficients.cols()) + " descriptor columns, got " +
+                     std::to_string(D.cols()));
+  inputs->orientation_operators = FlattenedOrientationOperators(
+      V, F, inputs->spectrum->eigenvectors.leftCols(inputs->k), D);
+}
 
 FunctionalMapInputs PrepareFunctionalMapInputs(const LaplaceSpectrum& spectrum,
                                                const Eigen::MatrixXd& D, int k) {
@@ -78,6 +123,8 @@ Eigen::MatrixXd FitFunctionalMap(const FunctionalMapInputs& in_A, const Function
     throw InputError("functional map: inputs not prepared");
   if (in_A.coefficients.cols() != in_B.coefficients.cols())
     throw InputError("functional map: the meshes have different numbers of descriptors");
+  if (!(options.orientation_weight >= 0.0) || !std::isfinite(options.orientation_weight))
+    throw InputError("functional map: orientation_weight must be finite and non-negative");
   const LaplaceSpectrum& A = *in_A.spectrum;
   const LaplaceSpectrum& B = *in_B.spectrum;
   const int k_A = in_A.k, k_B = in_B.k;
@@ -133,6 +180,23 @@ Eigen::MatrixXd FitFunctionalMap(const FunctionalMapInputs& in_A, const Function
   for (int q = 0; q < k_A; ++q)
     for (int p = 0; p < k_B; ++p)
       H(idx(p, q), idx(p, q)) += options.laplacian_weight * ev_sqdiff(p, q);
+
+  // Orientation preservation, on the multiplication operators' scale (FunctionalMapOptions).
+  if (options.orientation_weight > 0.0) {
+    const Eigen::MatrixXd& RA = in_A.orientation_operators;
+    const Eigen::MatrixXd& RB = in_B.orientation_operators;
+    if (RA.rows() != k_A * k_A || RB.rows() != k_B * k_B || RA.cols() != a.cols() ||
+        RB.cols() != a.cols())
+      throw InputError(
+          "functional map: orientation_weight > 0 needs orientation operators of every "
+          "descriptor on both meshes (AddOrientationOperators)");
+    const double orientation_norm = RA.squaredNorm() + RB.squaredNorm();
+    const double multiplication_norm = OA.squaredNorm() + OB.squaredNorm();
+    if (orientation_norm > 0.0 && multiplication_norm > 0.0)
+      AddGeneralCommutativity(RA, RB, k_A, k_B,
+                              options.orientation_weight * multiplication_norm / orientation_norm,
+                              &H);
+  }
 
   // A tiny ridge keeps the system definite when descriptors leave directions undetermined.
   H.diagonal().array() += 1e-12 * std::max(1.0, H.diagonal().maxCoeff());

@@ -34,6 +34,8 @@ void CheckOptions(const SpectralInitOptions& o) {
     throw InputError("spectral init: landmark_distance_weight must be finite and non-negative");
   if (!(o.landmark_position_weight >= 0.0) || !std::isfinite(o.landmark_position_weight))
     throw InputError("spectral init: landmark_position_weight must be finite and non-negative");
+  if (!(o.fmap.orientation_weight >= 0.0) || !std::isfinite(o.fmap.orientation_weight))
+    throw InputError("spectral init: orientation_weight must be finite and non-negative");
 }
 
 // Landmark ids of one mesh, in pair order.
@@ -130,6 +132,16 @@ Eigen::MatrixXd Descriptors(const LaplaceSpectrum& spectrum, const std::vector<i
   return D;
 }
 
+// What the functional-map fit needs of one shape: the descriptors' coefficients and operators,
+// and their orientation operators when the fit uses them.
+FunctionalMapInputs FitInputs(const SpectralShape& shape, const std::vector<int>& landmarks,
+                              const SpectralInitOptions& o) {
+  const Eigen::MatrixXd D = Descriptors(shape.spectrum, landmarks, o);
+  FunctionalMapInputs in = PrepareFunctionalMapInputs(shape.spectrum, D, o.num_eigs_fmap);
+  if (o.fmap.orientation_weight > 0.0) AddOrientationOperators(shape.V, shape.F, D, &in);
+  return in;
+}
+
 // ZoomOut from C0_AB with the options' guidance and pins (and the extra ones, if any), then the
 // conversion to points of A.
 SurfaceMap ZoomOutFrom(const SpectralShape& A, const SpectralShape& B, const Eigen::MatrixXd& C0_AB,
@@ -202,11 +214,8 @@ SurfaceMap SpectralMapBA(const SpectralShape& A, const SpectralShape& B,
                  static_cast<int>(B.spectrum.eigenvectors.rows()));
   CheckShapeSizes(A, B, options);
   const LandmarkIds ids = SplitLandmarks(landmarks_AB);
-  const int k = options.num_eigs_fmap;
-  const FunctionalMapInputs in_A =
-      PrepareFunctionalMapInputs(A.spectrum, Descriptors(A.spectrum, ids.A, options), k);
-  const FunctionalMapInputs in_B =
-      PrepareFunctionalMapInputs(B.spectrum, Descriptors(B.spectrum, ids.B, options), k);
+  const FunctionalMapInputs in_A = FitInputs(A, ids.A, options);
+  const FunctionalMapInputs in_B = FitInputs(B, ids.B, options);
   return MapBA(A, B, in_A, in_B, ids, options);
 }
 
@@ -230,7 +239,6 @@ InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& 
   CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
   const LandmarkIds ids = SplitLandmarks(landmarks);  // A = source, B = target
   const LandmarkIds reversed{ids.B, ids.A};
-  const int k = options.num_eigs_fmap;
   // The two meshes, then the two directions, are independent: each pair runs as two tasks (the
   // same arithmetic as one after the other, so the maps do not depend on the thread count).
   SpectralShape S, T;
@@ -238,8 +246,7 @@ InitialMaps SpectralInitialMaps(const TriangleMesh& source, const TriangleMesh& 
   ParallelFor(2, 0, [&](int i) {
     SpectralShape& shape = i == 0 ? S : T;
     shape = PrepareSpectralShape(i == 0 ? source : target, options);
-    (i == 0 ? in_S : in_T) = PrepareFunctionalMapInputs(
-        shape.spectrum, Descriptors(shape.spectrum, i == 0 ? ids.A : ids.B, options), k);
+    (i == 0 ? in_S : in_T) = FitInputs(shape, i == 0 ? ids.A : ids.B, options);
   });
   InitialMaps maps;
   // P: per source vertex a point on the target; Q: per target vertex a point on the source.

@@ -1,7 +1,7 @@
 // Landmark-guided spectral initial maps on SHREC'07 (and a FAUST_r check): geodesic error of the
 // initial maps, both directions, for several settings of the landmark guidance, as Markdown.
 //   bench_init_shrec [--data DIR] [--faust] [--no-shrec] [--exact] [--class NAME ...] [--variant
-//   W:PIN[:NORM[:POS]][/oW][/nz] | select[/oW] ...] [--tosca]
+//   W:PIN[:NORM[:POS]][/oW][/zW][/nz] | select[/oW][/zW] ...] [--tosca] [--only TEXT ...]
 // W = SpectralInitOptions::landmark_distance_weight, PIN = 0|1 (pin_landmarks), optionally
 // W:PIN:NORM[:POS] with NORM = 0|1 (normalize_landmark_distances) and POS =
 // landmark_position_weight; default variants
@@ -11,7 +11,9 @@
 // distance / √(target area) over the held-out landmarks (CGAL heat method with exact local patches
 // below 0.1, or --exact). FAUST_r (--faust): 000→010, 000→001, 000→004, 7 landmarks (lines 1,
 // 801, …, 4801), error over all 5000 ground-truth pairs, heat method, forward map only.
-// /oW: orientation-preserving term of weight W; /nz: no ZoomOut; select: the three guidance
+// /oW: orientation-preserving term of weight W; /zW: also in ZoomOut (orientation_zoomout_weight);
+// /nz: no ZoomOut; --only: just the pairs whose label ("teddy 161→162", "TOSCA 8_man_02→…")
+// contains one of the texts; select: the three guidance
 // candidates chosen as init-map --select-guidance does. --tosca: the six TOSCA man <-> woman
 // pairs (landmarks .vts lines 0, 128, …, 768; error over all 900 lines). Flipped: large flipped
 // mapped triangles over the source's faces (CheckOrientation).
@@ -47,6 +49,7 @@ struct Variant {
   double position_weight = 0.0;
   double orientation_weight = 0.0;  // /oW: FunctionalMapOptions::orientation_weight
   bool no_zoomout = false;          // /nz: the fitted 35×35 map converted directly
+  double orientation_zoomout_weight = 0.0;  // /zW: SpectralInitOptions::orientation_zoomout_weight
   bool select = false;              // select[/oW]: DefaultGuidanceCandidates + ChooseMapPair
   std::string Name() const {
     char s[160];
@@ -60,6 +63,10 @@ struct Variant {
       std::snprintf(s, sizeof s, ", orient %g", orientation_weight);
       out += s;
     }
+    if (orientation_zoomout_weight > 0) {
+      std::snprintf(s, sizeof s, ", ZoomOut orient %g", orientation_zoomout_weight);
+      out += s;
+    }
     if (no_zoomout) out += ", no ZoomOut";
     return out;
   }
@@ -71,6 +78,7 @@ struct Variant {
     o.landmark_position_weight = position_weight;
     o.fmap.orientation_weight = orientation_weight;
     o.zoomout = !no_zoomout;
+    o.orientation_zoomout_weight = orientation_zoomout_weight;
     return o;
   }
 };
@@ -146,7 +154,13 @@ int main(int argc, char** argv) {
   std::string data = LIBMATCH_SOURCE_DIR "/../shared/data";
   bool faust = false, shrec = true, tosca = false;
   std::vector<Variant> variants;
-  std::vector<std::string> only_classes;
+  std::vector<std::string> only_classes, only_pairs;  // --only: pairs whose label contains it
+  const auto skip_pair = [&only_pairs](const std::string& label) {
+    if (only_pairs.empty()) return false;
+    for (const std::string& p : only_pairs)
+      if (label.find(p) != std::string::npos) return false;
+    return true;
+  };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--data" && i + 1 < argc)
@@ -163,6 +177,8 @@ int main(int argc, char** argv) {
       only_classes.push_back(argv[++i]);
     else if (a == "--tosca")
       tosca = true;
+    else if (a == "--only" && i + 1 < argc)
+      only_pairs.push_back(argv[++i]);
     else if (a == "--variant" && i + 1 < argc) {
       std::string v = argv[++i];
       Variant x;
@@ -171,6 +187,8 @@ int main(int argc, char** argv) {
         const std::string suffix = v.substr(slash + 1);
         if (suffix == "nz")
           x.no_zoomout = true;
+        else if (!suffix.empty() && suffix[0] == 'z')
+          x.orientation_zoomout_weight = std::atof(suffix.c_str() + 1);
         else if (!suffix.empty() && suffix[0] == 'o')
           x.orientation_weight = std::atof(suffix.c_str() + 1);
         else {
@@ -250,6 +268,7 @@ int main(int argc, char** argv) {
           }
           const std::string label =
               c.name + " " + std::to_string(c.ids[i]) + "→" + std::to_string(c.ids[j]);
+          if (skip_pair(label)) continue;
           if (g_print_rms)
             std::printf("| %s | landmark Kabsch rms %.4f (unit area) |\n", label.c_str(),
                         AlignByLandmarks(T.spectral.V, S.spectral.V, lm_TS).rms_error);
@@ -275,8 +294,8 @@ int main(int argc, char** argv) {
           }
           count += 2;
         }
-      for (size_t v = 0; v < variants.size(); ++v)
-        std::printf("| **%s mean** (12 maps) | %s | %.4f | | %.4f | | | |\n", c.name.c_str(),
+      for (size_t v = 0; v < variants.size() && count > 0; ++v)
+        std::printf("| **%s mean** (%d maps) | %s | %.4f | | %.4f | | | |\n", c.name.c_str(), count,
                     variants[v].Name().c_str(), sums[v] / count, flips[v] / count);
       std::fflush(stdout);
     }
@@ -296,6 +315,7 @@ int main(int argc, char** argv) {
     std::map<std::string, std::vector<double>> sum;
     std::map<std::string, double> sum_flips;
     for (std::string a, b; list >> a >> b;) {
+      if (skip_pair("TOSCA " + a + "→" + b)) continue;
       const TriangleMesh Sm = LoadMesh(dir + "/off/" + a + ".off").mesh;
       const TriangleMesh Tm = LoadMesh(dir + "/off/" + b + ".off").mesh;
       const SpectralShape S = PrepareSpectralShape(Sm, base);

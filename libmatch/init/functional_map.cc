@@ -44,12 +44,12 @@ Eigen::MatrixXd FlattenedMultiplicationOperators(const Eigen::MatrixXd& Phi,
   return out;
 }
 
-// Adds w·(the Hessian of ½ Σ_i ‖C X_i − Y_i C‖²_F) for general (not symmetric) X_i = OA column i
-// (k_A×k_A), Y_i = OB column i (k_B×k_B), unknown vec(C) with C(p, q) at p + k_B·q: the gradient
-// C X Xᵀ − Y C Xᵀ − Yᵀ C X + YᵀY C, whose entries at ((p,q),(m,l)) are δ_pm (X Xᵀ)(l,q) +
-// δ_ql (YᵀY)(p,m) − X(q,l) Y(p,m) − X(l,q) Y(m,p).
-void AddGeneralCommutativity(const Eigen::MatrixXd& OA, const Eigen::MatrixXd& OB, int k_A,
-                             int k_B, double w, Eigen::MatrixXd* H) {
+// The gradient of ½ Σ_i ‖C X_i − Y_i C‖²_F is C X Xᵀ − Y C Xᵀ − Yᵀ C X + YᵀY C, whose entries at
+// ((p,q),(m,l)) are δ_pm (X Xᵀ)(l,q) + δ_ql (YᵀY)(p,m) − X(q,l) Y(p,m) − X(l,q) Y(m,p).
+}  // namespace
+
+void AddOperatorCommutativityHessian(const Eigen::MatrixXd& OA, const Eigen::MatrixXd& OB, int k_A,
+                                     int k_B, double w, Eigen::MatrixXd* H) {
   auto idx = [k_B](int p, int q) { return p + k_B * q; };
   Eigen::MatrixXd sum_XXt = Eigen::MatrixXd::Zero(k_A, k_A);
   Eigen::MatrixXd sum_YtY = Eigen::MatrixXd::Zero(k_B, k_B);
@@ -74,8 +74,6 @@ void AddGeneralCommutativity(const Eigen::MatrixXd& OA, const Eigen::MatrixXd& O
           (*H)(idx(p, q), idx(m, l)) -=
               w * (cross(p + k_B * m, q + k_A * l) + cross(m + k_B * p, l + k_A * q));
 }
-
-}  // namespace
 
 void AddOrientationOperators(const Vertices& V, const Faces& F, const Eigen::MatrixXd& D,
                              FunctionalMapInputs* inputs) {
@@ -193,7 +191,7 @@ Eigen::MatrixXd FitFunctionalMap(const FunctionalMapInputs& in_A, const Function
     const double orientation_norm = RA.squaredNorm() + RB.squaredNorm();
     const double multiplication_norm = OA.squaredNorm() + OB.squaredNorm();
     if (orientation_norm > 0.0 && multiplication_norm > 0.0)
-      AddGeneralCommutativity(RA, RB, k_A, k_B,
+      AddOperatorCommutativityHessian(RA, RB, k_A, k_B,
                               options.orientation_weight * multiplication_norm / orientation_norm,
                               &H);
   }

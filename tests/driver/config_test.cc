@@ -308,6 +308,23 @@ TEST(Config, SpectralSizesAreChecked) {
       << "the error lists the choices";
 }
 
+TEST(Config, OrientationWeightIsReadAndChecked) {
+  const std::string dir = testing::MakeTempDir("config_orientation");
+  const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n");
+  EXPECT_EQ(LoadMatchConfig(path).initial_map.spectral.fmap.orientation_weight, 0.0);
+  EXPECT_EQ(LoadMatchConfig(path, {"initial_map.spectral.orientation_weight=0.5"})
+                .initial_map.spectral.fmap.orientation_weight,
+            0.5);
+  for (const char* o : {"initial_map.spectral.orientation_weight=-1",
+                        "initial_map.spectral.orientation_weight=nan",
+                        "initial_map.spectral.orientation_weight=.inf",
+                        "initial_map.spectral.orientation_weight=strong"})
+    EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {o}); })
+                  .find("initial_map.spectral.orientation_weight"),
+              std::string::npos)
+        << o;
+}
+
 // Every field the resolved config contains is documented in the reference text.
 TEST(Config, ReferenceDocumentsEveryField) {
   const std::string dir = testing::MakeTempDir("config_doc");

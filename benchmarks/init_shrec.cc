@@ -139,6 +139,11 @@ double GeodesicError(const TriangleMesh& target, const SurfaceMap& P, const std:
   return ComputeGeodesicError(target, P, gt, o).stats.mean;
 }
 
+// MapPairScore::flipped_fraction from the two maps' fractions (each over its source's faces).
+double PairFlipped(const TriangleMesh& S, const TriangleMesh& T, double flip_fwd, double flip_bwd) {
+  return (flip_fwd * S.num_faces() + flip_bwd * T.num_faces()) / (S.num_faces() + T.num_faces());
+}
+
 const char* ChosenText(int chosen) {
   static const char* names[] = {" → none", " → moderate", " → strong"};
   return chosen >= 0 && chosen < 3 ? names[chosen] : "";
@@ -221,8 +226,8 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "| pair | variant | error fwd | error bwd | flipped fwd | flipped bwd | time [s] (both "
-      "maps) | round trips |\n"
-      "|---|---|---|---|---|---|---|---|\n");
+      "maps) | round trips | flipped (select's) |\n"
+      "|---|---|---|---|---|---|---|---|---|\n");
   const SpectralInitOptions base;
   if (shrec) {
     const std::string dir = data + "/shrec07";
@@ -282,9 +287,10 @@ int main(int argc, char** argv) {
             const double flip_fwd = FlippedFraction(S.mesh, T.mesh, m.P);
             const double flip_bwd = FlippedFraction(T.mesh, S.mesh, m.Q);
             const Reversibility rev = ComputeReversibility(S.mesh, T.mesh, m.P, m.Q);
-            std::printf("| %s | %s%s | %.4f | %.4f | %.4f | %.4f | %.2f | %.4f |\n", label.c_str(),
-                        variants[v].Name().c_str(), ChosenText(m.chosen), fwd, bwd, flip_fwd,
-                        flip_bwd, t, rev.source_round_trip + rev.target_round_trip);
+            std::printf("| %s | %s%s | %.4f | %.4f | %.4f | %.4f | %.2f | %.4f | %.4f |\n",
+                        label.c_str(), variants[v].Name().c_str(), ChosenText(m.chosen), fwd, bwd,
+                        flip_fwd, flip_bwd, t, rev.source_round_trip + rev.target_round_trip,
+                        PairFlipped(S.mesh, T.mesh, flip_fwd, flip_bwd));
             std::fflush(stdout);
             sums[v] += fwd + bwd;
             flips[v] += flip_fwd + flip_bwd;
@@ -334,9 +340,10 @@ int main(int argc, char** argv) {
         const double flip_fwd = FlippedFraction(Sm, Tm, m.P);
         const double flip_bwd = FlippedFraction(Tm, Sm, m.Q);
         const Reversibility rev = ComputeReversibility(Sm, Tm, m.P, m.Q);
-        std::printf("| TOSCA %s→%s | %s%s | %.4f | %.4f | %.4f | %.4f | %.2f | %.4f |\n",
+        std::printf("| TOSCA %s→%s | %s%s | %.4f | %.4f | %.4f | %.4f | %.2f | %.4f | %.4f |\n",
                     a.c_str(), b.c_str(), v.Name().c_str(), ChosenText(m.chosen), fwd, bwd,
-                    flip_fwd, flip_bwd, t, rev.source_round_trip + rev.target_round_trip);
+                    flip_fwd, flip_bwd, t, rev.source_round_trip + rev.target_round_trip,
+                    PairFlipped(Sm, Tm, flip_fwd, flip_bwd));
         std::fflush(stdout);
         sum[v.Name()].push_back(fwd + bwd);
         sum_flips[v.Name()] += flip_fwd + flip_bwd;

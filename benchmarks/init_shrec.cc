@@ -1,7 +1,7 @@
 // Landmark-guided spectral initial maps on SHREC'07 (and a FAUST_r check): geodesic error of the
 // initial maps, both directions, for several settings of the landmark guidance, as Markdown.
 //   bench_init_shrec [--data DIR] [--faust] [--no-shrec] [--exact] [--class NAME ...] [--variant
-//   W:PIN[:NORM[:POS]][/oW][/zW][/nz] | select[/oW][/zW] ...] [--tosca] [--only TEXT ...]
+//   W:PIN[:NORM[:POS]][/oW][/nz] | select[/oW] ...] [--tosca] [--only TEXT ...]
 // W = SpectralInitOptions::landmark_distance_weight, PIN = 0|1 (pin_landmarks), optionally
 // W:PIN:NORM[:POS] with NORM = 0|1 (normalize_landmark_distances) and POS =
 // landmark_position_weight; default variants
@@ -11,8 +11,7 @@
 // distance / √(target area) over the held-out landmarks (CGAL heat method with exact local patches
 // below 0.1, or --exact). FAUST_r (--faust): 000→010, 000→001, 000→004, 7 landmarks (lines 1,
 // 801, …, 4801), error over all 5000 ground-truth pairs, heat method, forward map only.
-// /oW: orientation-preserving term of weight W; /zW: also in ZoomOut (orientation_zoomout_weight);
-// /nz: no ZoomOut; --only: just the pairs whose label ("teddy 161→162", "TOSCA 8_man_02→…")
+// /oW: orientation-preserving term of weight W; /nz: no ZoomOut; --only: just the pairs whose label ("teddy 161→162", "TOSCA 8_man_02→…")
 // contains one of the texts; select: the three guidance
 // candidates chosen as init-map --select-guidance does. --tosca: the six TOSCA man <-> woman
 // pairs (landmarks .vts lines 0, 128, …, 768; error over all 900 lines). Flipped: large flipped
@@ -49,7 +48,6 @@ struct Variant {
   double position_weight = 0.0;
   double orientation_weight = 0.0;  // /oW: FunctionalMapOptions::orientation_weight
   bool no_zoomout = false;          // /nz: the fitted 35×35 map converted directly
-  double orientation_zoomout_weight = 0.0;  // /zW: SpectralInitOptions::orientation_zoomout_weight
   bool select = false;              // select[/oW]: DefaultGuidanceCandidates + ChooseMapPair
   std::string Name() const {
     char s[160];
@@ -63,10 +61,6 @@ struct Variant {
       std::snprintf(s, sizeof s, ", orient %g", orientation_weight);
       out += s;
     }
-    if (orientation_zoomout_weight > 0) {
-      std::snprintf(s, sizeof s, ", ZoomOut orient %g", orientation_zoomout_weight);
-      out += s;
-    }
     if (no_zoomout) out += ", no ZoomOut";
     return out;
   }
@@ -78,7 +72,6 @@ struct Variant {
     o.landmark_position_weight = position_weight;
     o.fmap.orientation_weight = orientation_weight;
     o.zoomout = !no_zoomout;
-    o.orientation_zoomout_weight = orientation_zoomout_weight;
     return o;
   }
 };
@@ -192,8 +185,6 @@ int main(int argc, char** argv) {
         const std::string suffix = v.substr(slash + 1);
         if (suffix == "nz")
           x.no_zoomout = true;
-        else if (!suffix.empty() && suffix[0] == 'z')
-          x.orientation_zoomout_weight = std::atof(suffix.c_str() + 1);
         else if (!suffix.empty() && suffix[0] == 'o')
           x.orientation_weight = std::atof(suffix.c_str() + 1);
         else {

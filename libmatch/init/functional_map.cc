@@ -44,10 +44,12 @@ Eigen::MatrixXd FlattenedMultiplicationOperators(const Eigen::MatrixXd& Phi,
   return out;
 }
 
-// The gradient of ½ Σ_i ‖C X_i − Y_i C‖²_F is C X Xᵀ − Y C Xᵀ − Yᵀ C X + YᵀY C, whose entries at
-// ((p,q),(m,l)) are δ_pm (X Xᵀ)(l,q) + δ_ql (YᵀY)(p,m) − X(q,l) Y(p,m) − X(l,q) Y(m,p).
-}  // namespace
-
+// Adds w·(the Hessian of ½ Σ_i ‖C X_i − Y_i C‖²_F) to H (unknown vec(C), C(p, q) at p + k_B·q)
+// for general (not symmetric) operators: X_i = column i of OA (k_A×k_A column-major), Y_i = column
+// i of OB (k_B×k_B). The orientation operators are nearly antisymmetric, so the symmetric
+// shortcut of the multiplication operators does not apply. The gradient is
+// C X Xᵀ − Y C Xᵀ − Yᵀ C X + YᵀY C, whose entries at ((p,q),(m,l)) are δ_pm (X Xᵀ)(l,q) +
+// δ_ql (YᵀY)(p,m) − X(q,l) Y(p,m) − X(l,q) Y(m,p).
 void AddOperatorCommutativityHessian(const Eigen::MatrixXd& OA, const Eigen::MatrixXd& OB, int k_A,
                                      int k_B, double w, Eigen::MatrixXd* H) {
   auto idx = [k_B](int p, int q) { return p + k_B * q; };
@@ -74,6 +76,8 @@ void AddOperatorCommutativityHessian(const Eigen::MatrixXd& OA, const Eigen::Mat
           (*H)(idx(p, q), idx(m, l)) -=
               w * (cross(p + k_B * m, q + k_A * l) + cross(m + k_B * p, l + k_A * q));
 }
+
+}  // namespace
 
 void AddOrientationOperators(const Vertices& V, const Faces& F, const Eigen::MatrixXd& D,
                              FunctionalMapInputs* inputs) {

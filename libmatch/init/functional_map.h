@@ -41,12 +41,6 @@ FunctionalMapInputs PrepareFunctionalMapInputs(const LaplaceSpectrum& spectrum,
 void AddOrientationOperators(const Vertices& V, const Faces& F, const Eigen::MatrixXd& D,
                              FunctionalMapInputs* inputs);
 
-// Adds w·(the Hessian of ½ Σ_i ‖C X_i − Y_i C‖²_F) to H (k_A·k_B square, unknown vec(C) with
-// C(p, q) at p + k_B·q) for general (not necessarily symmetric) operators: X_i = column i of OA
-// (k_A² rows, k_A×k_A column-major), Y_i = column i of OB (k_B×k_B).
-void AddOperatorCommutativityHessian(const Eigen::MatrixXd& OA, const Eigen::MatrixXd& OB, int k_A,
-                                     int k_B, double w, Eigen::MatrixXd* H);
-
 // C_AB (k_B×k_A) from prepared inputs with the same descriptor columns.
 Eigen::MatrixXd FitFunctionalMap(const FunctionalMapInputs& A, const FunctionalMapInputs& B,
                                  const FunctionalMapOptions& options = {});

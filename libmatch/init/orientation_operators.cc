@@ -53,8 +53,8 @@ Eigen::MatrixXd FlattenedOrientationOperators(const Vertices& V, const Faces& F,
         const Eigen::Vector3d rotated = normal[t].cross(q[t] * f);  // n × ∇f
         // ⟨n × ∇f, ∇φ_m⟩ = Σ_i φ_m(corner i) ⟨n × ∇f, q_i⟩, times the face area.
         const Eigen::Vector3d c = area(t) * (q[t].transpose() * rotated);
-        W.block(t, j * k, 1, k) = c(0) * Phi.row(F(t, 0)) + c(1) * Phi.row(F(t, 1)) +
-                                  c(2) * Phi.row(F(t, 2));
+        W.block(t, j * k, 1, k) =
+            c(0) * Phi.row(F(t, 0)) + c(1) * Phi.row(F(t, 1)) + c(2) * Phi.row(F(t, 2));
       }
     }
     const Eigen::MatrixXd O = Phi_bar.transpose() * W.leftCols(k * b);  // k×(k·b)

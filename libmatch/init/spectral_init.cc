@@ -2,14 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "libmatch/init/functional_map_conversion.h"
 #include "libmatch/init/landmark_distances.h"
 #include "libmatch/init/nearest_rows.h"
-#include "libmatch/init/orientation_projection.h"
 #include "libmatch/init/rigid_alignment.h"
 #include "libmatch/init/spectral_descriptors.h"
 #include "libmatch/init/zoomout.h"
@@ -38,8 +36,6 @@ void CheckOptions(const SpectralInitOptions& o) {
     throw InputError("spectral init: landmark_position_weight must be finite and non-negative");
   if (!(o.fmap.orientation_weight >= 0.0) || !std::isfinite(o.fmap.orientation_weight))
     throw InputError("spectral init: orientation_weight must be finite and non-negative");
-  if (!(o.orientation_zoomout_weight >= 0.0) || !std::isfinite(o.orientation_zoomout_weight))
-    throw InputError("spectral init: orientation_zoomout_weight must be finite and non-negative");
 }
 
 // Landmark ids of one mesh, in pair order.
@@ -150,8 +146,7 @@ FunctionalMapInputs FitInputs(const SpectralShape& shape, const std::vector<int>
 // conversion to points of A.
 SurfaceMap ZoomOutFrom(const SpectralShape& A, const SpectralShape& B, const Eigen::MatrixXd& C0_AB,
                        const LandmarkIds& ids, const SpectralInitOptions& o,
-                       const ZoomOutGuidance* extra = nullptr,
-                       OrientationProjection* orientation = nullptr) {
+                       const ZoomOutGuidance* extra = nullptr) {
   ZoomOutOptions zo;
   zo.k_end = o.zoomout_end;
   zo.step = o.zoomout_step;
@@ -161,8 +156,6 @@ SurfaceMap ZoomOutFrom(const SpectralShape& A, const SpectralShape& B, const Eig
     for (size_t l = 0; l < ids.A.size(); ++l) guidance.pinned.emplace_back(ids.A[l], ids.B[l]);
   if (extra)
     guidance.pinned.insert(guidance.pinned.end(), extra->pinned.begin(), extra->pinned.end());
-  if (orientation)
-    guidance.adjust_map = [orientation](Eigen::MatrixXd* C) { orientation->Apply(C); };
   const ZoomOutResult zoom = ZoomOut(C0_AB, A.spectrum, B.spectrum, zo, &A.neighbours, &guidance);
   if (!o.refine_to_surface_points) return SurfaceMap::FromVertexMap(zoom.map_BA, A.F);
   SurfaceMap map = RefineVertexMapToSurfacePoints(
@@ -185,11 +178,7 @@ SurfaceMap MapBA(const SpectralShape& A, const SpectralShape& B, const Functiona
     if (o.refine_to_surface_points) return SurfaceMapFromFunctionalMap(C_AB, Phi_A, Phi_B, A.F);
     return SurfaceMap::FromVertexMap(VertexMapFromFunctionalMap(C_AB, Phi_A, Phi_B), A.F);
   }
-  std::optional<OrientationProjection> orientation;
-  if (o.orientation_zoomout_weight > 0.0 && o.fmap.orientation_weight > 0.0)
-    orientation.emplace(in_A, in_B, o.orientation_zoomout_weight);
-  return ZoomOutFrom(A, B, C_AB.topLeftCorner(o.zoomout_start, o.zoomout_start), ids, o, nullptr,
-                     orientation ? &*orientation : nullptr);
+  return ZoomOutFrom(A, B, C_AB.topLeftCorner(o.zoomout_start, o.zoomout_start), ids, o);
 }
 
 void CheckShapeSizes(const SpectralShape& A, const SpectralShape& B, const SpectralInitOptions& o) {

@@ -42,10 +42,6 @@ struct SpectralInitOptions {
   // of a thin wing) that no intrinsic quantity can.
   double landmark_position_weight = 0.0;
   bool pin_landmarks = false;
-  // Orientation preservation during ZoomOut (needs fmap.orientation_weight > 0; 0: off): every
-  // induced functional map's leading num_eigs_fmap block is pulled towards commuting with the
-  // orientation operators with this weight (OrientationProjection, orientation_projection.h).
-  double orientation_zoomout_weight = 0.0;
   // Final conversion to points inside triangles (true) or to target vertices (false).
   bool refine_to_surface_points = true;
   LaplaceSpectrumOptions spectrum;

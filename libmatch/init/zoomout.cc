@@ -79,7 +79,6 @@ ZoomOutResult ZoomOut(const Eigen::MatrixXd& C0_AB, const LaplaceSpectrum& A,
     if (k == options.k_end) break;
     k = std::min(options.k_end, k + options.step);
     result.C_AB = induced.Update(result.map_BA, k);
-    if (g.adjust_map) g.adjust_map(&result.C_AB);
   }
   return result;
 }

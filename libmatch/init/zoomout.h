@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <functional>
 #include <utility>
 #include <vector>
 
@@ -30,9 +29,6 @@ struct ZoomOutGuidance {
   Eigen::MatrixXd features_A;               // #V_A×m, or empty (no extra coordinates)
   Eigen::MatrixXd features_B;               // #V_B×m, the same m columns in the same order
   std::vector<std::pair<int, int>> pinned;  // (vertex of A, vertex of B)
-  // Optional: applied to every induced functional map C_AB (k×k) before the point-to-point step
-  // that uses it (e.g. OrientationProjection, orientation_projection.h). Not to C0_AB.
-  std::function<void(Eigen::MatrixXd* C_AB)> adjust_map;
 };
 
 struct ZoomOutResult {

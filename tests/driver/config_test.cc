@@ -315,12 +315,13 @@ TEST(Config, OrientationWeightIsReadAndChecked) {
   EXPECT_EQ(LoadMatchConfig(path, {"initial_map.spectral.orientation_weight=0.5"})
                 .initial_map.spectral.fmap.orientation_weight,
             0.5);
-  for (const char* o : {"initial_map.spectral.orientation_weight=-1",
-                        "initial_map.spectral.orientation_weight=nan",
-                        "initial_map.spectral.orientation_weight=.inf",
-                        "initial_map.spectral.orientation_weight=strong"})
-    EXPECT_NE(ErrorOf([&] { LoadMatchConfig(path, {o}); })
-                  .find("initial_map.spectral.orientation_weight"),
+  for (const char* o :
+       {"initial_map.spectral.orientation_weight=-1", "initial_map.spectral.orientation_weight=nan",
+        "initial_map.spectral.orientation_weight=.inf",
+        "initial_map.spectral.orientation_weight=strong"})
+    EXPECT_NE(ErrorOf([&] {
+                LoadMatchConfig(path, {o});
+              }).find("initial_map.spectral.orientation_weight"),
               std::string::npos)
         << o;
 }

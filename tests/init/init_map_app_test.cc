@@ -42,10 +42,11 @@ class InitMapApp : public ::testing::Test {
 };
 
 TEST_F(InitMapApp, EveryMethodWritesReadableMapsInBothDirections) {
-  for (const std::string method :
-       {"spectral --fmap-size 20 --zoomout 10:40", "nearest", "orbifold", "hot",
-        "hot --no-protrusion-cones", "hot --protrusion-prominence 0.3 --protrusion-mismatch 0.1",
-        "hot_zoomout --fmap-size 20 --zoomout 10:40 --pin-landmarks"}) {
+  for (const std::string method : {"spectral --fmap-size 20 --zoomout 10:40",
+                                   "spectral --fmap-size 20 --zoomout 10:40 --orientation-weight 1",
+                                   "nearest", "orbifold", "hot", "hot --no-protrusion-cones",
+                                   "hot --protrusion-prominence 0.3 --protrusion-mismatch 0.1",
+                                   "hot_zoomout --fmap-size 20 --zoomout 10:40 --pin-landmarks"}) {
     const std::string out = dir_ + "/P.map", rev = dir_ + "/Q.map";
     std::remove(out.c_str());
     std::remove(rev.c_str());
@@ -71,6 +72,12 @@ TEST_F(InitMapApp, BadInputExitsWithCode2) {
   EXPECT_EQ(RunInitMap(base + " --method hot --protrusion-prominence -1 --landmarks " + dir_ +
                        "/pairs.txt"),
             kExitBadInput);
+  for (const char* w : {"-1", "nan", "inf", "x"})
+    EXPECT_EQ(RunInitMap(base + " --method spectral --orientation-weight " + w + " --landmarks " +
+                         dir_ + "/pairs.txt"),
+              kExitBadInput)
+        << w;
+  EXPECT_FALSE(std::ifstream(dir_ + "/x.map")) << "no partial output";
   EXPECT_EQ(RunInitMap("--source " + dir_ + "/missing.off --target " + dir_ +
                        "/t.off --method nearest --output " + dir_ + "/x.map"),
             kExitBadInput);

@@ -11,7 +11,6 @@
 #include "libmatch/eval/distortion.h"
 #include "libmatch/init/functional_map.h"
 #include "libmatch/init/nearest_rows.h"
-#include "libmatch/init/orientation_projection.h"
 #include "libmatch/init/spectral_init.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/util/error.h"
@@ -96,8 +95,7 @@ struct SymmetricPair {
 SymmetricPair MakeSymmetricPair() {
   const TriangleMesh sphere_s = MakeIcosphere(3), sphere_t = MakeIcosphere(4);
   // Spun about the z axis only, so that the source's sampling stays symmetric in z as well.
-  const Eigen::Matrix3d spin =
-      Eigen::AngleAxisd(0.41, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d spin = Eigen::AngleAxisd(0.41, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const auto shape = [](const Eigen::RowVector3d& d) {
     const Eigen::RowVector3d bump = Eigen::RowVector3d(0.6, 0.8, 0.0);
     const double r = 1.0 + 0.6 * std::exp(-(d - bump).squaredNorm() / 0.1);
@@ -171,8 +169,8 @@ TEST(OrientationPreservingFit, ZeroWeightIsTheUnchangedFitAndBadWeightsAreRefuse
     ASSERT_EQ(plain.forward[v].face, zero.forward[v].face);
     ASSERT_EQ(plain.forward[v].bary, zero.forward[v].bary);
   }
-  for (const double bad : {-1.0, std::numeric_limits<double>::quiet_NaN(),
-                           std::numeric_limits<double>::infinity()}) {
+  for (const double bad :
+       {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     o.fmap.orientation_weight = bad;
     EXPECT_THROW(SpectralInitialMaps(pair.source, pair.target, pair.landmarks, o), InputError);
   }
@@ -188,77 +186,6 @@ TEST(OrientationPreservingFit, ZeroWeightIsTheUnchangedFitAndBadWeightsAreRefuse
   // Identical inputs: the identity commutes with everything, so it stays the minimiser.
   const Eigen::MatrixXd C = FitFunctionalMap(in, in, fo);
   EXPECT_LT((C - Eigen::MatrixXd::Identity(10, 10)).norm(), 0.05);
-}
-
-// Σ_i ‖C R^A_i − R^B_i C‖²_F over the leading K×K blocks.
-double OrientationResidual(const FunctionalMapInputs& A, const FunctionalMapInputs& B,
-                           const Eigen::MatrixXd& C, int K) {
-  double sum = 0.0;
-  for (Eigen::Index i = 0; i < A.orientation_operators.cols(); ++i) {
-    const Eigen::Map<const Eigen::MatrixXd> RA(A.orientation_operators.col(i).data(), A.k, A.k);
-    const Eigen::Map<const Eigen::MatrixXd> RB(B.orientation_operators.col(i).data(), B.k, B.k);
-    sum += (C.topLeftCorner(K, K) * RA.topLeftCorner(K, K) -
-            RB.topLeftCorner(K, K) * C.topLeftCorner(K, K))
-               .squaredNorm();
-  }
-  return sum;
-}
-
-TEST(OrientationProjection, PullsTheLeadingBlockTowardsCommutingAndKeepsTheRest) {
-  const testing::MatchingPair pair = testing::MakeEllipsoidPair(2, 3);
-  SpectralInitOptions so;
-  so.num_eigs_fmap = 8;
-  so.zoomout_start = 5;
-  so.zoomout_end = 12;
-  const SpectralShape S = PrepareSpectralShape(pair.source, so);
-  const SpectralShape T = PrepareSpectralShape(pair.target, so);
-  FunctionalMapInputs in_S = PrepareFunctionalMapInputs(S.spectrum, TestFunctions(S.V), 8);
-  FunctionalMapInputs in_T = PrepareFunctionalMapInputs(T.spectrum, TestFunctions(T.V), 8);
-  AddOrientationOperators(S.V, S.F, TestFunctions(S.V), &in_S);
-  AddOrientationOperators(T.V, T.F, TestFunctions(T.V), &in_T);
-  // On one shape the identity commutes with everything: a fixed point.
-  OrientationProjection same(in_S, in_S, 1.0);
-  Eigen::MatrixXd I = Eigen::MatrixXd::Identity(12, 12);
-  same.Apply(&I);
-  EXPECT_LT((I - Eigen::MatrixXd::Identity(12, 12)).norm(), 1e-9);
-  // A generic map: the leading 8×8 block commutes better, the entries beyond it are unchanged,
-  // and a block smaller than the fitted size (an early ZoomOut step) is handled too.
-  OrientationProjection projection(in_S, in_T, 1.0);
-  Eigen::MatrixXd C = Eigen::MatrixXd::Identity(12, 12) + 0.3 * Eigen::MatrixXd::Random(12, 12);
-  Eigen::MatrixXd projected = C;
-  projection.Apply(&projected);
-  // (The minimiser's energy is at most that of C itself, so the residual cannot grow; a larger
-  // weight pulls it further.)
-  const double before = OrientationResidual(in_S, in_T, C, 8);
-  const double after = OrientationResidual(in_S, in_T, projected, 8);
-  OrientationProjection strong(in_S, in_T, 1000.0);
-  Eigen::MatrixXd strongly = C;
-  strong.Apply(&strongly);
-  const double after_strong = OrientationResidual(in_S, in_T, strongly, 8);
-  std::printf("orientation residual %.4g -> %.4g (weight 1) -> %.4g (weight 1000)\n", before,
-              after, after_strong);
-  EXPECT_LT(after, before);
-  EXPECT_LT(after_strong, 0.1 * after);
-  EXPECT_EQ(projected.rightCols(4), C.rightCols(4));
-  EXPECT_EQ(projected.bottomRows(4), C.bottomRows(4));
-  Eigen::MatrixXd small = C.topLeftCorner(5, 5);
-  projection.Apply(&small);
-  EXPECT_TRUE(small.allFinite());
-  EXPECT_LT(OrientationResidual(in_S, in_T, small, 5), OrientationResidual(in_S, in_T, C, 5));
-
-  EXPECT_THROW(OrientationProjection(in_S, in_T, 0.0), InputError);
-  EXPECT_THROW(OrientationProjection(in_S, in_T, std::numeric_limits<double>::infinity()),
-               InputError);
-  FunctionalMapInputs bare = in_T;
-  bare.orientation_operators.resize(0, 0);
-  EXPECT_THROW(OrientationProjection(in_S, bare, 1.0), InputError);
-  Eigen::MatrixXd rectangular(3, 4);
-  EXPECT_THROW(projection.Apply(&rectangular), InputError);
-  // In the spectral initializer the ZoomOut weight is validated like the fit's.
-  SpectralInitOptions o = so;
-  o.fmap.orientation_weight = 1.0;
-  o.orientation_zoomout_weight = -2.0;
-  EXPECT_THROW(SpectralInitialMaps(pair.source, pair.target, pair.landmarks, o), InputError);
 }
 
 }  // namespace

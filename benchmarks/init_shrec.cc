@@ -11,8 +11,8 @@
 // distance / √(target area) over the held-out landmarks (CGAL heat method with exact local patches
 // below 0.1, or --exact). FAUST_r (--faust): 000→010, 000→001, 000→004, 7 landmarks (lines 1,
 // 801, …, 4801), error over all 5000 ground-truth pairs, heat method, forward map only.
-// /oW: orientation-preserving term of weight W; /nz: no ZoomOut; --only: just the pairs whose label ("teddy 161→162", "TOSCA 8_man_02→…")
-// contains one of the texts; select: the three guidance
+// /oW: orientation-preserving term of weight W; /nz: no ZoomOut; --only: just the pairs whose label
+// ("teddy 161→162", "TOSCA 8_man_02→…") contains one of the texts; select: the three guidance
 // candidates chosen as init-map --select-guidance does. --tosca: the six TOSCA man <-> woman
 // pairs (landmarks .vts lines 0, 128, …, 768; error over all 900 lines). Flipped: large flipped
 // mapped triangles over the source's faces (CheckOrientation).
@@ -83,8 +83,7 @@ struct VariantMaps {
   int chosen = -1;
 };
 VariantMaps RunVariant(const Variant& v, const TriangleMesh& Sm, const TriangleMesh& Tm,
-                       const SpectralShape& S, const SpectralShape& T,
-                       const LandmarkPairs& lm_TS) {
+                       const SpectralShape& S, const SpectralShape& T, const LandmarkPairs& lm_TS) {
   VariantMaps out;
   if (!v.select) {
     out.P = SpectralMapBA(T, S, lm_TS, v.Options());
@@ -106,7 +105,8 @@ VariantMaps RunVariant(const Variant& v, const TriangleMesh& Sm, const TriangleM
 }
 
 // Large flipped mapped triangles of P (source → target) over the source's faces.
-double FlippedFraction(const TriangleMesh& source, const TriangleMesh& target, const SurfaceMap& P) {
+double FlippedFraction(const TriangleMesh& source, const TriangleMesh& target,
+                       const SurfaceMap& P) {
   return static_cast<double>(CheckOrientation(source, target, P).num_flipped_large) /
          std::max(1, source.num_faces());
 }
@@ -300,8 +300,7 @@ int main(int argc, char** argv) {
       double s = 0;
       for (double e : overall[v.Name()]) s += e;
       std::printf("| **all classes mean** | %s | %.4f | | %.4f | | | |\n", v.Name().c_str(),
-                  s / overall[v.Name()].size(),
-                  overall_flips[v.Name()] / overall[v.Name()].size());
+                  s / overall[v.Name()].size(), overall_flips[v.Name()] / overall[v.Name()].size());
     }
   }
   if (tosca) {

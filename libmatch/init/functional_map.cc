@@ -87,8 +87,8 @@ void AddOrientationOperators(const Vertices& V, const Faces& F, const Eigen::Mat
     throw InputError("functional map: orientation operators need the inputs' " +
                      std::to_string(inputs->coefficients.cols()) + " descriptor columns, got " +
                      std::to_string(D.cols()));
-  inputs->orientation_operators = FlattenedOrientationOperators(
-      V, F, inputs->spectrum->eigenvectors.leftCols(inputs->k), D);
+  inputs->orientation_operators =
+      FlattenedOrientationOperators(V, F, inputs->spectrum->eigenvectors.leftCols(inputs->k), D);
 }
 
 FunctionalMapInputs PrepareFunctionalMapInputs(const LaplaceSpectrum& spectrum,
@@ -195,9 +195,9 @@ Eigen::MatrixXd FitFunctionalMap(const FunctionalMapInputs& in_A, const Function
     const double orientation_norm = RA.squaredNorm() + RB.squaredNorm();
     const double multiplication_norm = OA.squaredNorm() + OB.squaredNorm();
     if (orientation_norm > 0.0 && multiplication_norm > 0.0)
-      AddOperatorCommutativityHessian(RA, RB, k_A, k_B,
-                              options.orientation_weight * multiplication_norm / orientation_norm,
-                              &H);
+      AddOperatorCommutativityHessian(
+          RA, RB, k_A, k_B, options.orientation_weight * multiplication_norm / orientation_norm,
+          &H);
   }
 
   // A tiny ridge keeps the system definite when descriptors leave directions undetermined.

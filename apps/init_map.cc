@@ -180,6 +180,7 @@ int Run(int argc, char** argv) {
     throw InputError("--source, --target, --method and --output are required (see --help)");
   const InitMethod init_method = ParseChoice(method, "--method", InitMethodChoices());
   CheckLandmarkGuidance(init_method, guidance, "--landmark-guidance");
+  CheckOrientationWeight(init_method, spectral.fmap.orientation_weight, "--orientation-weight");
   nearest.alignment = ParseChoice(alignment, "--alignment", AlignmentChoices());
   if (spectral.zoomout_start > spectral.num_eigs_fmap ||
       spectral.zoomout_end < spectral.zoomout_start)

@@ -74,6 +74,8 @@ InitialMapPair BuildInitialMaps(const MatchConfig& config, const TriangleMesh& s
   const LandmarkGuidance guidance_choice = ParseChoice(
       c.landmark_guidance, "initial_map.spectral.landmark_guidance", LandmarkGuidanceChoices());
   CheckLandmarkGuidance(options.method, guidance_choice, "initial_map.spectral.landmark_guidance");
+  CheckOrientationWeight(options.method, c.spectral.fmap.orientation_weight,
+                         "initial_map.spectral.orientation_weight");
   options.guidance = guidance_choice;
   std::string guidance;
   InitialMaps built;

@@ -74,4 +74,14 @@ void CheckLandmarkGuidance(InitMethod method, LandmarkGuidance guidance, const c
                    " — set it to none for " + name);
 }
 
+void CheckOrientationWeight(InitMethod method, double weight, const char* option) {
+  if (weight == 0.0 || method == InitMethod::kSpectral || method == InitMethod::kHotOrSpectral)
+    return;
+  const std::string name = ChoiceName(method, InitMethodChoices());
+  throw InputError(std::string(option) +
+                   " weights a term of the spectral functional-map fit, which method '" + name +
+                   "' does not run; it applies to spectral and hot_or_spectral — set it to 0 for " +
+                   name);
+}
+
 }  // namespace libmatch

@@ -24,5 +24,9 @@ TutteWeightChoices();  // HOT: mean-value | cotangent | uniform
 // Anything else throws InputError naming `option` (the flag or config key), the value and the
 // method — e.g. method hot has no ZoomOut, so `select` would be silently ignored there.
 void CheckLandmarkGuidance(InitMethod method, LandmarkGuidance guidance, const char* option);
+// The orientation-preserving term belongs to the spectral functional-map fit: methods that fit
+// none (everything but spectral and hot_or_spectral) refuse a weight > 0 rather than ignore it.
+// Throws InputError naming `option` and the method.
+void CheckOrientationWeight(InitMethod method, double weight, const char* option);
 
 }  // namespace libmatch

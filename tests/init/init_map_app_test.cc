@@ -77,6 +77,11 @@ TEST_F(InitMapApp, BadInputExitsWithCode2) {
                          dir_ + "/pairs.txt"),
               kExitBadInput)
         << w;
+  for (const char* method : {"nearest", "hot", "hot_zoomout", "orbifold"})
+    EXPECT_EQ(RunInitMap(base + " --method " + method + " --orientation-weight 1 --landmarks " +
+                         dir_ + "/pairs.txt"),
+              kExitBadInput)
+        << method << " has no functional-map fit to weight";
   EXPECT_FALSE(std::ifstream(dir_ + "/x.map")) << "no partial output";
   EXPECT_EQ(RunInitMap("--source " + dir_ + "/missing.off --target " + dir_ +
                        "/t.off --method nearest --output " + dir_ + "/x.map"),

@@ -403,8 +403,8 @@ const std::vector<Field>& Fields() {
                   LIBMATCH_FIELD(initial_map.spectral.fmap.orientation_weight), 0, false,
                   "weight of the orientation-preserving term of the functional-map fit (Ren et "
                   "al. 2018: commutativity with the descriptors' operators <n x grad d, grad u>, "
-                  "whose sign a mirror reverses; docs/init.md); 0: off; init-map "
-                  "--orientation-weight alike"),
+                  "whose sign a mirror reverses; docs/init.md); 0: off; for spectral and "
+                  "hot_or_spectral, other methods refuse it; init-map --orientation-weight alike"),
       NameField(
           "initial_map.spectral.landmark_guidance", LIBMATCH_FIELD(initial_map.landmark_guidance),
           [] { return Names(LandmarkGuidanceChoices()); },

@@ -3,7 +3,8 @@
 # and the six TOSCA man <-> woman pairs, refined by the elastic configs/fast/nonisometric.yaml and
 # the harmonic configs/fast/nonisometric_harmonic.yaml from the SAME initial maps (init-map once,
 # then `initial_map.method: map_file`). Prints the per-pair rows and the class table as Markdown.
-#   [JOBS=2] [ONLY=regex of pair names] [ELASTIC_SET="energy.eta=0.001 ..."] [CONFIGS="elastic harmonic"] \
+#   [JOBS=2] [ONLY=regex of pair names] [ELASTIC_SET="energy.eta=0.001 ..."] [HARMONIC_SET="..."] \
+#     [CONFIGS="elastic harmonic"] \
 #     benchmarks/noniso_targets.sh BUILD_DIR DATA_DIR OUT_DIR INIT [shrec] [tosca]
 # INIT: hot (where init-map refuses it, hot_or_spectral, then spectral: teddy 163 is genus 1) |
 # spectral (landmark guidance `select`, as the configs); OUT_DIR/<pair>/init_method says which.
@@ -64,7 +65,7 @@ match_pair() {  # config name class src tgt svts tvts lines gt skip
   local dir=$OUT/$1/$cfg
   [ -s "$dir/summary.json" ] && return 0
   local file=$ROOT/configs/fast/nonisometric.yaml extra=${ELASTIC_SET:-}
-  [ "$cfg" = harmonic ] && file=$ROOT/configs/fast/nonisometric_harmonic.yaml && extra=""
+  [ "$cfg" = harmonic ] && file=$ROOT/configs/fast/nonisometric_harmonic.yaml && extra=${HARMONIC_SET:-}
   local sets=(source="$3" target="$4" initial_map.method=map_file initial_map.file="$OUT/$1/P.map"
               initial_map.reverse_file="$OUT/$1/Q.map" initial_map.source_landmarks="$5"
               initial_map.target_landmarks="$6" "initial_map.landmark_lines=[$7]"
@@ -79,7 +80,7 @@ match_pair() {  # config name class src tgt svts tvts lines gt skip
 }
 
 export -f init_pair match_pair
-export B OUT INIT ROOT ELASTIC_SET
+export B OUT INIT ROOT ELASTIC_SET HARMONIC_SET
 # shellcheck disable=SC2086  # a pair line and CONFIGS are word lists
 pairs | while read -r line; do init_pair $line; done
 pairs | while read -r line; do for cfg in $CONFIGS; do echo "$cfg $line"; done; done | xargs -P "$JOBS" -L 1 bash -c 'match_pair "$@"' _

@@ -48,6 +48,18 @@ energy:
   # 0.948x, airplane 1.005 -> 1.009x; TOSCA mean geodesic error 0.883 -> 0.874x (spectral), 0.861
   # -> 0.857x (HOT) (BENCHMARKS.md, "Non-isometric pairs").
   mismatch_tangential: 0.01
+  # Curvature feature channel (beyond the paper): the P- and Q-steps also match the signed mean
+  # curvature, + w*beta*|P H~ - H|^2 per row (cotangent H at unit area, clamped at the 99th
+  # percentile of |H|, 5 rounds of 1-ring averaging; docs/nonisometric.md). SHREC'07 sum curvature
+  # error per class, without -> with it, from spectral maps: airplane 0.890 -> 0.656x the initial
+  # maps', glasses 0.937 -> 0.832x, plier 0.981 -> 0.972x, teddy 0.990 -> 0.752x (the robust
+  # estimator agrees); from HOT maps: airplane 1.008 -> 0.825x, glasses 0.825 -> 0.719x, plier
+  # 0.938 -> 0.854x, teddy 0.992 -> 0.904x. Geodesic error per class within -6 % .. +7 % (HOT
+  # glasses 0.0693 -> 0.0742), TOSCA 0.870x -> 0.850x (spectral), 0.884x -> 0.881x (HOT); area
+  # distortion rises (spectral teddy 0.144 -> 0.225, above its initial maps' 0.155) (BENCHMARKS.md,
+  # "Non-isometric pairs").
+  curvature_feature_weight: 3.0e-6
+  curvature_feature_smoothing: 5
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}
   gamma: {kind: constant, value: 2.0e+4}

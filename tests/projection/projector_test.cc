@@ -19,23 +19,8 @@
 namespace libmatch {
 namespace {
 
-Vertices Noisy(const Vertices& V, double sigma, std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, sigma);
-  Vertices out = V;
-  for (int i = 0; i < out.rows(); ++i)
-    for (int k = 0; k < 3; ++k) out(i, k) += n(rng);
-  return out;
-}
-
-// A smooth non-rigid deformation (a stand-in for the deformed target Ỹ).
-Vertices Bend(const Vertices& V) {
-  Vertices out(V.rows(), 3);
-  for (int i = 0; i < V.rows(); ++i) {
-    const double x = V(i, 0), y = V(i, 1), z = V(i, 2);
-    out.row(i) << 1.3 * x + 0.2 * std::sin(3 * y), 0.8 * y + 0.1 * z * z, z + 0.3 * x * y;
-  }
-  return out;
-}
+using testing::Bend;
+using testing::Noisy;
 
 // Rows: random points on the mesh (random face, random barycentric) moved by noise of a size
 // that cycles through near, mid and far.

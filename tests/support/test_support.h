@@ -41,6 +41,12 @@ std::string InputErrorMessage(F&& f) {
   return "no error";
 }
 
+// V (#V×3) with independent Gaussian noise of standard deviation sigma on every coordinate.
+Vertices Noisy(const Vertices& V, double sigma, std::mt19937& rng);
+
+// A smooth non-rigid deformation of V (#V×3), e.g. a stand-in for the deformed target Ỹ.
+Vertices Bend(const Vertices& V);
+
 // Positions of `mesh` moved by a random rotation + translation (for invariance tests).
 Vertices RandomRigidMotion(const Vertices& V, std::mt19937& rng);
 

@@ -15,8 +15,8 @@ initial_map:
   landmark_lines: [0, 800, 1600, 2400, 3200, 4000, 4800]
   spectral:
     # ZoomOut 20 -> 150 in steps of 3 (the library's default is 2): 2/3 of its work, no worse here
-    # (mean geodesic error 000->010 0.01142 -> 0.01104, 000->004 0.01119 -> 0.01113; BENCHMARKS.md,
-    # "energy core").
+    # (mean geodesic error 000->010 0.01146 -> 0.01100, 000->004 0.01118 -> 0.01112 at main b942708;
+    # BENCHMARKS.md, "energy core").
     zoomout_step: 3
 energy:
   alpha: 20
@@ -26,7 +26,8 @@ energy:
   bending: cosine
   # Soft landmark anchors (beyond the paper): the 7 initial-map landmarks keep pulling the deformed
   # meshes towards their partners. Over the 9 FAUST_r inter pairs the mean geodesic error falls
-  # 0.01369 -> 0.01176 (0.01191 without; no pair worse; BENCHMARKS.md, "FAUST_r").
+  # 0.01393 -> 0.01178, no pair worse (at dd233ca, before ZoomOut step 3 and the LM fix: 0.01369 ->
+  # 0.01176, 0.01191 without anchors; BENCHMARKS.md, "FAUST_r").
   landmark_weight: 100
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}

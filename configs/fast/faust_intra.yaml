@@ -5,7 +5,7 @@
 # (paper §6.1, kept in ../faust_intra.yaml): bijective (gamma 2e4) with soft landmark anchors.
 # From our spectral initial maps the injective model makes 3 of the 10 intra pairs worse (000->006:
 # 0.023 -> 0.031; 006 holds its arms in front of the chest: the hand maps onto the hip); this
-# setting improves all 10 (mean 0.0204 -> 0.0192; without the anchors 002->007 barely improves,
+# setting improves all 10 (mean 0.0204 -> 0.0191; without the anchors 002->007 barely improves,
 # 0.02181 -> 0.02178; BENCHMARKS.md, "FAUST_r").
 source: ../../../shared/data/faust_r/off/tr_reg_000.off
 target: ../../../shared/data/faust_r/off/tr_reg_001.off
@@ -23,7 +23,7 @@ energy:
   lambda: 1
   bending: cosine
   # Soft landmark anchors (beyond the paper): the 7 initial-map landmarks keep pulling the deformed
-  # meshes towards their partners (all 10 pairs improve, 002->007 0.02181 -> 0.02160).
+  # meshes towards their partners (all 10 pairs improve, 002->007 0.02181 -> 0.02165).
   landmark_weight: 100
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}

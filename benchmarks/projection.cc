@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "libmatch/eval/curvature.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/mesh/subdivision.h"
@@ -51,7 +52,39 @@ struct Scene {
   Vertices X, Xt, Y, Yt;  // source, target, deformed source, deformed target (normalised)
   Faces F, Ft;
   SurfaceMap previous;  // the P-step map of the "previous iteration"
+  // The curvature feature channel as the matcher builds it (FeatureValues in matcher.cc):
+  // cotangent mean curvature at unit area, clamped at the 99th percentile of |H|, 5 rounds of
+  // 1-ring averaging; h on the target (the projector's mesh), s on the source (the rows).
+  Eigen::VectorXd h, s;
 };
+
+Eigen::VectorXd SmoothedCurvature(const Vertices& V, const Faces& F) {
+  const TriangleMesh mesh(V, F);
+  Eigen::VectorXd H = MeanCurvature(mesh);
+  std::vector<double> magnitude(H.size());
+  for (int i = 0; i < H.size(); ++i) magnitude[i] = std::abs(H(i));
+  const size_t k = static_cast<size_t>(std::floor(0.99 * (magnitude.size() - 1)));
+  std::nth_element(magnitude.begin(), magnitude.begin() + k, magnitude.end());
+  H = H.cwiseMax(-magnitude[k]).cwiseMin(magnitude[k]);
+  const Eigen::MatrixX2i& E = mesh.edges();
+  for (int round = 0; round < 5; ++round) {
+    Eigen::VectorXd sum = H, count = Eigen::VectorXd::Ones(H.size());
+    for (int e = 0; e < E.rows(); ++e) {
+      sum(E(e, 0)) += H(E(e, 1));
+      sum(E(e, 1)) += H(E(e, 0));
+      count(E(e, 0)) += 1;
+      count(E(e, 1)) += 1;
+    }
+    H = sum.cwiseQuotient(count);
+  }
+  return H;
+}
+
+std::optional<TriangleMesh> ShrecMesh(const std::string& id) {
+  const std::string path = kData + "/shrec07/meshes/" + id + ".off";
+  if (!std::ifstream(path)) return std::nullopt;
+  return LoadMesh(path).mesh;
+}
 
 Vertices Perturbed(const Vertices& V, double sigma, unsigned seed) {
   std::mt19937 rng(seed);
@@ -62,7 +95,8 @@ Vertices Perturbed(const Vertices& V, double sigma, unsigned seed) {
   return out;
 }
 
-// size: 0 = the 5K pair, 1 = ~20K, 2 = ~50K or more.
+// size: 0 = the 5K pair, 1 = ~20K, 2 = ~50K or more; 3 = SHREC'07 glasses 42 -> 43 (when the
+// data is present; else the 5K pair).
 const Scene& GetScene(int size) {
   static std::map<int, std::unique_ptr<Scene>> cache;
   auto& slot = cache[size];
@@ -71,11 +105,16 @@ const Scene& GetScene(int size) {
   Scene& s = *slot;
   std::optional<TriangleMesh> source = FaustMesh("tr_reg_000.off");
   std::optional<TriangleMesh> target = FaustMesh("tr_reg_010.off");
+  if (size == 3) {
+    std::optional<TriangleMesh> glasses_source = ShrecMesh("42"), glasses_target = ShrecMesh("43");
+    if (glasses_source && glasses_target) source = glasses_source, target = glasses_target;
+    size = 0;
+  }
   if (source && target) {
     for (int k = 0; k < size; ++k)
       source = MidpointSubdivide(*source), target = MidpointSubdivide(*target);
     s.X = source->V(), s.F = source->F(), s.Xt = target->V(), s.Ft = target->F();
-    s.name = "faust";
+    s.name = source->V().rows() == 4999 ? "faust" : "glasses";
   } else {
     const int n[] = {50, 100, 160};  // n × 2n vertices: 5000, 20000, 51200
     const TriangleMesh source = MakeTorus(n[size], 2 * n[size]);
@@ -98,6 +137,8 @@ const Scene& GetScene(int size) {
   projector.SetSecondary(s.Yt);
   const Vertices Y_before = Perturbed(Y0, 0.3 * edge, 3);
   s.previous = projector.Project(Y_before, &s.X, 1e4, 2e4, nullptr, 0);
+  s.h = SmoothedCurvature(s.Xt, s.Ft);
+  s.s = SmoothedCurvature(s.X, s.F);
   return s;
 }
 
@@ -121,6 +162,37 @@ void BM_PStep(benchmark::State& state) {
   const char* kind[] = {"cold", "warm", "settled"};
   state.SetLabel(s.name + " " + std::to_string(s.Xt.rows()) + "v " + kind[warm]);
   state.counters["rows"] = stats.rows;
+  state.counters["tests/row"] = double(stats.candidates_tested) / stats.rows;
+  state.counters["changed"] = stats.rows_changed_face;
+}
+
+// The P-step with the curvature feature channel, kappa = w·beta as in the matcher (w =
+// energy.curvature_feature_weight; configs/fast/nonisometric.yaml ships 3e-6). Args: scene (0 =
+// FAUST 5K, 3 = glasses), threads, warm (as BM_PStep), log10(beta) × 10, w × 1e7 (0: channel off).
+// Warm here means the feature-channel answer of a differently perturbed Y.
+void BM_PStepFeature(benchmark::State& state) {
+  const Scene& s = GetScene(static_cast<int>(state.range(0)));
+  const int threads = static_cast<int>(state.range(1));
+  const int warm = static_cast<int>(state.range(2));
+  const double beta = std::pow(10.0, state.range(3) / 10.0), gamma = 2e4;
+  const FeatureTerm feature{&s.s, 1e-7 * static_cast<double>(state.range(4)) * beta};
+  Projector projector(s.Ft, s.Xt);
+  projector.SetSecondary(s.Yt);
+  projector.SetFeature(s.h);
+  const SurfaceMap previous =
+      warm == 0   ? SurfaceMap()
+      : warm == 1 ? projector.Project(
+                        Perturbed(s.Y, 0.3 * std::sqrt(4.0 / std::sqrt(3.0) / s.Ft.rows()), 4),
+                        &s.X, beta, gamma, nullptr, 0, nullptr, feature)
+                  : projector.Project(s.Y, &s.X, beta, gamma, nullptr, 0, nullptr, feature);
+  ProjectionStats stats;
+  for (auto _ : state) {
+    SurfaceMap map = projector.Project(s.Y, &s.X, beta, gamma, warm ? &previous : nullptr, threads,
+                                       &stats, feature);
+    benchmark::DoNotOptimize(map);
+  }
+  const char* kind[] = {"cold", "warm", "settled"};
+  state.SetLabel(s.name + " " + std::to_string(s.Xt.rows()) + "v " + kind[warm]);
   state.counters["tests/row"] = double(stats.candidates_tested) / stats.rows;
   state.counters["changed"] = stats.rows_changed_face;
 }
@@ -178,6 +250,11 @@ BENCHMARK(BM_PStep)
 BENCHMARK(BM_PStep)
     ->ArgNames({"size", "threads", "warm", "log10beta_x10"})
     ->ArgsProduct({{0}, {2}, {0, 1}, {10, 60}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_PStepFeature)
+    ->ArgNames({"scene", "threads", "warm", "log10beta_x10", "w_x1e7"})
+    ->ArgsProduct({{0, 3}, {1}, {0, 1, 2}, {30, 53}, {0, 30, 100}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_PStepInjective)

@@ -30,6 +30,16 @@ FaceBoxes ComputeFaceBoxes(const Faces& F, const Vertices& X) {
   return boxes;
 }
 
+FeatureRanges ComputeFeatureRanges(const Faces& F, const Eigen::VectorXd& h) {
+  FeatureRanges ranges(F.rows(), 2);
+  for (int f = 0; f < F.rows(); ++f) {
+    const double a = h(F(f, 0)), b = h(F(f, 1)), c = h(F(f, 2));
+    ranges(f, 0) = std::min({a, b, c});
+    ranges(f, 1) = std::max({a, b, c});
+  }
+  return ranges;
+}
+
 }  // namespace internal
 
 namespace {
@@ -157,6 +167,9 @@ void Projector::SetFeature(const Eigen::VectorXd& h) {
                      std::to_string(A_.rows()) + " vertices");
   if (!h.allFinite()) throw InputError("projection: a feature value is not finite");
   h_ = h;
+  face_feature_ranges_ = internal::ComputeFeatureRanges(F_, h_);
+  primary_->SetFeatureRanges(face_feature_ranges_);
+  if (secondary_) secondary_->SetFeatureRanges(face_feature_ranges_);
   has_feature_ = true;
 }
 
@@ -168,6 +181,7 @@ void Projector::SetSecondary(const Vertices& B) {
   secondary_.reset();
   B_ = B;
   secondary_ = std::make_unique<internal::FaceTree>(F_, B_);
+  if (has_feature_) secondary_->SetFeatureRanges(face_feature_ranges_);
 }
 
 SurfaceMap Projector::Project(const Vertices& p, const Vertices* q, double beta, double gamma,
@@ -194,7 +208,10 @@ SurfaceMap Projector::Project(const Vertices& p, const Vertices* q, double beta,
                                       {primary_.get(), secondary_.get()},
                                       {&p, q},
                                       lead_is_b ? 1 : 0};
-      if constexpr (Mesh::kFeature) search.mesh.WithFeature(&h_, feature.s, feature.kappa);
+      if constexpr (Mesh::kFeature) {
+        search.mesh.WithFeature(&h_, feature.s, feature.kappa);
+        search.face_feature = &face_feature_ranges_;
+      }
       tested = RunBlocks(rows, threads, [&](int begin, int end, long* count) {
         internal::SearchRows<D>(search, previous, order.data(), begin, end, out.data(), count);
       });
@@ -204,8 +221,10 @@ SurfaceMap Projector::Project(const Vertices& p, const Vertices* q, double beta,
                                       {use_b ? secondary_.get() : primary_.get(), nullptr},
                                       {use_b ? q : &p, nullptr},
                                       0};
-      if constexpr (Mesh::kFeature)
+      if constexpr (Mesh::kFeature) {
         search.mesh.WithFeature(&h_, feature.s, feature.kappa / (use_b ? gamma : beta));
+        search.face_feature = &face_feature_ranges_;
+      }
       tested = RunBlocks(rows, threads, [&](int begin, int end, long* count) {
         internal::SearchRows<D>(search, previous, order.data(), begin, end, out.data(), count);
       });

@@ -8,8 +8,10 @@
 //
 // Optional feature channel (beyond the paper; FeatureTerm): + kappa·|b·h_t − s_i|² with h a scalar
 // per vertex of F (SetFeature) and s one per row, e.g. the signed mean curvature of both meshes
-// (MatcherOptions::curvature_feature_weight). Still exact: the term is ≥ 0, so the position
-// bounds that prune the search stay lower bounds; kappa = 0 is the plain projection, bit for bit.
+// (MatcherOptions::curvature_feature_weight). Still exact: on face t the term is at least
+// kappa·(gap from s_i to [min h, max h] over t's corners)², a bound the search adds to its
+// position bounds per face and per tree node, so the feature axis prunes too; kappa = 0 is the
+// plain projection, bit for bit.
 //
 // Matcher use. P-step: F = target faces, A = X̃ (fixed), B = Ỹ (SetSecondary every outer
 // iteration), p = Y, q = X. Q-step: F = source faces, A = X, B = Y, p = Ỹ, q = X̃. Injective
@@ -90,6 +92,8 @@ class Projector {
   Vertices A_;
   Vertices B_;
   Eigen::VectorXd h_;
+  // #F×2 [min, max] of h over each face's corners (SetFeature; internal::FeatureRanges).
+  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> face_feature_ranges_;
   bool has_feature_ = false;
   std::unique_ptr<internal::FaceTree> primary_;
   std::unique_ptr<internal::FaceTree> secondary_;

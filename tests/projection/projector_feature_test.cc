@@ -135,6 +135,190 @@ INSTANTIATE_TEST_SUITE_P(
                       FeatureWeights{1.0, 1.0, 0.05}, FeatureWeights{1.0, 0.0, 0.1},
                       FeatureWeights{1.0, 0.0, 10.0}, FeatureWeights{0.0, 1.0, 0.1}));
 
+// A feature with strong smooth variation over the unit sphere (values in about ±13), like the
+// clamped, smoothed mean curvature of a mesh with creases.
+Eigen::VectorXd RidgeFeature(const Vertices& V) {
+  Eigen::VectorXd h(V.rows());
+  for (int i = 0; i < V.rows(); ++i)
+    h(i) = 10.0 * std::sin(6.0 * V(i, 0)) * std::cos(5.0 * V(i, 1)) + 3.0 * V(i, 2);
+  return h;
+}
+
+// Rows near surface points x (p on A, q on B, noise sigma); s the feature at x for even rows and
+// at an unrelated surface point for odd rows: there the feature term dominates the row's
+// objective, the case that only the feature ranges can prune.
+void MismatchedRows(const Vertices& A, const Vertices& B, const Faces& F, const Eigen::VectorXd& h,
+                    int rows, double sigma, std::mt19937& rng, Vertices* p, Vertices* q,
+                    Eigen::VectorXd* s) {
+  std::uniform_int_distribution<int> face(0, static_cast<int>(F.rows()) - 1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> n(0.0, sigma);
+  const auto random_point = [&] {
+    SurfacePoint x;
+    x.face = face(rng);
+    x.bary << u(rng), u(rng), u(rng);
+    x.bary /= x.bary.sum();
+    return x;
+  };
+  const auto feature_at = [&](const SurfacePoint& x) {
+    double value = 0.0;
+    for (int k = 0; k < 3; ++k) value += x.bary(k) * h(F(x.face, k));
+    return value;
+  };
+  p->resize(rows, 3);
+  q->resize(rows, 3);
+  s->resize(rows);
+  for (int i = 0; i < rows; ++i) {
+    const SurfacePoint x = random_point();
+    p->row(i) = x.Evaluate(A, F) + Eigen::RowVector3d(n(rng), n(rng), n(rng));
+    q->row(i) = x.Evaluate(B, F) + Eigen::RowVector3d(n(rng), n(rng), n(rng));
+    (*s)(i) = i % 2 == 0 ? feature_at(x) : feature_at(random_point());
+  }
+}
+
+// Every row of `got` has the oracle's objective (up to rounding), and its face except for exact
+// ties (at most max_other_faces rows).
+void ExpectOracleRows(const SurfaceMap& got, const SurfaceMap& oracle, const Faces& F,
+                      const Vertices& A, const Vertices& B, const Eigen::VectorXd& h,
+                      const Vertices& p, const Vertices* q, const Eigen::VectorXd& s,
+                      const FeatureWeights& w, int max_other_faces) {
+  ASSERT_EQ(got.size(), oracle.size());
+  int other_face = 0;
+  for (int i = 0; i < got.size(); ++i) {
+    const double g = Objective(got[i], F, A, &B, h, p, q, s, w.beta, w.gamma, w.kappa, i);
+    const double o = Objective(oracle[i], F, A, &B, h, p, q, s, w.beta, w.gamma, w.kappa, i);
+    EXPECT_NEAR(g, o, 1e-12 * o + 1e-300) << "row " << i;
+    other_face += got[i].face != oracle[i].face;
+  }
+  EXPECT_LE(other_face, max_other_faces) << "rows off the oracle's face (exact ties only)";
+}
+
+class FeaturePruning : public ::testing::TestWithParam<FeatureWeights> {};
+
+// The dominant-feature case: exact against the oracle cold, warm from the answer itself, warm from
+// unrelated faces and on any thread count, and the feature ranges prune: cold, 6–12 exact tests
+// per row of 5,120 faces here; with the position bounds alone 33–102 for kappa ≥ 3 (7 at 0.3).
+TEST_P(FeaturePruning, DominantFeatureMatchesBruteForceAndPrunes) {
+  const FeatureWeights w = GetParam();
+  std::mt19937 rng(static_cast<unsigned>(11 + w.kappa + w.gamma));
+  const TriangleMesh sphere = MakeIcosphere(4);
+  const Faces& F = sphere.F();
+  const Vertices A = Noisy(sphere.V(), 0.005, rng);
+  const Vertices B = Noisy(Bend(A), 0.005, rng);
+  const Eigen::VectorXd h = RidgeFeature(A);
+  constexpr int kRows = 400;
+  Vertices p, q;
+  Eigen::VectorXd s;
+  MismatchedRows(A, B, F, h, kRows, 0.01, rng, &p, &q, &s);
+  const Vertices* qp = w.gamma > 0 ? &q : nullptr;
+  const FeatureTerm feature{&s, w.kappa};
+  const SurfaceMap oracle = ProjectBruteForce(F, A, &B, p, qp, w.beta, w.gamma, &h, feature);
+
+  Projector projector(F, A);
+  projector.SetSecondary(B);
+  projector.SetFeature(h);
+  ProjectionStats cold_stats;
+  const SurfaceMap cold =
+      projector.Project(p, qp, w.beta, w.gamma, nullptr, 1, &cold_stats, feature);
+  ExpectOracleRows(cold, oracle, F, A, B, h, p, qp, s, w, 3);
+  const double tests_per_row = double(cold_stats.candidates_tested) / kRows;
+  EXPECT_LT(tests_per_row, 20) << "the feature ranges do not prune (" << F.rows() << " faces)";
+
+  std::vector<SurfacePoint> random_rows(kRows);
+  std::uniform_int_distribution<int> face(0, static_cast<int>(F.rows()) - 1);
+  for (SurfacePoint& x : random_rows) x.face = face(rng);
+  const SurfaceMap random_faces(std::move(random_rows));
+  for (const SurfaceMap* previous : {&oracle, &cold, &random_faces})
+    for (int threads : {1, 2}) {
+      const SurfaceMap warm =
+          projector.Project(p, qp, w.beta, w.gamma, previous, threads, nullptr, feature);
+      for (int i = 0; i < warm.size(); ++i) {
+        ASSERT_EQ(warm[i].face, cold[i].face) << "row " << i << ", " << threads << " threads";
+        ASSERT_EQ(warm[i].bary, cold[i].bary) << "row " << i << ", " << threads << " threads";
+      }
+    }
+}
+
+// kappa from a term comparable to the positions' (0.3) to one that dominates them (3e3 against
+// beta = 1e3: a feature mismatch of 1 weighs as a distance of 1.7); lead tree A, lead tree B
+// (gamma > beta), one set only (gamma = 0 and beta = 0).
+INSTANTIATE_TEST_SUITE_P(
+    Weights, FeaturePruning,
+    ::testing::Values(FeatureWeights{1e3, 2e4, 0.3}, FeatureWeights{1e3, 2e4, 30.0},
+                      FeatureWeights{2e5, 2e4, 3e3}, FeatureWeights{1e3, 2e4, 3e3},
+                      FeatureWeights{1e3, 0.0, 3.0}, FeatureWeights{1e3, 0.0, 3e3},
+                      FeatureWeights{0.0, 1e3, 30.0}));
+
+// The trees' feature ranges follow the latest SetFeature and SetSecondary in either order: a
+// projector that saw another feature and other secondary positions first gives the oracle's rows
+// for the current ones, whichever tree leads the walk.
+TEST(ProjectorFeature, RangesFollowSetFeatureAndSetSecondaryInAnyOrder) {
+  std::mt19937 rng(21);
+  const TriangleMesh sphere = MakeIcosphere(3);
+  const Faces& F = sphere.F();
+  const Vertices A = Noisy(sphere.V(), 0.01, rng);
+  const Vertices B = Noisy(Bend(A), 0.01, rng);
+  const Vertices B_old = Noisy(A, 0.05, rng);
+  const Eigen::VectorXd h = RidgeFeature(A);
+  const Eigen::VectorXd h_old = -h;
+  Vertices p, q;
+  Eigen::VectorXd s;
+  MismatchedRows(A, B, F, h, 200, 0.01, rng, &p, &q, &s);
+  Projector feature_first(F, A), secondary_first(F, A);
+  feature_first.SetFeature(h_old);
+  feature_first.SetSecondary(B_old);
+  feature_first.SetFeature(h);
+  feature_first.SetSecondary(B);
+  secondary_first.SetSecondary(B_old);
+  secondary_first.SetFeature(h_old);
+  secondary_first.SetSecondary(B);
+  secondary_first.SetFeature(h);
+  for (const FeatureWeights w : {FeatureWeights{2e4, 1e3, 3e2}, FeatureWeights{1e3, 2e4, 3e2}}) {
+    const FeatureTerm feature{&s, w.kappa};
+    const SurfaceMap oracle = ProjectBruteForce(F, A, &B, p, &q, w.beta, w.gamma, &h, feature);
+    for (const Projector* projector : {&feature_first, &secondary_first}) {
+      const SurfaceMap got =
+          projector->Project(p, &q, w.beta, w.gamma, nullptr, 1, nullptr, feature);
+      ExpectOracleRows(got, oracle, F, A, B, h, p, &q, s, w, 2);
+    }
+  }
+}
+
+// ProjectMidpoints with the dominant feature, with and without the secondary set: the oracle's
+// rows for the midpoints (seeded by b, as the projection guard calls it).
+TEST(ProjectorFeature, MidpointsWithADominantFeatureMatchBruteForce) {
+  std::mt19937 rng(23);
+  const TriangleMesh sphere = MakeIcosphere(3);
+  const Faces& F = sphere.F();
+  const Vertices A = Noisy(sphere.V(), 0.01, rng);
+  const Vertices B = Bend(A);
+  const Eigen::VectorXd h = RidgeFeature(A);
+  Projector projector(F, A);
+  projector.SetSecondary(B);
+  projector.SetFeature(h);
+  std::uniform_int_distribution<int> face(0, static_cast<int>(F.rows()) - 1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<SurfacePoint> ra(200), rb(200);
+  for (auto* rows : {&ra, &rb})
+    for (SurfacePoint& x : *rows) {
+      x.face = face(rng);
+      x.bary << u(rng), u(rng), u(rng);
+      x.bary /= x.bary.sum();
+    }
+  const SurfaceMap a(ra), b(rb);
+  const Eigen::MatrixXd hm = h;
+  const Vertices p = 0.5 * (a.Apply(A, F) + b.Apply(A, F));
+  const Vertices q = 0.5 * (a.Apply(B, F) + b.Apply(B, F));
+  const Eigen::VectorXd s = 0.5 * (a.Apply(hm, F) + b.Apply(hm, F)).col(0);
+  for (const FeatureWeights w : {FeatureWeights{1e3, 2e4, 3e3}, FeatureWeights{1e3, 0.0, 3e2}}) {
+    const Vertices* qp = w.gamma > 0 ? &q : nullptr;
+    const SurfaceMap got = projector.ProjectMidpoints(a, b, w.beta, w.gamma, 1, w.kappa);
+    const SurfaceMap oracle =
+        ProjectBruteForce(F, A, &B, p, qp, w.beta, w.gamma, &h, {&s, w.kappa});
+    ExpectOracleRows(got, oracle, F, A, B, h, p, qp, s, w, 2);
+  }
+}
+
 TEST(ProjectorFeature, ZeroWeightIsThePlainProjectionBitForBit) {
   std::mt19937 rng(5);
   const TriangleMesh sphere = MakeIcosphere(3);

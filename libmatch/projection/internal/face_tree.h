@@ -22,6 +22,14 @@ class FaceTree {
   const FaceBoxes& boxes() const { return boxes_; }              // #F×6 per-face boxes
   double max_squared_norm() const { return max_squared_norm_; }  // max_j |X_j|²
 
+  // The feature channel's ranges per tree node: face_ranges (#F×2, ComputeFeatureRanges) merged
+  // over the faces below each node, so that a walk can skip a whole subtree whose feature values
+  // are far from the row's, not only faces one by one. Call again when the feature changes.
+  void SetFeatureRanges(const FeatureRanges& face_ranges);
+  bool has_feature_ranges() const { return has_feature_ranges_; }
+  // #nodes×2, indexed by a node's position in the tree's node array (the root is 0).
+  const FeatureRanges& node_feature_ranges() const { return node_feature_ranges_; }
+
   struct Impl;
   const Impl& impl() const { return *impl_; }
 
@@ -29,18 +37,22 @@ class FaceTree {
   std::unique_ptr<Impl> impl_;
   FaceBoxes boxes_;
   double max_squared_norm_ = 0.0;
+  FeatureRanges node_feature_ranges_;
+  bool has_feature_ranges_ = false;
 };
 
 // Everything one pruned search needs. Set k ∈ {0, 1} has positions mesh.X[k], tree trees[k]
 // (over the same positions) and row points points[k] (#rows×3); set 1 only for D ≥ 6. The walk
 // runs in trees[lead]; the per-face lower bound uses the boxes of every set. The feature channel
-// (D = 4, 7) has no tree: its term is ≥ 0, so the position bounds stay lower bounds.
+// (D = 4, 7) adds κ·(gap from s_i to the feature's range)² to both bounds: per face from
+// face_feature (#F×2), per node from trees[lead]->node_feature_ranges() (which must be set).
 template <int D>
 struct JointSearch {
   JointMesh<D> mesh;
   const FaceTree* trees[2] = {nullptr, nullptr};
   const Vertices* points[2] = {nullptr, nullptr};
   int lead = 0;
+  const FeatureRanges* face_feature = nullptr;  // kFeature only
 };
 
 // Rows order[begin], …, order[end − 1]: the exact minimiser of each row i, written to out[i];

@@ -20,6 +20,18 @@ namespace libmatch::internal {
 using FaceBoxes = Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>;
 FaceBoxes ComputeFaceBoxes(const Faces& F, const Vertices& X);
 
+// Per-face ranges [min, max] of a per-vertex scalar h (#V) over each face's three corners: #F×2.
+// b·h_t lies in the range of face t for every barycentric b, so κ·(gap from s to the range)² is a
+// lower bound of the feature term κ·|b·h_t − s|² on that face.
+using FeatureRanges = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;
+FeatureRanges ComputeFeatureRanges(const Faces& F, const Eigen::VectorXd& h);
+
+// Squared distance from the scalar s to the range [lo, hi] (0 inside).
+inline double SquaredDistanceToRange(double s, double lo, double hi) {
+  const double gap = std::max(0.0, std::max(lo - s, s - hi));
+  return gap * gap;
+}
+
 // Squared distance from point x to the box [lo, hi] (0 inside).
 inline double SquaredDistanceToBox(const double* x, const double* lo, const double* hi) {
   double d2 = 0.0;

@@ -169,7 +169,7 @@ void BM_PStep(benchmark::State& state) {
 // The P-step with the curvature feature channel, kappa = w·beta as in the matcher (w =
 // energy.curvature_feature_weight; configs/fast/nonisometric.yaml ships 3e-6). Args: scene (0 =
 // FAUST 5K, 3 = glasses), threads, warm (as BM_PStep), log10(beta) × 10, w × 1e7 (0: channel off).
-// Warm here means the feature-channel answer of a differently perturbed Y.
+// Warm: the scene's previous map (without the channel, as BM_PStep); settled: this call's answer.
 void BM_PStepFeature(benchmark::State& state) {
   const Scene& s = GetScene(static_cast<int>(state.range(0)));
   const int threads = static_cast<int>(state.range(1));
@@ -179,16 +179,13 @@ void BM_PStepFeature(benchmark::State& state) {
   Projector projector(s.Ft, s.Xt);
   projector.SetSecondary(s.Yt);
   projector.SetFeature(s.h);
-  const SurfaceMap previous =
-      warm == 0   ? SurfaceMap()
-      : warm == 1 ? projector.Project(
-                        Perturbed(s.Y, 0.3 * std::sqrt(4.0 / std::sqrt(3.0) / s.Ft.rows()), 4),
-                        &s.X, beta, gamma, nullptr, 0, nullptr, feature)
-                  : projector.Project(s.Y, &s.X, beta, gamma, nullptr, 0, nullptr, feature);
+  const SurfaceMap settled =
+      warm == 2 ? projector.Project(s.Y, &s.X, beta, gamma, nullptr, 0, nullptr, feature)
+                : SurfaceMap();
+  const SurfaceMap* previous = warm == 0 ? nullptr : warm == 1 ? &s.previous : &settled;
   ProjectionStats stats;
   for (auto _ : state) {
-    SurfaceMap map = projector.Project(s.Y, &s.X, beta, gamma, warm ? &previous : nullptr, threads,
-                                       &stats, feature);
+    SurfaceMap map = projector.Project(s.Y, &s.X, beta, gamma, previous, threads, &stats, feature);
     benchmark::DoNotOptimize(map);
   }
   const char* kind[] = {"cold", "warm", "settled"};

@@ -205,6 +205,10 @@ void SearchRows(const JointSearch<D>& search, const SurfaceMap* previous, const 
                 int begin, int end, SurfacePoint* out, long* candidates_tested) {
   const FaceTree::Impl& lead = search.trees[search.lead]->impl();
   const Node* root = lead.triangles.size() > 1 ? lead.tree.root_node() : nullptr;
+  if constexpr (JointMesh<D>::kFeature) {
+    if (!search.trees[search.lead]->has_feature_ranges() || !search.face_feature)
+      throw std::logic_error("projection: a feature search without the feature ranges");
+  }
   long tested = 0;
   for (int r = begin; r < end; ++r) {
     const int i = order[r];

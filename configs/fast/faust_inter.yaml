@@ -25,10 +25,11 @@ energy:
   # Refinement settings of ./nonisometric.yaml without its curvature channel and guards (eta
   # 0.0005 with a late bending stage, fold penalty, tangential mismatch). From the same initial maps
   # they lower every FAUST_r pair against the paper's eta 0.001 with anchors alone: inter mean
-  # 0.01178 -> 0.01144, intra 0.01914 -> 0.01667, at 1.2-1.3x the matching CPU (000->010 8.7 ->
-  # 10.6 s; BENCHMARKS.md, "FAUST_r"). The small eta and the fold penalty carry most of it: a
-  # larger eta straightens the crumpled initial deformed mesh while beta is small and drags the
-  # map off the features.
+  # 0.01178 -> 0.01144 (000->010 0.011005 -> 0.010817), intra 0.01914 -> 0.01667, at 1.2-1.3x the
+  # matching CPU (000->010 8.7 -> 10.6 s; end to end with evaluation 1.11x CPU; BENCHMARKS.md,
+  # "FAUST_r", "matcher"). The small eta and the fold penalty carry most of it: a larger eta
+  # straightens the crumpled initial deformed mesh while beta is small and drags the map off the
+  # features.
   eta: 0.0005
   mu: 1
   lambda: 1

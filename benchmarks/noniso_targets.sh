@@ -4,7 +4,7 @@
 # the harmonic configs/fast/nonisometric_harmonic.yaml from the SAME initial maps (init-map once,
 # then `initial_map.method: map_file`). Prints the per-pair rows and the class table as Markdown.
 #   [JOBS=2] [ONLY=regex of pair names] [ELASTIC_SET="energy.eta=0.001 ..."] [HARMONIC_SET="..."] \
-#     [CONFIGS="elastic harmonic"] \
+#     [CONFIGS="elastic harmonic" (empty: the initial maps only)] \
 #     benchmarks/noniso_targets.sh BUILD_DIR DATA_DIR OUT_DIR INIT [shrec] [tosca]
 # INIT: hot (where init-map refuses it, hot_or_spectral, then spectral: teddy 163 is genus 1) |
 # spectral (landmark guidance `select`, as the configs); OUT_DIR/<pair>/init_method says which.
@@ -61,6 +61,7 @@ init_pair() {  # name class src tgt svts tvts lines gt skip
 }
 
 match_pair() {  # config name class src tgt svts tvts lines gt skip
+  [ $# -ge 10 ] || return 0  # no pair (e.g. CONFIGS=""): the rm -rf below must never see $OUT/
   local cfg=$1; shift
   local dir=$OUT/$1/$cfg
   [ -s "$dir/summary.json" ] && return 0
@@ -83,6 +84,6 @@ export -f init_pair match_pair
 export B OUT INIT ROOT ELASTIC_SET HARMONIC_SET
 # shellcheck disable=SC2086  # a pair line and CONFIGS are word lists
 pairs | while read -r line; do init_pair $line; done
-pairs | while read -r line; do for cfg in $CONFIGS; do echo "$cfg $line"; done; done | xargs -P "$JOBS" -L 1 bash -c 'match_pair "$@"' _
+pairs | while read -r line; do for cfg in $CONFIGS; do echo "$cfg $line"; done; done | xargs -r -P "$JOBS" -L 1 bash -c 'match_pair "$@"' _
 # shellcheck disable=SC2086
-python3 "$ROOT/benchmarks/noniso_targets_table.py" "$OUT" $CONFIGS
+[ -z "$CONFIGS" ] || python3 "$ROOT/benchmarks/noniso_targets_table.py" "$OUT" $CONFIGS

@@ -511,6 +511,12 @@ const std::vector<Field>& Fields() {
       BoolField("iterations.final_projection", LIBMATCH_FIELD(final_projection),
                 "read the maps out by projecting the final deformed meshes once more (false: the "
                 "last iteration's projection steps)"),
+      NumberField("iterations.final_projection_curvature_scale",
+                  LIBMATCH_FIELD(final_projection_curvature_scale), 0, false,
+                  "with iterations.final_projection: the curvature feature channel's weight in "
+                  "that read-out, as a multiple of its weight in the iterations (1: the same; 0: "
+                  "the plain projection of the final deformed meshes, which are as smooth as the "
+                  "deformation; docs/nonisometric.md)"),
       IntField("iterations.fold_repair_rounds", LIBMATCH_FIELD(fold_repair_rounds), 0, kIntMax,
                "rounds of the local fold repair of the finished maps: the images of flipped or "
                "degenerate mapped triangles and a few rings around them are relaxed by averaging "
@@ -807,6 +813,10 @@ MatchConfig ReadMatchConfig(YAML::Node root, const std::string& path, const fs::
     throw InputError(path +
                      ": multiscale.iterations needs one entry per level, the full meshes last (" +
                      std::to_string(c.multiscale.levels.size() + 1) + " entries)");
+  if (c.final_projection_curvature_scale != 1.0 && !c.final_projection)
+    throw InputError(path +
+                     ": iterations.final_projection_curvature_scale acts on the final read-out "
+                     "only: it needs iterations.final_projection: true");
   try {
     c.elastic.Check();
   } catch (const InputError& e) {

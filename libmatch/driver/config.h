@@ -99,6 +99,9 @@ struct MatchConfig {
   // Read P and Q out by projecting the final Y, Ỹ once more (Matcher::ProjectFinal) instead of
   // keeping those of the last iteration's projection steps.
   bool final_projection = false;
+  // The curvature feature channel's weight in that read-out, times its weight in the iterations
+  // (MatcherOptions::final_projection_curvature_scale; only with final_projection).
+  double final_projection_curvature_scale = 1.0;
   // Rounds of the local fold repair of the finished maps (driver/fold_repair.h); 0 = off.
   int fold_repair_rounds = 0;
   bool fold_guard = false;        // MatcherOptions::fold_guard (driver/fold_guard.h)

@@ -329,6 +329,7 @@ struct MultiscaleOutcome {
   bool finished = false;
   std::string stop_reason;
   int resumed_from_iteration = 0;  // iterations of earlier invocations (--resume)
+  std::optional<Matcher::FinalProjectionReport> final_projection;  // config.final_projection
 };
 
 // Where a multiscale run keeps its checkpoint and logs.
@@ -513,7 +514,7 @@ MultiscaleOutcome RunLevels(const MatchConfig& config, const Hierarchies& h,
 
     t = Clock::now();
     if (l + 1 == sources.num_levels()) {
-      if (config.final_projection) matcher.ProjectFinal();
+      if (config.final_projection) outcome.final_projection = matcher.ProjectFinal();
       outcome.state = matcher.state();
       break;
     }
@@ -556,6 +557,7 @@ MatcherOptions ToMatcherOptions(const MatchConfig& config) {
   options.curvature_feature_quantile = config.curvature_feature_quantile;
   options.curvature_feature_smoothing = config.curvature_feature_smoothing;
   options.curvature_feature_fade = config.curvature_feature_fade;
+  options.final_projection_curvature_scale = config.final_projection_curvature_scale;
   options.reorder_meshes = config.reorder_meshes;
   options.fold_guard = config.fold_guard;
   options.projection_guard = config.projection_guard;
@@ -688,6 +690,7 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   int first_iteration = matcher.state().iteration;
   int run_here = 0;
   MatchState result;
+  std::optional<Matcher::FinalProjectionReport> final_projection;
   if (multiscale) {
     const MultiscaleOutcome outcome =
         RunLevels(config, *hierarchies, level_maps, seconds_levels, options,
@@ -697,6 +700,7 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
     summary.finished = outcome.finished;
     summary.stop_reason = outcome.stop_reason;
     summary.iterations = static_cast<int>(log.records.size());
+    final_projection = outcome.final_projection;
   } else {
     IterateLevel(matcher, 0, 0, config.max_iterations, options, &run_here, &log,
                  [&](const IterationRecord& rec, bool stopping) {
@@ -712,12 +716,18 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
     if (!summary.finished && config.checkpoint_interval > 0 && run_here == 0 && !options.resume)
       SaveCheckpoint(checkpoint, matcher.state(),
                      fingerprint);  // stopped before the first iteration
-    if (summary.finished && config.final_projection) matcher.ProjectFinal();
+    if (summary.finished && config.final_projection) final_projection = matcher.ProjectFinal();
     result = matcher.state();
   }
   summary.final = log.records.empty() ? summary.initial : log.records.back();
   WriteLogs(dir, log);
   if (!summary.finished) return summary;
+  if (final_projection && options.progress)
+    std::fprintf(options.progress,
+                 "final projection: %d P rows and %d Q rows changed faces, the projection guard "
+                 "reset %d and %d\n",
+                 final_projection->p_changed, final_projection->q_changed,
+                 final_projection->p_held_back, final_projection->q_held_back);
 
   // Optional local unfolding of the finished maps (iterations.fold_repair_rounds).
   FoldRepairStats repair, repair_reverse;
@@ -809,6 +819,14 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
   j.Key("seconds_by_step").BeginObject();
   j.Field("p", totals.p).Field("y", totals.y).Field("q", totals.q).Field("ytilde", totals.ytilde);
   j.EndObject();
+  if (final_projection) {  // the read-out against the last iteration's P-, Q-steps
+    j.Key("final_projection").BeginObject();
+    j.Field("p_changed", final_projection->p_changed)
+        .Field("q_changed", final_projection->q_changed);
+    j.Field("p_held_back", final_projection->p_held_back)
+        .Field("q_held_back", final_projection->q_held_back);
+    j.EndObject();
+  }
   if (config.fold_repair_rounds > 0) {
     j.Key("fold_repair").BeginObject();
     for (const auto& [key, r] :

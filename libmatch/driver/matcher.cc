@@ -72,6 +72,9 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
     throw InputError("curvature feature quantile must be in (0, 1]");
   if (options_.curvature_feature_smoothing < 0)
     throw InputError("curvature feature smoothing must be >= 0 rounds");
+  if (!std::isfinite(options_.final_projection_curvature_scale) ||
+      options_.final_projection_curvature_scale < 0)
+    throw InputError("final projection curvature scale must be finite and >= 0");
   onto_target_ = std::make_unique<Projector>(target_.F(), target_.V());
   forward_ = std::make_unique<DeformationSolver>(source_);
   if (bijective()) {
@@ -309,14 +312,16 @@ static int GuardStep(const ProjectionGuard& guard, const SurfaceMap& before,
   return held_back;
 }
 
-int Matcher::ProjectP(double beta, double gamma, int* held_back) {
+int Matcher::ProjectP(double beta, double gamma, double feature_scale, int* held_back) {
   ProjectionStats stats;
   if (bijective()) onto_target_->SetSecondary(state_.Ytilde);
   const SurfaceMap before = options_.projection_guard ? state_.P : SurfaceMap();
   const double beta_p = bijective() ? beta : 1.0;
   // κ against the mismatch weight β_p of this call: the injective P-step weighs positions by 1,
   // not β, so its κ is divided by β (0 when β is: no NaN reaches the projection).
-  const double kappa = bijective() ? FeatureKappa(beta) : beta > 0 ? FeatureKappa(beta) / beta : 0;
+  const double kappa = feature_scale * (bijective() ? FeatureKappa(beta)
+                                        : beta > 0  ? FeatureKappa(beta) / beta
+                                                    : 0);
   const FeatureTerm feature{kappa > 0 ? &feature_source_ : nullptr, kappa};
   state_.P = onto_target_->Project(state_.Y, bijective() ? &source_.V() : nullptr, beta_p, gamma,
                                    &state_.P, options_.threads, &stats, feature);
@@ -327,11 +332,11 @@ int Matcher::ProjectP(double beta, double gamma, int* held_back) {
   return stats.rows_changed_face;
 }
 
-int Matcher::ProjectQ(double beta, double gamma, int* held_back) {
+int Matcher::ProjectQ(double beta, double gamma, double feature_scale, int* held_back) {
   ProjectionStats stats;
   onto_source_->SetSecondary(state_.Y);
   const SurfaceMap before = options_.projection_guard ? state_.Q : SurfaceMap();
-  const double kappa = FeatureKappa(beta);
+  const double kappa = feature_scale * FeatureKappa(beta);
   const FeatureTerm feature{kappa > 0 ? &feature_target_ : nullptr, kappa};
   state_.Q = onto_source_->Project(state_.Ytilde, &target_.V(), beta, gamma, &state_.Q,
                                    options_.threads, &stats, feature);
@@ -342,13 +347,17 @@ int Matcher::ProjectQ(double beta, double gamma, int* held_back) {
   return stats.rows_changed_face;
 }
 
-void Matcher::ProjectFinal() {
+Matcher::FinalProjectionReport Matcher::ProjectFinal() {
   const int k = std::max(0, state_.iteration - 1);  // the weights of the last iteration
   const IterationRecord w = Weights(k);
-  int held_back = 0;
-  ProjectP(w.beta, w.gamma, &held_back);
-  if (bijective()) ProjectQ(w.beta, w.gamma, &held_back);
+  const double scale = options_.final_projection_curvature_scale;
+  FinalProjectionReport report;
+  // The guard's "previous map" is the last iteration's P (Q): rows it resets keep the
+  // full-channel step's image, so the read-out folds no more than the initial maps either.
+  report.p_changed = ProjectP(w.beta, w.gamma, scale, &report.p_held_back);
+  if (bijective()) report.q_changed = ProjectQ(w.beta, w.gamma, scale, &report.q_held_back);
   Publish();
+  return report;
 }
 
 IterationRecord Matcher::Iterate() {
@@ -359,7 +368,7 @@ IterationRecord Matcher::Iterate() {
 
   // P-step: exact projection of (√β y_i, √γ x_i) onto the target embedded with (√β X̃, √γ Ỹ).
   auto t = std::chrono::steady_clock::now();
-  rec.p_changed = ProjectP(rec.beta, rec.gamma, &rec.p_held_back);
+  rec.p_changed = ProjectP(rec.beta, rec.gamma, 1.0, &rec.p_held_back);
   rec.seconds_p = Seconds(t);
 
   // Y-step.
@@ -370,7 +379,7 @@ IterationRecord Matcher::Iterate() {
   if (bijective()) {
     // Q-step, then Ỹ-step: the mirror images.
     t = std::chrono::steady_clock::now();
-    rec.q_changed = ProjectQ(rec.beta, rec.gamma, &rec.q_held_back);
+    rec.q_changed = ProjectQ(rec.beta, rec.gamma, 1.0, &rec.q_held_back);
     rec.seconds_q = Seconds(t);
     all_steps_ok &= SolveInto(*backward_, BackwardStep(rec), &state_.Ytilde,
                               &state_.radius_backward, &rec.ytilde_solver_iterations,

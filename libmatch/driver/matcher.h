@@ -113,6 +113,12 @@ struct MatcherOptions {
   // κ = w·β(0) throughout instead of w·β: the channel's relative weight fades as β ramps up
   // (strong while the deformed meshes are far from the other surface, weak for the final map).
   bool curvature_feature_fade = false;
+  // The channel's weight in ProjectFinal, as a multiple of its weight κ in the P- and Q-steps
+  // (≥ 0, finite; 1: the same weights; 0: the plain 6-D projection of the final deformed meshes).
+  // During the run the channel pulls rows towards curvature-matching points that the smooth
+  // deformed meshes only partly follow; a read-out with less of it is as smooth as the deformation
+  // while keeping the alignment the deformation took on (docs/nonisometric.md).
+  double final_projection_curvature_scale = 1;
 };
 
 // Everything that determines the rest of a run: saving and restoring it resumes exactly.
@@ -175,9 +181,15 @@ class Matcher {
   void Run(const std::function<void(const IterationRecord&, const MatchState&)>& on_iteration = {});
 
   // The map read-out after the last iteration (config.final_projection): the P- and Q-steps once
-  // more, from the final Y and Ỹ with the last weights (without it, P and Q are those of the last
-  // iteration's projection steps, taken before its deformation steps).
-  void ProjectFinal();
+  // more, from the final Y and Ỹ with the last weights, the curvature feature channel's scaled by
+  // options.final_projection_curvature_scale, and with the projection guard when it is on
+  // (without ProjectFinal, P and Q are those of the last iteration's projection steps, taken
+  // before its deformation steps).
+  struct FinalProjectionReport {
+    int p_changed = 0, q_changed = 0;      // rows whose face differs from the last P-, Q-step
+    int p_held_back = 0, q_held_back = 0;  // rows the projection guard reset (or pulled back)
+  };
+  FinalProjectionReport ProjectFinal();
 
   const MatchState& state() const { return published_; }
   // Energies of the current state with the weights of iteration `iteration`, without solving.
@@ -196,9 +208,11 @@ class Matcher {
   DeformationStep ForwardStep(const IterationRecord& weights) const;
   DeformationStep BackwardStep(const IterationRecord& weights) const;
   void EvaluateInto(IterationRecord* rec) const;  // rec->forward/backward/total at the state
-  // P-step; returns the rows whose face changed, *held_back the rows the projection guard reset.
-  int ProjectP(double beta, double gamma, int* held_back);
-  int ProjectQ(double beta, double gamma, int* held_back);  // Q-step (bijective model)
+  // P-step with the channel's κ times feature_scale; returns the rows whose face changed,
+  // *held_back the rows the projection guard reset.
+  int ProjectP(double beta, double gamma, double feature_scale, int* held_back);
+  int ProjectQ(double beta, double gamma, double feature_scale,
+               int* held_back);  // Q-step (bijective model)
   bool SolveInto(DeformationSolver& solver, const DeformationStep& step, Vertices* Y,
                  double* radius, int* iterations, int* held_back, double* seconds,
                  std::string* message);

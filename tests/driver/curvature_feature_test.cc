@@ -1,6 +1,7 @@
 // The matcher's curvature feature channel (MatcherOptions::curvature_feature_weight): on two flat
 // sheets with one bump each, at different places, it moves the map of the source's bump towards
-// the target's bump, where the elastic energy alone barely moves it; weight 0 is the plain run.
+// the target's bump, where the elastic energy alone barely moves it; weight 0 is the plain run;
+// the final read-out can leave the channel out.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +12,9 @@
 #include "libmatch/driver/match_pipeline.h"
 #include "libmatch/driver/matcher.h"
 #include "libmatch/eval/curvature.h"
+#include "libmatch/eval/distortion.h"
 #include "libmatch/mesh/generators.h"
+#include "libmatch/projection/projector.h"
 #include "libmatch/util/error.h"
 #include "test_support.h"
 
@@ -144,6 +147,74 @@ TEST(CurvatureFeature, ZeroWeightIsThePlainRunAndBadWeightsAreRefused) {
   EXPECT_THROW(Matcher(source, target, negative_rounds), InputError);
 }
 
+// MatcherOptions::final_projection_curvature_scale: at 0 the read-out is the plain projection of
+// the final deformed meshes, bit for bit (the run itself keeps the channel); at 1 (the default) it
+// keeps the channel and lands elsewhere. The projection guard keeps holding in the read-out.
+TEST(CurvatureFeature, FinalReadOutWithoutTheChannelIsThePlainProjection) {
+  const TriangleMesh source = BumpSheet(0.4), target = BumpSheet(0.6);
+  Eigen::VectorXi identity(source.num_vertices());
+  for (int i = 0; i < identity.size(); ++i) identity(i) = i;
+  const SurfaceMap P0 = SurfaceMap::FromVertexMap(identity, target.F());
+  const SurfaceMap Q0 = SurfaceMap::FromVertexMap(identity, source.F());
+  struct ReadOut {
+    MatchState state;
+    Matcher::FinalProjectionReport report;
+  };
+  const auto read_out = [&](double scale, bool guard) {
+    MatcherOptions o = Options(1e-3);
+    o.reorder_meshes = false;  // the reference projector below works on the meshes as given
+    o.projection_guard = guard;
+    o.final_projection_curvature_scale = scale;
+    Matcher matcher(source, target, o);
+    matcher.Initialize(P0, Q0);
+    matcher.Run();
+    ReadOut r;
+    r.report = matcher.ProjectFinal();
+    r.state = matcher.state();
+    return r;
+  };
+  const ReadOut plain = read_out(0.0, false), channel = read_out(1.0, false);
+  ASSERT_EQ(plain.state.Y, channel.state.Y) << "the read-out must not change the run";
+  ASSERT_EQ(plain.state.Ytilde, channel.state.Ytilde);
+
+  // The exact 6-D projections of the final Y (with Ỹ) and Ỹ (with Y) at the last weights.
+  const MatcherOptions o = Options(1e-3);
+  const double beta = o.beta(o.max_iterations - 1), gamma = o.gamma(o.max_iterations - 1);
+  Projector onto_target(target.F(), target.V());
+  onto_target.SetSecondary(plain.state.Ytilde);
+  const SurfaceMap P = onto_target.Project(plain.state.Y, &source.V(), beta, gamma, nullptr, 1);
+  Projector onto_source(source.F(), source.V());
+  onto_source.SetSecondary(plain.state.Y);
+  const SurfaceMap Q =
+      onto_source.Project(plain.state.Ytilde, &target.V(), beta, gamma, nullptr, 1);
+  int p_differ = 0, q_differ = 0;
+  for (int i = 0; i < P.size(); ++i) {
+    ASSERT_EQ(plain.state.P[i].face, P[i].face) << "row " << i;
+    ASSERT_EQ(plain.state.P[i].bary, P[i].bary) << "row " << i;
+    p_differ += channel.state.P[i].face != P[i].face;
+  }
+  for (int j = 0; j < Q.size(); ++j) {
+    ASSERT_EQ(plain.state.Q[j].face, Q[j].face) << "row " << j;
+    ASSERT_EQ(plain.state.Q[j].bary, Q[j].bary) << "row " << j;
+    q_differ += channel.state.Q[j].face != Q[j].face;
+  }
+  EXPECT_GT(p_differ, 0) << "the channel read-out should pull some rows elsewhere";
+  EXPECT_GT(q_differ, 0);
+  EXPECT_GT(plain.report.p_changed, 0) << "rows the plain read-out moves off the last P-step";
+  EXPECT_EQ(plain.report.p_held_back + plain.report.q_held_back, 0) << "no guard, nothing reset";
+
+  // With the projection guard the read-out folds no more than the identity (no flipped triangle).
+  const ReadOut guarded = read_out(0.0, true);
+  EXPECT_EQ(CheckOrientation(source, target, guarded.state.P).num_flipped, 0);
+  EXPECT_EQ(CheckOrientation(target, source, guarded.state.Q).num_flipped, 0);
+
+  MatcherOptions bad = Options(1e-3);
+  for (double scale : {-0.5, std::nan("")}) {
+    bad.final_projection_curvature_scale = scale;
+    EXPECT_THROW(Matcher(source, target, bad), InputError) << scale;
+  }
+}
+
 TEST(CurvatureFeature, ConfigReachesTheMatcherOptions) {
   const std::string dir = testing::MakeTempDir("curvature_feature_config");
   const std::string path = dir + "/c.yaml";
@@ -159,6 +230,23 @@ TEST(CurvatureFeature, ConfigReachesTheMatcherOptions) {
   EXPECT_DOUBLE_EQ(on.curvature_feature_quantile, 0.9);
   EXPECT_EQ(on.curvature_feature_smoothing, 5);
   EXPECT_TRUE(on.curvature_feature_fade);
+  EXPECT_EQ(on.final_projection_curvature_scale, 1.0);
+  const MatcherOptions read_out = ToMatcherOptions(LoadMatchConfig(
+      path, {"iterations.final_projection=true", "iterations.final_projection_curvature_scale=0"}));
+  EXPECT_EQ(read_out.final_projection_curvature_scale, 0.0);
+  // Without the final read-out the scale would act on nothing: refused, naming the field.
+  try {
+    LoadMatchConfig(path, {"iterations.final_projection_curvature_scale=0.3"});
+    ADD_FAILURE() << "a read-out scale without iterations.final_projection was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("iterations.final_projection_curvature_scale"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(LoadMatchConfig(path, {"iterations.final_projection=true",
+                                      "iterations.final_projection_curvature_scale=-1"}),
+               InputError);
 }
 
 }  // namespace

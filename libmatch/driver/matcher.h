@@ -115,9 +115,10 @@ struct MatcherOptions {
   bool curvature_feature_fade = false;
   // The channel's weight in ProjectFinal, as a multiple of its weight κ in the P- and Q-steps
   // (≥ 0, finite; 1: the same weights; 0: the plain 6-D projection of the final deformed meshes).
-  // During the run the channel pulls rows towards curvature-matching points that the smooth
-  // deformed meshes only partly follow; a read-out with less of it is as smooth as the deformation
-  // while keeping the alignment the deformation took on (docs/nonisometric.md).
+  // The channel pulls rows towards curvature-matching points that the smooth deformed meshes only
+  // partly follow: a read-out with less of it is smoother (area distortion, flips) but gives back
+  // part of the curvature alignment (docs/nonisometric.md, "Reading the map out of the deformed
+  // meshes").
   double final_projection_curvature_scale = 1;
 };
 

@@ -57,8 +57,9 @@ energy:
   # 0.938 -> 0.854x, teddy 0.992 -> 0.904x. Geodesic error per class within -6 % .. +7 % (HOT
   # glasses 0.0693 -> 0.0742), TOSCA 0.870x -> 0.850x (spectral), 0.884x -> 0.881x (HOT); area
   # distortion rises (spectral teddy 0.144 -> 0.225, above its initial maps' 0.155) (BENCHMARKS.md,
-  # "Non-isometric pairs").
-  curvature_feature_weight: 3.0e-6
+  # "Non-isometric pairs"). The weight is 1e-5 during the run, read out at a quarter of it
+  # (iterations.final_projection_curvature_scale below).
+  curvature_feature_weight: 1.0e-5
   curvature_feature_smoothing: 5
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}
@@ -86,6 +87,21 @@ iterations:
   # (0.234 against 0.228) (BENCHMARKS.md, "Non-isometric pairs").
   fold_guard: true
   projection_guard: true
+  # The maps are read out of the final deformed meshes (not the last P-/Q-steps) with the curvature
+  # channel at 0.25x its run weight (1e-5 -> 2.5e-6; beyond the paper). A strong channel during the
+  # run pulls the deformed meshes further onto the features; read out at full weight, its rows sit
+  # on curvature-matching points the smooth deformation does not follow (area distortion, flips),
+  # read out without it, the map gives back most of the gain (at w 3e-6 the deformed meshes carry
+  # 1-89 % of it per class, median 30 %). Against w 3e-6 with the last P-/Q-steps, from the same
+  # initial maps (runs of branch plainread): from HOT maps Σ curvature error plier 0.854 -> 0.737x
+  # the initial maps', airplane 0.825 -> 0.841x, glasses 0.719 -> 0.754x (geodesic 0.0742 -> 0.0794,
+  # area 0.294 -> 0.346), teddy 161 -> 162 0.904 -> 0.901x, TOSCA geodesic 0.879x -> 0.890x; from
+  # spectral maps glasses 0.832 -> 0.784x, airplane 0.656 -> 0.658x, plier 0.972 -> 0.970x, teddy
+  # 0.752 -> 0.749x (area 0.225 -> 0.215, still above its initial maps' 0.155; flips 206 -> 104),
+  # TOSCA geodesic 0.850x -> 0.833x. Flips stay <= the initial maps' (the projection guard also
+  # guards the read-out) (docs/nonisometric.md, "Reading the map out of the deformed meshes").
+  final_projection: true
+  final_projection_curvature_scale: 0.25
 solver:
   path: lm
   linear_solver: cg

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "libmatch/eval/curvature.h"
+#include "libmatch/eval/curvature_feature.h"
 #include "libmatch/mesh/generators.h"
 #include "libmatch/mesh/mesh_validation.h"
 #include "libmatch/mesh/subdivision.h"
@@ -52,32 +52,14 @@ struct Scene {
   Vertices X, Xt, Y, Yt;  // source, target, deformed source, deformed target (normalised)
   Faces F, Ft;
   SurfaceMap previous;  // the P-step map of the "previous iteration"
-  // The curvature feature channel as the matcher builds it (FeatureValues in matcher.cc):
+  // The curvature feature channel as the matcher builds it (CurvatureFeature):
   // cotangent mean curvature at unit area, clamped at the 99th percentile of |H|, 5 rounds of
   // 1-ring averaging; h on the target (the projector's mesh), s on the source (the rows).
   Eigen::VectorXd h, s;
 };
 
 Eigen::VectorXd SmoothedCurvature(const Vertices& V, const Faces& F) {
-  const TriangleMesh mesh(V, F);
-  Eigen::VectorXd H = MeanCurvature(mesh);
-  std::vector<double> magnitude(H.size());
-  for (int i = 0; i < H.size(); ++i) magnitude[i] = std::abs(H(i));
-  const size_t k = static_cast<size_t>(std::floor(0.99 * (magnitude.size() - 1)));
-  std::nth_element(magnitude.begin(), magnitude.begin() + k, magnitude.end());
-  H = H.cwiseMax(-magnitude[k]).cwiseMin(magnitude[k]);
-  const Eigen::MatrixX2i& E = mesh.edges();
-  for (int round = 0; round < 5; ++round) {
-    Eigen::VectorXd sum = H, count = Eigen::VectorXd::Ones(H.size());
-    for (int e = 0; e < E.rows(); ++e) {
-      sum(E(e, 0)) += H(E(e, 1));
-      sum(E(e, 1)) += H(E(e, 0));
-      count(E(e, 0)) += 1;
-      count(E(e, 1)) += 1;
-    }
-    H = sum.cwiseQuotient(count);
-  }
-  return H;
+  return CurvatureFeature(TriangleMesh(V, F), CurvatureEstimator::kCotangent, 0.99, 5);
 }
 
 std::optional<TriangleMesh> ShrecMesh(const std::string& id) {

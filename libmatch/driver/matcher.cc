@@ -8,7 +8,7 @@
 #include "libmatch/driver/fold_guard.h"
 #include "libmatch/driver/projection_guard.h"
 #include "libmatch/energy/deformation_solver.h"
-#include "libmatch/eval/curvature.h"
+#include "libmatch/eval/curvature_feature.h"
 #include "libmatch/projection/projector.h"
 #include "libmatch/util/error.h"
 
@@ -17,34 +17,6 @@ namespace {
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
-// The curvature feature's values of one mesh: H clamped to ± the `quantile` of |H|, then
-// `smoothing` rounds of 1-ring averaging.
-Eigen::VectorXd FeatureValues(const TriangleMesh& mesh, CurvatureEstimator estimator,
-                              double quantile, int smoothing) {
-  Eigen::VectorXd H = MeanCurvature(mesh, estimator);
-  if (quantile < 1.0 && H.size() > 0) {
-    std::vector<double> magnitude(H.size());
-    for (int i = 0; i < H.size(); ++i) magnitude[i] = std::abs(H(i));
-    const size_t k = std::min(magnitude.size() - 1,
-                              static_cast<size_t>(std::floor(quantile * (magnitude.size() - 1))));
-    std::nth_element(magnitude.begin(), magnitude.begin() + k, magnitude.end());
-    const double limit = magnitude[k];
-    H = H.cwiseMax(-limit).cwiseMin(limit);
-  }
-  const Eigen::MatrixX2i& E = mesh.edges();
-  for (int round = 0; round < smoothing; ++round) {
-    Eigen::VectorXd sum = H, count = Eigen::VectorXd::Ones(H.size());
-    for (int e = 0; e < E.rows(); ++e) {
-      sum(E(e, 0)) += H(E(e, 1));
-      sum(E(e, 1)) += H(E(e, 0));
-      count(E(e, 0)) += 1;
-      count(E(e, 1)) += 1;
-    }
-    H = sum.cwiseQuotient(count);
-  }
-  return H;
 }
 
 }  // namespace
@@ -84,11 +56,11 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
   if (options_.curvature_feature_weight > 0) {
     const auto start = std::chrono::steady_clock::now();
     feature_source_ =
-        FeatureValues(source_, options_.curvature_feature_estimator,
-                      options_.curvature_feature_quantile, options_.curvature_feature_smoothing);
+        CurvatureFeature(source_, options_.curvature_feature_estimator,
+                         options_.curvature_feature_quantile, options_.curvature_feature_smoothing);
     feature_target_ =
-        FeatureValues(target_, options_.curvature_feature_estimator,
-                      options_.curvature_feature_quantile, options_.curvature_feature_smoothing);
+        CurvatureFeature(target_, options_.curvature_feature_estimator,
+                         options_.curvature_feature_quantile, options_.curvature_feature_smoothing);
     onto_target_->SetFeature(feature_target_);
     if (bijective()) onto_source_->SetFeature(feature_source_);
     feature_seconds_ = Seconds(start);

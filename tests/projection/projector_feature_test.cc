@@ -61,6 +61,33 @@ double Objective(const SurfacePoint& x, const Faces& F, const Vertices& A, const
   return d2 + kappa * (value - s(i)) * (value - s(i));
 }
 
+// Two random maps a, b (rows on faces of F, random barycentrics) and the midpoints of their
+// images in A, B and h: p, q (#rows×3) and s (#rows), the points ProjectMidpoints projects.
+struct Midpoints {
+  SurfaceMap a, b;
+  Vertices p, q;
+  Eigen::VectorXd s;
+};
+
+Midpoints RandomMidpoints(const Faces& F, const Vertices& A, const Vertices& B,
+                          const Eigen::VectorXd& h, int rows, std::mt19937& rng) {
+  std::uniform_int_distribution<int> face(0, static_cast<int>(F.rows()) - 1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<SurfacePoint> ra(rows), rb(rows);
+  for (auto* points : {&ra, &rb})
+    for (SurfacePoint& x : *points) {
+      x.face = face(rng);
+      x.bary << u(rng), u(rng), u(rng);
+      x.bary /= x.bary.sum();
+    }
+  Midpoints m{SurfaceMap(ra), SurfaceMap(rb), {}, {}, {}};
+  const Eigen::MatrixXd hm = h;
+  m.p = 0.5 * (m.a.Apply(A, F) + m.b.Apply(A, F));
+  m.q = 0.5 * (m.a.Apply(B, F) + m.b.Apply(B, F));
+  m.s = 0.5 * (m.a.Apply(hm, F) + m.b.Apply(hm, F)).col(0);
+  return m;
+}
+
 struct FeatureWeights {
   double beta, gamma, kappa;
 };
@@ -296,20 +323,10 @@ TEST(ProjectorFeature, MidpointsWithADominantFeatureMatchBruteForce) {
   Projector projector(F, A);
   projector.SetSecondary(B);
   projector.SetFeature(h);
-  std::uniform_int_distribution<int> face(0, static_cast<int>(F.rows()) - 1);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<SurfacePoint> ra(200), rb(200);
-  for (auto* rows : {&ra, &rb})
-    for (SurfacePoint& x : *rows) {
-      x.face = face(rng);
-      x.bary << u(rng), u(rng), u(rng);
-      x.bary /= x.bary.sum();
-    }
-  const SurfaceMap a(ra), b(rb);
-  const Eigen::MatrixXd hm = h;
-  const Vertices p = 0.5 * (a.Apply(A, F) + b.Apply(A, F));
-  const Vertices q = 0.5 * (a.Apply(B, F) + b.Apply(B, F));
-  const Eigen::VectorXd s = 0.5 * (a.Apply(hm, F) + b.Apply(hm, F)).col(0);
+  const Midpoints m = RandomMidpoints(F, A, B, h, 200, rng);
+  const SurfaceMap &a = m.a, &b = m.b;
+  const Vertices &p = m.p, &q = m.q;
+  const Eigen::VectorXd& s = m.s;
   for (const FeatureWeights w : {FeatureWeights{1e3, 2e4, 3e3}, FeatureWeights{1e3, 0.0, 3e2}}) {
     const Vertices* qp = w.gamma > 0 ? &q : nullptr;
     const SurfaceMap got = projector.ProjectMidpoints(a, b, w.beta, w.gamma, 1, w.kappa);
@@ -354,20 +371,10 @@ TEST(ProjectorFeature, MidpointsIncludeTheFeature) {
   Projector projector(F, A);
   projector.SetSecondary(B);
   projector.SetFeature(h);
-  std::uniform_int_distribution<int> face(0, static_cast<int>(F.rows()) - 1);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<SurfacePoint> ra(150), rb(150);
-  for (auto* rows : {&ra, &rb})
-    for (SurfacePoint& x : *rows) {
-      x.face = face(rng);
-      x.bary << u(rng), u(rng), u(rng);
-      x.bary /= x.bary.sum();
-    }
-  const SurfaceMap a(ra), b(rb);
-  const Eigen::MatrixXd hm = h;
-  const Vertices p = 0.5 * (a.Apply(A, F) + b.Apply(A, F));
-  const Vertices q = 0.5 * (a.Apply(B, F) + b.Apply(B, F));
-  const Eigen::VectorXd s = 0.5 * (a.Apply(hm, F) + b.Apply(hm, F)).col(0);
+  const Midpoints m = RandomMidpoints(F, A, B, h, 150, rng);
+  const SurfaceMap &a = m.a, &b = m.b;
+  const Vertices &p = m.p, &q = m.q;
+  const Eigen::VectorXd& s = m.s;
   const double kappa = 5e3;
   const SurfaceMap got = projector.ProjectMidpoints(a, b, 1e3, 2e4, 1, kappa);
   const SurfaceMap oracle = ProjectBruteForce(F, A, &B, p, &q, 1e3, 2e4, &h, {&s, kappa});

@@ -495,6 +495,16 @@ const std::vector<Field>& Fields() {
       BoolField("energy.curvature_feature_fade", LIBMATCH_FIELD(curvature_feature_fade),
                 "that channel's weight is w*beta of the first iteration throughout (fading "
                 "against the mismatch as beta ramps up) instead of w*beta"),
+      NumberField("energy.curvature_alignment_weight", LIBMATCH_FIELD(curvature_alignment_weight),
+                  0, false,
+                  "beyond the paper: weight w_y of the same curvature feature in the deformation "
+                  "steps, + w_y*beta*m_i*(H~(a_i) + g_i.(y_i - a_i) - H_i)^2 per vertex (the "
+                  "linear model of the other mesh's H~ at the anchor a_i, g_i its gradient there; "
+                  "independent of curvature_feature_weight; docs/nonisometric.md; 0 = off)"),
+      NumberField("energy.curvature_alignment_radius", LIBMATCH_FIELD(curvature_alignment_radius),
+                  0, true,
+                  "that term's slide along g_i is clamped to +- this many mean edge lengths of the "
+                  "other mesh (where the linear model holds)"),
       ScheduleField("schedule.beta", LIBMATCH_FIELD(beta), nullptr, "mismatch weight schedule"),
       ScheduleField("schedule.gamma", LIBMATCH_FIELD(gamma), nullptr,
                     "reversibility weight schedule"),

@@ -79,6 +79,7 @@ void AddEnergies(JsonWriter& j, const char* key, const StepEnergies& e) {
   j.Key(key).BeginObject();
   j.Field("membrane", e.membrane).Field("bending", e.bending).Field("mismatch", e.mismatch);
   j.Field("reversibility", e.reversibility).Field("fold", e.fold).Field("landmarks", e.landmarks);
+  j.Field("curvature_alignment", e.curvature_alignment);
   j.Field("total", e.total).Field("admissible_edges", e.admissible_edges);
   j.EndObject();
 }
@@ -557,6 +558,8 @@ MatcherOptions ToMatcherOptions(const MatchConfig& config) {
   options.curvature_feature_quantile = config.curvature_feature_quantile;
   options.curvature_feature_smoothing = config.curvature_feature_smoothing;
   options.curvature_feature_fade = config.curvature_feature_fade;
+  options.curvature_alignment_weight = config.curvature_alignment_weight;
+  options.curvature_alignment_radius = config.curvature_alignment_radius;
   options.final_projection_curvature_scale = config.final_projection_curvature_scale;
   options.reorder_meshes = config.reorder_meshes;
   options.fold_guard = config.fold_guard;
@@ -634,7 +637,8 @@ RunSummary RunMatch(const MatchConfig& config, const RunOptions& options) {
       multiscale ? level_maps.full : BuildInitialMaps(config, source, target);
   const std::optional<GroundTruth> gt = LoadGroundTruth(config.ground_truth, source, target);
   Matcher matcher(source, target, ToMatcherOptions(config));
-  if (options.progress && config.curvature_feature_weight > 0)
+  if (options.progress &&
+      (config.curvature_feature_weight > 0 || config.curvature_alignment_weight > 0))
     std::fprintf(options.progress, "curvature feature: H of both meshes in %.3f s\n",
                  matcher.curvature_feature_seconds());
   if (options.inject_step_failure) {

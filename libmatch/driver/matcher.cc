@@ -19,6 +19,13 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+double MeanEdgeLength(const TriangleMesh& mesh) {
+  const Eigen::MatrixX2i& E = mesh.edges();
+  double sum = 0.0;
+  for (int e = 0; e < E.rows(); ++e) sum += (mesh.V().row(E(e, 0)) - mesh.V().row(E(e, 1))).norm();
+  return E.rows() > 0 ? sum / E.rows() : 0.0;
+}
+
 }  // namespace
 
 Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
@@ -47,13 +54,18 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
   if (!std::isfinite(options_.final_projection_curvature_scale) ||
       options_.final_projection_curvature_scale < 0)
     throw InputError("final projection curvature scale must be finite and >= 0");
+  if (!std::isfinite(options_.curvature_alignment_weight) || options_.curvature_alignment_weight < 0)
+    throw InputError("curvature alignment weight must be finite and >= 0");
+  if (!std::isfinite(options_.curvature_alignment_radius) ||
+      !(options_.curvature_alignment_radius > 0))
+    throw InputError("curvature alignment radius must be finite and > 0");
   onto_target_ = std::make_unique<Projector>(target_.F(), target_.V());
   forward_ = std::make_unique<DeformationSolver>(source_);
   if (bijective()) {
     onto_source_ = std::make_unique<Projector>(source_.F(), source_.V());
     backward_ = std::make_unique<DeformationSolver>(target_);
   }
-  if (options_.curvature_feature_weight > 0) {
+  if (options_.curvature_feature_weight > 0 || options_.curvature_alignment_weight > 0) {
     const auto start = std::chrono::steady_clock::now();
     feature_source_ =
         CurvatureFeature(source_, options_.curvature_feature_estimator,
@@ -61,8 +73,18 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
     feature_target_ =
         CurvatureFeature(target_, options_.curvature_feature_estimator,
                          options_.curvature_feature_quantile, options_.curvature_feature_smoothing);
-    onto_target_->SetFeature(feature_target_);
-    if (bijective()) onto_source_->SetFeature(feature_source_);
+    if (options_.curvature_feature_weight > 0) {
+      onto_target_->SetFeature(feature_target_);
+      if (bijective()) onto_source_->SetFeature(feature_source_);
+    }
+    if (options_.curvature_alignment_weight > 0) {
+      feature_gradients_target_ = FeatureGradients(target_, feature_target_);
+      alignment_radius_target_ = options_.curvature_alignment_radius * MeanEdgeLength(target_);
+      if (bijective()) {
+        feature_gradients_source_ = FeatureGradients(source_, feature_source_);
+        alignment_radius_source_ = options_.curvature_alignment_radius * MeanEdgeLength(source_);
+      }
+    }
     feature_seconds_ = Seconds(start);
   }
   if (options_.projection_guard) {
@@ -139,16 +161,30 @@ void Matcher::SetLandmarkAnchors(const std::vector<std::pair<int, int>>& pairs) 
   }
 }
 
+// The curvature alignment of a deformation step (MatcherOptions::curvature_alignment_weight):
+// weight κ (0: off), the rest mesh's feature H, the other mesh's H̃, its per-face gradients and the
+// clamp radius ρ of the slides.
+struct AlignmentInputs {
+  double weight = 0;
+  const Eigen::VectorXd* own = nullptr;
+  const Eigen::VectorXd* others = nullptr;
+  const Eigen::MatrixX3d* gradients = nullptr;
+  double radius = 0;
+};
+
 // One deformation step of Algorithm 1 on `rest`, the other mesh being `other`: anchors =
 // map·X_other (P X̃ for the Y-step, Q X for the Ỹ-step), the reverse term reverse_map·Y ≈ X_other,
-// the optional fold penalty and fold guard (normals of `other` where map sends each triangle) and
-// landmark anchors (landmarks: (vertex of rest, vertex of other) pairs).
+// the optional fold penalty and fold guard (normals of `other` where map sends each triangle),
+// landmark anchors (landmarks: (vertex of rest, vertex of other) pairs) and curvature alignment:
+// per vertex i, g_i = the gradient of H̃ on the face of a_i, s_i = clamp(−(H̃(a_i) − H_i)/|g_i|,
+// −ρ, ρ).
 static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& other,
                                 const SurfaceMap& map, const SurfaceMap* reverse_map,
                                 const ElasticParams& elastic, double alpha_scale, double beta,
                                 double gamma, double eta,
                                 const std::vector<std::pair<int, int>>& landmarks,
-                                double landmark_weight, bool fold_guard) {
+                                double landmark_weight, bool fold_guard,
+                                const AlignmentInputs& alignment) {
   DeformationStep step;
   step.rest = &rest;
   step.elastic = elastic;
@@ -178,6 +214,22 @@ static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& ot
       step.landmark_positions.row(static_cast<int>(k)) = other.V().row(landmarks[k].second);
     }
   }
+  if (alignment.weight > 0.0) {
+    const int n = rest.num_vertices();
+    step.curvature_alignment_weight = alignment.weight;
+    step.curvature_gradients.resize(n, 3);
+    step.curvature_slides.resize(n);
+    const Eigen::VectorXd pulled = map.Apply(Eigen::MatrixXd(*alignment.others), other.F()).col(0);
+    for (int i = 0; i < n; ++i) {
+      const Eigen::RowVector3d g = alignment.gradients->row(map[i].face);
+      const double norm = g.norm();
+      step.curvature_gradients.row(i) = g;
+      step.curvature_slides(i) =
+          norm > 0.0 ? std::clamp(-(pulled(i) - (*alignment.own)(i)) / norm, -alignment.radius,
+                                  alignment.radius)
+                     : 0.0;
+    }
+  }
   return step;
 }
 
@@ -190,17 +242,23 @@ IterationRecord Matcher::Weights(int iteration) const {
 }
 
 DeformationStep Matcher::ForwardStep(const IterationRecord& w) const {
+  const AlignmentInputs alignment{options_.curvature_alignment_weight * w.beta, &feature_source_,
+                                  &feature_target_, &feature_gradients_target_,
+                                  alignment_radius_target_};
   return MakeStep(source_, target_, state_.P, bijective() ? &state_.Q : nullptr, options_.elastic,
                   alpha_scale_source_, w.beta, w.gamma, w.eta, landmarks_,
-                  options_.landmark_weight * weight_scale_, options_.fold_guard);
+                  options_.landmark_weight * weight_scale_, options_.fold_guard, alignment);
 }
 
 DeformationStep Matcher::BackwardStep(const IterationRecord& w) const {
   std::vector<std::pair<int, int>> reversed;
   for (const auto& [s, t] : landmarks_) reversed.emplace_back(t, s);
+  const AlignmentInputs alignment{options_.curvature_alignment_weight * w.beta, &feature_target_,
+                                  &feature_source_, &feature_gradients_source_,
+                                  alignment_radius_source_};
   return MakeStep(target_, source_, state_.Q, &state_.P, options_.elastic, alpha_scale_target_,
                   w.beta, w.gamma, w.eta, reversed, options_.landmark_weight * weight_scale_,
-                  options_.fold_guard);
+                  options_.fold_guard, alignment);
 }
 
 void Matcher::EvaluateInto(IterationRecord* rec) const {

@@ -113,6 +113,15 @@ struct MatcherOptions {
   // κ = w·β(0) throughout instead of w·β: the channel's relative weight fades as β ramps up
   // (strong while the deformed meshes are far from the other surface, weak for the final map).
   bool curvature_feature_fade = false;
+  // Curvature alignment in the deformation steps (beyond the paper; 0 = off): the Y-step also
+  // minimises κ m_i (H̃(a_i) + g_i·(y_i − a_i) − H_i)² per vertex, κ = w·β, a_i = (PX̃)_i, g_i the
+  // gradient of H̃ on the face of a_i — the linear model of the other mesh's feature H̃ at the
+  // anchor — as a 1-D anchor along g_i whose slide is clamped to ± curvature_alignment_radius ×
+  // the other mesh's mean edge length (curvature_alignment.h; the Ỹ-step alike). The features are
+  // those of the channel above (estimator, quantile, smoothing), which may be off (weight 0). The
+  // deformed meshes, not only the projection, then carry the curvature alignment.
+  double curvature_alignment_weight = 0;
+  double curvature_alignment_radius = 1;  // > 0, in mean edge lengths of the other mesh
   // The channel's weight in ProjectFinal, as a multiple of its weight κ in the P- and Q-steps
   // (≥ 0, finite; 1: the same weights; 0: the plain 6-D projection of the final deformed meshes).
   // The channel pulls rows towards curvature-matching points that the smooth deformed meshes only
@@ -234,8 +243,12 @@ class Matcher {
   std::unique_ptr<DeformationSolver> backward_;  // Ỹ-steps (rest X̃), bijective model
   std::unique_ptr<MapDiagnosticsEvaluator> diagnose_p_, diagnose_q_;  // when diagnostics are on
   std::vector<std::pair<int, int>> landmarks_;  // soft anchors (source vertex, target vertex)
-  // The curvature feature channel's mean curvatures of source_ and target_ (empty when it is off).
+  // The curvature features of source_ and target_ (empty unless the channel or the alignment is
+  // on); with the alignment, their per-face gradients (FeatureGradients) and the clamp radius ρ of
+  // a step whose other mesh is the source (target).
   Eigen::VectorXd feature_source_, feature_target_;
+  Eigen::MatrixX3d feature_gradients_source_, feature_gradients_target_;
+  double alignment_radius_source_ = 0, alignment_radius_target_ = 0;
   double feature_seconds_ = 0;
   double FeatureEnergy(double beta) const;  // IterationRecord::feature at the state
   double FeatureKappa(double beta) const;   // the channel's weight κ at mismatch weight β

@@ -39,7 +39,11 @@ void DeformationStep::Check() const {
     throw InputError("DeformationStep.beta must be finite and >= 0, got " + std::to_string(beta));
   if (!std::isfinite(gamma) || gamma < 0.0)
     throw InputError("DeformationStep.gamma must be finite and >= 0, got " + std::to_string(gamma));
-  if (beta > 0.0) RequireShape(anchors, n, "DeformationStep.anchors");
+  if (!std::isfinite(curvature_alignment_weight) || curvature_alignment_weight < 0.0)
+    throw InputError("DeformationStep.curvature_alignment_weight must be finite and >= 0, got " +
+                     std::to_string(curvature_alignment_weight));
+  if (beta > 0.0 || curvature_alignment_weight > 0.0)
+    RequireShape(anchors, n, "DeformationStep.anchors");
   if (beta > 0.0 && elastic.mismatch_tangential < 1.0) {
     if (anchor_normals.rows() != n)
       throw InputError("DeformationStep.anchor_normals has " +
@@ -80,6 +84,14 @@ void DeformationStep::Check() const {
       if (v < 0 || v >= n)
         throw InputError("DeformationStep.landmark_vertices: vertex " + std::to_string(v) +
                          " is outside [0, " + std::to_string(n) + ")");
+  }
+  if (curvature_alignment_weight > 0.0) {
+    RequireShape(curvature_gradients, n, "DeformationStep.curvature_gradients");
+    if (curvature_slides.size() != n)
+      throw InputError("DeformationStep.curvature_slides has " +
+                       std::to_string(curvature_slides.size()) + " entries, expected " +
+                       std::to_string(n) + " (one per vertex)");
+    RequireFinite(curvature_slides, "DeformationStep.curvature_slides");
   }
 }
 

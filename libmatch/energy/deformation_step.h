@@ -5,7 +5,7 @@
 // (γ = 0: the injective model (4); γ > 0: the Y-part of the bijective model (6)). The Ỹ-step is
 // the same object with the roles of the two meshes swapped. The harmonic model
 // (elastic.model = kHarmonic) puts α E_D (dirichlet.h) in place of W_def; optional terms: the fold
-// penalty (fold_penalty.h) and soft landmark anchors.
+// penalty (fold_penalty.h), soft landmark anchors and curvature alignment (curvature_alignment.h).
 //
 // Solver paths (both minimise exactly the same function, see EvaluateStep):
 //  kLbfgs — reference, as in the paper: a ceres::FirstOrderFunction that evaluates every element
@@ -51,6 +51,17 @@ struct DeformationStep {
   std::vector<int> landmark_vertices;  // #L vertices of rest
   Vertices landmark_positions;         // #L×3 anchors a_k (the landmarks on the other surface)
   double landmark_weight = 0.0;
+  // Curvature alignment (curvature_alignment.h; beyond the paper), on when
+  // curvature_alignment_weight κ > 0: per vertex i whose row g_i of curvature_gradients is
+  // nonzero, κ m_i |g_i|² (ĝ_i·(y_i − a_i) − s_i)² with ĝ_i = g_i/|g_i|, a_i = anchors.row(i) (so
+  // anchors are needed) and s_i = curvature_slides(i); m_i: rest->vertex_mass().
+  double curvature_alignment_weight = 0.0;
+  // #V×3: g_i, the gradient of the other surface's feature H̃ on the face of a_i (a tangent vector
+  // of that face; a zero row: no term for vertex i).
+  Eigen::MatrixX3d curvature_gradients;
+  // #V: s_i, the slide along ĝ_i that would match the features by the linear model of H̃ at a_i,
+  // −(H̃(a_i) − H_i)/|g_i|, clamped by the caller to where that model holds.
+  Eigen::VectorXd curvature_slides;
 
   // Throws InputError naming the first inconsistency (null rest, bad parameters, wrong array
   // sizes, a reverse row whose face is out of range or whose barycentrics are invalid, NaN).
@@ -59,9 +70,10 @@ struct DeformationStep {
 };
 
 struct StepEnergies {  // each term already multiplied by its weight; total = sum
-  // membrane: α W_mem, or α E_D for the harmonic model; fold, landmarks: the optional terms.
+  // membrane: α W_mem, or α E_D for the harmonic model; fold, landmarks, curvature_alignment: the
+  // optional terms.
   double membrane = 0, bending = 0, mismatch = 0, reversibility = 0, fold = 0, landmarks = 0,
-         total = 0;
+         curvature_alignment = 0, total = 0;
   int admissible_edges = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "libmatch/eval/curvature_feature.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -30,6 +31,25 @@ Eigen::VectorXd CurvatureFeature(const TriangleMesh& mesh, CurvatureEstimator es
     H = sum.cwiseQuotient(count);
   }
   return H;
+}
+
+Eigen::MatrixX3d FeatureGradients(const TriangleMesh& mesh, const Eigen::VectorXd& values) {
+  const Vertices& V = mesh.V();
+  const Faces& F = mesh.F();
+  Eigen::MatrixX3d G = Eigen::MatrixX3d::Zero(F.rows(), 3);
+  for (int t = 0; t < F.rows(); ++t) {
+    const double area = mesh.face_areas()(t);
+    if (!(area > 0.0)) continue;
+    const Eigen::Vector3d n = mesh.face_normals().row(t).transpose();
+    const Eigen::Vector3d x0 = V.row(F(t, 0)).transpose(), x1 = V.row(F(t, 1)).transpose(),
+                          x2 = V.row(F(t, 2)).transpose();
+    const double v0 = values(F(t, 0));
+    const Eigen::Vector3d g =
+        ((values(F(t, 1)) - v0) * n.cross(x0 - x2) + (values(F(t, 2)) - v0) * n.cross(x1 - x0)) /
+        (2.0 * area);
+    G.row(t) = g.transpose();
+  }
+  return G;
 }
 
 }  // namespace libmatch

@@ -16,4 +16,10 @@ namespace libmatch {
 Eigen::VectorXd CurvatureFeature(const TriangleMesh& mesh, CurvatureEstimator estimator,
                                  double quantile, int smoothing);
 
+// #F×3: per face t the gradient of the linear interpolant of the per-vertex `values` (#V) on t,
+// Σ_k v_k (n × e_k) / (2A) with e_k the edge opposite corner k (counter-clockwise), n the unit
+// normal and A the area, written Σ_{k=1,2} (v_k − v_0)(n × e_k) / (2A) so that it is exactly zero
+// where the values are equal; a tangent vector of t. Zero on degenerate faces.
+Eigen::MatrixX3d FeatureGradients(const TriangleMesh& mesh, const Eigen::VectorXd& values);
+
 }  // namespace libmatch

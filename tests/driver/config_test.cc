@@ -254,6 +254,30 @@ TEST(Config, CurvatureFeatureIsOffByDefaultAndChecked) {
   EXPECT_NE(error.find("cotangent, robust"), std::string::npos) << error;
 }
 
+TEST(Config, CurvatureAlignmentIsOffByDefaultAndChecked) {
+  const std::string dir = testing::MakeTempDir("config_curvature_alignment");
+  const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n");
+  const MatchConfig c = LoadMatchConfig(path);
+  EXPECT_EQ(c.curvature_alignment_weight, 0.0);
+  EXPECT_EQ(c.curvature_alignment_radius, 1.0);
+  const MatchConfig on = LoadMatchConfig(
+      path, {"energy.curvature_alignment_weight=3e-5", "energy.curvature_alignment_radius=1.5"});
+  EXPECT_DOUBLE_EQ(on.curvature_alignment_weight, 3e-5);
+  EXPECT_DOUBLE_EQ(on.curvature_alignment_radius, 1.5);
+  const MatchConfig back = LoadMatchConfig(Write(dir, "resolved.yaml", ConfigToYaml(on)));
+  EXPECT_DOUBLE_EQ(back.curvature_alignment_weight, 3e-5);
+  EXPECT_DOUBLE_EQ(back.curvature_alignment_radius, 1.5);
+  for (const char* bad :
+       {"energy.curvature_alignment_weight=-1e-5", "energy.curvature_alignment_weight=nan",
+        "energy.curvature_alignment_weight=.inf", "energy.curvature_alignment_weight=strong",
+        "energy.curvature_alignment_radius=0", "energy.curvature_alignment_radius=-1",
+        "energy.curvature_alignment_radius=.nan", "energy.curvature_alignment_radius=wide"}) {
+    const std::string error = ErrorOf([&] { LoadMatchConfig(path, {bad}); });
+    const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
+    EXPECT_EQ(error.rfind(std::string("--set ") + bad + ": " + key, 0), 0u) << error;
+  }
+}
+
 TEST(Config, ResolvedYamlReadsBackIdentically) {
   const std::string dir = testing::MakeTempDir("config_yaml");
   const std::string path = Write(

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 
@@ -247,6 +248,59 @@ TEST(CurvatureFeature, ConfigReachesTheMatcherOptions) {
   EXPECT_THROW(LoadMatchConfig(path, {"iterations.final_projection=true",
                                       "iterations.final_projection_curvature_scale=-1"}),
                InputError);
+}
+
+
+// MatcherOptions::curvature_alignment_weight: the same features matched by the deformation steps
+// (the channel in the projection off) move the deformed source's bump onto the target's, so the
+// plain projection of Y maps bump to bump (apex 0.107 -> 0.014 from it, bumps 0.083 apart);
+// weight 0 is the plain run bit for bit; bad weights and radii are refused. The term follows the
+// local gradient of the target's feature at each anchor, so it pulls only within reach of it: with
+// the bumps at 0.4 and 0.6 (2.9 widths apart, the source apex anchored in the target's flat
+// surroundings) it does not (apex 0.199 -> 0.229), where the projection's channel, a global
+// search, does (PullsTheBumpOntoTheBump).
+TEST(CurvatureFeature, AlignmentInTheDeformationStepsCarriesTheBump) {
+  const TriangleMesh source = BumpSheet(0.45), target = BumpSheet(0.55);
+  const double apart = (source.V().row(Apex(source)) - target.V().row(Apex(target))).norm();
+  const Result plain = RunPair(source, target, 0.0);
+  MatcherOptions o = Options(0.0);
+  o.curvature_alignment_weight = 1e-3;
+  const Result aligned = RunPair(source, target, 0.0, &o);
+  EXPECT_EQ(aligned.last.feature, 0.0);  // the projection's channel stays off
+  EXPECT_GT(aligned.last.forward.curvature_alignment, 0.0);
+  EXPECT_GT(aligned.last.backward.curvature_alignment, 0.0);
+  EXPECT_EQ(plain.last.forward.curvature_alignment, 0.0);
+  std::printf("apart %.4f: plain %.4f, aligned %.4f; curvature error %.4f -> %.4f\n", apart,
+              plain.apex_distance, aligned.apex_distance, plain.curvature_error,
+              aligned.curvature_error);
+  EXPECT_LT(aligned.apex_distance, 0.25 * apart)
+      << "aligned " << aligned.apex_distance << ", plain " << plain.apex_distance;
+  EXPECT_LT(aligned.curvature_error, 0.5 * plain.curvature_error);
+  // The deformed source itself moved: its apex lies near the target's apex.
+  const Eigen::RowVector3d moved = aligned.state.Y.row(Apex(source));
+  EXPECT_LT((moved - target.V().row(Apex(target))).norm(), 0.25 * apart);
+
+  // Weight 0 with another radius: the plain run, bit for bit, and no features computed.
+  MatcherOptions zero = Options(0.0);
+  zero.curvature_alignment_radius = 3.0;
+  const Result same = RunPair(source, target, 0.0, &zero);
+  ASSERT_EQ(same.state.Y, plain.state.Y);
+  ASSERT_EQ(same.state.Ytilde, plain.state.Ytilde);
+  for (int i = 0; i < plain.state.P.size(); ++i) {
+    ASSERT_EQ(same.state.P[i].face, plain.state.P[i].face);
+    ASSERT_EQ(same.state.P[i].bary, plain.state.P[i].bary);
+  }
+  for (double bad : {-1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    MatcherOptions b = Options(0.0);
+    b.curvature_alignment_weight = bad;
+    EXPECT_THROW(Matcher(source, target, b), InputError) << bad;
+  }
+  for (double bad : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    MatcherOptions b = Options(0.0);
+    b.curvature_alignment_weight = 1e-3;
+    b.curvature_alignment_radius = bad;
+    EXPECT_THROW(Matcher(source, target, b), InputError) << bad;
+  }
 }
 
 }  // namespace

@@ -53,7 +53,8 @@ struct Fixture {
     Y = Jitter(rest.V(), 0.15, rng);
   }
   // The optional terms on top: the fold penalty against random normals (so some triangles face
-  // away and the term acts), three landmark anchors and the mismatch's tangential relaxation.
+  // away and the term acts), three landmark anchors, the mismatch's tangential relaxation and the
+  // curvature alignment (random gradients, two of them zero: those vertices have no term).
   void AddOptionalTerms() {
     step.elastic.fold_weight = 2.0;
     step.elastic.fold_margin = 0.1;
@@ -66,6 +67,11 @@ struct Fixture {
     step.elastic.mismatch_tangential = 0.2;
     step.anchor_normals =
         Jitter(Vertices::Zero(rest.num_vertices(), 3), 1.0, rng).rowwise().normalized();
+    step.curvature_alignment_weight = 0.7;
+    step.curvature_gradients = Jitter(Vertices::Zero(rest.num_vertices(), 3), 2.0, rng);
+    step.curvature_gradients.row(1).setZero();
+    step.curvature_gradients.row(8).setZero();
+    step.curvature_slides = Jitter(Vertices::Zero(rest.num_vertices(), 3), 0.1, rng).col(0);
   }
   std::mt19937 rng;
   TriangleMesh rest;
@@ -135,6 +141,7 @@ TEST(DeformationStep, LeastSquaresFormAgreesWithScalarForm) {
     if (f.step.landmark_weight > 0.0) {
       EXPECT_GT(e.fold, 0.0);
       EXPECT_GT(e.landmarks, 0.0);
+      EXPECT_GT(e.curvature_alignment, 0.0);
     }
     if (f.step.elastic.model == DeformationModel::kHarmonic) {
       EXPECT_EQ(e.bending, 0.0);
@@ -343,7 +350,7 @@ TEST(DeformationStep, BothSolverPathsReachTheSameMinimum) {
     EXPECT_DOUBLE_EQ(check.total, a.final.total);
     EXPECT_NEAR(check.total,
                 check.membrane + check.bending + check.mismatch + check.reversibility + check.fold +
-                    check.landmarks,
+                    check.landmarks + check.curvature_alignment,
                 1e-12 * check.total);
     EXPECT_GT(a.iterations, 0);
     EXPECT_GT(b.iterations, a.iterations);

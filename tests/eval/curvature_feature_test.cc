@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "libmatch/mesh/generators.h"
@@ -57,6 +58,27 @@ TEST(CurvatureFeature, OneSmoothingRoundAveragesEachVertexWithItsOneRing) {
   }
   // Smoothing narrows the range of values.
   EXPECT_LT(f.maxCoeff() - f.minCoeff(), H.maxCoeff() - H.minCoeff());
+}
+
+TEST(CurvatureFeature, FeatureGradientsAreThoseOfTheLinearInterpolant) {
+  // A linear function on a tilted, jittered grid: its interpolant is the function, its gradient
+  // the function's gradient projected on each face; zero where the values are constant.
+  std::mt19937 rng(53);
+  const TriangleMesh grid = MakeGrid(4, 3);
+  Vertices V = grid.V();
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  for (int i = 0; i < V.rows(); ++i) V(i, 2) = 0.3 * V(i, 0) + u(rng);
+  const TriangleMesh mesh = grid.WithVertices(V);
+  const Eigen::Vector3d c(1.5, -2.0, 0.5);
+  const Eigen::VectorXd values = V * c;
+  const Eigen::MatrixX3d G = FeatureGradients(mesh, values);
+  for (int t = 0; t < mesh.num_faces(); ++t) {
+    const Eigen::Vector3d n = mesh.face_normals().row(t).transpose();
+    const Eigen::Vector3d expected = c - n.dot(c) * n;
+    EXPECT_LT((G.row(t).transpose() - expected).norm(), 1e-12) << "face " << t;
+  }
+  EXPECT_EQ(FeatureGradients(mesh, Eigen::VectorXd::Constant(V.rows(), 0.37)).cwiseAbs().maxCoeff(),
+            0.0);
 }
 
 }  // namespace

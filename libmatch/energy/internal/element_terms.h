@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "libmatch/energy/bending.h"
+#include "libmatch/energy/curvature_alignment.h"
 #include "libmatch/energy/deformation_step.h"
 #include "libmatch/energy/dirichlet.h"
 #include "libmatch/energy/fold_penalty.h"
@@ -184,6 +185,31 @@ struct LandmarkTerm {
   std::array<int, 1> vertices(int e) const { return {landmark_vertices[e]}; }
   MismatchResidual residual(int e) const {
     return MismatchResidual(positions.row(e).transpose(), weight);
+  }
+};
+
+// κ m_i |g_i|² (ĝ_i·(y_i − a_i) − s_i)² (curvature_alignment.h): one element per vertex with a
+// nonzero feature gradient g_i.
+struct AlignmentRow {
+  int vertex;
+  Eigen::Vector3d anchor;     // a_i
+  Eigen::Vector3d direction;  // ĝ_i
+  double slide;               // s_i
+  double weight;              // κ m_i |g_i|²
+};
+
+struct CurvatureAlignmentTerm {
+  static constexpr int kVertices = 1;
+  static constexpr int kResiduals = 1;
+  static constexpr bool kScalarForm = false;
+  static constexpr double StepEnergies::*kEnergy = &StepEnergies::curvature_alignment;
+
+  std::vector<AlignmentRow> rows;  // empty when off
+  int size() const { return static_cast<int>(rows.size()); }
+  std::array<int, 1> vertices(int e) const { return {rows[e].vertex}; }
+  CurvatureAlignmentResidual residual(int e) const {
+    const AlignmentRow& row = rows[e];
+    return CurvatureAlignmentResidual(row.anchor, row.direction, row.slide, row.weight);
   }
 };
 

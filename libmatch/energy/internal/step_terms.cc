@@ -62,6 +62,18 @@ void StepTerms::SetCoupling(const DeformationStep& step) {
     landmarks.positions = step.landmark_positions;
     landmarks.weight = step.landmark_weight;
   }
+  curvature_alignment.rows.clear();
+  if (step.curvature_alignment_weight > 0.0) {
+    const Eigen::VectorXd& mass = step.rest->vertex_mass();
+    for (int i = 0; i < num_vertices; ++i) {
+      const Eigen::Vector3d g = step.curvature_gradients.row(i).transpose();
+      const double norm = g.norm();
+      if (!(norm > 0.0)) continue;  // H̃ constant on the anchor's face: no direction
+      curvature_alignment.rows.push_back({i, step.anchors.row(i).transpose(), g / norm,
+                                          step.curvature_slides(i),
+                                          step.curvature_alignment_weight * mass(i) * norm * norm});
+    }
+  }
 }
 
 StepEnergies EvaluateTerms(const StepTerms& terms, const double* y) {
@@ -71,7 +83,8 @@ StepEnergies EvaluateTerms(const StepTerms& terms, const double* y) {
         FamilyEnergy(WithMask(family, nullptr), y);  // membrane and dirichlet share a slot
   });
   out.total =
-      out.membrane + out.bending + out.mismatch + out.reversibility + out.fold + out.landmarks;
+      out.membrane + out.bending + out.mismatch + out.reversibility + out.fold + out.landmarks +
+              out.curvature_alignment;
   for (char admissible : AdmissibleHinges(*terms.elements, y)) out.admissible_edges += admissible;
   return out;
 }

@@ -22,8 +22,8 @@ struct StepTerms {
   // The same, building the element table of *step.rest.
   explicit StepTerms(const DeformationStep& step);
 
-  // Replaces β, the anchors, γ, the reverse rows, the fold normals and the landmark anchors by
-  // those of `step` (same rest mesh).
+  // Replaces β, the anchors, γ, the reverse rows, the fold normals, the landmark anchors and the
+  // curvature alignment rows by those of `step` (same rest mesh).
   void SetCoupling(const DeformationStep& step);
 
   // Calls fn(family) for every term family, in the fixed order that defines sums and layouts.
@@ -36,6 +36,7 @@ struct StepTerms {
     fn(reversibility);
     fn(fold);
     fn(landmarks);
+    fn(curvature_alignment);
   }
 
   std::shared_ptr<const ShellElements> elements;
@@ -47,6 +48,7 @@ struct StepTerms {
   ReversibilityTerm reversibility;
   FoldPenaltyTerm fold;    // optional (elastic.fold_weight > 0)
   LandmarkTerm landmarks;  // optional (landmark_weight > 0)
+  CurvatureAlignmentTerm curvature_alignment;  // optional (curvature_alignment_weight > 0)
 };
 
 // Throws InputError unless Y has `rows` rows, all finite (`name` names it in the message).

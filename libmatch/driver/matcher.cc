@@ -54,7 +54,8 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
   if (!std::isfinite(options_.final_projection_curvature_scale) ||
       options_.final_projection_curvature_scale < 0)
     throw InputError("final projection curvature scale must be finite and >= 0");
-  if (!std::isfinite(options_.curvature_alignment_weight) || options_.curvature_alignment_weight < 0)
+  if (!std::isfinite(options_.curvature_alignment_weight) ||
+      options_.curvature_alignment_weight < 0)
     throw InputError("curvature alignment weight must be finite and >= 0");
   if (!std::isfinite(options_.curvature_alignment_radius) ||
       !(options_.curvature_alignment_radius > 0))
@@ -224,10 +225,9 @@ static DeformationStep MakeStep(const TriangleMesh& rest, const TriangleMesh& ot
       const Eigen::RowVector3d g = alignment.gradients->row(map[i].face);
       const double norm = g.norm();
       step.curvature_gradients.row(i) = g;
-      step.curvature_slides(i) =
-          norm > 0.0 ? std::clamp(-(pulled(i) - (*alignment.own)(i)) / norm, -alignment.radius,
-                                  alignment.radius)
-                     : 0.0;
+      step.curvature_slides(i) = norm > 0.0 ? std::clamp(-(pulled(i) - (*alignment.own)(i)) / norm,
+                                                         -alignment.radius, alignment.radius)
+                                            : 0.0;
     }
   }
   return step;

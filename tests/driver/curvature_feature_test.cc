@@ -250,7 +250,6 @@ TEST(CurvatureFeature, ConfigReachesTheMatcherOptions) {
                InputError);
 }
 
-
 // MatcherOptions::curvature_alignment_weight: the same features matched by the deformation steps
 // (the channel in the projection off) move the deformed source's bump onto the target's, so the
 // plain projection of Y maps bump to bump (apex 0.107 -> 0.014 from it, bumps 0.083 apart);

@@ -49,9 +49,9 @@ TEST(CurvatureAlignment, GradientCheck) {
     const Eigen::Vector3d a = RandomPoint(rng), d = RandomPoint(rng).normalized(),
                           y = RandomPoint(rng);
     std::string log;
-    EXPECT_LT(GradientCheckError(CurvatureAlignmentResidual::Create(a, d, 0.2, 3.0), {y.data()},
-                                 &log),
-              1e-5)
+    EXPECT_LT(
+        GradientCheckError(CurvatureAlignmentResidual::Create(a, d, 0.2, 3.0), {y.data()}, &log),
+        1e-5)
         << log;
   }
 }
@@ -88,10 +88,10 @@ TEST(CurvatureAlignment, MovesAVertexAlongTheGradientByTheClampedSlide) {
   EXPECT_NEAR(step.curvature_slides(4), 0.05, 1e-12);
   EXPECT_EQ(step.curvature_slides(7), -rho);
   const StepEnergies at_start = EvaluateStep(step, sheet.V());
-  EXPECT_NEAR(at_start.curvature_alignment,
-              10.0 * c * c *
-                  (sheet.vertex_mass()(4) * 0.05 * 0.05 + sheet.vertex_mass()(7) * rho * rho),
-              1e-12);
+  EXPECT_NEAR(
+      at_start.curvature_alignment,
+      10.0 * c * c * (sheet.vertex_mass()(4) * 0.05 * 0.05 + sheet.vertex_mass()(7) * rho * rho),
+      1e-12);
   EXPECT_EQ(at_start.total, at_start.curvature_alignment);
   for (SolverPath path : {SolverPath::kLevenbergMarquardt, SolverPath::kLbfgs}) {
     StepSolverOptions options;

@@ -82,9 +82,8 @@ StepEnergies EvaluateTerms(const StepTerms& terms, const double* y) {
     out.*family.kEnergy +=
         FamilyEnergy(WithMask(family, nullptr), y);  // membrane and dirichlet share a slot
   });
-  out.total =
-      out.membrane + out.bending + out.mismatch + out.reversibility + out.fold + out.landmarks +
-              out.curvature_alignment;
+  out.total = out.membrane + out.bending + out.mismatch + out.reversibility + out.fold +
+              out.landmarks + out.curvature_alignment;
   for (char admissible : AdmissibleHinges(*terms.elements, y)) out.admissible_edges += admissible;
   return out;
 }

@@ -46,8 +46,8 @@ struct StepTerms {
   BendingTerm bending;      // mask null; solvers apply theirs with WithMask
   MismatchTerm mismatch;
   ReversibilityTerm reversibility;
-  FoldPenaltyTerm fold;    // optional (elastic.fold_weight > 0)
-  LandmarkTerm landmarks;  // optional (landmark_weight > 0)
+  FoldPenaltyTerm fold;                        // optional (elastic.fold_weight > 0)
+  LandmarkTerm landmarks;                      // optional (landmark_weight > 0)
   CurvatureAlignmentTerm curvature_alignment;  // optional (curvature_alignment_weight > 0)
 };
 

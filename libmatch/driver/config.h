@@ -90,7 +90,7 @@ struct MatchConfig {
   // Curvature alignment in the deformation steps (energy.curvature_alignment_weight, 0 = off;
   // MatcherOptions::curvature_alignment_weight) and its clamp radius in mean edge lengths.
   double curvature_alignment_weight = 0.0;
-  double curvature_alignment_radius = 1.0;
+  double curvature_alignment_radius = 2.0;
   Schedule beta = Schedule::Linear(1e3, 2e5, 200);
   Schedule gamma = Schedule::Constant(2e4);  // reversibility weight (bijective model)
   Schedule eta;                              // bending weight; default: constant elastic.eta

@@ -121,7 +121,7 @@ struct MatcherOptions {
   // those of the channel above (estimator, quantile, smoothing), which may be off (weight 0). The
   // deformed meshes, not only the projection, then carry the curvature alignment.
   double curvature_alignment_weight = 0;
-  double curvature_alignment_radius = 1;  // > 0, in mean edge lengths of the other mesh
+  double curvature_alignment_radius = 2;  // > 0, in mean edge lengths of the other mesh
   // The channel's weight in ProjectFinal, as a multiple of its weight κ in the P- and Q-steps
   // (≥ 0, finite; 1: the same weights; 0: the plain 6-D projection of the final deformed meshes).
   // The channel pulls rows towards curvature-matching points that the smooth deformed meshes only

@@ -259,7 +259,7 @@ TEST(Config, CurvatureAlignmentIsOffByDefaultAndChecked) {
   const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n");
   const MatchConfig c = LoadMatchConfig(path);
   EXPECT_EQ(c.curvature_alignment_weight, 0.0);
-  EXPECT_EQ(c.curvature_alignment_radius, 1.0);
+  EXPECT_EQ(c.curvature_alignment_radius, 2.0);
   const MatchConfig on = LoadMatchConfig(
       path, {"energy.curvature_alignment_weight=3e-5", "energy.curvature_alignment_radius=1.5"});
   EXPECT_DOUBLE_EQ(on.curvature_alignment_weight, 3e-5);

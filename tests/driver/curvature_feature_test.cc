@@ -252,11 +252,11 @@ TEST(CurvatureFeature, ConfigReachesTheMatcherOptions) {
 
 // MatcherOptions::curvature_alignment_weight: the same features matched by the deformation steps
 // (the channel in the projection off) move the deformed source's bump onto the target's, so the
-// plain projection of Y maps bump to bump (apex 0.107 -> 0.014 from it, bumps 0.083 apart);
+// plain projection of Y maps bump to bump (apex 0.107 -> 0.012 from it, bumps 0.083 apart);
 // weight 0 is the plain run bit for bit; bad weights and radii are refused. The term follows the
 // local gradient of the target's feature at each anchor, so it pulls only within reach of it: with
 // the bumps at 0.4 and 0.6 (2.9 widths apart, the source apex anchored in the target's flat
-// surroundings) it does not (apex 0.199 -> 0.229), where the projection's channel, a global
+// surroundings) it does not (c 1: apex 0.199 -> 0.229), where the projection's channel, a global
 // search, does (PullsTheBumpOntoTheBump).
 TEST(CurvatureFeature, AlignmentInTheDeformationStepsCarriesTheBump) {
   const TriangleMesh source = BumpSheet(0.45), target = BumpSheet(0.55);

@@ -28,7 +28,14 @@ energy:
   # (SHREC'07 curvature error a little lower, TOSCA geodesic error higher; "Targets from HOT").
   eta: 0.0005
   mu: 1
-  lambda: 1
+  # Area stiffness of the membrane (lambda in W, paper eq. 7; the paper uses lambda = mu = 1): 4
+  # keeps the deformed triangles' areas closer to the source's while the curvature alignment below
+  # slides the mesh along the target. From the same initial maps, with the alignment, lambda 1 -> 4:
+  # spectral SHREC'07 area distortion teddy 0.214 -> 0.149 (initial maps 0.155), glasses 0.245 ->
+  # 0.169, airplane 0.548 -> 0.487, at Σ curvature error teddy 0.703 -> 0.737x, airplane 0.557 ->
+  # 0.620x, glasses 0.740 -> 0.765x the initial maps'; TOSCA geodesic error 0.843 -> 0.868x
+  # (spectral), 0.759 -> 0.768x (HOT) (BENCHMARKS.md, "Non-isometric pairs").
+  lambda: 4
   bending: cosine
   # Fold penalty (beyond the paper): deformed triangles whose normal opposes the target's normal
   # where they map are pushed back; cosine bending has no gradient at a fully folded hinge and the
@@ -48,18 +55,22 @@ energy:
   # 0.948x, airplane 1.005 -> 1.009x; TOSCA mean geodesic error 0.883 -> 0.874x (spectral), 0.861
   # -> 0.857x (HOT) (BENCHMARKS.md, "Non-isometric pairs").
   mismatch_tangential: 0.01
-  # Curvature feature channel (beyond the paper): the P- and Q-steps also match the signed mean
-  # curvature, + w*beta*|P H~ - H|^2 per row (cotangent H at unit area, clamped at the 99th
-  # percentile of |H|, 5 rounds of 1-ring averaging; docs/nonisometric.md). SHREC'07 sum curvature
-  # error per class, without -> with it, from spectral maps: airplane 0.890 -> 0.656x the initial
-  # maps', glasses 0.937 -> 0.832x, plier 0.981 -> 0.972x, teddy 0.990 -> 0.752x (the robust
-  # estimator agrees); from HOT maps: airplane 1.008 -> 0.825x, glasses 0.825 -> 0.719x, plier
-  # 0.938 -> 0.854x, teddy 0.992 -> 0.904x. Geodesic error per class within -6 % .. +7 % (HOT
-  # glasses 0.0693 -> 0.0742), TOSCA 0.870x -> 0.850x (spectral), 0.884x -> 0.881x (HOT); area
-  # distortion rises (spectral teddy 0.144 -> 0.225, above its initial maps' 0.155) (BENCHMARKS.md,
-  # "Non-isometric pairs"). The weight is 1e-5 during the run, read out at a quarter of it
-  # (iterations.final_projection_curvature_scale below).
-  curvature_feature_weight: 1.0e-5
+  # Curvature alignment in the deformation steps (beyond the paper; energy/curvature_alignment.h):
+  # each deformed vertex is pulled along the gradient of the other surface's signed mean curvature
+  # towards where it matches its own, + w*beta*m_i*(H~(y_i) - H_i)^2 linearised on the face of its
+  # anchor, the slide clamped to 2 mean edge lengths (cotangent H at unit area, clamped at the 99th
+  # percentile of |H|, 5 rounds of 1-ring averaging). The deformed meshes carry the alignment, so
+  # the maps are their plain projections; the projection's own curvature channel
+  # (energy.curvature_feature_weight) is off. Against the previous setting (that channel, w 1e-5
+  # read out at 0.25x, lambda 1), from the same initial maps, Σ curvature error per class: from
+  # spectral maps airplane 0.658 -> 0.620x the initial maps', glasses 0.784 -> 0.765x, plier 0.970
+  # -> 0.971x, teddy 0.749 -> 0.737x (area 0.215 -> 0.149, now below the initial maps' 0.155); from
+  # HOT maps airplane 0.841 -> 0.816x, glasses 0.754 -> 0.729x, plier 0.737 -> 0.690x, teddy 161 ->
+  # 162 0.901 -> 0.941x; TOSCA geodesic error 0.834 -> 0.868x (spectral), 0.892 -> 0.768x (HOT);
+  # flips <= the initial maps' in every class and on every TOSCA pair (BENCHMARKS.md,
+  # "Non-isometric pairs"; docs/nonisometric.md, "Curvature alignment in the deformation steps").
+  curvature_alignment_weight: 3.0e-6
+  curvature_alignment_radius: 2
   curvature_feature_smoothing: 5
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}
@@ -87,21 +98,9 @@ iterations:
   # (0.234 against 0.228) (BENCHMARKS.md, "Non-isometric pairs").
   fold_guard: true
   projection_guard: true
-  # The maps are read out of the final deformed meshes (not the last P-/Q-steps) with the curvature
-  # channel at 0.25x its run weight (1e-5 -> 2.5e-6; beyond the paper). A strong channel during the
-  # run pulls the deformed meshes further onto the features; read out at full weight, its rows sit
-  # on curvature-matching points the smooth deformation does not follow (area distortion, flips),
-  # read out without it, the map gives back most of the gain (at w 3e-6 the deformed meshes carry
-  # 1-89 % of it per class, median 30 %). Against w 3e-6 with the last P-/Q-steps, from the same
-  # initial maps (runs of branch plainread): from HOT maps Σ curvature error plier 0.854 -> 0.737x
-  # the initial maps', airplane 0.825 -> 0.841x, glasses 0.719 -> 0.754x (geodesic 0.0742 -> 0.0794,
-  # area 0.294 -> 0.346), teddy 161 -> 162 0.904 -> 0.901x, TOSCA geodesic 0.879x -> 0.890x; from
-  # spectral maps glasses 0.832 -> 0.784x, airplane 0.656 -> 0.658x, plier 0.972 -> 0.970x, teddy
-  # 0.752 -> 0.749x (area 0.225 -> 0.215, still above its initial maps' 0.155; flips 206 -> 104),
-  # TOSCA geodesic 0.850x -> 0.833x. Flips stay <= the initial maps' (the projection guard also
-  # guards the read-out) (docs/nonisometric.md, "Reading the map out of the deformed meshes").
+  # The maps are read out of the final deformed meshes (plain projections, the projection guard
+  # applied), not the last P-/Q-steps.
   final_projection: true
-  final_projection_curvature_scale: 0.25
 solver:
   path: lm
   linear_solver: cg

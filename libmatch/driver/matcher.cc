@@ -19,13 +19,6 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-double MeanEdgeLength(const TriangleMesh& mesh) {
-  const Eigen::MatrixX2i& E = mesh.edges();
-  double sum = 0.0;
-  for (int e = 0; e < E.rows(); ++e) sum += (mesh.V().row(E(e, 0)) - mesh.V().row(E(e, 1))).norm();
-  return E.rows() > 0 ? sum / E.rows() : 0.0;
-}
-
 }  // namespace
 
 Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
@@ -80,10 +73,10 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
     }
     if (options_.curvature_alignment_weight > 0) {
       feature_gradients_target_ = FeatureGradients(target_, feature_target_);
-      alignment_radius_target_ = options_.curvature_alignment_radius * MeanEdgeLength(target_);
+      alignment_radius_target_ = options_.curvature_alignment_radius * target_.mean_edge_length();
       if (bijective()) {
         feature_gradients_source_ = FeatureGradients(source_, feature_source_);
-        alignment_radius_source_ = options_.curvature_alignment_radius * MeanEdgeLength(source_);
+        alignment_radius_source_ = options_.curvature_alignment_radius * source_.mean_edge_length();
       }
     }
     feature_seconds_ = Seconds(start);

@@ -190,10 +190,7 @@ CurvatureTensors RobustCurvatureTensors(const TriangleMesh& mesh,
     if (!V.row(i).allFinite())
       throw InputError("robust curvature: vertex " + std::to_string(i) +
                        " has a non-finite coordinate");
-  double edge_sum = 0.0;
-  for (int e = 0; e < mesh.num_edges(); ++e)
-    edge_sum += (V.row(mesh.edges()(e, 0)) - V.row(mesh.edges()(e, 1))).norm();
-  const double h = mesh.num_edges() > 0 ? edge_sum / mesh.num_edges() : 0.0;
+  const double h = mesh.mean_edge_length();
   if (!(h > 0.0)) throw InputError("robust curvature: the mesh has no edge of positive length");
 
   // Vertex adjacency in compressed rows.

@@ -144,6 +144,13 @@ double TriangleMesh::bounding_box_diagonal() const {
   return (V_.colwise().maxCoeff() - V_.colwise().minCoeff()).norm();
 }
 
+double TriangleMesh::mean_edge_length() const {
+  double sum = 0.0;
+  for (int e = 0; e < edges_.rows(); ++e)
+    sum += (V_.row(edges_(e, 0)) - V_.row(edges_(e, 1))).norm();
+  return edges_.rows() > 0 ? sum / edges_.rows() : 0.0;
+}
+
 Eigen::VectorXd LumpedMass(const Vertices& V, const Faces& F) {
   Eigen::VectorXd mass = Eigen::VectorXd::Zero(V.rows());
   for (int f = 0; f < F.rows(); ++f) {

@@ -57,6 +57,8 @@ class TriangleMesh {
 
   // Axis-aligned bounding-box diagonal length.
   double bounding_box_diagonal() const;
+  // Mean length of the edges (0 without edges).
+  double mean_edge_length() const;
 
  private:
   void ComputeTopology();

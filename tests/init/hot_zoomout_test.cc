@@ -26,13 +26,6 @@ SpectralInitOptions SmallZoomOut() {
   return o;
 }
 
-double MeanEdgeLength(const TriangleMesh& mesh) {
-  double sum = 0.0;
-  for (int e = 0; e < mesh.num_edges(); ++e)
-    sum += (mesh.V().row(mesh.edges()(e, 0)) - mesh.V().row(mesh.edges()(e, 1))).norm();
-  return sum / mesh.num_edges();
-}
-
 double LandmarkMiss(const SurfaceMap& map, const TriangleMesh& target, int s, int t) {
   return (map[s].Evaluate(target.V(), target.F()) - target.V().row(t)).norm();
 }
@@ -54,7 +47,7 @@ TEST(HotZoomOut, RefinesHotIntoValidLandmarkRespectingMaps) {
     maps.backward.Check(pair.source.num_faces());
     ASSERT_EQ(maps.forward.size(), pair.source.num_vertices());
     ASSERT_EQ(maps.backward.size(), pair.target.num_vertices());
-    const double edge = MeanEdgeLength(pair.target);
+    const double edge = pair.target.mean_edge_length();
     for (const auto& [s, t] : pair.landmarks.pairs) {
       const double forward = LandmarkMiss(maps.forward, pair.target, s, t);
       const double backward = LandmarkMiss(maps.backward, pair.source, t, s);
@@ -63,7 +56,7 @@ TEST(HotZoomOut, RefinesHotIntoValidLandmarkRespectingMaps) {
         EXPECT_LT(backward, 1e-12);
       } else {
         EXPECT_LT(forward, 3 * edge) << "landmark " << s;
-        EXPECT_LT(backward, 3 * MeanEdgeLength(pair.source)) << "landmark " << t;
+        EXPECT_LT(backward, 3 * pair.source.mean_edge_length()) << "landmark " << t;
       }
     }
     const double ef = MeanEuclideanError(maps.forward, pair.target, pair.truth_forward);
@@ -90,7 +83,7 @@ TEST(HotZoomOut, AStrongAnchorStaysAtHot) {
       HotZoomOutInitialMaps(pair.source, pair.target, pair.landmarks, {}, SmallZoomOut(), anchored);
   const Vertices a = maps.forward.Apply(pair.target.V(), pair.target.F());
   const Vertices h = hot.forward.Apply(pair.target.V(), pair.target.F());
-  EXPECT_LT((a - h).rowwise().norm().maxCoeff(), 2 * MeanEdgeLength(pair.target));
+  EXPECT_LT((a - h).rowwise().norm().maxCoeff(), 2 * pair.target.mean_edge_length());
 }
 
 TEST(HotZoomOut, IsSelectedByNameAndRefusesBadInput) {

@@ -42,6 +42,16 @@ TEST(TriangleMesh, GridTopologyAndBoundary) {
   EXPECT_NEAR(m.total_area(), 2.0, 1e-14);
 }
 
+TEST(TriangleMesh, MeanEdgeLength) {
+  // One right triangle with legs 3 and 4: edges 3, 4, 5.
+  Vertices V(3, 3);
+  V << 0, 0, 0, 3, 0, 0, 0, 4, 0;
+  Faces F(1, 3);
+  F << 0, 1, 2;
+  EXPECT_NEAR(TriangleMesh(V, F).mean_edge_length(), 4.0, 1e-15);
+  EXPECT_EQ(TriangleMesh().mean_edge_length(), 0.0);
+}
+
 TEST(TriangleMesh, HingesAreConsistentlyOriented) {
   const TriangleMesh m = MakeIcosphere(1);
   for (const Hinge& h : m.hinges()) {

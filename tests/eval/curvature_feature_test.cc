@@ -37,8 +37,11 @@ TEST(CurvatureFeature, ClampsAtTheQuantileOfTheMagnitude) {
   const double limit = magnitude[static_cast<size_t>(std::floor(0.5 * (magnitude.size() - 1)))];
   const Eigen::VectorXd f = CurvatureFeature(mesh, CurvatureEstimator::kCotangent, 0.5, 0);
   EXPECT_DOUBLE_EQ(f.cwiseAbs().maxCoeff(), limit);
-  for (int i = 0; i < H.size(); ++i)
-    if (std::abs(H(i)) <= limit) EXPECT_EQ(f(i), H(i)) << "vertex " << i;
+  for (int i = 0; i < H.size(); ++i) {
+    if (std::abs(H(i)) <= limit) {
+      EXPECT_EQ(f(i), H(i)) << "vertex " << i;
+    }
+  }
 }
 
 TEST(CurvatureFeature, OneSmoothingRoundAveragesEachVertexWithItsOneRing) {

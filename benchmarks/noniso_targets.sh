@@ -5,7 +5,10 @@
 # then `initial_map.method: map_file`). Prints the per-pair rows and the class table as Markdown.
 #   [JOBS=2] [ONLY=regex of pair names] [ELASTIC_SET="energy.eta=0.001 ..."] [HARMONIC_SET="..."] \
 #     [CONFIGS="elastic harmonic" (empty: the initial maps only)] \
-#     benchmarks/noniso_targets.sh BUILD_DIR DATA_DIR OUT_DIR INIT [shrec] [tosca]
+#     benchmarks/noniso_targets.sh BUILD_DIR DATA_DIR OUT_DIR INIT [shrec] [tosca] \
+#       [shrec_reverse] [tosca_heldout]
+# shrec_reverse, tosca_heldout: held-out pairs (the reverse SHREC'07 pairs b -> a; the twelve
+# TOSCA man <-> woman pairs outside test_pairs.txt) for settings tuned on the default sets.
 # INIT: hot (where init-map refuses it, hot_or_spectral, then spectral: teddy 163 is genus 1) |
 # spectral (landmark guidance `select`, as the configs); OUT_DIR/<pair>/init_method says which.
 # Runs whose OUT_DIR/<pair>/<config>/summary.json exists are not repeated. Each match: threads=1.
@@ -29,7 +32,9 @@ source "$(dirname "${BASH_SOURCE[0]}")/noniso_pairs.sh"
 pairs() {
   local set cls a b src tgt svts tvts lines skip
   for set in $SETS; do
-    noniso_pairs "$DATA" "$set" "glasses airplane plier teddy" |
+    local which=all
+    [ "$set" = shrec_reverse ] && set=shrec && which=reverse
+    noniso_pairs "$DATA" "$set" "glasses airplane plier teddy" "$which" |
       while read -r cls a b src tgt svts tvts lines skip; do
         if [ "$set" = shrec ]; then
           echo "$cls-$a-$b $cls $src $tgt $svts $tvts $lines landmarks $skip"

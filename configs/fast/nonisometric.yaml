@@ -72,6 +72,14 @@ energy:
   curvature_alignment_weight: 3.0e-6
   curvature_alignment_radius: 2
   curvature_feature_smoothing: 5
+  # The alignment's feature is H unclamped (the default clamp at the 99th percentile of |H| is for
+  # the projection's global channel). Clamped, the alignment is blind to isolated spikes: on the
+  # held-out SHREC'07 pair glasses 43 -> 41, 11 source vertices stay collapsed onto one valence-3
+  # target vertex of |H| 596 (99th percentile 45) and carry 66 % of the squared curvature error
+  # (0.925x the initial map's, harmonic 0.523x); unclamped 0.456x. Over the forward and the reverse
+  # SHREC'07 pairs, both initializers, the class sums move by -0.246 (that pair's class) to +0.014
+  # (plier), TOSCA (18 pairs) geodesic error within 0.002x (BENCHMARKS.md, "Non-isometric pairs").
+  curvature_feature_quantile: 1
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}
   gamma: {kind: constant, value: 2.0e+4}

@@ -488,8 +488,10 @@ const std::vector<Field>& Fields() {
                 "the mean-curvature estimator of that channel (eval/curvature.h)"),
       FractionField(
           "energy.curvature_feature_quantile", LIBMATCH_FIELD(curvature_feature_quantile),
-          "that channel clamps each mesh's H to +- this quantile of its |H|, in (0, 1] "
-          "(1: unclamped), so that crease and sliver extremes pull no row across the mesh"),
+          "the curvature feature (of that channel and of curvature_alignment_weight) is each "
+          "mesh's H clamped to +- this quantile of its |H|, in (0, 1] (1: unclamped); the "
+          "channel needs the clamp, so that crease and sliver extremes pull no row across the "
+          "mesh; the alignment's slide is local and clamped, so it may see them"),
       IntField("energy.curvature_feature_smoothing", LIBMATCH_FIELD(curvature_feature_smoothing), 0,
                1000, "then rounds of 1-ring averaging of that H (0: none)"),
       BoolField("energy.curvature_feature_fade", LIBMATCH_FIELD(curvature_feature_fade),

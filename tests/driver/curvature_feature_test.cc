@@ -302,5 +302,47 @@ TEST(CurvatureFeature, AlignmentInTheDeformationStepsCarriesTheBump) {
   }
 }
 
+// An isolated spike of the target (one vertex raised a third of an edge above a flat sheet: |H|
+// far above the 99th percentile) holds the row mapped onto it: the plain projection of a deformed
+// source lying on the target keeps it on the tip. With the feature clamped at the 99th percentile
+// (the default) the alignment sees a flat top there (no gradient, no term); unclamped
+// (curvature_feature_quantile 1, as configs/fast/nonisometric.yaml) its clamped slide moves the
+// row off the tip (barycentric weight on it 0.99 -> 0.43, curvature error 0.648 -> 0.206) and the
+// run stays finite (SHREC'07 glasses 43 -> 41, docs/nonisometric.md).
+TEST(CurvatureFeature, UnclampedAlignmentMovesRowsOffAnIsolatedSpike) {
+  const TriangleMesh source = MakeGrid(24, 24);
+  Vertices V = source.V();
+  int tip = 0;
+  for (int i = 0; i < V.rows(); ++i)
+    if ((V.row(i) - Eigen::RowVector3d(0.5, 0.5, 0.0)).norm() <
+        (V.row(tip) - Eigen::RowVector3d(0.5, 0.5, 0.0)).norm())
+      tip = i;
+  V(tip, 2) = 1.0 / (3 * 24);
+  const TriangleMesh target = source.WithVertices(V);
+  auto run = [&](double quantile) {
+    MatcherOptions o = Options(0.0);
+    o.curvature_alignment_weight = 1e-3;
+    o.curvature_feature_quantile = quantile;
+    return RunPair(source, target, 0.0, &o);
+  };
+  const Result clamped = run(0.99), unclamped = run(1.0);
+  // How far the tip's own row ended from the tip vertex (barycentric weight left on it).
+  auto on_tip = [&](const Result& r) {
+    const SurfacePoint& p = r.state.P[tip];
+    double weight = 0.0;
+    for (int k = 0; k < 3; ++k)
+      if (target.F()(p.face, k) == tip) weight = p.bary[k];
+    return weight;
+  };
+  std::printf("weight on the tip: clamped %.3f, unclamped %.3f; curvature error %.4f -> %.4f\n",
+              on_tip(clamped), on_tip(unclamped), clamped.curvature_error,
+              unclamped.curvature_error);
+  EXPECT_GT(on_tip(clamped), 0.9);
+  EXPECT_LT(on_tip(unclamped), 0.6);
+  EXPECT_LT(unclamped.curvature_error, 0.8 * clamped.curvature_error);
+  EXPECT_TRUE(unclamped.state.Y.allFinite());
+  EXPECT_TRUE(unclamped.state.Ytilde.allFinite());
+}
+
 }  // namespace
 }  // namespace libmatch

@@ -24,7 +24,7 @@ shrec07_class() {  # CLASS -> "m1 m2 m3 landmarks"
 #   woman_j -> man_i not in test_pairs.txt), a held-out set for settings tuned on the six.
 noniso_pairs() {
   local data=$1 set=$2 classes=${3:-$SHREC07_CLASSES} which=${4:-all}
-  local d cls models m1 m2 m3 n lines p a b
+  local d cls models m1 m2 m3 n lines p q a b pair
   case $set in
   shrec)
     d=$data/shrec07
@@ -49,8 +49,8 @@ noniso_pairs() {
     d=$data/tosca_noniso
     for p in 1 2 3; do
       for q in 1 2 3; do
-        for a in "8_man_0$p 8_woman_0$q" "8_woman_0$q 8_man_0$p"; do
-          read -r a b <<< "$a"
+        for pair in "8_man_0$p 8_woman_0$q" "8_woman_0$q 8_man_0$p"; do
+          read -r a b <<< "$pair"
           grep -qx "$a $b" "$d/test_pairs.txt" && continue
           echo "tosca $a $b $d/off/$a.off $d/off/$b.off $d/corres/$a.vts $d/corres/$b.vts 0,128,256,384,512,640,768 0"
         done

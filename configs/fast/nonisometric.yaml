@@ -34,8 +34,10 @@ energy:
   # spectral SHREC'07 area distortion teddy 0.214 -> 0.149 (initial maps 0.155), glasses 0.245 ->
   # 0.169, airplane 0.548 -> 0.487, at Σ curvature error teddy 0.703 -> 0.737x, airplane 0.557 ->
   # 0.620x, glasses 0.740 -> 0.765x the initial maps'; TOSCA geodesic error 0.843 -> 0.868x
-  # (spectral), 0.759 -> 0.768x (HOT) (BENCHMARKS.md, "Non-isometric pairs").
-  lambda: 4
+  # (spectral), 0.759 -> 0.768x (HOT) (BENCHMARKS.md, "Non-isometric pairs"). 5 with the sharper
+  # feature below (3 smoothing rounds, not 5): it takes back the area the sharper feature adds
+  # (spectral teddy 0.170 at lambda 4 with 2 rounds, 0.149 here).
+  lambda: 5
   bending: cosine
   # Fold penalty (beyond the paper): deformed triangles whose normal opposes the target's normal
   # where they map are pushed back; cosine bending has no gradient at a fully folded hinge and the
@@ -59,8 +61,8 @@ energy:
   # each deformed vertex is pulled along the gradient of the other surface's signed mean curvature
   # towards where it matches its own, + w*beta*m_i*(H~(y_i) - H_i)^2 linearised on the face of its
   # anchor, the slide clamped to 2 mean edge lengths (cotangent H at unit area, clamped at the 99th
-  # percentile of |H|, 5 rounds of 1-ring averaging). The deformed meshes carry the alignment, so
-  # the maps are their plain projections; the projection's own curvature channel
+  # percentile of |H|, 3 rounds of 1-ring averaging; see below). The deformed meshes carry the
+  # alignment, so the maps are their plain projections; the projection's own curvature channel
   # (energy.curvature_feature_weight) is off. Against the previous setting (that channel, w 1e-5
   # read out at 0.25x, lambda 1), from the same initial maps, Σ curvature error per class: from
   # spectral maps airplane 0.658 -> 0.620x the initial maps', glasses 0.784 -> 0.765x, plier 0.970
@@ -69,9 +71,22 @@ energy:
   # 162 0.901 -> 0.941x; TOSCA geodesic error 0.834 -> 0.868x (spectral), 0.892 -> 0.768x (HOT);
   # flips <= the initial maps' in every class and on every TOSCA pair (BENCHMARKS.md,
   # "Non-isometric pairs"; docs/nonisometric.md, "Curvature alignment in the deformation steps").
+  # 3 rounds of smoothing with lambda 5, against 5 rounds with lambda 4, from the same initial maps
+  # (branch latesteps), Σ curvature error per class: from spectral maps airplane 0.620 -> 0.600x,
+  # glasses 0.765 -> 0.735x, plier 0.971 -> 0.958x, teddy 0.737 -> 0.711x (area 0.149 -> 0.149),
+  # TOSCA geodesic error 0.868 -> 0.862x (man_02 -> woman_02 0.0322 -> 0.0316, harmonic 0.0324);
+  # from HOT maps airplane 0.816 -> 0.808x, glasses 0.729 -> 0.693x, plier 0.690 -> 0.663x, teddy
+  # 161 -> 162 0.941 -> 0.927x, TOSCA 0.768 -> 0.765x. Area distortion and flips are a little higher
+  # (spectral glasses 0.169 -> 0.177, 315 -> 404 flips; HOT airplane 1.226 -> 1.269), still <= the
+  # initial maps'; run time 0.97x / 1.17x. Fewer rounds lower curvature error further and raise area
+  # more. 2 rounds at lambda 4 leave spectral teddy's area above its initial maps' (0.170), and 2
+  # rounds at lambda 6 put TOSCA man_02 -> woman_02 above the harmonic's (0.0325). The raw H (0
+  # rounds) brings spectral plier to 0.827x (w 1.5e-6) but raises TOSCA geodesic error on every pair
+  # (0.917x). Exact late LM steps (solver.final_stage: Cholesky, 5 or 10 iterations from iteration
+  # 30) move no class figure by more than 0.01 at 2.7-4.4x the time.
   curvature_alignment_weight: 3.0e-6
   curvature_alignment_radius: 2
-  curvature_feature_smoothing: 5
+  curvature_feature_smoothing: 3
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}
   gamma: {kind: constant, value: 2.0e+4}

@@ -34,8 +34,10 @@ energy:
   # spectral SHREC'07 area distortion teddy 0.214 -> 0.149 (initial maps 0.155), glasses 0.245 ->
   # 0.169, airplane 0.548 -> 0.487, at Σ curvature error teddy 0.703 -> 0.737x, airplane 0.557 ->
   # 0.620x, glasses 0.740 -> 0.765x the initial maps'; TOSCA geodesic error 0.843 -> 0.868x
-  # (spectral), 0.759 -> 0.768x (HOT) (BENCHMARKS.md, "Non-isometric pairs").
-  lambda: 4
+  # (spectral), 0.759 -> 0.768x (HOT) (BENCHMARKS.md, "Non-isometric pairs"). 5 with the sharper
+  # feature below (3 smoothing rounds, not 5): it takes back the area the sharper feature adds
+  # (spectral teddy 0.170 at lambda 4 with 2 rounds, 0.150 here).
+  lambda: 5
   bending: cosine
   # Fold penalty (beyond the paper): deformed triangles whose normal opposes the target's normal
   # where they map are pushed back; cosine bending has no gradient at a fully folded hinge and the
@@ -58,28 +60,38 @@ energy:
   # Curvature alignment in the deformation steps (beyond the paper; energy/curvature_alignment.h):
   # each deformed vertex is pulled along the gradient of the other surface's signed mean curvature
   # towards where it matches its own, + w*beta*m_i*(H~(y_i) - H_i)^2 linearised on the face of its
-  # anchor, the slide clamped to 2 mean edge lengths (cotangent H at unit area, clamped at the 99th
-  # percentile of |H|, 5 rounds of 1-ring averaging). The deformed meshes carry the alignment, so
-  # the maps are their plain projections; the projection's own curvature channel
-  # (energy.curvature_feature_weight) is off. Against the previous setting (that channel, w 1e-5
-  # read out at 0.25x, lambda 1), from the same initial maps, Σ curvature error per class: from
-  # spectral maps airplane 0.658 -> 0.620x the initial maps', glasses 0.784 -> 0.765x, plier 0.970
-  # -> 0.971x, teddy 0.749 -> 0.737x (area 0.215 -> 0.149, now below the initial maps' 0.155); from
-  # HOT maps airplane 0.841 -> 0.816x, glasses 0.754 -> 0.729x, plier 0.737 -> 0.690x, teddy 161 ->
-  # 162 0.901 -> 0.941x; TOSCA geodesic error 0.834 -> 0.868x (spectral), 0.892 -> 0.768x (HOT);
-  # flips <= the initial maps' in every class and on every TOSCA pair (BENCHMARKS.md,
-  # "Non-isometric pairs"; docs/nonisometric.md, "Curvature alignment in the deformation steps").
+  # anchor, the slide clamped to 2 mean edge lengths (cotangent H at unit area; its clamp and
+  # smoothing: below). The deformed meshes carry the alignment, so the maps are their plain
+  # projections; the projection's own curvature channel (energy.curvature_feature_weight) is off.
+  # Against the previous setting (that channel, w 1e-5 read out at 0.25x, lambda 1), from the same
+  # initial maps, Σ curvature error per class: from spectral maps airplane 0.658 -> 0.620x the
+  # initial maps', glasses 0.784 -> 0.765x, plier 0.970 -> 0.971x, teddy 0.749 -> 0.737x (area 0.215
+  # -> 0.149, now below the initial maps' 0.155); from HOT maps airplane 0.841 -> 0.816x, glasses
+  # 0.754 -> 0.729x, plier 0.737 -> 0.690x, teddy 161 -> 162 0.901 -> 0.941x; TOSCA geodesic error
+  # 0.834 -> 0.868x (spectral), 0.892 -> 0.768x (HOT); flips <= the initial maps' in every class and
+  # on every TOSCA pair (BENCHMARKS.md, "Non-isometric pairs"; docs/nonisometric.md, "Curvature
+  # alignment in the deformation steps").
   curvature_alignment_weight: 3.0e-6
   curvature_alignment_radius: 2
-  curvature_feature_smoothing: 5
-  # The alignment's feature is H unclamped (the default clamp at the 99th percentile of |H| is for
-  # the projection's global channel). Clamped, the alignment is blind to isolated spikes: on the
-  # held-out SHREC'07 pair glasses 43 -> 41, 11 source vertices stay collapsed onto one valence-3
-  # target vertex of |H| 596 (99th percentile 45) and carry 66 % of the squared curvature error
-  # (0.925x the initial map's, harmonic 0.523x); unclamped 0.456x. Over the forward and the reverse
-  # SHREC'07 pairs, both initializers, the class sums move by -0.246 (that pair's class) to +0.014
-  # (plier), TOSCA (18 pairs) geodesic error within 0.002x (BENCHMARKS.md, "Non-isometric pairs").
+  # The alignment's feature: H unclamped (the default clamp at the 99th percentile of |H| is for the
+  # projection's global channel; clamped, the alignment is blind to isolated spikes: on the held-out
+  # SHREC'07 pair glasses 43 -> 41 from spectral maps 11 source vertices stayed on one valence-3
+  # target vertex of |H| 596 and carried 66 % of the squared curvature error, 0.925x the initial
+  # map's, harmonic 0.523x; unclamped 0.456x), averaged over 3 rounds of 1-ring (not 5: a sharper
+  # feature aligns more, at more area distortion, which lambda 5 takes back). Against 5 rounds,
+  # clamped, lambda 4, from the same initial maps, Σ curvature error per class: from spectral maps
+  # airplane 0.620 -> 0.594x, glasses 0.765 -> 0.727x, plier 0.971 -> 0.958x, teddy 0.737 -> 0.703x
+  # (area 0.149 -> 0.150, initial 0.155), TOSCA geodesic 0.868 -> 0.863x (man_02 -> woman_02 0.0322
+  # -> 0.0318, harmonic 0.0324); from HOT maps airplane 0.816 -> 0.811x, glasses 0.729 -> 0.776x,
+  # plier 0.690 -> 0.664x, teddy 161 -> 162 0.941 -> 0.923x, TOSCA 0.768 -> 0.769x; on the reverse
+  # SHREC'07 pairs (not tuned on) lower in every class, spectral glasses 0.894 -> 0.637x, HOT
+  # airplane 0.858 -> 0.840x. Fewer rounds trade plier's gain against TOSCA: the raw H (0 rounds)
+  # brings spectral plier to 0.827x but raises TOSCA geodesic error on every pair (0.917x). Exact
+  # late LM steps (solver.final_stage) move no class figure by more than 0.01 at 2.7-4.4x the time
+  # (BENCHMARKS.md, "Non-isometric pairs"; docs/nonisometric.md, "Held-out pairs", "Converged late
+  # steps and the feature's smoothing").
   curvature_feature_quantile: 1
+  curvature_feature_smoothing: 3
 schedule:
   beta: {kind: linear, start: 1.0e+3, end: 2.0e+5, iterations: 30}
   gamma: {kind: constant, value: 2.0e+4}

@@ -312,11 +312,7 @@ TEST(CurvatureFeature, AlignmentInTheDeformationStepsCarriesTheBump) {
 TEST(CurvatureFeature, UnclampedAlignmentMovesRowsOffAnIsolatedSpike) {
   const TriangleMesh source = MakeGrid(24, 24);
   Vertices V = source.V();
-  int tip = 0;
-  for (int i = 0; i < V.rows(); ++i)
-    if ((V.row(i) - Eigen::RowVector3d(0.5, 0.5, 0.0)).norm() <
-        (V.row(tip) - Eigen::RowVector3d(0.5, 0.5, 0.0)).norm())
-      tip = i;
+  const int tip = testing::NearestVertex(V, Eigen::RowVector3d(0.5, 0.5, 0.0));
   V(tip, 2) = 1.0 / (3 * 24);
   const TriangleMesh target = source.WithVertices(V);
   auto run = [&](double quantile) {

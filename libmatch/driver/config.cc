@@ -494,6 +494,13 @@ const std::vector<Field>& Fields() {
           "mesh; the alignment's slide is local and clamped, so it may see them"),
       IntField("energy.curvature_feature_smoothing", LIBMATCH_FIELD(curvature_feature_smoothing), 0,
                1000, "then rounds of 1-ring averaging of that H (0: none)"),
+      IntField("energy.curvature_feature_late_from", LIBMATCH_FIELD(curvature_feature_late_from),
+               -1, kIntMax,
+               "outer iteration (0-based) from which the feature uses "
+               "curvature_feature_late_smoothing rounds instead (coarse to fine; -1: never)"),
+      IntField("energy.curvature_feature_late_smoothing",
+               LIBMATCH_FIELD(curvature_feature_late_smoothing), 0, 1000,
+               "the feature's 1-ring averaging rounds from curvature_feature_late_from on"),
       BoolField("energy.curvature_feature_fade", LIBMATCH_FIELD(curvature_feature_fade),
                 "that channel's weight is w*beta of the first iteration throughout (fading "
                 "against the mismatch as beta ramps up) instead of w*beta"),

@@ -86,6 +86,8 @@ struct MatchConfig {
   CurvatureEstimator curvature_feature_estimator = CurvatureEstimator::kCotangent;
   double curvature_feature_quantile = 0.99;
   int curvature_feature_smoothing = 0;
+  int curvature_feature_late_from = -1;  // MatcherOptions::curvature_feature_late_from
+  int curvature_feature_late_smoothing = 0;
   bool curvature_feature_fade = false;
   // Curvature alignment in the deformation steps (energy.curvature_alignment_weight, 0 = off;
   // MatcherOptions::curvature_alignment_weight) and its clamp radius in mean edge lengths.

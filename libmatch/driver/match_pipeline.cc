@@ -557,6 +557,8 @@ MatcherOptions ToMatcherOptions(const MatchConfig& config) {
   options.curvature_feature_estimator = config.curvature_feature_estimator;
   options.curvature_feature_quantile = config.curvature_feature_quantile;
   options.curvature_feature_smoothing = config.curvature_feature_smoothing;
+  options.curvature_feature_late_from = config.curvature_feature_late_from;
+  options.curvature_feature_late_smoothing = config.curvature_feature_late_smoothing;
   options.curvature_feature_fade = config.curvature_feature_fade;
   options.curvature_alignment_weight = config.curvature_alignment_weight;
   options.curvature_alignment_radius = config.curvature_alignment_radius;

@@ -59,28 +59,14 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
     onto_source_ = std::make_unique<Projector>(source_.F(), source_.V());
     backward_ = std::make_unique<DeformationSolver>(target_);
   }
-  if (options_.curvature_feature_weight > 0 || options_.curvature_alignment_weight > 0) {
-    const auto start = std::chrono::steady_clock::now();
-    feature_source_ =
-        CurvatureFeature(source_, options_.curvature_feature_estimator,
-                         options_.curvature_feature_quantile, options_.curvature_feature_smoothing);
-    feature_target_ =
-        CurvatureFeature(target_, options_.curvature_feature_estimator,
-                         options_.curvature_feature_quantile, options_.curvature_feature_smoothing);
-    if (options_.curvature_feature_weight > 0) {
-      onto_target_->SetFeature(feature_target_);
-      if (bijective()) onto_source_->SetFeature(feature_source_);
-    }
-    if (options_.curvature_alignment_weight > 0) {
-      feature_gradients_target_ = FeatureGradients(target_, feature_target_);
-      alignment_radius_target_ = options_.curvature_alignment_radius * target_.mean_edge_length();
-      if (bijective()) {
-        feature_gradients_source_ = FeatureGradients(source_, feature_source_);
-        alignment_radius_source_ = options_.curvature_alignment_radius * source_.mean_edge_length();
-      }
-    }
-    feature_seconds_ = Seconds(start);
+  if (options_.curvature_feature_late_from >= 0 && options_.curvature_feature_late_smoothing < 0)
+    throw InputError("curvature feature late smoothing must be >= 0 rounds");
+  if (options_.curvature_alignment_weight > 0) {
+    alignment_radius_target_ = options_.curvature_alignment_radius * target_.mean_edge_length();
+    if (bijective())
+      alignment_radius_source_ = options_.curvature_alignment_radius * source_.mean_edge_length();
   }
+  UpdateFeatures(0);
   if (options_.projection_guard) {
     guard_p_ = std::make_unique<ProjectionGuard>(source_, target_);
     if (bijective()) guard_q_ = std::make_unique<ProjectionGuard>(target_, source_);
@@ -94,6 +80,33 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
 }
 
 Matcher::~Matcher() = default;
+
+int Matcher::FeatureSmoothing(int iteration) const {
+  const int from = options_.curvature_feature_late_from;
+  return from >= 0 && iteration >= from ? options_.curvature_feature_late_smoothing
+                                        : options_.curvature_feature_smoothing;
+}
+
+void Matcher::UpdateFeatures(int iteration) {
+  if (!(options_.curvature_feature_weight > 0 || options_.curvature_alignment_weight > 0)) return;
+  const int smoothing = FeatureSmoothing(iteration);
+  if (smoothing == feature_smoothing_) return;
+  const auto start = std::chrono::steady_clock::now();
+  feature_smoothing_ = smoothing;
+  feature_source_ = CurvatureFeature(source_, options_.curvature_feature_estimator,
+                                     options_.curvature_feature_quantile, smoothing);
+  feature_target_ = CurvatureFeature(target_, options_.curvature_feature_estimator,
+                                     options_.curvature_feature_quantile, smoothing);
+  if (options_.curvature_feature_weight > 0) {
+    onto_target_->SetFeature(feature_target_);
+    if (bijective()) onto_source_->SetFeature(feature_source_);
+  }
+  if (options_.curvature_alignment_weight > 0) {
+    feature_gradients_target_ = FeatureGradients(target_, feature_target_);
+    if (bijective()) feature_gradients_source_ = FeatureGradients(source_, feature_source_);
+  }
+  feature_seconds_ += Seconds(start);
+}
 
 void Matcher::Initialize(const SurfaceMap& P, const SurfaceMap& Q) {
   P.Check(target_.num_faces());
@@ -131,6 +144,7 @@ void Matcher::Restore(const MatchState& state) {
   // After Initialize (a resumed run) the initial maps' allowances stay; otherwise (a multiscale
   // level after the first) the map the level starts from gives them.
   if (!allowances_set_) SetFlipAllowances();
+  UpdateFeatures(state_.iteration);
   Publish();
 }
 
@@ -388,6 +402,7 @@ IterationRecord Matcher::Iterate() {
   IterationRecord rec = Weights(k);
   rec.iteration = k + 1;
   bool all_steps_ok = true;
+  UpdateFeatures(k);  // the late feature (curvature_feature_late_from) from its iteration on
 
   // P-step: exact projection of (√β y_i, √γ x_i) onto the target embedded with (√β X̃, √γ Ỹ).
   auto t = std::chrono::steady_clock::now();
@@ -425,7 +440,8 @@ IterationRecord Matcher::Iterate() {
   const bool schedules_final =
       options_.beta.Finished(k) && (!bijective() || options_.gamma.Finished(k)) &&
       options_.eta.Finished(k) &&
-      (options_.solver_final_stage.from < 0 || k >= options_.solver_final_stage.from);
+      (options_.solver_final_stage.from < 0 || k >= options_.solver_final_stage.from) &&
+      k >= options_.curvature_feature_late_from;
   if (k > 0 && schedules_final && !rec.rejected) {
     const double decrease =
         (state_.last_energy - rec.total) / std::max(std::abs(state_.last_energy), 1e-300);

@@ -110,6 +110,11 @@ struct MatcherOptions {
   // Then this many rounds of 1-ring averaging (H_i ← mean of H_i and its neighbours; 0: none):
   // per-vertex H is noisy, and a noisy feature pins rows to the noise.
   int curvature_feature_smoothing = 0;
+  // From outer iteration curvature_feature_late_from on (0-based; -1: never) the features use
+  // curvature_feature_late_smoothing rounds instead (≥ 0): a coarse-to-fine feature, smooth while
+  // the map travels, sharper once it has settled near the features it should align.
+  int curvature_feature_late_from = -1;
+  int curvature_feature_late_smoothing = 0;
   // κ = w·β(0) throughout instead of w·β: the channel's relative weight fades as β ramps up
   // (strong while the deformed meshes are far from the other surface, weak for the final map).
   bool curvature_feature_fade = false;
@@ -250,6 +255,11 @@ class Matcher {
   Eigen::MatrixX3d feature_gradients_source_, feature_gradients_target_;
   double alignment_radius_source_ = 0, alignment_radius_target_ = 0;
   double feature_seconds_ = 0;
+  int feature_smoothing_ = -1;  // the rounds of the features in use (-1: not yet computed)
+  int FeatureSmoothing(int iteration) const;  // the rounds of 0-based `iteration`
+  // Recomputes the features (and gradients, the projectors' channel) when `iteration` needs
+  // other rounds than those in use.
+  void UpdateFeatures(int iteration);
   double FeatureEnergy(double beta) const;  // IterationRecord::feature at the state
   double FeatureKappa(double beta) const;   // the channel's weight κ at mismatch weight β
   MatchState state_;                        // numbered as source_, target_

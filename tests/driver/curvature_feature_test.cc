@@ -225,12 +225,17 @@ TEST(CurvatureFeature, ConfigReachesTheMatcherOptions) {
   const MatcherOptions on = ToMatcherOptions(LoadMatchConfig(
       path, {"energy.curvature_feature_weight=3e-6", "energy.curvature_feature_estimator=robust",
              "energy.curvature_feature_quantile=0.9", "energy.curvature_feature_smoothing=5",
-             "energy.curvature_feature_fade=true"}));
+             "energy.curvature_feature_fade=true", "energy.curvature_feature_late_from=40",
+             "energy.curvature_feature_late_smoothing=1"}));
   EXPECT_DOUBLE_EQ(on.curvature_feature_weight, 3e-6);
   EXPECT_EQ(on.curvature_feature_estimator, CurvatureEstimator::kRobust);
   EXPECT_DOUBLE_EQ(on.curvature_feature_quantile, 0.9);
   EXPECT_EQ(on.curvature_feature_smoothing, 5);
   EXPECT_TRUE(on.curvature_feature_fade);
+  EXPECT_EQ(off.curvature_feature_late_from, -1);
+  EXPECT_EQ(on.curvature_feature_late_from, 40);
+  EXPECT_EQ(on.curvature_feature_late_smoothing, 1);
+  EXPECT_THROW(LoadMatchConfig(path, {"energy.curvature_feature_late_smoothing=-1"}), InputError);
   EXPECT_EQ(on.final_projection_curvature_scale, 1.0);
   const MatcherOptions read_out = ToMatcherOptions(LoadMatchConfig(
       path, {"iterations.final_projection=true", "iterations.final_projection_curvature_scale=0"}));
@@ -338,6 +343,65 @@ TEST(CurvatureFeature, UnclampedAlignmentMovesRowsOffAnIsolatedSpike) {
   EXPECT_LT(unclamped.curvature_error, 0.8 * clamped.curvature_error);
   EXPECT_TRUE(unclamped.state.Y.allFinite());
   EXPECT_TRUE(unclamped.state.Ytilde.allFinite());
+}
+
+// MatcherOptions::curvature_feature_late_from: the features switch to the late rounds at that
+// outer iteration. Until then the run is the one with the early rounds throughout, bit for bit;
+// from then on it differs; switching at iteration 0 is the run with the late rounds throughout;
+// a run restored from a checkpoint past the switch continues with the late features.
+TEST(CurvatureFeature, LateFeatureSwitchesItsSmoothingAtItsIteration) {
+  const TriangleMesh source = BumpSheet(0.45), target = BumpSheet(0.55);
+  Eigen::VectorXi identity(source.num_vertices());
+  for (int i = 0; i < identity.size(); ++i) identity(i) = i;
+  const SurfaceMap P0 = SurfaceMap::FromVertexMap(identity, target.F());
+  const SurfaceMap Q0 = SurfaceMap::FromVertexMap(identity, source.F());
+  auto options = [](int smoothing, int late_from, int late_smoothing) {
+    MatcherOptions o = Options(0.0);
+    o.curvature_alignment_weight = 1e-3;
+    o.curvature_feature_smoothing = smoothing;
+    o.curvature_feature_late_from = late_from;
+    o.curvature_feature_late_smoothing = late_smoothing;
+    return o;
+  };
+  // The totals per iteration and the final state; `stop_at` ≥ 0: also the state after that many.
+  struct Run {
+    std::vector<double> totals;
+    MatchState state, checkpoint;
+  };
+  auto run = [&](const MatcherOptions& o, int stop_at = -1) {
+    Matcher matcher(source, target, o);
+    matcher.Initialize(P0, Q0);
+    Run r;
+    while (!matcher.Done()) {
+      r.totals.push_back(matcher.Iterate().total);
+      if (static_cast<int>(r.totals.size()) == stop_at) r.checkpoint = matcher.state();
+    }
+    r.state = matcher.state();
+    return r;
+  };
+  const Run early = run(options(0, -1, 0)), late = run(options(3, -1, 0));
+  const Run switched = run(options(0, 6, 3), 8), at_start = run(options(0, 0, 3));
+  ASSERT_EQ(early.totals.size(), 12u);
+  ASSERT_EQ(switched.totals.size(), 12u);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(switched.totals[k], early.totals[k]) << k;
+  EXPECT_NE(switched.totals[6], early.totals[6]);
+  EXPECT_NE(switched.state.Y, early.state.Y);
+  EXPECT_NE(late.state.Y, early.state.Y);
+  EXPECT_EQ(at_start.totals, late.totals);
+  EXPECT_EQ(at_start.state.Y, late.state.Y);
+
+  // Restored after iteration 8 (past the switch), a fresh matcher ends where `switched` did.
+  Matcher resumed(source, target, options(0, 6, 3));
+  resumed.Initialize(P0, Q0);
+  resumed.Restore(switched.checkpoint);
+  std::vector<double> rest;
+  while (!resumed.Done()) rest.push_back(resumed.Iterate().total);
+  ASSERT_EQ(rest.size(), 4u);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(rest[k], switched.totals[8 + k]) << k;
+  EXPECT_EQ(resumed.state().Y, switched.state.Y);
+
+  MatcherOptions bad = options(0, 6, -1);
+  EXPECT_THROW(Matcher(source, target, bad), InputError);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 # the harmonic configs/fast/nonisometric_harmonic.yaml from the SAME initial maps (init-map once,
 # then `initial_map.method: map_file`). Prints the per-pair rows and the class table as Markdown.
 #   [JOBS=2] [ONLY=regex of pair names] [ELASTIC_SET="energy.eta=0.001 ..."] [HARMONIC_SET="..."] \
+#     [ELASTIC_CONFIG=configs/nonisometric.yaml (the slow config; relative to the repository)] \
 #     [CONFIGS="elastic harmonic" (empty: the initial maps only)] \
 #     benchmarks/noniso_targets.sh BUILD_DIR DATA_DIR OUT_DIR INIT [shrec] [tosca] \
 #       [shrec_reverse] [tosca_heldout]
@@ -21,6 +22,7 @@ shift 4
 SETS=${*:-shrec tosca}
 JOBS=${JOBS:-2}
 CONFIGS=${CONFIGS-elastic harmonic}
+ELASTIC_CONFIG=${ELASTIC_CONFIG:-configs/fast/nonisometric.yaml}
 ROOT=${ROOT:-$(cd "$(dirname "$0")/.." && pwd)}
 mkdir -p "$OUT"
 OUT=$(realpath "$OUT")
@@ -70,7 +72,7 @@ match_pair() {  # config name class src tgt svts tvts lines gt skip
   local cfg=$1; shift
   local dir=$OUT/$1/$cfg
   [ -s "$dir/summary.json" ] && return 0
-  local file=$ROOT/configs/fast/nonisometric.yaml extra=${ELASTIC_SET:-}
+  local file=$ROOT/$ELASTIC_CONFIG extra=${ELASTIC_SET:-}
   [ "$cfg" = harmonic ] && file=$ROOT/configs/fast/nonisometric_harmonic.yaml && extra=${HARMONIC_SET:-}
   local sets=(source="$3" target="$4" initial_map.method=map_file initial_map.file="$OUT/$1/P.map"
               initial_map.reverse_file="$OUT/$1/Q.map" initial_map.source_landmarks="$5"
@@ -86,7 +88,7 @@ match_pair() {  # config name class src tgt svts tvts lines gt skip
 }
 
 export -f init_pair match_pair
-export B OUT INIT ROOT ELASTIC_SET HARMONIC_SET
+export B OUT INIT ROOT ELASTIC_SET HARMONIC_SET ELASTIC_CONFIG
 # shellcheck disable=SC2086  # a pair line and CONFIGS are word lists
 pairs | while read -r line; do init_pair $line; done
 pairs | while read -r line; do for cfg in $CONFIGS; do echo "$cfg $line"; done; done | xargs -r -P "$JOBS" -L 1 bash -c 'match_pair "$@"' _

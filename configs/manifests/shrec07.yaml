@@ -11,7 +11,7 @@
 #   airplane (11): lines 0-4 initialise (nose, left and right wing tips, centre, tailplane centre),
 #                  lines 5-10 measure the error
 #   teddy    (24): lines 0-8 initialise (four ear junctions, both head-body junctions, left arm
-#                  junction and tip, right arm junction; as configs/nonisometric.yaml), 9-23 the error
+#                  junction and tip, right arm junction; as fast/nonisometric.yaml), 9-23 the error
 #   plier     (7): lines 0-3 initialise (left end, right end, valley, left tip; as configs/shrec.yaml),
 #                  lines 4-6 measure the error
 #   build/bin/match-batch --manifest configs/manifests/shrec07.yaml --data-root ../shared/data

@@ -1,14 +1,15 @@
 # TOSCA non-isometric humans: the six man <-> woman pairs of tosca_noniso/test_pairs.txt (a man
 # and a woman, independently remeshed to ~5K vertices; issue 14). Paths are relative to the data root
-# given to match-batch (--data-root, e.g. ../shared/data). Parameters: configs/nonisometric.yaml
-# (bijective, eta 0.0005, fold penalty, landmark anchors); spectral initial maps (select) from 7
-# landmarks = lines 0, 128, ..., 768 of the dense correspondence files, and the error measured on
-# all 900 lines of those files (protocol in tosca_noniso/README).
+# given to match-batch (--data-root, e.g. ../shared/data). Parameters: configs/fast/nonisometric.yaml
+# (spectral initial maps (select), 50 iterations; configs/nonisometric.yaml: HOT initial maps and
+# the paper's 200-iteration schedule, 10x the time) from 7 landmarks = lines 0, 128, ..., 768 of the
+# dense correspondence files, and the error measured on all 900 lines of those files (protocol in
+# tosca_noniso/README).
 #   build/bin/match-batch --manifest configs/manifests/tosca_noniso.yaml --data-root ../shared/data
 #   build/bin/match-batch --manifest configs/manifests/tosca_noniso.yaml --data-root ../shared/data \
-#       --config configs/fast/nonisometric.yaml
+#       --config configs/nonisometric.yaml
 description: TOSCA man <-> woman (6 pairs)
-config: ../nonisometric.yaml
+config: ../fast/nonisometric.yaml
 set:
   initial_map.landmark_lines: [0, 128, 256, 384, 512, 640, 768]
   ground_truth.type: vts

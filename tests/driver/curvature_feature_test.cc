@@ -57,6 +57,13 @@ MatcherOptions Options(double feature_weight) {
   return o;
 }
 
+// The identity of two meshes of the same grid: vertex i ↦ vertex i, (x, y) ↦ (x, y).
+SurfaceMap IdentityMap(const TriangleMesh& from, const TriangleMesh& onto) {
+  Eigen::VectorXi identity(from.num_vertices());
+  for (int i = 0; i < identity.size(); ++i) identity(i) = i;
+  return SurfaceMap::FromVertexMap(identity, onto.F());
+}
+
 struct Result {
   double apex_distance;  // |P(source apex) − target apex|
   double curvature_error;
@@ -66,12 +73,9 @@ struct Result {
 
 Result RunPair(const TriangleMesh& source, const TriangleMesh& target, double w,
                const MatcherOptions* options = nullptr) {
-  // The identity of the grid: source (x, y) ↦ target (x, y), so the bumps are apart.
-  Eigen::VectorXi identity(source.num_vertices());
-  for (int i = 0; i < identity.size(); ++i) identity(i) = i;
+  // The identity of the grid, so the bumps are apart.
   Matcher matcher(source, target, options ? *options : Options(w));
-  matcher.Initialize(SurfaceMap::FromVertexMap(identity, target.F()),
-                     SurfaceMap::FromVertexMap(identity, source.F()));
+  matcher.Initialize(IdentityMap(source, target), IdentityMap(target, source));
   Result r;
   while (!matcher.Done()) r.last = matcher.Iterate();
   r.state = matcher.state();
@@ -116,10 +120,7 @@ TEST(CurvatureFeature, PullsTheBumpOntoTheBump) {
 
 TEST(CurvatureFeature, ZeroWeightIsThePlainRunAndBadWeightsAreRefused) {
   const TriangleMesh source = BumpSheet(0.45), target = BumpSheet(0.55);
-  Eigen::VectorXi identity(source.num_vertices());
-  for (int i = 0; i < identity.size(); ++i) identity(i) = i;
-  const SurfaceMap P0 = SurfaceMap::FromVertexMap(identity, target.F());
-  const SurfaceMap Q0 = SurfaceMap::FromVertexMap(identity, source.F());
+  const SurfaceMap P0 = IdentityMap(source, target), Q0 = IdentityMap(target, source);
   MatcherOptions a = Options(0.0), b = Options(0.0);
   b.curvature_feature_estimator = CurvatureEstimator::kRobust;  // unused at weight 0
   a.max_iterations = b.max_iterations = 3;
@@ -153,10 +154,7 @@ TEST(CurvatureFeature, ZeroWeightIsThePlainRunAndBadWeightsAreRefused) {
 // keeps the channel and lands elsewhere. The projection guard keeps holding in the read-out.
 TEST(CurvatureFeature, FinalReadOutWithoutTheChannelIsThePlainProjection) {
   const TriangleMesh source = BumpSheet(0.4), target = BumpSheet(0.6);
-  Eigen::VectorXi identity(source.num_vertices());
-  for (int i = 0; i < identity.size(); ++i) identity(i) = i;
-  const SurfaceMap P0 = SurfaceMap::FromVertexMap(identity, target.F());
-  const SurfaceMap Q0 = SurfaceMap::FromVertexMap(identity, source.F());
+  const SurfaceMap P0 = IdentityMap(source, target), Q0 = IdentityMap(target, source);
   struct ReadOut {
     MatchState state;
     Matcher::FinalProjectionReport report;
@@ -351,10 +349,7 @@ TEST(CurvatureFeature, UnclampedAlignmentMovesRowsOffAnIsolatedSpike) {
 // a run restored from a checkpoint past the switch continues with the late features.
 TEST(CurvatureFeature, LateFeatureSwitchesItsSmoothingAtItsIteration) {
   const TriangleMesh source = BumpSheet(0.45), target = BumpSheet(0.55);
-  Eigen::VectorXi identity(source.num_vertices());
-  for (int i = 0; i < identity.size(); ++i) identity(i) = i;
-  const SurfaceMap P0 = SurfaceMap::FromVertexMap(identity, target.F());
-  const SurfaceMap Q0 = SurfaceMap::FromVertexMap(identity, source.F());
+  const SurfaceMap P0 = IdentityMap(source, target), Q0 = IdentityMap(target, source);
   auto options = [](int smoothing, int late_from, int late_smoothing) {
     MatcherOptions o = Options(0.0);
     o.curvature_alignment_weight = 1e-3;

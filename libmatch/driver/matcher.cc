@@ -42,8 +42,8 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
     throw InputError("curvature feature weight must be finite and >= 0");
   if (!(options_.curvature_feature_quantile > 0 && options_.curvature_feature_quantile <= 1))
     throw InputError("curvature feature quantile must be in (0, 1]");
-  if (options_.curvature_feature_smoothing < 0)
-    throw InputError("curvature feature smoothing must be >= 0 rounds");
+  if (options_.curvature_feature_smoothing < 0 || options_.curvature_feature_late_smoothing < 0)
+    throw InputError("curvature feature smoothing (and late smoothing) must be >= 0 rounds");
   if (!std::isfinite(options_.final_projection_curvature_scale) ||
       options_.final_projection_curvature_scale < 0)
     throw InputError("final projection curvature scale must be finite and >= 0");
@@ -59,8 +59,6 @@ Matcher::Matcher(const TriangleMesh& source, const TriangleMesh& target,
     onto_source_ = std::make_unique<Projector>(source_.F(), source_.V());
     backward_ = std::make_unique<DeformationSolver>(target_);
   }
-  if (options_.curvature_feature_late_from >= 0 && options_.curvature_feature_late_smoothing < 0)
-    throw InputError("curvature feature late smoothing must be >= 0 rounds");
   if (options_.curvature_alignment_weight > 0) {
     alignment_radius_target_ = options_.curvature_alignment_radius * target_.mean_edge_length();
     if (bijective())

@@ -74,6 +74,11 @@ const char* kUsage =
     "  --protrusion-prominence P   least tip prominence, in sqrt(area) units (default 0.15)\n"
     "  --protrusion-mismatch M     largest relative landmark-distance mismatch of a tip pair\n"
     "                              (default 0.2)\n"
+    "  --no-protrusion-guide       tip pairs by the landmark distances alone (default: arbitrated\n"
+    "                              by the moderately guided spectral maps, computed when both\n"
+    "                              meshes have candidate tips; docs/init.md)\n"
+    "  --protrusion-guide-distance G  largest distance of a tip to its partner's image under the\n"
+    "                              guide, in sqrt(area) units (default 0.15)\n"
     "  hot_or_spectral computes both (spectral with the options above) and keeps the pair of maps\n"
     "  with the smaller round-trip error |QPX~ - X~| + |PQX - X|\n"
     "  hot_zoomout refines the HOT maps by ZoomOut (--zoomout K0:K1, --zoomout-step, the landmark\n"
@@ -169,6 +174,10 @@ int Run(int argc, char** argv) {
       protrusions.min_prominence = args.NumberValue(0);
     else if (arg == "--protrusion-mismatch")
       protrusions.max_mismatch = args.NumberValue(0);
+    else if (arg == "--no-protrusion-guide")
+      protrusions.spectral_guide = false;
+    else if (arg == "--protrusion-guide-distance")
+      protrusions.max_guide_distance = args.NumberValue(0);
     else if (arg == "--hot-anchor")
       init_hot_zoomout.anchor_weight = args.NumberValue(0);
     else if (arg == "--allow-reflection")
@@ -260,9 +269,12 @@ int Run(int argc, char** argv) {
     const ProtrusionMatch& p = report.protrusions;
     std::printf("hot: %d cones (%d protrusion tips matched of %d source / %d target candidates)\n",
                 report.num_cones, static_cast<int>(p.pairs.size()), p.source_tips, p.target_tips);
-    for (size_t k = 0; k < p.pairs.size(); ++k)
-      std::printf("  tip cone: source vertex %d <-> target vertex %d (mismatch %.3f)\n",
+    for (size_t k = 0; k < p.pairs.size(); ++k) {
+      std::printf("  tip cone: source vertex %d <-> target vertex %d (mismatch %.3f",
                   p.pairs[k].first, p.pairs[k].second, p.mismatch[k]);
+      if (k < p.guide_distance.size()) std::printf(", guide distance %.3f", p.guide_distance[k]);
+      std::printf(")\n");
+    }
   } else if (init.method == InitMethod::kHotOrSpectral) {
     const HotOrSpectralSelection sel = SelectHotOrSpectral(source, target, landmarks, init);
     std::printf("hot: round trip %.6g, flipped %.4f%s\nspectral: round trip %.6g, flipped %.4f%s\n",

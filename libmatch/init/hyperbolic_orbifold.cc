@@ -694,8 +694,16 @@ InitialMaps HotInitialMaps(const TriangleMesh& source, const TriangleMesh& targe
              "hot: " + options.source_name + " landmarks (cone k = landmark pair k)");
   CheckCones(target, ct, /*forbid_adjacent=*/true,
              "hot: " + options.target_name + " landmarks (cone k = landmark pair k)");
+  const auto spectral_guide = [&] {
+    const InitialMaps guide =
+        SpectralInitialMaps(source, target, landmarks, DefaultGuidanceCandidates()[1]);
+    return ProtrusionGuide{guide.forward.ToVertexMap(target), guide.backward.ToVertexMap(source)};
+  };
   const ProtrusionMatch extra =
-      MatchProtrusionTips(source, target, landmarks, options.protrusion_cones);
+      options.protrusion_cones.spectral_guide
+          ? MatchGuidedProtrusionTips(source, target, landmarks, spectral_guide,
+                                      options.protrusion_cones)
+          : MatchProtrusionTips(source, target, landmarks, options.protrusion_cones);
   for (const auto& [a, b] : extra.pairs) cs.push_back(a), ct.push_back(b);
   if (report) report->protrusions = extra, report->num_cones = static_cast<int>(cs.size());
   const std::vector<int> order = ConeCutOrder(source, cs);

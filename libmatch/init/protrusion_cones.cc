@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "libmatch/init/landmark_distances.h"
+#include "libmatch/util/error.h"
 
 namespace libmatch {
 namespace {
@@ -36,9 +37,9 @@ struct TipSet {
 };
 
 // Tips with prominence ≥ min_prominence (at most max_tips), none adjacent to a landmark or to a
-// more prominent tip.
+// more prominent tip; with `allowed` (#V flags), only tips at allowed vertices.
 TipSet FindTips(const TriangleMesh& mesh, const std::vector<int>& landmarks, double min_prominence,
-                int max_tips) {
+                int max_tips, const std::vector<char>* allowed = nullptr) {
   const Eigen::MatrixXd D = LandmarkEdgeDistances(mesh.V(), mesh.F(), landmarks);
   std::vector<ProtrusionTip> all = ProtrusionTips(mesh, D, min_prominence);
   std::vector<char> taken(mesh.num_vertices(), 0);
@@ -47,6 +48,7 @@ TipSet FindTips(const TriangleMesh& mesh, const std::vector<int>& landmarks, dou
   TipSet out;
   for (const ProtrusionTip& t : all) {
     if (static_cast<int>(out.tips.size()) >= max_tips) break;
+    if (allowed && !(*allowed)[t.vertex]) continue;
     bool free = !taken[t.vertex];
     for (int w : nbrs[t.vertex]) free = free && !taken[w];
     if (!free) continue;
@@ -58,6 +60,18 @@ TipSet FindTips(const TriangleMesh& mesh, const std::vector<int>& landmarks, dou
   for (size_t k = 0; k < out.tips.size(); ++k)
     out.descriptors.row(k) = scale * D.row(out.tips[k].vertex);
   return out;
+}
+
+// Relative difference of the landmark-distance descriptors of source tip i and target tip j.
+double Mismatch(const TipSet& s, int i, const TipSet& t, int j) {
+  const double size = std::max(s.descriptors.row(i).norm(), t.descriptors.row(j).norm());
+  return (s.descriptors.row(i) - t.descriptors.row(j)).norm() / size;
+}
+
+std::vector<int> TipVertices(const TipSet& set) {
+  std::vector<int> v;
+  for (const ProtrusionTip& t : set.tips) v.push_back(t.vertex);
+  return v;
 }
 
 }  // namespace
@@ -120,8 +134,7 @@ ProtrusionMatch MatchProtrusionTips(const TriangleMesh& source, const TriangleMe
   Eigen::MatrixXd cost(ns, nt);
   for (int i = 0; i < ns; ++i)
     for (int j = 0; j < nt; ++j) {
-      const double size = std::max(s.descriptors.row(i).norm(), t.descriptors.row(j).norm());
-      const double c = (s.descriptors.row(i) - t.descriptors.row(j)).norm() / size;
+      const double c = Mismatch(s, i, t, j);
       const bool prominent =
           std::max(s.tips[i].prominence, t.tips[j].prominence) >= options.min_prominence;
       cost(i, j) = prominent && c < options.max_mismatch ? c : inf;
@@ -158,6 +171,66 @@ ProtrusionMatch MatchProtrusionTips(const TriangleMesh& source, const TriangleMe
   for (const auto& [i, j] : chosen) {
     out.pairs.emplace_back(s.tips[i].vertex, t.tips[j].vertex);
     out.mismatch.push_back(cost(i, j));
+  }
+  return out;
+}
+
+ProtrusionMatch MatchGuidedProtrusionTips(const TriangleMesh& source, const TriangleMesh& target,
+                                          const LandmarkPairs& landmarks,
+                                          const std::function<ProtrusionGuide()>& make_guide,
+                                          const ProtrusionConeOptions& options) {
+  ProtrusionMatch out;
+  if (!options.enabled || landmarks.empty()) return out;
+  const double quarter = 0.25 * options.min_prominence;
+  const int max_tips = std::clamp(options.max_tips, 0, 12);
+  const double scale_s = 1.0 / std::sqrt(source.total_area());
+  const double scale_t = 1.0 / std::sqrt(target.total_area());
+  std::vector<int> cones_s = LandmarkVertices(landmarks, true);
+  std::vector<int> cones_t = LandmarkVertices(landmarks, false);
+  ProtrusionGuide guide;
+  // Later rounds consider only the first round's tips: a cone makes new maxima of the distance
+  // around itself (half-way along an arm whose end it is), which are no features.
+  std::vector<char> first_s(source.num_vertices(), 0), first_t(target.num_vertices(), 0);
+  for (int round = 0; static_cast<int>(out.pairs.size()) < max_tips; ++round) {
+    const TipSet s = FindTips(source, cones_s, quarter, max_tips, round ? &first_s : nullptr);
+    const TipSet t = FindTips(target, cones_t, quarter, max_tips, round ? &first_t : nullptr);
+    if (round == 0) {
+      out.source_tips = static_cast<int>(s.tips.size());
+      out.target_tips = static_cast<int>(t.tips.size());
+      for (const ProtrusionTip& tip : s.tips) first_s[tip.vertex] = 1;
+      for (const ProtrusionTip& tip : t.tips) first_t[tip.vertex] = 1;
+    }
+    if (s.tips.empty() || t.tips.empty()) break;
+    if (round == 0) {
+      guide = make_guide();
+      if (guide.forward.size() != source.num_vertices() ||
+          guide.backward.size() != target.num_vertices() || guide.forward.minCoeff() < 0 ||
+          guide.forward.maxCoeff() >= target.num_vertices() || guide.backward.minCoeff() < 0 ||
+          guide.backward.maxCoeff() >= source.num_vertices())
+        throw InputError("protrusion tips: the guide's vertex maps do not fit the meshes");
+    }
+    // from_t(v, j): edge-path distance from target tip j to target vertex v, √area units.
+    const Eigen::MatrixXd from_t =
+        scale_t * LandmarkEdgeDistances(target.V(), target.F(), TipVertices(t));
+    const Eigen::MatrixXd from_s =
+        scale_s * LandmarkEdgeDistances(source.V(), source.F(), TipVertices(s));
+    double best = std::numeric_limits<double>::infinity(), best_c = 0.0, best_g = 0.0;
+    int bi = -1, bj = -1;
+    for (int i = 0; i < static_cast<int>(s.tips.size()); ++i)
+      for (int j = 0; j < static_cast<int>(t.tips.size()); ++j) {
+        if (std::max(s.tips[i].prominence, t.tips[j].prominence) < options.min_prominence) continue;
+        const double c = Mismatch(s, i, t, j);
+        const double g = 0.5 * (from_t(guide.forward(s.tips[i].vertex), j) +
+                                from_s(guide.backward(t.tips[j].vertex), i));
+        if (c < options.max_mismatch && g < options.max_guide_distance && c + g < best)
+          best = c + g, best_c = c, best_g = g, bi = i, bj = j;
+      }
+    if (bi < 0) break;
+    out.pairs.emplace_back(s.tips[bi].vertex, t.tips[bj].vertex);
+    out.mismatch.push_back(best_c);
+    out.guide_distance.push_back(best_g);
+    cones_s.push_back(s.tips[bi].vertex);
+    cones_t.push_back(t.tips[bj].vertex);
   }
   return out;
 }

@@ -15,6 +15,7 @@
 // told apart whenever the landmarks are not themselves symmetric.
 #pragma once
 
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -43,11 +44,19 @@ struct ProtrusionConeOptions {
   // Largest ‖d_s − d_t‖ / max(‖d_s‖, ‖d_t‖) of the tips' landmark-distance descriptors.
   double max_mismatch = 0.2;
   int max_tips = 8;  // per mesh, the most prominent
+  // With a guide (MatchGuidedProtrusionTips): the largest guide distance of a pair, the mean of
+  // d̃(P(s), t) and d(Q(t), s) in √area units (edge paths; P, Q the guide's vertex maps).
+  double max_guide_distance = 0.15;
+  // HotInitialMaps (hyperbolic_orbifold.h): the pairs arbitrated by the landmark-guided spectral
+  // maps (MatchGuidedProtrusionTips; DefaultGuidanceCandidates' moderate setting), computed only
+  // when both meshes have candidate tips. Off: by the landmark distances alone.
+  bool spectral_guide = true;
 };
 
 struct ProtrusionMatch {
   std::vector<std::pair<int, int>> pairs;  // (source vertex, target vertex), new cones
   std::vector<double> mismatch;            // per pair
+  std::vector<double> guide_distance;      // per pair, when guided (else empty)
   int source_tips = 0, target_tips = 0;    // candidates found (prominence ≥ half the threshold)
 };
 
@@ -56,5 +65,26 @@ struct ProtrusionMatch {
 ProtrusionMatch MatchProtrusionTips(const TriangleMesh& source, const TriangleMesh& target,
                                     const LandmarkPairs& landmarks,
                                     const ProtrusionConeOptions& options = {});
+
+// An independent pair of maps that arbitrates the matching, as nearest vertices of the images:
+// forward #V (source vertex → target vertex), backward #Ṽ (target vertex → source vertex).
+struct ProtrusionGuide {
+  Eigen::VectorXi forward, backward;
+};
+
+// The matching arbitrated by a guide, for when the landmark distances cannot tell tips apart (a
+// pair of legs far below every landmark: the crotch, the left and the right foot are about
+// equally far from each landmark, and the farthest point is the crotch on one shape and a foot
+// on the other). Pairs are made one at a time, each the allowed pair of least mismatch + guide
+// distance (mismatch < max_mismatch, guide distance < max_guide_distance, prominence ≥
+// min_prominence on one mesh and ≥ a quarter of it on the other), and join the landmarks as
+// cones for the next round's prominences and descriptors, so a protrusion hidden behind a
+// near-equal peak (the second leg) stands out once its neighbour is a cone. Every round draws
+// on the first round's tips (those of the landmarks alone). make_guide is called only when both
+// meshes have candidate tips (a guide may be costly: e.g. spectral maps).
+ProtrusionMatch MatchGuidedProtrusionTips(const TriangleMesh& source, const TriangleMesh& target,
+                                          const LandmarkPairs& landmarks,
+                                          const std::function<ProtrusionGuide()>& make_guide,
+                                          const ProtrusionConeOptions& options = {});
 
 }  // namespace libmatch

@@ -113,10 +113,21 @@ TEST(Config, RepeatedKeysAndOutOfRangeNumbersAreRefused) {
         "output.checkpoint_interval=-1", "energy.alpha=1e999", "energy.alpha=nan", "energy.mu=.inf",
         "initial_map.spectral.fmap_size=99999999999", "initial_map.landmark_lines=[0, -1]",
         "initial_map.landmark_lines=[99999999999]", "iterations.patience=0", "threads=1.5",
-        "initial_map.hot.protrusion_prominence=0", "initial_map.hot.protrusion_cones=maybe"})
+        "initial_map.hot.protrusion_prominence=0", "initial_map.hot.protrusion_cones=maybe",
+        "initial_map.hot.protrusion_guide=maybe", "initial_map.hot.protrusion_guide_distance=0"})
     EXPECT_EQ(
         ErrorOf([&] { LoadMatchConfig(path, {o}); }).rfind(std::string("--set ") + o + ": ", 0), 0u)
         << o;
+}
+
+TEST(Config, ProtrusionGuideFieldsReachTheOptions) {
+  const std::string dir = testing::MakeTempDir("config_protrusion_guide");
+  const std::string path = Write(dir, "c.yaml", "source: a.off\ntarget: b.off\n");
+  EXPECT_TRUE(LoadMatchConfig(path).initial_map.protrusion_cones.spectral_guide);
+  const MatchConfig c = LoadMatchConfig(path, {"initial_map.hot.protrusion_guide=false",
+                                               "initial_map.hot.protrusion_guide_distance=0.05"});
+  EXPECT_FALSE(c.initial_map.protrusion_cones.spectral_guide);
+  EXPECT_EQ(c.initial_map.protrusion_cones.max_guide_distance, 0.05);
 }
 
 TEST(Config, FilePathsAreKeptAbsolute) {

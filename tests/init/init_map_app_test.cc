@@ -42,11 +42,13 @@ class InitMapApp : public ::testing::Test {
 };
 
 TEST_F(InitMapApp, EveryMethodWritesReadableMapsInBothDirections) {
-  for (const std::string method : {"spectral --fmap-size 20 --zoomout 10:40",
-                                   "spectral --fmap-size 20 --zoomout 10:40 --orientation-weight 1",
-                                   "nearest", "orbifold", "hot", "hot --no-protrusion-cones",
-                                   "hot --protrusion-prominence 0.3 --protrusion-mismatch 0.1",
-                                   "hot_zoomout --fmap-size 20 --zoomout 10:40 --pin-landmarks"}) {
+  for (const std::string method :
+       {"spectral --fmap-size 20 --zoomout 10:40",
+        "spectral --fmap-size 20 --zoomout 10:40 --orientation-weight 1", "nearest", "orbifold",
+        "hot", "hot --no-protrusion-cones",
+        "hot --protrusion-prominence 0.3 --protrusion-mismatch 0.1", "hot --no-protrusion-guide",
+        "hot --protrusion-guide-distance 0.1",
+        "hot_zoomout --fmap-size 20 --zoomout 10:40 --pin-landmarks"}) {
     const std::string out = dir_ + "/P.map", rev = dir_ + "/Q.map";
     std::remove(out.c_str());
     std::remove(rev.c_str());

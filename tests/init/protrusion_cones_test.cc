@@ -8,6 +8,7 @@
 #include "libmatch/eval/distortion.h"
 #include "libmatch/init/hyperbolic_orbifold.h"
 #include "libmatch/init/landmark_distances.h"
+#include "libmatch/util/error.h"
 
 namespace libmatch {
 namespace {
@@ -36,6 +37,12 @@ int ArmOf(const Eigen::RowVector3d& p) {
     if (dot > best_dot) best_dot = dot, best = a;
   }
   return best;
+}
+
+// Whether target vertex t is within 0.05 √area of source vertex s's image under `truth` (#V×3).
+bool AtImage(const MatchingPair& pair, const Vertices& truth, int s, int t) {
+  const double scale = std::sqrt(pair.target.total_area());
+  return (truth.row(s) - pair.target.V().row(t)).norm() / scale < 0.05;
 }
 
 // The tips found are the four arm ends, each the most prominent maximum on its arm, and a
@@ -67,17 +74,121 @@ TEST(ProtrusionCones, MatchesTipsOfTheSameArm) {
   const MatchingPair pair = ArmsPair();
   const ProtrusionMatch match = MatchProtrusionTips(pair.source, pair.target, pair.landmarks);
   ASSERT_EQ(match.pairs.size(), 4u);
-  for (const auto& [s, t] : match.pairs) {
-    const double scale = std::sqrt(pair.target.total_area());
-    EXPECT_LT((pair.truth_forward.row(s) - pair.target.V().row(t)).norm() / scale, 0.05)
-        << s << " -> " << t;
-  }
+  for (const auto& [s, t] : match.pairs)
+    EXPECT_TRUE(AtImage(pair, pair.truth_forward, s, t)) << s << " -> " << t;
   ProtrusionConeOptions off;
   off.enabled = false;
   EXPECT_TRUE(MatchProtrusionTips(pair.source, pair.target, pair.landmarks, off).pairs.empty());
   ProtrusionConeOptions strict;
   strict.max_mismatch = 1e-6;  // no pair is that close
   EXPECT_TRUE(MatchProtrusionTips(pair.source, pair.target, pair.landmarks, strict).pairs.empty());
+}
+
+// Vertex maps of a guide: each row of `images` (#rows×3 points on `mesh`) to its nearest vertex.
+Eigen::VectorXi NearestVertices(const Vertices& images, const TriangleMesh& mesh) {
+  Eigen::VectorXi out(images.rows());
+  for (int i = 0; i < images.rows(); ++i)
+    (mesh.V().rowwise() - images.row(i)).rowwise().squaredNorm().minCoeff(&out(i));
+  return out;
+}
+
+// The true guide, and the one composed with the shapes' mirror x ↦ −x (backward: each target
+// vertex to the source vertex whose mirrored image is nearest).
+ProtrusionGuide TrueGuide(const MatchingPair& pair) {
+  return {NearestVertices(pair.truth_forward, pair.target),
+          NearestVertices(pair.truth_backward, pair.source)};
+}
+ProtrusionGuide MirroredGuide(const MatchingPair& pair) {
+  const TriangleMesh mirrored_images(pair.truth_forward_mirrored, pair.source.F());
+  return {NearestVertices(pair.truth_forward_mirrored, pair.target),
+          NearestVertices(pair.target.V(), mirrored_images)};
+}
+
+// The arms' pair with landmarks only on the mirror plane x = 0, so the landmark distances of the
+// left and the right arm's tips are the same: only a guide can tell them apart.
+MatchingPair SymmetricLandmarksArmsPair() {
+  MatchingPair pair = ArmsPair();
+  pair.landmarks.pairs.clear();
+  const Eigen::RowVector3d directions[] = {
+      {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, 0.6, -0.8}};
+  for (const Eigen::RowVector3d& d : directions) {
+    // Source vertices are radial images of unit directions d: (1.5 x, y, 0.7 z) × radius.
+    Eigen::MatrixXd dirs = pair.source.V();
+    dirs.col(0) /= 1.5;
+    dirs.col(2) /= 0.7;
+    dirs.rowwise().normalize();
+    int s = 0;
+    (dirs.rowwise() - d).rowwise().squaredNorm().minCoeff(&s);
+    int t = 0;
+    (pair.target.V().rowwise() - pair.truth_forward.row(s)).rowwise().squaredNorm().minCoeff(&t);
+    pair.landmarks.pairs.emplace_back(s, t);
+  }
+  return pair;
+}
+
+// The guide decides what the landmark distances cannot: with landmarks on the mirror plane, the
+// pairs follow the guide, the true one or the mirrored one; the guide is asked for once.
+TEST(ProtrusionCones, GuideTellsApartTipsTheLandmarksCannot) {
+  const MatchingPair pair = SymmetricLandmarksArmsPair();
+  // The landmark distances alone pair some tip with the mirrored arm's.
+  int wrong = 0;
+  for (const auto& [s, t] : MatchProtrusionTips(pair.source, pair.target, pair.landmarks).pairs)
+    wrong += !AtImage(pair, pair.truth_forward, s, t);
+  EXPECT_GT(wrong, 0);
+  for (const bool mirrored : {false, true}) {
+    int calls = 0;
+    const ProtrusionMatch match =
+        MatchGuidedProtrusionTips(pair.source, pair.target, pair.landmarks, [&] {
+          ++calls;
+          return mirrored ? MirroredGuide(pair) : TrueGuide(pair);
+        });
+    EXPECT_EQ(calls, 1);
+    ASSERT_EQ(match.pairs.size(), 4u) << (mirrored ? "mirrored" : "true") << " guide";
+    ASSERT_EQ(match.guide_distance.size(), match.pairs.size());
+    const Vertices& truth = mirrored ? pair.truth_forward_mirrored : pair.truth_forward;
+    std::vector<int> arms(4, 0);
+    for (size_t k = 0; k < match.pairs.size(); ++k) {
+      const auto [s, t] = match.pairs[k];
+      EXPECT_LT(match.guide_distance[k], ProtrusionConeOptions{}.max_guide_distance);
+      EXPECT_LT(match.mismatch[k], ProtrusionConeOptions{}.max_mismatch);
+      const int arm = ArmOf(pair.source.V().row(s));
+      ASSERT_GE(arm, 0) << "source tip " << s << " is on no arm";
+      ++arms[arm];
+      EXPECT_GT(pair.source.V().row(s).norm(), 2.5) << "source tip " << s << " is not an arm's end";
+      EXPECT_TRUE(AtImage(pair, truth, s, t))
+          << (mirrored ? "mirrored" : "true") << " guide: " << s << " -> " << t;
+    }
+    EXPECT_EQ(arms, std::vector<int>(4, 1)) << (mirrored ? "mirrored" : "true") << " guide";
+  }
+}
+
+// A guide far from every pair vetoes them all; no candidate tips: the guide is never asked for;
+// a guide that does not fit the meshes is refused.
+TEST(ProtrusionCones, GuideVetoesAndIsComputedOnlyWhenNeeded) {
+  const MatchingPair pair = ArmsPair();
+  ProtrusionGuide constant = TrueGuide(pair);
+  constant.forward.setZero();
+  constant.backward.setZero();
+  EXPECT_TRUE(MatchGuidedProtrusionTips(pair.source, pair.target, pair.landmarks, [&] {
+                return constant;
+              }).pairs.empty());
+  ProtrusionConeOptions high;
+  high.min_prominence = 100.0;  // far above any tip
+  int calls = 0;
+  EXPECT_TRUE(MatchGuidedProtrusionTips(
+                  pair.source, pair.target, pair.landmarks,
+                  [&] {
+                    ++calls;
+                    return TrueGuide(pair);
+                  },
+                  high)
+                  .pairs.empty());
+  EXPECT_EQ(calls, 0);
+  ProtrusionGuide short_guide = TrueGuide(pair);
+  short_guide.forward.conservativeResize(10);
+  EXPECT_THROW(MatchGuidedProtrusionTips(pair.source, pair.target, pair.landmarks,
+                                         [&] { return short_guide; }),
+               InputError);
 }
 
 // With the arms' tips as extra cones HOT keeps its guarantees (landmarks exact, no flipped

@@ -75,7 +75,7 @@ const char* kUsage =
     "  --protrusion-mismatch M     largest relative landmark-distance mismatch of a tip pair\n"
     "                              (default 0.2)\n"
     "  --no-protrusion-guide       tip pairs by the landmark distances alone (default: arbitrated\n"
-    "                              by the moderately guided spectral maps, computed when both\n"
+    "                              by the spectral maps of guidance select, computed when both\n"
     "                              meshes have candidate tips; docs/init.md)\n"
     "  --protrusion-guide-distance G  largest distance of a tip to its partner's image under the\n"
     "                              guide, in sqrt(area) units (default 0.15)\n"

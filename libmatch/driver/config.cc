@@ -445,11 +445,12 @@ const std::vector<Field>& Fields() {
       NumberField("initial_map.hot.protrusion_mismatch",
                   LIBMATCH_FIELD(initial_map.protrusion_cones.max_mismatch), 0, true,
                   "largest relative difference of two tips' landmark distances for a pair"),
-      BoolField("initial_map.hot.protrusion_guide",
-                LIBMATCH_FIELD(initial_map.protrusion_cones.spectral_guide),
-                "hot: tip pairs arbitrated by the moderately guided spectral maps, computed "
-                "when both meshes have candidate tips (false: the landmark distances alone; "
-                "docs/init.md)"),
+      BoolField(
+          "initial_map.hot.protrusion_guide",
+          LIBMATCH_FIELD(initial_map.protrusion_cones.spectral_guide),
+          "hot: tip pairs arbitrated by the spectral maps of landmark guidance select, computed "
+          "when both meshes have candidate tips (false: the landmark distances alone; "
+          "docs/init.md)"),
       NumberField("initial_map.hot.protrusion_guide_distance",
                   LIBMATCH_FIELD(initial_map.protrusion_cones.max_guide_distance), 0, true,
                   "largest distance of a tip to its partner's image under the guide, in "

@@ -696,7 +696,7 @@ InitialMaps HotInitialMaps(const TriangleMesh& source, const TriangleMesh& targe
              "hot: " + options.target_name + " landmarks (cone k = landmark pair k)");
   const auto spectral_guide = [&] {
     const InitialMaps guide =
-        SpectralInitialMaps(source, target, landmarks, DefaultGuidanceCandidates()[1]);
+        SelectSpectralInitialMaps(source, target, landmarks, DefaultGuidanceCandidates()).maps;
     return ProtrusionGuide{guide.forward.ToVertexMap(target), guide.backward.ToVertexMap(source)};
   };
   const ProtrusionMatch extra =

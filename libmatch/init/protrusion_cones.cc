@@ -74,6 +74,41 @@ std::vector<int> TipVertices(const TipSet& set) {
   return v;
 }
 
+// The exact assignment of least total cost(i, j) (+∞: not allowed) by dynamic programming over
+// the set of used columns (≤ 12); leaving a row unmatched costs `unmatched`, so a pair is made
+// only when it is good enough and the total is least. (row, column) pairs, by row.
+std::vector<std::pair<int, int>> Assign(const Eigen::MatrixXd& cost, double unmatched) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const int ns = static_cast<int>(cost.rows()), nt = static_cast<int>(cost.cols());
+  const int full = 1 << nt;
+  std::vector<double> best(static_cast<size_t>(ns + 1) * full, inf);
+  std::vector<int> choice(static_cast<size_t>(ns + 1) * full, -1);  // −1: row unmatched
+  best[0] = 0.0;
+  for (int i = 0; i < ns; ++i)
+    for (int mask = 0; mask < full; ++mask) {
+      const double b = best[static_cast<size_t>(i) * full + mask];
+      if (b == inf) continue;
+      auto relax = [&](int new_mask, double value, int j) {
+        const size_t key = static_cast<size_t>(i + 1) * full + new_mask;
+        if (value < best[key]) best[key] = value, choice[key] = j;
+      };
+      relax(mask, b + unmatched, -1);
+      for (int j = 0; j < nt; ++j)
+        if (!(mask >> j & 1) && cost(i, j) < inf) relax(mask | 1 << j, b + cost(i, j), j);
+    }
+  int mask = 0;
+  for (int m = 1; m < full; ++m)
+    if (best[static_cast<size_t>(ns) * full + m] < best[static_cast<size_t>(ns) * full + mask])
+      mask = m;
+  std::vector<std::pair<int, int>> chosen;
+  for (int i = ns; i > 0; --i) {
+    const int j = choice[static_cast<size_t>(i) * full + mask];
+    if (j >= 0) chosen.emplace_back(i - 1, j), mask &= ~(1 << j);
+  }
+  std::reverse(chosen.begin(), chosen.end());
+  return chosen;
+}
+
 }  // namespace
 
 std::vector<ProtrusionTip> ProtrusionTips(const TriangleMesh& mesh,
@@ -139,36 +174,7 @@ ProtrusionMatch MatchProtrusionTips(const TriangleMesh& source, const TriangleMe
           std::max(s.tips[i].prominence, t.tips[j].prominence) >= options.min_prominence;
       cost(i, j) = prominent && c < options.max_mismatch ? c : inf;
     }
-  // Exact assignment by dynamic programming over the set of used target tips (nt ≤ 12); leaving
-  // a source tip unmatched costs max_mismatch, so a pair is made only when it is good enough and
-  // the total is least.
-  const int full = 1 << nt;
-  std::vector<double> best(static_cast<size_t>(ns + 1) * full, inf);
-  std::vector<int> choice(static_cast<size_t>(ns + 1) * full, -1);  // −1: source tip unmatched
-  best[0] = 0.0;
-  for (int i = 0; i < ns; ++i)
-    for (int mask = 0; mask < full; ++mask) {
-      const double b = best[static_cast<size_t>(i) * full + mask];
-      if (b == inf) continue;
-      auto relax = [&](int new_mask, double value, int j) {
-        const size_t key = static_cast<size_t>(i + 1) * full + new_mask;
-        if (value < best[key]) best[key] = value, choice[key] = j;
-      };
-      relax(mask, b + options.max_mismatch, -1);
-      for (int j = 0; j < nt; ++j)
-        if (!(mask >> j & 1) && cost(i, j) < inf) relax(mask | 1 << j, b + cost(i, j), j);
-    }
-  int mask = 0;
-  for (int m = 1; m < full; ++m)
-    if (best[static_cast<size_t>(ns) * full + m] < best[static_cast<size_t>(ns) * full + mask])
-      mask = m;
-  std::vector<std::pair<int, int>> chosen;  // (i, j)
-  for (int i = ns; i > 0; --i) {
-    const int j = choice[static_cast<size_t>(i) * full + mask];
-    if (j >= 0) chosen.emplace_back(i - 1, j), mask &= ~(1 << j);
-  }
-  std::reverse(chosen.begin(), chosen.end());
-  for (const auto& [i, j] : chosen) {
+  for (const auto& [i, j] : Assign(cost, options.max_mismatch)) {
     out.pairs.emplace_back(s.tips[i].vertex, t.tips[j].vertex);
     out.mismatch.push_back(cost(i, j));
   }
@@ -188,16 +194,19 @@ ProtrusionMatch MatchGuidedProtrusionTips(const TriangleMesh& source, const Tria
   std::vector<int> cones_s = LandmarkVertices(landmarks, true);
   std::vector<int> cones_t = LandmarkVertices(landmarks, false);
   ProtrusionGuide guide;
-  // Later rounds consider only the first round's tips: a cone makes new maxima of the distance
-  // around itself (half-way along an arm whose end it is), which are no features.
+  // The first round's tips: the only candidates of later rounds. rank_s: a source tip's place
+  // among them (by prominence), the order of the pairs returned, as MatchProtrusionTips' (the
+  // cones' order shapes HOT's maps).
   std::vector<char> first_s(source.num_vertices(), 0), first_t(target.num_vertices(), 0);
+  std::vector<int> rank_s(source.num_vertices(), 0);
   for (int round = 0; static_cast<int>(out.pairs.size()) < max_tips; ++round) {
     const TipSet s = FindTips(source, cones_s, quarter, max_tips, round ? &first_s : nullptr);
     const TipSet t = FindTips(target, cones_t, quarter, max_tips, round ? &first_t : nullptr);
     if (round == 0) {
       out.source_tips = static_cast<int>(s.tips.size());
       out.target_tips = static_cast<int>(t.tips.size());
-      for (const ProtrusionTip& tip : s.tips) first_s[tip.vertex] = 1;
+      for (size_t k = 0; k < s.tips.size(); ++k)
+        first_s[s.tips[k].vertex] = 1, rank_s[s.tips[k].vertex] = static_cast<int>(k);
       for (const ProtrusionTip& tip : t.tips) first_t[tip.vertex] = 1;
     }
     if (s.tips.empty() || t.tips.empty()) break;
@@ -214,25 +223,54 @@ ProtrusionMatch MatchGuidedProtrusionTips(const TriangleMesh& source, const Tria
         scale_t * LandmarkEdgeDistances(target.V(), target.F(), TipVertices(t));
     const Eigen::MatrixXd from_s =
         scale_s * LandmarkEdgeDistances(source.V(), source.F(), TipVertices(s));
-    double best = std::numeric_limits<double>::infinity(), best_c = 0.0, best_g = 0.0;
-    int bi = -1, bj = -1;
-    for (int i = 0; i < static_cast<int>(s.tips.size()); ++i)
-      for (int j = 0; j < static_cast<int>(t.tips.size()); ++j) {
-        if (std::max(s.tips[i].prominence, t.tips[j].prominence) < options.min_prominence) continue;
-        const double c = Mismatch(s, i, t, j);
-        const double g = 0.5 * (from_t(guide.forward(s.tips[i].vertex), j) +
+    // distance(i, j): the guide distance; a pair needs each to be the other's nearest by it.
+    Eigen::MatrixXd distance(s.tips.size(), t.tips.size());
+    for (int i = 0; i < distance.rows(); ++i)
+      for (int j = 0; j < distance.cols(); ++j)
+        distance(i, j) = 0.5 * (from_t(guide.forward(s.tips[i].vertex), j) +
                                 from_s(guide.backward(t.tips[j].vertex), i));
-        if (c < options.max_mismatch && g < options.max_guide_distance && c + g < best)
-          best = c + g, best_c = c, best_g = g, bi = i, bj = j;
-      }
-    if (bi < 0) break;
-    out.pairs.emplace_back(s.tips[bi].vertex, t.tips[bj].vertex);
-    out.mismatch.push_back(best_c);
-    out.guide_distance.push_back(best_g);
-    cones_s.push_back(s.tips[bi].vertex);
-    cones_t.push_back(t.tips[bj].vertex);
+    // Mutual nearest pairs, closest first, each at least min_tip_separation from the tip cones
+    // already made on both meshes (two peaks of one hand would both become cones otherwise).
+    std::vector<std::pair<int, int>> mutual;
+    for (int i = 0; i < distance.rows(); ++i) {
+      int j = 0, nearest_i = 0;
+      distance.row(i).minCoeff(&j);
+      distance.col(j).minCoeff(&nearest_i);
+      if (nearest_i == i && distance(i, j) < options.max_guide_distance &&
+          Mismatch(s, i, t, j) < options.max_mismatch &&
+          std::max(s.tips[i].prominence, t.tips[j].prominence) >= options.min_prominence)
+        mutual.emplace_back(i, j);
+    }
+    std::sort(mutual.begin(), mutual.end(), [&](const auto& a, const auto& b) {
+      return distance(a.first, a.second) < distance(b.first, b.second);
+    });
+    int added = 0;
+    for (const auto& [i, j] : mutual) {
+      bool apart = static_cast<int>(out.pairs.size()) < max_tips;
+      for (const auto& [u, w] : out.pairs)
+        apart = apart && from_s(u, i) >= options.min_tip_separation &&
+                from_t(w, j) >= options.min_tip_separation;
+      if (!apart) continue;
+      out.pairs.emplace_back(s.tips[i].vertex, t.tips[j].vertex);
+      out.mismatch.push_back(Mismatch(s, i, t, j));
+      out.guide_distance.push_back(distance(i, j));
+      cones_s.push_back(s.tips[i].vertex);
+      cones_t.push_back(t.tips[j].vertex);
+      ++added;
+    }
+    if (added == 0) break;
   }
-  return out;
+  std::vector<int> order(out.pairs.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return rank_s[out.pairs[a].first] < rank_s[out.pairs[b].first]; });
+  ProtrusionMatch sorted = out;
+  for (size_t k = 0; k < order.size(); ++k) {
+    sorted.pairs[k] = out.pairs[order[k]];
+    sorted.mismatch[k] = out.mismatch[order[k]];
+    sorted.guide_distance[k] = out.guide_distance[order[k]];
+  }
+  return sorted;
 }
 
 }  // namespace libmatch

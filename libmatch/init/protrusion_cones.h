@@ -47,9 +47,12 @@ struct ProtrusionConeOptions {
   // With a guide (MatchGuidedProtrusionTips): the largest guide distance of a pair, the mean of
   // d̃(P(s), t) and d(Q(t), s) in √area units (edge paths; P, Q the guide's vertex maps).
   double max_guide_distance = 0.15;
+  // With a guide: the least edge-path distance between two tip cones on either mesh (√area units).
+  double min_tip_separation = 0.25;
   // HotInitialMaps (hyperbolic_orbifold.h): the pairs arbitrated by the landmark-guided spectral
-  // maps (MatchGuidedProtrusionTips; DefaultGuidanceCandidates' moderate setting), computed only
-  // when both meshes have candidate tips. Off: by the landmark distances alone.
+  // maps (MatchGuidedProtrusionTips; SelectSpectralInitialMaps over DefaultGuidanceCandidates, as
+  // landmark guidance `select`), computed only when both meshes have candidate tips. Off: by the
+  // landmark distances alone.
   bool spectral_guide = true;
 };
 
@@ -73,15 +76,17 @@ struct ProtrusionGuide {
 };
 
 // The matching arbitrated by a guide, for when the landmark distances cannot tell tips apart (a
-// pair of legs far below every landmark: the crotch, the left and the right foot are about
-// equally far from each landmark, and the farthest point is the crotch on one shape and a foot
-// on the other). Pairs are made one at a time, each the allowed pair of least mismatch + guide
-// distance (mismatch < max_mismatch, guide distance < max_guide_distance, prominence ≥
-// min_prominence on one mesh and ≥ a quarter of it on the other), and join the landmarks as
-// cones for the next round's prominences and descriptors, so a protrusion hidden behind a
-// near-equal peak (the second leg) stands out once its neighbour is a cone. Every round draws
-// on the first round's tips (those of the landmarks alone). make_guide is called only when both
-// meshes have candidate tips (a guide may be costly: e.g. spectral maps).
+// pair of legs far below every landmark: the crotch and either foot are about equally far from
+// each landmark, and the farthest point is the crotch on one shape and a foot on the other). In
+// rounds: each pairs the tips that are each other's nearest by the guide distance, when that is
+// below max_guide_distance, their mismatch below max_mismatch and their prominence ≥
+// min_prominence on one mesh and ≥ a quarter of it on the other, closest first and each at least
+// min_tip_separation from the tip cones made before (not two peaks of one hand); the pairs join the
+// landmarks as cones for the next round's prominences and descriptors, so a protrusion hidden
+// behind a near-equal peak (the second leg) stands out once its neighbour is a cone. Later rounds
+// draw only on the first round's tips (those of the landmarks alone): a cone makes new maxima
+// around itself (half-way along the arm whose end it is), which are no features. make_guide is
+// called only when both meshes have candidate tips (a guide may be costly: spectral maps).
 ProtrusionMatch MatchGuidedProtrusionTips(const TriangleMesh& source, const TriangleMesh& target,
                                           const LandmarkPairs& landmarks,
                                           const std::function<ProtrusionGuide()>& make_guide,

@@ -162,8 +162,8 @@ TEST(ProtrusionCones, GuideTellsApartTipsTheLandmarksCannot) {
   }
 }
 
-// A guide far from every pair vetoes them all; no candidate tips: the guide is never asked for;
-// a guide that does not fit the meshes is refused.
+// A guide far from every pair vetoes them all; tip cones keep their separation; no candidate tips:
+// the guide is never asked for; a guide that does not fit the meshes is refused.
 TEST(ProtrusionCones, GuideVetoesAndIsComputedOnlyWhenNeeded) {
   const MatchingPair pair = ArmsPair();
   ProtrusionGuide constant = TrueGuide(pair);
@@ -172,6 +172,12 @@ TEST(ProtrusionCones, GuideVetoesAndIsComputedOnlyWhenNeeded) {
   EXPECT_TRUE(MatchGuidedProtrusionTips(pair.source, pair.target, pair.landmarks, [&] {
                 return constant;
               }).pairs.empty());
+  ProtrusionConeOptions apart;
+  apart.min_tip_separation = 100.0;  // farther than any two tips: one pair only
+  EXPECT_EQ(MatchGuidedProtrusionTips(
+                pair.source, pair.target, pair.landmarks, [&] { return TrueGuide(pair); }, apart)
+                .pairs.size(),
+            1u);
   ProtrusionConeOptions high;
   high.min_prominence = 100.0;  // far above any tip
   int calls = 0;

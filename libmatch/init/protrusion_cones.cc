@@ -74,41 +74,6 @@ std::vector<int> TipVertices(const TipSet& set) {
   return v;
 }
 
-// The exact assignment of least total cost(i, j) (+∞: not allowed) by dynamic programming over
-// the set of used columns (≤ 12); leaving a row unmatched costs `unmatched`, so a pair is made
-// only when it is good enough and the total is least. (row, column) pairs, by row.
-std::vector<std::pair<int, int>> Assign(const Eigen::MatrixXd& cost, double unmatched) {
-  const double inf = std::numeric_limits<double>::infinity();
-  const int ns = static_cast<int>(cost.rows()), nt = static_cast<int>(cost.cols());
-  const int full = 1 << nt;
-  std::vector<double> best(static_cast<size_t>(ns + 1) * full, inf);
-  std::vector<int> choice(static_cast<size_t>(ns + 1) * full, -1);  // −1: row unmatched
-  best[0] = 0.0;
-  for (int i = 0; i < ns; ++i)
-    for (int mask = 0; mask < full; ++mask) {
-      const double b = best[static_cast<size_t>(i) * full + mask];
-      if (b == inf) continue;
-      auto relax = [&](int new_mask, double value, int j) {
-        const size_t key = static_cast<size_t>(i + 1) * full + new_mask;
-        if (value < best[key]) best[key] = value, choice[key] = j;
-      };
-      relax(mask, b + unmatched, -1);
-      for (int j = 0; j < nt; ++j)
-        if (!(mask >> j & 1) && cost(i, j) < inf) relax(mask | 1 << j, b + cost(i, j), j);
-    }
-  int mask = 0;
-  for (int m = 1; m < full; ++m)
-    if (best[static_cast<size_t>(ns) * full + m] < best[static_cast<size_t>(ns) * full + mask])
-      mask = m;
-  std::vector<std::pair<int, int>> chosen;
-  for (int i = ns; i > 0; --i) {
-    const int j = choice[static_cast<size_t>(i) * full + mask];
-    if (j >= 0) chosen.emplace_back(i - 1, j), mask &= ~(1 << j);
-  }
-  std::reverse(chosen.begin(), chosen.end());
-  return chosen;
-}
-
 }  // namespace
 
 std::vector<ProtrusionTip> ProtrusionTips(const TriangleMesh& mesh,
@@ -174,7 +139,36 @@ ProtrusionMatch MatchProtrusionTips(const TriangleMesh& source, const TriangleMe
           std::max(s.tips[i].prominence, t.tips[j].prominence) >= options.min_prominence;
       cost(i, j) = prominent && c < options.max_mismatch ? c : inf;
     }
-  for (const auto& [i, j] : Assign(cost, options.max_mismatch)) {
+  // Exact assignment by dynamic programming over the set of used target tips (nt ≤ 12); leaving
+  // a source tip unmatched costs max_mismatch, so a pair is made only when it is good enough and
+  // the total is least.
+  const int full = 1 << nt;
+  std::vector<double> best(static_cast<size_t>(ns + 1) * full, inf);
+  std::vector<int> choice(static_cast<size_t>(ns + 1) * full, -1);  // −1: source tip unmatched
+  best[0] = 0.0;
+  for (int i = 0; i < ns; ++i)
+    for (int mask = 0; mask < full; ++mask) {
+      const double b = best[static_cast<size_t>(i) * full + mask];
+      if (b == inf) continue;
+      auto relax = [&](int new_mask, double value, int j) {
+        const size_t key = static_cast<size_t>(i + 1) * full + new_mask;
+        if (value < best[key]) best[key] = value, choice[key] = j;
+      };
+      relax(mask, b + options.max_mismatch, -1);
+      for (int j = 0; j < nt; ++j)
+        if (!(mask >> j & 1) && cost(i, j) < inf) relax(mask | 1 << j, b + cost(i, j), j);
+    }
+  int mask = 0;
+  for (int m = 1; m < full; ++m)
+    if (best[static_cast<size_t>(ns) * full + m] < best[static_cast<size_t>(ns) * full + mask])
+      mask = m;
+  std::vector<std::pair<int, int>> chosen;  // (i, j)
+  for (int i = ns; i > 0; --i) {
+    const int j = choice[static_cast<size_t>(i) * full + mask];
+    if (j >= 0) chosen.emplace_back(i - 1, j), mask &= ~(1 << j);
+  }
+  std::reverse(chosen.begin(), chosen.end());
+  for (const auto& [i, j] : chosen) {
     out.pairs.emplace_back(s.tips[i].vertex, t.tips[j].vertex);
     out.mismatch.push_back(cost(i, j));
   }
@@ -195,8 +189,7 @@ ProtrusionMatch MatchGuidedProtrusionTips(const TriangleMesh& source, const Tria
   std::vector<int> cones_t = LandmarkVertices(landmarks, false);
   ProtrusionGuide guide;
   // The first round's tips: the only candidates of later rounds. rank_s: a source tip's place
-  // among them (by prominence), the order of the pairs returned, as MatchProtrusionTips' (the
-  // cones' order shapes HOT's maps).
+  // among them (by prominence); the cones' order shapes HOT's maps.
   std::vector<char> first_s(source.num_vertices(), 0), first_t(target.num_vertices(), 0);
   std::vector<int> rank_s(source.num_vertices(), 0);
   for (int round = 0; static_cast<int>(out.pairs.size()) < max_tips; ++round) {
@@ -260,6 +253,7 @@ ProtrusionMatch MatchGuidedProtrusionTips(const TriangleMesh& source, const Tria
     }
     if (added == 0) break;
   }
+  // In the first round's order of the source tips, as MatchProtrusionTips' pairs.
   std::vector<int> order(out.pairs.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(),

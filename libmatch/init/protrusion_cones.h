@@ -60,7 +60,8 @@ struct ProtrusionMatch {
   std::vector<std::pair<int, int>> pairs;  // (source vertex, target vertex), new cones
   std::vector<double> mismatch;            // per pair
   std::vector<double> guide_distance;      // per pair, when guided (else empty)
-  int source_tips = 0, target_tips = 0;    // candidates found (prominence ≥ half the threshold)
+  int source_tips = 0, target_tips = 0;    // candidates found (prominence ≥ half the threshold;
+                                           // guided: a quarter, in the first round)
 };
 
 // Tips of both meshes and their matching. Tips adjacent to a landmark (or to another tip) are

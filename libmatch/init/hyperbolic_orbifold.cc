@@ -681,7 +681,7 @@ std::vector<int> ConeCutOrder(const TriangleMesh& mesh, const std::vector<int>& 
 
 InitialMaps HotInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
                            const LandmarkPairs& landmarks, const HotInitOptions& options,
-                           HotInitReport* report) {
+                           HotInitReport* report, const InitialMaps* spectral_guide) {
   if (landmarks.size() < 3)
     throw InputError("hot: needs at least 3 landmark pairs (the cones), got " +
                      std::to_string(landmarks.size()));
@@ -694,14 +694,17 @@ InitialMaps HotInitialMaps(const TriangleMesh& source, const TriangleMesh& targe
              "hot: " + options.source_name + " landmarks (cone k = landmark pair k)");
   CheckCones(target, ct, /*forbid_adjacent=*/true,
              "hot: " + options.target_name + " landmarks (cone k = landmark pair k)");
-  const auto spectral_guide = [&] {
-    const InitialMaps guide =
-        SelectSpectralInitialMaps(source, target, landmarks, DefaultGuidanceCandidates()).maps;
-    return ProtrusionGuide{guide.forward.ToVertexMap(target), guide.backward.ToVertexMap(source)};
+  const auto make_guide = [&] {
+    const auto vertex_maps = [&](const InitialMaps& g) {
+      return ProtrusionGuide{g.forward.ToVertexMap(target), g.backward.ToVertexMap(source)};
+    };
+    if (spectral_guide) return vertex_maps(*spectral_guide);
+    return vertex_maps(
+        SelectSpectralInitialMaps(source, target, landmarks, DefaultGuidanceCandidates()).maps);
   };
   const ProtrusionMatch extra =
       options.protrusion_cones.spectral_guide
-          ? MatchGuidedProtrusionTips(source, target, landmarks, spectral_guide,
+          ? MatchGuidedProtrusionTips(source, target, landmarks, make_guide,
                                       options.protrusion_cones)
           : MatchProtrusionTips(source, target, landmarks, options.protrusion_cones);
   for (const auto& [a, b] : extra.pairs) cs.push_back(a), ct.push_back(b);

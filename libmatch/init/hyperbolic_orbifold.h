@@ -131,9 +131,11 @@ struct HotInitReport {
 
 // Both directions from all landmark pairs (n ≥ 3) as cones, plus the matched protrusion tips
 // (options.protrusion_cones), ordered by ConeCutOrder on the source. Every landmark maps exactly
-// onto its partner either way.
+// onto its partner either way. spectral_guide: the select-guided spectral maps when the caller
+// has them already (hot_or_spectral), else they are computed if the guided tip matching needs them.
 InitialMaps HotInitialMaps(const TriangleMesh& source, const TriangleMesh& target,
                            const LandmarkPairs& landmarks, const HotInitOptions& options = {},
-                           HotInitReport* report = nullptr);
+                           HotInitReport* report = nullptr,
+                           const InitialMaps* spectral_guide = nullptr);
 
 }  // namespace libmatch

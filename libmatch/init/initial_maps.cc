@@ -43,10 +43,13 @@ HotOrSpectralSelection SelectHotOrSpectral(const TriangleMesh& source, const Tri
   CheckLandmarks(landmarks, source.num_vertices(), target.num_vertices());
   CheckLandmarkGuidance(InitMethod::kHotOrSpectral, options.guidance, "landmark guidance");
   HotOrSpectralSelection out;
+  out.maps = GuidedSpectralMaps(source, target, landmarks, options);
   InitialMaps hot;
   MapPairScore hot_score;
   try {
-    hot = HotInitialMaps(source, target, landmarks, options.hot);
+    // With guidance select the spectral candidate is HOT's tip guide too: computed once.
+    hot = HotInitialMaps(source, target, landmarks, options.hot, nullptr,
+                         options.guidance == LandmarkGuidance::kSelect ? &out.maps : nullptr);
     hot_score = ScoreMapPair(source, target, hot.forward, hot.backward);
     out.hot_round_trip = hot_score.round_trip;
     out.hot_flipped_fraction = hot_score.flipped_fraction;
@@ -54,7 +57,6 @@ HotOrSpectralSelection SelectHotOrSpectral(const TriangleMesh& source, const Tri
     out.hot_refusal = e.what();
     out.hot_round_trip = std::numeric_limits<double>::infinity();
   }
-  out.maps = GuidedSpectralMaps(source, target, landmarks, options);
   const MapPairScore spectral_score =
       ScoreMapPair(source, target, out.maps.forward, out.maps.backward);
   out.spectral_round_trip = spectral_score.round_trip;

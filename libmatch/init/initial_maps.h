@@ -54,7 +54,8 @@ SpectralInitOptions GuidedSpectralOptions(const SpectralInitOptions& options,
 // P and Q are inverse to each other except where the embedding crushed a part without a cone below
 // round-off (then that part maps to the wrong place), so its round trip measures exactly its
 // typical failure. HOT is skipped (spectral kept) when it refuses the meshes (not closed genus 0,
-// or cones adjacent); `hot_refusal` says why.
+// or cones adjacent); `hot_refusal` says why. With guidance select the spectral maps are also
+// HOT's protrusion-tip guide (HotInitialMaps' spectral_guide), computed once.
 struct HotOrSpectralSelection {
   InitialMaps maps;
   bool chose_hot = false;

@@ -197,6 +197,25 @@ TEST(ProtrusionCones, GuideVetoesAndIsComputedOnlyWhenNeeded) {
                InputError);
 }
 
+// A guide handed in (as hot_or_spectral hands in its spectral candidate) gives the same maps as
+// the one HOT computes itself.
+TEST(ProtrusionCones, HotTakesTheSpectralGuideItWouldCompute) {
+  const MatchingPair pair = ArmsPair();
+  const InitialMaps guide = SelectSpectralInitialMaps(pair.source, pair.target, pair.landmarks,
+                                                      DefaultGuidanceCandidates())
+                                .maps;
+  HotInitReport own, given;
+  const InitialMaps a = HotInitialMaps(pair.source, pair.target, pair.landmarks, {}, &own);
+  const InitialMaps b =
+      HotInitialMaps(pair.source, pair.target, pair.landmarks, {}, &given, &guide);
+  ASSERT_EQ(own.protrusions.pairs.size(), 4u);
+  EXPECT_EQ(own.protrusions.pairs, given.protrusions.pairs);
+  for (int v = 0; v < a.forward.size(); ++v) {
+    ASSERT_EQ(a.forward[v].face, b.forward[v].face) << v;
+    ASSERT_EQ(a.forward[v].bary, b.forward[v].bary) << v;
+  }
+}
+
 // With the arms' tips as extra cones HOT keeps its guarantees (landmarks exact, no flipped
 // embedded triangle, few flipped mapped triangles) and maps the arms far better than with the
 // landmarks alone, which crush them.
